@@ -1,0 +1,4 @@
+# Each component: its library, its process(es) and its tests. core depends on no other component.
+add_subdirectory(core)
+add_subdirectory(kinematics)
+add_subdirectory(cli)

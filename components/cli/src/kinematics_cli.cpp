@@ -1,0 +1,163 @@
+// phri kinematics fk|jacobian|ik|psi|singularity --robot FILE ...: JSON on stdout,
+// lengths in mm, angles in rad (or degrees with --deg).
+#include "phri/core/config.hpp"
+#include "phri/kinematics/kinematics.hpp"
+#include "phri/kinematics/singularity.hpp"
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <iostream>
+#include <sstream>
+
+namespace phri::kinematics_cli {
+namespace {
+using nlohmann::json;
+constexpr double kDeg = M_PI / 180.0;
+
+struct Args {
+  std::string robot;
+  std::string q;
+  std::string position;
+  std::string rpy;
+  double psi = 0;
+  bool deg = false;
+  std::string branch = "-1,-1,-1";
+  double threshold = 5.0;  // degrees
+};
+
+std::vector<double> parseList(const std::string& flag, const std::string& text) {
+  std::vector<double> out;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    std::size_t used = 0;
+    double v = 0;
+    try { v = std::stod(item, &used); } catch (...) { used = 0; }
+    if (used == 0 || used != item.size() || !std::isfinite(v))
+      throw std::invalid_argument(flag + ": expected finite numbers separated by commas, got '" + item + "'");
+    out.push_back(v);
+  }
+  return out;
+}
+
+std::vector<double> parseFixed(const std::string& flag, const std::string& text, std::size_t n) {
+  auto v = parseList(flag, text);
+  if (v.size() != n)
+    throw std::invalid_argument(flag + ": expected " + std::to_string(n) + " values, got " + std::to_string(v.size()));
+  return v;
+}
+
+kin::JointVector parseQ(const Args& a, const kin::ChainModel& m) {
+  auto v = parseFixed("--q", a.q, static_cast<std::size_t>(m.nq()));
+  kin::JointVector q(m.nq());
+  for (int i = 0; i < m.nq(); ++i) q[i] = v[static_cast<std::size_t>(i)] * (a.deg ? kDeg : 1.0);
+  return q;
+}
+
+double outAngle(const Args& a, double rad) { return a.deg ? rad / kDeg : rad; }
+
+json vec(const kin::Vec3& v) { return json::array({v.x(), v.y(), v.z()}); }
+
+int run(const std::string& cmd, const Args& a) {
+  const auto model = kin::ChainModel::fromYamlFile(a.robot);
+  kin::ChainData data(model);
+  json out;
+  if (cmd == "fk") {
+    const auto q = parseQ(a, model);
+    kin::forwardKinematics(model, data, q);
+    const auto& R = kin::handRotation(model, data);
+    const auto& p = kin::hand(model, data);
+    json T = json::array();
+    for (int r = 0; r < 3; ++r) T.push_back({R(r, 0), R(r, 1), R(r, 2), p[r]});
+    T.push_back({0.0, 0.0, 0.0, 1.0});
+    out["T"] = T;
+    out["points"] = {{"shoulder", vec(kin::shoulder(model, data))}, {"elbow", vec(kin::elbow(model, data))},
+                     {"wrist", vec(kin::wrist(model, data))}, {"hand", vec(p)}};
+  } else if (cmd == "jacobian") {
+    const auto q = parseQ(a, model);
+    kin::forwardKinematics(model, data, q);
+    kin::computeJacobian(model, data);
+    json J = json::array();
+    for (int r = 0; r < 6; ++r) {
+      json row = json::array();
+      for (int c = 0; c < model.nq(); ++c) row.push_back(data.J(r, c));
+      J.push_back(row);
+    }
+    out["J"] = J;
+  } else if (cmd == "ik") {
+    const auto p = parseFixed("--position", a.position, 3);
+    auto rpy = parseFixed("--rpy", a.rpy, 3);
+    const double f = a.deg ? kDeg : 1.0;
+    const auto b = parseFixed("--branch", a.branch, 3);
+    for (double s : b)
+      if (s != 1 && s != -1) throw std::invalid_argument("--branch: expected signs of theta2,theta4,theta6 as +-1");
+    kin::JointVector q;
+    const auto st = kin::inverseKinematics(model, kin::Vec3(p[0], p[1], p[2]),
+                                           kin::rotationFromRpy(rpy[0] * f, rpy[1] * f, rpy[2] * f), a.psi * f,
+                                           {static_cast<int>(b[0]), static_cast<int>(b[1]), static_cast<int>(b[2])}, q);
+    if (st != kin::IkStatus::Ok) throw std::runtime_error(std::string("ik: ") + kin::toString(st));
+    json qs = json::array();
+    for (int i = 0; i < q.size(); ++i) qs.push_back(outAngle(a, q[i]));
+    out["q"] = qs;
+  } else if (cmd == "psi") {
+    const auto q = parseQ(a, model);
+    kin::forwardKinematics(model, data, q);
+    double psi = 0;
+    const auto st = kin::armAngle(model, data, psi);
+    if (st != kin::IkStatus::Ok) throw std::runtime_error(std::string("psi: ") + kin::toString(st));
+    out["psi"] = outAngle(a, psi);
+  } else if (cmd == "singularity") {
+    const auto q = parseQ(a, model);
+    const auto r = kin::singularityReport(model, data, q, a.threshold * kDeg);
+    out["mu"] = r.mu;
+    out["sigma_min"] = r.sigma_min;
+    json near = json::array();
+    for (const auto& n : r.near) near.push_back({{"condition", n.name}, {"distance", outAngle(a, n.distance_rad)}});
+    out["near"] = near;
+  }
+  std::cout << out.dump() << "\n";
+  return 0;
+}
+}  // namespace
+
+void addCommands(CLI::App& app, int& rc) {
+  auto* k = app.add_subcommand("kinematics", "forward/inverse kinematics, Jacobian, arm angle, singularities");
+  k->require_subcommand(1);
+  static Args args;
+  const std::pair<const char*, const char*> cmds[] = {
+      {"fk", "hand pose (T, 4x4 row-major) and key points S, E, W, H"},
+      {"jacobian", "geometric Jacobian 6xN at the hand (Eq 3.50)"},
+      {"ik", "closed-form IK with the arm angle psi (S-R-S 7-DOF only)"},
+      {"psi", "arm angle psi of a configuration"},
+      {"singularity", "manipulability, sigma_min and the singular families near q"}};
+  for (const auto& [name, help] : cmds) {
+    auto* s = k->add_subcommand(name, help);
+    s->add_option("--robot", args.robot, "robot YAML (config/robots/...)")->required()->check(CLI::ExistingFile);
+    s->add_flag("--deg", args.deg, "angles in degrees (input and output)");
+    const std::string cmd = name;
+    if (cmd == "ik") {
+      s->add_option("--position", args.position, "hand position x,y,z in mm")->required();
+      s->add_option("--rpy", args.rpy, "roll,pitch,yaw: R = Rz(yaw) Ry(pitch) Rx(roll)")->required();
+      s->add_option("--psi", args.psi, "arm angle psi")->required();
+      s->add_option("--branch", args.branch, "signs of theta2,theta4,theta6 (default -1,-1,-1, the thesis's)");
+    } else {
+      s->add_option("--q", args.q, "joint values v1,...,vN")->required();
+    }
+    if (cmd == "singularity") s->add_option("--threshold-deg", args.threshold, "report conditions within this (deg)");
+    s->callback([&rc, cmd] {
+      try {
+        rc = run(cmd, args);
+      } catch (const config::Error& e) {
+        std::cerr << "phri kinematics: " << e.what() << "\n";
+        rc = 2;
+      } catch (const std::exception& e) {
+        std::cerr << "phri kinematics " << cmd << ": " << e.what() << "\n";
+        rc = 2;
+      }
+    });
+  }
+}
+
+}  // namespace phri::kinematics_cli

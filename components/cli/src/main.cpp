@@ -1,0 +1,42 @@
+// phri: the front-end command line. Each area adds its subcommands here.
+#include "launch.hpp"
+#include "topic.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <filesystem>
+#include <iostream>
+
+namespace phri::kinematics_cli {
+void addCommands(CLI::App& app, int& rc);
+}
+
+int main(int argc, char** argv) {
+  CLI::App app{"phri: physical human-robot interaction control for mobile manipulators"};
+  app.require_subcommand(1);
+  int rc = 0;
+
+  phri::launch::LaunchOptions launch;
+  auto* l = app.add_subcommand("launch", "start a system's component processes (SYSTEM.yaml)");
+  l->add_option("system", launch.system_file, "system file")->required()->check(CLI::ExistingFile);
+  l->add_option("--duration", launch.duration_s, "stop everything after S seconds (0: run until Ctrl-C)");
+  l->add_option("--domain", launch.domain_id, "DDS domain id (default: the file's, else a fresh one)");
+  l->add_option("--log-level", launch.log_level, "log level passed to every component");
+  l->callback([&] {
+    launch.self_dir = std::filesystem::canonical("/proc/self/exe").parent_path().string();
+    rc = phri::launch::run(launch);
+  });
+
+  phri::topic_cli::addCommands(app, rc);
+  phri::kinematics_cli::addCommands(app, rc);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  } catch (const std::exception& e) {
+    std::cerr << "phri: " << e.what() << "\n";
+    return 2;
+  }
+  return rc;
+}

@@ -1,0 +1,219 @@
+#include "topic.hpp"
+
+#include "common_flags.hpp"
+#include "phri/core/process.hpp"
+#include "phri/core/rate_loop.hpp"
+
+#include <phri_msgs/armPubSubTypes.h>
+#include <phri_msgs/basePubSubTypes.h>
+#include <phri_msgs/commonPubSubTypes.h>
+#include <phri_msgs/forcePubSubTypes.h>
+#include <phri_msgs/perceptionPubSubTypes.h>
+#include <phri_msgs/simPubSubTypes.h>
+#include <phri_msgs/supervisorPubSubTypes.h>
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <map>
+#include <memory>
+#include <thread>
+
+#include <unistd.h>
+
+namespace phri::topic_cli {
+namespace {
+using Clock = std::chrono::steady_clock;
+
+std::int64_t steadyNs() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now().time_since_epoch()).count();
+}
+
+void emit(const nlohmann::json& j) {
+  std::printf("%s\n", j.dump().c_str());
+  std::fflush(stdout);
+}
+
+// A reader of any table topic, seen through its counters only.
+struct AnyReader {
+  virtual ~AnyReader() = default;
+  virtual const dds::EventCounters& counters() const = 0;
+};
+template <class PubSubT>
+struct TypedReader : AnyReader {
+  TypedReader(dds::Participant& p, const std::string& topic, double rate) : reader(p, topic, rate) {}
+  const dds::EventCounters& counters() const override { return reader.counters(); }
+  dds::Reader<PubSubT> reader;
+};
+
+using ReaderFactory = std::function<std::unique_ptr<AnyReader>(dds::Participant&, const std::string&, double)>;
+
+template <class PubSubT>
+std::pair<std::string, ReaderFactory> entry(const char* type) {
+  return {type, [](dds::Participant& p, const std::string& t, double r) {
+            return std::unique_ptr<AnyReader>(new TypedReader<PubSubT>(p, t, r));
+          }};
+}
+
+const std::map<std::string, ReaderFactory>& readerFactories() {
+  static const std::map<std::string, ReaderFactory> m = {
+      entry<sensor_msgs::msg::JointStatePubSubType>("sensor_msgs::msg::JointState"),
+      entry<sensor_msgs::msg::LaserScanPubSubType>("sensor_msgs::msg::LaserScan"),
+      entry<geometry_msgs::msg::TwistPubSubType>("geometry_msgs::msg::Twist"),
+      entry<geometry_msgs::msg::TwistStampedPubSubType>("geometry_msgs::msg::TwistStamped"),
+      entry<geometry_msgs::msg::WrenchStampedPubSubType>("geometry_msgs::msg::WrenchStamped"),
+      entry<geometry_msgs::msg::PoseStampedPubSubType>("geometry_msgs::msg::PoseStamped"),
+      entry<phri::msg::ComponentHealthPubSubType>("phri::msg::ComponentHealth"),
+      entry<phri::msg::JointVelocityCommandPubSubType>("phri::msg::JointVelocityCommand"),
+      entry<phri::msg::HandTwistCommandPubSubType>("phri::msg::HandTwistCommand"),
+      entry<phri::msg::ArmModeRequestPubSubType>("phri::msg::ArmModeRequest"),
+      entry<phri::msg::ArmStatusPubSubType>("phri::msg::ArmStatus"),
+      entry<phri::msg::ObstacleArrayPubSubType>("phri::msg::ObstacleArray"),
+      entry<phri::msg::TrackedObjectPubSubType>("phri::msg::TrackedObject"),
+      entry<phri::msg::ForceSensingStatusPubSubType>("phri::msg::ForceSensingStatus"),
+      entry<phri::msg::ZeroBiasRequestPubSubType>("phri::msg::ZeroBiasRequest"),
+      entry<phri::msg::VesStatePubSubType>("phri::msg::VesState"),
+      entry<phri::msg::SpeechRequestPubSubType>("phri::msg::SpeechRequest"),
+      entry<phri::msg::TaskRequestPubSubType>("phri::msg::TaskRequest"),
+      entry<phri::msg::TaskStatusPubSubType>("phri::msg::TaskStatus"),
+      entry<phri::msg::GroundTruthPubSubType>("phri::msg::GroundTruth"),
+      entry<phri::msg::SimFaultPubSubType>("phri::msg::SimFault"),
+  };
+  return m;
+}
+
+struct PubArgs {
+  cli::DdsFlags dds;
+  std::string topic;
+  double rate_hz = 100;
+  int joints = 7;
+  long count = 0;
+};
+
+struct WatchArgs {
+  cli::DdsFlags dds;
+  std::string topic;
+  double rate_hz = 0;
+  double duration_s = 0;
+};
+
+int list() {
+  for (const auto& t : dds::topicTable())
+    std::printf("%-34s %-36s %6.0f Hz  %s\n", std::string(t.name).c_str(), std::string(t.type).c_str(),
+                t.rate_hz, dds::toString(t.reliability));
+  return 0;
+}
+
+// Publishes a synthetic joint state (slow sinusoids), the stand-in a hardware driver would be.
+int pubJointStates(const PubArgs& a) {
+  auto logger = makeLogger("topic-pub", a.dds.log_level);
+  dds::Participant participant(a.dds.participant("phri-topic-pub"), logger);
+  dds::Writer<sensor_msgs::msg::JointStatePubSubType> writer(participant, a.topic, a.rate_hz);
+  sensor_msgs::msg::JointState msg;
+  msg.name().resize(static_cast<std::size_t>(a.joints));
+  for (int i = 0; i < a.joints; ++i) msg.name()[static_cast<std::size_t>(i)] = "joint" + std::to_string(i + 1);
+  msg.position().assign(static_cast<std::size_t>(a.joints), 0.0);
+  msg.velocity().assign(static_cast<std::size_t>(a.joints), 0.0);
+  installStopHandlers();
+  FixedRateLoop loop(a.rate_hz);
+  emit({{"event", "started"}, {"topic", a.topic}, {"pid", ::getpid()}, {"t_ns", steadyNs()}});
+  for (long n = 0; !stopRequested() && (a.count == 0 || n < a.count); ++n) {
+    const double t = static_cast<double>(n) / a.rate_hz;
+    for (int i = 0; i < a.joints; ++i) {
+      msg.position()[static_cast<std::size_t>(i)] = 0.1 * std::sin(0.5 * t + i);
+      msg.velocity()[static_cast<std::size_t>(i)] = 0.05 * std::cos(0.5 * t + i);
+    }
+    msg.header().stamp().sec(static_cast<int32_t>(t));
+    msg.header().stamp().nanosec(static_cast<uint32_t>((t - std::floor(t)) * 1e9));
+    writer.write(msg);
+    loop.waitNext();
+  }
+  emit({{"event", "stopped"}, {"samples", writer.counters().samples.load()}, {"overruns", loop.overruns()}});
+  return 0;
+}
+
+// Subscribes with the table's QoS and prints one JSON line per event (matched, first sample,
+// deadline missed, liveliness lost, incompatible QoS), stamped with the steady clock.
+int watch(const WatchArgs& a) {
+  const auto& spec = dds::topicSpec(a.topic);
+  auto it = readerFactories().find(std::string(spec.type));
+  if (it == readerFactories().end()) {
+    std::fprintf(stderr, "phri topic watch: no reader for type %s\n", std::string(spec.type).c_str());
+    return 2;
+  }
+  auto logger = makeLogger("topic-watch", a.dds.log_level);
+  dds::Participant participant(a.dds.participant("phri-topic-watch"), logger);
+  auto reader = it->second(participant, a.topic, a.rate_hz);
+  const auto q = dds::resolveQos(spec, a.rate_hz);
+  emit({{"event", "started"}, {"topic", a.topic}, {"deadline_s", q.deadline_s}, {"t_ns", steadyNs()}});
+  installStopHandlers();
+  const auto& c = reader->counters();
+  std::uint64_t seen_samples = 0, seen_missed = 0, seen_lost = 0, seen_incompat = 0;
+  int seen_matched = 0;
+  const auto start = Clock::now();
+  while (!stopRequested()) {
+    if (a.duration_s > 0 && Clock::now() - start > std::chrono::duration<double>(a.duration_s)) break;
+    const auto samples = c.samples.load();
+    if (seen_samples == 0 && samples > 0) emit({{"event", "first_sample"}, {"t_ns", steadyNs()}});
+    seen_samples = samples;
+    if (c.matched.load() != seen_matched) {
+      seen_matched = c.matched.load();
+      emit({{"event", "matched"}, {"writers", seen_matched}, {"t_ns", steadyNs()}});
+    }
+    if (c.deadline_missed.load() != seen_missed) {
+      seen_missed = c.deadline_missed.load();
+      emit({{"event", "deadline_missed"}, {"total", seen_missed}, {"samples", samples}, {"t_ns", steadyNs()}});
+    }
+    if (c.liveliness_lost.load() != seen_lost) {
+      seen_lost = c.liveliness_lost.load();
+      emit({{"event", "liveliness_lost"}, {"total", seen_lost}, {"t_ns", steadyNs()}});
+    }
+    if (c.incompatible_qos.load() != seen_incompat) {
+      seen_incompat = c.incompatible_qos.load();
+      emit({{"event", "incompatible_qos"}, {"total", seen_incompat}, {"t_ns", steadyNs()}});
+    }
+    std::this_thread::sleep_for(std::chrono::microseconds(500));
+  }
+  emit({{"event", "stopped"}, {"samples", c.samples.load()}, {"deadline_missed", c.deadline_missed.load()}});
+  return 0;
+}
+}  // namespace
+
+void addCommands(CLI::App& app, int& rc) {
+  auto* topic = app.add_subcommand("topic", "DDS tooling on phri's topic table");
+  topic->require_subcommand(1);
+
+  topic->add_subcommand("list", "list every topic with its type, rate and reliability")
+      ->callback([&rc] { rc = list(); });
+
+  static PubArgs pub;
+  auto* p = topic->add_subcommand("pub", "publish synthetic samples (joint_states) at a fixed rate");
+  p->add_option("topic", pub.topic, "topic name")->required();
+  p->add_option("--rate", pub.rate_hz, "rate in Hz")->check(CLI::PositiveNumber);
+  p->add_option("--joints", pub.joints, "joint count")->check(CLI::Range(1, 12));
+  p->add_option("--count", pub.count, "samples to send (0: until stopped)");
+  p->add_option("--config", "ignored: accepted for the launcher's uniform command line");
+  pub.dds.add(p);
+  p->callback([&rc] {
+    const auto& spec = dds::topicSpec(pub.topic);
+    if (spec.type != "sensor_msgs::msg::JointState") {
+      std::fprintf(stderr, "phri topic pub: only sensor_msgs::msg::JointState topics, got %s (%s)\n",
+                   pub.topic.c_str(), std::string(spec.type).c_str());
+      rc = 2;
+      return;
+    }
+    rc = pubJointStates(pub);
+  });
+
+  static WatchArgs w;
+  auto* wc = topic->add_subcommand("watch", "subscribe with the table's QoS and print events as JSON lines");
+  wc->add_option("topic", w.topic, "topic name")->required();
+  wc->add_option("--rate", w.rate_hz, "expected rate in Hz (sets the deadline)");
+  wc->add_option("--duration", w.duration_s, "seconds to watch (0: until stopped)");
+  w.dds.add(wc);
+  wc->callback([&rc] { rc = watch(w); });
+}
+
+}  // namespace phri::topic_cli

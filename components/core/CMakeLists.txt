@@ -1,0 +1,15 @@
+# phri_core_config: strict YAML config, logging, the fixed-rate loop. No DDS, usable by the
+# algorithm libraries. phri_core: adds the DDS layer and the process frame.
+add_library(phri_core_config STATIC src/config.cpp src/log.cpp)
+target_include_directories(phri_core_config PUBLIC include)
+target_link_libraries(phri_core_config PUBLIC yaml-cpp spdlog::spdlog)
+phri_target_warnings(phri_core_config)
+
+add_library(phri_core STATIC src/topics.cpp src/dds.cpp src/process.cpp)
+target_include_directories(phri_core PUBLIC include)
+target_link_libraries(phri_core PUBLIC phri_core_config phri_msgs fastrtps fastcdr PRIVATE CLI11::CLI11)
+target_compile_definitions(phri_core PRIVATE
+  PHRI_DEFAULT_PROFILES_FILE="${PHRI_SOURCE_DIR}/deploy/fastdds/phri_profiles.xml")
+phri_target_warnings(phri_core)
+
+add_subdirectory(tests)

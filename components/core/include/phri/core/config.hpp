@@ -1,0 +1,191 @@
+// Strict YAML configuration loading (Drake-style): one struct per section, defaults in code,
+// unknown or missing keys are errors, a validate() beside each struct. Every error names the
+// file, the line and the key path: "robot.yaml:12: joints[2].alpha_deg: expected a number, got 'x'".
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <array>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+namespace phri::config {
+
+class Error : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// A problem found by a validate(): the key path relative to the section, and what is wrong.
+struct Issue {
+  std::string key;
+  std::string message;
+};
+using Issues = std::vector<Issue>;
+
+namespace detail {
+struct Marks {
+  std::string file;
+  std::map<std::string, int> line_of_key;  // full key path -> 1-based line
+};
+std::string describe(const YAML::Node& node);
+}  // namespace detail
+
+class Reader;
+
+template <class T, class = void>
+struct HasRead : std::false_type {};
+template <class T>
+struct HasRead<T, std::void_t<decltype(std::declval<T&>().read(std::declval<Reader&>()))>>
+    : std::true_type {};
+
+template <class T, class = void>
+struct HasValidate : std::false_type {};
+template <class T>
+struct HasValidate<T, std::void_t<decltype(std::declval<const T&>().validate())>> : std::true_type {};
+
+// Reads one YAML mapping. Each key must be consumed by required() or optional();
+// finish() rejects whatever is left.
+class Reader {
+ public:
+  Reader(YAML::Node node, std::shared_ptr<detail::Marks> marks, std::string path);
+
+  template <class T>
+  void required(const std::string& key, T& out) {
+    YAML::Node child = lookup(key);
+    if (!child.IsDefined()) fail(key, "missing required key");
+    parse(child, join(key), out);
+  }
+
+  template <class T>
+  void optional(const std::string& key, T& out) {
+    YAML::Node child = lookup(key);
+    if (child.IsDefined() && !child.IsNull()) parse(child, join(key), out);
+  }
+
+  bool has(const std::string& key) const;
+  void finish() const;
+  [[noreturn]] void fail(const std::string& key, const std::string& message) const;
+
+  const std::string& path() const { return path_; }
+  const std::string& file() const { return marks_->file; }
+
+  // Throws the first issue with its file and line. `prefix` is the section's key path.
+  static void raise(const Issues& issues, const detail::Marks& marks, const std::string& prefix);
+  std::shared_ptr<detail::Marks> marks() const { return marks_; }
+
+ private:
+  YAML::Node lookup(const std::string& key);
+  std::string join(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+  [[noreturn]] void failAt(const YAML::Node& node, const std::string& full_key,
+                           const std::string& message) const;
+
+  template <class T>
+  void parse(const YAML::Node& node, const std::string& full_key, T& out) {
+    marks_->line_of_key[full_key] = node.Mark().line + 1;
+    if constexpr (std::is_same_v<T, bool>) {
+      std::string s = scalar(node, full_key, "true or false");
+      if (s == "true") out = true;
+      else if (s == "false") out = false;
+      else failAt(node, full_key, "expected true or false, got '" + s + "'");
+    } else if constexpr (std::is_integral_v<T>) {
+      std::string s = scalar(node, full_key, "an integer");
+      long long v = 0;
+      std::size_t used = 0;
+      try { v = std::stoll(s, &used); } catch (...) { used = 0; }
+      if (used != s.size() || s.empty()) failAt(node, full_key, "expected an integer, got '" + s + "'");
+      if constexpr (std::is_unsigned_v<T>) {
+        if (v < 0) failAt(node, full_key, "expected a non-negative integer, got " + s);
+      }
+      out = static_cast<T>(v);
+    } else if constexpr (std::is_floating_point_v<T>) {
+      std::string s = scalar(node, full_key, "a number");
+      double v = 0;
+      std::size_t used = 0;
+      try { v = std::stod(s, &used); } catch (...) { used = 0; }
+      if (used != s.size() || s.empty()) failAt(node, full_key, "expected a number, got '" + s + "'");
+      if (!std::isfinite(v)) failAt(node, full_key, "expected a finite number, got " + s);
+      out = static_cast<T>(v);
+    } else if constexpr (std::is_same_v<T, std::string>) {
+      out = scalar(node, full_key, "a string");
+    } else if constexpr (HasRead<T>::value) {
+      if (!node.IsMap()) failAt(node, full_key, "expected a mapping, got " + detail::describe(node));
+      Reader sub(node, marks_, full_key);
+      out.read(sub);
+      sub.finish();
+      if constexpr (HasValidate<T>::value) raise(out.validate(), *marks_, full_key);
+    } else {
+      parseContainer(node, full_key, out);
+    }
+  }
+
+  template <class T>
+  void parseContainer(const YAML::Node& node, const std::string& full_key, std::vector<T>& out) {
+    if (!node.IsSequence()) failAt(node, full_key, "expected a list, got " + detail::describe(node));
+    out.clear();
+    out.resize(node.size());
+    for (std::size_t i = 0; i < node.size(); ++i)
+      parse(node[i], full_key + "[" + std::to_string(i) + "]", out[i]);
+  }
+
+  template <class T, std::size_t N>
+  void parseContainer(const YAML::Node& node, const std::string& full_key, std::array<T, N>& out) {
+    if (!node.IsSequence()) failAt(node, full_key, "expected a list, got " + detail::describe(node));
+    if (node.size() != N)
+      failAt(node, full_key,
+             "expected " + std::to_string(N) + " values, got " + std::to_string(node.size()));
+    for (std::size_t i = 0; i < N; ++i) parse(node[i], full_key + "[" + std::to_string(i) + "]", out[i]);
+  }
+
+  std::string scalar(const YAML::Node& node, const std::string& full_key, const char* expected) const;
+
+  YAML::Node node_;
+  std::shared_ptr<detail::Marks> marks_;
+  std::string path_;
+  std::set<std::string> used_;
+};
+
+// Parses a YAML document. Syntax errors become Error with file and line.
+YAML::Node parseFile(const std::string& file);
+YAML::Node parseString(const std::string& text, const std::string& name);
+
+// Loads T (which has `void read(Reader&)` and optionally `Issues validate() const`) from
+// the root of a document, or from `section` of it.
+template <class T>
+T loadNode(const YAML::Node& root, const std::string& name) {
+  auto marks = std::make_shared<detail::Marks>();
+  marks->file = name;
+  if (!root.IsMap())
+    throw Error(name + ":" + std::to_string(root.Mark().line + 1) +
+                ": expected a mapping at the top level, got " + detail::describe(root));
+  T out{};
+  Reader reader(root, marks, "");
+  out.read(reader);
+  reader.finish();
+  if constexpr (HasValidate<T>::value) Reader::raise(out.validate(), *marks, "");
+  return out;
+}
+
+template <class T>
+T loadFile(const std::string& file) {
+  return loadNode<T>(parseFile(file), file);
+}
+
+template <class T>
+T loadString(const std::string& text, const std::string& name = "<string>") {
+  return loadNode<T>(parseString(text, name), name);
+}
+
+// Helpers for validate().
+inline void requireThat(Issues& issues, bool ok, std::string key, std::string message) {
+  if (!ok) issues.push_back({std::move(key), std::move(message)});
+}
+std::string formatNumber(double v);
+
+}  // namespace phri::config

@@ -1,0 +1,244 @@
+// Thin typed layer over Fast DDS 2.9. Participants come from XML profiles; writers and readers
+// take their QoS from the topic table (topics.hpp); deadline, liveliness and incompatible-QoS
+// events are logged and counted. Only process adapters include this header, never algorithm code.
+#pragma once
+
+#include "phri/core/log.hpp"
+#include "phri/core/topics.hpp"
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/DataWriterListener.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+
+namespace phri::dds {
+
+struct ParticipantOptions {
+  int domain_id = 0;
+  std::string profiles_file;       // XML profiles; empty: Fast DDS defaults / environment
+  std::string profile = "phri";    // participant profile name in the XML
+  std::string name = "phri";
+};
+
+// Domain id from --domain (if >= 0), else PHRI_DOMAIN_ID, else 0. Throws on a bad value.
+int resolveDomainId(int cli_domain);
+// Profiles file from --profiles, else FASTRTPS_DEFAULT_PROFILES_FILE, else phri's default.
+std::string resolveProfilesFile(const std::string& cli_profiles);
+
+struct EventCounters {
+  std::atomic<std::uint64_t> samples{0};
+  std::atomic<std::uint64_t> deadline_missed{0};
+  std::atomic<std::uint64_t> liveliness_lost{0};      // writer side / reader: alive -> not alive
+  std::atomic<std::uint64_t> incompatible_qos{0};
+  std::atomic<std::uint64_t> samples_lost{0};
+  std::atomic<int> matched{0};
+};
+
+class Participant {
+ public:
+  Participant(const ParticipantOptions& options, Logger logger);
+  ~Participant();
+  Participant(const Participant&) = delete;
+  Participant& operator=(const Participant&) = delete;
+
+  eprosima::fastdds::dds::Topic* topic(const TopicSpec& spec, eprosima::fastdds::dds::TypeSupport type);
+  eprosima::fastdds::dds::Publisher* publisher() { return publisher_; }
+  eprosima::fastdds::dds::Subscriber* subscriber() { return subscriber_; }
+  const Logger& logger() const { return logger_; }
+  int domainId() const { return domain_id_; }
+
+ private:
+  Logger logger_;
+  int domain_id_ = 0;
+  eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
+  eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
+  eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+  std::mutex mutex_;
+};
+
+eprosima::fastdds::dds::DataWriterQos writerQos(const ResolvedQos& q,
+                                                const eprosima::fastdds::dds::DataWriterQos& base);
+eprosima::fastdds::dds::DataReaderQos readerQos(const ResolvedQos& q,
+                                                const eprosima::fastdds::dds::DataReaderQos& base);
+
+// Checks that the generated type behind a writer/reader is the one the table names.
+void checkTopicType(const TopicSpec& spec, const std::string& generated_wire_name);
+
+namespace detail {
+class WriterEvents : public eprosima::fastdds::dds::DataWriterListener {
+ public:
+  WriterEvents(std::string topic, Logger logger, EventCounters& c)
+      : topic_(std::move(topic)), logger_(std::move(logger)), c_(c) {}
+  void on_publication_matched(eprosima::fastdds::dds::DataWriter*,
+                              const eprosima::fastdds::dds::PublicationMatchedStatus& s) override;
+  void on_offered_deadline_missed(eprosima::fastdds::dds::DataWriter*,
+                                  const eprosima::fastdds::dds::OfferedDeadlineMissedStatus& s) override;
+  void on_offered_incompatible_qos(eprosima::fastdds::dds::DataWriter*,
+                                   const eprosima::fastdds::dds::OfferedIncompatibleQosStatus& s) override;
+  void on_liveliness_lost(eprosima::fastdds::dds::DataWriter*,
+                          const eprosima::fastdds::dds::LivelinessLostStatus& s) override;
+
+ private:
+  std::string topic_;
+  Logger logger_;
+  EventCounters& c_;
+};
+
+class ReaderEvents : public eprosima::fastdds::dds::DataReaderListener {
+ public:
+  ReaderEvents(std::string topic, Logger logger, EventCounters& c,
+               std::function<void(eprosima::fastdds::dds::DataReader*)> on_data)
+      : topic_(std::move(topic)), logger_(std::move(logger)), c_(c), on_data_(std::move(on_data)) {}
+  void on_data_available(eprosima::fastdds::dds::DataReader* r) override { on_data_(r); }
+  void on_subscription_matched(eprosima::fastdds::dds::DataReader*,
+                               const eprosima::fastdds::dds::SubscriptionMatchedStatus& s) override;
+  void on_requested_deadline_missed(eprosima::fastdds::dds::DataReader*,
+                                    const eprosima::fastdds::dds::RequestedDeadlineMissedStatus& s) override;
+  void on_requested_incompatible_qos(eprosima::fastdds::dds::DataReader*,
+                                     const eprosima::fastdds::dds::RequestedIncompatibleQosStatus& s) override;
+  void on_liveliness_changed(eprosima::fastdds::dds::DataReader*,
+                             const eprosima::fastdds::dds::LivelinessChangedStatus& s) override;
+  void on_sample_lost(eprosima::fastdds::dds::DataReader*,
+                      const eprosima::fastdds::dds::SampleLostStatus& s) override;
+
+  std::function<void(std::uint64_t total)> on_deadline_missed;
+
+ private:
+  std::string topic_;
+  Logger logger_;
+  EventCounters& c_;
+  std::function<void(eprosima::fastdds::dds::DataReader*)> on_data_;
+};
+}  // namespace detail
+
+// Typed writer. PubSubT is the fastddsgen-generated XxxPubSubType.
+template <class PubSubT>
+class Writer {
+ public:
+  using Msg = typename PubSubT::type;
+
+  Writer(Participant& participant, std::string_view topic_name, double rate_hz = 0)
+      : spec_(topicSpec(topic_name)),
+        events_(std::string(topic_name), participant.logger(), counters_) {
+    eprosima::fastdds::dds::TypeSupport type(new PubSubT());
+    checkTopicType(spec_, type.get_type_name());
+    auto* topic = participant.topic(spec_, type);
+    auto* pub = participant.publisher();
+    writer_ = pub->create_datawriter(topic, writerQos(resolveQos(spec_, rate_hz), pub->get_default_datawriter_qos()),
+                                     &events_, eprosima::fastdds::dds::StatusMask::all());
+    if (!writer_) throw std::runtime_error("topic '" + std::string(topic_name) + "': cannot create writer");
+    publisher_ = pub;
+  }
+  ~Writer() {
+    if (writer_) publisher_->delete_datawriter(writer_);
+  }
+  Writer(const Writer&) = delete;
+  Writer& operator=(const Writer&) = delete;
+
+  bool write(Msg& msg) {
+    const bool ok = writer_->write(&msg);
+    if (ok) counters_.samples.fetch_add(1, std::memory_order_relaxed);
+    return ok;
+  }
+  const EventCounters& counters() const { return counters_; }
+  const TopicSpec& spec() const { return spec_; }
+
+ private:
+  const TopicSpec& spec_;
+  EventCounters counters_;
+  detail::WriterEvents events_;
+  eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
+  eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
+};
+
+// Typed reader with a latest-sample cache for control loops: the listener thread takes every
+// sample; the loop copies the newest one under a short lock (same-size copies do not allocate).
+template <class PubSubT>
+class Reader {
+ public:
+  using Msg = typename PubSubT::type;
+  using Clock = std::chrono::steady_clock;
+
+  // `on_sample` (optional) runs on the listener thread for every valid sample.
+  Reader(Participant& participant, std::string_view topic_name, double rate_hz = 0,
+         std::function<void(const Msg&)> on_sample = {})
+      : spec_(topicSpec(topic_name)),
+        on_sample_(std::move(on_sample)),
+        events_(std::string(topic_name), participant.logger(), counters_, [this](eprosima::fastdds::dds::DataReader* r) { drain(r); }) {
+    eprosima::fastdds::dds::TypeSupport type(new PubSubT());
+    checkTopicType(spec_, type.get_type_name());
+    auto* topic = participant.topic(spec_, type);
+    auto* sub = participant.subscriber();
+    subscriber_ = sub;
+    reader_ = sub->create_datareader(topic, readerQos(resolveQos(spec_, rate_hz), sub->get_default_datareader_qos()),
+                                     &events_, eprosima::fastdds::dds::StatusMask::all());
+    if (!reader_) throw std::runtime_error("topic '" + std::string(topic_name) + "': cannot create reader");
+  }
+  ~Reader() {
+    if (reader_) {
+      reader_->set_listener(nullptr);
+      subscriber_->delete_datareader(reader_);
+    }
+  }
+  Reader(const Reader&) = delete;
+  Reader& operator=(const Reader&) = delete;
+
+  // Copies the newest sample into `out`; false if none has arrived yet.
+  bool latest(Msg& out, Clock::time_point* received_at = nullptr) const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!has_sample_) return false;
+    out = latest_;
+    if (received_at) *received_at = received_at_;
+    return true;
+  }
+  // Age of the newest sample, or a very large duration if none has arrived.
+  Clock::duration age() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return has_sample_ ? Clock::now() - received_at_ : Clock::duration::max();
+  }
+  void onDeadlineMissed(std::function<void(std::uint64_t)> f) { events_.on_deadline_missed = std::move(f); }
+  const EventCounters& counters() const { return counters_; }
+  const TopicSpec& spec() const { return spec_; }
+
+ private:
+  void drain(eprosima::fastdds::dds::DataReader* reader) {
+    eprosima::fastdds::dds::SampleInfo info;
+    while (reader->take_next_sample(&scratch_, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      counters_.samples.fetch_add(1, std::memory_order_relaxed);
+      if (on_sample_) on_sample_(scratch_);
+      std::lock_guard<std::mutex> lock(mutex_);
+      std::swap(latest_, scratch_);
+      received_at_ = Clock::now();
+      has_sample_ = true;
+    }
+  }
+
+  const TopicSpec& spec_;
+  std::function<void(const Msg&)> on_sample_;
+  EventCounters counters_;
+  detail::ReaderEvents events_;
+  eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+  eprosima::fastdds::dds::DataReader* reader_ = nullptr;
+  Msg scratch_{};
+  mutable std::mutex mutex_;
+  Msg latest_{};
+  Clock::time_point received_at_{};
+  bool has_sample_ = false;
+};
+
+}  // namespace phri::dds

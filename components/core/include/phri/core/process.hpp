@@ -1,0 +1,52 @@
+// The process frame every phri component binary uses:
+//   phri-<name> --config FILE [--domain N] [--log-level L] [--profiles XML] [--profile NAME]
+// Lifecycle configured -> active -> stopped. SIGINT/SIGTERM stop the loop cleanly; a component
+// that commands actuators sends its final stop in safeStop(), which also runs when step() throws.
+#pragma once
+
+#include "phri/core/dds.hpp"
+#include "phri/core/log.hpp"
+
+#include <functional>
+#include <memory>
+#include <string>
+
+namespace phri {
+
+struct ProcessOptions {
+  std::string config_file;
+  int domain_id = 0;
+  std::string profiles_file;
+  std::string profile = "phri";
+  std::string log_level = "info";
+};
+
+class Component {
+ public:
+  virtual ~Component() = default;
+  virtual double rateHz() const = 0;
+  virtual void activate() {}
+  virtual void step() = 0;           // one tick of the fixed-rate loop
+  virtual void safeStop() noexcept {}  // send the final stop; must not throw
+  virtual std::uint32_t rejectedInputs() const { return 0; }
+  virtual std::uint32_t deadlineMisses() const { return 0; }
+};
+
+struct ProcessContext {
+  const ProcessOptions& options;
+  Logger logger;
+  dds::Participant& participant;
+};
+
+using ComponentFactory = std::function<std::unique_ptr<Component>(ProcessContext&)>;
+
+// Parses the common flags, builds the participant and the component (configure), activates it,
+// runs it at its rate until a stop signal (or `max_ticks` > 0 ticks), then stops it.
+// Returns the process exit code: 0 clean, 2 bad arguments or config, 1 runtime failure.
+int runComponent(int argc, char** argv, const std::string& name, const ComponentFactory& factory);
+
+// True once SIGINT or SIGTERM arrived (installed by runComponent or installStopHandlers).
+bool stopRequested();
+void installStopHandlers();
+
+}  // namespace phri

@@ -1,0 +1,112 @@
+#include "phri/core/config.hpp"
+
+#include <sstream>
+
+namespace phri::config {
+namespace detail {
+std::string describe(const YAML::Node& node) {
+  switch (node.Type()) {
+    case YAML::NodeType::Null: return "nothing";
+    case YAML::NodeType::Scalar: return "'" + node.Scalar() + "'";
+    case YAML::NodeType::Sequence: return "a list";
+    case YAML::NodeType::Map: return "a mapping";
+    default: return "an undefined node";
+  }
+}
+}  // namespace detail
+
+std::string formatNumber(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+Reader::Reader(YAML::Node node, std::shared_ptr<detail::Marks> marks, std::string path)
+    : node_(std::move(node)), marks_(std::move(marks)), path_(std::move(path)) {
+  if (marks_->line_of_key.count(path_) == 0) marks_->line_of_key[path_] = node_.Mark().line + 1;
+}
+
+YAML::Node Reader::lookup(const std::string& key) {
+  used_.insert(key);
+  for (auto it = node_.begin(); it != node_.end(); ++it)
+    if (it->first.Scalar() == key) return it->second;
+  return YAML::Node(YAML::NodeType::Undefined);
+}
+
+bool Reader::has(const std::string& key) const {
+  for (auto it = node_.begin(); it != node_.end(); ++it)
+    if (it->first.Scalar() == key) return true;
+  return false;
+}
+
+void Reader::finish() const {
+  for (auto it = node_.begin(); it != node_.end(); ++it) {
+    const std::string key = it->first.Scalar();
+    if (used_.count(key) == 0) {
+      std::string known;
+      for (const auto& k : used_) known += (known.empty() ? "" : ", ") + k;
+      failAt(it->first, path_.empty() ? key : path_ + "." + key,
+             "unknown key (expected one of: " + known + ")");
+    }
+  }
+}
+
+void Reader::fail(const std::string& key, const std::string& message) const {
+  std::string full = path_.empty() ? key : path_ + "." + key;
+  auto it = marks_->line_of_key.find(full);
+  int line = it != marks_->line_of_key.end() ? it->second : node_.Mark().line + 1;
+  throw Error(marks_->file + ":" + std::to_string(line) + ": " + full + ": " + message);
+}
+
+void Reader::failAt(const YAML::Node& node, const std::string& full_key,
+                    const std::string& message) const {
+  throw Error(marks_->file + ":" + std::to_string(node.Mark().line + 1) + ": " + full_key + ": " +
+              message);
+}
+
+std::string Reader::scalar(const YAML::Node& node, const std::string& full_key,
+                           const char* expected) const {
+  if (!node.IsScalar())
+    failAt(node, full_key, std::string("expected ") + expected + ", got " + detail::describe(node));
+  return node.Scalar();
+}
+
+void Reader::raise(const Issues& issues, const detail::Marks& marks, const std::string& prefix) {
+  if (issues.empty()) return;
+  const Issue& first = issues.front();
+  std::string full = prefix.empty() ? first.key : (first.key.empty() ? prefix : prefix + "." + first.key);
+  // The line of the key itself, else of its closest parent that was read.
+  int line = 1;
+  for (std::string probe = full;; ) {
+    auto it = marks.line_of_key.find(probe);
+    if (it != marks.line_of_key.end()) { line = it->second; break; }
+    auto cut = probe.find_last_of(".[");
+    if (cut == std::string::npos) {
+      auto root = marks.line_of_key.find("");
+      if (root != marks.line_of_key.end()) line = root->second;
+      break;
+    }
+    probe = probe.substr(0, cut);
+  }
+  throw Error(marks.file + ":" + std::to_string(line) + ": " + full + ": " + first.message);
+}
+
+YAML::Node parseFile(const std::string& file) {
+  try {
+    return YAML::LoadFile(file);
+  } catch (const YAML::BadFile&) {
+    throw Error(file + ": cannot open file");
+  } catch (const YAML::ParserException& e) {
+    throw Error(file + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
+  }
+}
+
+YAML::Node parseString(const std::string& text, const std::string& name) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw Error(name + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
+  }
+}
+
+}  // namespace phri::config

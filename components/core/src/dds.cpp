@@ -1,0 +1,173 @@
+#include "phri/core/dds.hpp"
+
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+
+#include <cstdlib>
+
+namespace phri::dds {
+namespace fdds = eprosima::fastdds::dds;
+
+int resolveDomainId(int cli_domain) {
+  int id = cli_domain;
+  std::string source = "--domain";
+  if (id < 0) {
+    const char* env = std::getenv("PHRI_DOMAIN_ID");
+    if (!env || !*env) return 0;
+    source = "PHRI_DOMAIN_ID";
+    char* end = nullptr;
+    long v = std::strtol(env, &end, 10);
+    if (*end != '\0') throw std::invalid_argument(source + ": expected an integer, got '" + env + "'");
+    id = static_cast<int>(v);
+  }
+  if (id < 0 || id > 232)
+    throw std::invalid_argument(source + ": expected a domain id in [0, 232], got " + std::to_string(id));
+  return id;
+}
+
+std::string resolveProfilesFile(const std::string& cli_profiles) {
+  if (!cli_profiles.empty()) return cli_profiles;
+  if (const char* env = std::getenv("FASTRTPS_DEFAULT_PROFILES_FILE"); env && *env) return env;
+#ifdef PHRI_DEFAULT_PROFILES_FILE
+  return PHRI_DEFAULT_PROFILES_FILE;
+#else
+  return {};
+#endif
+}
+
+Participant::Participant(const ParticipantOptions& options, Logger logger)
+    : logger_(std::move(logger)), domain_id_(options.domain_id) {
+  auto* factory = fdds::DomainParticipantFactory::get_instance();
+  if (!options.profiles_file.empty()) {
+    if (factory->load_XML_profiles_file(options.profiles_file) != ReturnCode_t::RETCODE_OK)
+      throw std::runtime_error("DDS profiles '" + options.profiles_file + "': cannot load (missing file or bad XML)");
+    participant_ = factory->create_participant_with_profile(options.domain_id, options.profile);
+    if (!participant_)
+      throw std::runtime_error("DDS profiles '" + options.profiles_file + "': no participant profile '" +
+                               options.profile + "' (or domain " + std::to_string(options.domain_id) +
+                               " unusable)");
+  } else {
+    fdds::DomainParticipantQos qos = factory->get_default_participant_qos();
+    qos.name(options.name);
+    participant_ = factory->create_participant(options.domain_id, qos);
+    if (!participant_) throw std::runtime_error("cannot create DDS participant on domain " +
+                                                std::to_string(options.domain_id));
+  }
+  publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
+  subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+  if (!publisher_ || !subscriber_) throw std::runtime_error("cannot create DDS publisher/subscriber");
+  logger_->debug("DDS participant on domain {} (profile '{}')", domain_id_, options.profile);
+}
+
+Participant::~Participant() {
+  if (participant_) {
+    participant_->delete_contained_entities();
+    fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+  }
+}
+
+fdds::Topic* Participant::topic(const TopicSpec& spec, fdds::TypeSupport type) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const std::string name = wireName(spec.name);
+  if (auto* found = participant_->find_topic(name, eprosima::fastrtps::Duration_t(0, 0))) return found;
+  if (participant_->find_type(type.get_type_name()) == nullptr) type.register_type(participant_);
+  auto* t = participant_->create_topic(name, type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+  if (!t) throw std::runtime_error("topic '" + std::string(spec.name) + "': cannot create DDS topic");
+  return t;
+}
+
+namespace {
+template <class Qos>
+void applyCommon(const ResolvedQos& q, Qos& qos) {
+  qos.reliability().kind = q.reliability == Reliability::Reliable ? fdds::RELIABLE_RELIABILITY_QOS
+                                                                   : fdds::BEST_EFFORT_RELIABILITY_QOS;
+  qos.durability().kind = q.durability == Durability::Volatile ? fdds::VOLATILE_DURABILITY_QOS
+                                                               : fdds::TRANSIENT_LOCAL_DURABILITY_QOS;
+  if (q.history_depth > 0) {
+    qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
+    qos.history().depth = q.history_depth;
+  } else {
+    qos.history().kind = fdds::KEEP_ALL_HISTORY_QOS;
+  }
+  if (q.deadline_s > 0) qos.deadline().period = eprosima::fastrtps::Duration_t(q.deadline_s);
+  if (q.lease_s > 0) {
+    qos.liveliness().kind = fdds::AUTOMATIC_LIVELINESS_QOS;
+    qos.liveliness().lease_duration = eprosima::fastrtps::Duration_t(q.lease_s);
+  }
+}
+}  // namespace
+
+fdds::DataWriterQos writerQos(const ResolvedQos& q, const fdds::DataWriterQos& base) {
+  fdds::DataWriterQos qos = base;
+  applyCommon(q, qos);
+  if (q.lease_s > 0) qos.liveliness().announcement_period = eprosima::fastrtps::Duration_t(q.lease_s / 3);
+  // Control topics reuse preallocated sample memory.
+  qos.endpoint().history_memory_policy = eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
+  return qos;
+}
+
+fdds::DataReaderQos readerQos(const ResolvedQos& q, const fdds::DataReaderQos& base) {
+  fdds::DataReaderQos qos = base;
+  applyCommon(q, qos);
+  qos.endpoint().history_memory_policy = eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
+  return qos;
+}
+
+void checkTopicType(const TopicSpec& spec, const std::string& generated_wire_name) {
+  const std::string expected = wireTypeName(spec.type);
+  if (generated_wire_name != expected)
+    throw std::invalid_argument("topic '" + std::string(spec.name) + "': expected type " + expected +
+                                ", got " + generated_wire_name);
+}
+
+namespace detail {
+void WriterEvents::on_publication_matched(fdds::DataWriter*, const fdds::PublicationMatchedStatus& s) {
+  c_.matched = s.current_count;
+  logger_->debug("{}: {} reader(s) matched", topic_, s.current_count);
+}
+void WriterEvents::on_offered_deadline_missed(fdds::DataWriter*, const fdds::OfferedDeadlineMissedStatus& s) {
+  c_.deadline_missed = static_cast<std::uint64_t>(s.total_count);
+  logger_->warn("{}: offered deadline missed (total {})", topic_, s.total_count);
+}
+void WriterEvents::on_offered_incompatible_qos(fdds::DataWriter*, const fdds::OfferedIncompatibleQosStatus& s) {
+  c_.incompatible_qos = static_cast<std::uint64_t>(s.total_count);
+  logger_->error("{}: a reader requested incompatible QoS (policy id {}, total {})", topic_,
+                 s.last_policy_id, s.total_count);
+}
+void WriterEvents::on_liveliness_lost(fdds::DataWriter*, const fdds::LivelinessLostStatus& s) {
+  c_.liveliness_lost = static_cast<std::uint64_t>(s.total_count);
+  logger_->warn("{}: liveliness lost (total {})", topic_, s.total_count);
+}
+
+void ReaderEvents::on_subscription_matched(fdds::DataReader*, const fdds::SubscriptionMatchedStatus& s) {
+  c_.matched = s.current_count;
+  logger_->debug("{}: {} writer(s) matched", topic_, s.current_count);
+}
+void ReaderEvents::on_requested_deadline_missed(fdds::DataReader*,
+                                                const fdds::RequestedDeadlineMissedStatus& s) {
+  c_.deadline_missed = static_cast<std::uint64_t>(s.total_count);
+  if (on_deadline_missed) on_deadline_missed(static_cast<std::uint64_t>(s.total_count));
+  // The first miss of a silence is a warning; repeats every period are debug, not log spam.
+  if (s.total_count_change > 0 && s.total_count == 1)
+    logger_->warn("{}: requested deadline missed", topic_);
+  else
+    logger_->debug("{}: requested deadline missed (total {})", topic_, s.total_count);
+}
+void ReaderEvents::on_requested_incompatible_qos(fdds::DataReader*,
+                                                 const fdds::RequestedIncompatibleQosStatus& s) {
+  c_.incompatible_qos = static_cast<std::uint64_t>(s.total_count);
+  logger_->error("{}: a writer offers incompatible QoS (policy id {}, total {})", topic_,
+                 s.last_policy_id, s.total_count);
+}
+void ReaderEvents::on_liveliness_changed(fdds::DataReader*, const fdds::LivelinessChangedStatus& s) {
+  if (s.not_alive_count_change > 0) {
+    c_.liveliness_lost.fetch_add(static_cast<std::uint64_t>(s.not_alive_count_change));
+    logger_->warn("{}: a writer lost liveliness ({} alive)", topic_, s.alive_count);
+  }
+}
+void ReaderEvents::on_sample_lost(fdds::DataReader*, const fdds::SampleLostStatus& s) {
+  c_.samples_lost = static_cast<std::uint64_t>(s.total_count);
+  logger_->debug("{}: {} sample(s) lost in total", topic_, s.total_count);
+}
+}  // namespace detail
+
+}  // namespace phri::dds

@@ -1,0 +1,118 @@
+#include "phri/core/process.hpp"
+
+#include "phri/core/config.hpp"
+#include "phri/core/rate_loop.hpp"
+
+#include <phri_msgs/commonPubSubTypes.h>
+
+#include <CLI/CLI.hpp>
+
+#include <atomic>
+#include <csignal>
+#include <iostream>
+
+namespace phri {
+namespace {
+std::atomic<bool> g_stop{false};
+extern "C" void onStopSignal(int) { g_stop.store(true); }
+
+void setStamp(builtin_interfaces::msg::Time& t) {
+  const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                      std::chrono::system_clock::now().time_since_epoch()).count();
+  t.sec(static_cast<int32_t>(ns / 1000000000));
+  t.nanosec(static_cast<uint32_t>(ns % 1000000000));
+}
+}  // namespace
+
+bool stopRequested() { return g_stop.load(); }
+
+void installStopHandlers() {
+  struct sigaction sa {};
+  sa.sa_handler = onStopSignal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+}
+
+int runComponent(int argc, char** argv, const std::string& name, const ComponentFactory& factory) {
+  ProcessOptions opt;
+  int domain = -1;
+  CLI::App app{"phri-" + name + ": a phri component process"};
+  app.add_option("--config", opt.config_file, "component configuration (YAML)")->required();
+  app.add_option("--domain", domain, "DDS domain id (default: PHRI_DOMAIN_ID, else 0)");
+  app.add_option("--log-level", opt.log_level, "trace, debug, info, warn, error, critical, off");
+  app.add_option("--profiles", opt.profiles_file, "Fast DDS XML profiles file");
+  app.add_option("--profile", opt.profile, "participant profile in the XML (default phri)");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+
+  Logger logger;
+  try {
+    logger = makeLogger(name, opt.log_level);
+    opt.domain_id = dds::resolveDomainId(domain);
+    opt.profiles_file = dds::resolveProfilesFile(opt.profiles_file);
+  } catch (const std::exception& e) {
+    std::cerr << "phri-" << name << ": " << e.what() << "\n";
+    return 2;
+  }
+
+  installStopHandlers();
+  std::unique_ptr<dds::Participant> participant;
+  std::unique_ptr<Component> component;
+  try {
+    participant = std::make_unique<dds::Participant>(
+        dds::ParticipantOptions{opt.domain_id, opt.profiles_file, opt.profile, "phri-" + name}, logger);
+    ProcessContext ctx{opt, logger, *participant};
+    component = factory(ctx);
+  } catch (const config::Error& e) {
+    std::cerr << "phri-" << name << ": bad config: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "phri-" << name << ": cannot configure: " << e.what() << "\n";
+    return 2;
+  }
+  logger->info("configured (domain {}, {} Hz)", opt.domain_id, component->rateHz());
+
+  dds::Writer<phri::msg::ComponentHealthPubSubType> health(*participant, "phri/health");
+  phri::msg::ComponentHealth h;
+  h.component_name(name);
+  auto publishHealth = [&](phri::msg::LifecycleState state, std::uint64_t overruns, const std::string& msg) {
+    setStamp(h.stamp());
+    h.state(state);
+    h.loop_overruns(static_cast<uint32_t>(overruns));
+    h.rejected_inputs(component->rejectedInputs());
+    h.deadline_misses(component->deadlineMisses());
+    h.message(msg.substr(0, 255));
+    health.write(h);
+  };
+
+  int rc = 0;
+  FixedRateLoop loop(component->rateHz());
+  const auto health_every = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(component->rateHz()));
+  try {
+    component->activate();
+    logger->info("active");
+    publishHealth(phri::msg::LIFECYCLE_ACTIVE, 0, "");
+    while (!stopRequested()) {
+      loop.waitNext();
+      component->step();
+      if (loop.ticks() % health_every == 0) publishHealth(phri::msg::LIFECYCLE_ACTIVE, loop.overruns(), "");
+    }
+  } catch (const std::exception& e) {
+    component->safeStop();
+    logger->critical("stopped after a failure: {}", e.what());
+    publishHealth(phri::msg::LIFECYCLE_FAULT, loop.overruns(), e.what());
+    rc = 1;
+  }
+  if (rc == 0) {
+    component->safeStop();
+    publishHealth(phri::msg::LIFECYCLE_STOPPED, loop.overruns(), "");
+    logger->info("stopped ({} ticks, {} overruns)", loop.ticks(), loop.overruns());
+  }
+  return rc;
+}
+
+}  // namespace phri

@@ -1,0 +1,108 @@
+#include "phri/core/topics.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace phri::dds {
+namespace {
+using R = Reliability;
+using D = Durability;
+
+const std::vector<TopicSpec> kTable = {
+    {"joint_states", "sensor_msgs::msg::JointState", "phri-sim, arm driver",
+     "phri-arm-control, phri-force-sensing, phri-base-control", 100, R::BestEffort, D::Volatile, 1, 2, 3,
+     "control input: only the newest sample matters; a missed deadline stops the arm controller"},
+    {"phri/arm/joint_velocity_command", "phri::msg::JointVelocityCommand", "phri-arm-control",
+     "phri-sim, arm driver", 100, R::BestEffort, D::Volatile, 1, 2, 3,
+     "actuator command: a missed deadline makes the drives brake at their acceleration limit"},
+    {"phri/arm/hand_twist", "phri::msg::HandTwistCommand", "phri-supervisor", "phri-arm-control", 50,
+     R::Reliable, D::Volatile, 1, 0, 0,
+     "task command; staleness is judged by its own timeout_s, so no DDS deadline"},
+    {"phri/arm/mode", "phri::msg::ArmModeRequest", "phri-supervisor, phri calibrate", "phri-arm-control",
+     0, R::Reliable, D::TransientLocal, 1, 0, 0,
+     "mode changes are rare and must not be missed; a late-joining controller gets the last one"},
+    {"phri/arm/status", "phri::msg::ArmStatus", "phri-arm-control", "phri-supervisor, monitors", 10,
+     R::Reliable, D::Volatile, 1, 3, 0, "status for the supervisor's rules and for monitoring"},
+    {"phri/perception/arm_obstacles", "phri::msg::ObstacleArray", "phri-perception, phri-sim",
+     "phri-arm-control", 30, R::BestEffort, D::Volatile, 1, 5, 0,
+     "newest obstacle set only; a missed deadline is reported (obstacles kept until their timeout)"},
+    {"phri/perception/tracked_object", "phri::msg::TrackedObject", "phri-perception, phri-sim",
+     "phri-arm-control, phri-supervisor", 30, R::BestEffort, D::Volatile, 1, 5, 0,
+     "target for track-and-grasp; newest only"},
+    {"force/raw", "geometry_msgs::msg::WrenchStamped", "phri-sim, force sensor driver",
+     "phri-force-sensing", 100, R::BestEffort, D::Volatile, 1, 2, 3,
+     "sensor stream; a stale stream zeroes the admittance output"},
+    {"force/compensated", "geometry_msgs::msg::WrenchStamped", "phri-force-sensing",
+     "phri-supervisor, recorders", 100, R::BestEffort, D::Volatile, 1, 2, 0,
+     "compensated wrench in the arm base frame, for the supervisor's rules"},
+    {"phri/force/twist", "geometry_msgs::msg::TwistStamped", "phri-force-sensing", "phri-arm-control",
+     100, R::BestEffort, D::Volatile, 1, 2, 0,
+     "admittance output (mm/s, rad/s, arm base frame); missing it means zero force-derived motion"},
+    {"phri/force/status", "phri::msg::ForceSensingStatus", "phri-force-sensing", "phri-supervisor", 10,
+     R::Reliable, D::Volatile, 1, 3, 0, "calibration, saturation and counters"},
+    {"phri/force/zero_bias", "phri::msg::ZeroBiasRequest", "phri-supervisor, phri CLI",
+     "phri-force-sensing", 0, R::Reliable, D::Volatile, 4, 0, 0, "request; must not be lost"},
+    {"cmd_vel", "geometry_msgs::msg::Twist", "phri-base-control", "phri-sim, base driver", 50,
+     R::BestEffort, D::Volatile, 1, 2, 3,
+     "platform velocity command (m/s, rad/s as in ROS); a missed deadline stops the platform"},
+    {"odom_pose", "geometry_msgs::msg::PoseStamped", "phri-sim, base driver", "phri-base-control", 50,
+     R::BestEffort, D::Volatile, 1, 2, 0, "odometry; newest only"},
+    {"scan", "sensor_msgs::msg::LaserScan", "phri-sim, laser driver", "phri-base-control", 10,
+     R::BestEffort, D::Volatile, 1, 2, 0, "URG-04LX ranges; a stale scan stops the platform"},
+    {"phri/base/decoupling_twist", "geometry_msgs::msg::TwistStamped", "phri-base-control",
+     "phri-arm-control", 50, R::BestEffort, D::Volatile, 1, 2, 0,
+     "hand twist caused by the platform (Eq 6.21), subtracted by the arm controller"},
+    {"phri/base/ves_state", "phri::msg::VesState", "phri-base-control", "phri-supervisor", 50,
+     R::BestEffort, D::Volatile, 1, 3, 0, "VES state for the speech rules (Eq 6.27-6.28)"},
+    {"phri/supervisor/speech", "phri::msg::SpeechRequest", "phri-supervisor", "phri-speech", 0,
+     R::Reliable, D::Volatile, 8, 0, 0, "utterances are queued, never dropped"},
+    {"phri/supervisor/task_request", "phri::msg::TaskRequest", "phri CLI, operators", "phri-supervisor",
+     0, R::Reliable, D::TransientLocal, 1, 0, 0, "the current task request survives a supervisor restart"},
+    {"phri/supervisor/task_status", "phri::msg::TaskStatus", "phri-supervisor", "phri CLI, monitors", 1,
+     R::Reliable, D::TransientLocal, 1, 0, 0, "late joiners see the current task state"},
+    {"phri/health", "phri::msg::ComponentHealth", "every component", "monitors, phri-supervisor", 1,
+     R::Reliable, D::TransientLocal, 1, 3, 3,
+     "keyed by component; deadline and liveliness tell which component went silent"},
+    {"sim/ground_truth", "phri::msg::GroundTruth", "phri-sim", "tests, recorders (never controllers)",
+     100, R::BestEffort, D::Volatile, 1, 0, 0, "exact world state for tests and rendering"},
+    {"sim/faults", "phri::msg::SimFault", "phri-sim", "tests, recorders, monitors", 0, R::Reliable,
+     D::Volatile, 0, 0, 0, "every fault is kept (KEEP_ALL): nothing is lost silently"},
+};
+}  // namespace
+
+const std::vector<TopicSpec>& topicTable() { return kTable; }
+
+const TopicSpec& topicSpec(std::string_view name) {
+  for (const auto& t : kTable)
+    if (t.name == name) return t;
+  throw std::invalid_argument("unknown topic '" + std::string(name) + "'");
+}
+
+ResolvedQos resolveQos(const TopicSpec& spec, double rate_hz) {
+  if (!std::isfinite(rate_hz) || rate_hz < 0)
+    throw std::invalid_argument("topic '" + std::string(spec.name) +
+                                "': rate must be a finite non-negative number");
+  const double rate = rate_hz > 0 ? rate_hz : spec.rate_hz;
+  ResolvedQos q;
+  q.reliability = spec.reliability;
+  q.durability = spec.durability;
+  q.history_depth = spec.history_depth;
+  if (rate > 0) {
+    q.deadline_s = spec.deadline_periods / rate;
+    q.lease_s = spec.lease_periods / rate;
+  }
+  return q;
+}
+
+std::string wireName(std::string_view name) { return "rt/" + std::string(name); }
+
+std::string wireTypeName(std::string_view idl_type) {
+  const auto cut = idl_type.rfind("::");
+  if (cut == std::string_view::npos) return std::string(idl_type) + "_";
+  return std::string(idl_type.substr(0, cut)) + "::dds_::" + std::string(idl_type.substr(cut + 2)) + "_";
+}
+
+const char* toString(Reliability r) { return r == Reliability::Reliable ? "reliable" : "best_effort"; }
+const char* toString(Durability d) { return d == Durability::Volatile ? "volatile" : "transient_local"; }
+
+}  // namespace phri::dds

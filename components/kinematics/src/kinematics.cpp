@@ -1,0 +1,301 @@
+#include "phri/kinematics/kinematics.hpp"
+
+#include <Eigen/Cholesky>
+
+#include <cmath>
+
+namespace phri::kin {
+
+int taskRows(std::uint8_t mask) {
+  int n = 0;
+  for (int i = 0; i < 6; ++i) n += (mask >> i) & 1;
+  return n;
+}
+
+double wrapAngle(double a) {
+  a = std::remainder(a, 2.0 * M_PI);
+  return a <= -M_PI ? a + 2.0 * M_PI : a;
+}
+
+void forwardKinematics(const ChainModel& model, ChainData& d, const JointVector& q) {
+  const auto& cs = model.constants();
+  const int n = model.nq();
+  for (int i = 0; i < n; ++i) {
+    const auto& c = cs[static_cast<std::size_t>(i)];
+    const double th = q[i] + c.theta_offset;
+    const double ct = std::cos(th), st = std::sin(th);
+    const Mat3& Rp = d.R[static_cast<std::size_t>(i)];
+    // RotX(alpha) * RotZ(theta), written out.
+    Mat3 A;
+    A << ct, -st, 0, c.ca * st, c.ca * ct, -c.sa, c.sa * st, c.sa * ct, c.ca;
+    d.R[static_cast<std::size_t>(i) + 1].noalias() = Rp * A;
+    d.p[static_cast<std::size_t>(i) + 1].noalias() = d.p[static_cast<std::size_t>(i)] + Rp * (c.pre_offset + c.z_offset);
+  }
+}
+
+void computeJacobian(const ChainModel& model, ChainData& d) {
+  const int hand_frame = model.keyFrames().hand;
+  const Vec3& ph = d.p[static_cast<std::size_t>(hand_frame)];
+  for (int j = 0; j < model.nq(); ++j) {
+    if (j + 1 > hand_frame) {
+      d.J.col(j).setZero();
+      continue;
+    }
+    const auto k = static_cast<std::size_t>(j) + 1;
+    const Vec3 z = d.R[k].col(2);
+    d.J.col(j).head<3>() = z.cross(ph - d.p[k]);
+    d.J.col(j).tail<3>() = z;
+  }
+}
+
+void pointJacobian(const ChainModel& model, const ChainData& d, int frame, const Vec3& point, PointJacobian& out) {
+  for (int j = 0; j < model.nq(); ++j) {
+    // Joint j+1 rotates frame j+1 and everything after it.
+    if (j + 1 > frame) {
+      out.col(j).setZero();
+      continue;
+    }
+    const auto k = static_cast<std::size_t>(j) + 1;
+    out.col(j) = d.R[k].col(2).cross(point - d.p[k]);
+  }
+}
+
+void computeKeyPointJacobians(const ChainModel& model, ChainData& d) {
+  const auto& kf = model.keyFrames();
+  pointJacobian(model, d, kf.elbow, d.p[static_cast<std::size_t>(kf.elbow)], d.J_elbow);
+  pointJacobian(model, d, kf.wrist, d.p[static_cast<std::size_t>(kf.wrist)], d.J_wrist);
+}
+
+void selectRows(const Jacobian& J, std::uint8_t mask, TaskJacobian& out) {
+  out.resize(taskRows(mask), J.cols());
+  int r = 0;
+  for (int i = 0; i < 6; ++i)
+    if (mask & (1u << i)) out.row(r++) = J.row(i);
+}
+
+PinvWorkspace::PinvWorkspace(int nq) : svd(nq, 6, Eigen::ComputeThinU | Eigen::ComputeThinV), Jt(nq, 6) {}
+
+PinvResult pseudoInverse(const TaskJacobian& J, const PinvSettings& s, PinvWorkspace& ws, PseudoInverse& J_pinv,
+                         JointMatrix& nullspace) {
+  const int m = static_cast<int>(J.rows());
+  const int n = static_cast<int>(J.cols());
+  // SVD of J^T (n x m, n >= m): J^T = U S V^T, so J+ = U S+ V^T and J+ J = U diag(s^2/(s^2+l^2)) U^T.
+  ws.Jt = J.transpose();
+  ws.svd.compute(ws.Jt, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  const auto& sv = ws.svd.singularValues();
+  const auto& U = ws.svd.matrixU();
+  const auto& V = ws.svd.matrixV();
+  PinvResult r;
+  r.sigma_max = m > 0 ? sv[0] : 0.0;
+  r.sigma_min = m > 0 ? sv[m - 1] : 0.0;
+  for (int i = 0; i < m; ++i) r.rank += sv[i] > 1e-12 * r.sigma_max ? 1 : 0;
+  double lambda2 = 0;
+  if (r.sigma_min < s.sigma_threshold) {
+    const double ratio = r.sigma_min / s.sigma_threshold;
+    lambda2 = (1.0 - ratio * ratio) * s.max_damping * s.max_damping;
+  }
+  r.damping = std::sqrt(lambda2);
+  J_pinv.setZero(n, m);
+  nullspace.setIdentity(n, n);
+  for (int i = 0; i < m; ++i) {
+    const double si = sv[i];
+    const double denom = si * si + lambda2;
+    if (denom <= 0) continue;  // exact zero singular value, undamped: no inverse along it
+    J_pinv.noalias() += (si / denom) * U.col(i) * V.col(i).transpose();
+    nullspace.noalias() -= (si * si / denom) * U.col(i) * U.col(i).transpose();
+  }
+  return r;
+}
+
+namespace {
+// dJ/dq_i, column j (both 0-based), in closed form for revolute joints. z_k, p_k are frame k+1's.
+inline void jacobianColumnDerivative(const ChainData& d, const Vec3& ph, int i, int j, Eigen::Matrix<double, 6, 1>& out) {
+  const auto ki = static_cast<std::size_t>(i) + 1, kj = static_cast<std::size_t>(j) + 1;
+  const Vec3 zi = d.R[ki].col(2), zj = d.R[kj].col(2);
+  const Vec3 rj = ph - d.p[kj];
+  if (i < j) {
+    const Vec3 dz = zi.cross(zj);
+    out.head<3>() = dz.cross(rj) + zj.cross(zi.cross(rj));
+    out.tail<3>() = dz;
+  } else {
+    out.head<3>() = zj.cross(zi.cross(ph - d.p[ki]));
+    out.tail<3>().setZero();
+  }
+}
+}  // namespace
+
+double manipulability(const ChainData& d, std::uint8_t mask) {
+  TaskJacobian Js;
+  selectRows(d.J, mask, Js);
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6> A = Js * Js.transpose();
+  const double det = A.determinant();
+  return det > 0 ? std::sqrt(det) : 0.0;
+}
+
+double manipulabilityGradient(const ChainModel& model, const ChainData& d, std::uint8_t mask, JointVector& grad) {
+  const int n = model.nq();
+  grad.setZero(n);
+  TaskJacobian Js;
+  selectRows(d.J, mask, Js);
+  const int m = static_cast<int>(Js.rows());
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6> A = Js * Js.transpose();
+  Eigen::LLT<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>> llt(A);
+  if (llt.info() != Eigen::Success) return 0.0;
+  const auto& L = llt.matrixL();
+  double logdet = 0;
+  for (int i = 0; i < m; ++i) logdet += std::log(L(i, i));
+  const double mu = std::exp(logdet);  // sqrt(det A) = prod diag(L)
+  // W = A^-1 Js, so tr(J+ dJ) = sum(W .* dJ) with J+ = Js^T A^-1.
+  TaskJacobian W = llt.solve(Js);
+  const int hand_frame = model.keyFrames().hand;
+  const Vec3& ph = d.p[static_cast<std::size_t>(hand_frame)];
+  const int cols = std::min(n, hand_frame);
+  Eigen::Matrix<double, 6, 1> dcol;
+  for (int i = 0; i < cols; ++i) {
+    double t = 0;
+    for (int j = 0; j < cols; ++j) {
+      jacobianColumnDerivative(d, ph, i, j, dcol);
+      int r = 0;
+      for (int row = 0; row < 6; ++row)
+        if (mask & (1u << row)) t += W(r++, j) * dcol[row];
+    }
+    grad[i] = mu * t;
+  }
+  return mu;
+}
+
+Mat3 rotationFromRpy(double roll, double pitch, double yaw) {
+  return (Eigen::AngleAxisd(yaw, Vec3::UnitZ()) * Eigen::AngleAxisd(pitch, Vec3::UnitY()) *
+          Eigen::AngleAxisd(roll, Vec3::UnitX()))
+      .toRotationMatrix();
+}
+
+Vec3 rpyFromRotation(const Mat3& R) {
+  // Eq 3.11-3.19 with the names of the errata: pitch about y, yaw about z, roll about x.
+  const double pitch = std::atan2(-R(2, 0), std::hypot(R(0, 0), R(1, 0)));
+  if (std::abs(std::abs(R(2, 0)) - 1.0) < 1e-12) {
+    const double yaw = 0;
+    const double roll = R(2, 0) < 0 ? std::atan2(R(0, 1), R(1, 1)) : -std::atan2(R(0, 1), R(1, 1));
+    return {roll, pitch, yaw};
+  }
+  return {std::atan2(R(2, 1), R(2, 2)), pitch, std::atan2(R(1, 0), R(0, 0))};
+}
+
+const char* toString(IkStatus s) {
+  switch (s) {
+    case IkStatus::Ok: return "ok";
+    case IkStatus::NotSrsChain: return "closed-form IK needs the S-R-S 7-DOF structure of Table 3.1";
+    case IkStatus::Unreachable: return "pose unreachable: shoulder-wrist distance outside [|D3-D5|, D3+D5]";
+    case IkStatus::WristOnVerticalThroughShoulder:
+      return "wrist on the vertical through the shoulder: the arm angle psi is undefined";
+    case IkStatus::ArmStretched: return "arm stretched (theta4 = 0): the elbow circle degenerates to a point";
+    case IkStatus::BadInput: return "non-finite pose or psi";
+  }
+  return "unknown";
+}
+
+IkBranch branchOf(const JointVector& q) {
+  return {q[1] > 0 ? 1 : -1, q[3] > 0 ? 1 : -1, q[5] > 0 ? 1 : -1};
+}
+
+namespace {
+constexpr double kDegenerate = 1e-9;
+
+struct ElbowCircle {
+  Vec3 S, W, C, u, v;
+  double radius = 0, cos_theta4 = 0;
+};
+
+IkStatus elbowCircle(const SrsLengths& L, const Vec3& S, const Vec3& W, ElbowCircle& c) {
+  c.S = S;
+  c.W = W;
+  const Vec3 sw = W - S;
+  const double lsw = sw.norm();
+  const double d3 = L.d3_mm, d5 = L.d5_mm;
+  const double tol = 1e-9 * (d3 + d5);
+  if (lsw > d3 + d5 + tol || lsw < std::abs(d3 - d5) - tol || lsw < tol) return IkStatus::Unreachable;
+  c.cos_theta4 = std::clamp((lsw * lsw - d3 * d3 - d5 * d5) / (2 * d3 * d5), -1.0, 1.0);  // Eq 3.22
+  const double lsc = (d3 * d3 + lsw * lsw - d5 * d5) / (2 * lsw);                       // Eq 3.24
+  c.C = S + sw * (lsc / lsw);                                                            // Eq 3.25 (errata)
+  c.radius = std::sqrt(std::max(0.0, d3 * d3 - lsc * lsc));                              // Eq 3.26
+  const Vec3 u = sw.cross(Vec3::UnitZ());                                                // Eq 3.27
+  if (u.norm() < kDegenerate * lsw) return IkStatus::WristOnVerticalThroughShoulder;
+  c.u = u.normalized();
+  c.v = c.u.cross(sw).normalized();                                                      // Eq 3.28 (errata)
+  return IkStatus::Ok;
+}
+}  // namespace
+
+IkStatus inverseKinematics(const ChainModel& model, const Vec3& hand_mm, const Mat3& R7, double psi,
+                           const IkBranch& branch, JointVector& q) {
+  if (!model.srs()) return IkStatus::NotSrsChain;
+  if (!hand_mm.allFinite() || !R7.allFinite() || !std::isfinite(psi)) return IkStatus::BadInput;
+  const SrsLengths& L = *model.srs();
+  const Vec3 S(0, -L.d1_mm, 0);
+  const Vec3 W = hand_mm - L.d7_mm * R7.col(2);  // Eq 3.20
+  ElbowCircle c;
+  if (auto st = elbowCircle(L, S, W, c); st != IkStatus::Ok) return st;
+  if (c.radius < kDegenerate * L.d3_mm) return IkStatus::ArmStretched;
+  const double theta4 = branch.theta4 * std::acos(c.cos_theta4);
+  const Vec3 E = c.C + c.radius * (c.u * std::cos(psi) - c.v * std::sin(psi));  // Eq 3.29
+  // Frame 4 (Eq 3.30-3.32); the axis of joint 4 flips with the sign of theta4.
+  Vec3 z4 = (W - E).cross(E - S).normalized();
+  if (branch.theta4 > 0) z4 = -z4;
+  const Vec3 y4 = (W - E).normalized();
+  const Vec3 x4 = y4.cross(z4);
+  Mat3 R04;
+  R04.col(0) = x4;
+  R04.col(1) = y4;
+  R04.col(2) = z4;
+  // 3R4 = RotX(90 deg) RotZ(theta4).
+  const double c4 = std::cos(theta4), s4 = std::sin(theta4);
+  Mat3 R34;
+  R34 << c4, -s4, 0, 0, 0, -1, s4, c4, 0;
+  const Mat3 R03 = R04 * R34.transpose();  // Eq 3.33
+  q.resize(7);
+  // Eq 3.35-3.39, with either sign of theta2.
+  {
+    const double r23 = R03(1, 2);
+    const double s2 = branch.theta2 * std::sqrt(std::max(0.0, 1 - r23 * r23));
+    q[1] = std::atan2(s2, -r23);
+    if (std::abs(s2) > kDegenerate) {
+      q[0] = std::atan2(-R03(2, 2) / s2, -R03(0, 2) / s2);
+      q[2] = std::atan2(R03(1, 1) / s2, -R03(1, 0) / s2);
+    } else {
+      const double c2 = -r23 >= 0 ? 1.0 : -1.0;
+      q[0] = 0;
+      q[2] = std::atan2(R03(2, 0), c2 * R03(0, 0));
+    }
+  }
+  q[3] = theta4;
+  // Eq 3.40-3.46, with either sign of theta6.
+  {
+    const Mat3 R47 = R04.transpose() * R7;
+    const double r23 = R47(1, 2);
+    const double s6 = branch.theta6 * std::sqrt(std::max(0.0, 1 - r23 * r23));
+    q[5] = std::atan2(s6, r23);
+    if (std::abs(s6) > kDegenerate) {
+      q[4] = std::atan2(R47(2, 2) / s6, -R47(0, 2) / s6);
+      q[6] = std::atan2(-R47(1, 1) / s6, R47(1, 0) / s6);
+    } else {
+      const double c6 = r23 >= 0 ? 1.0 : -1.0;
+      q[4] = 0;
+      q[6] = std::atan2(-R47(2, 0), c6 * R47(0, 0));
+    }
+  }
+  for (int i = 0; i < 7; ++i) q[i] = wrapAngle(q[i]);
+  return q.allFinite() ? IkStatus::Ok : IkStatus::BadInput;
+}
+
+IkStatus armAngle(const ChainModel& model, const ChainData& d, double& psi) {
+  if (!model.srs()) return IkStatus::NotSrsChain;
+  const SrsLengths& L = *model.srs();
+  ElbowCircle c;
+  if (auto st = elbowCircle(L, shoulder(model, d), wrist(model, d), c); st != IkStatus::Ok) return st;
+  if (c.radius < kDegenerate * L.d3_mm) return IkStatus::ArmStretched;
+  const Vec3 e = elbow(model, d) - c.C;
+  psi = std::atan2(-e.dot(c.v), e.dot(c.u));
+  return IkStatus::Ok;
+}
+
+}  // namespace phri::kin

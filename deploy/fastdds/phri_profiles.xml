@@ -1,0 +1,61 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- Fast DDS 2.9 profiles for phri. Select with --profiles FILE --profile NAME, or set
+     FASTRTPS_DEFAULT_PROFILES_FILE. See docs/deployment.md. -->
+<dds>
+  <profiles xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
+    <transport_descriptors>
+      <!-- Loopback only: nothing leaves 127.0.0.1. Used by tests and single-host simulation. -->
+      <transport_descriptor>
+        <transport_id>phri_udp_loopback</transport_id>
+        <type>UDPv4</type>
+        <!-- Discovery probes this many participant ids per host: room for a whole system. -->
+        <maxInitialPeersRange>32</maxInitialPeersRange>
+        <interfaceWhiteList>
+          <address>127.0.0.1</address>
+        </interfaceWhiteList>
+      </transport_descriptor>
+    </transport_descriptors>
+
+    <!-- Default: Fast DDS builtin transports (shared memory + UDPv4 multicast discovery), for
+         arm and base processes on separate computers on the robot's network. -->
+    <participant profile_name="phri" is_default_profile="true">
+      <rtps>
+        <name>phri</name>
+      </rtps>
+    </participant>
+
+    <!-- Loopback-only: unicast discovery on 127.0.0.1, no multicast, no shared memory. -->
+    <participant profile_name="phri_loopback">
+      <rtps>
+        <name>phri_loopback</name>
+        <userTransports>
+          <transport_id>phri_udp_loopback</transport_id>
+        </userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <builtin>
+          <initialPeersList>
+            <locator>
+              <udpv4>
+                <address>127.0.0.1</address>
+              </udpv4>
+            </locator>
+          </initialPeersList>
+          <metatrafficUnicastLocatorList>
+            <locator>
+              <udpv4>
+                <address>127.0.0.1</address>
+              </udpv4>
+            </locator>
+          </metatrafficUnicastLocatorList>
+        </builtin>
+        <defaultUnicastLocatorList>
+          <locator>
+            <udpv4>
+              <address>127.0.0.1</address>
+            </udpv4>
+          </locator>
+        </defaultUnicastLocatorList>
+      </rtps>
+    </participant>
+  </profiles>
+</dds>

@@ -1,0 +1,2 @@
+# Integration tests: several processes over loopback DDS.
+add_subdirectory(integration)
