@@ -19,4 +19,4 @@ singularities:
   - {name: wrist_theta6_0_theta5_90, joints: [{joint: 6, deg: 0}, {joint: 5, deg: 90}]}
   - {name: wrist_theta6_0_theta5_-90, joints: [{joint: 6, deg: 0}, {joint: 5, deg: -90}]}
   - {name: theta6_0_theta2_0, joints: [{joint: 6, deg: 0}, {joint: 2, deg: 0}]}
-pseudo_inverse: {sigma_threshold: 10.0, max_damping: 10.0}
+pseudo_inverse: {length_scale_mm: 1000.0, sigma_threshold: 0.05, max_damping: 0.05}

@@ -16,4 +16,4 @@ joints:
   - {name: wrist_pitch, dh: [90, 0, 0, 0], position_deg: [-120, 120], max_velocity_deg_s: 240.0, max_acceleration_deg_s2: 960.0}
   - {name: wrist_roll, dh: [-90, 0, 260, 0], position_deg: [-165, 165], max_velocity_deg_s: 360.0, max_acceleration_deg_s2: 1440.0}
 key_frames: {shoulder: 3, elbow: 6, wrist: 9, hand: 11}
-pseudo_inverse: {sigma_threshold: 10.0, max_damping: 10.0}
+pseudo_inverse: {length_scale_mm: 1000.0, sigma_threshold: 0.05, max_damping: 0.05}

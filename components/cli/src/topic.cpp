@@ -99,6 +99,29 @@ struct WatchArgs {
   double duration_s = 0;
 };
 
+std::string periods(double p, double rate) {
+  if (p <= 0 || rate <= 0) return "-";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%g periods (%g ms)", p, 1000.0 * p / rate);
+  return buf;
+}
+
+// The table of docs/topics.md, generated from the code's table (a test keeps them in step).
+int markdown() {
+  std::printf("| topic | type | publishers | subscribers | rate | reliability | durability | history | deadline | liveliness | why |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
+  for (const auto& t : dds::topicTable()) {
+    const std::string rate = t.rate_hz > 0 ? std::to_string(static_cast<int>(t.rate_hz)) + " Hz" : "event";
+    const std::string history = t.history_depth > 0 ? "keep last " + std::to_string(t.history_depth) : "keep all";
+    const std::string lease = t.lease_periods > 0 ? "automatic, lease " + periods(t.lease_periods, t.rate_hz) : "-";
+    std::printf("| `%s` | `%s` | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n", std::string(t.name).c_str(),
+                std::string(t.type).c_str(), std::string(t.publishers).c_str(), std::string(t.subscribers).c_str(),
+                rate.c_str(), dds::toString(t.reliability), dds::toString(t.durability), history.c_str(),
+                periods(t.deadline_periods, t.rate_hz).c_str(), lease.c_str(), std::string(t.why).c_str());
+  }
+  return 0;
+}
+
 int list() {
   for (const auto& t : dds::topicTable())
     std::printf("%-34s %-36s %6.0f Hz  %s\n", std::string(t.name).c_str(), std::string(t.type).c_str(),
@@ -187,6 +210,8 @@ void addCommands(CLI::App& app, int& rc) {
 
   topic->add_subcommand("list", "list every topic with its type, rate and reliability")
       ->callback([&rc] { rc = list(); });
+  topic->add_subcommand("markdown", "print the topic table as Markdown (docs/topics.md)")
+      ->callback([&rc] { rc = markdown(); });
 
   static PubArgs pub;
   auto* p = topic->add_subcommand("pub", "publish synthetic samples (joint_states) at a fixed rate");

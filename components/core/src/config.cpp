@@ -29,7 +29,11 @@ Reader::Reader(YAML::Node node, std::shared_ptr<detail::Marks> marks, std::strin
 YAML::Node Reader::lookup(const std::string& key) {
   used_.insert(key);
   for (auto it = node_.begin(); it != node_.end(); ++it)
-    if (it->first.Scalar() == key) return it->second;
+    if (it->first.Scalar() == key) {
+      // validate() issues point at the key's line, not at where a block value starts.
+      marks_->line_of_key[join(key)] = it->first.Mark().line + 1;
+      return it->second;
+    }
   return YAML::Node(YAML::NodeType::Undefined);
 }
 

@@ -75,12 +75,16 @@ void selectRows(const Jacobian& J, std::uint8_t mask, TaskJacobian& out) {
 
 PinvWorkspace::PinvWorkspace(int nq) : svd(nq, 6, Eigen::ComputeThinU | Eigen::ComputeThinV), Jt(nq, 6) {}
 
-PinvResult pseudoInverse(const TaskJacobian& J, const PinvSettings& s, PinvWorkspace& ws, PseudoInverse& J_pinv,
-                         JointMatrix& nullspace) {
+PinvResult pseudoInverse(const TaskJacobian& J, std::uint8_t mask, const PinvSettings& s, PinvWorkspace& ws,
+                         PseudoInverse& J_pinv, JointMatrix& nullspace) {
   const int m = static_cast<int>(J.rows());
   const int n = static_cast<int>(J.cols());
-  // SVD of J^T (n x m, n >= m): J^T = U S V^T, so J+ = U S+ V^T and J+ J = U diag(s^2/(s^2+l^2)) U^T.
+  const int linear_rows = taskRows(mask & kLinear);
+  const double w = 1.0 / s.length_scale_mm;
+  // SVD of (W J)^T (n x m, n >= m): (W J)^T = U S V^T, so (W J)+ = U S+ V^T, J+ = (W J)+ W,
+  // and J+ J = U diag(s^2/(s^2+l^2)) U^T.
   ws.Jt = J.transpose();
+  ws.Jt.leftCols(linear_rows) *= w;
   ws.svd.compute(ws.Jt, Eigen::ComputeThinU | Eigen::ComputeThinV);
   const auto& sv = ws.svd.singularValues();
   const auto& U = ws.svd.matrixU();
@@ -104,6 +108,7 @@ PinvResult pseudoInverse(const TaskJacobian& J, const PinvSettings& s, PinvWorks
     J_pinv.noalias() += (si / denom) * U.col(i) * V.col(i).transpose();
     nullspace.noalias() -= (si * si / denom) * U.col(i) * U.col(i).transpose();
   }
+  J_pinv.leftCols(linear_rows) *= w;
   return r;
 }
 
@@ -128,8 +133,12 @@ double manipulability(const ChainData& d, std::uint8_t mask) {
   TaskJacobian Js;
   selectRows(d.J, mask, Js);
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6> A = Js * Js.transpose();
-  const double det = A.determinant();
-  return det > 0 ? std::sqrt(det) : 0.0;
+  // sqrt(det A) = prod diag(L) of A = L L^T: better conditioned than an LU determinant.
+  Eigen::LLT<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>> llt(A);
+  if (llt.info() != Eigen::Success) return 0.0;
+  double mu = 1;
+  for (int i = 0; i < A.rows(); ++i) mu *= llt.matrixLLT()(i, i);
+  return mu;
 }
 
 double manipulabilityGradient(const ChainModel& model, const ChainData& d, std::uint8_t mask, JointVector& grad) {
@@ -141,10 +150,8 @@ double manipulabilityGradient(const ChainModel& model, const ChainData& d, std::
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6> A = Js * Js.transpose();
   Eigen::LLT<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>> llt(A);
   if (llt.info() != Eigen::Success) return 0.0;
-  const auto& L = llt.matrixL();
-  double logdet = 0;
-  for (int i = 0; i < m; ++i) logdet += std::log(L(i, i));
-  const double mu = std::exp(logdet);  // sqrt(det A) = prod diag(L)
+  double mu = 1;  // sqrt(det A) = prod diag(L)
+  for (int i = 0; i < m; ++i) mu *= llt.matrixLLT()(i, i);
   // W = A^-1 Js, so tr(J+ dJ) = sum(W .* dJ) with J+ = Js^T A^-1.
   TaskJacobian W = llt.solve(Js);
   const int hand_frame = model.keyFrames().hand;
@@ -200,6 +207,8 @@ IkBranch branchOf(const JointVector& q) {
 
 namespace {
 constexpr double kDegenerate = 1e-9;
+// sqrt(D3^2 - L_SC^2) carries ~1e-5 mm of rounding at full stretch.
+constexpr double kStretched = 1e-6;
 
 struct ElbowCircle {
   Vec3 S, W, C, u, v;
@@ -235,7 +244,7 @@ IkStatus inverseKinematics(const ChainModel& model, const Vec3& hand_mm, const M
   const Vec3 W = hand_mm - L.d7_mm * R7.col(2);  // Eq 3.20
   ElbowCircle c;
   if (auto st = elbowCircle(L, S, W, c); st != IkStatus::Ok) return st;
-  if (c.radius < kDegenerate * L.d3_mm) return IkStatus::ArmStretched;
+  if (c.radius < kStretched * L.d3_mm) return IkStatus::ArmStretched;
   const double theta4 = branch.theta4 * std::acos(c.cos_theta4);
   const Vec3 E = c.C + c.radius * (c.u * std::cos(psi) - c.v * std::sin(psi));  // Eq 3.29
   // Frame 4 (Eq 3.30-3.32); the axis of joint 4 flips with the sign of theta4.
@@ -292,7 +301,7 @@ IkStatus armAngle(const ChainModel& model, const ChainData& d, double& psi) {
   const SrsLengths& L = *model.srs();
   ElbowCircle c;
   if (auto st = elbowCircle(L, shoulder(model, d), wrist(model, d), c); st != IkStatus::Ok) return st;
-  if (c.radius < kDegenerate * L.d3_mm) return IkStatus::ArmStretched;
+  if (c.radius < kStretched * L.d3_mm) return IkStatus::ArmStretched;
   const Vec3 e = elbow(model, d) - c.C;
   psi = std::atan2(-e.dot(c.v), e.dot(c.u));
   return IkStatus::Ok;

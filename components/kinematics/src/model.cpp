@@ -64,14 +64,17 @@ struct SingularityYaml {
 };
 
 struct PinvYaml {
-  double sigma_threshold = 10.0;
-  double max_damping = 10.0;
+  double length_scale_mm = 1000.0;
+  double sigma_threshold = 0.05;
+  double max_damping = 0.05;
   void read(config::Reader& r) {
+    r.optional("length_scale_mm", length_scale_mm);
     r.optional("sigma_threshold", sigma_threshold);
     r.optional("max_damping", max_damping);
   }
   config::Issues validate() const {
     config::Issues is;
+    config::requireThat(is, length_scale_mm > 0, "length_scale_mm", "expected > 0, got " + config::formatNumber(length_scale_mm));
     config::requireThat(is, sigma_threshold > 0, "sigma_threshold", "expected > 0, got " + config::formatNumber(sigma_threshold));
     config::requireThat(is, max_damping >= 0, "max_damping", "expected >= 0, got " + config::formatNumber(max_damping));
     return is;
@@ -144,7 +147,7 @@ struct ChainModelBuilder {
       for (const auto& j : s.joints) c.joints.emplace_back(j.joint - 1, j.deg * kDeg);
       m.singularities_.push_back(c);
     }
-    m.pinv_ = {y.pseudo_inverse.sigma_threshold, y.pseudo_inverse.max_damping};
+    m.pinv_ = {y.pseudo_inverse.length_scale_mm, y.pseudo_inverse.sigma_threshold, y.pseudo_inverse.max_damping};
     // The closed-form IK needs Table 3.1's structure: 7 joints, alternating +-90 deg twists,
     // no link offsets a, no theta offsets, d only at joints 1, 3, 5, 7, key frames 1/3/5/7.
     static const double alphas[7] = {90, 90, -90, 90, -90, 90, -90};

@@ -88,7 +88,7 @@ class Reader {
 
   template <class T>
   void parse(const YAML::Node& node, const std::string& full_key, T& out) {
-    marks_->line_of_key[full_key] = node.Mark().line + 1;
+    marks_->line_of_key.emplace(full_key, node.Mark().line + 1);
     if constexpr (std::is_same_v<T, bool>) {
       std::string s = scalar(node, full_key, "true or false");
       if (s == "true") out = true;

@@ -48,11 +48,12 @@ struct PinvResult {
   int rank = 0;         // singular values above 1e-12 * sigma_max
 };
 
-// J+ (Eq 3.52) robustly: exact Moore-Penrose while sigma_min >= threshold, damped least squares
-// below it with lambda^2 = (1 - (sigma_min/threshold)^2) * max_damping^2; and the nullspace
-// projector N = I - J+ J (Eq 3.54) from the same decomposition.
-PinvResult pseudoInverse(const TaskJacobian& J, const PinvSettings& settings, PinvWorkspace& ws,
-                         PseudoInverse& J_pinv, JointMatrix& nullspace);
+// J+ (Eq 3.52) robustly, for the rows of `mask` (as selectRows orders them): exact Moore-Penrose
+// while sigma_min(W J) >= threshold, damped least squares below it with
+// lambda^2 = (1 - (sigma_min/threshold)^2) * max_damping^2; and the nullspace projector
+// N = I - J+ J (Eq 3.54) from the same decomposition. Singular values reported are of W J.
+PinvResult pseudoInverse(const TaskJacobian& J, std::uint8_t mask, const PinvSettings& settings,
+                         PinvWorkspace& ws, PseudoInverse& J_pinv, JointMatrix& nullspace);
 
 // mu = sqrt(det(J J^T)) (Eq 4.9) of the rows in `mask`, after forwardKinematics + computeJacobian.
 double manipulability(const ChainData& data, std::uint8_t mask);

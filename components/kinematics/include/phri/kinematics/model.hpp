@@ -55,10 +55,13 @@ struct SingularityCondition {
   std::vector<std::pair<int, double>> joints;  // (0-based joint index, value in rad)
 };
 
-// Robust pseudo-inverse settings: damping grows from 0 as sigma_min falls below the threshold.
+// Robust pseudo-inverse settings. The SVD runs on W J, W scaling the linear rows by
+// 1 / length_scale_mm so that mm rows and rad rows are comparable; for a full-rank J,
+// (W J)+ W = J+ exactly, so the scale only shapes the damping near singularities.
 struct PinvSettings {
-  double sigma_threshold = 10.0;  // mixed units (mm rows and rad rows), like J's singular values
-  double max_damping = 10.0;      // lambda at sigma_min = 0
+  double length_scale_mm = 1000.0;
+  double sigma_threshold = 0.05;  // damping starts when sigma_min(W J) falls below this
+  double max_damping = 0.05;      // lambda at sigma_min = 0
 };
 
 // The S-R-S lengths for the closed-form IK (section 3.2), present when the chain has the

@@ -1,0 +1,39 @@
+// Child processes with their stdout read line by line (tests only).
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <sys/types.h>
+#include <vector>
+
+namespace phri::testing {
+
+class ChildProcess {
+ public:
+  explicit ChildProcess(const std::vector<std::string>& argv);
+  ~ChildProcess();
+  ChildProcess(const ChildProcess&) = delete;
+  ChildProcess& operator=(const ChildProcess&) = delete;
+
+  // Next complete line of stdout+stderr, or nullopt after `timeout`.
+  std::optional<std::string> readLine(std::chrono::milliseconds timeout);
+  void signal(int sig);
+  // Waits for exit; returns the raw wait status, or nullopt after `timeout`.
+  std::optional<int> wait(std::chrono::milliseconds timeout);
+  pid_t pid() const { return pid_; }
+
+ private:
+  pid_t pid_ = -1;
+  int fd_ = -1;
+  std::string buffer_;
+  bool reaped_ = false;
+};
+
+std::int64_t steadyNowNs();
+// A domain id for this test: base + a per-test offset, so parallel tests differ.
+int testDomain(int offset);
+std::string loopbackProfilesFile();
+
+}  // namespace phri::testing

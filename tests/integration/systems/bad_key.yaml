@@ -1,0 +1,5 @@
+profile: phri_loopback
+components:
+  - name: a
+    executable: phri
+    argz: [topic, list]

@@ -1,0 +1,57 @@
+// phri launch: prefixes output, stops everything at the end of the duration or when one fails,
+// and says what failed.
+#include "process_util.hpp"
+
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+namespace {
+using namespace phri::testing;
+
+struct Result {
+  int status = -1;
+  std::string output;
+};
+
+Result launch(const std::string& system, const std::vector<std::string>& extra) {
+  std::vector<std::string> argv{PHRI_BIN, "launch", std::string(PHRI_SOURCE_DIR) + "/tests/integration/systems/" + system};
+  argv.insert(argv.end(), extra.begin(), extra.end());
+  ChildProcess p(argv);
+  Result r;
+  while (auto line = p.readLine(std::chrono::seconds(20))) r.output += *line + "\n";
+  auto st = p.wait(std::chrono::seconds(10));
+  r.status = st ? *st : -1;
+  return r;
+}
+
+TEST(Launcher, RunsForTheDurationAndStopsCleanly) {
+  const Result r = launch("pub_watch.yaml", {"--duration", "2", "--domain", std::to_string(testDomain(3))});
+  ASSERT_TRUE(WIFEXITED(r.status)) << r.output;
+  EXPECT_EQ(WEXITSTATUS(r.status), 0) << r.output;
+  EXPECT_NE(r.output.find("[launch] 2 component(s) on domain " + std::to_string(testDomain(3))), std::string::npos);
+  EXPECT_NE(r.output.find("[joint_states_watch] {\"event\":\"first_sample\""), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("[launch] stopping: duration reached"), std::string::npos);
+  EXPECT_NE(r.output.find("[launch] all components stopped cleanly"), std::string::npos);
+}
+
+TEST(Launcher, StopsAllWhenOneFailsAndNamesIt) {
+  const Result r = launch("one_fails.yaml", {"--duration", "20", "--domain", std::to_string(testDomain(4))});
+  ASSERT_TRUE(WIFEXITED(r.status)) << r.output;
+  EXPECT_EQ(WEXITSTATUS(r.status), 1) << r.output;
+  EXPECT_NE(r.output.find("[launch] FAILED: component 'short_lived' exited with code 2"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("[short_lived] --joints: Value 13 not in range 1 to 12"), std::string::npos) << r.output;
+}
+
+TEST(Launcher, BadSystemFileNamesFileLineAndKey) {
+  const Result r = launch("bad_key.yaml", {});
+  ASSERT_TRUE(WIFEXITED(r.status));
+  EXPECT_EQ(WEXITSTATUS(r.status), 2);
+  const std::string file = std::string(PHRI_SOURCE_DIR) + "/tests/integration/systems/bad_key.yaml";
+  EXPECT_NE(r.output.find("phri launch: " + file +
+                          ":5: components[0].argz: unknown key (expected one of: args, common_flags, config, "
+                          "executable, name)"),
+            std::string::npos)
+      << r.output;
+}
+}  // namespace
