@@ -1,1 +1,6 @@
-
+# Google Benchmark binaries: built by the normal build, never run as tests.
+add_executable(bench_kinematics kinematics.cpp ${PHRI_SOURCE_DIR}/components/kinematics/tests/kdl_chain.cpp)
+target_include_directories(bench_kinematics PRIVATE ${PHRI_SOURCE_DIR}/components/kinematics/tests)
+target_link_libraries(bench_kinematics PRIVATE phri_kinematics orocos-kdl benchmark::benchmark)
+target_compile_definitions(bench_kinematics PRIVATE PHRI_SOURCE_DIR="${PHRI_SOURCE_DIR}")
+phri_target_warnings(bench_kinematics)

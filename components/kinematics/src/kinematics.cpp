@@ -73,7 +73,7 @@ void selectRows(const Jacobian& J, std::uint8_t mask, TaskJacobian& out) {
     if (mask & (1u << i)) out.row(r++) = J.row(i);
 }
 
-PinvWorkspace::PinvWorkspace(int nq) : svd(nq, 6, Eigen::ComputeThinU | Eigen::ComputeThinV), Jt(nq, 6) {}
+PinvWorkspace::PinvWorkspace(int nq) : WJ(6, nq), A(6, 6), eig(6), WJtV(nq, 6) {}
 
 PinvResult pseudoInverse(const TaskJacobian& J, std::uint8_t mask, const PinvSettings& s, PinvWorkspace& ws,
                          PseudoInverse& J_pinv, JointMatrix& nullspace) {
@@ -81,34 +81,43 @@ PinvResult pseudoInverse(const TaskJacobian& J, std::uint8_t mask, const PinvSet
   const int n = static_cast<int>(J.cols());
   const int linear_rows = taskRows(mask & kLinear);
   const double w = 1.0 / s.length_scale_mm;
-  // SVD of (W J)^T (n x m, n >= m): (W J)^T = U S V^T, so (W J)+ = U S+ V^T, J+ = (W J)+ W,
-  // and J+ J = U diag(s^2/(s^2+l^2)) U^T.
-  ws.Jt = J.transpose();
-  ws.Jt.leftCols(linear_rows) *= w;
-  ws.svd.compute(ws.Jt, Eigen::ComputeThinU | Eigen::ComputeThinV);
-  const auto& sv = ws.svd.singularValues();
-  const auto& U = ws.svd.matrixU();
-  const auto& V = ws.svd.matrixV();
+  // Eigen-decomposition of A = (W J)(W J)^T = V diag(s^2) V^T (m x m, m <= 6): much cheaper than an
+  // SVD of the m x n matrix, and exact enough since W makes A's entries comparable. Then
+  //   J+ = (W J)^T V diag(1/(s^2 + l^2)) V^T W   and   J+ J = (W J)^T V diag(1/(s^2 + l^2)) V^T (W J),
+  // which never divides by a singular value, so it stays bounded at a singularity.
+  ws.WJ = J;
+  ws.WJ.topRows(linear_rows) *= w;
+  ws.A.noalias() = ws.WJ * ws.WJ.transpose();
+  ws.eig.compute(ws.A, Eigen::ComputeEigenvectors);
+  const auto& ev = ws.eig.eigenvalues();  // ascending
+  const auto& V = ws.eig.eigenvectors();
   PinvResult r;
-  r.sigma_max = m > 0 ? sv[0] : 0.0;
-  r.sigma_min = m > 0 ? sv[m - 1] : 0.0;
-  for (int i = 0; i < m; ++i) r.rank += sv[i] > 1e-12 * r.sigma_max ? 1 : 0;
+  if (m == 0) {
+    J_pinv.setZero(n, 0);
+    nullspace.setIdentity(n, n);
+    return r;
+  }
+  r.sigma_max = std::sqrt(std::max(0.0, ev[m - 1]));
+  r.sigma_min = std::sqrt(std::max(0.0, ev[0]));
+  for (int i = 0; i < m; ++i) r.rank += ev[i] > 1e-12 * ev[m - 1] ? 1 : 0;
   double lambda2 = 0;
   if (r.sigma_min < s.sigma_threshold) {
     const double ratio = r.sigma_min / s.sigma_threshold;
     lambda2 = (1.0 - ratio * ratio) * s.max_damping * s.max_damping;
   }
   r.damping = std::sqrt(lambda2);
-  J_pinv.setZero(n, m);
-  nullspace.setIdentity(n, n);
+  ws.WJtV.noalias() = ws.WJ.transpose() * V;  // n x m
+  Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1> inv(m);
   for (int i = 0; i < m; ++i) {
-    const double si = sv[i];
-    const double denom = si * si + lambda2;
-    if (denom <= 0) continue;  // exact zero singular value, undamped: no inverse along it
-    J_pinv.noalias() += (si / denom) * U.col(i) * V.col(i).transpose();
-    nullspace.noalias() -= (si * si / denom) * U.col(i) * U.col(i).transpose();
+    const double denom = std::max(0.0, ev[i]) + lambda2;
+    // Undamped and exactly singular: no inverse along that direction.
+    inv[i] = denom > 1e-12 * std::max(ev[m - 1], 1e-300) ? 1.0 / denom : 0.0;
   }
+  // J+ = WJtV diag(inv) V^T W ; J+ J = WJtV diag(inv) WJtV^T.
+  J_pinv.noalias() = ws.WJtV * inv.asDiagonal() * V.transpose();
   J_pinv.leftCols(linear_rows) *= w;
+  nullspace.setIdentity(n, n);
+  nullspace.noalias() -= ws.WJtV * inv.asDiagonal() * ws.WJtV.transpose();
   return r;
 }
 

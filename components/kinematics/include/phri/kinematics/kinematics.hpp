@@ -3,7 +3,7 @@
 
 #include "phri/kinematics/model.hpp"
 
-#include <Eigen/SVD>
+#include <Eigen/Eigenvalues>
 
 #include <cstdint>
 
@@ -34,11 +34,14 @@ inline const Vec3& wrist(const ChainModel& m, const ChainData& d) { return d.p[s
 inline const Vec3& hand(const ChainModel& m, const ChainData& d) { return d.p[static_cast<std::size_t>(m.keyFrames().hand)]; }
 inline const Mat3& handRotation(const ChainModel& m, const ChainData& d) { return d.R[static_cast<std::size_t>(m.keyFrames().hand)]; }
 
-// Preallocated SVD workspace for task Jacobians of up to 6 rows and kMaxJoints columns.
+// Preallocated workspace for task Jacobians of up to 6 rows and kMaxJoints columns.
 struct PinvWorkspace {
   explicit PinvWorkspace(int nq);
-  Eigen::JacobiSVD<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxJoints, 6>> svd;
-  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxJoints, 6> Jt;
+  using TaskSquare = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>;
+  TaskJacobian WJ;
+  TaskSquare A;
+  Eigen::SelfAdjointEigenSolver<TaskSquare> eig;
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxJoints, 6> WJtV;
 };
 
 struct PinvResult {
@@ -51,7 +54,8 @@ struct PinvResult {
 // J+ (Eq 3.52) robustly, for the rows of `mask` (as selectRows orders them): exact Moore-Penrose
 // while sigma_min(W J) >= threshold, damped least squares below it with
 // lambda^2 = (1 - (sigma_min/threshold)^2) * max_damping^2; and the nullspace projector
-// N = I - J+ J (Eq 3.54) from the same decomposition. Singular values reported are of W J.
+// N = I - J+ J (Eq 3.54) from the same decomposition. Singular values reported are of W J, from
+// the eigenvalues of (W J)(W J)^T: accurate to ~1e-8 * sigma_max (use an SVD for sigma_min near 0).
 PinvResult pseudoInverse(const TaskJacobian& J, std::uint8_t mask, const PinvSettings& settings,
                          PinvWorkspace& ws, PseudoInverse& J_pinv, JointMatrix& nullspace);
 

@@ -1,0 +1,31 @@
+# The two set-up commands: `make demo` and `make test`. Both install what is missing first.
+BUILD ?= build
+JOBS ?= $(shell nproc)
+CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=RelWithDebInfo
+
+.PHONY: all deps build test demo bench clean
+
+all: build
+
+deps:
+	@bash scripts/install-deps.sh
+
+$(BUILD)/Makefile: CMakeLists.txt
+	cmake -S . -B $(BUILD) $(CMAKE_FLAGS)
+
+build: deps $(BUILD)/Makefile
+	cmake --build $(BUILD) -j$(JOBS)
+
+# Unit and integration tests (ctest). Integration tests pick their own DDS domain ids.
+test: build
+	cd $(BUILD) && ctest --output-on-failure -j2 --timeout 300
+
+# The most complete end-to-end job that exists today (see docs/scenarios.md).
+demo: build
+	bash scripts/demo.sh $(BUILD)
+
+bench: build
+	$(BUILD)/bin/bench_kinematics --benchmark_min_time=0.2
+
+clean:
+	rm -rf $(BUILD)
