@@ -10,6 +10,9 @@
 namespace phri::kinematics_cli {
 void addCommands(CLI::App& app, int& rc);
 }
+namespace phri::scenario_cli {
+void addCommands(CLI::App& app, int& rc);
+}
 
 int main(int argc, char** argv) {
   CLI::App app{"phri: physical human-robot interaction control for mobile manipulators"};
@@ -29,6 +32,7 @@ int main(int argc, char** argv) {
 
   phri::topic_cli::addCommands(app, rc);
   phri::kinematics_cli::addCommands(app, rc);
+  phri::scenario_cli::addCommands(app, rc);
 
   try {
     app.parse(argc, argv);

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <map>
 #include <memory>
+#include <optional>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -44,6 +45,11 @@ struct HasRead : std::false_type {};
 template <class T>
 struct HasRead<T, std::void_t<decltype(std::declval<T&>().read(std::declval<Reader&>()))>>
     : std::true_type {};
+
+template <class T>
+struct IsOptional : std::false_type {};
+template <class T>
+struct IsOptional<std::optional<T>> : std::true_type {};
 
 template <class T, class = void>
 struct HasValidate : std::false_type {};
@@ -89,7 +95,11 @@ class Reader {
   template <class T>
   void parse(const YAML::Node& node, const std::string& full_key, T& out) {
     marks_->line_of_key.emplace(full_key, node.Mark().line + 1);
-    if constexpr (std::is_same_v<T, bool>) {
+    if constexpr (IsOptional<T>::value) {
+      typename T::value_type value{};
+      parse(node, full_key, value);
+      out = std::move(value);
+    } else if constexpr (std::is_same_v<T, bool>) {
       std::string s = scalar(node, full_key, "true or false");
       if (s == "true") out = true;
       else if (s == "false") out = false;
@@ -132,6 +142,17 @@ class Reader {
     out.resize(node.size());
     for (std::size_t i = 0; i < node.size(); ++i)
       parse(node[i], full_key + "[" + std::to_string(i) + "]", out[i]);
+  }
+
+  template <class T>
+  void parseContainer(const YAML::Node& node, const std::string& full_key, std::map<std::string, T>& out) {
+    if (!node.IsMap()) failAt(node, full_key, "expected a mapping, got " + detail::describe(node));
+    out.clear();
+    for (auto it = node.begin(); it != node.end(); ++it) {
+      const std::string key = it->first.Scalar();
+      marks_->line_of_key[full_key + "." + key] = it->first.Mark().line + 1;
+      parse(it->second, full_key + "." + key, out[key]);
+    }
   }
 
   template <class T, std::size_t N>

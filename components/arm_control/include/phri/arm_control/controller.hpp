@@ -1,0 +1,176 @@
+// The arm controller of chapter 4: a velocity task in the Jacobian's range, joint-limit,
+// singularity and obstacle avoidance in its nullspace, and the joint limits as a hard final stage.
+//   ArmController ctl(model, params);      // preallocates everything
+//   const ArmCommand& cmd = ctl.step(input, dt);
+// No allocation in step() (tested); every command is finite or the arm holds.
+#pragma once
+
+#include "phri/core/config.hpp"
+#include "phri/kinematics/kinematics.hpp"
+
+#include <array>
+#include <cstdint>
+#include <string>
+
+namespace phri::arm {
+
+using kin::JointVector;
+using kin::Vec3;
+using Twist = Eigen::Matrix<double, 6, 1>;  // [vx vy vz (mm/s), wx wy wz (rad/s)], arm base frame
+
+constexpr int kMaxObstacles = 128;
+
+enum class Mode : std::uint8_t { Hold, HandVelocity, TargetTracking, JointMove };
+const char* toString(Mode m);
+
+struct JointLimitParams {  // Eq 4.2-4.8, Table C.1
+  void read(config::Reader& r);
+  config::Issues validate() const;
+  bool enabled = true;
+  double k_j1 = 0.4, k_j2 = 0.05;
+  double k_j3_rad_s = 0.3;  // the largest nullspace speed it adds (errata: Eq 4.7 tends to K_j3)
+  double k_j4 = 0.2;
+};
+
+struct SingularityParams {  // Eq 4.3, 4.9-4.12
+  void read(config::Reader& r);
+  config::Issues validate() const;
+  bool enabled = true;
+  double k_s1_rad_s = 0.3;  // errata: a speed like K_j3 (Table C.1's 1e-5 is negligible with mm)
+  double k_s2 = 0.2;        // on the gradient of log(mu), 1/rad (unit-free; see docs/thesis-notes.md)
+};
+
+struct ObstacleParams {  // Eq 4.13-4.32
+  void read(config::Reader& r);
+  config::Issues validate() const;
+  bool enabled = true;
+  double k_off_mm = 70;      // safe distance
+  double k_r1 = 2, k_r2_mm = 6;
+  double k_o3_rad_s = 0.3;   // scaling like Eq 4.7, per segment
+  double k_o4 = 0.02;
+  bool segment_se = true, segment_ew = true, segment_wh = true, point_e = true, point_w = true;
+};
+
+struct ObstacleFilterParams {  // Eq 4.34-4.37
+  void read(config::Reader& r);
+  config::Issues validate() const;
+  bool enabled = true;
+  double k_f1_s = 3.0, k_f2 = 0.1;
+};
+
+struct HardLimitParams {
+  void read(config::Reader& r);
+  config::Issues validate() const;
+  bool enabled = true;  // off only in offline baseline scenarios (the process refuses it)
+};
+
+struct TaskParams {
+  void read(config::Reader& r);
+  config::Issues validate() const;
+  double target_gain_1_s = 1.0;            // target tracking: v = gain * (target - hand), saturated
+  double target_max_speed_mm_s = 100;
+  double joint_move_gain_1_s = 1.0;        // joint move: qdot = gain * (target - q), saturated
+  double joint_move_speed_fraction = 0.5;  // of each joint's velocity limit
+  // Closed-loop correction toward the integral of the commanded twist (CLIK): recovers the drift of
+  // explicit integration and of steps where the hard stage had to scale the task. 0 = the thesis's open loop.
+  double tracking_gain_1_s = 2.0;
+  double hand_max_speed_mm_s = 500;        // incoming twists above this are rejected as absurd
+  double hand_max_rate_rad_s = 3;
+};
+
+struct ControllerParams {
+  void read(config::Reader& r);
+  config::Issues validate() const;
+  JointLimitParams joint_limits;
+  SingularityParams singularity;
+  ObstacleParams obstacles;
+  ObstacleFilterParams obstacle_filter;
+  HardLimitParams hard_limits;
+  TaskParams task;
+  bool damped_pseudo_inverse = true;  // false: the thesis's plain Moore-Penrose (baselines)
+  double epsilon = 1e-3;              // Eq 4.7, 4.11
+};
+
+struct Obstacle {
+  Vec3 position_mm = Vec3::Zero();
+  double radius_mm = 0;
+};
+
+struct ArmInput {
+  JointVector q;                 // measured joint positions, rad
+  Mode mode = Mode::Hold;
+  Twist hand_twist = Twist::Zero();
+  std::uint8_t axis_mask = 0;    // kin::TaskAxis bits of the controlled components
+  bool task_fresh = true;        // false: the task command timed out -> decelerate to rest
+  Twist force_twist = Twist::Zero();       // added (admittance, chapter 5)
+  Twist decoupling_twist = Twist::Zero();  // subtracted (platform motion, Eq 6.21)
+  Vec3 target_mm = Vec3::Zero();
+  JointVector joint_target;
+  std::array<Obstacle, kMaxObstacles> obstacles{};
+  int obstacle_count = 0;
+};
+
+enum class StepStatus : std::uint8_t { Ok, Infeasible, Held, BadInput };
+const char* toString(StepStatus s);
+
+struct ArmCommand {
+  JointVector qdot;               // rad/s, within every limit
+  StepStatus status = StepStatus::Held;
+  double scale = 1;               // direction-preserving scale applied to the task (1: met)
+  double nullspace_scale = 1;     // fraction of the avoidance behaviours kept within the limits
+  double manipulability = 0;
+  double nearest_obstacle_mm = 0; // skeleton distance minus radius (inf without obstacles)
+  double max_clip_rad_s = 0;      // largest change the hard stage made to the desired qdot
+  bool clipped = false;           // the hard stage changed the command
+};
+
+// Behaviour bits for status reporting (same values as the IDL's BEHAVIOUR_*).
+std::uint32_t activeBehaviours(const ControllerParams& p);
+
+class ArmController {
+ public:
+  ArmController(const kin::ChainModel& model, const ControllerParams& params);
+
+  const ArmCommand& step(const ArmInput& input, double dt);
+  // Restart from rest (e.g. after a stale joint state).
+  void reset();
+  const kin::ChainModel& model() const { return model_; }
+  const ControllerParams& params() const { return params_; }
+  const kin::ChainData& data() const { return data_; }
+  const JointVector& previousCommand() const { return prev_qdot_; }
+
+ private:
+  void desiredTwist(const ArmInput& in, Twist& v, std::uint8_t& mask) const;
+  void addScaledNullspace(const JointVector& gradient, double k_max, double k_rate, double sign);
+  void obstacleGradients(const ArmInput& in, double dt);
+  void hardStage(const JointVector& q, double dt);
+  void trackingCorrection(const Twist& v, std::uint8_t mask, Mode mode, double dt, Twist& v_out);
+
+  const kin::ChainModel& model_;
+  ControllerParams params_;
+  kin::PinvSettings pinv_;
+  int n_;
+  kin::ChainData data_;
+  kin::PinvWorkspace ws_;
+  kin::TaskJacobian J_task_;
+  kin::PseudoInverse J_pinv_;
+  kin::JointMatrix N_;
+  kin::PointJacobian J_hand_lin_, J_a_, J_b_;
+  JointVector qdot_, qdot_null_, prev_qdot_, grad_, tmp_;
+  // The pose the commanded twist integrates to (reset on a mode or mask change, or a stale task).
+  Vec3 ref_position_ = Vec3::Zero();
+  kin::Mat3 ref_rotation_ = kin::Mat3::Identity();
+  bool ref_valid_ = false;
+  Mode ref_mode_ = Mode::Hold;
+  std::uint8_t ref_mask_ = 0;
+  std::array<JointVector, 5> obstacle_grad_, obstacle_grad_filtered_;
+  JointVector last_q_;
+  bool has_q_ = false;
+  ArmCommand cmd_;
+};
+
+// Sanity of an incoming input: finite, right sizes, obstacle radii >= 0, twist within absurd bounds.
+// Returns nullptr when good, else the name of the offending field.
+const char* checkInput(const ArmInput& in, int nq, const TaskParams& task);
+
+}  // namespace phri::arm

@@ -1,0 +1,113 @@
+// Offline scenario runner: the controller against a kinematic arm at a fixed dt, in one process,
+// deterministically (seeded noise). Writes DIR/metrics.json, DIR/trace.csv and PNG plots.
+#pragma once
+
+#include "phri/arm_control/controller.hpp"
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace phri::arm {
+
+struct ScenarioObstacle {
+  std::string name;
+  std::array<double, 3> position_mm{};
+  std::array<double, 3> velocity_mm_s{};
+  double radius_mm = 0;
+  double appear_s = 0;
+  double vanish_s = 1e9;
+  void read(config::Reader& r);
+  config::Issues validate() const;
+};
+
+struct HandStart {
+  std::array<double, 3> position_mm{};
+  std::array<double, 3> rpy_deg{};
+  double psi_deg = 0;
+  std::array<int, 3> branch{-1, -1, -1};
+  void read(config::Reader& r);
+};
+
+struct InitialState {
+  std::vector<double> q_deg;      // either the joints ...
+  std::optional<HandStart> hand;  // ... or a hand pose + arm angle (closed-form IK)
+  void read(config::Reader& r);
+};
+
+struct TwistProfile {
+  std::string kind = "constant";  // constant | ellipse (Eq 4.33)
+  std::array<double, 3> linear_mm_s{};
+  std::array<double, 3> angular_rad_s{};
+  double ax_mm_s = 40, ay_mm_s = 60, omega_rad_s = 0.2;  // ellipse: vx = ax cos(wt - pi/2), vy = -ay sin(wt - pi/2)
+  void read(config::Reader& r);
+  config::Issues validate() const;
+};
+
+struct TargetPath {
+  std::array<double, 3> start_mm{};
+  std::array<double, 3> velocity_mm_s{};
+  double circle_radius_mm = 0;   // optional circular motion in the horizontal plane
+  double circle_omega_rad_s = 0;
+  void read(config::Reader& r);
+};
+
+struct TaskSpec {
+  std::string mode = "hand_velocity";  // hold | hand_velocity | target_tracking | joint_move
+  std::vector<std::string> axes;       // vx vy vz wx wy wz
+  TwistProfile twist;
+  TargetPath target;
+  std::vector<double> joint_target_deg;
+  void read(config::Reader& r);
+  config::Issues validate() const;
+};
+
+struct NoiseSpec {
+  double amplitude_mm = 0;  // uniform in [-a, a] per coordinate (the thesis's +-20 mm)
+  double dropout = 0;       // probability that an obstacle is missing from a sample
+  unsigned seed = 1;
+  void read(config::Reader& r);
+  config::Issues validate() const;
+};
+
+struct Bound {
+  std::optional<double> min, max;
+  void read(config::Reader& r);
+};
+
+struct Scenario {
+  std::string name;
+  std::string description;
+  std::string robot;  // relative to the scenario file
+  double dt_s = 0.01;
+  double duration_s = 10;
+  bool baseline = false;
+  double link_radius_mm = 40;
+  InitialState initial;
+  ControllerParams controller;
+  TaskSpec task;
+  std::vector<ScenarioObstacle> obstacles;
+  NoiseSpec noise;
+  std::map<std::string, Bound> expect;
+  void read(config::Reader& r);
+  config::Issues validate() const;
+
+  std::string file;  // where it was loaded from
+};
+
+Scenario loadScenario(const std::string& file);
+
+struct Metrics {
+  std::map<std::string, std::optional<double>> values;  // null -> nullopt
+};
+
+struct ScenarioResult {
+  Metrics metrics;
+  std::vector<std::string> failures;  // expectations not met (and, for non-baselines, the safety rules)
+};
+
+// Runs the scenario; writes the run folder when out_dir is non-empty.
+ScenarioResult runScenario(const Scenario& scenario, const std::string& out_dir);
+
+}  // namespace phri::arm

@@ -1,0 +1,362 @@
+#include "phri/arm_control/controller.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace phri::arm {
+
+const char* toString(Mode m) {
+  switch (m) {
+    case Mode::Hold: return "hold";
+    case Mode::HandVelocity: return "hand_velocity";
+    case Mode::TargetTracking: return "target_tracking";
+    case Mode::JointMove: return "joint_move";
+  }
+  return "unknown";
+}
+
+const char* toString(StepStatus s) {
+  switch (s) {
+    case StepStatus::Ok: return "ok";
+    case StepStatus::Infeasible: return "infeasible";
+    case StepStatus::Held: return "held";
+    case StepStatus::BadInput: return "bad_input";
+  }
+  return "unknown";
+}
+
+std::uint32_t activeBehaviours(const ControllerParams& p) {
+  return (p.joint_limits.enabled ? 0x1u : 0u) | (p.singularity.enabled ? 0x2u : 0u) |
+         (p.obstacles.enabled ? 0x4u : 0u) | (p.obstacle_filter.enabled ? 0x8u : 0u) |
+         (p.hard_limits.enabled ? 0x10u : 0u);
+}
+
+const char* checkInput(const ArmInput& in, int nq, const TaskParams& task) {
+  if (in.q.size() != nq || !in.q.allFinite()) return "q";
+  if (!in.hand_twist.allFinite() || in.hand_twist.head<3>().norm() > task.hand_max_speed_mm_s ||
+      in.hand_twist.tail<3>().norm() > task.hand_max_rate_rad_s)
+    return "hand_twist";
+  if (!in.force_twist.allFinite() || in.force_twist.head<3>().norm() > task.hand_max_speed_mm_s ||
+      in.force_twist.tail<3>().norm() > task.hand_max_rate_rad_s)
+    return "force_twist";
+  if (!in.decoupling_twist.allFinite() || in.decoupling_twist.head<3>().norm() > task.hand_max_speed_mm_s ||
+      in.decoupling_twist.tail<3>().norm() > task.hand_max_rate_rad_s)
+    return "decoupling_twist";
+  if (in.axis_mask > 0x3F) return "axis_mask";
+  if (!in.target_mm.allFinite() || in.target_mm.norm() > 1e5) return "target_mm";
+  if (in.mode == Mode::JointMove && (in.joint_target.size() != nq || !in.joint_target.allFinite()))
+    return "joint_target";
+  if (in.obstacle_count < 0 || in.obstacle_count > kMaxObstacles) return "obstacle_count";
+  for (int j = 0; j < in.obstacle_count; ++j) {
+    const auto& o = in.obstacles[static_cast<std::size_t>(j)];
+    if (!o.position_mm.allFinite() || o.position_mm.norm() > 1e5) return "obstacles.position_mm";
+    if (!std::isfinite(o.radius_mm) || o.radius_mm < 0 || o.radius_mm > 1e4) return "obstacles.effective_radius_mm";
+  }
+  return nullptr;
+}
+
+ArmController::ArmController(const kin::ChainModel& model, const ControllerParams& params)
+    : model_(model),
+      params_(params),
+      pinv_(model.pinv()),
+      n_(model.nq()),
+      data_(model),
+      ws_(model.nq()),
+      J_task_(6, model.nq()),
+      J_pinv_(model.nq(), 6),
+      N_(model.nq(), model.nq()),
+      J_hand_lin_(3, model.nq()),
+      J_a_(3, model.nq()),
+      J_b_(3, model.nq()) {
+  if (!params_.damped_pseudo_inverse) pinv_.max_damping = 0;
+  qdot_.setZero(n_);
+  qdot_null_.setZero(n_);
+  prev_qdot_.setZero(n_);
+  grad_.setZero(n_);
+  tmp_.setZero(n_);
+  for (auto& g : obstacle_grad_) g.setZero(n_);
+  for (auto& g : obstacle_grad_filtered_) g.setZero(n_);
+  cmd_.qdot.setZero(n_);
+  last_q_.setZero(n_);
+}
+
+void ArmController::reset() {
+  prev_qdot_.setZero(n_);
+  ref_valid_ = false;
+  for (auto& g : obstacle_grad_filtered_) g.setZero(n_);
+}
+
+void ArmController::desiredTwist(const ArmInput& in, Twist& v, std::uint8_t& mask) const {
+  if (in.mode == Mode::TargetTracking) {
+    // Saturated proportional control of the hand position toward the target (section 4.5).
+    Vec3 e = params_.task.target_gain_1_s * (in.target_mm - kin::hand(model_, data_));
+    const double norm = e.norm();
+    if (norm > params_.task.target_max_speed_mm_s) e *= params_.task.target_max_speed_mm_s / norm;
+    v.head<3>() = e;
+    v.tail<3>().setZero();
+    mask = kin::kLinear;
+  } else {
+    v = in.hand_twist;
+    mask = in.axis_mask;
+  }
+  v += in.force_twist - in.decoupling_twist;
+}
+
+void ArmController::addScaledNullspace(const JointVector& gradient, double k_max, double k_rate, double sign) {
+  // Eq 4.7 / 4.11: the projected speed grows to k_max, never beyond.
+  tmp_.noalias() = N_ * gradient;
+  const double m = tmp_.cwiseAbs().maxCoeff();
+  const double alpha = sign * k_max * (1.0 - std::exp(-m / k_rate)) / (m + params_.epsilon);
+  qdot_null_ += alpha * tmp_;
+}
+
+void ArmController::obstacleGradients(const ArmInput& in, double dt) {
+  const auto& op = params_.obstacles;
+  const Vec3& S = kin::shoulder(model_, data_);
+  const Vec3& E = kin::elbow(model_, data_);
+  const Vec3& W = kin::wrist(model_, data_);
+  const Vec3& H = kin::hand(model_, data_);
+  kin::pointJacobian(model_, data_, model_.keyFrames().shoulder, S, J_a_);  // fixed for the LWA, not in general
+  J_hand_lin_ = data_.J.topRows<3>();
+  struct Part {
+    const Vec3* a;
+    const Vec3* b;
+    const kin::PointJacobian* ja;
+    const kin::PointJacobian* jb;
+    bool on;
+  };
+  const Part parts[5] = {{&S, &E, &J_a_, &data_.J_elbow, op.segment_se},
+                         {&E, &W, &data_.J_elbow, &data_.J_wrist, op.segment_ew},
+                         {&W, &H, &data_.J_wrist, &J_hand_lin_, op.segment_wh},
+                         {&E, &E, &data_.J_elbow, &data_.J_elbow, op.point_e},
+                         {&W, &W, &data_.J_wrist, &data_.J_wrist, op.point_w}};
+  for (auto& g : obstacle_grad_) g.setZero(n_);
+  double nearest = std::numeric_limits<double>::infinity();
+  for (int j = 0; j < in.obstacle_count; ++j) {
+    const Obstacle& o = in.obstacles[static_cast<std::size_t>(j)];
+    for (int k = 0; k < 5; ++k) {
+      const Part& p = parts[k];
+      if (!p.on) continue;
+      // Closest point of the segment (the thesis uses the infinite line, Eq 4.19-4.22).
+      const Vec3 ab = *p.b - *p.a;
+      const double l2 = ab.squaredNorm();
+      const double t = l2 > 1e-12 ? std::clamp((o.position_mm - *p.a).dot(ab) / l2, 0.0, 1.0) : 0.0;
+      const Vec3 diff = o.position_mm - (*p.a + t * ab);
+      const double d = diff.norm();
+      nearest = std::min(nearest, d - o.radius_mm);
+      if (d < 1e-9) continue;  // on the skeleton: direction undefined
+      const Vec3 u = diff / d;
+      // grad d = -u^T ((1-t) J_a + t J_b): exact, with every point allowed to move (errata on 4.26-4.28).
+      tmp_.noalias() = -(1.0 - t) * (p.ja->transpose() * u);
+      tmp_.noalias() -= t * (p.jb->transpose() * u);
+      const double s = std::max(1.0, op.k_off_mm + d - o.radius_mm);  // Eq 4.16's denominator
+      const double modifier = op.k_r1 / (1.0 + std::exp((d - o.radius_mm - op.k_off_mm) / op.k_r2_mm));
+      obstacle_grad_[static_cast<std::size_t>(k)] -= (modifier / (s * s)) * tmp_;  // Eq 4.25, 4.32
+    }
+  }
+  cmd_.nearest_obstacle_mm = nearest;
+  for (std::size_t k = 0; k < 5; ++k) {
+    JointVector& f = obstacle_grad_filtered_[k];
+    if (params_.obstacle_filter.enabled) {
+      const double mf = (obstacle_grad_[k] - f).cwiseAbs().maxCoeff();                     // Eq 4.37
+      const double kf = params_.obstacle_filter.k_f1_s * (1.0 - std::exp(-mf / params_.obstacle_filter.k_f2));
+      const double beta = dt / (dt + kf);                                                  // Eq 4.35
+      f = beta * obstacle_grad_[k] + (1.0 - beta) * f;                                     // Eq 4.34
+    } else {
+      f = obstacle_grad_[k];
+    }
+  }
+}
+
+namespace {
+// Largest speed toward a limit `distance` away that can still stop in time at deceleration `a`,
+// for commands held over dt (distance covered: v^2 / (2a) + 1.5 v dt, conservative).
+inline double brakingBound(double distance, double a, double dt) {
+  if (distance <= 0) return 0;
+  return a * (-1.5 * dt + std::sqrt(2.25 * dt * dt + 2.0 * distance / a));
+}
+}  // namespace
+
+void ArmController::hardStage(const JointVector& q, double dt) {
+  const auto& limits = model_.limits();
+  // A hair inside every limit, so rounding never shows a limit exceeded.
+  constexpr double kInside = 1.0 - 1e-9;
+  tmp_ = qdot_ + qdot_null_;  // what the task and the behaviours asked for
+  // Per joint: velocity limit, braking distance to the position limits, acceleration from the last command.
+  double beta_lo = 0.0, beta_hi = 1.0;  // feasible fraction of the nullspace part, task kept whole
+  for (int i = 0; i < n_; ++i) {
+    const auto& l = limits[static_cast<std::size_t>(i)];
+    const double vmax = kInside * l.max_velocity_rad_s, dv = kInside * l.max_acceleration_rad_s2 * dt;
+    const double hi = std::min({vmax, brakingBound(l.max_rad - q[i], l.max_acceleration_rad_s2, dt), prev_qdot_[i] + dv});
+    const double lo = std::max({-vmax, -brakingBound(q[i] - l.min_rad, l.max_acceleration_rad_s2, dt), prev_qdot_[i] - dv});
+    const double t = qdot_[i], nv = qdot_null_[i];
+    if (std::abs(nv) < 1e-15) {
+      if (t > hi || t < lo) beta_hi = -1.0;  // the task alone does not fit
+    } else {
+      const double b1 = (lo - t) / nv, b2 = (hi - t) / nv;
+      beta_lo = std::max(beta_lo, std::min(b1, b2));
+      beta_hi = std::min(beta_hi, std::max(b1, b2));
+    }
+  }
+  bool task_met = beta_hi >= beta_lo && beta_hi >= 0.0;
+  double s = 1.0, tau = 1.0;
+  if (task_met) {
+    // 1) The task whole, as much of the avoidance behaviours as fits (saturation in the nullspace).
+    cmd_.nullspace_scale = beta_hi;
+    qdot_ += beta_hi * qdot_null_;
+  } else {
+    // 2) Infeasible: drop the behaviours, scale the task keeping its direction to the velocity and
+    //    position limits, then move from the last command toward it as fast as the acceleration allows.
+    cmd_.nullspace_scale = 0;
+    for (int i = 0; i < n_; ++i) {
+      const auto& l = limits[static_cast<std::size_t>(i)];
+      const double vmax = kInside * l.max_velocity_rad_s;
+      const double hi = std::min(vmax, brakingBound(l.max_rad - q[i], l.max_acceleration_rad_s2, dt));
+      const double lo = std::max(-vmax, -brakingBound(q[i] - l.min_rad, l.max_acceleration_rad_s2, dt));
+      if (qdot_[i] > hi) s = std::min(s, std::max(0.0, hi) / qdot_[i]);
+      if (qdot_[i] < lo) s = std::min(s, std::min(0.0, lo) / qdot_[i]);
+    }
+    for (int i = 0; i < n_; ++i) {
+      const double dv = std::abs(s * qdot_[i] - prev_qdot_[i]);
+      const double dv_max = kInside * limits[static_cast<std::size_t>(i)].max_acceleration_rad_s2 * dt;
+      if (dv > dv_max) tau = std::min(tau, dv_max / dv);
+    }
+    for (int i = 0; i < n_; ++i) qdot_[i] = prev_qdot_[i] + tau * (s * qdot_[i] - prev_qdot_[i]);
+  }
+  cmd_.scale = task_met ? 1.0 : s * tau;
+  // 3) Per joint, the guarantees whatever happened before (rounding, a limit reached mid-way).
+  double max_clip = 0;
+  bool changed = false;
+  for (int i = 0; i < n_; ++i) {
+    const auto& l = limits[static_cast<std::size_t>(i)];
+    const double dv_max = kInside * l.max_acceleration_rad_s2 * dt, vmax = kInside * l.max_velocity_rad_s;
+    const double acc_lo = prev_qdot_[i] - dv_max, acc_hi = prev_qdot_[i] + dv_max;
+    double v = std::clamp(qdot_[i], std::max(acc_lo, -vmax), std::min(acc_hi, vmax));
+    const double pos_hi = brakingBound(l.max_rad - q[i], l.max_acceleration_rad_s2, dt);
+    const double pos_lo = -brakingBound(q[i] - l.min_rad, l.max_acceleration_rad_s2, dt);
+    if (v > pos_hi) v = std::max(pos_hi, acc_lo);
+    if (v < pos_lo) v = std::min(pos_lo, acc_hi);
+    changed = changed || std::abs(v - qdot_[i]) > 1e-12;
+    cmd_.qdot[i] = v;
+  }
+  for (int i = 0; i < n_; ++i) max_clip = std::max(max_clip, std::abs(cmd_.qdot[i] - tmp_[i]));
+  cmd_.max_clip_rad_s = max_clip;
+  cmd_.clipped = !task_met || changed || beta_hi < 1.0 - 1e-12;
+  if (!task_met || changed) cmd_.status = StepStatus::Infeasible;
+}
+
+void ArmController::trackingCorrection(const Twist& v, std::uint8_t mask, Mode mode, double dt, Twist& v_out) {
+  const Vec3& p = kin::hand(model_, data_);
+  const kin::Mat3& R = kin::handRotation(model_, data_);
+  if (!ref_valid_ || mode != ref_mode_ || mask != ref_mask_) {
+    ref_position_ = p;
+    ref_rotation_ = R;
+    ref_valid_ = true;
+    ref_mode_ = mode;
+    ref_mask_ = mask;
+  }
+  v_out = v;
+  const double k = params_.task.tracking_gain_1_s;
+  if (k > 0 && mode == Mode::HandVelocity) {
+    const Vec3 ep = ref_position_ - p;
+    const Eigen::AngleAxisd aa(ref_rotation_ * R.transpose());
+    const Vec3 eo = aa.angle() * aa.axis();
+    for (int c = 0; c < 3; ++c) {
+      if (mask & (1u << c)) v_out[c] += k * ep[c];
+      if (mask & (8u << c)) v_out[3 + c] += k * eo[c];
+    }
+  }
+  // Advance the reference by the commanded twist (what the hand should have done over dt).
+  ref_position_ += v.head<3>() * dt;
+  const Vec3 w = v.tail<3>();
+  const double wn = w.norm();
+  if (wn > 0) ref_rotation_ = Eigen::AngleAxisd(wn * dt, w / wn).toRotationMatrix() * ref_rotation_;
+}
+
+const ArmCommand& ArmController::step(const ArmInput& in, double dt) {
+  cmd_.status = StepStatus::Ok;
+  cmd_.scale = 1;
+  cmd_.clipped = false;
+  cmd_.max_clip_rad_s = 0;
+  cmd_.nearest_obstacle_mm = std::numeric_limits<double>::infinity();
+  const bool bad = checkInput(in, n_, params_.task) != nullptr || !(dt > 0) || !std::isfinite(dt);
+  qdot_.setZero(n_);
+  qdot_null_.setZero(n_);
+  cmd_.nullspace_scale = 1;
+  if (!bad) {
+    last_q_ = in.q;
+    has_q_ = true;
+    kin::forwardKinematics(model_, data_, in.q);
+    kin::computeJacobian(model_, data_);
+    kin::computeKeyPointJacobians(model_, data_);
+    cmd_.manipulability = kin::manipulability(data_, kin::kAll6);
+    const bool task_mode = in.mode == Mode::HandVelocity || in.mode == Mode::TargetTracking;
+    if (in.mode == Mode::JointMove) {
+      const auto& limits = model_.limits();
+      for (int i = 0; i < n_; ++i) {
+        const double vmax = params_.task.joint_move_speed_fraction * limits[static_cast<std::size_t>(i)].max_velocity_rad_s;
+        qdot_[i] = std::clamp(params_.task.joint_move_gain_1_s * (in.joint_target[i] - in.q[i]), -vmax, vmax);
+      }
+    } else if (task_mode && in.task_fresh) {
+      Twist v, v_cmd;
+      std::uint8_t mask = 0;
+      desiredTwist(in, v_cmd, mask);
+      trackingCorrection(v_cmd, mask, in.mode, dt, v);
+      kin::selectRows(data_.J, mask, J_task_);
+      kin::TaskVector v_task(kin::taskRows(mask));
+      for (int i = 0, r = 0; i < 6; ++i)
+        if (mask & (1u << i)) v_task[r++] = v[i];
+      kin::pseudoInverse(J_task_, mask, pinv_, ws_, J_pinv_, N_);
+      qdot_.noalias() = J_pinv_ * v_task;  // Eq 3.53, first term
+      // The behaviours accumulate into qdot_null_ (addScaledNullspace), kept apart for the hard stage.
+      if (params_.joint_limits.enabled) {
+        // Eq 4.5-4.6, with |d| in the exponential (errata): amplified near both limits.
+        const auto& jl = params_.joint_limits;
+        for (int i = 0; i < n_; ++i) {
+          const auto& l = model_.limits()[static_cast<std::size_t>(i)];
+          const double d = (in.q[i] - 0.5 * (l.max_rad + l.min_rad)) / (l.max_rad - l.min_rad);
+          grad_[i] = d * (1.0 + std::exp((std::abs(d) - jl.k_j1) / jl.k_j2));
+        }
+        addScaledNullspace(grad_, jl.k_j3_rad_s, jl.k_j4, -1.0);
+      }
+      if (params_.singularity.enabled) {
+        const double mu = kin::manipulabilityGradient(model_, data_, mask, grad_);
+        if (mu > 0) {
+          grad_ /= mu;  // gradient of log(mu): unit-free
+          addScaledNullspace(grad_, params_.singularity.k_s1_rad_s, params_.singularity.k_s2, +1.0);
+        }
+      }
+      if (params_.obstacles.enabled) {
+        obstacleGradients(in, dt);
+        for (const auto& g : obstacle_grad_filtered_)
+          addScaledNullspace(g, params_.obstacles.k_o3_rad_s, params_.obstacles.k_o4, -1.0);
+      }
+    }
+    if (!task_mode || !in.task_fresh) {
+      ref_valid_ = false;  // a new task starts from where the hand is
+      if (in.mode != Mode::JointMove) cmd_.status = StepStatus::Held;
+    }
+  } else {
+    cmd_.status = StepStatus::BadInput;
+  }
+  if (!qdot_.allFinite() || !qdot_null_.allFinite()) {
+    qdot_.setZero(n_);
+    qdot_null_.setZero(n_);
+    cmd_.status = StepStatus::BadInput;
+  }
+  if (bad && !has_q_) {
+    cmd_.qdot.setZero(n_);  // never had a position: nothing to brake from
+  } else if (params_.hard_limits.enabled) {
+    const StepStatus before = cmd_.status;
+    // A bad input has no trustworthy q: brake against the last good one.
+    hardStage(bad ? last_q_ : in.q, dt);
+    if (before != StepStatus::Ok && cmd_.status == StepStatus::Infeasible) cmd_.status = before;
+  } else {
+    cmd_.qdot = qdot_ + qdot_null_;
+  }
+  prev_qdot_ = cmd_.qdot;
+  return cmd_;
+}
+
+}  // namespace phri::arm

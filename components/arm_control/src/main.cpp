@@ -1,0 +1,331 @@
+// phri-arm-control: the chapter-4 controller as a process. A thin adapter: IDL messages in,
+// checked and converted into ArmInput; ArmCommand out as JointVelocityCommand.
+#include "phri/arm_control/controller.hpp"
+#include "phri/core/process.hpp"
+
+#include <phri_msgs/armPubSubTypes.h>
+#include <phri_msgs/commonPubSubTypes.h>
+#include <phri_msgs/perceptionPubSubTypes.h>
+
+#include <atomic>
+#include <filesystem>
+#include <memory>
+
+namespace {
+using namespace phri;
+using Clock = std::chrono::steady_clock;
+
+struct ProcessParams {
+  std::string robot;  // relative to the config file
+  double rate_hz = 100;
+  double default_task_timeout_s = 0.5;  // when a HandTwistCommand says 0
+  int max_obstacles = 64;
+  arm::ControllerParams controller;
+  void read(config::Reader& r) {
+    r.required("robot", robot);
+    r.optional("rate_hz", rate_hz);
+    r.optional("default_task_timeout_s", default_task_timeout_s);
+    r.optional("max_obstacles", max_obstacles);
+    r.optional("controller", controller);
+  }
+  config::Issues validate() const {
+    config::Issues is;
+    config::requireThat(is, rate_hz > 0 && rate_hz <= 2000, "rate_hz",
+                        "expected a value in (0, 2000], got " + config::formatNumber(rate_hz));
+    config::requireThat(is, default_task_timeout_s > 0, "default_task_timeout_s", "expected > 0");
+    config::requireThat(is, max_obstacles >= 0 && max_obstacles <= arm::kMaxObstacles, "max_obstacles",
+                        "expected 0 to " + std::to_string(arm::kMaxObstacles) + ", got " + std::to_string(max_obstacles));
+    config::requireThat(is, controller.hard_limits.enabled, "controller.hard_limits.enabled",
+                        "the hard limit stage cannot be disabled on a live arm (only in offline baselines)");
+    return is;
+  }
+};
+
+void stamp(std_msgs::msg::Header& h) {
+  const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                      std::chrono::system_clock::now().time_since_epoch()).count();
+  h.stamp().sec(static_cast<int32_t>(ns / 1000000000));
+  h.stamp().nanosec(static_cast<uint32_t>(ns % 1000000000));
+}
+
+class ArmControlComponent : public Component {
+ public:
+  explicit ArmControlComponent(ProcessContext& ctx)
+      : logger_(ctx.logger),
+        params_(config::loadFile<ProcessParams>(ctx.options.config_file)),
+        model_(kin::ChainModel::fromYamlFile(
+            (std::filesystem::path(ctx.options.config_file).parent_path() / params_.robot).string())),
+        controller_(model_, params_.controller),
+        joint_state_(ctx.participant, "joint_states", params_.rate_hz),
+        hand_twist_(ctx.participant, "phri/arm/hand_twist"),
+        mode_(ctx.participant, "phri/arm/mode"),
+        obstacles_(ctx.participant, "phri/perception/arm_obstacles"),
+        force_twist_(ctx.participant, "phri/force/twist"),
+        decoupling_(ctx.participant, "phri/base/decoupling_twist"),
+        command_(ctx.participant, "phri/arm/joint_velocity_command", params_.rate_hz),
+        status_(ctx.participant, "phri/arm/status") {
+    const int n = model_.nq();
+    input_.q.setZero(n);
+    input_.joint_target.setZero(n);
+    cmd_msg_.velocity_rad_s().assign(static_cast<std::size_t>(n), 0.0);
+    cmd_msg_.header().frame_id("arm_base");
+    status_every_ = std::max(1, static_cast<int>(params_.rate_hz / 10));
+  }
+
+  double rateHz() const override { return params_.rate_hz; }
+  std::uint32_t rejectedInputs() const override { return rejected_; }
+  std::uint32_t deadlineMisses() const override {
+    return static_cast<std::uint32_t>(joint_state_.counters().deadline_missed.load());
+  }
+
+  void step() override {
+    const int n = model_.nq();
+    const double dt = 1.0 / params_.rate_hz;
+    // Joint state: the loop's clock. Stale -> stop commanding (drives brake on their deadline).
+    const bool fresh = joint_state_.latest(js_, &js_time_) &&
+                       Clock::now() - js_time_ < std::chrono::duration<double>(2.0 * dt);
+    if (!fresh) {
+      if (!stale_) logger_->warn("joint_states stale: not commanding");
+      stale_ = true;
+      publishStatus(true);
+      return;
+    }
+    if (stale_) {
+      logger_->info("joint_states fresh again: resuming from rest");
+      controller_.reset();
+      stale_ = false;
+    }
+    if (js_.position().size() != static_cast<std::size_t>(n)) {
+      reject("joint_states.position", "expected " + std::to_string(n) + " values, got " +
+                                          std::to_string(js_.position().size()));
+      return;  // no trustworthy state: not commanding
+    }
+    for (int i = 0; i < n; ++i) input_.q[i] = js_.position()[static_cast<std::size_t>(i)];
+    if (!input_.q.allFinite()) {
+      reject("joint_states.position", "non-finite value");
+      return;
+    }
+    readMode();
+    readTask();
+    readTwists();
+    readObstacles();
+    if (const char* field = arm::checkInput(input_, n, params_.controller.task)) {
+      // Should not happen (each message was checked), but never let it reach the actuators.
+      reject(field, "rejected by the controller's input check");
+      input_.mode = arm::Mode::Hold;
+    }
+    const arm::ArmCommand& cmd = controller_.step(input_, dt);
+    if (!cmd.qdot.allFinite()) {  // invariant of the controller; a non-finite command is never sent
+      logger_->critical("non-finite command suppressed");
+      return;
+    }
+    for (int i = 0; i < n; ++i) cmd_msg_.velocity_rad_s()[static_cast<std::size_t>(i)] = cmd.qdot[i];
+    cmd_msg_.sequence_number(++sequence_);
+    stamp(cmd_msg_.header());
+    command_.write(cmd_msg_);
+    last_cmd_ = cmd;
+    if (cmd.status == arm::StepStatus::Infeasible) ++infeasible_;
+    publishStatus(false);
+  }
+
+  void safeStop() noexcept override {
+    // Decelerate to rest within the acceleration limits, then a zero command.
+    try {
+      if (!stale_ && controller_.previousCommand().size() == model_.nq()) {
+        input_.mode = arm::Mode::Hold;
+        const double dt = 1.0 / params_.rate_hz;
+        for (int k = 0; k < 500 && controller_.previousCommand().cwiseAbs().maxCoeff() > 0; ++k) {
+          const auto& cmd = controller_.step(input_, dt);
+          for (int i = 0; i < model_.nq(); ++i) cmd_msg_.velocity_rad_s()[static_cast<std::size_t>(i)] = cmd.qdot[i];
+          cmd_msg_.sequence_number(++sequence_);
+          stamp(cmd_msg_.header());
+          command_.write(cmd_msg_);
+          std::this_thread::sleep_for(std::chrono::duration<double>(dt));
+        }
+      }
+      for (auto& v : cmd_msg_.velocity_rad_s()) v = 0.0;
+      cmd_msg_.sequence_number(++sequence_);
+      command_.write(cmd_msg_);
+    } catch (...) {
+    }
+  }
+
+ private:
+  void reject(const std::string& field, const std::string& why) {
+    ++rejected_;
+    if (rejected_ < 10 || rejected_ % 1000 == 0)
+      logger_->warn("rejected input {}: {} ({} rejected so far)", field, why, rejected_);
+  }
+
+  void readMode() {
+    if (!mode_.latest(mode_msg_)) return;
+    const auto seq = mode_.counters().samples.load();
+    if (seq == mode_seen_) return;
+    mode_seen_ = seq;
+    const int n = model_.nq();
+    switch (mode_msg_.mode()) {
+      case phri::msg::ARM_HOLD: input_.mode = arm::Mode::Hold; break;
+      case phri::msg::ARM_HAND_VELOCITY: input_.mode = arm::Mode::HandVelocity; break;
+      case phri::msg::ARM_TARGET_TRACKING: {
+        const auto& t = mode_msg_.target_mm();
+        kin::Vec3 target(t.x(), t.y(), t.z());
+        if (!target.allFinite()) return reject("phri/arm/mode.target_mm", "non-finite value");
+        input_.target_mm = target;
+        input_.mode = arm::Mode::TargetTracking;
+        break;
+      }
+      case phri::msg::ARM_JOINT_MOVE: {
+        const auto& jt = mode_msg_.joint_target_rad();
+        if (jt.size() != static_cast<std::size_t>(n))
+          return reject("phri/arm/mode.joint_target_rad", "expected " + std::to_string(n) + " values, got " + std::to_string(jt.size()));
+        kin::JointVector target(n);
+        for (int i = 0; i < n; ++i) target[i] = jt[static_cast<std::size_t>(i)];
+        for (int i = 0; i < n; ++i) {
+          const auto& l = model_.limits()[static_cast<std::size_t>(i)];
+          if (!std::isfinite(target[i]) || target[i] < l.min_rad || target[i] > l.max_rad)
+            return reject("phri/arm/mode.joint_target_rad", "joint " + std::to_string(i + 1) + " outside its limits");
+        }
+        input_.joint_target = target;
+        input_.mode = arm::Mode::JointMove;
+        break;
+      }
+    }
+    logger_->info("mode {}", arm::toString(input_.mode));
+  }
+
+  void readTask() {
+    Clock::time_point at;
+    if (!hand_twist_.latest(twist_msg_, &at)) {
+      input_.task_fresh = false;
+      return;
+    }
+    const auto& l = twist_msg_.twist().linear();
+    const auto& a = twist_msg_.twist().angular();
+    arm::Twist v;
+    v << l.x(), l.y(), l.z(), a.x(), a.y(), a.z();
+    const double timeout = twist_msg_.timeout_s() > 0 ? twist_msg_.timeout_s() : params_.default_task_timeout_s;
+    const auto seq = hand_twist_.counters().samples.load();
+    if (seq != twist_seen_) {
+      twist_seen_ = seq;
+      if (!v.allFinite() || v.head<3>().norm() > params_.controller.task.hand_max_speed_mm_s ||
+          v.tail<3>().norm() > params_.controller.task.hand_max_rate_rad_s || !std::isfinite(timeout) ||
+          twist_msg_.axis_mask() > 0x3F) {
+        reject("phri/arm/hand_twist", "non-finite or absurd value (last good command holds)");
+      } else {
+        input_.hand_twist = v;
+        input_.axis_mask = twist_msg_.axis_mask();
+        task_timeout_s_ = timeout;
+        task_time_ = at;
+      }
+    }
+    input_.task_fresh = Clock::now() - task_time_ < std::chrono::duration<double>(task_timeout_s_);
+  }
+
+  void readTwist(phri::dds::Reader<geometry_msgs::msg::TwistStampedPubSubType>& r, arm::Twist& out, const char* topic) {
+    Clock::time_point at;
+    if (!r.latest(tw_msg_, &at) || Clock::now() - at > std::chrono::milliseconds(100)) {
+      out.setZero();  // missing: no contribution
+      return;
+    }
+    const auto& l = tw_msg_.twist().linear();
+    const auto& a = tw_msg_.twist().angular();
+    arm::Twist v;
+    v << l.x(), l.y(), l.z(), a.x(), a.y(), a.z();
+    if (!v.allFinite() || v.head<3>().norm() > params_.controller.task.hand_max_speed_mm_s ||
+        v.tail<3>().norm() > params_.controller.task.hand_max_rate_rad_s) {
+      reject(topic, "non-finite or absurd twist (ignored)");
+      out.setZero();
+      return;
+    }
+    out = v;
+  }
+
+  void readTwists() {
+    readTwist(force_twist_, input_.force_twist, "phri/force/twist");
+    readTwist(decoupling_, input_.decoupling_twist, "phri/base/decoupling_twist");
+  }
+
+  void readObstacles() {
+    Clock::time_point at;
+    if (!obstacles_.latest(obs_msg_, &at) || Clock::now() - at > std::chrono::milliseconds(500)) {
+      input_.obstacle_count = 0;
+      return;
+    }
+    const auto& pts = obs_msg_.points();
+    std::size_t count = pts.size();
+    if (count > static_cast<std::size_t>(params_.max_obstacles)) {
+      if (truncated_++ % 100 == 0)
+        logger_->warn("phri/perception/arm_obstacles.points: {} points over the bound {}: truncated", count,
+                      params_.max_obstacles);
+      count = static_cast<std::size_t>(params_.max_obstacles);
+    }
+    int kept = 0;
+    for (std::size_t j = 0; j < count; ++j) {
+      const auto& p = pts[j];
+      kin::Vec3 pos(p.position_mm().x(), p.position_mm().y(), p.position_mm().z());
+      if (!pos.allFinite() || pos.norm() > 1e5 || !std::isfinite(p.effective_radius_mm()) ||
+          p.effective_radius_mm() < 0 || p.effective_radius_mm() > 1e4) {
+        reject("phri/perception/arm_obstacles.points", "non-finite or absurd point (dropped)");
+        continue;
+      }
+      input_.obstacles[static_cast<std::size_t>(kept)] = {pos, p.effective_radius_mm()};
+      ++kept;
+    }
+    input_.obstacle_count = kept;
+  }
+
+  void publishStatus(bool stale) {
+    if (++status_tick_ % status_every_ != 0 && !stale) return;
+    if (stale && status_tick_ % status_every_ != 0) return;
+    status_msg_.mode(static_cast<phri::msg::ArmMode>(static_cast<int>(input_.mode)));
+    status_msg_.active_behaviours(arm::activeBehaviours(params_.controller));
+    status_msg_.nearest_obstacle_mm(std::isfinite(last_cmd_.nearest_obstacle_mm) ? last_cmd_.nearest_obstacle_mm : -1.0);
+    status_msg_.manipulability(last_cmd_.manipulability);
+    status_msg_.task_feasible(last_cmd_.status != arm::StepStatus::Infeasible);
+    status_msg_.command_scale(last_cmd_.scale);
+    status_msg_.joint_state_stale(stale);
+    status_msg_.rejected_inputs(rejected_);
+    status_msg_.truncated_obstacles(truncated_);
+    status_msg_.infeasible_steps(infeasible_);
+    stamp(status_msg_.header());
+    status_.write(status_msg_);
+  }
+
+  Logger logger_;
+  ProcessParams params_;
+  kin::ChainModel model_;
+  arm::ArmController controller_;
+  phri::dds::Reader<sensor_msgs::msg::JointStatePubSubType> joint_state_;
+  phri::dds::Reader<phri::msg::HandTwistCommandPubSubType> hand_twist_;
+  phri::dds::Reader<phri::msg::ArmModeRequestPubSubType> mode_;
+  phri::dds::Reader<phri::msg::ObstacleArrayPubSubType> obstacles_;
+  phri::dds::Reader<geometry_msgs::msg::TwistStampedPubSubType> force_twist_;
+  phri::dds::Reader<geometry_msgs::msg::TwistStampedPubSubType> decoupling_;
+  phri::dds::Writer<phri::msg::JointVelocityCommandPubSubType> command_;
+  phri::dds::Writer<phri::msg::ArmStatusPubSubType> status_;
+
+  arm::ArmInput input_;
+  arm::ArmCommand last_cmd_;
+  sensor_msgs::msg::JointState js_;
+  Clock::time_point js_time_;
+  phri::msg::HandTwistCommand twist_msg_;
+  phri::msg::ArmModeRequest mode_msg_;
+  phri::msg::ObstacleArray obs_msg_;
+  geometry_msgs::msg::TwistStamped tw_msg_;
+  phri::msg::JointVelocityCommand cmd_msg_;
+  phri::msg::ArmStatus status_msg_;
+  std::uint64_t sequence_ = 0, mode_seen_ = 0, twist_seen_ = 0, infeasible_ = 0;
+  std::uint32_t rejected_ = 0, truncated_ = 0;
+  double task_timeout_s_ = 0.5;
+  Clock::time_point task_time_{};
+  bool stale_ = false;
+  int status_every_ = 10;
+  int status_tick_ = 0;
+};
+}  // namespace
+
+int main(int argc, char** argv) {
+  return phri::runComponent(argc, argv, "arm-control", [](phri::ProcessContext& ctx) {
+    return std::make_unique<ArmControlComponent>(ctx);
+  });
+}

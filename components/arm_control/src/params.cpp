@@ -1,0 +1,118 @@
+// YAML sections of the arm controller: every key optional (defaults in code, Table C.1 where
+// they work), every value range-checked.
+#include "phri/arm_control/controller.hpp"
+
+namespace phri::arm {
+using config::formatNumber;
+using config::requireThat;
+
+namespace {
+void positive(config::Issues& is, double v, const char* key) {
+  requireThat(is, v > 0, key, "expected > 0, got " + formatNumber(v));
+}
+}  // namespace
+
+void JointLimitParams::read(config::Reader& r) {
+  r.optional("enabled", enabled);
+  r.optional("k_j1", k_j1);
+  r.optional("k_j2", k_j2);
+  r.optional("k_j3_rad_s", k_j3_rad_s);
+  r.optional("k_j4", k_j4);
+}
+config::Issues JointLimitParams::validate() const {
+  config::Issues is;
+  positive(is, k_j2, "k_j2");
+  positive(is, k_j3_rad_s, "k_j3_rad_s");
+  positive(is, k_j4, "k_j4");
+  return is;
+}
+
+void SingularityParams::read(config::Reader& r) {
+  r.optional("enabled", enabled);
+  r.optional("k_s1_rad_s", k_s1_rad_s);
+  r.optional("k_s2", k_s2);
+}
+config::Issues SingularityParams::validate() const {
+  config::Issues is;
+  positive(is, k_s1_rad_s, "k_s1_rad_s");
+  positive(is, k_s2, "k_s2");
+  return is;
+}
+
+void ObstacleParams::read(config::Reader& r) {
+  r.optional("enabled", enabled);
+  r.optional("k_off_mm", k_off_mm);
+  r.optional("k_r1", k_r1);
+  r.optional("k_r2_mm", k_r2_mm);
+  r.optional("k_o3_rad_s", k_o3_rad_s);
+  r.optional("k_o4", k_o4);
+  r.optional("segment_se", segment_se);
+  r.optional("segment_ew", segment_ew);
+  r.optional("segment_wh", segment_wh);
+  r.optional("point_e", point_e);
+  r.optional("point_w", point_w);
+}
+config::Issues ObstacleParams::validate() const {
+  config::Issues is;
+  positive(is, k_off_mm, "k_off_mm");
+  positive(is, k_r1, "k_r1");
+  positive(is, k_r2_mm, "k_r2_mm");
+  positive(is, k_o3_rad_s, "k_o3_rad_s");
+  positive(is, k_o4, "k_o4");
+  return is;
+}
+
+void ObstacleFilterParams::read(config::Reader& r) {
+  r.optional("enabled", enabled);
+  r.optional("k_f1_s", k_f1_s);
+  r.optional("k_f2", k_f2);
+}
+config::Issues ObstacleFilterParams::validate() const {
+  config::Issues is;
+  requireThat(is, k_f1_s >= 0, "k_f1_s", "expected >= 0, got " + formatNumber(k_f1_s));
+  positive(is, k_f2, "k_f2");
+  return is;
+}
+
+void HardLimitParams::read(config::Reader& r) { r.optional("enabled", enabled); }
+config::Issues HardLimitParams::validate() const { return {}; }
+
+void TaskParams::read(config::Reader& r) {
+  r.optional("target_gain_1_s", target_gain_1_s);
+  r.optional("target_max_speed_mm_s", target_max_speed_mm_s);
+  r.optional("joint_move_gain_1_s", joint_move_gain_1_s);
+  r.optional("joint_move_speed_fraction", joint_move_speed_fraction);
+  r.optional("tracking_gain_1_s", tracking_gain_1_s);
+  r.optional("hand_max_speed_mm_s", hand_max_speed_mm_s);
+  r.optional("hand_max_rate_rad_s", hand_max_rate_rad_s);
+}
+config::Issues TaskParams::validate() const {
+  config::Issues is;
+  positive(is, target_gain_1_s, "target_gain_1_s");
+  positive(is, target_max_speed_mm_s, "target_max_speed_mm_s");
+  positive(is, joint_move_gain_1_s, "joint_move_gain_1_s");
+  requireThat(is, joint_move_speed_fraction > 0 && joint_move_speed_fraction <= 1, "joint_move_speed_fraction",
+              "expected a value in (0, 1], got " + formatNumber(joint_move_speed_fraction));
+  requireThat(is, tracking_gain_1_s >= 0, "tracking_gain_1_s", "expected >= 0, got " + formatNumber(tracking_gain_1_s));
+  positive(is, hand_max_speed_mm_s, "hand_max_speed_mm_s");
+  positive(is, hand_max_rate_rad_s, "hand_max_rate_rad_s");
+  return is;
+}
+
+void ControllerParams::read(config::Reader& r) {
+  r.optional("joint_limits", joint_limits);
+  r.optional("singularity", singularity);
+  r.optional("obstacles", obstacles);
+  r.optional("obstacle_filter", obstacle_filter);
+  r.optional("hard_limits", hard_limits);
+  r.optional("task", task);
+  r.optional("damped_pseudo_inverse", damped_pseudo_inverse);
+  r.optional("epsilon", epsilon);
+}
+config::Issues ControllerParams::validate() const {
+  config::Issues is;
+  positive(is, epsilon, "epsilon");
+  return is;
+}
+
+}  // namespace phri::arm
