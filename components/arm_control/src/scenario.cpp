@@ -269,7 +269,7 @@ ScenarioResult runScenario(const Scenario& sc, const std::string& out_dir) {
     for (int i = 0; i < n; ++i) trace << ",q" << i + 1 << "_rad";
     for (int i = 0; i < n; ++i) trace << ",qdot" << i + 1 << "_rad_s";
     trace << ",hand_x_mm,hand_y_mm,hand_z_mm,ref_x_mm,ref_y_mm,ref_z_mm,tracking_error_mm,clearance_mm,"
-             "scale,status,obstacles_seen\n";
+             "scale,nullspace_scale,nearest_seen_mm,status,obstacles_seen\n";
   }
 
   for (int k = 0; k < steps; ++k) {
@@ -359,7 +359,7 @@ ScenarioResult runScenario(const Scenario& sc, const std::string& out_dir) {
       for (int i = 0; i < n; ++i) trace << "," << q[i];
       for (int i = 0; i < n; ++i) trace << "," << qdot[i];
       trace << "," << H.x() << "," << H.y() << "," << H.z() << "," << p_ref.x() << "," << p_ref.y() << ","
-            << p_ref.z() << "," << err << "," << (std::isfinite(clear) ? clear : -1.0) << "," << cmd.scale << ","
+            << p_ref.z() << "," << err << "," << (std::isfinite(clear) ? clear : -1.0) << "," << cmd.scale << "," << cmd.nullspace_scale << "," << cmd.nearest_obstacle_mm << ","
             << toString(cmd.status) << "," << in.obstacle_count << "\n";
       ts.push_back(t1);
       for (int i = 0; i < n; ++i) {

@@ -44,10 +44,10 @@ struct ObstacleParams {  // Eq 4.13-4.32
   void read(config::Reader& r);
   config::Issues validate() const;
   bool enabled = true;
-  double k_off_mm = 70;      // safe distance
+  double k_off_mm = 200;     // safe distance (Table C.1: 70; re-tuned, see docs/thesis-notes.md)
   double k_r1 = 2, k_r2_mm = 6;
   double k_o3_rad_s = 0.3;   // scaling like Eq 4.7, per segment
-  double k_o4 = 0.02;
+  double k_o4 = 0.001;       // saturates early: the obstacle gradients are small (1/mm^2 scale)
   bool segment_se = true, segment_ew = true, segment_wh = true, point_e = true, point_w = true;
 };
 
