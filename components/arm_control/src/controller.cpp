@@ -280,13 +280,18 @@ const ArmCommand& ArmController::step(const ArmInput& in, double dt) {
   cmd_.clipped = false;
   cmd_.max_clip_rad_s = 0;
   cmd_.nearest_obstacle_mm = std::numeric_limits<double>::infinity();
-  const bool bad = checkInput(in, n_, params_.task) != nullptr || !(dt > 0) || !std::isfinite(dt);
+  const bool q_ok = in.q.size() == n_ && in.q.allFinite() && dt > 0 && std::isfinite(dt);
+  const bool bad = !q_ok || checkInput(in, n_, params_.task) != nullptr;
   qdot_.setZero(n_);
   qdot_null_.setZero(n_);
   cmd_.nullspace_scale = 1;
-  if (!bad) {
+  if (q_ok) {
     last_q_ = in.q;
     has_q_ = true;
+  } else if (has_q_ && dt > 0 && std::isfinite(dt)) {
+    last_q_ += prev_qdot_ * dt;  // no measurement: predict from our own commands
+  }
+  if (!bad) {
     kin::forwardKinematics(model_, data_, in.q);
     kin::computeJacobian(model_, data_);
     kin::computeKeyPointJacobians(model_, data_);
@@ -345,12 +350,12 @@ const ArmCommand& ArmController::step(const ArmInput& in, double dt) {
     qdot_null_.setZero(n_);
     cmd_.status = StepStatus::BadInput;
   }
-  if (bad && !has_q_) {
+  if (!has_q_ || !(dt > 0) || !std::isfinite(dt)) {
     cmd_.qdot.setZero(n_);  // never had a position: nothing to brake from
   } else if (params_.hard_limits.enabled) {
     const StepStatus before = cmd_.status;
-    // A bad input has no trustworthy q: brake against the last good one.
-    hardStage(bad ? last_q_ : in.q, dt);
+    // A bad q: brake against the predicted one. A bad task field: brake (qdot_ = 0) against the measured q.
+    hardStage(last_q_, dt);
     if (before != StepStatus::Ok && cmd_.status == StepStatus::Infeasible) cmd_.status = before;
   } else {
     cmd_.qdot = qdot_ + qdot_null_;

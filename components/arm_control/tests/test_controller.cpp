@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <functional>
+#include <limits>
 #include <random>
 
 namespace {
@@ -63,11 +66,189 @@ TEST(ArmController, ObstacleAvoidanceMovesTheForearmAway) {
     const double after = segmentDistance(kin::elbow(model, d), kin::wrist(model, d), o);
     ++cases;
     improved += after > before ? 1 : 0;
-    if (trial < 8) std::printf("d %.1f mm, receding at %.2f mm/s, |qdot| %.3f rad/s\n", before, (after - before) / 0.01, cmd.qdot.norm());
-    // The hand does not move (zero task, pure nullspace motion) beyond second order.
-    EXPECT_LT((kin::hand(model, d) - kin::hand(model, kin::ChainData(model))).norm(), 1e9);
   }
   EXPECT_GT(cases, 100);
   EXPECT_EQ(improved, cases);
+}
+
+// Property: whatever the task, obstacles and starting state, no command exceeds a velocity or an
+// acceleration limit, and integrating the commands never leaves the position limits.
+TEST(ArmController, HardStageHoldsEveryLimitOnRandomCases) {
+  const auto model = lwa();
+  std::mt19937 rng(2026);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const double dt = 0.01;
+  long steps = 0, infeasible = 0;
+  for (int c = 0; c < 300; ++c) {
+    ControllerParams p;
+    p.joint_limits.enabled = rng() % 2;
+    p.singularity.enabled = rng() % 2;
+    p.obstacles.enabled = rng() % 2;
+    p.damped_pseudo_inverse = rng() % 2;
+    ArmController ctl(model, p);
+    ArmInput in;
+    in.q = randomQ(model, rng);
+    in.mode = rng() % 5 == 0 ? Mode::JointMove : Mode::HandVelocity;
+    in.joint_target = randomQ(model, rng);
+    in.axis_mask = static_cast<std::uint8_t>(1 + rng() % 63);
+    // Fast, often infeasible tasks: up to 400 mm/s and 2 rad/s.
+    for (int i = 0; i < 3; ++i) in.hand_twist[i] = 400 * u(rng);
+    for (int i = 3; i < 6; ++i) in.hand_twist[i] = 2 * u(rng);
+    in.obstacle_count = static_cast<int>(rng() % 4);
+    for (int j = 0; j < in.obstacle_count; ++j)
+      in.obstacles[static_cast<std::size_t>(j)] = {Vec3(600 * u(rng), -500 + 500 * u(rng), 500 * u(rng)), 50 * (1 + u(rng))};
+    kin::JointVector prev = kin::JointVector::Zero(7);
+    for (int k = 0; k < 200; ++k) {
+      if (k % 50 == 0) for (int i = 0; i < 3; ++i) in.hand_twist[i] = 400 * u(rng);  // sudden changes
+      const ArmCommand& cmd = ctl.step(in, dt);
+      ASSERT_TRUE(cmd.qdot.allFinite());
+      for (int i = 0; i < 7; ++i) {
+        const auto& l = model.limits()[static_cast<std::size_t>(i)];
+        ASSERT_LE(std::abs(cmd.qdot[i]), l.max_velocity_rad_s) << "case " << c << " step " << k;
+        ASSERT_LE(std::abs(cmd.qdot[i] - prev[i]), l.max_acceleration_rad_s2 * dt) << "case " << c << " step " << k;
+      }
+      prev = cmd.qdot;
+      in.q += cmd.qdot * dt;
+      for (int i = 0; i < 7; ++i) {
+        const auto& l = model.limits()[static_cast<std::size_t>(i)];
+        ASSERT_GE(in.q[i], l.min_rad - 1e-12) << "case " << c << " step " << k << " joint " << i;
+        ASSERT_LE(in.q[i], l.max_rad + 1e-12) << "case " << c << " step " << k << " joint " << i;
+      }
+      ++steps;
+      infeasible += cmd.status == StepStatus::Infeasible;
+    }
+  }
+  EXPECT_EQ(steps, 60000);
+  EXPECT_GT(infeasible, 1000);  // the cases do push the limits
+}
+
+TEST(ArmController, InfeasibleTaskIsScaledKeepingItsDirection) {
+  const auto model = lwa();
+  ControllerParams p;
+  p.joint_limits.enabled = p.singularity.enabled = p.obstacles.enabled = false;
+  ArmController ctl(model, p);
+  ArmInput in;
+  in.q = (kin::JointVector(7) << 0, -0.7, 0.2, -1.2, 0.3, 0.8, 0).finished();
+  in.mode = Mode::HandVelocity;
+  in.axis_mask = kin::kAll6;
+  in.hand_twist << 450, 0, 0, 0, 0, 0;  // far beyond what the joints can do
+  kin::ChainData d(model);
+  kin::JointVector last;
+  for (int k = 0; k < 100; ++k) last = ctl.step(in, 0.01).qdot;  // past the acceleration ramp
+  const auto& cmd = ctl.step(in, 0.01);
+  EXPECT_EQ(cmd.status, StepStatus::Infeasible);
+  EXPECT_LT(cmd.scale, 1.0);
+  kin::forwardKinematics(model, d, in.q);
+  kin::computeJacobian(model, d);
+  const Twist v = d.J * cmd.qdot;
+  // The hand still moves along +x only, slower.
+  EXPECT_GT(v[0], 0);
+  EXPECT_LT(v.tail<5>().norm(), 1e-6 * v[0]);
+}
+
+TEST(ArmController, StaleTaskDeceleratesToRestWithinAccelerationLimits) {
+  const auto model = lwa();
+  ArmController ctl(model, ControllerParams{});
+  ArmInput in;
+  in.q = (kin::JointVector(7) << 0, -0.7, 0.2, -1.2, 0.3, 0.8, 0).finished();
+  in.mode = Mode::HandVelocity;
+  in.axis_mask = kin::kLinear;
+  in.hand_twist << 0, 80, 0, 0, 0, 0;
+  for (int k = 0; k < 100; ++k) in.q += ctl.step(in, 0.01).qdot * 0.01;
+  EXPECT_GT(ctl.previousCommand().norm(), 0.05);
+  in.task_fresh = false;
+  kin::JointVector prev = ctl.previousCommand();
+  int k = 0;
+  for (; k < 200 && ctl.previousCommand().cwiseAbs().maxCoeff() > 0; ++k) {
+    const auto& cmd = ctl.step(in, 0.01);
+    EXPECT_EQ(cmd.status, StepStatus::Held);
+    for (int i = 0; i < 7; ++i)
+      EXPECT_LE(std::abs(cmd.qdot[i] - prev[i]), model.limits()[static_cast<std::size_t>(i)].max_acceleration_rad_s2 * 0.01);
+    prev = cmd.qdot;
+    in.q += cmd.qdot * 0.01;
+  }
+  EXPECT_LT(k, 200);
+  EXPECT_EQ(ctl.previousCommand().cwiseAbs().maxCoeff(), 0.0);
+}
+
+TEST(ArmController, BadInputIsRejectedAndTheArmHolds) {
+  const auto model = lwa();
+  ArmController ctl(model, ControllerParams{});
+  ArmInput in;
+  in.q = (kin::JointVector(7) << 0, -0.7, 0.2, -1.2, 0.3, 0.8, 0).finished();
+  in.mode = Mode::HandVelocity;
+  in.axis_mask = kin::kLinear;
+  in.hand_twist << 0, 50, 0, 0, 0, 0;
+  for (int k = 0; k < 50; ++k) ctl.step(in, 0.01);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  struct Case { const char* field; std::function<void(ArmInput&)> spoil; };
+  const Case cases[] = {
+      {"q", [&](ArmInput& x) { x.q[3] = nan; }},
+      {"q", [&](ArmInput& x) { x.q = kin::JointVector::Zero(5); }},
+      {"hand_twist", [&](ArmInput& x) { x.hand_twist[1] = std::numeric_limits<double>::infinity(); }},
+      {"hand_twist", [&](ArmInput& x) { x.hand_twist[0] = 1e6; }},
+      {"force_twist", [&](ArmInput& x) { x.force_twist[4] = nan; }},
+      {"decoupling_twist", [&](ArmInput& x) { x.decoupling_twist[0] = 1e9; }},
+      {"obstacles.position_mm", [&](ArmInput& x) { x.obstacle_count = 1; x.obstacles[0] = {Vec3(nan, 0, 0), 10}; }},
+      {"obstacles.effective_radius_mm", [&](ArmInput& x) { x.obstacle_count = 1; x.obstacles[0] = {Vec3(1, 2, 3), -5}; }},
+      {"axis_mask", [&](ArmInput& x) { x.axis_mask = 0x80; }},
+  };
+  for (const auto& c : cases) {
+    ArmInput bad = in;
+    c.spoil(bad);
+    EXPECT_STREQ(checkInput(bad, 7, ControllerParams{}.task), c.field);
+    const kin::JointVector prev = ctl.previousCommand();
+    const auto& cmd = ctl.step(bad, 0.01);
+    EXPECT_EQ(cmd.status, StepStatus::BadInput) << c.field;
+    EXPECT_TRUE(cmd.qdot.allFinite()) << c.field;
+    // Braking toward rest, within the acceleration limits.
+    EXPECT_LE(cmd.qdot.norm(), prev.norm() + 1e-12) << c.field;
+    ctl.step(in, 0.01);  // recover
+  }
+  EXPECT_EQ(checkInput(in, 7, ControllerParams{}.task), nullptr);
+}
+
+TEST(ArmController, JointMoveReachesTheTarget) {
+  const auto model = lwa();
+  ArmController ctl(model, ControllerParams{});
+  ArmInput in;
+  in.q = kin::JointVector::Zero(7);
+  in.q[3] = -0.5;
+  in.mode = Mode::JointMove;
+  in.joint_target = (kin::JointVector(7) << 0.5, -0.8, 0.4, -1.5, 0.2, 0.6, -0.3).finished();
+  for (int k = 0; k < 3000; ++k) in.q += ctl.step(in, 0.01).qdot * 0.01;
+  EXPECT_LT((in.q - in.joint_target).cwiseAbs().maxCoeff(), 1e-3);
+}
+
+// Allocation counter: interposed malloc (counts operator new and Eigen alike).
+std::atomic<long> g_allocs{0};
+std::atomic<bool> g_count{false};
+}  // namespace
+extern "C" void* __libc_malloc(std::size_t);
+extern "C" void* malloc(std::size_t n) {
+  if (g_count.load(std::memory_order_relaxed)) g_allocs.fetch_add(1);
+  return __libc_malloc(n);
+}
+namespace {
+TEST(ArmController, StepDoesNotAllocate) {
+  const auto model = lwa();
+  ArmController ctl(model, ControllerParams{});
+  ArmInput in;
+  in.q = (kin::JointVector(7) << 0, -0.7, 0.2, -1.2, 0.3, 0.8, 0).finished();
+  in.joint_target = in.q;
+  in.mode = Mode::HandVelocity;
+  in.axis_mask = kin::kAll6;
+  in.hand_twist << 10, 20, -5, 0.05, 0, 0;
+  in.obstacle_count = 10;
+  for (int j = 0; j < 10; ++j) in.obstacles[static_cast<std::size_t>(j)] = {Vec3(300 + 20 * j, -500, -200), 30};
+  ctl.step(in, 0.01);
+  g_allocs = 0;
+  g_count = true;
+  for (int k = 0; k < 100; ++k) {
+    in.mode = k % 3 == 0 ? Mode::TargetTracking : Mode::HandVelocity;
+    in.q += ctl.step(in, 0.01).qdot * 0.01;
+  }
+  g_count = false;
+  EXPECT_EQ(g_allocs.load(), 0);
 }
 }  // namespace
