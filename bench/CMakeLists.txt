@@ -4,3 +4,9 @@ target_include_directories(bench_kinematics PRIVATE ${PHRI_SOURCE_DIR}/component
 target_link_libraries(bench_kinematics PRIVATE phri_kinematics orocos-kdl benchmark::benchmark)
 target_compile_definitions(bench_kinematics PRIVATE PHRI_SOURCE_DIR="${PHRI_SOURCE_DIR}")
 phri_target_warnings(bench_kinematics)
+
+add_executable(bench_arm_control arm_control.cpp ${PHRI_SOURCE_DIR}/components/kinematics/tests/kdl_chain.cpp)
+target_include_directories(bench_arm_control PRIVATE ${PHRI_SOURCE_DIR}/components/kinematics/tests)
+target_link_libraries(bench_arm_control PRIVATE phri_arm_control orocos-kdl benchmark::benchmark)
+target_compile_definitions(bench_arm_control PRIVATE PHRI_SOURCE_DIR="${PHRI_SOURCE_DIR}")
+phri_target_warnings(bench_arm_control)

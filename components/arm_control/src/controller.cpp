@@ -105,7 +105,7 @@ void ArmController::desiredTwist(const ArmInput& in, Twist& v, std::uint8_t& mas
 
 void ArmController::addScaledNullspace(const JointVector& gradient, double k_max, double k_rate, double sign) {
   // Eq 4.7 / 4.11: the projected speed grows to k_max, never beyond.
-  tmp_.noalias() = N_ * gradient;
+  tmp_.noalias() = N_.lazyProduct(gradient);
   const double m = tmp_.cwiseAbs().maxCoeff();
   const double alpha = sign * k_max * (1.0 - std::exp(-m / k_rate)) / (m + params_.epsilon);
   qdot_null_ += alpha * tmp_;
@@ -146,13 +146,15 @@ void ArmController::obstacleGradients(const ArmInput& in, double dt) {
       const double d = diff.norm();
       nearest = std::min(nearest, d - o.radius_mm);
       if (d < 1e-9) continue;  // on the skeleton: direction undefined
+      const double x = (d - o.radius_mm - op.k_off_mm) / op.k_r2_mm;
+      if (x > 40) continue;  // the modifier (Eq 4.32) is below 1e-17: out of range
       const Vec3 u = diff / d;
-      // grad d = -u^T ((1-t) J_a + t J_b): exact, with every point allowed to move (errata on 4.26-4.28).
-      tmp_.noalias() = -(1.0 - t) * (p.ja->transpose() * u);
-      tmp_.noalias() -= t * (p.jb->transpose() * u);
       const double s = std::max(1.0, op.k_off_mm + d - o.radius_mm);  // Eq 4.16's denominator
-      const double modifier = op.k_r1 / (1.0 + std::exp((d - o.radius_mm - op.k_off_mm) / op.k_r2_mm));
-      obstacle_grad_[static_cast<std::size_t>(k)] -= (modifier / (s * s)) * tmp_;  // Eq 4.25, 4.32
+      const double modifier = op.k_r1 / (1.0 + std::exp(x));
+      // grad d = -u^T ((1-t) J_a + t J_b): exact, with every point allowed to move (errata on 4.26-4.28).
+      const double wa = -(1.0 - t) * modifier / (s * s), wb = -t * modifier / (s * s);
+      for (int i = 0; i < n_; ++i)
+        obstacle_grad_[static_cast<std::size_t>(k)][i] -= wa * p.ja->col(i).dot(u) + wb * p.jb->col(i).dot(u);
     }
   }
   cmd_.nearest_obstacle_mm = nearest;

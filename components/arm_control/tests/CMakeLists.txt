@@ -5,7 +5,7 @@ phri_target_warnings(arm_control_tests)
 gtest_discover_tests(arm_control_tests PROPERTIES LABELS unit)
 
 # Every scenario file is a test that asserts its own expected metrics.
-file(GLOB scenario_files ${PHRI_SOURCE_DIR}/config/scenarios/arm_*.yaml)
+file(GLOB scenario_files CONFIGURE_DEPENDS ${PHRI_SOURCE_DIR}/config/scenarios/arm_*.yaml)
 foreach(f ${scenario_files})
   get_filename_component(name ${f} NAME_WE)
   add_test(NAME scenario_${name}

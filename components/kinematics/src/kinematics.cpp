@@ -73,7 +73,10 @@ void selectRows(const Jacobian& J, std::uint8_t mask, TaskJacobian& out) {
     if (mask & (1u << i)) out.row(r++) = J.row(i);
 }
 
-PinvWorkspace::PinvWorkspace(int nq) : WJ(6, nq), A(6, 6), eig(6), WJtV(nq, 6) {}
+PinvWorkspace::PinvWorkspace(int nq)
+    : WJ(6, nq), A(6, 6), B(6, 6), llt(6), X(6, nq), v(6), eig(6), ev(6), V(6, 6), WJtV(nq, 6) {
+  v.setOnes();
+}
 
 PinvResult pseudoInverse(const TaskJacobian& J, std::uint8_t mask, const PinvSettings& s, PinvWorkspace& ws,
                          PseudoInverse& J_pinv, JointMatrix& nullspace) {
@@ -87,16 +90,46 @@ PinvResult pseudoInverse(const TaskJacobian& J, std::uint8_t mask, const PinvSet
   // which never divides by a singular value, so it stays bounded at a singularity.
   ws.WJ = J;
   ws.WJ.topRows(linear_rows) *= w;
-  ws.A.noalias() = ws.WJ * ws.WJ.transpose();
-  ws.eig.compute(ws.A, Eigen::ComputeEigenvectors);
-  const auto& ev = ws.eig.eigenvalues();  // ascending
-  const auto& V = ws.eig.eigenvectors();
+  ws.A.noalias() = ws.WJ.lazyProduct(ws.WJ.transpose());  // tiny: no blocked GEMM
   PinvResult r;
   if (m == 0) {
     J_pinv.setZero(n, 0);
     nullspace.setIdentity(n, n);
     return r;
   }
+  // Fast path, exact: sigma_min >= threshold  <=>  A - threshold^2 I is positive definite, which one
+  // Cholesky decides. Then J+ is the plain Moore-Penrose inverse, (W J)^T A^-1 W, from A's Cholesky.
+  ws.B = ws.A;
+  ws.B.diagonal().array() -= s.sigma_threshold * s.sigma_threshold;
+  ws.llt.compute(ws.B);
+  if (ws.llt.info() == Eigen::Success) {
+    ws.llt.compute(ws.A);
+    ws.X = ws.WJ;
+    ws.llt.solveInPlace(ws.X);  // A^-1 W J, m x n
+    J_pinv.noalias() = ws.X.transpose();
+    J_pinv.leftCols(linear_rows) *= w;
+    nullspace.setIdentity(n, n);
+    nullspace.noalias() -= ws.WJ.transpose().lazyProduct(ws.X);
+    // sigma_min for the report: a few steps of inverse iteration, warm-started from the last call.
+    if (ws.v.size() != m || !(ws.v.norm() > 0)) ws.v.setOnes(m);
+    for (int it = 0; it < 3; ++it) ws.v = ws.llt.solve(ws.v).normalized();
+    r.sigma_min = std::sqrt(std::max(0.0, ws.v.dot(ws.A * ws.v)));
+    r.sigma_max = std::sqrt(ws.A.diagonal().maxCoeff());  // within sqrt(m) of the true one
+    r.rank = m;
+    return r;
+  }
+  // The full 6D task takes a fixed-size solver (several times faster than the dynamic one).
+  if (m == 6) {
+    ws.eig6.compute(Eigen::Matrix<double, 6, 6>(ws.A), Eigen::ComputeEigenvectors);
+    ws.ev = ws.eig6.eigenvalues();
+    ws.V = ws.eig6.eigenvectors();
+  } else {
+    ws.eig.compute(ws.A, Eigen::ComputeEigenvectors);
+    ws.ev = ws.eig.eigenvalues();
+    ws.V = ws.eig.eigenvectors();
+  }
+  const auto& ev = ws.ev;  // ascending
+  const auto& V = ws.V;
   r.sigma_max = std::sqrt(std::max(0.0, ev[m - 1]));
   r.sigma_min = std::sqrt(std::max(0.0, ev[0]));
   for (int i = 0; i < m; ++i) r.rank += ev[i] > 1e-12 * ev[m - 1] ? 1 : 0;
@@ -121,22 +154,6 @@ PinvResult pseudoInverse(const TaskJacobian& J, std::uint8_t mask, const PinvSet
   return r;
 }
 
-namespace {
-// dJ/dq_i, column j (both 0-based), in closed form for revolute joints. z_k, p_k are frame k+1's.
-inline void jacobianColumnDerivative(const ChainData& d, const Vec3& ph, int i, int j, Eigen::Matrix<double, 6, 1>& out) {
-  const auto ki = static_cast<std::size_t>(i) + 1, kj = static_cast<std::size_t>(j) + 1;
-  const Vec3 zi = d.R[ki].col(2), zj = d.R[kj].col(2);
-  const Vec3 rj = ph - d.p[kj];
-  if (i < j) {
-    const Vec3 dz = zi.cross(zj);
-    out.head<3>() = dz.cross(rj) + zj.cross(zi.cross(rj));
-    out.tail<3>() = dz;
-  } else {
-    out.head<3>() = zj.cross(zi.cross(ph - d.p[ki]));
-    out.tail<3>().setZero();
-  }
-}
-}  // namespace
 
 double manipulability(const ChainData& d, std::uint8_t mask) {
   TaskJacobian Js;
@@ -161,21 +178,28 @@ double manipulabilityGradient(const ChainModel& model, const ChainData& d, std::
   if (llt.info() != Eigen::Success) return 0.0;
   double mu = 1;  // sqrt(det A) = prod diag(L)
   for (int i = 0; i < m; ++i) mu *= llt.matrixLLT()(i, i);
-  // W = A^-1 Js, so tr(J+ dJ) = sum(W .* dJ) with J+ = Js^T A^-1.
-  TaskJacobian W = llt.solve(Js);
-  const int hand_frame = model.keyFrames().hand;
-  const Vec3& ph = d.p[static_cast<std::size_t>(hand_frame)];
-  const int cols = std::min(n, hand_frame);
-  Eigen::Matrix<double, 6, 1> dcol;
+  // W = A^-1 Js (rows of the uncontrolled components zero), so tr(J+ dJ/dq_i) = sum(W .* dJ/dq_i).
+  const TaskJacobian Ws = llt.solve(Js);
+  Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxJoints> W = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxJoints>::Zero(6, n);
+  for (int row = 0, r = 0; row < 6; ++row)
+    if (mask & (1u << row)) W.row(row) = Ws.row(r++);
+  // Columns of dJ/dq_i in closed form (revolute joints, Jacobi's identity):
+  //   j > i:  [z_i x Jv_j ; z_i x z_j]      j <= i:  [z_j x Jv_i ; 0]
+  // so sum(W .* dJ/dq_i) = z_i . sum_{j>i} (Jv_j x Wv_j + z_j x Ww_j) + Jv_i . sum_{j<=i} (Wv_j x z_j):
+  // a suffix and a prefix sum, O(N) in all.
+  const int cols = std::min(n, model.keyFrames().hand);
+  std::array<Vec3, kMaxJoints + 1> suffix;
+  suffix[static_cast<std::size_t>(cols)].setZero();
+  for (int j = cols - 1; j >= 0; --j) {
+    const Vec3 zj = d.J.col(j).tail<3>(), jv = d.J.col(j).head<3>();
+    suffix[static_cast<std::size_t>(j)] = suffix[static_cast<std::size_t>(j) + 1] +
+                                          jv.cross(Vec3(W.col(j).head<3>())) + zj.cross(Vec3(W.col(j).tail<3>()));
+  }
+  Vec3 prefix = Vec3::Zero();
   for (int i = 0; i < cols; ++i) {
-    double t = 0;
-    for (int j = 0; j < cols; ++j) {
-      jacobianColumnDerivative(d, ph, i, j, dcol);
-      int r = 0;
-      for (int row = 0; row < 6; ++row)
-        if (mask & (1u << row)) t += W(r++, j) * dcol[row];
-    }
-    grad[i] = mu * t;
+    const Vec3 zi = d.J.col(i).tail<3>(), jv = d.J.col(i).head<3>();
+    prefix += Vec3(W.col(i).head<3>()).cross(zi);
+    grad[i] = mu * (zi.dot(suffix[static_cast<std::size_t>(i) + 1]) + jv.dot(prefix));
   }
   return mu;
 }

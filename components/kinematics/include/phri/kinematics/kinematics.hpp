@@ -3,6 +3,7 @@
 
 #include "phri/kinematics/model.hpp"
 
+#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 
 #include <cstdint>
@@ -39,8 +40,14 @@ struct PinvWorkspace {
   explicit PinvWorkspace(int nq);
   using TaskSquare = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>;
   TaskJacobian WJ;
-  TaskSquare A;
+  TaskSquare A, B;
+  Eigen::LLT<TaskSquare> llt;
+  TaskJacobian X;
+  Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1> v;  // warm start of the inverse iteration
   Eigen::SelfAdjointEigenSolver<TaskSquare> eig;
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> eig6;
+  Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1> ev;
+  TaskSquare V;
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxJoints, 6> WJtV;
 };
 
@@ -54,8 +61,10 @@ struct PinvResult {
 // J+ (Eq 3.52) robustly, for the rows of `mask` (as selectRows orders them): exact Moore-Penrose
 // while sigma_min(W J) >= threshold, damped least squares below it with
 // lambda^2 = (1 - (sigma_min/threshold)^2) * max_damping^2; and the nullspace projector
-// N = I - J+ J (Eq 3.54) from the same decomposition. Singular values reported are of W J, from
-// the eigenvalues of (W J)(W J)^T: accurate to ~1e-8 * sigma_max (use an SVD for sigma_min near 0).
+// N = I - J+ J (Eq 3.54) from the same decomposition. Away from singularities (decided exactly by a
+// Cholesky of (W J)(W J)^T - threshold^2 I) the Cholesky of (W J)(W J)^T gives J+; near them an
+// eigen-decomposition gives the damped one. Singular values reported are of W J: sigma_min accurate
+// to ~1e-8 * sigma_max (use an SVD for sigma_min near 0); sigma_max an estimate on the fast path.
 PinvResult pseudoInverse(const TaskJacobian& J, std::uint8_t mask, const PinvSettings& settings,
                          PinvWorkspace& ws, PseudoInverse& J_pinv, JointMatrix& nullspace);
 
