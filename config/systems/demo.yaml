@@ -1,11 +1,14 @@
-# The demo system on loopback DDS: today a joint-state source (the stand-in for the arm driver
-# until phri-sim lands), a watcher of that stream and a watcher of component health.
+# The demo system on loopback DDS: the arm controller fed by a joint-state source (the stand-in
+# for the arm driver until phri-sim lands), with a watcher of the command stream.
 profiles: ../../deploy/fastdds/phri_profiles.xml
 profile: phri_loopback
 components:
   - name: joint_states_source
     executable: phri
-    args: [topic, pub, joint_states, --rate, "100"]
-  - name: joint_states_watch
+    args: [topic, pub, joint_states, --rate, "100", --joints, "7"]
+  - name: arm_control
+    executable: phri-arm-control
+    config: ../arm_control/default.yaml
+  - name: command_watch
     executable: phri
-    args: [topic, watch, joint_states, --rate, "100"]
+    args: [topic, watch, phri/arm/joint_velocity_command, --rate, "100"]

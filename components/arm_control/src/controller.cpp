@@ -107,7 +107,8 @@ void ArmController::addScaledNullspace(const JointVector& gradient, double k_max
   // Eq 4.7 / 4.11: the projected speed grows to k_max, never beyond.
   tmp_.noalias() = N_.lazyProduct(gradient);
   const double m = tmp_.cwiseAbs().maxCoeff();
-  const double alpha = sign * k_max * (1.0 - std::exp(-m / k_rate)) / (m + params_.epsilon);
+  const double ratio = m / k_rate;
+  const double alpha = sign * k_max * (ratio > 40 ? 1.0 : 1.0 - std::exp(-ratio)) / (m + params_.epsilon);
   qdot_null_ += alpha * tmp_;
 }
 
@@ -131,7 +132,10 @@ void ArmController::obstacleGradients(const ArmInput& in, double dt) {
                          {&W, &H, &data_.J_wrist, &J_hand_lin_, op.segment_wh},
                          {&E, &E, &data_.J_elbow, &data_.J_elbow, op.point_e},
                          {&W, &W, &data_.J_wrist, &data_.J_wrist, op.point_w}};
-  for (auto& g : obstacle_grad_) g.setZero(n_);
+  // Per part, the pull on each end point: grad_k = J_a^T f_a + J_b^T f_b, summed over obstacles
+  // first (3-vectors), projected through the Jacobians once.
+  Vec3 fa[5], fb[5];
+  for (int k = 0; k < 5; ++k) fa[k].setZero(), fb[k].setZero();
   double nearest = std::numeric_limits<double>::infinity();
   for (int j = 0; j < in.obstacle_count; ++j) {
     const Obstacle& o = in.obstacles[static_cast<std::size_t>(j)];
@@ -150,14 +154,21 @@ void ArmController::obstacleGradients(const ArmInput& in, double dt) {
       if (x > 40) continue;  // the modifier (Eq 4.32) is below 1e-17: out of range
       const Vec3 u = diff / d;
       const double s = std::max(1.0, op.k_off_mm + d - o.radius_mm);  // Eq 4.16's denominator
-      const double modifier = op.k_r1 / (1.0 + std::exp(x));
+      const double modifier = x < -40 ? op.k_r1 : op.k_r1 / (1.0 + std::exp(x));  // exp(-40) < 5e-18
       // grad d = -u^T ((1-t) J_a + t J_b): exact, with every point allowed to move (errata on 4.26-4.28).
-      const double wa = -(1.0 - t) * modifier / (s * s), wb = -t * modifier / (s * s);
-      for (int i = 0; i < n_; ++i)
-        obstacle_grad_[static_cast<std::size_t>(k)][i] -= wa * p.ja->col(i).dot(u) + wb * p.jb->col(i).dot(u);
+      const double c = modifier / (s * s);  // Eq 4.25, 4.32: grad xi = -c grad d
+      fa[k] += (c * (1.0 - t)) * u;
+      fb[k] += (c * t) * u;
     }
   }
   cmd_.nearest_obstacle_mm = nearest;
+  for (int k = 0; k < 5; ++k) {
+    auto& g = obstacle_grad_[static_cast<std::size_t>(k)];
+    if (!parts[k].on) { g.setZero(n_); continue; }
+    // grad xi = -c grad d = c ((1-t) J_a^T u + t J_b^T u)
+    g.noalias() = parts[k].ja->transpose() * fa[k];
+    g.noalias() += parts[k].jb->transpose() * fb[k];
+  }
   for (std::size_t k = 0; k < 5; ++k) {
     JointVector& f = obstacle_grad_filtered_[k];
     if (params_.obstacle_filter.enabled) {
@@ -297,7 +308,6 @@ const ArmCommand& ArmController::step(const ArmInput& in, double dt) {
     kin::forwardKinematics(model_, data_, in.q);
     kin::computeJacobian(model_, data_);
     kin::computeKeyPointJacobians(model_, data_);
-    cmd_.manipulability = kin::manipulability(data_, kin::kAll6);
     const bool task_mode = in.mode == Mode::HandVelocity || in.mode == Mode::TargetTracking;
     if (in.mode == Mode::JointMove) {
       const auto& limits = model_.limits();
@@ -314,7 +324,9 @@ const ArmCommand& ArmController::step(const ArmInput& in, double dt) {
       kin::TaskVector v_task(kin::taskRows(mask));
       for (int i = 0, r = 0; i < 6; ++i)
         if (mask & (1u << i)) v_task[r++] = v[i];
-      kin::pseudoInverse(J_task_, mask, pinv_, ws_, J_pinv_, N_);
+      const kin::PinvResult pr = kin::pseudoInverse(J_task_, mask, pinv_, ws_, J_pinv_, N_);
+      // mu of the task rows in mm units (Eq 4.9), from the pseudo-inverse's factorisation.
+      cmd_.manipulability = std::exp(pr.log_mu + kin::taskRows(mask & kin::kLinear) * std::log(pinv_.length_scale_mm));
       qdot_.noalias() = J_pinv_ * v_task;  // Eq 3.53, first term
       // The behaviours accumulate into qdot_null_ (addScaledNullspace), kept apart for the hard stage.
       if (params_.joint_limits.enabled) {
@@ -327,12 +339,10 @@ const ArmCommand& ArmController::step(const ArmInput& in, double dt) {
         }
         addScaledNullspace(grad_, jl.k_j3_rad_s, jl.k_j4, -1.0);
       }
-      if (params_.singularity.enabled) {
-        const double mu = kin::manipulabilityGradient(model_, data_, mask, grad_);
-        if (mu > 0) {
-          grad_ /= mu;  // gradient of log(mu): unit-free
-          addScaledNullspace(grad_, params_.singularity.k_s1_rad_s, params_.singularity.k_s2, +1.0);
-        }
+      if (params_.singularity.enabled && std::isfinite(pr.log_mu)) {
+        // Gradient of log(mu) (unit-free), exact, from the same factorisation.
+        kin::logManipulabilityGradient(model_, data_, ws_, mask, pinv_, grad_);
+        addScaledNullspace(grad_, params_.singularity.k_s1_rad_s, params_.singularity.k_s2, +1.0);
       }
       if (params_.obstacles.enabled) {
         obstacleGradients(in, dt);

@@ -3,6 +3,7 @@
 #include <Eigen/Cholesky>
 
 #include <cmath>
+#include <limits>
 
 namespace phri::kin {
 
@@ -74,9 +75,39 @@ void selectRows(const Jacobian& J, std::uint8_t mask, TaskJacobian& out) {
 }
 
 PinvWorkspace::PinvWorkspace(int nq)
-    : WJ(6, nq), A(6, 6), B(6, 6), llt(6), X(6, nq), v(6), eig(6), ev(6), V(6, 6), WJtV(nq, 6) {
+    : WJ(6, nq), A(6, 6), B(6, 6), X(6, nq), v(6), eig(6), ev(6), V(6, 6), WJtV(nq, 6) {
   v.setOnes();
 }
+
+namespace {
+// Lower Cholesky factor of A - shift I (m x m, m <= 6) into L; false if not positive definite.
+bool smallCholesky(const PinvWorkspace::TaskSquare& A, int m, double shift, double (&L)[6][6]) {
+  for (int j = 0; j < m; ++j) {
+    double d = A(j, j) - shift;
+    for (int k = 0; k < j; ++k) d -= L[j][k] * L[j][k];
+    if (!(d > 0)) return false;
+    L[j][j] = std::sqrt(d);
+    const double inv = 1.0 / L[j][j];
+    for (int i = j + 1; i < m; ++i) {
+      double v = A(i, j);
+      for (int k = 0; k < j; ++k) v -= L[i][k] * L[j][k];
+      L[i][j] = v * inv;
+    }
+  }
+  return true;
+}
+// Solves L L^T x = b in place.
+void choleskySolve(const double (&L)[6][6], int m, double* x) {
+  for (int i = 0; i < m; ++i) {
+    for (int k = 0; k < i; ++k) x[i] -= L[i][k] * x[k];
+    x[i] /= L[i][i];
+  }
+  for (int i = m - 1; i >= 0; --i) {
+    for (int k = i + 1; k < m; ++k) x[i] -= L[k][i] * x[k];
+    x[i] /= L[i][i];
+  }
+}
+}  // namespace
 
 PinvResult pseudoInverse(const TaskJacobian& J, std::uint8_t mask, const PinvSettings& s, PinvWorkspace& ws,
                          PseudoInverse& J_pinv, JointMatrix& nullspace) {
@@ -99,21 +130,30 @@ PinvResult pseudoInverse(const TaskJacobian& J, std::uint8_t mask, const PinvSet
   }
   // Fast path, exact: sigma_min >= threshold  <=>  A - threshold^2 I is positive definite, which one
   // Cholesky decides. Then J+ is the plain Moore-Penrose inverse, (W J)^T A^-1 W, from A's Cholesky.
-  ws.B = ws.A;
-  ws.B.diagonal().array() -= s.sigma_threshold * s.sigma_threshold;
-  ws.llt.compute(ws.B);
-  if (ws.llt.info() == Eigen::Success) {
-    ws.llt.compute(ws.A);
-    ws.X = ws.WJ;
-    ws.llt.solveInPlace(ws.X);  // A^-1 W J, m x n
+  // (Hand-written for m <= 6: Eigen's dynamic-size LLT and triangular solvers cost more than the math.)
+  if (smallCholesky(ws.A, m, s.sigma_threshold * s.sigma_threshold, ws.L) && smallCholesky(ws.A, m, 0.0, ws.L)) {
+    ws.X.resize(m, n);
+    for (int c = 0; c < n; ++c) {
+      double x[6];
+      for (int i = 0; i < m; ++i) x[i] = ws.WJ(i, c);
+      choleskySolve(ws.L, m, x);
+      for (int i = 0; i < m; ++i) ws.X(i, c) = x[i];
+    }
+    r.log_mu = 0;
+    for (int i = 0; i < m; ++i) r.log_mu += std::log(ws.L[i][i]);
     J_pinv.noalias() = ws.X.transpose();
     J_pinv.leftCols(linear_rows) *= w;
     nullspace.setIdentity(n, n);
     nullspace.noalias() -= ws.WJ.transpose().lazyProduct(ws.X);
-    // sigma_min for the report: a few steps of inverse iteration, warm-started from the last call.
+    // sigma_min for the report: one step of inverse iteration, warm-started from the last call
+    // (the loop changes slowly); an upper bound that converges, never below the threshold here.
     if (ws.v.size() != m || !(ws.v.norm() > 0)) ws.v.setOnes(m);
-    for (int it = 0; it < 3; ++it) ws.v = ws.llt.solve(ws.v).normalized();
-    r.sigma_min = std::sqrt(std::max(0.0, ws.v.dot(ws.A * ws.v)));
+    double x[6];
+    for (int i = 0; i < m; ++i) x[i] = ws.v[i];
+    choleskySolve(ws.L, m, x);
+    for (int i = 0; i < m; ++i) ws.v[i] = x[i];
+    ws.v.normalize();
+    r.sigma_min = std::max(s.sigma_threshold, std::sqrt(std::max(0.0, ws.v.dot(ws.A * ws.v))));
     r.sigma_max = std::sqrt(ws.A.diagonal().maxCoeff());  // within sqrt(m) of the true one
     r.rank = m;
     return r;
@@ -146,14 +186,45 @@ PinvResult pseudoInverse(const TaskJacobian& J, std::uint8_t mask, const PinvSet
     // Undamped and exactly singular: no inverse along that direction.
     inv[i] = denom > 1e-12 * std::max(ev[m - 1], 1e-300) ? 1.0 / denom : 0.0;
   }
-  // J+ = WJtV diag(inv) V^T W ; J+ J = WJtV diag(inv) WJtV^T.
-  J_pinv.noalias() = ws.WJtV * inv.asDiagonal() * V.transpose();
+  r.log_mu = 0;
+  for (int i = 0; i < m; ++i)
+    r.log_mu += ev[i] > 0 ? 0.5 * std::log(ev[i]) : -std::numeric_limits<double>::infinity();
+  // X = (damped) A^-1 W J = V diag(inv) WJtV^T; J+ = X^T W ; J+ J = WJtV diag(inv) WJtV^T.
+  ws.X.noalias() = V * inv.asDiagonal() * ws.WJtV.transpose();
+  J_pinv.noalias() = ws.X.transpose();
   J_pinv.leftCols(linear_rows) *= w;
   nullspace.setIdentity(n, n);
   nullspace.noalias() -= ws.WJtV * inv.asDiagonal() * ws.WJtV.transpose();
   return r;
 }
 
+
+namespace {
+// grad_i = sum(W .* dJ/dq_i) for a 6 x N weight W, dJ/dq_i in closed form (revolute joints,
+// Jacobi's identity):
+//   j > i:  [z_i x Jv_j ; z_i x z_j]      j <= i:  [z_j x Jv_i ; 0]
+// so grad_i = z_i . sum_{j>i} (Jv_j x Wv_j + z_j x Ww_j) + Jv_i . sum_{j<=i} (Wv_j x z_j):
+// a suffix and a prefix sum, O(N) in all.
+void traceGradient(const ChainModel& model, const ChainData& d,
+                   const Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxJoints>& W, JointVector& grad) {
+  const int n = model.nq();
+  const int cols = std::min(n, model.keyFrames().hand);
+  std::array<Vec3, kMaxJoints + 1> suffix;
+  suffix[static_cast<std::size_t>(cols)].setZero();
+  for (int j = cols - 1; j >= 0; --j) {
+    const Vec3 zj = d.J.col(j).tail<3>(), jv = d.J.col(j).head<3>();
+    suffix[static_cast<std::size_t>(j)] = suffix[static_cast<std::size_t>(j) + 1] +
+                                          jv.cross(Vec3(W.col(j).head<3>())) + zj.cross(Vec3(W.col(j).tail<3>()));
+  }
+  Vec3 prefix = Vec3::Zero();
+  for (int i = 0; i < cols; ++i) {
+    const Vec3 zi = d.J.col(i).tail<3>(), jv = d.J.col(i).head<3>();
+    prefix += Vec3(W.col(i).head<3>()).cross(zi);
+    grad[i] = zi.dot(suffix[static_cast<std::size_t>(i) + 1]) + jv.dot(prefix);
+  }
+  for (int i = cols; i < n; ++i) grad[i] = 0;
+}
+}  // namespace
 
 double manipulability(const ChainData& d, std::uint8_t mask) {
   TaskJacobian Js;
@@ -183,25 +254,21 @@ double manipulabilityGradient(const ChainModel& model, const ChainData& d, std::
   Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxJoints> W = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxJoints>::Zero(6, n);
   for (int row = 0, r = 0; row < 6; ++row)
     if (mask & (1u << row)) W.row(row) = Ws.row(r++);
-  // Columns of dJ/dq_i in closed form (revolute joints, Jacobi's identity):
-  //   j > i:  [z_i x Jv_j ; z_i x z_j]      j <= i:  [z_j x Jv_i ; 0]
-  // so sum(W .* dJ/dq_i) = z_i . sum_{j>i} (Jv_j x Wv_j + z_j x Ww_j) + Jv_i . sum_{j<=i} (Wv_j x z_j):
-  // a suffix and a prefix sum, O(N) in all.
-  const int cols = std::min(n, model.keyFrames().hand);
-  std::array<Vec3, kMaxJoints + 1> suffix;
-  suffix[static_cast<std::size_t>(cols)].setZero();
-  for (int j = cols - 1; j >= 0; --j) {
-    const Vec3 zj = d.J.col(j).tail<3>(), jv = d.J.col(j).head<3>();
-    suffix[static_cast<std::size_t>(j)] = suffix[static_cast<std::size_t>(j) + 1] +
-                                          jv.cross(Vec3(W.col(j).head<3>())) + zj.cross(Vec3(W.col(j).tail<3>()));
-  }
-  Vec3 prefix = Vec3::Zero();
-  for (int i = 0; i < cols; ++i) {
-    const Vec3 zi = d.J.col(i).tail<3>(), jv = d.J.col(i).head<3>();
-    prefix += Vec3(W.col(i).head<3>()).cross(zi);
-    grad[i] = mu * (zi.dot(suffix[static_cast<std::size_t>(i) + 1]) + jv.dot(prefix));
-  }
+  traceGradient(model, d, W, grad);
+  grad *= mu;
   return mu;
+}
+
+void logManipulabilityGradient(const ChainModel& model, const ChainData& d, const PinvWorkspace& ws,
+                               std::uint8_t mask, const PinvSettings& settings, JointVector& grad) {
+  const int n = model.nq();
+  grad.setZero(n);
+  // Y = W X, spread over the six rows: tr(J+ dJ) = sum(X .* (W dJ)) = sum((W X) .* dJ).
+  const double w = 1.0 / settings.length_scale_mm;
+  Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxJoints> Y = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxJoints>::Zero(6, n);
+  for (int row = 0, r = 0; row < 6; ++row)
+    if (mask & (1u << row)) Y.row(row) = (row < 3 ? w : 1.0) * ws.X.row(r++);
+  traceGradient(model, d, Y, grad);
 }
 
 Mat3 rotationFromRpy(double roll, double pitch, double yaw) {

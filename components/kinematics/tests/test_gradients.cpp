@@ -105,3 +105,43 @@ TEST(Gradients, PointJacobianOfArbitraryLinkPoint) {
   }
 }
 }  // namespace
+
+namespace {
+using namespace phri::kin;
+using namespace phri::kin::testing;
+// The gradient of log(mu) from the pseudo-inverse's factorisation, against central differences
+// of log(manipulability()), for every task mask kind, away from singularities.
+TEST(Gradients, LogManipulabilityFromPinv) {
+  const ChainModel model = loadRobot("aros");
+  ChainData data(model), probe(model);
+  PinvWorkspace ws(7);
+  std::mt19937 rng(77);
+  int checked = 0;
+  for (int t = 0; t < 600; ++t) {
+    const JointVector q = randomQ(model, rng);
+    const std::uint8_t mask = t % 3 == 0 ? std::uint8_t(kAll6) : t % 3 == 1 ? std::uint8_t(kLinear) : std::uint8_t(kVx | kVz | kWy);
+    forwardKinematics(model, data, q);
+    computeJacobian(model, data);
+    TaskJacobian J;
+    selectRows(data.J, mask, J);
+    PseudoInverse P;
+    JointMatrix N;
+    if (pseudoInverse(J, mask, model.pinv(), ws, P, N).damping > 0) continue;
+    JointVector g;
+    logManipulabilityGradient(model, data, ws, mask, model.pinv(), g);
+    JointVector fd(7);
+    for (int i = 0; i < 7; ++i) {
+      auto central = [&](double h) {
+        JointVector qp = q, qm = q;
+        qp[i] += h;
+        qm[i] -= h;
+        return (std::log(muAt(model, probe, qp, mask)) - std::log(muAt(model, probe, qm, mask))) / (2 * h);
+      };
+      fd[i] = (4 * central(5e-4) - central(1e-3)) / 3;
+    }
+    EXPECT_LT((g - fd).norm() / std::max(g.norm(), 1e-3), 1e-6) << "trial " << t;
+    ++checked;
+  }
+  EXPECT_GT(checked, 400);
+}
+}  // namespace

@@ -41,7 +41,7 @@ struct PinvWorkspace {
   using TaskSquare = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>;
   TaskJacobian WJ;
   TaskSquare A, B;
-  Eigen::LLT<TaskSquare> llt;
+  double L[6][6] = {};  // Cholesky factor (fast path)
   TaskJacobian X;
   Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1> v;  // warm start of the inverse iteration
   Eigen::SelfAdjointEigenSolver<TaskSquare> eig;
@@ -56,6 +56,7 @@ struct PinvResult {
   double sigma_max = 0;
   double damping = 0;   // lambda; 0 away from singularities (exact Moore-Penrose)
   int rank = 0;         // singular values above 1e-12 * sigma_max
+  double log_mu = 0;    // log sqrt(det((W J)(W J)^T)); -inf at a singularity
 };
 
 // J+ (Eq 3.52) robustly, for the rows of `mask` (as selectRows orders them): exact Moore-Penrose
@@ -67,6 +68,12 @@ struct PinvResult {
 // to ~1e-8 * sigma_max (use an SVD for sigma_min near 0); sigma_max an estimate on the fast path.
 PinvResult pseudoInverse(const TaskJacobian& J, std::uint8_t mask, const PinvSettings& settings,
                          PinvWorkspace& ws, PseudoInverse& J_pinv, JointMatrix& nullspace);
+
+// Gradient of log(mu) of the task rows, from the last pseudoInverse() on `ws` (same mask): reuses
+// its factorisation, O(N). log(mu) does not depend on the length scale, and near a singularity the
+// damped inverse keeps it bounded. Used by singularity avoidance.
+void logManipulabilityGradient(const ChainModel& model, const ChainData& data, const PinvWorkspace& ws,
+                               std::uint8_t mask, const PinvSettings& settings, JointVector& grad);
 
 // mu = sqrt(det(J J^T)) (Eq 4.9) of the rows in `mask`, after forwardKinematics + computeJacobian.
 double manipulability(const ChainData& data, std::uint8_t mask);
