@@ -33,7 +33,7 @@ std::uint32_t activeBehaviours(const ControllerParams& p) {
 }
 
 const char* checkInput(const ArmInput& in, int nq, const TaskParams& task) {
-  if (in.q.size() != nq || !in.q.allFinite()) return "q";
+  if (in.q.size() != nq || !in.q.allFinite() || in.q.cwiseAbs().maxCoeff() > 4 * M_PI) return "q";
   if (!in.hand_twist.allFinite() || in.hand_twist.head<3>().norm() > task.hand_max_speed_mm_s ||
       in.hand_twist.tail<3>().norm() > task.hand_max_rate_rad_s)
     return "hand_twist";
@@ -293,7 +293,8 @@ const ArmCommand& ArmController::step(const ArmInput& in, double dt) {
   cmd_.clipped = false;
   cmd_.max_clip_rad_s = 0;
   cmd_.nearest_obstacle_mm = std::numeric_limits<double>::infinity();
-  const bool q_ok = in.q.size() == n_ && in.q.allFinite() && dt > 0 && std::isfinite(dt);
+  const bool q_ok = in.q.size() == n_ && in.q.allFinite() && in.q.cwiseAbs().maxCoeff() <= 4 * M_PI && dt > 0 &&
+                    std::isfinite(dt);
   const bool bad = !q_ok || checkInput(in, n_, params_.task) != nullptr;
   qdot_.setZero(n_);
   qdot_null_.setZero(n_);

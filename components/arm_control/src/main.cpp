@@ -66,6 +66,7 @@ class ArmControlComponent : public Component {
         status_(ctx.participant, "phri/arm/status") {
     const int n = model_.nq();
     input_.q.setZero(n);
+    candidate_.setZero(n);
     input_.joint_target.setZero(n);
     cmd_msg_.velocity_rad_s().assign(static_cast<std::size_t>(n), 0.0);
     cmd_msg_.header().frame_id("arm_base");
@@ -95,15 +96,29 @@ class ArmControlComponent : public Component {
       controller_.reset();
       stale_ = false;
     }
+    // A bad sample is rejected and counted; the last good state holds while it is fresh (2 periods),
+    // after that the controller stops commanding like for a stale stream.
+    const char* why = nullptr;
     if (js_.position().size() != static_cast<std::size_t>(n)) {
-      reject("joint_states.position", "expected " + std::to_string(n) + " values, got " +
-                                          std::to_string(js_.position().size()));
-      return;  // no trustworthy state: not commanding
+      why = "wrong number of positions";
+    } else {
+      for (int i = 0; i < n; ++i) candidate_[i] = js_.position()[static_cast<std::size_t>(i)];
+      if (!candidate_.allFinite()) why = "non-finite value";
+      else if (candidate_.cwiseAbs().maxCoeff() > 4 * M_PI) why = "absurd value (beyond 4 pi rad)";
     }
-    for (int i = 0; i < n; ++i) input_.q[i] = js_.position()[static_cast<std::size_t>(i)];
-    if (!input_.q.allFinite()) {
-      reject("joint_states.position", "non-finite value");
-      return;
+    if (why) {
+      if (js_time_ != rejected_sample_time_) {
+        rejected_sample_time_ = js_time_;
+        reject("joint_states.position", why);
+      }
+      if (!has_good_state_ || Clock::now() - good_state_time_ > std::chrono::duration<double>(2.0 * dt)) {
+        publishStatus(true);
+        return;
+      }
+    } else {
+      input_.q = candidate_;
+      good_state_time_ = js_time_;
+      has_good_state_ = true;
     }
     readMode();
     readTask();
@@ -305,6 +320,9 @@ class ArmControlComponent : public Component {
   phri::dds::Writer<phri::msg::ArmStatusPubSubType> status_;
 
   arm::ArmInput input_;
+  kin::JointVector candidate_;
+  Clock::time_point good_state_time_{}, rejected_sample_time_{};
+  bool has_good_state_ = false;
   arm::ArmCommand last_cmd_;
   sensor_msgs::msg::JointState js_;
   Clock::time_point js_time_;

@@ -14,11 +14,15 @@
 
 #include <nlohmann/json.hpp>
 
+#include <atomic>
 #include <cmath>
+#include <limits>
+#include <type_traits>
 #include <cstdio>
 #include <functional>
 #include <map>
 #include <memory>
+#include <sstream>
 #include <thread>
 
 #include <unistd.h>
@@ -40,10 +44,28 @@ void emit(const nlohmann::json& j) {
 struct AnyReader {
   virtual ~AnyReader() = default;
   virtual const dds::EventCounters& counters() const = 0;
+  std::atomic<std::uint64_t> non_finite{0};  // samples carrying a NaN or Inf (command topics)
 };
+
+// Counts samples with a non-finite number in the fields that reach actuators.
+template <class Msg>
+bool hasNonFinite(const Msg& m) {
+  if constexpr (std::is_same_v<Msg, phri::msg::JointVelocityCommand>) {
+    for (double v : m.velocity_rad_s())
+      if (!std::isfinite(v)) return true;
+  } else if constexpr (std::is_same_v<Msg, geometry_msgs::msg::Twist>) {
+    for (double v : {m.linear().x(), m.linear().y(), m.linear().z(), m.angular().x(), m.angular().y(), m.angular().z()})
+      if (!std::isfinite(v)) return true;
+  }
+  return false;
+}
+
 template <class PubSubT>
 struct TypedReader : AnyReader {
-  TypedReader(dds::Participant& p, const std::string& topic, double rate) : reader(p, topic, rate) {}
+  TypedReader(dds::Participant& p, const std::string& topic, double rate)
+      : reader(p, topic, rate, [this](const typename PubSubT::type& m) {
+          if (hasNonFinite(m)) non_finite.fetch_add(1);
+        }) {}
   const dds::EventCounters& counters() const override { return reader.counters(); }
   dds::Reader<PubSubT> reader;
 };
@@ -90,6 +112,11 @@ struct PubArgs {
   double rate_hz = 100;
   int joints = 7;
   long count = 0;
+  int corrupt_every = 0;
+  std::string twist = "0,0,0,0,0,0";  // hand_twist: mm/s, rad/s
+  int mask = 0x07;
+  double timeout_s = 0.5;
+  std::string mode = "hand_velocity";
 };
 
 struct WatchArgs {
@@ -148,12 +175,63 @@ int pubJointStates(const PubArgs& a) {
       msg.position()[static_cast<std::size_t>(i)] = 0.1 * std::sin(0.5 * t + i);
       msg.velocity()[static_cast<std::size_t>(i)] = 0.05 * std::cos(0.5 * t + i);
     }
+    // Adversarial samples for robustness tests: NaN, Inf, absurd, wrong length, in turn.
+    const bool corrupt = a.corrupt_every > 0 && n % a.corrupt_every == a.corrupt_every - 1;
+    if (corrupt) {
+      switch ((n / a.corrupt_every) % 4) {
+        case 0: msg.position()[1] = std::numeric_limits<double>::quiet_NaN(); break;
+        case 1: msg.position()[2] = std::numeric_limits<double>::infinity(); break;
+        case 2: msg.position()[0] = 1e9; break;
+        case 3: msg.position().pop_back(); break;
+      }
+    }
     msg.header().stamp().sec(static_cast<int32_t>(t));
     msg.header().stamp().nanosec(static_cast<uint32_t>((t - std::floor(t)) * 1e9));
     writer.write(msg);
+    if (corrupt) msg.position().resize(static_cast<std::size_t>(a.joints));
     loop.waitNext();
   }
   emit({{"event", "stopped"}, {"samples", writer.counters().samples.load()}, {"overruns", loop.overruns()}});
+  return 0;
+}
+
+// A hand twist command at a fixed rate (or a mode request, transient-local, sent once and kept).
+int pubArm(const PubArgs& a) {
+  auto logger = makeLogger("topic-pub", a.dds.log_level);
+  dds::Participant participant(a.dds.participant("phri-topic-pub"), logger);
+  installStopHandlers();
+  emit({{"event", "started"}, {"topic", a.topic}, {"pid", ::getpid()}, {"t_ns", steadyNs()}});
+  if (a.topic == "phri/arm/mode") {
+    static const std::map<std::string, phri::msg::ArmMode> modes = {
+        {"hold", phri::msg::ARM_HOLD}, {"hand_velocity", phri::msg::ARM_HAND_VELOCITY},
+        {"target_tracking", phri::msg::ARM_TARGET_TRACKING}, {"joint_move", phri::msg::ARM_JOINT_MOVE}};
+    auto it = modes.find(a.mode);
+    if (it == modes.end()) throw std::invalid_argument("--mode: expected hold, hand_velocity, target_tracking or joint_move, got '" + a.mode + "'");
+    dds::Writer<phri::msg::ArmModeRequestPubSubType> writer(participant, a.topic);
+    phri::msg::ArmModeRequest m;
+    m.mode(it->second);
+    writer.write(m);
+    while (!stopRequested()) std::this_thread::sleep_for(std::chrono::milliseconds(20));  // transient-local: stay to serve late joiners
+    return 0;
+  }
+  std::vector<double> v;
+  {
+    std::stringstream ss(a.twist);
+    std::string item;
+    while (std::getline(ss, item, ',')) v.push_back(std::stod(item));
+    if (v.size() != 6) throw std::invalid_argument("--twist: expected 6 values, got " + std::to_string(v.size()));
+  }
+  dds::Writer<phri::msg::HandTwistCommandPubSubType> writer(participant, a.topic, a.rate_hz);
+  phri::msg::HandTwistCommand m;
+  m.twist().linear().x(v[0]); m.twist().linear().y(v[1]); m.twist().linear().z(v[2]);
+  m.twist().angular().x(v[3]); m.twist().angular().y(v[4]); m.twist().angular().z(v[5]);
+  m.axis_mask(static_cast<uint8_t>(a.mask));
+  m.timeout_s(a.timeout_s);
+  FixedRateLoop loop(a.rate_hz);
+  for (long n = 0; !stopRequested() && (a.count == 0 || n < a.count); ++n) {
+    writer.write(m);
+    loop.waitNext();
+  }
   return 0;
 }
 
@@ -199,7 +277,8 @@ int watch(const WatchArgs& a) {
     }
     std::this_thread::sleep_for(std::chrono::microseconds(500));
   }
-  emit({{"event", "stopped"}, {"samples", c.samples.load()}, {"deadline_missed", c.deadline_missed.load()}});
+  emit({{"event", "stopped"}, {"samples", c.samples.load()}, {"deadline_missed", c.deadline_missed.load()},
+        {"non_finite_samples", reader->non_finite.load()}});
   return 0;
 }
 }  // namespace
@@ -219,17 +298,27 @@ void addCommands(CLI::App& app, int& rc) {
   p->add_option("--rate", pub.rate_hz, "rate in Hz")->check(CLI::PositiveNumber);
   p->add_option("--joints", pub.joints, "joint count")->check(CLI::Range(1, 12));
   p->add_option("--count", pub.count, "samples to send (0: until stopped)");
+  p->add_option("--twist", pub.twist, "phri/arm/hand_twist: vx,vy,vz (mm/s),wx,wy,wz (rad/s)");
+  p->add_option("--mask", pub.mask, "phri/arm/hand_twist: axis mask (bits vx..wz)")->check(CLI::Range(0, 63));
+  p->add_option("--timeout", pub.timeout_s, "phri/arm/hand_twist: timeout_s");
+  p->add_option("--mode", pub.mode, "phri/arm/mode: hold, hand_velocity, target_tracking, joint_move");
+  p->add_option("--corrupt-every", pub.corrupt_every, "every Nth sample carries NaN, Inf, an absurd value or a wrong length (robustness tests)");
   p->add_option("--config", "ignored: accepted for the launcher's uniform command line");
   pub.dds.add(p);
   p->callback([&rc] {
     const auto& spec = dds::topicSpec(pub.topic);
-    if (spec.type != "sensor_msgs::msg::JointState") {
-      std::fprintf(stderr, "phri topic pub: only sensor_msgs::msg::JointState topics, got %s (%s)\n",
-                   pub.topic.c_str(), std::string(spec.type).c_str());
+    try {
+      if (spec.type == "sensor_msgs::msg::JointState") rc = pubJointStates(pub);
+      else if (pub.topic == "phri/arm/hand_twist" || pub.topic == "phri/arm/mode") rc = pubArm(pub);
+      else {
+        std::fprintf(stderr, "phri topic pub: supports joint_states, phri/arm/hand_twist and phri/arm/mode, got %s\n",
+                     pub.topic.c_str());
+        rc = 2;
+      }
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "phri topic pub: %s\n", e.what());
       rc = 2;
-      return;
     }
-    rc = pubJointStates(pub);
   });
 
   static WatchArgs w;
