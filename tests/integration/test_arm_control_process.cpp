@@ -1,5 +1,5 @@
 // phri-arm-control as a process over loopback DDS: corrupt inputs never produce a non-finite
-// command, and a stale joint state stops the command stream (the drives then brake on their deadline).
+// command, an obstacle array over its bound is truncated with a warning, and a stale joint state stops the command stream (the drives then brake on their deadline).
 #include "process_util.hpp"
 
 #include <nlohmann/json.hpp>
@@ -31,6 +31,8 @@ TEST(ArmControlProcess, CorruptInputsNeverReachTheCommands) {
   // Each kind of corruption was seen and rejected.
   for (const char* why : {"non-finite value", "absurd value (beyond 4 pi rad)", "wrong number of positions"})
     EXPECT_NE(out.find(std::string("rejected input joint_states.position: ") + why), std::string::npos) << why;
+  // 100 obstacle points against a bound of 64: truncated, with a warning.
+  EXPECT_NE(out.find("phri/perception/arm_obstacles.points: 100 points over the bound 64: truncated"), std::string::npos);
 }
 
 TEST(ArmControlProcess, StaleJointStateStopsCommanding) {

@@ -117,6 +117,7 @@ struct PubArgs {
   int mask = 0x07;
   double timeout_s = 0.5;
   std::string mode = "hand_velocity";
+  int points = 10;
 };
 
 struct WatchArgs {
@@ -214,6 +215,26 @@ int pubArm(const PubArgs& a) {
     while (!stopRequested()) std::this_thread::sleep_for(std::chrono::milliseconds(20));  // transient-local: stay to serve late joiners
     return 0;
   }
+  if (a.topic == "phri/perception/arm_obstacles") {
+    // A cloud of points around the forearm's usual place (arm base frame, mm), 30 mm radius each.
+    dds::Writer<phri::msg::ObstacleArrayPubSubType> writer(participant, a.topic, a.rate_hz);
+    phri::msg::ObstacleArray m;
+    m.points().resize(static_cast<std::size_t>(a.points));
+    for (int j = 0; j < a.points; ++j) {
+      auto& p = m.points()[static_cast<std::size_t>(j)];
+      p.id(static_cast<uint32_t>(j));
+      p.position_mm().x(300 + 5.0 * j);
+      p.position_mm().y(-700);
+      p.position_mm().z(100);
+      p.effective_radius_mm(30);
+    }
+    FixedRateLoop loop(a.rate_hz);
+    for (long n = 0; !stopRequested() && (a.count == 0 || n < a.count); ++n) {
+      writer.write(m);
+      loop.waitNext();
+    }
+    return 0;
+  }
   std::vector<double> v;
   {
     std::stringstream ss(a.twist);
@@ -302,6 +323,7 @@ void addCommands(CLI::App& app, int& rc) {
   p->add_option("--mask", pub.mask, "phri/arm/hand_twist: axis mask (bits vx..wz)")->check(CLI::Range(0, 63));
   p->add_option("--timeout", pub.timeout_s, "phri/arm/hand_twist: timeout_s");
   p->add_option("--mode", pub.mode, "phri/arm/mode: hold, hand_velocity, target_tracking, joint_move");
+  p->add_option("--points", pub.points, "phri/perception/arm_obstacles: number of points")->check(CLI::Range(0, 128));
   p->add_option("--corrupt-every", pub.corrupt_every, "every Nth sample carries NaN, Inf, an absurd value or a wrong length (robustness tests)");
   p->add_option("--config", "ignored: accepted for the launcher's uniform command line");
   pub.dds.add(p);
@@ -309,9 +331,11 @@ void addCommands(CLI::App& app, int& rc) {
     const auto& spec = dds::topicSpec(pub.topic);
     try {
       if (spec.type == "sensor_msgs::msg::JointState") rc = pubJointStates(pub);
-      else if (pub.topic == "phri/arm/hand_twist" || pub.topic == "phri/arm/mode") rc = pubArm(pub);
+      else if (pub.topic == "phri/arm/hand_twist" || pub.topic == "phri/arm/mode" ||
+               pub.topic == "phri/perception/arm_obstacles")
+        rc = pubArm(pub);
       else {
-        std::fprintf(stderr, "phri topic pub: supports joint_states, phri/arm/hand_twist and phri/arm/mode, got %s\n",
+        std::fprintf(stderr, "phri topic pub: supports joint_states, phri/arm/hand_twist, phri/arm/mode and phri/perception/arm_obstacles, got %s\n",
                      pub.topic.c_str());
         rc = 2;
       }

@@ -126,7 +126,11 @@ void WriterEvents::on_publication_matched(fdds::DataWriter*, const fdds::Publica
 }
 void WriterEvents::on_offered_deadline_missed(fdds::DataWriter*, const fdds::OfferedDeadlineMissedStatus& s) {
   c_.deadline_missed = static_cast<std::uint64_t>(s.total_count);
-  logger_->warn("{}: offered deadline missed (total {})", topic_, s.total_count);
+  // The first miss is a warning, then one every 100: counted always, logged without spam.
+  if (s.total_count == 1 || s.total_count % 100 == 0)
+    logger_->warn("{}: offered deadline missed (total {})", topic_, s.total_count);
+  else
+    logger_->debug("{}: offered deadline missed (total {})", topic_, s.total_count);
 }
 void WriterEvents::on_offered_incompatible_qos(fdds::DataWriter*, const fdds::OfferedIncompatibleQosStatus& s) {
   c_.incompatible_qos = static_cast<std::uint64_t>(s.total_count);
@@ -147,8 +151,8 @@ void ReaderEvents::on_requested_deadline_missed(fdds::DataReader*,
   c_.deadline_missed = static_cast<std::uint64_t>(s.total_count);
   if (on_deadline_missed) on_deadline_missed(static_cast<std::uint64_t>(s.total_count));
   // The first miss of a silence is a warning; repeats every period are debug, not log spam.
-  if (s.total_count_change > 0 && s.total_count == 1)
-    logger_->warn("{}: requested deadline missed", topic_);
+  if (s.total_count == 1 || s.total_count % 100 == 0)
+    logger_->warn("{}: requested deadline missed (total {})", topic_, s.total_count);
   else
     logger_->debug("{}: requested deadline missed (total {})", topic_, s.total_count);
 }

@@ -9,6 +9,9 @@
 
 #include <atomic>
 #include <csignal>
+#include <cstring>
+#include <sched.h>
+#include <sys/mman.h>
 #include <iostream>
 
 namespace phri {
@@ -43,6 +46,9 @@ int runComponent(int argc, char** argv, const std::string& name, const Component
   app.add_option("--log-level", opt.log_level, "trace, debug, info, warn, error, critical, off");
   app.add_option("--profiles", opt.profiles_file, "Fast DDS XML profiles file");
   app.add_option("--profile", opt.profile, "participant profile in the XML (default phri)");
+  int rt_priority = 0;
+  app.add_option("--rt-priority", rt_priority, "SCHED_FIFO priority of the loop (1-99; 0: normal scheduling)")
+      ->check(CLI::Range(0, 99));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -89,6 +95,16 @@ int runComponent(int argc, char** argv, const std::string& name, const Component
     health.write(h);
   };
 
+  if (rt_priority > 0) {
+    // Real-time scheduling for the control loop, memory locked so no page fault stalls a cycle.
+    sched_param sp{};
+    sp.sched_priority = rt_priority;
+    if (sched_setscheduler(0, SCHED_FIFO, &sp) != 0 || mlockall(MCL_CURRENT | MCL_FUTURE) != 0)
+      logger->warn("--rt-priority {}: not permitted here ({}); running with normal scheduling", rt_priority,
+                   std::strerror(errno));
+    else
+      logger->info("SCHED_FIFO priority {}, memory locked", rt_priority);
+  }
   int rc = 0;
   FixedRateLoop loop(component->rateHz());
   const auto health_every = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(component->rateHz()));

@@ -1,5 +1,6 @@
 # phri-arm-control fed with corrupt joint states (every 7th sample: NaN, Inf, absurd, wrong length)
-# while a hand twist task runs; a watcher counts non-finite commands.
+# while a hand twist task runs and 100 obstacle points arrive (bound 64); a watcher counts
+# non-finite commands.
 profiles: ../../../deploy/fastdds/phri_profiles.xml
 profile: phri_loopback
 components:
@@ -18,3 +19,6 @@ components:
   - name: command_watch
     executable: phri
     args: [topic, watch, phri/arm/joint_velocity_command, --rate, "100"]
+  - name: obstacles
+    executable: phri
+    args: [topic, pub, phri/perception/arm_obstacles, --rate, "30", --points, "100"]
