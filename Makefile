@@ -26,6 +26,7 @@ demo: build
 
 bench: build
 	$(BUILD)/bin/bench_kinematics --benchmark_min_time=0.2
+	$(BUILD)/bin/bench_arm_control --benchmark_min_time=0.2
 
 clean:
 	rm -rf $(BUILD)

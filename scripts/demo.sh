@@ -3,10 +3,10 @@
 set -euo pipefail
 build=${1:-build}
 phri=$build/bin/phri
-robot=config/robots/aros.yaml
-echo "== kinematics of the LWA (Table 3.1) at Fig 4.4's start q0 = [0,-10,100,-90,-60,120,40] deg"
-"$phri" kinematics fk --robot "$robot" --deg --q 0,-10,100,-90,-60,120,40
-"$phri" kinematics psi --robot "$robot" --deg --q 0,-10,100,-90,-60,120,40
-"$phri" kinematics singularity --robot "$robot" --deg --q 0,-10,100,-90,-60,120,40
-echo "== the system on loopback DDS for 5 s"
+out=$build/runs/demo
+echo "== Fig 4.4 and Fig 4.8 offline (run folders in $out)"
+for s in arm_fig4_4_both arm_fig4_8_ellipse_avoid arm_fig4_8_ellipse_baseline_no_avoidance; do
+  "$phri" scenario run "config/scenarios/$s.yaml" --out "$out/$s" --check
+done
+echo "== the live system on loopback DDS for 5 s: phri-arm-control, a joint-state source, a command watcher"
 "$phri" launch config/systems/demo.yaml --duration 5
