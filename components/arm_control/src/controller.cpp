@@ -68,7 +68,9 @@ ArmController::ArmController(const kin::ChainModel& model, const ControllerParam
       N_(model.nq(), model.nq()),
       J_hand_lin_(3, model.nq()),
       J_a_(3, model.nq()),
-      J_b_(3, model.nq()) {
+      J_b_(3, model.nq()),
+      G_(model.nq(), 7),
+      NG_(model.nq(), 7) {
   if (!params_.damped_pseudo_inverse) pinv_.max_damping = 0;
   qdot_.setZero(n_);
   qdot_null_.setZero(n_);
@@ -104,12 +106,24 @@ void ArmController::desiredTwist(const ArmInput& in, Twist& v, std::uint8_t& mas
 }
 
 void ArmController::addScaledNullspace(const JointVector& gradient, double k_max, double k_rate, double sign) {
-  // Eq 4.7 / 4.11: the projected speed grows to k_max, never beyond.
-  tmp_.noalias() = N_.lazyProduct(gradient);
-  const double m = tmp_.cwiseAbs().maxCoeff();
-  const double ratio = m / k_rate;
-  const double alpha = sign * k_max * (ratio > 40 ? 1.0 : 1.0 - std::exp(-ratio)) / (m + params_.epsilon);
-  qdot_null_ += alpha * tmp_;
+  // Queued: every behaviour's gradient is projected in one product (flushNullspace).
+  G_.col(behaviours_) = gradient;
+  scaling_[static_cast<std::size_t>(behaviours_)] = {k_max, k_rate, sign};
+  ++behaviours_;
+}
+
+void ArmController::flushNullspace() {
+  if (behaviours_ == 0) return;
+  NG_.noalias() = N_.lazyProduct(G_.leftCols(behaviours_));
+  for (int b = 0; b < behaviours_; ++b) {
+    // Eq 4.7 / 4.11: the projected speed grows to k_max, never beyond.
+    const auto& sc = scaling_[static_cast<std::size_t>(b)];
+    const double m = NG_.col(b).cwiseAbs().maxCoeff();
+    const double ratio = m / sc[1];
+    const double alpha = sc[2] * sc[0] * (ratio > 40 ? 1.0 : 1.0 - std::exp(-ratio)) / (m + params_.epsilon);
+    qdot_null_ += alpha * NG_.col(b);
+  }
+  behaviours_ = 0;
 }
 
 void ArmController::obstacleGradients(const ArmInput& in, double dt) {
@@ -196,13 +210,19 @@ void ArmController::hardStage(const JointVector& q, double dt) {
   // A hair inside every limit, so rounding never shows a limit exceeded.
   constexpr double kInside = 1.0 - 1e-9;
   tmp_ = qdot_ + qdot_null_;  // what the task and the behaviours asked for
+  std::array<double, kin::kMaxJoints> pos_hi, pos_lo;  // braking bounds toward each limit
+  for (int i = 0; i < n_; ++i) {
+    const auto& l = limits[static_cast<std::size_t>(i)];
+    pos_hi[static_cast<std::size_t>(i)] = brakingBound(l.max_rad - q[i], l.max_acceleration_rad_s2, dt);
+    pos_lo[static_cast<std::size_t>(i)] = -brakingBound(q[i] - l.min_rad, l.max_acceleration_rad_s2, dt);
+  }
   // Per joint: velocity limit, braking distance to the position limits, acceleration from the last command.
   double beta_lo = 0.0, beta_hi = 1.0;  // feasible fraction of the nullspace part, task kept whole
   for (int i = 0; i < n_; ++i) {
     const auto& l = limits[static_cast<std::size_t>(i)];
     const double vmax = kInside * l.max_velocity_rad_s, dv = kInside * l.max_acceleration_rad_s2 * dt;
-    const double hi = std::min({vmax, brakingBound(l.max_rad - q[i], l.max_acceleration_rad_s2, dt), prev_qdot_[i] + dv});
-    const double lo = std::max({-vmax, -brakingBound(q[i] - l.min_rad, l.max_acceleration_rad_s2, dt), prev_qdot_[i] - dv});
+    const double hi = std::min({vmax, pos_hi[static_cast<std::size_t>(i)], prev_qdot_[i] + dv});
+    const double lo = std::max({-vmax, pos_lo[static_cast<std::size_t>(i)], prev_qdot_[i] - dv});
     const double t = qdot_[i], nv = qdot_null_[i];
     if (std::abs(nv) < 1e-15) {
       if (t > hi || t < lo) beta_hi = -1.0;  // the task alone does not fit
@@ -225,8 +245,8 @@ void ArmController::hardStage(const JointVector& q, double dt) {
     for (int i = 0; i < n_; ++i) {
       const auto& l = limits[static_cast<std::size_t>(i)];
       const double vmax = kInside * l.max_velocity_rad_s;
-      const double hi = std::min(vmax, brakingBound(l.max_rad - q[i], l.max_acceleration_rad_s2, dt));
-      const double lo = std::max(-vmax, -brakingBound(q[i] - l.min_rad, l.max_acceleration_rad_s2, dt));
+      const double hi = std::min(vmax, pos_hi[static_cast<std::size_t>(i)]);
+      const double lo = std::max(-vmax, pos_lo[static_cast<std::size_t>(i)]);
       if (qdot_[i] > hi) s = std::min(s, std::max(0.0, hi) / qdot_[i]);
       if (qdot_[i] < lo) s = std::min(s, std::min(0.0, lo) / qdot_[i]);
     }
@@ -246,10 +266,9 @@ void ArmController::hardStage(const JointVector& q, double dt) {
     const double dv_max = kInside * l.max_acceleration_rad_s2 * dt, vmax = kInside * l.max_velocity_rad_s;
     const double acc_lo = prev_qdot_[i] - dv_max, acc_hi = prev_qdot_[i] + dv_max;
     double v = std::clamp(qdot_[i], std::max(acc_lo, -vmax), std::min(acc_hi, vmax));
-    const double pos_hi = brakingBound(l.max_rad - q[i], l.max_acceleration_rad_s2, dt);
-    const double pos_lo = -brakingBound(q[i] - l.min_rad, l.max_acceleration_rad_s2, dt);
-    if (v > pos_hi) v = std::max(pos_hi, acc_lo);
-    if (v < pos_lo) v = std::min(pos_lo, acc_hi);
+    const double hi = pos_hi[static_cast<std::size_t>(i)], lo = pos_lo[static_cast<std::size_t>(i)];
+    if (v > hi) v = std::max(hi, acc_lo);
+    if (v < lo) v = std::min(lo, acc_hi);
     changed = changed || std::abs(v - qdot_[i]) > 1e-12;
     cmd_.qdot[i] = v;
   }
@@ -308,7 +327,7 @@ const ArmCommand& ArmController::step(const ArmInput& in, double dt) {
   if (!bad) {
     kin::forwardKinematics(model_, data_, in.q);
     kin::computeJacobian(model_, data_);
-    kin::computeKeyPointJacobians(model_, data_);
+    if (params_.obstacles.enabled) kin::computeKeyPointJacobians(model_, data_);  // only obstacles use them
     const bool task_mode = in.mode == Mode::HandVelocity || in.mode == Mode::TargetTracking;
     if (in.mode == Mode::JointMove) {
       const auto& limits = model_.limits();
@@ -350,6 +369,7 @@ const ArmCommand& ArmController::step(const ArmInput& in, double dt) {
         for (const auto& g : obstacle_grad_filtered_)
           addScaledNullspace(g, params_.obstacles.k_o3_rad_s, params_.obstacles.k_o4, -1.0);
       }
+      flushNullspace();
     }
     if (!task_mode || !in.task_fresh) {
       ref_valid_ = false;  // a new task starts from where the hand is

@@ -142,6 +142,7 @@ class ArmController {
  private:
   void desiredTwist(const ArmInput& in, Twist& v, std::uint8_t& mask) const;
   void addScaledNullspace(const JointVector& gradient, double k_max, double k_rate, double sign);
+  void flushNullspace();
   void obstacleGradients(const ArmInput& in, double dt);
   void hardStage(const JointVector& q, double dt);
   void trackingCorrection(const Twist& v, std::uint8_t mask, Mode mode, double dt, Twist& v_out);
@@ -164,6 +165,9 @@ class ArmController {
   Mode ref_mode_ = Mode::Hold;
   std::uint8_t ref_mask_ = 0;
   std::array<JointVector, 5> obstacle_grad_, obstacle_grad_filtered_;
+  kin::JointMatrix G_, NG_;                       // queued behaviour gradients, projected at once
+  std::array<std::array<double, 3>, 7> scaling_{};  // k_max, k_rate, sign per queued behaviour
+  int behaviours_ = 0;
   JointVector last_q_;
   bool has_q_ = false;
   ArmCommand cmd_;
