@@ -82,10 +82,8 @@ class ThesisStep {
     for (int i = 0; i < 7; ++i) {
       qh_ = q_;
       qh_(static_cast<unsigned>(i)) += 1e-3;
-      Eigen::Vector3d Ph[4];
-      points(qh_, Ph);
-      dE.col(i) = (Ph[1] - P[1]) / 1e-3;
-      dW.col(i) = (Ph[2] - P[2]) / 1e-3;
+      dE.col(i) = (point(qh_, 3) - P[1]) / 1e-3;  // only E and W are perturbed
+      dW.col(i) = (point(qh_, 5) - P[2]) / 1e-3;
     }
     const Eigen::Vector3d &S = P[0], &E = P[1], &W = P[2], &H = P[3];
     Eigen::Matrix<double, 7, 1> grad[5];
@@ -131,14 +129,15 @@ class ThesisStep {
     jac_.JntToJac(q, J_);
     return J_.data;
   }
+  // Origin of frame i (segment 0 is the fixed pre-transform: frame i is the tip of segment i).
+  Eigen::Vector3d point(const KDL::JntArray& q, int frame) {
+    KDL::Frame f;
+    fk_.JntToCart(q, f, frame + 1);
+    return Eigen::Vector3d(f.p.x(), f.p.y(), f.p.z());
+  }
   void points(const KDL::JntArray& q, Eigen::Vector3d* out) {
-    // Segment 0 is the fixed pre-transform: frame i is the tip of segment i.
-    const int seg[4] = {1, 3, 5, 7};
-    for (int k = 0; k < 4; ++k) {
-      KDL::Frame f;
-      fk_.JntToCart(q, f, seg[k] + 1);
-      out[k] = Eigen::Vector3d(f.p.x(), f.p.y(), f.p.z());
-    }
+    const int frames[4] = {1, 3, 5, 7};
+    for (int k = 0; k < 4; ++k) out[k] = point(q, frames[k]);
   }
   KDL::Chain chain_;
   KDL::ChainFkSolverPos_recursive fk_;
