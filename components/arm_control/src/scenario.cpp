@@ -99,6 +99,21 @@ config::Issues NoiseSpec::validate() const {
   return is;
 }
 
+void SimSpec::read(config::Reader& r) {
+  r.optional("rate_hz", rate_hz);
+  r.optional("joint_state_rate_hz", joint_state_rate_hz);
+  r.optional("controller_rate_hz", controller_rate_hz);
+  r.optional("obstacle_rate_hz", obstacle_rate_hz);
+}
+config::Issues SimSpec::validate() const {
+  config::Issues is;
+  for (auto [key, v] : {std::pair{"rate_hz", rate_hz}, std::pair{"joint_state_rate_hz", joint_state_rate_hz},
+                        std::pair{"controller_rate_hz", controller_rate_hz}, std::pair{"obstacle_rate_hz", obstacle_rate_hz}})
+    requireThat(is, v > 0 && v <= 5000, key, "expected a value in (0, 5000], got " + formatNumber(v));
+  requireThat(is, joint_state_rate_hz <= rate_hz, "joint_state_rate_hz", "expected <= rate_hz");
+  return is;
+}
+
 void Bound::read(config::Reader& r) {
   r.optional("min", min);
   r.optional("max", max);
@@ -128,6 +143,7 @@ void Scenario::read(config::Reader& r) {
   r.required("task", task);
   r.optional("obstacles", obstacles);
   r.optional("noise", noise);
+  r.optional("sim", sim);
   r.optional("expect", expect);
 }
 config::Issues Scenario::validate() const {
@@ -155,6 +171,8 @@ double segmentDistance(const Vec3& a, const Vec3& b, const Vec3& p) {
   const double t = l2 > 1e-12 ? std::clamp((p - a).dot(ab) / l2, 0.0, 1.0) : 0.0;
   return (p - (a + t * ab)).norm();
 }
+
+}  // namespace
 
 std::uint8_t maskOf(const std::vector<std::string>& axes) {
   static const char* names[] = {"vx", "vy", "vz", "wx", "wy", "wz"};
@@ -196,18 +214,24 @@ Vec3 targetAt(const TargetPath& p, double t) {
   return x;
 }
 
-Vec3 rotationError(const kin::Mat3& R, const kin::Mat3& R_ref) {
-  Eigen::AngleAxisd aa(R * R_ref.transpose());
-  return aa.angle() * aa.axis();
+Vec3 obstacleAt(const ScenarioObstacle& o, double t) {
+  return Vec3(o.position_mm[0], o.position_mm[1], o.position_mm[2]) +
+         Vec3(o.velocity_mm_s[0], o.velocity_mm_s[1], o.velocity_mm_s[2]) * (t - o.appear_s);
 }
-}  // namespace
 
-ScenarioResult runScenario(const Scenario& sc, const std::string& out_dir) {
-  const fs::path base = fs::path(sc.file).parent_path();
-  const kin::ChainModel model = kin::ChainModel::fromYamlFile((base / sc.robot).string());
+double linkClearance(const Vec3& S, const Vec3& E, const Vec3& W, const Vec3& H, const Vec3& c, double link_radius,
+                     double obstacle_radius) {
+  return std::min({segmentDistance(S, E, c), segmentDistance(E, W, c), segmentDistance(W, H, c)}) - link_radius -
+         obstacle_radius;
+}
+
+kin::ChainModel scenarioRobot(const Scenario& sc) {
+  return kin::ChainModel::fromYamlFile((fs::path(sc.file).parent_path() / sc.robot).string());
+}
+
+kin::JointVector initialConfiguration(const Scenario& sc, const kin::ChainModel& model) {
   const int n = model.nq();
   const std::string where = sc.file.empty() ? sc.name : sc.file;
-
   JointVector q(n);
   if (sc.initial.hand) {
     const auto& h = *sc.initial.hand;
@@ -228,6 +252,22 @@ ScenarioResult runScenario(const Scenario& sc, const std::string& out_dir) {
       throw config::Error(where + ": initial configuration: joint " + std::to_string(i + 1) + " at " +
                           formatNumber(q[i] / kDeg) + " deg is outside its limits");
   }
+  return q;
+}
+
+namespace {
+Vec3 rotationError(const kin::Mat3& R, const kin::Mat3& R_ref) {
+  Eigen::AngleAxisd aa(R * R_ref.transpose());
+  return aa.angle() * aa.axis();
+}
+}  // namespace
+
+ScenarioResult runScenario(const Scenario& sc, const std::string& out_dir) {
+  const kin::ChainModel model = scenarioRobot(sc);
+  const int n = model.nq();
+  const std::string where = sc.file.empty() ? sc.name : sc.file;
+
+  JointVector q = initialConfiguration(sc, model);
   if (sc.task.mode == "joint_move" && static_cast<int>(sc.task.joint_target_deg.size()) != n)
     throw config::Error(where + ": task.joint_target_deg: expected " + std::to_string(n) + " values, got " +
                         std::to_string(sc.task.joint_target_deg.size()));
@@ -284,9 +324,9 @@ ScenarioResult runScenario(const Scenario& sc, const std::string& out_dir) {
       if (sc.noise.dropout > 0 && unit(rng) < sc.noise.dropout) continue;
       if (in.obstacle_count >= kMaxObstacles) break;
       auto& seen = in.obstacles[static_cast<std::size_t>(in.obstacle_count++)];
-      for (int c = 0; c < 3; ++c)
-        seen.position_mm[c] = o.position_mm[static_cast<std::size_t>(c)] + o.velocity_mm_s[static_cast<std::size_t>(c)] * (t - o.appear_s) +
-                              (sc.noise.amplitude_mm > 0 ? noise(rng) : 0.0);
+      seen.position_mm = obstacleAt(o, t);
+      if (sc.noise.amplitude_mm > 0)
+        for (int c = 0; c < 3; ++c) seen.position_mm[c] += noise(rng);
       seen.radius_mm = o.radius_mm;
     }
     const ArmCommand& cmd = ctl.step(in, sc.dt_s);
@@ -348,10 +388,7 @@ ScenarioResult runScenario(const Scenario& sc, const std::string& out_dir) {
     for (const auto& o : sc.obstacles) {
       if (t1 < o.appear_s || t1 >= o.vanish_s) continue;
       any_obstacle = true;
-      Vec3 c(o.position_mm[0], o.position_mm[1], o.position_mm[2]);
-      c += Vec3(o.velocity_mm_s[0], o.velocity_mm_s[1], o.velocity_mm_s[2]) * (t1 - o.appear_s);
-      const double d = std::min({segmentDistance(S, E, c), segmentDistance(E, W, c), segmentDistance(W, H, c)});
-      clear = std::min(clear, d - sc.link_radius_mm - o.radius_mm);
+      clear = std::min(clear, linkClearance(S, E, W, H, obstacleAt(o, t1), sc.link_radius_mm, o.radius_mm));
     }
     min_clear = std::min(min_clear, clear);
     if (trace.is_open()) {

@@ -71,6 +71,16 @@ struct NoiseSpec {
   config::Issues validate() const;
 };
 
+// How phri-sim plays the scenario live (ignored by the offline runner).
+struct SimSpec {
+  double rate_hz = 1000;             // arm integration
+  double joint_state_rate_hz = 100;  // joint_states publication
+  double controller_rate_hz = 100;   // the arm controller's rate: command deadline = 2 periods
+  double obstacle_rate_hz = 30;      // phri/perception/arm_obstacles publication
+  void read(config::Reader& r);
+  config::Issues validate() const;
+};
+
 struct Bound {
   std::optional<double> min, max;
   void read(config::Reader& r);
@@ -89,6 +99,7 @@ struct Scenario {
   TaskSpec task;
   std::vector<ScenarioObstacle> obstacles;
   NoiseSpec noise;
+  SimSpec sim;
   std::map<std::string, Bound> expect;
   void read(config::Reader& r);
   config::Issues validate() const;
@@ -106,6 +117,18 @@ struct ScenarioResult {
   Metrics metrics;
   std::vector<std::string> failures;  // expectations not met (and, for non-baselines, the safety rules)
 };
+
+// Pieces shared with the live runner and the simulator (one scenario schema for both).
+kin::ChainModel scenarioRobot(const Scenario& scenario);
+kin::JointVector initialConfiguration(const Scenario& scenario, const kin::ChainModel& model);
+std::uint8_t maskOf(const std::vector<std::string>& axes);
+Mode modeOf(const std::string& mode);
+Twist twistAt(const TwistProfile& profile, double t);
+Vec3 targetAt(const TargetPath& path, double t);
+Vec3 obstacleAt(const ScenarioObstacle& obstacle, double t);  // centre at scenario time t
+// Link capsules (S-E, E-W, W-H, radius link_radius) to an obstacle sphere: surface distance.
+double linkClearance(const Vec3& S, const Vec3& E, const Vec3& W, const Vec3& H, const Vec3& centre,
+                     double link_radius, double obstacle_radius);
 
 // Runs the scenario; writes the run folder when out_dir is non-empty.
 ScenarioResult runScenario(const Scenario& scenario, const std::string& out_dir);

@@ -1,0 +1,64 @@
+// The simulated arm: integrates the commanded joint velocities at the sim rate, brakes at the
+// acceleration limits when the command stream misses its deadline (as real drives do), and records
+// every excess of a position, velocity or acceleration limit as a fault (it never clips silently).
+#pragma once
+
+#include "phri/kinematics/kinematics.hpp"
+
+#include <string>
+#include <vector>
+
+namespace phri::sim {
+
+using kin::JointVector;
+
+struct ArmSimParams {
+  double command_period_s = 0.01;    // the controller's nominal period: accelerations are judged on it
+  double command_deadline_s = 0.02;  // silence longer than this: brake
+  double tolerance = 1e-6;           // relative slack before a ratio counts as exceeded
+};
+
+enum class FaultKind { JointPosition, JointVelocity, JointAcceleration, CommandDeadline, BadCommand };
+const char* toString(FaultKind k);
+
+struct Fault {
+  FaultKind kind = FaultKind::BadCommand;
+  int joint = -1;
+  double value = 0;
+  double limit = 0;
+  double t_s = 0;
+  std::string detail;
+};
+
+class ArmSim {
+ public:
+  ArmSim(const kin::ChainModel& model, const JointVector& q0, const ArmSimParams& params);
+
+  // A velocity command arriving at sim time t. Non-finite or wrong-size commands are refused
+  // (recorded as BadCommand faults) and the drives keep their last setpoint.
+  bool command(const JointVector& qdot, double t);
+  // Advances the arm by dt ending at sim time t.
+  void step(double dt, double t);
+
+  const JointVector& q() const { return q_; }
+  const JointVector& qdot() const { return v_; }
+  bool braking() const { return braking_; }
+  bool everCommanded() const { return commanded_; }
+  // Faults since the last call (moved out).
+  std::vector<Fault> takeFaults();
+  std::size_t faultCount() const { return fault_count_; }
+
+ private:
+  void fault(FaultKind kind, int joint, double value, double limit, double t, std::string detail = {});
+
+  const kin::ChainModel& model_;
+  ArmSimParams params_;
+  JointVector q_, v_, last_cmd_;
+  double last_cmd_t_ = 0;
+  bool commanded_ = false, braking_ = false;
+  std::vector<bool> position_fault_active_;
+  std::vector<Fault> faults_;
+  std::size_t fault_count_ = 0;
+};
+
+}  // namespace phri::sim

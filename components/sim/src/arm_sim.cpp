@@ -1,0 +1,81 @@
+#include "phri/sim/arm_sim.hpp"
+
+#include <cmath>
+
+namespace phri::sim {
+
+const char* toString(FaultKind k) {
+  switch (k) {
+    case FaultKind::JointPosition: return "joint_position";
+    case FaultKind::JointVelocity: return "joint_velocity";
+    case FaultKind::JointAcceleration: return "joint_acceleration";
+    case FaultKind::CommandDeadline: return "command_deadline";
+    case FaultKind::BadCommand: return "bad_command";
+  }
+  return "unknown";
+}
+
+ArmSim::ArmSim(const kin::ChainModel& model, const JointVector& q0, const ArmSimParams& params)
+    : model_(model), params_(params), q_(q0), v_(JointVector::Zero(model.nq())),
+      last_cmd_(JointVector::Zero(model.nq())), position_fault_active_(static_cast<std::size_t>(model.nq()), false) {}
+
+void ArmSim::fault(FaultKind kind, int joint, double value, double limit, double t, std::string detail) {
+  faults_.push_back({kind, joint, value, limit, t, std::move(detail)});
+  ++fault_count_;
+}
+
+bool ArmSim::command(const JointVector& qdot, double t) {
+  const int n = model_.nq();
+  if (qdot.size() != n || !qdot.allFinite()) {
+    fault(FaultKind::BadCommand, -1, 0, 0, t,
+          qdot.size() != n ? "expected " + std::to_string(n) + " velocities, got " + std::to_string(qdot.size())
+                           : "non-finite velocity");
+    return false;
+  }
+  const double slack = 1.0 + params_.tolerance;
+  for (int i = 0; i < n; ++i) {
+    const auto& l = model_.limits()[static_cast<std::size_t>(i)];
+    if (std::abs(qdot[i]) > l.max_velocity_rad_s * slack)
+      fault(FaultKind::JointVelocity, i, qdot[i], l.max_velocity_rad_s, t);
+    // The drive gets a new setpoint each controller period: the step it asks for, over that period.
+    const double accel = std::abs(qdot[i] - v_[i]) / params_.command_period_s;
+    if (accel > l.max_acceleration_rad_s2 * slack)
+      fault(FaultKind::JointAcceleration, i, accel, l.max_acceleration_rad_s2, t);
+  }
+  v_ = qdot;
+  last_cmd_ = qdot;
+  last_cmd_t_ = t;
+  commanded_ = true;
+  braking_ = false;
+  return true;
+}
+
+void ArmSim::step(double dt, double t) {
+  const int n = model_.nq();
+  if (commanded_ && !braking_ && t - last_cmd_t_ > params_.command_deadline_s) {
+    braking_ = true;
+    fault(FaultKind::CommandDeadline, -1, t - last_cmd_t_, params_.command_deadline_s, t, "braking at the acceleration limits");
+  }
+  if (braking_) {
+    for (int i = 0; i < n; ++i) {
+      const double dv = model_.limits()[static_cast<std::size_t>(i)].max_acceleration_rad_s2 * dt;
+      v_[i] = std::abs(v_[i]) <= dv ? 0.0 : v_[i] - std::copysign(dv, v_[i]);
+    }
+  }
+  q_ += v_ * dt;
+  for (int i = 0; i < n; ++i) {
+    const auto& l = model_.limits()[static_cast<std::size_t>(i)];
+    const bool out = q_[i] > l.max_rad + params_.tolerance || q_[i] < l.min_rad - params_.tolerance;
+    if (out && !position_fault_active_[static_cast<std::size_t>(i)])  // once per excursion
+      fault(FaultKind::JointPosition, i, q_[i], q_[i] > l.max_rad ? l.max_rad : l.min_rad, t);
+    position_fault_active_[static_cast<std::size_t>(i)] = out;
+  }
+}
+
+std::vector<Fault> ArmSim::takeFaults() {
+  std::vector<Fault> out;
+  out.swap(faults_);
+  return out;
+}
+
+}  // namespace phri::sim

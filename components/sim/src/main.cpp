@@ -1,0 +1,229 @@
+// phri-sim --config SCENARIO.yaml: the simulated robot on the real topics, playing a scenario.
+// Publishes joint_states, the obstacles as perception would see them (noise, dropouts), the task
+// (phri/arm/mode once, phri/arm/hand_twist), and the ground truth (sim/...); subscribes to the joint
+// velocity commands. The scenario clock starts with the first command (the controller is ready);
+// at the end of the scenario the process exits 0, which ends a `phri run`.
+#include "phri/arm_control/scenario.hpp"
+#include "phri/core/process.hpp"
+#include "phri/sim/arm_sim.hpp"
+
+#include <phri_msgs/armPubSubTypes.h>
+#include <phri_msgs/commonPubSubTypes.h>
+#include <phri_msgs/perceptionPubSubTypes.h>
+#include <phri_msgs/simPubSubTypes.h>
+
+#include <csignal>
+#include <mutex>
+#include <random>
+
+namespace {
+using namespace phri;
+using Clock = std::chrono::steady_clock;
+
+void stamp(std_msgs::msg::Header& h, double t) {
+  h.stamp().sec(static_cast<int32_t>(std::floor(t)));
+  h.stamp().nanosec(static_cast<uint32_t>((t - std::floor(t)) * 1e9));
+}
+
+phri::msg::FaultKind toMsg(sim::FaultKind k) {
+  switch (k) {
+    case sim::FaultKind::JointPosition: return phri::msg::FAULT_JOINT_POSITION;
+    case sim::FaultKind::JointVelocity: return phri::msg::FAULT_JOINT_VELOCITY;
+    case sim::FaultKind::JointAcceleration: return phri::msg::FAULT_JOINT_ACCELERATION;
+    case sim::FaultKind::CommandDeadline: return phri::msg::FAULT_COMMAND_DEADLINE;
+    case sim::FaultKind::BadCommand: return phri::msg::FAULT_BAD_COMMAND;
+  }
+  return phri::msg::FAULT_BAD_COMMAND;
+}
+
+class SimComponent : public Component {
+ public:
+  explicit SimComponent(ProcessContext& ctx)
+      : logger_(ctx.logger),
+        scenario_(arm::loadScenario(ctx.options.config_file)),
+        model_(arm::scenarioRobot(scenario_)),
+        arm_(model_, arm::initialConfiguration(scenario_, model_),
+             sim::ArmSimParams{1.0 / scenario_.sim.controller_rate_hz, 2.0 / scenario_.sim.controller_rate_hz, 1e-6}),
+        truth_data_(model_),
+        rng_(scenario_.noise.seed),
+        noise_(-scenario_.noise.amplitude_mm, scenario_.noise.amplitude_mm),
+        joint_states_(ctx.participant, "joint_states", scenario_.sim.joint_state_rate_hz),
+        obstacles_(ctx.participant, "phri/perception/arm_obstacles", scenario_.sim.obstacle_rate_hz),
+        mode_(ctx.participant, "phri/arm/mode"),
+        twist_(ctx.participant, "phri/arm/hand_twist", 50),
+        truth_(ctx.participant, "sim/ground_truth", scenario_.sim.joint_state_rate_hz),
+        faults_(ctx.participant, "sim/faults"),
+        commands_(ctx.participant, "phri/arm/joint_velocity_command", scenario_.sim.controller_rate_hz,
+                  [this](const phri::msg::JointVelocityCommand& m) { onCommand(m); }) {
+    const int n = model_.nq();
+    js_.name(model_.jointNames());
+    js_.position().assign(static_cast<std::size_t>(n), 0.0);
+    js_.velocity().assign(static_cast<std::size_t>(n), 0.0);
+    js_.header().frame_id("arm_base");
+    dt_ = 1.0 / scenario_.sim.rate_hz;
+    js_every_ = std::max(1, static_cast<int>(std::lround(scenario_.sim.rate_hz / scenario_.sim.joint_state_rate_hz)));
+    obs_every_ = std::max(1, static_cast<int>(std::lround(scenario_.sim.rate_hz / scenario_.sim.obstacle_rate_hz)));
+    twist_every_ = std::max(1, static_cast<int>(std::lround(scenario_.sim.rate_hz / 50.0)));
+    logger_->info("scenario '{}': {} s, waiting for the controller's first command", scenario_.name, scenario_.duration_s);
+  }
+
+  double rateHz() const override { return scenario_.sim.rate_hz; }
+  std::uint32_t rejectedInputs() const override { return bad_commands_; }
+
+  void activate() override {
+    phri::msg::ArmModeRequest m;
+    m.mode(static_cast<phri::msg::ArmMode>(static_cast<int>(arm::modeOf(scenario_.task.mode))));
+    const auto& t = scenario_.task.target.start_mm;
+    m.target_mm().x(t[0]); m.target_mm().y(t[1]); m.target_mm().z(t[2]);
+    for (double v : scenario_.task.joint_target_deg) m.joint_target_rad().push_back(v * M_PI / 180.0);
+    mode_.write(m);  // transient-local: the controller gets it whenever it joins
+  }
+
+  void step() override {
+    // Commands arrive on the listener thread; the arm is advanced here.
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (pending_) {
+        if (!started_) {
+          started_ = true;
+          logger_->info("first command: scenario clock starts");
+        }
+        if (!arm_.command(pending_cmd_, t_)) ++bad_commands_;
+        pending_ = false;
+      }
+    }
+    if (started_) t_ += dt_;
+    arm_.step(dt_, t_);
+    ++tick_;
+    if (tick_ % js_every_ == 0) publishJointState();
+    if (tick_ % twist_every_ == 0) publishTask();
+    if (tick_ % obs_every_ == 0) publishObstacles();
+    publishFaults();
+    if (started_ && t_ >= scenario_.duration_s) {
+      logger_->info("scenario done at t = {:.2f} s, {} fault(s)", t_, arm_.faultCount());
+      requestStop();
+    }
+  }
+
+  void safeStop() noexcept override {
+    try {
+      publishFaults();
+    } catch (...) {
+    }
+  }
+
+ private:
+  void requestStop() { std::raise(SIGTERM); }
+
+  void onCommand(const phri::msg::JointVelocityCommand& m) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    pending_cmd_.resize(static_cast<Eigen::Index>(std::min<std::size_t>(m.velocity_rad_s().size(), kin::kMaxJoints)));
+    for (Eigen::Index i = 0; i < pending_cmd_.size(); ++i) pending_cmd_[i] = m.velocity_rad_s()[static_cast<std::size_t>(i)];
+    if (m.velocity_rad_s().size() > static_cast<std::size_t>(kin::kMaxJoints)) pending_cmd_.setConstant(NAN);
+    pending_ = true;
+  }
+
+  void publishJointState() {
+    for (int i = 0; i < model_.nq(); ++i) {
+      js_.position()[static_cast<std::size_t>(i)] = arm_.q()[i];
+      js_.velocity()[static_cast<std::size_t>(i)] = arm_.qdot()[i];
+    }
+    stamp(js_.header(), t_);
+    joint_states_.write(js_);
+    // Ground truth at the same rate: the hand, and the true obstacles.
+    kin::forwardKinematics(model_, truth_data_, arm_.q());
+    const auto& h = kin::hand(model_, truth_data_);
+    gt_.hand_mm().x(h.x()); gt_.hand_mm().y(h.y()); gt_.hand_mm().z(h.z());
+    gt_.arm_obstacles().clear();
+    for (const auto& o : scenario_.obstacles) {
+      if (!started_ || t_ < o.appear_s || t_ >= o.vanish_s) continue;
+      phri::msg::ObstaclePoint p;
+      const auto c = arm::obstacleAt(o, t_);
+      p.position_mm().x(c.x()); p.position_mm().y(c.y()); p.position_mm().z(c.z());
+      p.effective_radius_mm(o.radius_mm);
+      gt_.arm_obstacles().push_back(p);
+    }
+    stamp(gt_.header(), t_);
+    truth_.write(gt_);
+  }
+
+  void publishTask() {
+    if (arm::modeOf(scenario_.task.mode) != arm::Mode::HandVelocity) return;
+    const arm::Twist v = started_ ? arm::twistAt(scenario_.task.twist, t_) : arm::Twist::Zero();
+    tw_.twist().linear().x(v[0]); tw_.twist().linear().y(v[1]); tw_.twist().linear().z(v[2]);
+    tw_.twist().angular().x(v[3]); tw_.twist().angular().y(v[4]); tw_.twist().angular().z(v[5]);
+    tw_.axis_mask(arm::maskOf(scenario_.task.axes));
+    tw_.timeout_s(0.2);
+    stamp(tw_.header(), t_);
+    twist_.write(tw_);
+  }
+
+  void publishObstacles() {
+    obs_.points().clear();
+    std::uniform_real_distribution<double> unit(0, 1);
+    for (std::size_t j = 0; j < scenario_.obstacles.size(); ++j) {
+      const auto& o = scenario_.obstacles[j];
+      if (!started_ || t_ < o.appear_s || t_ >= o.vanish_s) continue;
+      if (scenario_.noise.dropout > 0 && unit(rng_) < scenario_.noise.dropout) continue;
+      auto c = arm::obstacleAt(o, t_);
+      if (scenario_.noise.amplitude_mm > 0)
+        for (int k = 0; k < 3; ++k) c[k] += noise_(rng_);
+      phri::msg::ObstaclePoint p;
+      p.id(static_cast<uint32_t>(j));
+      p.position_mm().x(c.x()); p.position_mm().y(c.y()); p.position_mm().z(c.z());
+      p.effective_radius_mm(o.radius_mm);
+      obs_.points().push_back(p);
+    }
+    stamp(obs_.header(), t_);
+    obstacles_.write(obs_);
+  }
+
+  void publishFaults() {
+    for (const auto& f : arm_.takeFaults()) {
+      phri::msg::SimFault m;
+      stamp(m.header(), f.t_s);
+      m.kind(toMsg(f.kind));
+      m.joint(f.joint);
+      m.value(f.value);
+      m.limit(f.limit);
+      m.detail(std::string(sim::toString(f.kind)) + (f.detail.empty() ? "" : ": " + f.detail));
+      faults_.write(m);
+      logger_->warn("fault at t = {:.3f} s: {} joint {} value {:.4f} limit {:.4f} {}", f.t_s, sim::toString(f.kind),
+                    f.joint + 1, f.value, f.limit, f.detail);
+    }
+  }
+
+  Logger logger_;
+  arm::Scenario scenario_;
+  kin::ChainModel model_;
+  sim::ArmSim arm_;
+  kin::ChainData truth_data_;
+  std::mt19937 rng_;
+  std::uniform_real_distribution<double> noise_;
+  phri::dds::Writer<sensor_msgs::msg::JointStatePubSubType> joint_states_;
+  phri::dds::Writer<phri::msg::ObstacleArrayPubSubType> obstacles_;
+  phri::dds::Writer<phri::msg::ArmModeRequestPubSubType> mode_;
+  phri::dds::Writer<phri::msg::HandTwistCommandPubSubType> twist_;
+  phri::dds::Writer<phri::msg::GroundTruthPubSubType> truth_;
+  phri::dds::Writer<phri::msg::SimFaultPubSubType> faults_;
+  std::mutex mutex_;
+  kin::JointVector pending_cmd_;
+  bool pending_ = false;
+  phri::dds::Reader<phri::msg::JointVelocityCommandPubSubType> commands_;
+  sensor_msgs::msg::JointState js_;
+  phri::msg::ObstacleArray obs_;
+  phri::msg::HandTwistCommand tw_;
+  phri::msg::GroundTruth gt_;
+  double dt_ = 0.001, t_ = 0;
+  long tick_ = 0;
+  int js_every_ = 10, obs_every_ = 33, twist_every_ = 20;
+  bool started_ = false;
+  std::uint32_t bad_commands_ = 0;
+};
+}  // namespace
+
+int main(int argc, char** argv) {
+  return phri::runComponent(argc, argv, "sim", [](phri::ProcessContext& ctx) {
+    return std::make_unique<SimComponent>(ctx);
+  });
+}

@@ -1,0 +1,5 @@
+add_executable(sim_tests test_arm_sim.cpp)
+target_link_libraries(sim_tests PRIVATE phri_sim phri_core_config GTest::gtest_main)
+target_compile_definitions(sim_tests PRIVATE PHRI_SOURCE_DIR="${PHRI_SOURCE_DIR}")
+phri_target_warnings(sim_tests)
+gtest_discover_tests(sim_tests PROPERTIES LABELS unit)

@@ -1,0 +1,86 @@
+// The simulated arm: exact integration, every excess recorded, braking on a silent command stream.
+#include "phri/sim/arm_sim.hpp"
+
+#include <gtest/gtest.h>
+
+namespace {
+using namespace phri;
+using sim::ArmSim;
+using sim::FaultKind;
+
+kin::ChainModel lwa() {
+  return kin::ChainModel::fromYamlFile(std::string(PHRI_SOURCE_DIR) + "/config/robots/aros.yaml");
+}
+
+TEST(ArmSim, IntegratesTheCommandedVelocity) {
+  const auto m = lwa();
+  ArmSim arm(m, kin::JointVector::Zero(7), {});
+  kin::JointVector v = kin::JointVector::Zero(7);
+  v[0] = 0.01;  // within the acceleration step of one period (3.64 rad/s^2 * 10 ms)
+  arm.command(v, 0);
+  for (int k = 1; k <= 10; ++k) arm.step(0.001, k * 0.001);
+  EXPECT_NEAR(arm.q()[0], 0.0001, 1e-15);
+  EXPECT_EQ(arm.faultCount(), 0u);
+}
+
+TEST(ArmSim, RecordsVelocityAndAccelerationExcess) {
+  const auto m = lwa();
+  ArmSim arm(m, kin::JointVector::Zero(7), {});
+  kin::JointVector v = kin::JointVector::Zero(7);
+  v[1] = 2.0;  // 2 rad/s: above 52.2 deg/s, and a step far above the acceleration limit
+  arm.command(v, 0);
+  const auto faults = arm.takeFaults();
+  ASSERT_EQ(faults.size(), 2u);
+  EXPECT_EQ(faults[0].kind, FaultKind::JointVelocity);
+  EXPECT_EQ(faults[0].joint, 1);
+  EXPECT_EQ(faults[1].kind, FaultKind::JointAcceleration);
+}
+
+TEST(ArmSim, BrakesAtTheAccelerationLimitWhenCommandsStop) {
+  const auto m = lwa();
+  ArmSim arm(m, kin::JointVector::Zero(7), {0.01, 0.02, 1e-6});
+  kin::JointVector v = kin::JointVector::Zero(7);
+  double t = 0;
+  for (int k = 0; k < 30; ++k) {  // ramp joint 1 to 0.9 rad/s within the limits
+    v[0] = std::min(0.9, v[0] + 0.03);
+    arm.command(v, t);
+    for (int s = 0; s < 10; ++s) arm.step(0.001, t += 0.001);
+  }
+  ASSERT_EQ(arm.faultCount(), 0u);
+  const double silent_from = t;
+  while (arm.qdot()[0] > 0 && t < silent_from + 2) arm.step(0.001, t += 0.001);
+  // At rest within the deadline plus v / a_max.
+  const double a = m.limits()[0].max_acceleration_rad_s2;
+  EXPECT_LE(t - silent_from, 0.02 + 0.9 / a + 0.002);
+  const auto faults = arm.takeFaults();
+  ASSERT_EQ(faults.size(), 1u);
+  EXPECT_EQ(faults[0].kind, FaultKind::CommandDeadline);
+  EXPECT_TRUE(arm.braking());
+}
+
+TEST(ArmSim, PositionExcessOncePerExcursionAndBadCommandsRefused) {
+  const auto m = lwa();
+  kin::JointVector q0 = kin::JointVector::Zero(7);
+  q0[5] = m.limits()[5].max_rad - 0.001;
+  ArmSim arm(m, q0, {});
+  kin::JointVector v = kin::JointVector::Zero(7);
+  v[5] = 0.02;
+  for (int k = 1; k <= 200; ++k) {
+    if (k % 10 == 1) arm.command(v, (k - 1) * 0.001);  // a controller at 100 Hz
+    arm.step(0.001, k * 0.001);
+  }
+  auto faults = arm.takeFaults();
+  ASSERT_EQ(faults.size(), 1u);
+  EXPECT_EQ(faults[0].kind, FaultKind::JointPosition);
+  EXPECT_EQ(faults[0].joint, 5);
+  kin::JointVector bad = v;
+  bad[2] = NAN;
+  EXPECT_FALSE(arm.command(bad, 0.2));
+  EXPECT_FALSE(arm.command(kin::JointVector::Zero(5), 0.2));
+  faults = arm.takeFaults();
+  ASSERT_EQ(faults.size(), 2u);
+  EXPECT_EQ(faults[0].kind, FaultKind::BadCommand);
+  EXPECT_EQ(faults[1].detail, "expected 7 velocities, got 5");
+  EXPECT_EQ(arm.qdot()[5], 0.02);  // the last good setpoint holds
+}
+}  // namespace
