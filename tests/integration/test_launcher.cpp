@@ -50,7 +50,7 @@ TEST(Launcher, BadSystemFileNamesFileLineAndKey) {
   const std::string file = std::string(PHRI_SOURCE_DIR) + "/tests/integration/systems/bad_key.yaml";
   EXPECT_NE(r.output.find("phri launch: " + file +
                           ":5: components[0].argz: unknown key (expected one of: args, common_flags, config, "
-                          "executable, name)"),
+                          "ends_run, executable, name)"),
             std::string::npos)
       << r.output;
 }

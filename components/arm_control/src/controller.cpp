@@ -83,6 +83,11 @@ ArmController::ArmController(const kin::ChainModel& model, const ControllerParam
   last_q_.setZero(n_);
 }
 
+void ArmController::reset(const JointVector& measured_qdot) {
+  reset();
+  if (measured_qdot.size() == n_ && measured_qdot.allFinite()) prev_qdot_ = measured_qdot;
+}
+
 void ArmController::reset() {
   prev_qdot_.setZero(n_);
   ref_valid_ = false;

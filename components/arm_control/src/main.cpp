@@ -92,8 +92,12 @@ class ArmControlComponent : public Component {
       return;
     }
     if (stale_) {
-      logger_->info("joint_states fresh again: resuming from rest");
-      controller_.reset();
+      // Resume from the drives' measured velocities (they brake on their own deadline, maybe not yet).
+      kin::JointVector measured = kin::JointVector::Zero(n);
+      if (js_.velocity().size() == static_cast<std::size_t>(n))
+        for (int i = 0; i < n; ++i) measured[i] = js_.velocity()[static_cast<std::size_t>(i)];
+      logger_->info("joint_states fresh again: resuming from the measured joint velocities");
+      controller_.reset(measured);
       stale_ = false;
     }
     // A bad sample is rejected and counted; the last good state holds while it is fresh (2 periods),

@@ -1,4 +1,4 @@
-#include "plot.hpp"
+#include "phri/arm_control/plot.hpp"
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>

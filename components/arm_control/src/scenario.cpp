@@ -1,6 +1,6 @@
 #include "phri/arm_control/scenario.hpp"
 
-#include "plot.hpp"
+#include "phri/arm_control/plot.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -24,6 +24,7 @@ void ComponentEntry::read(config::Reader& r) {
   r.optional("args", args);
   r.optional("config", config);
   r.optional("common_flags", common_flags);
+  r.optional("ends_run", ends_run);
 }
 
 config::Issues ComponentEntry::validate() const {
@@ -63,6 +64,7 @@ struct Child {
   std::string partial;
   bool exited = false;
   int status = 0;
+  bool ends_run = false;
 };
 
 std::string resolveExecutable(const std::string& exe, const std::string& self_dir) {
@@ -94,6 +96,8 @@ std::string describeExit(int status) {
 }
 }  // namespace
 
+int freshDomain() { return 100 + static_cast<int>(getpid() % 120); }
+
 int run(const LaunchOptions& options) {
   SystemConfig sys;
   try {
@@ -102,9 +106,13 @@ int run(const LaunchOptions& options) {
     std::cerr << "phri launch: " << e.what() << "\n";
     return 2;
   }
-  const fs::path base = fs::absolute(options.system_file).parent_path();
+  return runSystem(sys, fs::absolute(options.system_file).parent_path().string(), options);
+}
+
+int runSystem(const SystemConfig& sys, const std::string& base_dir, const LaunchOptions& options) {
+  const fs::path base = base_dir;
   int domain = options.domain_id >= 0 ? options.domain_id : sys.domain_id;
-  if (domain < 0) domain = 100 + static_cast<int>(getpid() % 120);  // fresh per run
+  if (domain < 0) domain = freshDomain();
   std::string profiles = sys.profiles.empty() ? dds::resolveProfilesFile("") : (base / sys.profiles).string();
 
   installStopHandlers();
@@ -139,7 +147,7 @@ int run(const LaunchOptions& options) {
     }
     close(fds[1]);
     fcntl(fds[0], F_SETFL, O_NONBLOCK);
-    children.push_back({c.name, pid, fds[0], "", false, 0});
+    children.push_back({c.name, pid, fds[0], "", false, 0, c.ends_run});
   }
   std::printf("[launch] %zu component(s) on domain %d\n", children.size(), domain);
   std::fflush(stdout);
@@ -180,7 +188,10 @@ int run(const LaunchOptions& options) {
       if (c.exited) continue;
       if (waitpid(c.pid, &c.status, WNOHANG) == c.pid) {
         c.exited = true;
-        if (!stopping) {
+        const bool finished = c.ends_run && WIFEXITED(c.status) && WEXITSTATUS(c.status) == 0;
+        if (!stopping && finished) {
+          beginStop("'" + c.name + "' finished");
+        } else if (!stopping) {
           failure = "component '" + c.name + "' " + describeExit(c.status);
           beginStop(failure);
         }

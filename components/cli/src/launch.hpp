@@ -15,6 +15,7 @@ struct ComponentEntry {
   std::vector<std::string> args;
   std::string config;              // optional: passed as --config, relative to the system file
   bool common_flags = true;        // pass --domain/--profiles/--profile/--log-level
+  bool ends_run = false;           // its clean exit ends the run (the others are stopped, success)
   void read(config::Reader& r);
   config::Issues validate() const;
 };
@@ -38,5 +39,8 @@ struct LaunchOptions {
 };
 
 int run(const LaunchOptions& options);
+// Runs an already loaded system; relative paths resolve against base_dir.
+int runSystem(const SystemConfig& system, const std::string& base_dir, const LaunchOptions& options);
+int freshDomain();
 
 }  // namespace phri::launch

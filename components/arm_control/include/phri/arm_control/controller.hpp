@@ -132,8 +132,10 @@ class ArmController {
   ArmController(const kin::ChainModel& model, const ControllerParams& params);
 
   const ArmCommand& step(const ArmInput& input, double dt);
-  // Restart from rest (e.g. after a stale joint state).
+  // Restart from rest, or from the measured joint velocities (after a stale joint state the drives
+  // may still be moving: the acceleration limits count from where they are).
   void reset();
+  void reset(const JointVector& measured_qdot);
   const kin::ChainModel& model() const { return model_; }
   const ControllerParams& params() const { return params_; }
   const kin::ChainData& data() const { return data_; }
