@@ -82,9 +82,12 @@ class ArmControlComponent : public Component {
   void step() override {
     const int n = model_.nq();
     const double dt = 1.0 / params_.rate_hz;
-    // Joint state: the loop's clock. Stale -> stop commanding (drives brake on their deadline).
+    // Joint state. Older than 3 periods (past its 2-period DDS deadline and a period of slack):
+    // stale, stop commanding (the drives brake on their own deadline). Younger: used; a late one is
+    // predicted forward with the last command, so a late sample neither gaps the command stream nor
+    // lets the limits be judged on an old position.
     const bool fresh = joint_state_.latest(js_, &js_time_) &&
-                       Clock::now() - js_time_ < std::chrono::duration<double>(2.0 * dt);
+                       Clock::now() - js_time_ < std::chrono::duration<double>(3.0 * dt);
     if (!fresh) {
       if (!stale_) logger_->warn("joint_states stale: not commanding");
       stale_ = true;
@@ -100,7 +103,7 @@ class ArmControlComponent : public Component {
       controller_.reset(measured);
       stale_ = false;
     }
-    // A bad sample is rejected and counted; the last good state holds while it is fresh (2 periods),
+    // A bad sample is rejected and counted; the last good state holds while it is fresh (3 periods),
     // after that the controller stops commanding like for a stale stream.
     const char* why = nullptr;
     if (js_.position().size() != static_cast<std::size_t>(n)) {
@@ -115,12 +118,15 @@ class ArmControlComponent : public Component {
         rejected_sample_time_ = js_time_;
         reject("joint_states.position", why);
       }
-      if (!has_good_state_ || Clock::now() - good_state_time_ > std::chrono::duration<double>(2.0 * dt)) {
+      if (!has_good_state_ || Clock::now() - good_state_time_ > std::chrono::duration<double>(3.0 * dt)) {
         publishStatus(true);
         return;
       }
     } else {
+      const double age = std::chrono::duration<double>(Clock::now() - js_time_).count();
       input_.q = candidate_;
+      // A late sample (older than a period) is moved forward by the time it is late.
+      if (age > dt && last_cmd_.qdot.size() == n) input_.q += last_cmd_.qdot * (std::min(age, 3.0 * dt) - dt);
       good_state_time_ = js_time_;
       has_good_state_ = true;
     }

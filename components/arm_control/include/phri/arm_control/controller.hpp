@@ -73,7 +73,7 @@ struct TaskParams {
   double joint_move_speed_fraction = 0.5;  // of each joint's velocity limit
   // Closed-loop correction toward the integral of the commanded twist (CLIK): recovers the drift of
   // explicit integration and of steps where the hard stage had to scale the task. 0 = the thesis's open loop.
-  double tracking_gain_1_s = 2.0;
+  double tracking_gain_1_s = 5.0;
   double hand_max_speed_mm_s = 500;        // incoming twists above this are rejected as absurd
   double hand_max_rate_rad_s = 3;
 };
