@@ -8,5 +8,5 @@ echo "== Fig 4.4 and Fig 4.8 offline (run folders in $out)"
 for s in arm_fig4_4_both arm_fig4_8_ellipse_avoid arm_fig4_8_ellipse_baseline_no_avoidance; do
   "$phri" scenario run "config/scenarios/$s.yaml" --out "$out/$s" --check
 done
-echo "== the live system on loopback DDS for 5 s: phri-arm-control, a joint-state source, a command watcher"
-"$phri" launch config/systems/demo.yaml --duration 5
+echo "== live: phri-sim and phri-arm-control over loopback DDS play config/scenarios/demo.yaml"
+"$phri" run config/scenarios/demo.yaml --out "$out/live"

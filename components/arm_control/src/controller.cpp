@@ -83,9 +83,18 @@ ArmController::ArmController(const kin::ChainModel& model, const ControllerParam
   last_q_.setZero(n_);
 }
 
-void ArmController::reset(const JointVector& measured_qdot) {
-  reset();
+void ArmController::resume(const JointVector& measured_qdot, double gap_s) {
+  // The task goes on: its reference pose advances over the gap with the last commanded twist, so a
+  // short gap neither shifts the rest of the hand's path nor is forgotten.
+  if (ref_valid_ && std::isfinite(gap_s) && gap_s > 0) {
+    ref_position_ += last_v_.head<3>() * gap_s;
+    const Vec3 w = last_v_.tail<3>();
+    const double wn = w.norm();
+    if (wn > 0) ref_rotation_ = Eigen::AngleAxisd(wn * gap_s, w / wn).toRotationMatrix() * ref_rotation_;
+  }
   if (measured_qdot.size() == n_ && measured_qdot.allFinite()) prev_qdot_ = measured_qdot;
+  else prev_qdot_.setZero(n_);
+  for (auto& g : obstacle_grad_filtered_) g.setZero(n_);
 }
 
 void ArmController::reset() {
@@ -305,6 +314,7 @@ void ArmController::trackingCorrection(const Twist& v, std::uint8_t mask, Mode m
     }
   }
   // Advance the reference by the commanded twist (what the hand should have done over dt).
+  last_v_ = v;
   ref_position_ += v.head<3>() * dt;
   const Vec3 w = v.tail<3>();
   const double wn = w.norm();

@@ -89,7 +89,10 @@ class ArmControlComponent : public Component {
     const bool fresh = joint_state_.latest(js_, &js_time_) &&
                        Clock::now() - js_time_ < std::chrono::duration<double>(3.0 * dt);
     if (!fresh) {
-      if (!stale_) logger_->warn("joint_states stale: not commanding");
+      if (!stale_) {
+        logger_->warn("joint_states stale: not commanding");
+        stale_since_ = Clock::now();
+      }
       stale_ = true;
       publishStatus(true);
       return;
@@ -99,8 +102,10 @@ class ArmControlComponent : public Component {
       kin::JointVector measured = kin::JointVector::Zero(n);
       if (js_.velocity().size() == static_cast<std::size_t>(n))
         for (int i = 0; i < n; ++i) measured[i] = js_.velocity()[static_cast<std::size_t>(i)];
-      logger_->info("joint_states fresh again: resuming from the measured joint velocities");
-      controller_.reset(measured);
+      // The task missed every step since the last one that commanded.
+      const double gap = std::chrono::duration<double>(Clock::now() - last_step_time_).count() - dt;
+      logger_->info("joint_states fresh again after {:.0f} ms: resuming from the measured joint velocities", 1000 * gap);
+      controller_.resume(measured, gap);
       stale_ = false;
     }
     // A bad sample is rejected and counted; the last good state holds while it is fresh (3 periods),
@@ -149,6 +154,7 @@ class ArmControlComponent : public Component {
     stamp(cmd_msg_.header());
     command_.write(cmd_msg_);
     last_cmd_ = cmd;
+    last_step_time_ = Clock::now();
     if (cmd.status == arm::StepStatus::Infeasible) ++infeasible_;
     publishStatus(false);
   }
@@ -347,6 +353,7 @@ class ArmControlComponent : public Component {
   double task_timeout_s_ = 0.5;
   Clock::time_point task_time_{};
   bool stale_ = false;
+  Clock::time_point stale_since_{}, last_step_time_{};
   int status_every_ = 10;
   int status_tick_ = 0;
 };

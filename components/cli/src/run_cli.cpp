@@ -213,7 +213,9 @@ int run(const Args& a) {
       std::printf("%s[run] t = %5.1f / %.1f s [%s%s] faults %zu, command deadline misses %llu%s", tty ? "\r" : "", t,
                   duration, std::string(static_cast<std::size_t>(filled), '#').c_str(),
                   std::string(static_cast<std::size_t>(30 - filled), '.').c_str(), nf,
-                  static_cast<unsigned long long>(commands.counters().deadline_missed.load()), tty ? "" : "\n");
+                  static_cast<unsigned long long>(misses_at_end >= 0 ? misses_at_end.load()
+                                                                    : static_cast<long long>(commands.counters().deadline_missed.load())),
+                  tty ? "" : "\n");
       std::fflush(stdout);
     }
   });

@@ -81,19 +81,26 @@ class SimComponent : public Component {
 
   void step() override {
     // Commands arrive on the listener thread; the arm is advanced here.
+    // Scenario time is wall time since the first command: a late tick integrates the time it was
+    // late (never slower than the controller's clock, whose twists it plays).
+    const auto now = Clock::now();
+    const double elapsed = std::min(0.005, std::chrono::duration<double>(now - last_tick_).count());
+    last_tick_ = now;
     {
       std::lock_guard<std::mutex> lock(mutex_);
       if (pending_) {
         if (!started_) {
           started_ = true;
+          start_ = now;
           logger_->info("first command: scenario clock starts");
         }
         if (!arm_.command(pending_cmd_, t_)) ++bad_commands_;
         pending_ = false;
       }
     }
-    if (started_) t_ += dt_;
-    arm_.step(dt_, t_);
+    const double dt = started_ ? std::chrono::duration<double>(now - start_).count() - t_ : elapsed;
+    if (started_) t_ += std::max(0.0, dt);
+    arm_.step(std::max(0.0, dt), t_);
     ++tick_;
     if (tick_ % js_every_ == 0) publishJointState();
     if (tick_ % twist_every_ == 0) publishTask();
@@ -215,6 +222,7 @@ class SimComponent : public Component {
   phri::msg::HandTwistCommand tw_;
   phri::msg::GroundTruth gt_;
   double dt_ = 0.001, t_ = 0;
+  Clock::time_point start_{}, last_tick_ = Clock::now();
   long tick_ = 0;
   int js_every_ = 10, obs_every_ = 33, twist_every_ = 20;
   bool started_ = false;

@@ -132,10 +132,10 @@ class ArmController {
   ArmController(const kin::ChainModel& model, const ControllerParams& params);
 
   const ArmCommand& step(const ArmInput& input, double dt);
-  // Restart from rest, or from the measured joint velocities (after a stale joint state the drives
-  // may still be moving: the acceleration limits count from where they are).
+  // Restart from rest (the task restarts too); or, after a stale joint state of gap_s seconds,
+  // resume from the measured joint velocities (the drives may still be moving) with the task going on.
   void reset();
-  void reset(const JointVector& measured_qdot);
+  void resume(const JointVector& measured_qdot, double gap_s);
   const kin::ChainModel& model() const { return model_; }
   const ControllerParams& params() const { return params_; }
   const kin::ChainData& data() const { return data_; }
@@ -164,6 +164,7 @@ class ArmController {
   Vec3 ref_position_ = Vec3::Zero();
   kin::Mat3 ref_rotation_ = kin::Mat3::Identity();
   bool ref_valid_ = false;
+  Twist last_v_ = Twist::Zero();
   Mode ref_mode_ = Mode::Hold;
   std::uint8_t ref_mask_ = 0;
   std::array<JointVector, 5> obstacle_grad_, obstacle_grad_filtered_;
