@@ -67,8 +67,7 @@ ArmController::ArmController(const kin::ChainModel& model, const ControllerParam
       J_pinv_(model.nq(), 6),
       N_(model.nq(), model.nq()),
       J_hand_lin_(3, model.nq()),
-      J_a_(3, model.nq()),
-      J_b_(3, model.nq()),
+      J_shoulder_(3, model.nq()),
       G_(model.nq(), 7),
       NG_(model.nq(), 7) {
   if (!params_.damped_pseudo_inverse) pinv_.max_damping = 0;
@@ -146,7 +145,7 @@ void ArmController::obstacleGradients(const ArmInput& in, double dt) {
   const Vec3& E = kin::elbow(model_, data_);
   const Vec3& W = kin::wrist(model_, data_);
   const Vec3& H = kin::hand(model_, data_);
-  kin::pointJacobian(model_, data_, model_.keyFrames().shoulder, S, J_a_);  // fixed for the LWA, not in general
+  kin::pointJacobian(model_, data_, model_.keyFrames().shoulder, S, J_shoulder_);  // fixed for the LWA, not in general
   J_hand_lin_ = data_.J.topRows<3>();
   struct Part {
     const Vec3* a;
@@ -155,7 +154,7 @@ void ArmController::obstacleGradients(const ArmInput& in, double dt) {
     const kin::PointJacobian* jb;
     bool on;
   };
-  const Part parts[5] = {{&S, &E, &J_a_, &data_.J_elbow, op.segment_se},
+  const Part parts[5] = {{&S, &E, &J_shoulder_, &data_.J_elbow, op.segment_se},
                          {&E, &W, &data_.J_elbow, &data_.J_wrist, op.segment_ew},
                          {&W, &H, &data_.J_wrist, &J_hand_lin_, op.segment_wh},
                          {&E, &E, &data_.J_elbow, &data_.J_elbow, op.point_e},

@@ -1,6 +1,7 @@
 // phri-arm-control: the chapter-4 controller as a process. A thin adapter: IDL messages in,
 // checked and converted into ArmInput; ArmCommand out as JointVelocityCommand.
 #include "phri/arm_control/controller.hpp"
+#include "phri/core/msg_time.hpp"
 #include "phri/core/process.hpp"
 
 #include <phri_msgs/armPubSubTypes.h>
@@ -41,12 +42,6 @@ struct ProcessParams {
   }
 };
 
-void stamp(std_msgs::msg::Header& h) {
-  const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
-                      std::chrono::system_clock::now().time_since_epoch()).count();
-  h.stamp().sec(static_cast<int32_t>(ns / 1000000000));
-  h.stamp().nanosec(static_cast<uint32_t>(ns % 1000000000));
-}
 
 class ArmControlComponent : public Component {
  public:
@@ -151,7 +146,7 @@ class ArmControlComponent : public Component {
     }
     for (int i = 0; i < n; ++i) cmd_msg_.velocity_rad_s()[static_cast<std::size_t>(i)] = cmd.qdot[i];
     cmd_msg_.sequence_number(++sequence_);
-    stamp(cmd_msg_.header());
+    setTimeNow(cmd_msg_.header().stamp());
     command_.write(cmd_msg_);
     last_cmd_ = cmd;
     last_step_time_ = Clock::now();
@@ -169,7 +164,7 @@ class ArmControlComponent : public Component {
           const auto& cmd = controller_.step(input_, dt);
           for (int i = 0; i < model_.nq(); ++i) cmd_msg_.velocity_rad_s()[static_cast<std::size_t>(i)] = cmd.qdot[i];
           cmd_msg_.sequence_number(++sequence_);
-          stamp(cmd_msg_.header());
+          setTimeNow(cmd_msg_.header().stamp());
           command_.write(cmd_msg_);
           std::this_thread::sleep_for(std::chrono::duration<double>(dt));
         }
@@ -318,7 +313,7 @@ class ArmControlComponent : public Component {
     status_msg_.rejected_inputs(rejected_);
     status_msg_.truncated_obstacles(truncated_);
     status_msg_.infeasible_steps(infeasible_);
-    stamp(status_msg_.header());
+    setTimeNow(status_msg_.header().stamp());
     status_.write(status_msg_);
   }
 

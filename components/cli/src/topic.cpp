@@ -1,6 +1,7 @@
 #include "topic.hpp"
 
 #include "common_flags.hpp"
+#include "phri/core/msg_time.hpp"
 #include "phri/core/process.hpp"
 #include "phri/core/rate_loop.hpp"
 
@@ -186,8 +187,7 @@ int pubJointStates(const PubArgs& a) {
         case 3: msg.position().pop_back(); break;
       }
     }
-    msg.header().stamp().sec(static_cast<int32_t>(t));
-    msg.header().stamp().nanosec(static_cast<uint32_t>((t - std::floor(t)) * 1e9));
+    setTime(msg.header().stamp(), t);
     writer.write(msg);
     if (corrupt) msg.position().resize(static_cast<std::size_t>(a.joints));
     loop.waitNext();

@@ -1,6 +1,7 @@
 #include "phri/core/process.hpp"
 
 #include "phri/core/config.hpp"
+#include "phri/core/msg_time.hpp"
 #include "phri/core/rate_loop.hpp"
 
 #include <phri_msgs/commonPubSubTypes.h>
@@ -19,12 +20,6 @@ namespace {
 std::atomic<bool> g_stop{false};
 extern "C" void onStopSignal(int) { g_stop.store(true); }
 
-void setStamp(builtin_interfaces::msg::Time& t) {
-  const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
-                      std::chrono::system_clock::now().time_since_epoch()).count();
-  t.sec(static_cast<int32_t>(ns / 1000000000));
-  t.nanosec(static_cast<uint32_t>(ns % 1000000000));
-}
 }  // namespace
 
 bool stopRequested() { return g_stop.load(); }
@@ -86,7 +81,7 @@ int runComponent(int argc, char** argv, const std::string& name, const Component
   phri::msg::ComponentHealth h;
   h.component_name(name);
   auto publishHealth = [&](phri::msg::LifecycleState state, std::uint64_t overruns, const std::string& msg) {
-    setStamp(h.stamp());
+    setTimeNow(h.stamp());
     h.state(state);
     h.loop_overruns(static_cast<uint32_t>(overruns));
     h.rejected_inputs(component->rejectedInputs());

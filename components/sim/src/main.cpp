@@ -4,6 +4,7 @@
 // velocity commands. The scenario clock starts with the first command (the controller is ready);
 // at the end of the scenario the process exits 0, which ends a `phri run`.
 #include "phri/arm_control/scenario.hpp"
+#include "phri/core/msg_time.hpp"
 #include "phri/core/process.hpp"
 #include "phri/sim/arm_sim.hpp"
 
@@ -20,10 +21,6 @@ namespace {
 using namespace phri;
 using Clock = std::chrono::steady_clock;
 
-void stamp(std_msgs::msg::Header& h, double t) {
-  h.stamp().sec(static_cast<int32_t>(std::floor(t)));
-  h.stamp().nanosec(static_cast<uint32_t>((t - std::floor(t)) * 1e9));
-}
 
 phri::msg::FaultKind toMsg(sim::FaultKind k) {
   switch (k) {
@@ -135,7 +132,7 @@ class SimComponent : public Component {
       js_.position()[static_cast<std::size_t>(i)] = arm_.q()[i];
       js_.velocity()[static_cast<std::size_t>(i)] = arm_.qdot()[i];
     }
-    stamp(js_.header(), t_);
+    setTime(js_.header().stamp(), t_);
     joint_states_.write(js_);
     // Ground truth at the same rate: the hand, and the true obstacles.
     kin::forwardKinematics(model_, truth_data_, arm_.q());
@@ -150,7 +147,7 @@ class SimComponent : public Component {
       p.effective_radius_mm(o.radius_mm);
       gt_.arm_obstacles().push_back(p);
     }
-    stamp(gt_.header(), t_);
+    setTime(gt_.header().stamp(), t_);
     truth_.write(gt_);
   }
 
@@ -161,7 +158,7 @@ class SimComponent : public Component {
     tw_.twist().angular().x(v[3]); tw_.twist().angular().y(v[4]); tw_.twist().angular().z(v[5]);
     tw_.axis_mask(arm::maskOf(scenario_.task.axes));
     tw_.timeout_s(0.2);
-    stamp(tw_.header(), t_);
+    setTime(tw_.header().stamp(), t_);
     twist_.write(tw_);
   }
 
@@ -181,14 +178,14 @@ class SimComponent : public Component {
       p.effective_radius_mm(o.radius_mm);
       obs_.points().push_back(p);
     }
-    stamp(obs_.header(), t_);
+    setTime(obs_.header().stamp(), t_);
     obstacles_.write(obs_);
   }
 
   void publishFaults() {
     for (const auto& f : arm_.takeFaults()) {
       phri::msg::SimFault m;
-      stamp(m.header(), f.t_s);
+      setTime(m.header().stamp(), f.t_s);
       m.kind(toMsg(f.kind));
       m.joint(f.joint);
       m.value(f.value);

@@ -158,7 +158,7 @@ class ArmController {
   kin::TaskJacobian J_task_;
   kin::PseudoInverse J_pinv_;
   kin::JointMatrix N_;
-  kin::PointJacobian J_hand_lin_, J_a_, J_b_;
+  kin::PointJacobian J_hand_lin_, J_shoulder_;
   JointVector qdot_, qdot_null_, prev_qdot_, grad_, tmp_;
   // The pose the commanded twist integrates to (reset on a mode or mask change, or a stale task).
   Vec3 ref_position_ = Vec3::Zero();

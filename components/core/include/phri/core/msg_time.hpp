@@ -1,0 +1,26 @@
+// Time stamps of outgoing messages (ROS 2's builtin_interfaces::msg::Time).
+#pragma once
+
+#include <phri_msgs/common.h>
+
+#include <chrono>
+#include <cmath>
+
+namespace phri {
+
+// Seconds as a ROS time stamp.
+inline void setTime(builtin_interfaces::msg::Time& t, double seconds) {
+  const double whole = std::floor(seconds);
+  t.sec(static_cast<int32_t>(whole));
+  t.nanosec(static_cast<uint32_t>((seconds - whole) * 1e9));
+}
+
+// The system clock (wall time), as ROS stamps it.
+inline void setTimeNow(builtin_interfaces::msg::Time& t) {
+  const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                      std::chrono::system_clock::now().time_since_epoch()).count();
+  t.sec(static_cast<int32_t>(ns / 1000000000));
+  t.nanosec(static_cast<uint32_t>(ns % 1000000000));
+}
+
+}  // namespace phri
