@@ -91,13 +91,19 @@ class SimComponent : public Component {
           start_ = now;
           logger_->info("first command: scenario clock starts");
         }
+        if (arm_.braking()) logger_->info("commands resumed at t = {:.3f} s", t_);
         if (!arm_.command(pending_cmd_, t_)) ++bad_commands_;
         pending_ = false;
+        rest_reported_ = false;
       }
     }
     const double dt = started_ ? std::chrono::duration<double>(now - start_).count() - t_ : elapsed;
     if (started_) t_ += std::max(0.0, dt);
     arm_.step(std::max(0.0, dt), t_);
+    if (arm_.braking() && arm_.atRest() && !rest_reported_) {
+      rest_reported_ = true;
+      logger_->info("at rest at t = {:.3f} s, {:.3f} s after the last command", t_, t_ - arm_.lastCommandTime());
+    }
     ++tick_;
     if (tick_ % js_every_ == 0) publishJointState();
     if (tick_ % twist_every_ == 0) publishTask();
@@ -223,6 +229,7 @@ class SimComponent : public Component {
   long tick_ = 0;
   int js_every_ = 10, obs_every_ = 33, twist_every_ = 20;
   bool started_ = false;
+  bool rest_reported_ = false;
   std::uint32_t bad_commands_ = 0;
 };
 }  // namespace

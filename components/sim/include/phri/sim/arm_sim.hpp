@@ -43,6 +43,8 @@ class ArmSim {
   const JointVector& q() const { return q_; }
   const JointVector& qdot() const { return v_; }
   bool braking() const { return braking_; }
+  bool atRest() const { return v_.cwiseAbs().maxCoeff() == 0.0; }
+  double lastCommandTime() const { return last_cmd_t_; }
   bool everCommanded() const { return commanded_; }
   // Faults since the last call (moved out).
   std::vector<Fault> takeFaults();

@@ -1,0 +1,68 @@
+// phri-arm-control killed with SIGKILL mid-motion: the simulated arm is at rest within its command
+// deadline plus the braking time, with no limit exceeded; a restarted controller resumes the task.
+#include "process_util.hpp"
+
+#include <gtest/gtest.h>
+
+#include <csignal>
+#include <regex>
+#include <sys/wait.h>
+#include <thread>
+
+namespace {
+using namespace phri::testing;
+
+std::string bin(const std::string& name) { return std::string(PHRI_BIN_DIR) + "/" + name; }
+
+// Reads lines until one contains `what`; all lines go to `log`.
+bool waitFor(ChildProcess& p, const std::string& what, std::chrono::seconds timeout, std::string& log, std::string* line_out = nullptr) {
+  const auto end = std::chrono::steady_clock::now() + timeout;
+  while (std::chrono::steady_clock::now() < end) {
+    auto line = p.readLine(std::chrono::milliseconds(200));
+    if (!line) continue;
+    log += *line + "\n";
+    if (line->find(what) != std::string::npos) {
+      if (line_out) *line_out = *line;
+      return true;
+    }
+  }
+  return false;
+}
+
+TEST(SimFault, ControllerKilledMidMotionArmBrakesAndResumes) {
+  const int domain = testDomain(8);
+  const std::vector<std::string> dds{"--domain", std::to_string(domain), "--profiles", loopbackProfilesFile(),
+                                     "--profile", "phri_loopback", "--log-level", "info"};
+  auto with = [&](std::vector<std::string> v) { v.insert(v.end(), dds.begin(), dds.end()); return v; };
+  const std::string scenario = std::string(PHRI_SOURCE_DIR) + "/tests/integration/systems/sim_fault_scenario.yaml";
+  const std::string arm_cfg = std::string(PHRI_SOURCE_DIR) + "/config/arm_control/default.yaml";
+  ChildProcess sim(with({bin("phri-sim"), "--config", scenario}));
+  std::string sim_log, line;
+  {
+    ChildProcess arm(with({bin("phri-arm-control"), "--config", arm_cfg}));
+    ASSERT_TRUE(waitFor(sim, "first command: scenario clock starts", std::chrono::seconds(20), sim_log)) << sim_log;
+    std::this_thread::sleep_for(std::chrono::seconds(3));  // mid-motion: the hand moves at 60 mm/s
+    arm.signal(SIGKILL);
+    arm.wait(std::chrono::seconds(5));
+  }
+  ASSERT_TRUE(waitFor(sim, "at rest at t =", std::chrono::seconds(5), sim_log, &line)) << sim_log;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(line, m, std::regex(R"(([0-9.]+) s after the last command)"))) << line;
+  const double rest_after = std::stod(m[1]);
+  // Deadline (2 periods, 20 ms) plus braking from at most 0.91 rad/s at the LWA's slowest
+  // deceleration (2.88 rad/s^2) is 0.34 s; the ellipse's joint speeds are far lower.
+  std::printf("simulated arm at rest %.3f s after the controller's last command\n", rest_after);
+  EXPECT_LE(rest_after, 0.02 + 0.91 / 2.876 + 0.01);
+  // A restarted controller resumes the task.
+  ChildProcess arm2(with({bin("phri-arm-control"), "--config", arm_cfg}));
+  ASSERT_TRUE(waitFor(sim, "commands resumed at t =", std::chrono::seconds(20), sim_log)) << sim_log;
+  ASSERT_TRUE(waitFor(sim, "scenario done", std::chrono::seconds(30), sim_log)) << sim_log;
+  arm2.signal(SIGTERM);
+  auto st = sim.wait(std::chrono::seconds(10));
+  ASSERT_TRUE(st && WIFEXITED(*st) && WEXITSTATUS(*st) == 0) << sim_log;
+  // The only fault is the command deadline itself: no position, velocity or acceleration excess.
+  EXPECT_NE(sim_log.find("command_deadline"), std::string::npos) << sim_log;
+  for (const char* kind : {"joint_position", "joint_velocity", "joint_acceleration", "bad_command"})
+    EXPECT_EQ(sim_log.find(std::string(" s: ") + kind), std::string::npos) << kind << "\n" << sim_log;
+}
+}  // namespace
