@@ -27,6 +27,7 @@ demo: build
 bench: build
 	$(BUILD)/bin/bench_kinematics --benchmark_min_time=0.2
 	$(BUILD)/bin/bench_arm_control --benchmark_min_time=0.2
+	$(BUILD)/bin/bench_sim --benchmark_min_time=0.2
 
 clean:
 	rm -rf $(BUILD)

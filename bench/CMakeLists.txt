@@ -10,3 +10,8 @@ target_include_directories(bench_arm_control PRIVATE ${PHRI_SOURCE_DIR}/componen
 target_link_libraries(bench_arm_control PRIVATE phri_arm_control orocos-kdl benchmark::benchmark)
 target_compile_definitions(bench_arm_control PRIVATE PHRI_SOURCE_DIR="${PHRI_SOURCE_DIR}")
 phri_target_warnings(bench_arm_control)
+
+add_executable(bench_sim sim.cpp)
+target_link_libraries(bench_sim PRIVATE phri_sim phri_core_config benchmark::benchmark)
+target_compile_definitions(bench_sim PRIVATE PHRI_SOURCE_DIR="${PHRI_SOURCE_DIR}")
+phri_target_warnings(bench_sim)
