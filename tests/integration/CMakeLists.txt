@@ -7,4 +7,5 @@ target_compile_definitions(integration_tests PRIVATE
   PHRI_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
 phri_target_warnings(integration_tests)
 add_dependencies(integration_tests phri phri-arm-control phri-sim)
-gtest_discover_tests(integration_tests PROPERTIES LABELS integration DISCOVERY_TIMEOUT 30)
+# Timing-sensitive (deadlines on loopback): run one at a time, never beside another test.
+gtest_discover_tests(integration_tests PROPERTIES LABELS integration RUN_SERIAL TRUE DISCOVERY_TIMEOUT 30)

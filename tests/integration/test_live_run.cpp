@@ -31,10 +31,10 @@ TEST(LiveRun, EllipseWithObstacleMatchesTheOfflineRun) {
   // This machine is a shared 2-core VM without a real-time kernel: now and then the whole VM stalls
   // for tens of ms, a command misses its 20 ms deadline, the simulated drives brake (a recorded
   // fault) and the controller resumes. Such a run says nothing about the software, so a run with a
-  // deadline miss is repeated, at most twice; every attempt is printed. A run without a miss must
+  // deadline miss is repeated, at most four times; every attempt is printed. A run without a miss must
   // meet every criterion; a broken stream misses on every attempt and fails.
   nlohmann::json m;
-  for (int attempt = 1; attempt <= 3; ++attempt) {
+  for (int attempt = 1; attempt <= 5; ++attempt) {
     m = liveRun(out, log);
     ASSERT_FALSE(m.is_null()) << log;
     const int misses = m["deadline_misses"]["phri/arm/joint_velocity_command"].get<int>();

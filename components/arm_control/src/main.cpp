@@ -123,6 +123,20 @@ class ArmControlComponent : public Component {
         return;
       }
     } else {
+      // The drives may not be where our last command left them (they brake on a late command):
+      // when a measured velocity is off by more than one acceleration step, count from it.
+      if (js_.velocity().size() == static_cast<std::size_t>(n) && controller_.previousCommand().size() == n) {
+        bool off = false;
+        for (int i = 0; i < n; ++i)
+          off = off || std::abs(js_.velocity()[static_cast<std::size_t>(i)] - controller_.previousCommand()[i]) >
+                           model_.limits()[static_cast<std::size_t>(i)].max_acceleration_rad_s2 * dt;
+        if (off) {
+          kin::JointVector measured(n);
+          for (int i = 0; i < n; ++i) measured[i] = js_.velocity()[static_cast<std::size_t>(i)];
+          if (!measured.allFinite()) measured.setZero(n);
+          controller_.resume(measured, 0.0);
+        }
+      }
       const double age = std::chrono::duration<double>(Clock::now() - js_time_).count();
       input_.q = candidate_;
       // A late sample (older than a period) is moved forward by the time it is late.

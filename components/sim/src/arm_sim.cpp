@@ -50,6 +50,12 @@ bool ArmSim::command(const JointVector& qdot, double t) {
   return true;
 }
 
+void ArmSim::commandDeadlineMissed(double t) {
+  if (!commanded_ || braking_) return;
+  braking_ = true;
+  fault(FaultKind::CommandDeadline, -1, t - last_cmd_t_, params_.command_deadline_s, t, "braking at the acceleration limits");
+}
+
 void ArmSim::step(double dt, double t) {
   const int n = model_.nq();
   if (commanded_ && !braking_ && t - last_cmd_t_ > params_.command_deadline_s) {

@@ -13,6 +13,7 @@
 #include <phri_msgs/perceptionPubSubTypes.h>
 #include <phri_msgs/simPubSubTypes.h>
 
+#include <atomic>
 #include <csignal>
 #include <mutex>
 #include <random>
@@ -40,7 +41,8 @@ class SimComponent : public Component {
         scenario_(arm::loadScenario(ctx.options.config_file)),
         model_(arm::scenarioRobot(scenario_)),
         arm_(model_, arm::initialConfiguration(scenario_, model_),
-             sim::ArmSimParams{1.0 / scenario_.sim.controller_rate_hz, 2.0 / scenario_.sim.controller_rate_hz, 1e-6}),
+             // The DDS deadline (2 periods) triggers braking; the sim's own clock is the fallback at 4.
+             sim::ArmSimParams{1.0 / scenario_.sim.controller_rate_hz, 4.0 / scenario_.sim.controller_rate_hz, 1e-6}),
         truth_data_(model_),
         rng_(scenario_.noise.seed),
         noise_(-scenario_.noise.amplitude_mm, scenario_.noise.amplitude_mm),
@@ -52,6 +54,7 @@ class SimComponent : public Component {
         faults_(ctx.participant, "sim/faults"),
         commands_(ctx.participant, "phri/arm/joint_velocity_command", scenario_.sim.controller_rate_hz,
                   [this](const phri::msg::JointVelocityCommand& m) { onCommand(m); }) {
+    commands_.onDeadlineMissed([this](std::uint64_t) { deadline_missed_ = true; });
     const int n = model_.nq();
     js_.name(model_.jointNames());
     js_.position().assign(static_cast<std::size_t>(n), 0.0);
@@ -92,11 +95,15 @@ class SimComponent : public Component {
           logger_->info("first command: scenario clock starts");
         }
         if (arm_.braking()) logger_->info("commands resumed at t = {:.3f} s", t_);
-        if (!arm_.command(pending_cmd_, t_)) ++bad_commands_;
+        // Judged at its arrival (the listener's clock), not at this tick: the loop's own jitter
+        // must not count as a late command.
+        const double arrived = started_ ? std::max(0.0, std::chrono::duration<double>(pending_at_ - start_).count()) : t_;
+        if (!arm_.command(pending_cmd_, std::min(arrived, t_ + 1.0))) ++bad_commands_;
         pending_ = false;
         rest_reported_ = false;
       }
     }
+    if (deadline_missed_.exchange(false)) arm_.commandDeadlineMissed(t_);
     const double dt = started_ ? std::chrono::duration<double>(now - start_).count() - t_ : elapsed;
     if (started_) t_ += std::max(0.0, dt);
     arm_.step(std::max(0.0, dt), t_);
@@ -131,6 +138,7 @@ class SimComponent : public Component {
     for (Eigen::Index i = 0; i < pending_cmd_.size(); ++i) pending_cmd_[i] = m.velocity_rad_s()[static_cast<std::size_t>(i)];
     if (m.velocity_rad_s().size() > static_cast<std::size_t>(kin::kMaxJoints)) pending_cmd_.setConstant(NAN);
     pending_ = true;
+    pending_at_ = Clock::now();
   }
 
   void publishJointState() {
@@ -219,6 +227,8 @@ class SimComponent : public Component {
   std::mutex mutex_;
   kin::JointVector pending_cmd_;
   bool pending_ = false;
+  Clock::time_point pending_at_{};
+  std::atomic<bool> deadline_missed_{false};
   phri::dds::Reader<phri::msg::JointVelocityCommandPubSubType> commands_;
   sensor_msgs::msg::JointState js_;
   phri::msg::ObstacleArray obs_;

@@ -37,6 +37,8 @@ class ArmSim {
   // A velocity command arriving at sim time t. Non-finite or wrong-size commands are refused
   // (recorded as BadCommand faults) and the drives keep their last setpoint.
   bool command(const JointVector& qdot, double t);
+  // The command stream missed its deadline (the DDS event): brake now.
+  void commandDeadlineMissed(double t);
   // Advances the arm by dt ending at sim time t.
   void step(double dt, double t);
 
