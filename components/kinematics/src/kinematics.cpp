@@ -75,7 +75,7 @@ void selectRows(const Jacobian& J, std::uint8_t mask, TaskJacobian& out) {
 }
 
 PinvWorkspace::PinvWorkspace(int nq)
-    : WJ(6, nq), A(6, 6), B(6, 6), X(6, nq), v(6), eig(6), ev(6), V(6, 6), WJtV(nq, 6) {
+    : WJ(6, nq), A(6, 6), X(6, nq), v(6), eig(6), ev(6), V(6, 6), WJtV(nq, 6) {
   v.setOnes();
 }
 

@@ -40,7 +40,7 @@ struct PinvWorkspace {
   explicit PinvWorkspace(int nq);
   using TaskSquare = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>;
   TaskJacobian WJ;
-  TaskSquare A, B;
+  TaskSquare A;
   double L[6][6] = {};  // Cholesky factor (fast path)
   TaskJacobian X;
   Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1> v;  // warm start of the inverse iteration
