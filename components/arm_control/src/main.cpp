@@ -315,8 +315,7 @@ class ArmControlComponent : public Component {
   }
 
   void publishStatus(bool stale) {
-    if (++status_tick_ % status_every_ != 0 && !stale) return;
-    if (stale && status_tick_ % status_every_ != 0) return;
+    if (++status_tick_ % status_every_ != 0) return;  // 10 Hz whatever the loop rate
     status_msg_.mode(static_cast<phri::msg::ArmMode>(static_cast<int>(input_.mode)));
     status_msg_.active_behaviours(arm::activeBehaviours(params_.controller));
     status_msg_.nearest_obstacle_mm(std::isfinite(last_cmd_.nearest_obstacle_mm) ? last_cmd_.nearest_obstacle_mm : -1.0);
