@@ -80,6 +80,14 @@ ArmController::ArmController(const kin::ChainModel& model, const ControllerParam
   for (auto& g : obstacle_grad_filtered_) g.setZero(n_);
   cmd_.qdot.setZero(n_);
   last_q_.setZero(n_);
+  G_.setZero();  // the fixed-size projection reads all its columns
+  jl_center_.setZero();
+  jl_inv_range_.setZero();
+  for (int i = 0; i < n_; ++i) {
+    const auto& l = model.limits()[static_cast<std::size_t>(i)];
+    jl_center_[i] = 0.5 * (l.max_rad + l.min_rad);
+    jl_inv_range_[i] = 1.0 / (l.max_rad - l.min_rad);
+  }
 }
 
 void ArmController::resume(const JointVector& measured_qdot, double gap_s) {
@@ -127,17 +135,72 @@ void ArmController::addScaledNullspace(const JointVector& gradient, double k_max
 
 void ArmController::flushNullspace() {
   if (behaviours_ == 0) return;
-  NG_.noalias() = N_.lazyProduct(G_.leftCols(behaviours_));
-  for (int b = 0; b < behaviours_; ++b) {
-    // Eq 4.7 / 4.11: the projected speed grows to k_max, never beyond.
-    const auto& sc = scaling_[static_cast<std::size_t>(b)];
-    const double m = NG_.col(b).cwiseAbs().maxCoeff();
-    const double ratio = m / sc[1];
-    const double alpha = sc[2] * sc[0] * (ratio > 40 ? 1.0 : 1.0 - std::exp(-ratio)) / (m + params_.epsilon);
-    qdot_null_ += alpha * NG_.col(b);
+  const int b = behaviours_;
+  if (n_ == 7) {  // the 7-DOF arm: every size fixed (G_'s unused columns are finite and discarded)
+    const Eigen::Map<const Eigen::Matrix<double, 7, 7>> N(N_.data()), G(G_.data());
+    Eigen::Map<Eigen::Matrix<double, 7, 7>>(NG_.data()).noalias() = N * G;
+  } else {
+    NG_.leftCols(b).noalias() = N_.lazyProduct(G_.leftCols(b));
+  }
+  // Eq 4.7 / 4.11: each projected gradient's largest speed m grows toward k_max, never beyond:
+  // alpha = sign k_max (1 - e^(-m / k_rate)) / (m + epsilon), the exponentials in one packet.
+  Eigen::Array<double, 7, 1> m, e;
+  for (int k = 0; k < b; ++k) m[k] = NG_.col(k).cwiseAbs().maxCoeff();
+  for (int k = 0; k < b; ++k) e[k] = -std::min(m[k] / scaling_[static_cast<std::size_t>(k)][1], 40.0);
+  e.head(b) = e.head(b).exp();
+  for (int k = 0; k < b; ++k) {
+    const auto& sc = scaling_[static_cast<std::size_t>(k)];
+    const double ek = e[k] < 4.3e-18 ? 0.0 : e[k];  // e^-40: the speed is k_max
+    qdot_null_ += (sc[2] * sc[0] * (1.0 - ek) / (m[k] + params_.epsilon)) * NG_.col(k);
   }
   behaviours_ = 0;
 }
+
+namespace {
+// The obstacle loops, one part (the segment a + t (b - a), t in [0, 1]; a point when b = a) against
+// all obstacles by column: plain loops over restrict pointers that the compiler turns into packets.
+struct SegmentGeometry {
+  double ax, ay, az, bx, by, bz;  // a and b - a
+  double inv_l2;                  // 1 / |b - a|^2, 0 for a point
+  double k_off_mm, inv_k_r2_mm;
+};
+// Pass 1: closest point t (the thesis uses the infinite line, Eq 4.19-4.22), the difference e from
+// it to the obstacle, its length d, the gap d - R and x = (gap - K_off) / K_r2 (at most 41: past
+// 40 the modifier is below 1e-17).
+void segmentPass(const double* __restrict X, const double* __restrict Y, const double* __restrict Z,
+                 const double* __restrict R, int P, const SegmentGeometry g, double* __restrict t_out,
+                 double* __restrict d_out, double* __restrict ex_out, double* __restrict ey_out,
+                 double* __restrict ez_out, double* __restrict gap_out, double* __restrict x_out) {
+  for (int j = 0; j < P; ++j) {
+    const double rx = X[j] - g.ax, ry = Y[j] - g.ay, rz = Z[j] - g.az;
+    double t = (rx * g.bx + ry * g.by + rz * g.bz) * g.inv_l2;
+    t = t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t);
+    const double ex = rx - t * g.bx, ey = ry - t * g.by, ez = rz - t * g.bz;
+    const double d = std::sqrt(ex * ex + ey * ey + ez * ez);
+    const double gap = d - R[j];
+    const double x = (gap - g.k_off_mm) * g.inv_k_r2_mm;
+    t_out[j] = t, d_out[j] = d, ex_out[j] = ex, ey_out[j] = ey, ez_out[j] = ez, gap_out[j] = gap;
+    x_out[j] = x < 41.0 ? x : 41.0;
+  }
+}
+// Pass 2, from e = exp(x) in ca: grad xi = -c grad d with c = modifier / s^2 (Eq 4.25, 4.32),
+// modifier = K_r1 / (1 + e^x), s = Eq 4.16's denominator (at least 1); grad d =
+// -u^T ((1-t) J_a + t J_b), u = e / d: exact, every point allowed to move (errata on 4.26-4.28).
+// Out: c (1 - t) / d into ca and c t / d into cb. Out of range (x > 40) or on the skeleton (d = 0,
+// direction undefined): no pull.
+void pullPass(const double* __restrict d_in, const double* __restrict gap, const double* __restrict t, int P,
+              double k_off_mm, double k_r1, double* __restrict ca, double* __restrict cb) {
+  for (int j = 0; j < P; ++j) {
+    const double d = d_in[j], e = ca[j];
+    const double sd = k_off_mm + gap[j];
+    const double s2 = sd > 1.0 ? sd * sd : 1.0;
+    const bool pull = e < 2.35e17 && d >= 1e-9;  // e^40 = 2.35e17
+    const double c = pull ? k_r1 / ((1.0 + e) * s2 * (d > 1e-9 ? d : 1e-9)) : 0.0;
+    cb[j] = c * t[j];
+    ca[j] = c - cb[j];
+  }
+}
+}  // namespace
 
 void ArmController::obstacleGradients(const ArmInput& in, double dt) {
   const auto& op = params_.obstacles;
@@ -160,33 +223,33 @@ void ArmController::obstacleGradients(const ArmInput& in, double dt) {
                          {&E, &E, &data_.J_elbow, &data_.J_elbow, op.point_e},
                          {&W, &W, &data_.J_wrist, &data_.J_wrist, op.point_w}};
   // Per part, the pull on each end point: grad_k = J_a^T f_a + J_b^T f_b, summed over obstacles
-  // first (3-vectors), projected through the Jacobians once.
+  // first (3-vectors), projected through the Jacobians once. The obstacles are laid out by column
+  // so each part's distances, modifiers and sums run over all of them in packets.
+  const int P = in.obstacle_count;
+  for (int j = 0; j < P; ++j) {
+    const Obstacle& o = in.obstacles[static_cast<std::size_t>(j)];
+    ox_[j] = o.position_mm.x(), oy_[j] = o.position_mm.y(), oz_[j] = o.position_mm.z(), or_[j] = o.radius_mm;
+  }
   Vec3 fa[5], fb[5];
   for (int k = 0; k < 5; ++k) fa[k].setZero(), fb[k].setZero();
   double nearest = std::numeric_limits<double>::infinity();
-  for (int j = 0; j < in.obstacle_count; ++j) {
-    const Obstacle& o = in.obstacles[static_cast<std::size_t>(j)];
-    for (int k = 0; k < 5; ++k) {
-      const Part& p = parts[k];
-      if (!p.on) continue;
-      // Closest point of the segment (the thesis uses the infinite line, Eq 4.19-4.22).
-      const Vec3 ab = *p.b - *p.a;
-      const double l2 = ab.squaredNorm();
-      const double t = l2 > 1e-12 ? std::clamp((o.position_mm - *p.a).dot(ab) / l2, 0.0, 1.0) : 0.0;
-      const Vec3 diff = o.position_mm - (*p.a + t * ab);
-      const double d = diff.norm();
-      nearest = std::min(nearest, d - o.radius_mm);
-      if (d < 1e-9) continue;  // on the skeleton: direction undefined
-      const double x = (d - o.radius_mm - op.k_off_mm) / op.k_r2_mm;
-      if (x > 40) continue;  // the modifier (Eq 4.32) is below 1e-17: out of range
-      const Vec3 u = diff / d;
-      const double s = std::max(1.0, op.k_off_mm + d - o.radius_mm);  // Eq 4.16's denominator
-      const double modifier = x < -40 ? op.k_r1 : op.k_r1 / (1.0 + std::exp(x));  // exp(-40) < 5e-18
-      // grad d = -u^T ((1-t) J_a + t J_b): exact, with every point allowed to move (errata on 4.26-4.28).
-      const double c = modifier / (s * s);  // Eq 4.25, 4.32: grad xi = -c grad d
-      fa[k] += (c * (1.0 - t)) * u;
-      fb[k] += (c * t) * u;
-    }
+  for (int k = 0; k < 5 && P > 0; ++k) {
+    const Part& p = parts[k];
+    if (!p.on) continue;
+    // Two passes over the obstacles with one packet exp between them, then six dot products.
+    const Vec3 ab = *p.b - *p.a;
+    const double l2 = ab.squaredNorm();
+    const SegmentGeometry geometry{p.a->x(), p.a->y(), p.a->z(), ab.x(),    ab.y(),
+                                   ab.z(),    l2 > 1e-12 ? 1.0 / l2 : 0.0, op.k_off_mm, 1.0 / op.k_r2_mm};
+    segmentPass(ox_.data(), oy_.data(), oz_.data(), or_.data(), P, geometry,
+                t_.data(), d_.data(), dx_.data(), dy_.data(), dz_.data(), gap_.data(), c_.data());
+    nearest = std::min(nearest, gap_.head(P).minCoeff());
+    c_.head(P) = c_.head(P).exp();
+    pullPass(d_.data(), gap_.data(), t_.data(), P, op.k_off_mm, op.k_r1, c_.data(), cb_.data());
+    const auto ca = c_.head(P).matrix(), cb = cb_.head(P).matrix();
+    const auto vx = dx_.head(P).matrix(), vy = dy_.head(P).matrix(), vz = dz_.head(P).matrix();
+    fa[k] = Vec3(ca.dot(vx), ca.dot(vy), ca.dot(vz));
+    fb[k] = Vec3(cb.dot(vx), cb.dot(vy), cb.dot(vz));
   }
   cmd_.nearest_obstacle_mm = nearest;
   for (int k = 0; k < 5; ++k) {
@@ -196,16 +259,21 @@ void ArmController::obstacleGradients(const ArmInput& in, double dt) {
     g.noalias() = parts[k].ja->transpose() * fa[k];
     g.noalias() += parts[k].jb->transpose() * fb[k];
   }
+  if (!params_.obstacle_filter.enabled) {
+    obstacle_grad_filtered_ = obstacle_grad_;
+    return;
+  }
+  // Eq 4.34-4.37: beta = dt / (dt + K_f1 (1 - e^(-mf / K_f2))), mf the largest change.
+  Eigen::Array<double, 5, 1> e;
+  for (std::size_t k = 0; k < 5; ++k)
+    e[static_cast<Eigen::Index>(k)] = -(obstacle_grad_[k] - obstacle_grad_filtered_[k]).cwiseAbs().maxCoeff() /
+                                      params_.obstacle_filter.k_f2;                       // Eq 4.37
+  e = e.exp();
   for (std::size_t k = 0; k < 5; ++k) {
     JointVector& f = obstacle_grad_filtered_[k];
-    if (params_.obstacle_filter.enabled) {
-      const double mf = (obstacle_grad_[k] - f).cwiseAbs().maxCoeff();                     // Eq 4.37
-      const double kf = params_.obstacle_filter.k_f1_s * (1.0 - std::exp(-mf / params_.obstacle_filter.k_f2));
-      const double beta = dt / (dt + kf);                                                  // Eq 4.35
-      f = beta * obstacle_grad_[k] + (1.0 - beta) * f;                                     // Eq 4.34
-    } else {
-      f = obstacle_grad_[k];
-    }
+    const double kf = params_.obstacle_filter.k_f1_s * (1.0 - e[static_cast<Eigen::Index>(k)]);
+    const double beta = dt / (dt + kf);                                                  // Eq 4.35
+    f = beta * obstacle_grad_[k] + (1.0 - beta) * f;                                     // Eq 4.34
   }
 }
 
@@ -366,11 +434,9 @@ const ArmCommand& ArmController::step(const ArmInput& in, double dt) {
       if (params_.joint_limits.enabled) {
         // Eq 4.5-4.6, with |d| in the exponential (errata): amplified near both limits.
         const auto& jl = params_.joint_limits;
-        for (int i = 0; i < n_; ++i) {
-          const auto& l = model_.limits()[static_cast<std::size_t>(i)];
-          const double d = (in.q[i] - 0.5 * (l.max_rad + l.min_rad)) / (l.max_rad - l.min_rad);
-          grad_[i] = d * (1.0 + std::exp((std::abs(d) - jl.k_j1) / jl.k_j2));
-        }
+        auto d = jl_d_.head(n_);
+        d = (in.q.array() - jl_center_.head(n_)) * jl_inv_range_.head(n_);
+        grad_.array() = d * (1.0 + ((d.abs() - jl.k_j1) * (1.0 / jl.k_j2)).exp());
         addScaledNullspace(grad_, jl.k_j3_rad_s, jl.k_j4, -1.0);
       }
       if (params_.singularity.enabled && std::isfinite(pr.log_mu)) {

@@ -80,31 +80,128 @@ PinvWorkspace::PinvWorkspace(int nq)
 }
 
 namespace {
-// Lower Cholesky factor of A - shift I (m x m, m <= 6) into L; false if not positive definite.
-bool smallCholesky(const PinvWorkspace::TaskSquare& A, int m, double shift, double (&L)[6][6]) {
-  for (int j = 0; j < m; ++j) {
-    double d = A(j, j) - shift;
-    for (int k = 0; k < j; ++k) d -= L[j][k] * L[j][k];
-    if (!(d > 0)) return false;
-    L[j][j] = std::sqrt(d);
-    const double inv = 1.0 / L[j][j];
-    for (int i = j + 1; i < m; ++i) {
-      double v = A(i, j);
-      for (int k = 0; k < j; ++k) v -= L[i][k] * L[j][k];
-      L[i][j] = v * inv;
+// The Cholesky fast path, with the task size M a compile-time constant so every loop over it
+// unrolls (dynamic-size Eigen LLT and triangular solvers cost more than the math at M <= 6).
+template <int M>
+struct SmallCholesky {
+  // Lower factor of A - shift I into L (and 1 / L_jj into inv); false if not positive definite.
+  static bool factor(const PinvWorkspace::TaskSquare& A, double shift, double (&L)[6][6], double (&inv)[6]) {
+    for (int j = 0; j < M; ++j) {
+      double d = A(j, j) - shift;
+      for (int k = 0; k < j; ++k) d -= L[j][k] * L[j][k];
+      if (!(d > 0)) return false;
+      L[j][j] = std::sqrt(d);
+      inv[j] = 1.0 / L[j][j];
+      for (int i = j + 1; i < M; ++i) {
+        double v = A(i, j);
+        for (int k = 0; k < j; ++k) v -= L[i][k] * L[j][k];
+        L[i][j] = v * inv[j];
+      }
+    }
+    return true;
+  }
+  // |L^-1|_F^2 = trace(A^-1), by forward substitution of the unit vectors.
+  static double inverseFrobenius2(const double (&L)[6][6], const double (&inv)[6]) {
+    double sum = 0;
+    for (int j = 0; j < M; ++j) {
+      double y[M];
+      for (int i = j; i < M; ++i) {
+        double v = i == j ? 1.0 : 0.0;
+        for (int k = j; k < i; ++k) v -= L[i][k] * y[k];
+        y[i] = v * inv[i];
+        sum += y[i] * y[i];
+      }
+    }
+    return sum;
+  }
+  // Solves L L^T x = b in place.
+  static void solve(const double (&L)[6][6], const double (&inv)[6], double* x) {
+    for (int i = 0; i < M; ++i) {
+      for (int k = 0; k < i; ++k) x[i] -= L[i][k] * x[k];
+      x[i] *= inv[i];
+    }
+    for (int i = M - 1; i >= 0; --i) {
+      for (int k = i + 1; k < M; ++k) x[i] -= L[k][i] * x[k];
+      x[i] *= inv[i];
     }
   }
+  // Solves X L L^T = B in place for the n x M matrix B (all n right-hand sides at once, by column).
+  template <typename Mat>
+  static void solveRight(const double (&L)[6][6], const double (&inv)[6], Mat& B) {
+    for (int i = 0; i < M; ++i) {
+      for (int k = 0; k < i; ++k) B.col(i) -= L[i][k] * B.col(k);
+      B.col(i) *= inv[i];
+    }
+    for (int i = M - 1; i >= 0; --i) {
+      for (int k = i + 1; k < M; ++k) B.col(i) -= L[k][i] * B.col(k);
+      B.col(i) *= inv[i];
+    }
+  }
+};
+
+// The fast path for a task of M rows and N joints (N may be Eigen::Dynamic); false when
+// sigma_min < threshold (the caller damps).
+template <int M, int N>
+bool choleskyPinv(const PinvSettings& s, int linear_rows, PinvWorkspace& ws, PseudoInverse& J_pinv,
+                  JointMatrix& nullspace, PinvResult& r) {
+  using C = SmallCholesky<M>;
+  const double t2 = s.sigma_threshold * s.sigma_threshold;
+  if (!C::factor(ws.A, 0.0, ws.L, ws.L_inv)) return false;
+  // Is sigma_min^2 = lambda_min(A) >= threshold^2? A cheap sufficient test first:
+  // lambda_min >= 1 / trace(A^-1) = 1 / |L^-1|_F^2 (within a factor M of lambda_min). When it
+  // fails, the exact test: A - threshold^2 I is positive definite, which one more Cholesky decides.
+  if (C::inverseFrobenius2(ws.L, ws.L_inv) * t2 > 1.0) {
+    double Ls[6][6], inv_s[6];
+    if (!C::factor(ws.A, t2, Ls, inv_s)) return false;
+  }
+  const int n = static_cast<int>(ws.WJ.cols());
+  J_pinv.resize(n, M);
+  ws.X.resize(M, n);
+  nullspace.resize(n, n);
+  // Views of the same storage with the sizes known at compile time (dynamic-size storage is packed).
+  const Eigen::Map<const Eigen::Matrix<double, M, N>> WJ(ws.WJ.data(), M, n);
+  Eigen::Map<Eigen::Matrix<double, N, M>> P(J_pinv.data(), n, M);
+  Eigen::Map<Eigen::Matrix<double, M, N>> X(ws.X.data(), M, n);
+  Eigen::Map<Eigen::Matrix<double, N, N>> Ns(nullspace.data(), n, n);
+  // J+ = (W J)^T A^-1 W: the transpose of X = A^-1 (W J), solved for all joints at once.
+  P = WJ.transpose();
+  C::solveRight(ws.L, ws.L_inv, P);
+  X = P.transpose();
+  double det_L = 1;  // sqrt(det A) = prod L_ii, within range here (sigma_min >= threshold)
+  for (int i = 0; i < M; ++i) det_L *= ws.L[i][i];
+  r.log_mu = std::log(det_L);
+  Ns.setIdentity();
+  Ns.noalias() -= WJ.transpose().lazyProduct(X);
+  P.leftCols(linear_rows) *= 1.0 / s.length_scale_mm;
+  // sigma_min for the report: one step of inverse iteration, warm-started from the last call
+  // (the loop changes slowly); an upper bound that converges, never below the threshold here.
+  if (ws.v.size() != M || !(ws.v.norm() > 0)) ws.v.setOnes(M);
+  C::solve(ws.L, ws.L_inv, ws.v.data());
+  ws.v.normalize();
+  r.sigma_min = std::max(s.sigma_threshold, std::sqrt(std::max(0.0, ws.v.dot(ws.A * ws.v))));
+  r.sigma_max = std::sqrt(ws.A.diagonal().maxCoeff());  // within sqrt(m) of the true one
+  r.rank = M;
   return true;
 }
-// Solves L L^T x = b in place.
-void choleskySolve(const double (&L)[6][6], int m, double* x) {
-  for (int i = 0; i < m; ++i) {
-    for (int k = 0; k < i; ++k) x[i] -= L[i][k] * x[k];
-    x[i] /= L[i][i];
-  }
-  for (int i = m - 1; i >= 0; --i) {
-    for (int k = i + 1; k < m; ++k) x[i] -= L[k][i] * x[k];
-    x[i] /= L[i][i];
+
+template <int M>
+bool choleskyPinv(const PinvSettings& s, int linear_rows, PinvWorkspace& ws, PseudoInverse& J_pinv,
+                  JointMatrix& nullspace, PinvResult& r) {
+  // The 7-DOF arm gets every size fixed; other chains keep the joint count dynamic.
+  return ws.WJ.cols() == 7 ? choleskyPinv<M, 7>(s, linear_rows, ws, J_pinv, nullspace, r)
+                           : choleskyPinv<M, Eigen::Dynamic>(s, linear_rows, ws, J_pinv, nullspace, r);
+}
+
+bool choleskyPinv(int m, const PinvSettings& s, int linear_rows, PinvWorkspace& ws, PseudoInverse& J_pinv,
+                  JointMatrix& nullspace, PinvResult& r) {
+  switch (m) {
+    case 1: return choleskyPinv<1>(s, linear_rows, ws, J_pinv, nullspace, r);
+    case 2: return choleskyPinv<2>(s, linear_rows, ws, J_pinv, nullspace, r);
+    case 3: return choleskyPinv<3>(s, linear_rows, ws, J_pinv, nullspace, r);
+    case 4: return choleskyPinv<4>(s, linear_rows, ws, J_pinv, nullspace, r);
+    case 5: return choleskyPinv<5>(s, linear_rows, ws, J_pinv, nullspace, r);
+    case 6: return choleskyPinv<6>(s, linear_rows, ws, J_pinv, nullspace, r);
+    default: return false;
   }
 }
 }  // namespace
@@ -128,36 +225,9 @@ PinvResult pseudoInverse(const TaskJacobian& J, std::uint8_t mask, const PinvSet
     nullspace.setIdentity(n, n);
     return r;
   }
-  // Fast path, exact: sigma_min >= threshold  <=>  A - threshold^2 I is positive definite, which one
-  // Cholesky decides. Then J+ is the plain Moore-Penrose inverse, (W J)^T A^-1 W, from A's Cholesky.
-  // (Hand-written for m <= 6: Eigen's dynamic-size LLT and triangular solvers cost more than the math.)
-  if (smallCholesky(ws.A, m, s.sigma_threshold * s.sigma_threshold, ws.L) && smallCholesky(ws.A, m, 0.0, ws.L)) {
-    ws.X.resize(m, n);
-    for (int c = 0; c < n; ++c) {
-      double x[6];
-      for (int i = 0; i < m; ++i) x[i] = ws.WJ(i, c);
-      choleskySolve(ws.L, m, x);
-      for (int i = 0; i < m; ++i) ws.X(i, c) = x[i];
-    }
-    r.log_mu = 0;
-    for (int i = 0; i < m; ++i) r.log_mu += std::log(ws.L[i][i]);
-    J_pinv.noalias() = ws.X.transpose();
-    J_pinv.leftCols(linear_rows) *= w;
-    nullspace.setIdentity(n, n);
-    nullspace.noalias() -= ws.WJ.transpose().lazyProduct(ws.X);
-    // sigma_min for the report: one step of inverse iteration, warm-started from the last call
-    // (the loop changes slowly); an upper bound that converges, never below the threshold here.
-    if (ws.v.size() != m || !(ws.v.norm() > 0)) ws.v.setOnes(m);
-    double x[6];
-    for (int i = 0; i < m; ++i) x[i] = ws.v[i];
-    choleskySolve(ws.L, m, x);
-    for (int i = 0; i < m; ++i) ws.v[i] = x[i];
-    ws.v.normalize();
-    r.sigma_min = std::max(s.sigma_threshold, std::sqrt(std::max(0.0, ws.v.dot(ws.A * ws.v))));
-    r.sigma_max = std::sqrt(ws.A.diagonal().maxCoeff());  // within sqrt(m) of the true one
-    r.rank = m;
-    return r;
-  }
+  // Fast path, exact: while sigma_min >= threshold, J+ is the plain Moore-Penrose inverse, from A's
+  // Cholesky factor.
+  if (choleskyPinv(m, s, linear_rows, ws, J_pinv, nullspace, r)) return r;
   // The full 6D task takes a fixed-size solver (several times faster than the dynamic one).
   if (m == 6) {
     ws.eig6.compute(Eigen::Matrix<double, 6, 6>(ws.A), Eigen::ComputeEigenvectors);

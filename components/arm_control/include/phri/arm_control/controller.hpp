@@ -168,6 +168,10 @@ class ArmController {
   Mode ref_mode_ = Mode::Hold;
   std::uint8_t ref_mask_ = 0;
   std::array<JointVector, 5> obstacle_grad_, obstacle_grad_filtered_;
+  // Obstacles by column (x, y, z, radius) and per-part scratch: the distance loop runs on packets.
+  using ObstacleColumn = Eigen::Array<double, kMaxObstacles, 1>;
+  Eigen::Array<double, kin::kMaxJoints, 1> jl_center_, jl_inv_range_, jl_d_;  // Eq 4.5's normalisation
+  ObstacleColumn ox_, oy_, oz_, or_, t_, dx_, dy_, dz_, d_, gap_, c_, cb_;
   kin::JointMatrix G_, NG_;                       // queued behaviour gradients, projected at once
   std::array<std::array<double, 3>, 7> scaling_{};  // k_max, k_rate, sign per queued behaviour
   int behaviours_ = 0;

@@ -42,6 +42,7 @@ struct PinvWorkspace {
   TaskJacobian WJ;
   TaskSquare A;
   double L[6][6] = {};  // Cholesky factor (fast path)
+  double L_inv[6] = {};  // 1 / its diagonal
   TaskJacobian X;
   Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1> v;  // warm start of the inverse iteration
   Eigen::SelfAdjointEigenSolver<TaskSquare> eig;
