@@ -1,5 +1,9 @@
-// One step of the simulated arm (1 kHz budget: 1 ms on one core), with a command every 10 steps.
+// The simulator's budget on one core: one arm step (1 kHz: 1 ms each) with a command every 10
+// steps, and one laser scan (10 Hz: 100 ms each) of 682 beams against 50 ground obstacles.
 #include "phri/sim/arm_sim.hpp"
+#include "phri/sim/laser.hpp"
+
+#include <random>
 
 #include <benchmark/benchmark.h>
 
@@ -22,6 +26,47 @@ void BM_ArmSimStep(benchmark::State& s) {
   }
 }
 BENCHMARK(BM_ArmSimStep);
+
+// 50 obstacles around the platform: 20 circles, 20 boxes, 10 walls (seeded).
+phri::sim::World clutter() {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::vector<phri::sim::GroundObstacleSpec> obs;
+  for (int i = 0; i < 50; ++i) {
+    phri::sim::GroundObstacleSpec o;
+    const double r = 800 + 2500 * std::abs(u(rng)), a = M_PI * u(rng);
+    o.center_mm = {r * std::cos(a), r * std::sin(a)};
+    if (i < 20) {
+      o.shape = "circle";
+      o.radius_mm = 60 + 100 * std::abs(u(rng));
+    } else if (i < 40) {
+      o.shape = "box";
+      o.size_mm = {100 + 300 * std::abs(u(rng)), 100 + 300 * std::abs(u(rng))};
+      o.yaw_deg = 180 * u(rng);
+    } else {
+      o.shape = "wall";
+      o.from_mm = o.center_mm;
+      o.to_mm = {o.center_mm[0] + 600 * u(rng), o.center_mm[1] + 600 * u(rng)};
+    }
+    obs.push_back(o);
+  }
+  return phri::sim::World(obs);
+}
+
+void BM_LaserScan682x50(benchmark::State& s) {
+  const auto world = clutter();
+  phri::sim::Primitives prims;
+  world.primitivesAt(0, prims);
+  phri::sim::LaserSim laser(phri::sim::LaserParams{}, 1);
+  std::vector<float> ranges;
+  double yaw = 0;
+  for (auto _ : s) {
+    laser.scan(prims, {0, 0, yaw += 0.01}, ranges);
+    benchmark::DoNotOptimize(ranges.data());
+  }
+  s.counters["primitives"] = static_cast<double>(prims.size());
+}
+BENCHMARK(BM_LaserScan682x50)->Unit(benchmark::kMicrosecond);
 }  // namespace
 
 BENCHMARK_MAIN();

@@ -1,7 +1,7 @@
-# phri_sim: the simulated arm (pure). phri-sim: the simulator process on the real topics.
-add_library(phri_sim STATIC src/arm_sim.cpp)
+# phri_sim: the simulated robot and world (pure: arm, platform, laser, F/T sensor, human). phri-sim: the simulator process on the real topics.
+add_library(phri_sim STATIC src/arm_sim.cpp src/world.cpp src/laser.cpp src/base_sim.cpp src/ft_sensor.cpp)
 target_include_directories(phri_sim PUBLIC include)
-target_link_libraries(phri_sim PUBLIC phri_kinematics)
+target_link_libraries(phri_sim PUBLIC phri_kinematics phri_core_config)
 phri_target_warnings(phri_sim)
 
 add_executable(phri-sim src/main.cpp)

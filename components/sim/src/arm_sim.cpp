@@ -11,6 +11,9 @@ const char* toString(FaultKind k) {
     case FaultKind::JointAcceleration: return "joint_acceleration";
     case FaultKind::CommandDeadline: return "command_deadline";
     case FaultKind::BadCommand: return "bad_command";
+    case FaultKind::PlatformCollision: return "platform_collision";
+    case FaultKind::WheelVelocity: return "wheel_velocity";
+    case FaultKind::WheelAcceleration: return "wheel_acceleration";
   }
   return "unknown";
 }

@@ -18,7 +18,16 @@ struct ArmSimParams {
   double tolerance = 1e-6;           // relative slack before a ratio counts as exceeded
 };
 
-enum class FaultKind { JointPosition, JointVelocity, JointAcceleration, CommandDeadline, BadCommand };
+enum class FaultKind {
+  JointPosition,
+  JointVelocity,
+  JointAcceleration,
+  CommandDeadline,
+  BadCommand,
+  PlatformCollision,
+  WheelVelocity,
+  WheelAcceleration
+};
 const char* toString(FaultKind k);
 
 struct Fault {

@@ -1,0 +1,73 @@
+// The simulated mobile platform: differential drive (nonholonomic) or holonomic, with wheel (or
+// axis) speed and acceleration limits, odometry, a circular footprint checked against the ground
+// obstacles (a collision is a fault), and braking when the command stream goes silent.
+#pragma once
+
+#include "phri/sim/arm_sim.hpp"
+#include "phri/sim/world.hpp"
+
+#include <random>
+
+namespace phri::sim {
+
+struct BaseParams {
+  std::string kind = "differential";  // differential | holonomic
+  double footprint_radius_mm = 300;   // Table C.1 R_robot = 30 (cm)
+  // differential
+  double wheel_radius_mm = 100, track_mm = 500;
+  double max_wheel_speed_rad_s = 8, max_wheel_acceleration_rad_s2 = 12;
+  // holonomic (per axis of the platform frame)
+  double max_speed_mm_s = 800, max_yaw_rate_rad_s = 1.5;
+  double max_acceleration_mm_s2 = 1200, max_yaw_acceleration_rad_s2 = 3;
+  double command_period_s = 0.02, command_deadline_s = 0.04;
+  double odometry_slip = 0;  // relative noise on each wheel's travel (seeded)
+  void read(config::Reader& r);
+  config::Issues validate() const;
+  bool holonomic() const { return kind == "holonomic"; }
+};
+
+struct PlatformTwist {
+  double vx_mm_s = 0, vy_mm_s = 0, wz_rad_s = 0;  // platform frame
+};
+
+class BaseSim {
+ public:
+  BaseSim(const BaseParams& p, const Pose2& start, unsigned seed = 1);
+  // A velocity command at time t. Non-finite commands are refused; a lateral speed on a
+  // differential drive is a bad command; excess speed or acceleration is recorded, and the drive
+  // saturates at its limit as real drives do.
+  bool command(const PlatformTwist& v, double t);
+  void commandDeadlineMissed(double t);
+  // Advances by dt ending at t; checks the footprint against `world`.
+  void step(double dt, double t, const Primitives& world);
+
+  const Pose2& pose() const { return pose_; }      // ground truth
+  const Pose2& odometry() const { return odom_; }  // what the wheels say
+  const PlatformTwist& twist() const { return v_; }
+  double clearance() const { return clearance_; }  // footprint to the nearest obstacle, mm
+  bool braking() const { return braking_; }
+  double lastCommandTime() const { return last_cmd_t_; }
+  std::vector<Fault> takeFaults();
+  std::size_t faultCount() const { return fault_count_; }
+  const BaseParams& params() const { return p_; }
+
+ private:
+  void fault(FaultKind k, int axis, double value, double limit, double t, std::string detail);
+  // Wheel (or axis) speeds of a platform twist and back.
+  Eigen::Vector3d toActuators(const PlatformTwist& v) const;
+  PlatformTwist fromActuators(const Eigen::Vector3d& w) const;
+
+  BaseParams p_;
+  Pose2 pose_, odom_;
+  PlatformTwist v_;
+  Eigen::Vector3d actuators_ = Eigen::Vector3d::Zero(), setpoint_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d speed_limit_, accel_limit_;
+  double last_cmd_t_ = 0, clearance_ = std::numeric_limits<double>::infinity();
+  bool commanded_ = false, braking_ = false, in_collision_ = false;
+  std::mt19937 rng_;
+  std::normal_distribution<double> slip_{0.0, 1.0};
+  std::vector<Fault> faults_;
+  std::size_t fault_count_ = 0;
+};
+
+}  // namespace phri::sim

@@ -1,0 +1,82 @@
+// The ground world of the simulator: obstacles on the floor (circles, boxes, wall segments) that
+// appear, move and vanish on a schedule; the platform footprint against them; the laser's rays.
+// Units: mm, s, rad; the world frame is fixed, z up.
+#pragma once
+
+#include "phri/core/config.hpp"
+
+#include <Eigen/Core>
+
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace phri::sim {
+
+using Vec2 = Eigen::Vector2d;
+
+struct Pose2 {
+  double x_mm = 0, y_mm = 0, yaw_rad = 0;
+  Vec2 position() const { return {x_mm, y_mm}; }
+};
+
+enum class GroundShape { Circle, Box, Wall };
+const char* toString(GroundShape s);
+
+// One obstacle as the scenario file gives it.
+struct GroundObstacleSpec {
+  std::string name;
+  std::string shape;                         // circle | box | wall
+  std::array<double, 2> center_mm{};         // circle, box
+  double radius_mm = 0;                      // circle
+  std::array<double, 2> size_mm{};           // box: length along its x, width along its y
+  double yaw_deg = 0;                        // box
+  std::array<double, 2> from_mm{}, to_mm{};  // wall: the segment
+  double thickness_mm = 50;                  // wall
+  std::array<double, 2> velocity_mm_s{};     // every shape moves rigidly
+  double appear_s = 0;
+  double vanish_s = 1e9;
+  void read(config::Reader& r);
+  config::Issues validate() const;
+  GroundShape kind() const;
+};
+
+// The obstacles present at one instant, as primitives: capsules (a wall is one, a circle is one of
+// zero length) and oriented boxes.
+struct Capsule {
+  Vec2 a, b;
+  double radius_mm;
+  int id;
+};
+struct OrientedBox {
+  Vec2 center;
+  double half_x, half_y, cos_yaw, sin_yaw;
+  int id;
+};
+struct Primitives {
+  std::vector<Capsule> capsules;
+  std::vector<OrientedBox> boxes;
+  void clear() { capsules.clear(), boxes.clear(); }
+  std::size_t size() const { return capsules.size() + boxes.size(); }
+};
+
+class World {
+ public:
+  World() = default;
+  explicit World(std::vector<GroundObstacleSpec> obstacles);
+  // The primitives at time t into `out` (cleared first; no allocation once it has grown).
+  void primitivesAt(double t, Primitives& out) const;
+  const std::vector<GroundObstacleSpec>& obstacles() const { return obstacles_; }
+
+ private:
+  std::vector<GroundObstacleSpec> obstacles_;
+};
+
+// Signed distance from a point to the nearest primitive surface (negative inside); +inf if none.
+// `id` receives the nearest primitive's obstacle index.
+double signedDistance(const Primitives& p, const Vec2& point, int* id = nullptr);
+// Distance along the unit ray origin + s dir, s >= 0, to the first surface; +inf if none within
+// max_mm. An origin inside an obstacle sees it at 0.
+double castRay(const Primitives& p, const Vec2& origin, const Vec2& dir, double max_mm);
+
+}  // namespace phri::sim

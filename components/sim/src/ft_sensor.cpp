@@ -1,0 +1,136 @@
+#include "phri/sim/ft_sensor.hpp"
+
+#include "phri/kinematics/kinematics.hpp"
+
+#include <cmath>
+
+namespace phri::sim {
+
+namespace {
+constexpr double kG = 9.81;
+Eigen::Vector3d vec(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
+}  // namespace
+
+void FtSensorParams::read(config::Reader& r) {
+  r.optional("plate_mass_kg", plate_mass_kg);
+  r.optional("plate_com_mm", plate_com_mm);
+  r.optional("zero_rpy_deg", zero_rpy_deg);
+  r.optional("tool_mass_kg", tool_mass_kg);
+  r.optional("tool_com_mm", tool_com_mm);
+  r.optional("offset", offset);
+  r.optional("noise_force_n", noise_force_n);
+  r.optional("noise_torque_nm", noise_torque_nm);
+  r.optional("drift_force_n_sqrt_s", drift_force_n_sqrt_s);
+  r.optional("drift_torque_nm_sqrt_s", drift_torque_nm_sqrt_s);
+  r.optional("range_force_n", range_force_n);
+  r.optional("range_torque_nm", range_torque_nm);
+  r.optional("rate_hz", rate_hz);
+}
+
+config::Issues FtSensorParams::validate() const {
+  using config::formatNumber;
+  using config::requireThat;
+  config::Issues is;
+  requireThat(is, plate_mass_kg >= 0, "plate_mass_kg", "expected >= 0, got " + formatNumber(plate_mass_kg));
+  requireThat(is, tool_mass_kg >= 0, "tool_mass_kg", "expected >= 0, got " + formatNumber(tool_mass_kg));
+  requireThat(is, noise_force_n >= 0 && noise_torque_nm >= 0, "noise_force_n", "expected noise >= 0");
+  requireThat(is, range_force_n > 0 && range_torque_nm > 0, "range_force_n", "expected ranges > 0");
+  requireThat(is, rate_hz > 0, "rate_hz", "expected > 0, got " + formatNumber(rate_hz));
+  return is;
+}
+
+FtSensorSim::FtSensorSim(const FtSensorParams& p, unsigned seed) : p_(p), rng_(seed) {
+  // The factory zero removed the plate's weight as seen at zero_rpy (tool not mounted).
+  const kin::Mat3 R0 = kin::rotationFromRpy(p_.zero_rpy_deg[0] * M_PI / 180, p_.zero_rpy_deg[1] * M_PI / 180,
+                                            p_.zero_rpy_deg[2] * M_PI / 180);
+  const Eigen::Vector3d f = R0.transpose() * Eigen::Vector3d(0, 0, -p_.plate_mass_kg * kG);
+  zero_.head<3>() = f;
+  zero_.tail<3>() = (vec(p_.plate_com_mm) * 1e-3).cross(f);
+}
+
+Wrench FtSensorSim::gravity(const kin::Mat3& R) const {
+  Wrench w;
+  const Eigen::Vector3d down = R.transpose() * Eigen::Vector3d(0, 0, -kG);
+  const Eigen::Vector3d fp = p_.plate_mass_kg * down, ft = p_.tool_mass_kg * down;
+  w.head<3>() = fp + ft;
+  w.tail<3>() = (vec(p_.plate_com_mm) * 1e-3).cross(fp) + (vec(p_.tool_com_mm) * 1e-3).cross(ft);
+  return w;
+}
+
+Wrench FtSensorSim::mean(const kin::Mat3& R, const Wrench& external_base) const {
+  Wrench ext;
+  ext.head<3>() = R.transpose() * external_base.head<3>();
+  ext.tail<3>() = R.transpose() * external_base.tail<3>();
+  Wrench w = gravity(R) - zero_ + ext + drift_;
+  for (int i = 0; i < 6; ++i) w[i] += p_.offset[static_cast<std::size_t>(i)];
+  return w;
+}
+
+Wrench FtSensorSim::read(const kin::Mat3& R, const Wrench& external_base, double dt) {
+  if (dt > 0) {
+    const double s = std::sqrt(dt);
+    for (int i = 0; i < 6; ++i) drift_[i] += (i < 3 ? p_.drift_force_n_sqrt_s : p_.drift_torque_nm_sqrt_s) * s * n01_(rng_);
+  }
+  Wrench w = mean(R, external_base);
+  for (int i = 0; i < 6; ++i) {
+    w[i] += (i < 3 ? p_.noise_force_n : p_.noise_torque_nm) * n01_(rng_);
+    const double range = i < 3 ? p_.range_force_n : p_.range_torque_nm;
+    w[i] = std::clamp(w[i], -range, range);  // the electronics clip
+  }
+  return w;
+}
+
+bool FtSensorSim::saturated(const Wrench& w) const {
+  for (int i = 0; i < 6; ++i)
+    if (std::abs(w[i]) >= (i < 3 ? p_.range_force_n : p_.range_torque_nm)) return true;
+  return false;
+}
+
+void HumanSpec::read(config::Reader& r) {
+  r.required("path_mm", path_mm);
+  r.optional("speed_mm_s", speed_mm_s);
+  r.optional("start_s", start_s);
+  r.optional("hand_height_mm", hand_height_mm);
+  r.optional("stiffness_n_mm", stiffness_n_mm);
+  r.optional("damping_n_s_mm", damping_n_s_mm);
+  r.optional("max_force_n", max_force_n);
+}
+
+config::Issues HumanSpec::validate() const {
+  using config::formatNumber;
+  using config::requireThat;
+  config::Issues is;
+  requireThat(is, !path_mm.empty(), "path_mm", "expected at least one waypoint");
+  requireThat(is, speed_mm_s >= 0, "speed_mm_s", "expected >= 0, got " + formatNumber(speed_mm_s));
+  requireThat(is, stiffness_n_mm >= 0 && damping_n_s_mm >= 0, "stiffness_n_mm", "expected >= 0");
+  requireThat(is, max_force_n > 0, "max_force_n", "expected > 0, got " + formatNumber(max_force_n));
+  return is;
+}
+
+Eigen::Vector3d HumanSpec::handAt(double t, Eigen::Vector3d* velocity) const {
+  if (velocity) velocity->setZero();
+  if (path_mm.empty()) return Eigen::Vector3d(0, 0, hand_height_mm);
+  double s = std::max(0.0, t - start_s) * speed_mm_s;
+  for (std::size_t i = 0; i + 1 < path_mm.size(); ++i) {
+    const Eigen::Vector2d a(path_mm[i][0], path_mm[i][1]), b(path_mm[i + 1][0], path_mm[i + 1][1]);
+    const double len = (b - a).norm();
+    if (s <= len && len > 0) {
+      const Eigen::Vector2d u = (b - a) / len, p = a + s * u;
+      if (velocity && t > start_s) *velocity << speed_mm_s * u, 0;
+      return {p.x(), p.y(), hand_height_mm};
+    }
+    s -= len;
+  }
+  return {path_mm.back()[0], path_mm.back()[1], hand_height_mm};
+}
+
+Eigen::Vector3d HumanSpec::pull(double t, const Eigen::Vector3d& robot_hand, const Eigen::Vector3d& robot_velocity) const {
+  Eigen::Vector3d vh;
+  const Eigen::Vector3d ph = handAt(t, &vh);
+  Eigen::Vector3d f = stiffness_n_mm * (ph - robot_hand) + damping_n_s_mm * (vh - robot_velocity);
+  const double n = f.norm();
+  if (n > max_force_n) f *= max_force_n / n;
+  return f;
+}
+
+}  // namespace phri::sim
