@@ -1,0 +1,243 @@
+// phri-force-sensing: raw wrench (sensor frame) + joint states in; the compensated wrench in the arm
+// base frame, the admittance twist and a status out. A thin adapter over phri_force_sensing.
+#include "phri/core/msg_time.hpp"
+#include "phri/core/process.hpp"
+#include "phri/force_sensing/admittance.hpp"
+#include "phri/kinematics/kinematics.hpp"
+
+#include <phri_msgs/commonPubSubTypes.h>
+#include <phri_msgs/forcePubSubTypes.h>
+
+#include <filesystem>
+
+namespace {
+using namespace phri;
+using Clock = std::chrono::steady_clock;
+
+struct ProcessParams {
+  std::string robot;        // relative to the config file
+  std::string calibration;  // relative to the config file; empty: no compensation
+  std::string end_effector;  // must match the calibration's
+  double rate_hz = 100;
+  double range_force_n = 200, range_torque_nm = 10;  // the sensor's measuring range: saturation
+  double stale_periods = 3;
+  bool publish_twist = true;
+  force::AdmittanceParams admittance;
+  void read(config::Reader& r) {
+    r.required("robot", robot);
+    r.optional("calibration", calibration);
+    r.required("end_effector", end_effector);
+    r.optional("rate_hz", rate_hz);
+    r.optional("range_force_n", range_force_n);
+    r.optional("range_torque_nm", range_torque_nm);
+    r.optional("stale_periods", stale_periods);
+    r.optional("publish_twist", publish_twist);
+    r.optional("admittance", admittance);
+  }
+  config::Issues validate() const {
+    config::Issues is;
+    config::requireThat(is, rate_hz > 0 && rate_hz <= 2000, "rate_hz",
+                        "expected a value in (0, 2000], got " + config::formatNumber(rate_hz));
+    config::requireThat(is, range_force_n > 0 && range_torque_nm > 0, "range_force_n", "expected ranges > 0");
+    config::requireThat(is, stale_periods >= 1, "stale_periods", "expected >= 1");
+    return is;
+  }
+};
+
+class ForceSensingComponent : public Component {
+ public:
+  explicit ForceSensingComponent(ProcessContext& ctx)
+      : logger_(ctx.logger),
+        params_(config::loadFile<ProcessParams>(ctx.options.config_file)),
+        dir_(std::filesystem::path(ctx.options.config_file).parent_path()),
+        model_(kin::ChainModel::fromYamlFile((dir_ / params_.robot).string())),
+        data_(model_),
+        compensator_(loadOrNone()),
+        admittance_(params_.admittance),
+        raw_(ctx.participant, "force/raw", params_.rate_hz),
+        joints_(ctx.participant, "joint_states"),
+        zero_(ctx.participant, "phri/force/zero_bias"),
+        compensated_(ctx.participant, "force/compensated", params_.rate_hz),
+        twist_(ctx.participant, "phri/force/twist", params_.rate_hz),
+        status_(ctx.participant, "phri/force/status") {
+    q_.setZero(model_.nq());
+    out_.header().frame_id("arm_base");
+    tw_.header().frame_id("arm_base");
+  }
+
+  double rateHz() const override { return params_.rate_hz; }
+  std::uint32_t rejectedInputs() const override { return rejected_; }
+  std::uint32_t deadlineMisses() const override {
+    return static_cast<std::uint32_t>(raw_.counters().deadline_missed.load());
+  }
+
+  void step() override {
+    const double dt = 1.0 / params_.rate_hz;
+    const auto stale_after = std::chrono::duration<double>(params_.stale_periods * dt);
+    readJoints(stale_after);
+    Clock::time_point at;
+    bool fresh = raw_.latest(raw_msg_, &at) && Clock::now() - at < stale_after && have_q_;
+    force::Wrench w;
+    if (fresh) {
+      const auto& f = raw_msg_.wrench().force();
+      const auto& t = raw_msg_.wrench().torque();
+      w << f.x(), f.y(), f.z(), t.x(), t.y(), t.z();
+      const auto seq = raw_.counters().samples.load();
+      const bool new_sample = seq != seen_;
+      seen_ = seq;
+      if (!w.allFinite()) {
+        if (new_sample) reject("force/raw.wrench", "non-finite value");
+        fresh = false;
+      } else if (saturatedSample(w)) {
+        if (new_sample) ++saturated_, saturated_now_ = true;
+        fresh = false;  // a clipped reading says nothing about the real force
+      } else {
+        saturated_now_ = false;
+        if (zero_remaining_ > 0 && new_sample) accumulateZero(w);
+      }
+    }
+    if (stale_ != !fresh) logger_->warn(fresh ? "force/raw fresh again" : "force/raw stale or unusable: admittance output zero");
+    stale_ = !fresh;
+    readZeroRequest();
+    force::Wrench comp = force::Wrench::Zero();
+    if (fresh) {
+      comp = compensator_.compensate(w, R_);
+      out_.wrench().force().x(comp[0]), out_.wrench().force().y(comp[1]), out_.wrench().force().z(comp[2]);
+      out_.wrench().torque().x(comp[3]), out_.wrench().torque().y(comp[4]), out_.wrench().torque().z(comp[5]);
+      setTimeNow(out_.header().stamp());
+      compensated_.write(out_);
+    }
+    const force::Twist& v = admittance_.step(comp, fresh && zero_remaining_ == 0, dt);
+    if (params_.publish_twist && v.allFinite()) {
+      tw_.twist().linear().x(v[0]), tw_.twist().linear().y(v[1]), tw_.twist().linear().z(v[2]);
+      tw_.twist().angular().x(v[3]), tw_.twist().angular().y(v[4]), tw_.twist().angular().z(v[5]);
+      setTimeNow(tw_.header().stamp());
+      twist_.write(tw_);
+    }
+    if (++ticks_ % std::max(1, static_cast<int>(params_.rate_hz / 10)) == 0) publishStatus();
+  }
+
+  void safeStop() noexcept override {
+    try {
+      tw_.twist().linear().x(0), tw_.twist().linear().y(0), tw_.twist().linear().z(0);
+      tw_.twist().angular().x(0), tw_.twist().angular().y(0), tw_.twist().angular().z(0);
+      twist_.write(tw_);
+    } catch (...) {
+    }
+  }
+
+ private:
+  force::Compensator loadOrNone() {
+    force::Calibration none;
+    none.model = force::ModelKind::None;
+    none.end_effector = params_.end_effector;
+    if (params_.calibration.empty()) {
+      logger_->warn("no calibration configured: the wrench is not compensated");
+      return force::Compensator(none);
+    }
+    const auto file = (dir_ / params_.calibration).string();
+    force::Calibration c = force::loadCalibration(file);
+    if (c.end_effector != params_.end_effector)
+      throw config::Error(file + ": end_effector: calibration made for '" + c.end_effector +
+                          "', configured end effector is '" + params_.end_effector + "'");
+    logger_->info("calibration {} ({} model, {} samples, residual max Fz {:.3f} N)", file,
+                  force::toString(c.model), c.report.samples, c.report.residual_max[2]);
+    calibrated_ = true;
+    return force::Compensator(std::move(c));
+  }
+
+  bool saturatedSample(const force::Wrench& w) const {
+    for (int i = 0; i < 6; ++i)
+      if (std::abs(w[i]) >= (i < 3 ? params_.range_force_n : params_.range_torque_nm)) return true;
+    return false;
+  }
+
+  void readJoints(std::chrono::duration<double> stale_after) {
+    Clock::time_point at;
+    if (!joints_.latest(js_, &at) || Clock::now() - at > stale_after) {
+      have_q_ = false;
+      return;
+    }
+    const int n = model_.nq();
+    if (js_.position().size() != static_cast<std::size_t>(n)) return reject("joint_states.position", "wrong size");
+    for (int i = 0; i < n; ++i) q_[i] = js_.position()[static_cast<std::size_t>(i)];
+    if (!q_.allFinite()) return reject("joint_states.position", "non-finite value");
+    kin::forwardKinematics(model_, data_, q_);
+    R_ = kin::handRotation(model_, data_);
+    have_q_ = true;
+  }
+
+  void readZeroRequest() {
+    if (!zero_.latest(zero_msg_)) return;
+    const auto seq = zero_.counters().samples.load();
+    if (seq == zero_seen_) return;
+    zero_seen_ = seq;
+    zero_remaining_ = std::max<std::uint32_t>(1, zero_msg_.samples());
+    zero_count_ = 0;
+    zero_sum_.setZero();
+    logger_->info("re-zeroing the bias over {} samples (keep the end effector free)", zero_remaining_);
+  }
+
+  void accumulateZero(const force::Wrench& w) {
+    zero_sum_ += w;
+    ++zero_count_;
+    if (--zero_remaining_ == 0) {
+      compensator_.rezero(zero_sum_ / zero_count_, R_);
+      bias_time_ = Clock::now();
+      logger_->info("bias re-zeroed from {} samples", zero_count_);
+    }
+  }
+
+  void reject(const std::string& field, const std::string& why) {
+    ++rejected_;
+    if (rejected_ < 10 || rejected_ % 1000 == 0) logger_->warn("rejected input {}: {} ({} so far)", field, why, rejected_);
+  }
+
+  void publishStatus() {
+    st_.model(compensator_.calibration().model == force::ModelKind::Polynomial ? phri::msg::COMPENSATION_POLYNOMIAL
+              : compensator_.calibration().model == force::ModelKind::MassCom  ? phri::msg::COMPENSATION_MASS_COM
+                                                                                : phri::msg::COMPENSATION_NONE);
+    st_.calibrated(calibrated_);
+    st_.saturated(saturated_now_);
+    st_.wrench_stale(stale_);
+    st_.end_effector(params_.end_effector);
+    st_.rejected_samples(rejected_);
+    st_.saturated_samples(saturated_);
+    st_.bias_age_s(std::chrono::duration<double>(Clock::now() - bias_time_).count());
+    setTimeNow(st_.header().stamp());
+    status_.write(st_);
+  }
+
+  Logger logger_;
+  ProcessParams params_;
+  std::filesystem::path dir_;
+  kin::ChainModel model_;
+  kin::ChainData data_;
+  bool calibrated_ = false;
+  force::Compensator compensator_;
+  force::Admittance admittance_;
+  phri::dds::Reader<geometry_msgs::msg::WrenchStampedPubSubType> raw_;
+  phri::dds::Reader<sensor_msgs::msg::JointStatePubSubType> joints_;
+  phri::dds::Reader<phri::msg::ZeroBiasRequestPubSubType> zero_;
+  phri::dds::Writer<geometry_msgs::msg::WrenchStampedPubSubType> compensated_;
+  phri::dds::Writer<geometry_msgs::msg::TwistStampedPubSubType> twist_;
+  phri::dds::Writer<phri::msg::ForceSensingStatusPubSubType> status_;
+  geometry_msgs::msg::WrenchStamped raw_msg_, out_;
+  geometry_msgs::msg::TwistStamped tw_;
+  sensor_msgs::msg::JointState js_;
+  phri::msg::ZeroBiasRequest zero_msg_;
+  phri::msg::ForceSensingStatus st_;
+  kin::JointVector q_;
+  kin::Mat3 R_ = kin::Mat3::Identity();
+  bool have_q_ = false, stale_ = true, saturated_now_ = false;
+  std::uint64_t seen_ = 0, zero_seen_ = 0, ticks_ = 0;
+  std::uint32_t rejected_ = 0, saturated_ = 0, zero_remaining_ = 0, zero_count_ = 0;
+  force::Wrench zero_sum_ = force::Wrench::Zero();
+  Clock::time_point bias_time_ = Clock::now();
+};
+}  // namespace
+
+int main(int argc, char** argv) {
+  return phri::runComponent(argc, argv, "force-sensing",
+                            [](phri::ProcessContext& ctx) { return std::make_unique<ForceSensingComponent>(ctx); });
+}
