@@ -1,0 +1,235 @@
+#include "phri/base_control/ves.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace phri::base {
+
+using config::formatNumber;
+using config::requireThat;
+
+const char* toString(Advice a) {
+  switch (a) {
+    case Advice::None: return "none";
+    case Advice::MoveRight: return "move_right";
+    case Advice::MoveLeft: return "move_left";
+  }
+  return "?";
+}
+
+void SpringParams::read(config::Reader& r) {
+  r.required("min", min);
+  r.required("max", max);
+  r.required("rest", rest);
+  r.optional("sigma_f", sigma_f);
+  r.optional("lambda_e", lambda_e);
+  r.optional("kappa_e", kappa_e);
+  r.optional("sigma_e", sigma_e);
+  r.optional("lambda_m", lambda_m);
+  r.optional("sigma_m", sigma_m);
+  r.optional("low", low);
+  r.optional("high", high);
+}
+config::Issues SpringParams::validate() const {
+  config::Issues is;
+  requireThat(is, min < rest && rest < max, "rest",
+              "expected min < rest < max, got " + formatNumber(min) + ", " + formatNumber(rest) + ", " + formatNumber(max));
+  requireThat(is, sigma_f > 0 && sigma_e > 0 && sigma_m > 0, "sigma_f", "expected sigma_f, sigma_e, sigma_m > 0");
+  requireThat(is, lambda_e > 0 && kappa_e >= 0 && lambda_m > 0, "lambda_e", "expected lambda_e > 0, kappa_e >= 0, lambda_m > 0");
+  requireThat(is, min <= low && low <= high && high <= max, "low", "expected min <= low <= high <= max");
+  return is;
+}
+
+void DsParams::read(config::Reader& r) {
+  r.optional("sectors", sectors);
+  r.optional("beta1", beta1);
+  r.optional("beta2_mm", beta2_mm);
+  r.optional("robot_radius_mm", robot_radius_mm);
+  r.optional("kappa", kappa);
+  r.optional("d_mm", d_mm);
+  r.optional("delta_theta_rad", delta_theta_rad);
+  r.optional("range_cutoff_mm", range_cutoff_mm);
+}
+config::Issues DsParams::validate() const {
+  config::Issues is;
+  requireThat(is, sectors >= 1 && sectors <= 4096, "sectors", "expected 1..4096, got " + std::to_string(sectors));
+  requireThat(is, beta1 >= 0 && beta2_mm > 0 && kappa >= 0 && d_mm > 0, "beta2_mm",
+              "expected beta1, kappa >= 0 and beta2_mm, d_mm > 0");
+  requireThat(is, robot_radius_mm > 0, "robot_radius_mm", "expected > 0, got " + formatNumber(robot_radius_mm));
+  return is;
+}
+
+void VesParams::read(config::Reader& r) {
+  r.optional("platform", platform);
+  r.optional("shoulder_base_mm", shoulder_base_mm);
+  r.optional("phi1", phi1);
+  r.optional("l2", l2);
+  r.optional("phi3", phi3);
+  r.optional("ds", ds);
+  r.optional("f2_high", f2_high);
+  r.optional("max_speed_mm_s", max_speed_mm_s);
+  r.optional("max_yaw_rate_rad_s", max_yaw_rate_rad_s);
+  r.optional("max_acceleration_mm_s2", max_acceleration_mm_s2);
+  r.optional("max_yaw_acceleration_rad_s2", max_yaw_acceleration_rad_s2);
+  r.optional("scan_timeout_s", scan_timeout_s);
+}
+config::Issues VesParams::validate() const {
+  config::Issues is;
+  requireThat(is, platform == "differential" || platform == "holonomic", "platform",
+              "expected differential or holonomic, got '" + platform + "'");
+  requireThat(is, shoulder_base_mm > 0, "shoulder_base_mm", "expected > 0, got " + formatNumber(shoulder_base_mm));
+  for (auto [key, s] : {std::pair<const char*, const SpringParams*>{"phi1", &phi1}, {"l2", &l2}, {"phi3", &phi3}})
+    for (auto i : s->validate()) is.push_back({std::string(key) + "." + i.key, i.message});
+  for (auto i : ds.validate()) is.push_back({"ds." + i.key, i.message});
+  requireThat(is, max_speed_mm_s > 0 && max_yaw_rate_rad_s > 0 && max_acceleration_mm_s2 > 0 &&
+                      max_yaw_acceleration_rad_s2 > 0, "max_speed_mm_s", "expected platform limits > 0");
+  requireThat(is, scan_timeout_s > 0, "scan_timeout_s", "expected > 0, got " + formatNumber(scan_timeout_s));
+  return is;
+}
+
+double phi1Of(const ArmPoints& p, double L_SB) {
+  // Eq 6.5-6.6: the angle at S between SB = (0, L_SB, 0) and SE.
+  const Vec3 se = p.elbow - Vec3(0, -L_SB, 0);
+  const double n = se.norm();
+  if (!(n > 0)) return std::numeric_limits<double>::quiet_NaN();
+  const double a = std::acos(std::clamp(se.y() / n, -1.0, 1.0));
+  return p.elbow.x() >= 0 ? a : 2 * M_PI - a;
+}
+
+double l2Of(const ArmPoints& p, double L_SB) { return (p.wrist - Vec3(0, -L_SB, 0)).norm(); }  // Eq 6.13
+
+double phi3Of(const ArmPoints& p) {
+  // Eq 6.34 with the errata: arccos of the normalised dot product, side from (WE x WH)_z.
+  const Vec3 we = p.elbow - p.wrist, wh = p.hand - p.wrist;
+  const double n = we.norm() * wh.norm();
+  if (!(n > 0)) return std::numeric_limits<double>::quiet_NaN();
+  const double a = std::acos(std::clamp(we.dot(wh) / n, -1.0, 1.0));
+  return we.cross(wh).z() >= 0 ? a : 2 * M_PI - a;
+}
+
+Repulsion repulsion(const DsParams& p, double L_SB, const Ranges& scan) {
+  Repulsion out;
+  if (scan.count <= 0 || !scan.ranges_mm) return out;
+  const int sectors = std::min(p.sectors, scan.count);
+  const double cm = std::cos(scan.mount[2]), sm = std::sin(scan.mount[2]);
+  for (int s = 0; s < sectors; ++s) {
+    const int b0 = s * scan.count / sectors, b1 = (s + 1) * scan.count / sectors;
+    // The sector's nearest valid reading, as a point in the platform frame.
+    double best = std::numeric_limits<double>::infinity();
+    double bx = 0, by = 0;
+    for (int b = b0; b < b1; ++b) {
+      double r = scan.ranges_mm[b];
+      if (std::isnan(r) || r == 0.0 || (std::isfinite(r) && r < 0)) {
+        ++out.invalid;  // no meaning: ignored (and counted)
+        continue;
+      }
+      if (r == std::numeric_limits<double>::infinity()) continue;  // no return within range
+      if (r == -std::numeric_limits<double>::infinity()) r = 0;    // closer than range_min: at the laser
+      const double a = scan.angle_min_rad + b * scan.angle_increment_rad;
+      const double lx = r * std::cos(a), ly = r * std::sin(a);
+      const double x = scan.mount[0] + cm * lx - sm * ly, y = scan.mount[1] + sm * lx + cm * ly;
+      const double d = std::hypot(x, y);
+      if (d < best) best = d, bx = x, by = y;
+    }
+    if (!std::isfinite(best)) continue;
+    const double theta = std::atan2(by, bx);                // Eq 6.23: phi - psi_i = -theta_i
+    const double d = std::max(0.0, best - p.robot_radius_mm);  // from the platform's edge
+    if (d > p.range_cutoff_mm) continue;
+    const double lambda = p.beta1 * std::exp(-d / p.beta2_mm);  // Eq 6.24
+    const double reach = theta > 0 ? p.robot_radius_mm : L_SB;  // Eq 6.25: the shoulder on the right
+    const double sigma = std::atan(std::tan(0.5 * p.delta_theta_rad) + reach / std::max(d, 1.0));
+    out.m1 += lambda * (-theta) * std::exp(-theta * theta / (2 * sigma * sigma));  // Eq 6.22
+    const double push = p.kappa * std::exp(-d / p.d_mm);
+    out.f2 += push * std::cos(theta);  // Eq 6.26, positive = pushed back (see docs/thesis-notes.md)
+    out.fy -= push * std::sin(theta);  // Eq 6.29, y
+  }
+  return out;
+}
+
+VesController::VesController(const VesParams& p) : p_(p) {}
+
+void VesController::reset() {
+  s1_ = s2_ = s3_ = {};
+  cmd_ = {};
+  initialised_ = false;
+}
+
+double VesController::springStep(const SpringParams& p, double v, double force, Spring& s, double dt, double& steady) {
+  const auto sig = [](double x) { return 1.0 / (1.0 + std::exp(-x)); };
+  const double kf = sig((v - p.min) / p.sigma_f) + sig((p.max - v) / p.sigma_f) - 1.0;  // Eq 6.8, 6.15
+  const double ke = p.lambda_e + p.kappa_e * (sig((v - p.min) / p.sigma_e) + sig((p.max - v) / p.sigma_e) - 1.0);  // 6.9
+  steady = kf * force / ke + p.rest;                             // Eq 6.7, 6.14
+  const double km = p.lambda_m + std::abs(v - steady) / p.sigma_m;  // Eq 6.10, 6.17 (errata: lambda_m2)
+  const double kv = 2.0 * std::sqrt(ke * km);                    // Eq 6.11, 6.18: critically damped
+  // Eq 6.3 / 6.12, semi-implicit in the damping so any dt stays stable.
+  s.rate = (s.rate + dt * (kf * force - ke * (v - p.rest)) / km) / (1.0 + dt * kv / km);
+  return s.rate;
+}
+
+const BaseCommand& VesController::step(const ArmPoints& arm, const Ranges& scan, double dt) {
+  const double L_SB = p_.shoulder_base_mm;
+  const double phi1 = phi1Of(arm, L_SB), l2 = l2Of(arm, L_SB), phi3 = phi3Of(arm);
+  const bool arm_ok = std::isfinite(phi1) && std::isfinite(l2) && std::isfinite(phi3) && arm.hand.allFinite();
+  state_.scan_stale = !scan.fresh;
+  double vx = 0, vy = 0, wz = 0;
+  if (!arm_ok || !scan.fresh || !(dt > 0)) {
+    // Controlled stop: decelerate within the platform's limits, forget the VES velocities.
+    s1_ = s2_ = s3_ = {};
+    cmd_.stopped = true;
+  } else {
+    cmd_.stopped = false;
+    const Repulsion rep = repulsion(p_.ds, L_SB, scan);
+    state_.invalid_ranges = rep.invalid;
+    state_.m1 = p_.holonomic() ? 0.0 : rep.m1;  // Eq 6.31: no moment on a holonomic platform
+    state_.f2 = rep.f2;
+    state_.f_lateral = rep.fy;
+    state_.phi1 = phi1, state_.l2 = l2, state_.phi3 = phi3;
+    state_.phi1_rate = springStep(p_.phi1, phi1, state_.m1, s1_, dt, state_.phi1_steady);
+    state_.l2_rate = springStep(p_.l2, l2, rep.f2, s2_, dt, state_.l2_steady);
+    wz = state_.phi1_rate;  // Eq 6.19 / 6.35
+    if (p_.holonomic()) {
+      state_.phi3_rate = springStep(p_.phi3, phi3, rep.fy, s3_, dt, state_.phi3_steady);
+      vx = -state_.l2_rate;                    // Eq 6.36
+      vy = -state_.phi3_rate * arm.wrist.x();  // Eq 6.37 (errata)
+    } else {
+      state_.phi3_rate = 0, state_.phi3_steady = phi3;
+      vx = -state_.l2_rate * arm.wrist.x() / l2;  // Eq 6.20
+    }
+  }
+  // The platform's limits: speed, then acceleration from the last command.
+  const auto limit = [dt](double target, double last, double vmax, double amax) {
+    const double v = std::clamp(target, -vmax, vmax);
+    const double step = dt > 0 ? amax * dt : 0.0;
+    return std::clamp(v, last - step, last + step);
+  };
+  cmd_.vx_mm_s = limit(vx, cmd_.vx_mm_s, p_.max_speed_mm_s, p_.max_acceleration_mm_s2);
+  cmd_.vy_mm_s = p_.holonomic() ? limit(vy, cmd_.vy_mm_s, p_.max_speed_mm_s, p_.max_acceleration_mm_s2) : 0.0;
+  cmd_.wz_rad_s = limit(wz, cmd_.wz_rad_s, p_.max_yaw_rate_rad_s, p_.max_yaw_acceleration_rad_s2);
+  // Eq 6.21: the hand's velocity caused by the platform, in {0}, for the arm controller to subtract.
+  cmd_.decoupling.setZero();
+  if (arm.hand.allFinite()) {
+    cmd_.decoupling[0] = cmd_.vx_mm_s - cmd_.wz_rad_s * arm.hand.y();
+    cmd_.decoupling[1] = cmd_.vy_mm_s + cmd_.wz_rad_s * arm.hand.x();
+    cmd_.decoupling[5] = cmd_.wz_rad_s;
+  }
+  // Limits and advice for the speech rules (Eq 6.27-6.28).
+  std::uint32_t near = 0;
+  if (arm_ok) {
+    if (phi1 < p_.phi1.low) near |= kPhi1Low;
+    if (phi1 > p_.phi1.high) near |= kPhi1High;
+    if (l2 < p_.l2.low) near |= kL2Low;
+    if (l2 > p_.l2.high) near |= kL2High;
+    if (phi3 < p_.phi3.low) near |= kPhi3Low;
+    if (phi3 > p_.phi3.high) near |= kPhi3High;
+  }
+  state_.near_limits = near;
+  const bool strong = state_.f2 > p_.f2_high;
+  state_.advice = (near & kPhi1Low) && (near & kL2High) && strong   ? Advice::MoveRight
+                  : (near & kPhi1High) && (near & kL2High) && strong ? Advice::MoveLeft
+                                                                     : Advice::None;
+  initialised_ = true;
+  return cmd_;
+}
+
+}  // namespace phri::base
