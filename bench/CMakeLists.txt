@@ -15,3 +15,7 @@ add_executable(bench_sim sim.cpp)
 target_link_libraries(bench_sim PRIVATE phri_sim phri_core_config benchmark::benchmark)
 target_compile_definitions(bench_sim PRIVATE PHRI_SOURCE_DIR="${PHRI_SOURCE_DIR}")
 phri_target_warnings(bench_sim)
+
+add_executable(bench_base_control base_control.cpp)
+target_link_libraries(bench_base_control PRIVATE phri_base_control phri_sim benchmark::benchmark)
+phri_target_warnings(bench_base_control)

@@ -12,3 +12,5 @@ target_include_directories(phri_mobile_scenario PUBLIC include)
 target_link_libraries(phri_mobile_scenario PUBLIC phri_base_control phri_arm_control phri_sim phri_force_sensing
                       PRIVATE nlohmann_json::nlohmann_json ${OpenCV_LIBS})
 phri_target_warnings(phri_mobile_scenario)
+
+add_subdirectory(tests)

@@ -25,6 +25,7 @@ void PlatformStart::read(config::Reader& r) {
 void PlatformSpec::read(config::Reader& r) {
   r.optional("start", start);
   r.optional("arm_base_height_mm", arm_base_height_mm);
+  r.optional("arm_mount_rpy_deg", arm_mount_rpy_deg);
   r.optional("control_rate_hz", control_rate_hz);
   r.optional("base", base);
   r.optional("laser", laser);
@@ -76,7 +77,7 @@ const std::set<std::string>& mobileMetricNames() {
       "min_obstacle_clearance_mm", "task_infeasible_steps", "platform_collisions", "min_platform_clearance_mm",
       "ves_limit_violations", "hand_disturbance_rms_mm_s", "platform_faults", "advice_move_right_steps",
       "advice_move_left_steps", "max_hand_lag_mm", "platform_travel_mm", "min_phi1_deg", "max_phi1_deg", "min_l2_mm",
-      "max_l2_mm", "max_platform_x_mm", "min_platform_x_mm", "max_platform_y_mm", "min_platform_y_mm"};
+      "max_l2_mm", "final_phi1_deg", "final_l2_mm", "max_platform_x_mm", "min_platform_x_mm", "max_platform_y_mm", "min_platform_y_mm"};
   return names;
 }
 
@@ -189,8 +190,16 @@ arm::ScenarioResult runMobileScenario(const MobileScenario& sc, const std::strin
     return Vec3(c * w.x() + s * w.y(), -s * w.x() + c * w.y(), w.z());
   };
 
+  // The chain's base frame in {0}: points and twists go through it.
+  const kin::Mat3 M = kin::rotationFromRpy(ps.arm_mount_rpy_deg[0] * kDeg, ps.arm_mount_rpy_deg[1] * kDeg,
+                                           ps.arm_mount_rpy_deg[2] * kDeg);
+  const auto twistToChain = [&M](const Eigen::Matrix<double, 6, 1>& v) {
+    Eigen::Matrix<double, 6, 1> out;
+    out << M.transpose() * v.head<3>(), M.transpose() * v.tail<3>();
+    return out;
+  };
   kin::forwardKinematics(model, data, q);
-  Vec3 hand_world = toWorld(base.pose(), kin::hand(model, data));
+  Vec3 hand_world = toWorld(base.pose(), M * kin::hand(model, data));
   // The human holds the hand where it is at the start: the path is relative to that grip.
   const Vec3 grip = hand_world;
 
@@ -222,7 +231,7 @@ arm::ScenarioResult runMobileScenario(const MobileScenario& sc, const std::strin
     world.primitivesAt(t, prims);
     const sim::Pose2 pose = base.pose();
     kin::forwardKinematics(model, data, q);
-    const Vec3 hand0 = kin::hand(model, data);
+    const Vec3 hand0 = M * kin::hand(model, data);
     const Vec3 new_hand_world = toWorld(pose, hand0);
     const Vec3 hand_v = k > 0 ? Vec3((new_hand_world - hand_world) / dt) : Vec3::Zero();
     // The platform's disturbance: the hand's world velocity against what the task asked for.
@@ -250,7 +259,7 @@ arm::ScenarioResult runMobileScenario(const MobileScenario& sc, const std::strin
       laser.scan(prims, pose, ranges);
       scan_time = t;
     }
-    ArmPoints pts{kin::elbow(model, data), kin::wrist(model, data), hand0};
+    ArmPoints pts{M * kin::elbow(model, data), M * kin::wrist(model, data), hand0};
     if (k % control_every == 0) {
       Ranges scan{ranges.data(), static_cast<int>(ranges.size()), ps.laser.angleMin(), ps.laser.angleIncrement(),
                   {ps.laser.mount_xy_yaw[0], ps.laser.mount_xy_yaw[1], ps.laser.mount_xy_yaw[2] * kDeg},
@@ -264,8 +273,8 @@ arm::ScenarioResult runMobileScenario(const MobileScenario& sc, const std::strin
     in.q = q;
     in.mode = arm::Mode::HandVelocity;
     in.axis_mask = kin::kLinear;
-    in.hand_twist = v_task;
-    in.decoupling_twist = bc.decoupling;
+    in.hand_twist = twistToChain(v_task);
+    in.decoupling_twist = twistToChain(bc.decoupling);
     in.task_fresh = true;
     in.joint_target = q;
     int na = 0;
@@ -275,9 +284,9 @@ arm::ScenarioResult runMobileScenario(const MobileScenario& sc, const std::strin
       const double cy = std::cos(pose.yaw_rad), sy = std::sin(pose.yaw_rad);
       const Vec3 d(c.x() - pose.x_mm, c.y() - pose.y_mm, c.z() - ps.arm_base_height_mm);
       const Vec3 local(cy * d.x() + sy * d.y(), -sy * d.x() + cy * d.y(), d.z());
-      in.obstacles[static_cast<std::size_t>(na++)] = {local, o.radius_mm + sc.link_radius_mm};
-      min_clear = std::min(min_clear, arm::linkClearance(kin::shoulder(model, data), pts.elbow, pts.wrist, hand0, local,
-                                                         sc.link_radius_mm, o.radius_mm));
+      in.obstacles[static_cast<std::size_t>(na++)] = {M.transpose() * local, o.radius_mm + sc.link_radius_mm};
+      min_clear = std::min(min_clear, arm::linkClearance(M * kin::shoulder(model, data), pts.elbow, pts.wrist, hand0,
+                                                         local, sc.link_radius_mm, o.radius_mm));
     }
     in.obstacle_count = na;
     const arm::ArmCommand& cmd = ctl.step(in, dt);
@@ -349,6 +358,7 @@ arm::ScenarioResult runMobileScenario(const MobileScenario& sc, const std::strin
   m["platform_travel_mm"] = travel;
   m["min_phi1_deg"] = min_phi1 / kDeg, m["max_phi1_deg"] = max_phi1 / kDeg;
   m["min_l2_mm"] = min_l2, m["max_l2_mm"] = max_l2;
+  m["final_phi1_deg"] = ves.state().phi1 / kDeg, m["final_l2_mm"] = ves.state().l2;
   m["max_platform_x_mm"] = maxx, m["min_platform_x_mm"] = minx, m["max_platform_y_mm"] = maxy, m["min_platform_y_mm"] = miny;
   for (const auto& [key, bound] : sc.expect) {
     const auto it = m.find(key);

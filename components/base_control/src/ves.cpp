@@ -73,6 +73,8 @@ void VesParams::read(config::Reader& r) {
   r.optional("max_acceleration_mm_s2", max_acceleration_mm_s2);
   r.optional("max_yaw_acceleration_rad_s2", max_yaw_acceleration_rad_s2);
   r.optional("scan_timeout_s", scan_timeout_s);
+  r.optional("guard_margin_mm", guard_margin_mm);
+  r.optional("max_reverse_mm_s", max_reverse_mm_s);
 }
 config::Issues VesParams::validate() const {
   config::Issues is;
@@ -85,6 +87,8 @@ config::Issues VesParams::validate() const {
   requireThat(is, max_speed_mm_s > 0 && max_yaw_rate_rad_s > 0 && max_acceleration_mm_s2 > 0 &&
                       max_yaw_acceleration_rad_s2 > 0, "max_speed_mm_s", "expected platform limits > 0");
   requireThat(is, scan_timeout_s > 0, "scan_timeout_s", "expected > 0, got " + formatNumber(scan_timeout_s));
+  requireThat(is, guard_margin_mm >= 0, "guard_margin_mm", "expected >= 0, got " + formatNumber(guard_margin_mm));
+  requireThat(is, max_reverse_mm_s >= 0, "max_reverse_mm_s", "expected >= 0, got " + formatNumber(max_reverse_mm_s));
   return is;
 }
 
@@ -108,30 +112,60 @@ double phi3Of(const ArmPoints& p) {
   return we.cross(wh).z() >= 0 ? a : 2 * M_PI - a;
 }
 
-Repulsion repulsion(const DsParams& p, double L_SB, const Ranges& scan) {
+const BeamTable& BeamTable::update(const Ranges& scan) {
+  if (count == scan.count && angle_min == scan.angle_min_rad && increment == scan.angle_increment_rad &&
+      yaw == scan.mount[2])
+    return *this;
+  count = scan.count, angle_min = scan.angle_min_rad, increment = scan.angle_increment_rad, yaw = scan.mount[2];
+  cos.resize(static_cast<std::size_t>(std::max(0, count)));
+  sin.resize(cos.size());
+  for (int b = 0; b < count; ++b) {
+    const double a = angle_min + b * increment + yaw;
+    cos[static_cast<std::size_t>(b)] = std::cos(a), sin[static_cast<std::size_t>(b)] = std::sin(a);
+  }
+  return *this;
+}
+
+namespace {
+// Beam b's reading as a point in the platform frame; false for no usable reading.
+inline bool beamPoint(const Ranges& scan, const BeamTable* t, int b, double& x, double& y) {
+  double r = scan.ranges_mm[b];
+  if (std::isnan(r) || r == 0.0 || r == std::numeric_limits<double>::infinity() || (std::isfinite(r) && r < 0))
+    return false;
+  if (r == -std::numeric_limits<double>::infinity()) r = 0;  // closer than range_min: at the laser
+  double c, s;
+  if (t) {
+    c = t->cos[static_cast<std::size_t>(b)], s = t->sin[static_cast<std::size_t>(b)];
+  } else {
+    const double a = scan.angle_min_rad + b * scan.angle_increment_rad + scan.mount[2];
+    c = std::cos(a), s = std::sin(a);
+  }
+  x = scan.mount[0] + r * c, y = scan.mount[1] + r * s;
+  return true;
+}
+}  // namespace
+
+Repulsion repulsion(const DsParams& p, double L_SB, const Ranges& scan, const BeamTable* table) {
   Repulsion out;
   if (scan.count <= 0 || !scan.ranges_mm) return out;
   const int sectors = std::min(p.sectors, scan.count);
-  const double cm = std::cos(scan.mount[2]), sm = std::sin(scan.mount[2]);
   for (int s = 0; s < sectors; ++s) {
     const int b0 = s * scan.count / sectors, b1 = (s + 1) * scan.count / sectors;
     // The sector's nearest valid reading, as a point in the platform frame.
     double best = std::numeric_limits<double>::infinity();
     double bx = 0, by = 0;
     for (int b = b0; b < b1; ++b) {
-      double r = scan.ranges_mm[b];
+      const double r = scan.ranges_mm[b];
       if (std::isnan(r) || r == 0.0 || (std::isfinite(r) && r < 0)) {
         ++out.invalid;  // no meaning: ignored (and counted)
         continue;
       }
-      if (r == std::numeric_limits<double>::infinity()) continue;  // no return within range
-      if (r == -std::numeric_limits<double>::infinity()) r = 0;    // closer than range_min: at the laser
-      const double a = scan.angle_min_rad + b * scan.angle_increment_rad;
-      const double lx = r * std::cos(a), ly = r * std::sin(a);
-      const double x = scan.mount[0] + cm * lx - sm * ly, y = scan.mount[1] + sm * lx + cm * ly;
-      const double d = std::hypot(x, y);
+      double x, y;
+      if (!beamPoint(scan, table, b, x, y)) continue;  // +inf: no return within range
+      const double d = x * x + y * y;
       if (d < best) best = d, bx = x, by = y;
     }
+    best = std::sqrt(best);
     if (!std::isfinite(best)) continue;
     const double theta = std::atan2(by, bx);                // Eq 6.23: phi - psi_i = -theta_i
     const double d = std::max(0.0, best - p.robot_radius_mm);  // from the platform's edge
@@ -145,6 +179,19 @@ Repulsion repulsion(const DsParams& p, double L_SB, const Ranges& scan) {
     out.fy -= push * std::sin(theta);  // Eq 6.29, y
   }
   return out;
+}
+
+double freeTravel(const Ranges& scan, double radius, double dx, double dy, const BeamTable* table) {
+  double best = std::numeric_limits<double>::infinity();
+  for (int b = 0; b < scan.count; ++b) {
+    double x, y;
+    if (!beamPoint(scan, table, b, x, y)) continue;
+    const double along = x * dx + y * dy, across = -x * dy + y * dx;
+    if (std::abs(across) >= radius) continue;
+    const double travel = along - std::sqrt(radius * radius - across * across);
+    if (along > 0 || travel > -radius) best = std::min(best, std::max(0.0, travel));
+  }
+  return best;
 }
 
 VesController::VesController(const VesParams& p) : p_(p) {}
@@ -179,7 +226,7 @@ const BaseCommand& VesController::step(const ArmPoints& arm, const Ranges& scan,
     cmd_.stopped = true;
   } else {
     cmd_.stopped = false;
-    const Repulsion rep = repulsion(p_.ds, L_SB, scan);
+    const Repulsion rep = repulsion(p_.ds, L_SB, scan, &beams_.update(scan));
     state_.invalid_ranges = rep.invalid;
     state_.m1 = p_.holonomic() ? 0.0 : rep.m1;  // Eq 6.31: no moment on a holonomic platform
     state_.f2 = rep.f2;
@@ -189,12 +236,34 @@ const BaseCommand& VesController::step(const ArmPoints& arm, const Ranges& scan,
     state_.l2_rate = springStep(p_.l2, l2, rep.f2, s2_, dt, state_.l2_steady);
     wz = state_.phi1_rate;  // Eq 6.19 / 6.35
     if (p_.holonomic()) {
-      state_.phi3_rate = springStep(p_.phi3, phi3, rep.fy, s3_, dt, state_.phi3_steady);
-      vx = -state_.l2_rate;                    // Eq 6.36
-      vy = -state_.phi3_rate * arm.wrist.x();  // Eq 6.37 (errata)
+      // Eq 6.33 with the lateral force scaled into radians (phi3 moves by about y / x_W).
+      const double arm_x = std::max(std::abs(arm.wrist.x()), 100.0);
+      state_.phi3_rate = springStep(p_.phi3, phi3, rep.fy / arm_x, s3_, dt, state_.phi3_steady);
+      vx = -state_.l2_rate;  // Eq 6.36
+      // Eq 6.37 (errata: V_y = -phi3' x_W) with the sign reversed: with phi3 oriented by Eq 6.34's
+      // (WE x WH)_z, a platform moving left raises phi3, so only +phi3' x_W closes the loop
+      // (docs/thesis-notes.md).
+      vy = state_.phi3_rate * arm.wrist.x();
     } else {
       state_.phi3_rate = 0, state_.phi3_steady = phi3;
       vx = -state_.l2_rate * arm.wrist.x() / l2;  // Eq 6.20
+    }
+  }
+  // The hard stage: speed along the motion within the braking distance to the corridor's nearest
+  // point (held for one period, then braking at the platform's deceleration).
+  state_.guard_limited = false;
+  const double speed = std::hypot(vx, vy);
+  if (scan.fresh && speed > 1e-9) {
+    const double free =
+        freeTravel(scan, p_.ds.robot_radius_mm + p_.guard_margin_mm, vx / speed, vy / speed, &beams_.update(scan));
+    state_.free_ahead_mm = free;
+    const double a = p_.max_acceleration_mm_s2, T = dt;
+    const double vmax = std::isfinite(free) ? std::max(0.0, a * (-T + std::sqrt(T * T + 2.0 * free / a))) : speed;
+    double cap = std::min(speed, vmax);
+    if (vx < 0 && !p_.holonomic()) cap = std::min(cap, p_.max_reverse_mm_s);
+    if (cap < speed) {
+      vx *= cap / speed, vy *= cap / speed;
+      state_.guard_limited = true;
     }
   }
   // The platform's limits: speed, then acceleration from the last command.

@@ -29,7 +29,7 @@ struct DsParams {  // Eq 6.22-6.26 (mm; Table C.1's cm values times 10)
   int sectors = 31;        // virtual distance sensors over the scan (Eq 6.25's sensors)
   double beta1 = 45, beta2_mm = 300;
   double robot_radius_mm = 300;  // R_robot
-  double kappa = 200, d_mm = 200;
+  double kappa = 1000, d_mm = 300;  // re-tuned (Table C.1: 200, 20 cm): L2 moves by F2 / K_e2 mm
   double delta_theta_rad = 1e-3;
   double range_cutoff_mm = 2000;  // beyond: no effect (e^-10)
   void read(config::Reader& r);
@@ -42,8 +42,8 @@ struct VesParams {
   SpringParams phi1{100 * M_PI / 180, 220 * M_PI / 180, 130 * M_PI / 180, 3 * M_PI / 180,
                     10, 40, 2 * M_PI / 180, 1, 10 * M_PI / 180, 110 * M_PI / 180, 200 * M_PI / 180};
   SpringParams l2{580, 700, 630, 3, 30, 70, 3, 1, 600, 590, 690};
-  SpringParams phi3{100 * M_PI / 180, 260 * M_PI / 180, 180 * M_PI / 180, 3 * M_PI / 180,
-                    10, 40, 2 * M_PI / 180, 1, 10 * M_PI / 180, 110 * M_PI / 180, 250 * M_PI / 180};
+  SpringParams phi3{150 * M_PI / 180, 270 * M_PI / 180, 210 * M_PI / 180, 3 * M_PI / 180,
+                    10, 40, 2 * M_PI / 180, 1, 10 * M_PI / 180, 160 * M_PI / 180, 260 * M_PI / 180};
   DsParams ds;
   double f2_high = 150;           // Eq 6.27-6.28: "repulsive force strong enough"
   // Output saturation: within the platform's limits, and slow enough that the arm can cancel the
@@ -51,6 +51,10 @@ struct VesParams {
   double max_speed_mm_s = 350, max_yaw_rate_rad_s = 0.35;
   double max_acceleration_mm_s2 = 600, max_yaw_acceleration_rad_s2 = 1.0;
   double scan_timeout_s = 0.3;    // older scan: stop the platform
+  // The hard stage: whatever the VES asks, the platform's speed along its motion stays within what
+  // it can brake from before the footprint (plus the margin) meets a laser point in its corridor.
+  double guard_margin_mm = 60;
+  double max_reverse_mm_s = 100;  // the laser does not see behind
   void read(config::Reader& r);
   config::Issues validate() const;
   bool holonomic() const { return platform == "holonomic"; }
@@ -83,6 +87,8 @@ struct VesState {
   Advice advice = Advice::None;
   bool scan_stale = true;
   int invalid_ranges = 0;  // NaN or non-positive readings in the last scan (ignored)
+  double free_ahead_mm = 0;  // corridor distance the guard allowed for
+  bool guard_limited = false;  // the hard stage cut the VES's speed this step
 };
 
 struct BaseCommand {
@@ -96,13 +102,26 @@ double phi1Of(const ArmPoints& p, double shoulder_base_mm);
 double l2Of(const ArmPoints& p, double shoulder_base_mm);
 double phi3Of(const ArmPoints& p);
 
+// Beam directions of a scan in the platform frame, computed once per scan geometry (a laser's
+// angles never change): the step then costs no trigonometry per beam.
+struct BeamTable {
+  std::vector<double> cos, sin;
+  int count = -1;
+  double angle_min = 0, increment = 0, yaw = 0;
+  const BeamTable& update(const Ranges& scan);  // allocates only when the geometry changes
+};
+
 // Repulsion of one scan: M1, F2 (Eq 6.22-6.26) and the lateral force of Eq 6.29, from the virtual
 // sensors (each the nearest valid reading of its sector, seen from the platform centre).
 struct Repulsion {
   double m1 = 0, f2 = 0, fy = 0;
   int invalid = 0;
 };
-Repulsion repulsion(const DsParams& p, double shoulder_base_mm, const Ranges& scan);
+Repulsion repulsion(const DsParams& p, double shoulder_base_mm, const Ranges& scan, const BeamTable* beams = nullptr);
+
+// Free travel (mm) of a disc of `radius` along the unit direction (dx, dy) of the platform frame
+// before it touches a scan point; +inf when no point lies in that corridor.
+double freeTravel(const Ranges& scan, double radius, double dx, double dy, const BeamTable* beams = nullptr);
 
 class VesController {
  public:
@@ -122,6 +141,7 @@ class VesController {
   VesState state_;
   BaseCommand cmd_;
   Spring s1_, s2_, s3_;
+  BeamTable beams_;
   bool initialised_ = false;
 };
 

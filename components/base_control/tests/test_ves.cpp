@@ -1,0 +1,178 @@
+// The Virtual Elastic System and the dynamical-systems repulsion (chapter 6): the arm parameters,
+// the signs and asymmetry of the repulsion, the springs' response, the hard stage and bad input.
+#include "phri/base_control/ves.hpp"
+
+#include <gtest/gtest.h>
+
+#include <limits>
+#include <random>
+#include <vector>
+
+namespace {
+using namespace phri;
+using namespace phri::base;
+
+ArmPoints comfortable() {  // the LWA at q = [-20, -50, 0, -70, 0, -30, 0] deg (phi1 = 130 deg)
+  return {Vec3(284, -594, -103), Vec3(585, -409, -213), Vec3(708, -184, -258)};
+}
+
+// A scan with one reading per beam from `fill`, over the URG-04LX's 682 beams.
+struct Scan {
+  std::vector<float> r = std::vector<float>(682, std::numeric_limits<float>::infinity());
+  double inc = 239.77 / 681 * M_PI / 180, a0 = -0.5 * 239.77 * M_PI / 180;
+  Ranges view(bool fresh = true) const { return {r.data(), static_cast<int>(r.size()), a0, inc, {}, fresh}; }
+  int beam(double angle_rad) const { return static_cast<int>(std::lround((angle_rad - a0) / inc)); }
+};
+
+TEST(VesGeometry, Phi1L2Phi3FromTheArmPoints) {
+  const ArmPoints down{Vec3(0, -340, -395), Vec3(0, -340, -765), Vec3(0, -340, -1025)};
+  EXPECT_NEAR(phi1Of(down, 340), M_PI / 2, 1e-12);  // upper arm hanging: 90 deg from SB
+  EXPECT_NEAR(l2Of(down, 340), 765, 1e-9);
+  ArmPoints back = down;
+  back.elbow = Vec3(-100, -340 - 300, -200);  // elbow behind (x_E < 0): the 2 pi branch of Eq 6.6
+  EXPECT_GT(phi1Of(back, 340), M_PI);
+  const ArmPoints c = comfortable();
+  EXPECT_NEAR(phi1Of(c, 340) * 180 / M_PI, 130.0, 0.1);
+  EXPECT_NEAR(l2Of(c, 340), 626.8, 1.0);  // points rounded to the mm
+  // Eq 6.34: arccos(WE . WH / (L_WE L_WH)), side from (WE x WH)_z.
+  const ArmPoints ccw{Vec3(-100, 0, 0), Vec3(0, 0, 0), Vec3(0, -50, 0)};  // (WE x WH)_z > 0
+  const ArmPoints cw{Vec3(-100, 0, 0), Vec3(0, 0, 0), Vec3(0, 50, 0)};    // < 0
+  EXPECT_NEAR(phi3Of(ccw), M_PI / 2, 1e-12);
+  EXPECT_NEAR(phi3Of(cw), 3 * M_PI / 2, 1e-12);
+  EXPECT_NEAR(phi3Of(c) * 180 / M_PI, 210.0, 0.5);  // the default phi3 rest is this pose's
+}
+
+TEST(Repulsion, SignsAndTheShoulderSideAsymmetry) {
+  DsParams p;
+  const auto at = [&](double angle_deg, float range) {
+    Scan s;
+    s.r[static_cast<std::size_t>(s.beam(angle_deg * M_PI / 180))] = range;
+    return repulsion(p, 340, s.view());
+  };
+  const Repulsion left = at(40, 800), right = at(-40, 800), ahead = at(0, 800);
+  EXPECT_LT(left.m1, 0);   // obstacle on the left: turn right (Eq 6.22-6.23)
+  EXPECT_GT(right.m1, 0);
+  EXPECT_GT(ahead.f2, 0);  // ahead: pushed back (L2 grows, the platform lags)
+  EXPECT_LT(left.fy, 0);   // Eq 6.29: pushed to the right
+  EXPECT_GT(std::abs(right.m1), std::abs(left.m1));  // Eq 6.25: the shoulder side reaches further
+  EXPECT_GT(at(0, 400).f2, ahead.f2);  // nearer pushes harder
+}
+
+TEST(Repulsion, BadRangesAreHandledAsDocumented) {
+  DsParams p;
+  Scan s;
+  s.r[10] = std::nanf("");
+  s.r[20] = 0.0f;
+  s.r[30] = -5.0f;
+  const Repulsion none = repulsion(p, 340, s.view());
+  EXPECT_EQ(none.invalid, 3);  // NaN, zero and negative: ignored and counted
+  EXPECT_EQ(none.f2, 0.0);
+  s.r[341] = -std::numeric_limits<float>::infinity();  // closer than range_min: as at the laser
+  EXPECT_GT(repulsion(p, 340, s.view()).f2, 0.9 * p.kappa);
+}
+
+// The platform as the VES sees it: a change of phi1 follows the platform's turn one to one.
+TEST(VesSpring, CriticallyDampedReturnWithoutOvershootAndZeroAtTheLimit) {
+  VesParams p;
+  VesController ves(p);
+  Scan empty;
+  ArmPoints a = comfortable();
+  // Rotate the elbow about the shoulder so that phi1 = rest + 20 deg, then let the platform turn
+  // it back: phi1 moves by the platform's yaw (the arm keeps the hand in the world).
+  const Vec3 S(0, -340, 0);
+  double phi1 = phi1Of(a, 340) + 20 * M_PI / 180;
+  double min_phi1 = 1e9, max_rate = 0;
+  for (int k = 0; k < 1000; ++k) {
+    const double angle = phi1 - phi1Of(a, 340);
+    Eigen::AngleAxisd rot(-angle, Vec3::UnitZ());  // about the vertical through S
+    ArmPoints b = a;
+    b.elbow = S + rot * (a.elbow - S);
+    const BaseCommand& c = ves.step(b, empty.view(), 0.02);
+    phi1 += c.wz_rad_s * 0.02;
+    min_phi1 = std::min(min_phi1, phi1);
+    max_rate = std::max(max_rate, std::abs(c.wz_rad_s));
+  }
+  EXPECT_NEAR(phi1, p.phi1.rest, 1e-3);
+  EXPECT_GT(min_phi1, p.phi1.rest - 1e-3);  // no overshoot
+  EXPECT_LE(max_rate, p.max_yaw_rate_rad_s + 1e-12);
+}
+
+TEST(VesSpring, DecouplingTwistIsThePlatformMotionAtTheHand) {
+  VesController ves(VesParams{});
+  Scan empty;
+  ArmPoints a = comfortable();
+  a.wrist = a.wrist + Vec3(60, 0, 0);  // L2 long: the platform moves forward
+  BaseCommand c;
+  for (int k = 0; k < 20; ++k) c = ves.step(a, empty.view(), 0.02);
+  ASSERT_GT(c.vx_mm_s, 0);
+  EXPECT_NEAR(c.decoupling[0], c.vx_mm_s - c.wz_rad_s * a.hand.y(), 1e-12);  // Eq 6.21
+  EXPECT_NEAR(c.decoupling[1], c.wz_rad_s * a.hand.x(), 1e-12);
+  EXPECT_EQ(c.decoupling[5], c.wz_rad_s);
+}
+
+TEST(VesSafety, AStaleScanStopsThePlatformWithinItsDeceleration) {
+  VesParams p;
+  VesController ves(p);
+  Scan empty;
+  ArmPoints a = comfortable();
+  a.wrist = a.wrist + Vec3(60, 0, 0);
+  double v = 0;
+  for (int k = 0; k < 100; ++k) v = ves.step(a, empty.view(), 0.02).vx_mm_s;
+  ASSERT_GT(v, 50);
+  int steps = 0;
+  while (v > 0 && steps < 1000) {
+    const BaseCommand& c = ves.step(a, empty.view(false), 0.02);
+    EXPECT_TRUE(c.stopped);
+    EXPECT_GE(c.vx_mm_s, v - p.max_acceleration_mm_s2 * 0.02 - 1e-9);
+    v = c.vx_mm_s;
+    ++steps;
+  }
+  EXPECT_EQ(v, 0.0);
+  EXPECT_TRUE(ves.state().scan_stale);
+  // A non-finite arm point stops it too.
+  ArmPoints bad = a;
+  bad.hand.x() = std::nan("");
+  EXPECT_TRUE(ves.step(bad, empty.view(), 0.02).stopped);
+}
+
+TEST(VesSafety, TheHardStageBoundsTheSpeedByTheBrakingDistanceAhead) {
+  VesParams p;
+  p.ds.kappa = 0, p.ds.beta1 = 0;  // no repulsion: only the hard stage stands in the way
+  VesController ves(p);
+  Scan wall;
+  for (int b = wall.beam(-0.6); b <= wall.beam(0.6); ++b)
+    wall.r[static_cast<std::size_t>(b)] = static_cast<float>(700 / std::cos(wall.a0 + b * wall.inc));  // x = 700 mm
+  ArmPoints a = comfortable();
+  a.wrist = a.wrist + Vec3(70, 0, 0);  // the VES wants to go forward
+  // Drive the "platform" forward by its own commands and let the wall come nearer.
+  double x = 0;
+  for (int k = 0; k < 500; ++k) {
+    Scan s = wall;
+    for (auto& r : s.r)
+      if (std::isfinite(r)) r -= static_cast<float>(x);
+    const BaseCommand& c = ves.step(a, s.view(), 0.02);
+    x += c.vx_mm_s * 0.02;
+  }
+  EXPECT_LT(x, 700 - p.ds.robot_radius_mm);  // the footprint never reaches the wall
+  EXPECT_GT(x, 700 - p.ds.robot_radius_mm - p.guard_margin_mm - 10);  // and stops near the margin
+  EXPECT_TRUE(ves.state().guard_limited);
+}
+
+TEST(VesConfig, ErrorsNameFileLineAndKey) {
+  try {
+    config::loadNode<VesParams>(config::parseString("l2: {min: 580, max: 700, rest: 800}\n", "ves.yaml"), "ves.yaml");
+    FAIL();
+  } catch (const config::Error& e) {
+    EXPECT_STREQ(e.what(), "ves.yaml:1: l2.rest: expected min < rest < max, got 580, 800, 700");
+  }
+  try {
+    config::loadNode<VesParams>(config::parseString("platfrom: holonomic\n", "ves.yaml"), "ves.yaml");
+    FAIL();
+  } catch (const config::Error& e) {
+    EXPECT_STREQ(e.what(),
+                 "ves.yaml:1: platfrom: unknown key (expected one of: ds, f2_high, guard_margin_mm, l2, "
+                 "max_acceleration_mm_s2, max_reverse_mm_s, max_speed_mm_s, max_yaw_acceleration_rad_s2, "
+                 "max_yaw_rate_rad_s, phi1, phi3, platform, scan_timeout_s, shoulder_base_mm)");
+  }
+}
+}  // namespace
