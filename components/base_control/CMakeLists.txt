@@ -13,4 +13,8 @@ target_link_libraries(phri_mobile_scenario PUBLIC phri_base_control phri_arm_con
                       PRIVATE nlohmann_json::nlohmann_json ${OpenCV_LIBS})
 phri_target_warnings(phri_mobile_scenario)
 
+add_executable(phri-base-control src/main.cpp)
+target_link_libraries(phri-base-control PRIVATE phri_base_control phri_core)
+phri_target_warnings(phri-base-control)
+
 add_subdirectory(tests)

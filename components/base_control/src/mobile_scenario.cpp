@@ -33,6 +33,7 @@ void PlatformSpec::read(config::Reader& r) {
   r.optional("ground_obstacles", ground_obstacles);
   r.optional("human", human);
   r.optional("admittance", admittance);
+  r.optional("ft_sensor", ft_sensor);
   r.optional("seed", seed);
 }
 

@@ -3,6 +3,8 @@
 // progress, and writes the run folder: the scenario played, the recording, metrics.json, plots, and
 // the offline run of the same scenario for comparison.
 #include "launch.hpp"
+#include "run_mobile.hpp"
+#include "phri/base_control/mobile_scenario.hpp"
 #include "phri/arm_control/plot.hpp"
 #include "phri/arm_control/scenario.hpp"
 #include "phri/core/dds.hpp"
@@ -122,6 +124,7 @@ struct Args {
 };
 
 int run(const Args& a) {
+  if (base::isMobileScenario(a.file)) return runMobile(a.file, a.out, a.duration, a.domain, a.log_level);
   const arm::Scenario sc = arm::loadScenario(a.file);
   const double duration = a.duration > 0 ? a.duration : sc.duration_s;
   const fs::path out = a.out.empty() ? fs::path("runs") / sc.name : fs::path(a.out);

@@ -7,6 +7,7 @@
 #include "phri/core/msg_time.hpp"
 #include "phri/core/process.hpp"
 #include "phri/sim/arm_sim.hpp"
+#include "mobile_sim.hpp"
 
 #include <phri_msgs/armPubSubTypes.h>
 #include <phri_msgs/commonPubSubTypes.h>
@@ -29,6 +30,9 @@ phri::msg::FaultKind toMsg(sim::FaultKind k) {
     case sim::FaultKind::JointVelocity: return phri::msg::FAULT_JOINT_VELOCITY;
     case sim::FaultKind::JointAcceleration: return phri::msg::FAULT_JOINT_ACCELERATION;
     case sim::FaultKind::CommandDeadline: return phri::msg::FAULT_COMMAND_DEADLINE;
+    case sim::FaultKind::PlatformCollision: return phri::msg::FAULT_PLATFORM_COLLISION;
+    case sim::FaultKind::WheelVelocity: return phri::msg::FAULT_WHEEL_VELOCITY;
+    case sim::FaultKind::WheelAcceleration: return phri::msg::FAULT_WHEEL_ACCELERATION;
     case sim::FaultKind::BadCommand: return phri::msg::FAULT_BAD_COMMAND;
   }
   return phri::msg::FAULT_BAD_COMMAND;
@@ -245,7 +249,9 @@ class SimComponent : public Component {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return phri::runComponent(argc, argv, "sim", [](phri::ProcessContext& ctx) {
+  return phri::runComponent(argc, argv, "sim", [](phri::ProcessContext& ctx) -> std::unique_ptr<phri::Component> {
+    // A scenario with a `platform:` section: the mobile manipulator; otherwise the arm alone.
+    if (phri::sim_process::isMobile(ctx.options.config_file)) return phri::sim_process::makeMobileSim(ctx);
     return std::make_unique<SimComponent>(ctx);
   });
 }

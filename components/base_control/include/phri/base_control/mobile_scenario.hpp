@@ -29,6 +29,7 @@ struct PlatformSpec {  // the `platform:` section of a scenario
   std::vector<sim::GroundObstacleSpec> ground_obstacles;
   std::optional<sim::HumanSpec> human;
   force::AdmittanceParams admittance;
+  sim::FtSensorParams ft_sensor;  // live runs only (the offline runner feeds the pull directly)
   unsigned seed = 1;
   void read(config::Reader& r);
   config::Issues validate() const;

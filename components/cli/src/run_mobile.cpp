@@ -1,0 +1,234 @@
+// phri run with a mobile scenario (`platform:` section): phri-sim (arm, platform, laser, F/T sensor,
+// the person) with phri-arm-control, phri-base-control and phri-force-sensing over loopback DDS.
+// The person's pull reaches the arm only through the F/T sensor and force sensing's admittance, the
+// platform only through the VES: the same chain as on the robot. Writes the run folder: the
+// scenario played, the generated component configs, the recording (CSV), metrics.json, a top view
+// and the offline run of the same scenario for comparison.
+#include "run_mobile.hpp"
+
+#include "launch.hpp"
+#include "phri/base_control/mobile_scenario.hpp"
+#include "phri/core/dds.hpp"
+
+#include <phri_msgs/armPubSubTypes.h>
+#include <phri_msgs/commonPubSubTypes.h>
+#include <phri_msgs/simPubSubTypes.h>
+
+#include <nlohmann/json.hpp>
+
+#include <atomic>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include <unistd.h>
+
+namespace phri::run_cli {
+namespace {
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+double seconds(const builtin_interfaces::msg::Time& t) { return t.sec() + t.nanosec() * 1e-9; }
+
+struct TruthSample {
+  double t = 0;
+  sim::Pose2 base;
+  Eigen::Vector2d hand, human;
+};
+}  // namespace
+
+int runMobile(const std::string& file, const std::string& out_arg, double duration_arg, int domain,
+              const std::string& log_level) {
+  const base::MobileScenario sc = base::loadMobileScenario(file);
+  const double duration = duration_arg > 0 ? duration_arg : sc.duration_s;
+  const fs::path out = out_arg.empty() ? fs::path("runs") / sc.name : fs::path(out_arg);
+  fs::create_directories(out / "recording");
+  const std::string robot = fs::absolute(fs::path(sc.file).parent_path() / sc.robot).lexically_normal().string();
+  // The scenario as played, and one config per component, generated from it.
+  YAML::Node node = YAML::LoadFile(sc.file);
+  node["duration_s"] = duration;
+  node["robot"] = robot;
+  std::ofstream(out / "scenario.yaml") << "# played by phri run from " << sc.file << "\n" << node << "\n";
+  const YAML::Node platform = node["platform"];
+  {
+    YAML::Node arm;
+    arm["robot"] = robot;
+    arm["rate_hz"] = 100;
+    if (node["controller"]) arm["controller"] = node["controller"];
+    std::ofstream(out / "arm_control.yaml") << arm << "\n";
+    YAML::Node b;
+    b["robot"] = robot;
+    b["rate_hz"] = sc.platform.control_rate_hz;
+    YAML::Node mount(YAML::NodeType::Sequence);
+    for (double v : sc.platform.laser.mount_xy_yaw) mount.push_back(v);
+    b["laser_mount_xy_yaw"] = mount;
+    if (platform["ves"]) b["ves"] = platform["ves"];
+    std::ofstream(out / "base_control.yaml") << b << "\n";
+    YAML::Node f;
+    f["robot"] = robot;
+    f["end_effector"] = "hand";
+    f["rate_hz"] = sc.platform.ft_sensor.rate_hz;
+    if (platform["admittance"]) f["admittance"] = platform["admittance"];
+    std::ofstream(out / "force_sensing.yaml") << f << "\n";
+  }
+  launch::SystemConfig sys;
+  sys.profile = "phri_loopback";
+  const auto entry = [&](const std::string& name, const std::string& exe, const std::string& cfg, bool ends,
+                         const std::string& prio) {
+    launch::ComponentEntry e;
+    e.name = name, e.executable = exe, e.config = fs::absolute(out / cfg).string(), e.ends_run = ends;
+    e.args = {"--rt-priority", prio};
+    return e;
+  };
+  sys.components = {entry("sim", "phri-sim", "scenario.yaml", true, "70"),
+                    entry("arm_control", "phri-arm-control", "arm_control.yaml", false, "80"),
+                    entry("base_control", "phri-base-control", "base_control.yaml", false, "75"),
+                    entry("force_sensing", "phri-force-sensing", "force_sensing.yaml", false, "78")};
+  launch::LaunchOptions lo;
+  lo.domain_id = domain >= 0 ? domain : launch::freshDomain();
+  lo.duration_s = duration + 60;
+  lo.log_level = log_level;
+  lo.self_dir = fs::canonical("/proc/self/exe").parent_path().string();
+
+  auto logger = makeLogger("run", log_level);
+  dds::Participant participant({lo.domain_id, dds::resolveProfilesFile(""), "phri_loopback", "phri-run"}, logger);
+  std::mutex mutex;
+  std::vector<TruthSample> truth;
+  std::vector<phri::msg::SimFault> faults;
+  std::atomic<double> sim_t{0};
+  std::atomic<long long> arm_misses_end{-1}, base_misses_end{-1};
+  dds::Reader<phri::msg::JointVelocityCommandPubSubType> arm_cmd(participant, "phri/arm/joint_velocity_command", 100);
+  dds::Reader<geometry_msgs::msg::TwistPubSubType> base_cmd(participant, "cmd_vel", sc.platform.control_rate_hz);
+  dds::Reader<phri::msg::GroundTruthPubSubType> gt(participant, "sim/ground_truth", 100, [&](const phri::msg::GroundTruth& m) {
+    TruthSample s;
+    s.t = seconds(m.header().stamp());
+    const auto& q = m.base_pose_mm().orientation();
+    s.base = {m.base_pose_mm().position().x(), m.base_pose_mm().position().y(), 2 * std::atan2(q.z(), q.w())};
+    s.hand = {m.hand_mm().x(), m.hand_mm().y()};
+    s.human = {m.human_hand_mm().x(), m.human_hand_mm().y()};
+    sim_t = s.t;
+    // Deadline misses count while the scenario plays (after it the controllers rightly stop).
+    if (s.t >= duration - 0.02 && arm_misses_end < 0) {
+      arm_misses_end = static_cast<long long>(arm_cmd.counters().deadline_missed.load());
+      base_misses_end = static_cast<long long>(base_cmd.counters().deadline_missed.load());
+    }
+    std::lock_guard<std::mutex> lock(mutex);
+    truth.push_back(s);
+  });
+  dds::Reader<phri::msg::SimFaultPubSubType> fr(participant, "sim/faults", 0, [&](const phri::msg::SimFault& m) {
+    std::lock_guard<std::mutex> lock(mutex);
+    faults.push_back(m);
+  });
+  std::atomic<bool> done{false};
+  const bool tty = isatty(STDOUT_FILENO);
+  std::thread progress([&] {
+    int k = 0;
+    while (!done) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(250));
+      if (++k % (tty ? 1 : 8) != 0) continue;
+      const double t = sim_t.load();
+      const int filled = static_cast<int>(30 * std::clamp(t / duration, 0.0, 1.0));
+      double x = 0;
+      std::size_t nf = 0;
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (!truth.empty()) x = truth.back().base.x_mm;
+        nf = faults.size();
+      }
+      std::printf("%s[run] t = %5.1f / %.1f s [%s%s] platform x %6.0f mm, faults %zu%s", tty ? "\r" : "", t, duration,
+                  std::string(static_cast<std::size_t>(filled), '#').c_str(),
+                  std::string(static_cast<std::size_t>(30 - filled), '.').c_str(), x, nf, tty ? "" : "\n");
+      std::fflush(stdout);
+    }
+  });
+  const int rc = launch::runSystem(sys, fs::absolute(out).string(), lo);
+  done = true;
+  progress.join();
+  if (tty) std::printf("\n");
+  const base::MobileScenario played = base::loadMobileScenario((out / "scenario.yaml").string());
+  const arm::ScenarioResult off = base::runMobileScenario(played, (out / "offline").string());
+
+  std::lock_guard<std::mutex> lock(mutex);
+  const sim::World world(sc.platform.ground_obstacles);
+  sim::Primitives prims;
+  double min_clear = std::numeric_limits<double>::infinity(), max_x = -1e18;
+  base::TopView view;
+  view.obstacles = sc.platform.ground_obstacles;
+  view.footprint_radius_mm = sc.platform.base.footprint_radius_mm;
+  std::ofstream gcsv(out / "recording" / "ground_truth.csv");
+  gcsv << "t_s,platform_x_mm,platform_y_mm,platform_yaw_rad,hand_x_mm,hand_y_mm,human_x_mm,human_y_mm,clearance_mm\n";
+  for (const auto& s : truth) {
+    world.primitivesAt(s.t, prims);
+    const double c = sim::signedDistance(prims, s.base.position()) - sc.platform.base.footprint_radius_mm;
+    min_clear = std::min(min_clear, c);
+    max_x = std::max(max_x, s.base.x_mm);
+    view.platform.push_back(s.base);
+    view.hand.push_back(s.hand);
+    view.human.push_back(s.human);
+    gcsv << s.t << "," << s.base.x_mm << "," << s.base.y_mm << "," << s.base.yaw_rad << "," << s.hand.x() << ","
+         << s.hand.y() << "," << s.human.x() << "," << s.human.y() << "," << c << "\n";
+  }
+  std::map<std::string, int> by_kind;
+  std::ofstream fcsv(out / "recording" / "faults.csv");
+  fcsv << "t_s,kind,joint,value,limit,detail\n";
+  for (const auto& f : faults) {
+    const std::string d(f.detail().c_str());
+    by_kind[d.substr(0, d.find(':'))]++;
+    fcsv << seconds(f.header().stamp()) << "," << static_cast<int>(f.kind()) << "," << f.joint() << "," << f.value() << ","
+         << f.limit() << ",\"" << d << "\"\n";
+  }
+  // The live platform path against the offline one: largest distance to the offline polyline.
+  double deviation = 0;
+  {
+    std::vector<Eigen::Vector2d> ref;
+    std::ifstream f(out / "offline" / "trace.csv");
+    std::string line;
+    std::getline(f, line);
+    while (std::getline(f, line)) {
+      std::stringstream ss(line);
+      std::string c;
+      std::vector<double> v;
+      while (std::getline(ss, c, ',') && v.size() < 3) v.push_back(std::atof(c.c_str()));
+      if (v.size() == 3) ref.emplace_back(v[1], v[2]);
+    }
+    for (const auto& s : truth) {
+      double best = std::numeric_limits<double>::infinity();
+      for (std::size_t k = 1; k < ref.size(); ++k) {
+        const Eigen::Vector2d ab = ref[k] - ref[k - 1];
+        const double l2 = ab.squaredNorm();
+        const double u = l2 > 0 ? std::clamp((s.base.position() - ref[k - 1]).dot(ab) / l2, 0.0, 1.0) : 0.0;
+        best = std::min(best, (s.base.position() - (ref[k - 1] + u * ab)).norm());
+      }
+      if (std::isfinite(best)) deviation = std::max(deviation, best);
+    }
+  }
+  json m;
+  m["scenario"] = sc.name;
+  m["runner"] = "live";
+  m["platform_path_deviation_from_offline_mm"] = deviation;
+  m["duration_s"] = duration;
+  m["launch_exit_code"] = rc;
+  m["faults"] = faults.size();
+  m["faults_by_kind"] = by_kind;
+  m["platform_collisions"] = by_kind.count("platform_collision") ? by_kind["platform_collision"] : 0;
+  m["deadline_misses"] = {
+      {"phri/arm/joint_velocity_command", arm_misses_end >= 0 ? arm_misses_end.load() : static_cast<long long>(arm_cmd.counters().deadline_missed.load())},
+      {"cmd_vel", base_misses_end >= 0 ? base_misses_end.load() : static_cast<long long>(base_cmd.counters().deadline_missed.load())}};
+  m["samples"] = {{"sim/ground_truth", truth.size()}, {"phri/arm/joint_velocity_command", arm_cmd.counters().samples.load()},
+                  {"cmd_vel", base_cmd.counters().samples.load()}};
+  m["min_platform_clearance_mm"] = std::isfinite(min_clear) ? json(min_clear) : json(nullptr);
+  m["max_platform_x_mm"] = max_x;
+  json offm;
+  for (const auto& [k, v] : off.metrics.values) offm[k] = v ? json(*v) : json(nullptr);
+  m["offline"] = offm;
+  std::ofstream(out / "metrics.json") << m.dump(2) << "\n";
+  base::plotTopView((out / "top_view.png").string(), sc.name + " (live): top view", view);
+  std::printf("[run] %s: %zu fault(s), platform clearance min %.0f mm, platform x max %.0f mm, path within %.0f mm of "
+              "the offline run's\n", sc.name.c_str(), faults.size(), min_clear, max_x, deviation);
+  std::printf("[run] run folder: %s\n", out.string().c_str());
+  return rc;
+}
+
+}  // namespace phri::run_cli

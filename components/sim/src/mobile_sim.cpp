@@ -1,0 +1,290 @@
+// phri-sim with a `platform:` scenario: the arm on the platform, the laser, the wrist F/T sensor and
+// the human who walks the path holding the hand, on the hardware topics (joint_states, scan,
+// odom_pose, force/raw; commands from phri/arm/joint_velocity_command and cmd_vel), plus the ground
+// truth. The scenario clock starts with the first arm command; the run ends at its duration.
+#include "mobile_sim.hpp"
+
+#include "phri/base_control/mobile_scenario.hpp"
+#include "phri/core/msg_time.hpp"
+#include "phri/kinematics/kinematics.hpp"
+
+#include <phri_msgs/armPubSubTypes.h>
+#include <phri_msgs/commonPubSubTypes.h>
+#include <phri_msgs/simPubSubTypes.h>
+
+#include <csignal>
+#include <mutex>
+
+namespace phri::sim_process {
+namespace {
+using Clock = std::chrono::steady_clock;
+constexpr double kDeg = M_PI / 180.0;
+
+phri::msg::FaultKind toMsg(sim::FaultKind k) {
+  switch (k) {
+    case sim::FaultKind::JointPosition: return phri::msg::FAULT_JOINT_POSITION;
+    case sim::FaultKind::JointVelocity: return phri::msg::FAULT_JOINT_VELOCITY;
+    case sim::FaultKind::JointAcceleration: return phri::msg::FAULT_JOINT_ACCELERATION;
+    case sim::FaultKind::CommandDeadline: return phri::msg::FAULT_COMMAND_DEADLINE;
+    case sim::FaultKind::PlatformCollision: return phri::msg::FAULT_PLATFORM_COLLISION;
+    case sim::FaultKind::WheelVelocity: return phri::msg::FAULT_WHEEL_VELOCITY;
+    case sim::FaultKind::WheelAcceleration: return phri::msg::FAULT_WHEEL_ACCELERATION;
+    case sim::FaultKind::BadCommand: return phri::msg::FAULT_BAD_COMMAND;
+  }
+  return phri::msg::FAULT_BAD_COMMAND;
+}
+
+arm::Scenario armPart(const base::MobileScenario& sc) {
+  arm::Scenario a;
+  a.name = sc.name, a.robot = sc.robot, a.initial = sc.initial, a.file = sc.file;
+  return a;
+}
+
+class MobileSimComponent : public Component {
+ public:
+  MobileSimComponent(ProcessContext& ctx, base::MobileScenario sc)
+      : logger_(ctx.logger),
+        sc_(std::move(sc)),
+        model_(arm::scenarioRobot(armPart(sc_))),
+        arm_(model_, arm::initialConfiguration(armPart(sc_), model_), sim::ArmSimParams{0.01, 0.04, 1e-6}),
+        base_(sc_.platform.base, {sc_.platform.start.x_mm, sc_.platform.start.y_mm, sc_.platform.start.yaw_deg * kDeg},
+              sc_.platform.seed),
+        laser_(sc_.platform.laser, sc_.platform.seed + 1),
+        ft_(sc_.platform.ft_sensor, sc_.platform.seed + 2),
+        world_(sc_.platform.ground_obstacles),
+        data_(model_),
+        joint_states_(ctx.participant, "joint_states", 100),
+        scan_(ctx.participant, "scan", sc_.platform.laser.rate_hz),
+        odom_(ctx.participant, "odom_pose", 50),
+        wrench_(ctx.participant, "force/raw", sc_.platform.ft_sensor.rate_hz),
+        mode_(ctx.participant, "phri/arm/mode"),
+        twist_(ctx.participant, "phri/arm/hand_twist", 50),
+        truth_(ctx.participant, "sim/ground_truth", 100),
+        faults_(ctx.participant, "sim/faults"),
+        arm_cmd_(ctx.participant, "phri/arm/joint_velocity_command", 100,
+                 [this](const phri::msg::JointVelocityCommand& m) { onArm(m); }),
+        base_cmd_(ctx.participant, "cmd_vel", sc_.platform.control_rate_hz,
+                  [this](const geometry_msgs::msg::Twist& m) { onBase(m); }) {
+    if (sc_.platform.arm_mount_rpy_deg != std::array<double, 3>{})
+      throw config::Error(sc_.file + ": platform.arm_mount_rpy_deg: the live system needs the chain's base frame to be {0}");
+    arm_cmd_.onDeadlineMissed([this](std::uint64_t) { arm_deadline_ = true; });
+    base_cmd_.onDeadlineMissed([this](std::uint64_t) { base_deadline_ = true; });
+    js_.name(model_.jointNames());
+    js_.position().assign(static_cast<std::size_t>(model_.nq()), 0.0);
+    js_.velocity().assign(static_cast<std::size_t>(model_.nq()), 0.0);
+    js_.header().frame_id("arm_base");
+    const auto& lp = sc_.platform.laser;
+    scan_msg_.header().frame_id("laser");
+    scan_msg_.angle_min(static_cast<float>(lp.angleMin()));
+    scan_msg_.angle_max(static_cast<float>(-lp.angleMin()));
+    scan_msg_.angle_increment(static_cast<float>(lp.angleIncrement()));
+    scan_msg_.scan_time(static_cast<float>(1.0 / lp.rate_hz));
+    scan_msg_.range_min(static_cast<float>(lp.range_min_mm * 1e-3));
+    scan_msg_.range_max(static_cast<float>(lp.range_max_mm * 1e-3));
+    kin::forwardKinematics(model_, data_, arm_.q());
+    grip_ = handWorld();
+    logger_->info("mobile scenario '{}': {} s, waiting for the arm controller's first command", sc_.name, sc_.duration_s);
+  }
+
+  double rateHz() const override { return 1000; }
+
+  void activate() override {
+    phri::msg::ArmModeRequest m;
+    m.mode(phri::msg::ARM_HAND_VELOCITY);
+    mode_.write(m);
+  }
+
+  void step() override {
+    const auto now = Clock::now();
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (arm_pending_) {
+        if (!started_) {
+          started_ = true;
+          start_ = now;
+          logger_->info("first command: scenario clock starts");
+        }
+        arm_.command(arm_cmd_v_, t_);
+        arm_pending_ = false;
+      }
+      if (base_pending_) {
+        base_.command(base_cmd_v_, t_);
+        base_pending_ = false;
+      }
+    }
+    if (arm_deadline_.exchange(false)) arm_.commandDeadlineMissed(t_);
+    if (base_deadline_.exchange(false) && started_) base_.commandDeadlineMissed(t_);
+    const double dt = started_ ? std::max(0.0, std::chrono::duration<double>(now - start_).count() - t_) : 0.0;
+    t_ += dt;
+    world_.primitivesAt(t_, prims_);
+    arm_.step(dt, t_);
+    if (started_) base_.step(dt, t_, prims_);
+    kin::forwardKinematics(model_, data_, arm_.q());
+    ++tick_;
+    if (tick_ % 10 == 0) publishJointStateAndTruth();
+    if (tick_ % 20 == 0) publishOdomAndTask();
+    if (tick_ % std::max(1, static_cast<int>(std::lround(1000 / sc_.platform.laser.rate_hz))) == 0) publishScan();
+    if (tick_ % std::max(1, static_cast<int>(std::lround(1000 / sc_.platform.ft_sensor.rate_hz))) == 0) publishWrench(dt);
+    publishFaults();
+    if (started_ && t_ >= sc_.duration_s) {
+      logger_->info("scenario done at t = {:.2f} s, {} arm and {} platform fault(s)", t_, arm_.faultCount(), base_.faultCount());
+      std::raise(SIGTERM);
+    }
+  }
+
+  void safeStop() noexcept override {
+    try {
+      publishFaults();
+    } catch (...) {
+    }
+  }
+
+ private:
+  kin::Vec3 handWorld() const {
+    const auto& p = base_.pose();
+    const kin::Vec3 h = kin::hand(model_, data_);
+    const double c = std::cos(p.yaw_rad), s = std::sin(p.yaw_rad);
+    return {p.x_mm + c * h.x() - s * h.y(), p.y_mm + s * h.x() + c * h.y(), sc_.platform.arm_base_height_mm + h.z()};
+  }
+  void onArm(const phri::msg::JointVelocityCommand& m) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    arm_cmd_v_.resize(static_cast<Eigen::Index>(std::min<std::size_t>(m.velocity_rad_s().size(), kin::kMaxJoints)));
+    for (Eigen::Index i = 0; i < arm_cmd_v_.size(); ++i) arm_cmd_v_[i] = m.velocity_rad_s()[static_cast<std::size_t>(i)];
+    arm_pending_ = true;
+  }
+  void onBase(const geometry_msgs::msg::Twist& m) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    base_cmd_v_ = {m.linear().x() * 1e3, m.linear().y() * 1e3, m.angular().z()};  // ROS units in, mm inside
+    base_pending_ = true;
+  }
+  void publishJointStateAndTruth() {
+    for (int i = 0; i < model_.nq(); ++i) {
+      js_.position()[static_cast<std::size_t>(i)] = arm_.q()[i];
+      js_.velocity()[static_cast<std::size_t>(i)] = arm_.qdot()[i];
+    }
+    setTime(js_.header().stamp(), t_);
+    joint_states_.write(js_);
+    const auto& p = base_.pose();
+    gt_.base_pose_mm().position().x(p.x_mm), gt_.base_pose_mm().position().y(p.y_mm);
+    gt_.base_pose_mm().orientation().z(std::sin(0.5 * p.yaw_rad)), gt_.base_pose_mm().orientation().w(std::cos(0.5 * p.yaw_rad));
+    const kin::Vec3 h = handWorld();
+    gt_.hand_mm().x(h.x()), gt_.hand_mm().y(h.y()), gt_.hand_mm().z(h.z());
+    const kin::Vec3 hh = human();
+    gt_.human_hand_mm().x(hh.x()), gt_.human_hand_mm().y(hh.y()), gt_.human_hand_mm().z(hh.z());
+    setTime(gt_.header().stamp(), t_);
+    truth_.write(gt_);
+  }
+  kin::Vec3 human(kin::Vec3* v = nullptr) const {
+    if (!sc_.platform.human) return handWorld();
+    kin::Vec3 vh;
+    const kin::Vec3 p = grip_ + sc_.platform.human->handAt(started_ ? t_ : 0, &vh) - sc_.platform.human->handAt(0);
+    if (v) *v = vh;
+    return p;
+  }
+  void publishOdomAndTask() {
+    const auto& o = base_.odometry();
+    odom_msg_.pose().position().x(o.x_mm * 1e-3), odom_msg_.pose().position().y(o.y_mm * 1e-3);
+    odom_msg_.pose().orientation().z(std::sin(0.5 * o.yaw_rad)), odom_msg_.pose().orientation().w(std::cos(0.5 * o.yaw_rad));
+    setTime(odom_msg_.header().stamp(), t_);
+    odom_.write(odom_msg_);
+    // The supervisor's share of the hand task: hold the hand (zero twist, linear axes); the motion
+    // comes from the person through force sensing.
+    tw_.axis_mask(0x7);
+    tw_.timeout_s(0.2);
+    setTime(tw_.header().stamp(), t_);
+    twist_.write(tw_);
+  }
+  void publishScan() {
+    laser_.scan(prims_, base_.pose(), ranges_);
+    auto& r = scan_msg_.ranges();
+    r.resize(ranges_.size());
+    for (std::size_t i = 0; i < ranges_.size(); ++i) r[i] = ranges_[i] * 1e-3f;  // +-inf stay infinite
+    setTime(scan_msg_.header().stamp(), t_);
+    scan_.write(scan_msg_);
+  }
+  void publishWrench(double dt) {
+    // The person's pull (spring-damper toward their hand), in the arm base frame at the sensor.
+    kin::Vec3 vh;
+    const kin::Vec3 target = human(&vh), hand = handWorld();
+    const kin::Vec3 hand_v = last_hand_valid_ && dt > 0 ? kin::Vec3((hand - last_hand_) / std::max(dt, 1e-3)) : kin::Vec3::Zero();
+    last_hand_ = hand, last_hand_valid_ = true;
+    sim::Wrench ext = sim::Wrench::Zero();
+    if (sc_.platform.human && started_) {
+      const auto& hs = *sc_.platform.human;
+      kin::Vec3 f = hs.stiffness_n_mm * (target - hand) + hs.damping_n_s_mm * (vh - hand_v);
+      if (f.norm() > hs.max_force_n) f *= hs.max_force_n / f.norm();
+      const double c = std::cos(base_.pose().yaw_rad), s = std::sin(base_.pose().yaw_rad);
+      ext.head<3>() << c * f.x() + s * f.y(), -s * f.x() + c * f.y(), f.z();
+    }
+    const sim::Wrench w = ft_.read(kin::handRotation(model_, data_), ext, 1.0 / sc_.platform.ft_sensor.rate_hz);
+    wr_.wrench().force().x(w[0]), wr_.wrench().force().y(w[1]), wr_.wrench().force().z(w[2]);
+    wr_.wrench().torque().x(w[3]), wr_.wrench().torque().y(w[4]), wr_.wrench().torque().z(w[5]);
+    wr_.header().frame_id("ft_sensor");
+    setTime(wr_.header().stamp(), t_);
+    wrench_.write(wr_);
+  }
+  void publishFaults() {
+    auto emit = [&](const sim::Fault& f) {
+      phri::msg::SimFault m;
+      setTime(m.header().stamp(), f.t_s);
+      m.kind(toMsg(f.kind));
+      m.joint(f.joint);
+      m.value(f.value);
+      m.limit(f.limit);
+      m.detail(std::string(sim::toString(f.kind)) + (f.detail.empty() ? "" : ": " + f.detail));
+      faults_.write(m);
+      logger_->warn("fault at t = {:.3f} s: {} ({}) value {:.4f} limit {:.4f} {}", f.t_s, sim::toString(f.kind), f.joint,
+                    f.value, f.limit, f.detail);
+    };
+    for (const auto& f : arm_.takeFaults()) emit(f);
+    for (const auto& f : base_.takeFaults()) emit(f);
+  }
+
+  Logger logger_;
+  base::MobileScenario sc_;
+  kin::ChainModel model_;
+  sim::ArmSim arm_;
+  sim::BaseSim base_;
+  sim::LaserSim laser_;
+  sim::FtSensorSim ft_;
+  sim::World world_;
+  kin::ChainData data_;
+  sim::Primitives prims_;
+  std::vector<float> ranges_;
+  kin::Vec3 grip_ = kin::Vec3::Zero(), last_hand_ = kin::Vec3::Zero();
+  bool last_hand_valid_ = false;
+  phri::dds::Writer<sensor_msgs::msg::JointStatePubSubType> joint_states_;
+  phri::dds::Writer<sensor_msgs::msg::LaserScanPubSubType> scan_;
+  phri::dds::Writer<geometry_msgs::msg::PoseStampedPubSubType> odom_;
+  phri::dds::Writer<geometry_msgs::msg::WrenchStampedPubSubType> wrench_;
+  phri::dds::Writer<phri::msg::ArmModeRequestPubSubType> mode_;
+  phri::dds::Writer<phri::msg::HandTwistCommandPubSubType> twist_;
+  phri::dds::Writer<phri::msg::GroundTruthPubSubType> truth_;
+  phri::dds::Writer<phri::msg::SimFaultPubSubType> faults_;
+  std::mutex mutex_;
+  kin::JointVector arm_cmd_v_;
+  sim::PlatformTwist base_cmd_v_;
+  bool arm_pending_ = false, base_pending_ = false;
+  std::atomic<bool> arm_deadline_{false}, base_deadline_{false};
+  phri::dds::Reader<phri::msg::JointVelocityCommandPubSubType> arm_cmd_;
+  phri::dds::Reader<geometry_msgs::msg::TwistPubSubType> base_cmd_;
+  sensor_msgs::msg::JointState js_;
+  sensor_msgs::msg::LaserScan scan_msg_;
+  geometry_msgs::msg::PoseStamped odom_msg_;
+  geometry_msgs::msg::WrenchStamped wr_;
+  phri::msg::HandTwistCommand tw_;
+  phri::msg::GroundTruth gt_;
+  double t_ = 0;
+  Clock::time_point start_{};
+  long tick_ = 0;
+  bool started_ = false;
+};
+}  // namespace
+
+bool isMobile(const std::string& file) { return base::isMobileScenario(file); }
+
+std::unique_ptr<Component> makeMobileSim(ProcessContext& ctx) {
+  return std::make_unique<MobileSimComponent>(ctx, base::loadMobileScenario(ctx.options.config_file));
+}
+
+}  // namespace phri::sim_process

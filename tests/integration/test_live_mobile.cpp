@@ -1,0 +1,57 @@
+// phri run with the platform: phri-sim, phri-arm-control, phri-base-control and phri-force-sensing
+// on loopback play the left passage of Fig 6.11: the person's pull moves the hand only through the
+// F/T sensor and force sensing, the platform only through the VES. No fault (no collision), no
+// deadline miss on either command stream, through the passage, the platform path close to the
+// offline run's.
+#include "process_util.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sys/wait.h>
+
+namespace {
+using namespace phri::testing;
+
+nlohmann::json liveRun(const std::string& out, std::string& log) {
+  ChildProcess run({PHRI_BIN, "run", std::string(PHRI_SOURCE_DIR) + "/config/scenarios/live_passage_left.yaml", "--out",
+                    out, "--domain", std::to_string(testDomain(11))});
+  log.clear();
+  while (auto line = run.readLine(std::chrono::seconds(120))) log += *line + "\n";
+  auto st = run.wait(std::chrono::seconds(30));
+  if (!(st && WIFEXITED(*st) && WEXITSTATUS(*st) == 0)) return nullptr;
+  std::ifstream f(out + "/metrics.json");
+  return f.good() ? nlohmann::json::parse(f) : nlohmann::json(nullptr);
+}
+
+TEST(LiveMobile, PassageOnTheLeftOverDds) {
+  const std::string out = testing::TempDir() + "phri_live_passage_left";
+  std::string log;
+  // As in LiveRun: a VM stall shows as a deadline miss; such a run is repeated (at most 3 times),
+  // every attempt printed, and the last must meet every criterion.
+  nlohmann::json m;
+  for (int attempt = 1; attempt <= 3; ++attempt) {
+    m = liveRun(out, log);
+    ASSERT_FALSE(m.is_null()) << log;
+    const int arm = m["deadline_misses"]["phri/arm/joint_velocity_command"].get<int>();
+    const int base = m["deadline_misses"]["cmd_vel"].get<int>();
+    std::printf("attempt %d: faults %d, deadline misses arm %d cmd_vel %d, platform x %.0f mm, clearance %.0f mm, "
+                "path deviation %.1f mm\n",
+                attempt, m["faults"].get<int>(), arm, base, m["max_platform_x_mm"].get<double>(),
+                m["min_platform_clearance_mm"].get<double>(), m["platform_path_deviation_from_offline_mm"].get<double>());
+    if (arm == 0 && base == 0 && m["faults"].get<int>() == 0) break;
+  }
+  EXPECT_EQ(m["faults"].get<int>(), 0) << log;
+  EXPECT_EQ(m["platform_collisions"].get<int>(), 0);
+  EXPECT_EQ(m["deadline_misses"]["phri/arm/joint_velocity_command"].get<int>(), 0) << log;
+  EXPECT_EQ(m["deadline_misses"]["cmd_vel"].get<int>(), 0) << log;
+  EXPECT_GT(m["max_platform_x_mm"].get<double>(), 3000.0);  // through the passage (the wall is at 2300)
+  EXPECT_GT(m["min_platform_clearance_mm"].get<double>(), 20.0);
+  EXPECT_LT(m["platform_path_deviation_from_offline_mm"].get<double>(), 100.0);
+  for (const char* file : {"/scenario.yaml", "/base_control.yaml", "/force_sensing.yaml", "/recording/ground_truth.csv",
+                           "/recording/faults.csv", "/top_view.png", "/offline/metrics.json"})
+    EXPECT_TRUE(std::ifstream(out + file).good()) << file;
+}
+}  // namespace
