@@ -4,9 +4,11 @@ set -euo pipefail
 build=${1:-build}
 phri=$build/bin/phri
 out=$build/runs/demo
-echo "== Fig 4.4 and Fig 4.8 offline (run folders in $out)"
-for s in arm_fig4_4_both arm_fig4_8_ellipse_avoid arm_fig4_8_ellipse_baseline_no_avoidance; do
+echo "== offline: Fig 4.4, Fig 4.8 and the passages of Fig 6.11 (run folders in $out)"
+for s in arm_fig4_4_both arm_fig4_8_ellipse_avoid arm_fig4_8_ellipse_baseline_no_avoidance \
+         mobile_passage_left mobile_passage_right mobile_narrow_passage; do
   "$phri" scenario run "config/scenarios/$s.yaml" --out "$out/$s" --check
 done
-echo "== live: phri-sim and phri-arm-control over loopback DDS play config/scenarios/demo.yaml"
+echo "== live: the human-guided walk (config/scenarios/demo.yaml): phri-sim, phri-arm-control,"
+echo "   phri-base-control and phri-force-sensing over loopback DDS"
 "$phri" run config/scenarios/demo.yaml --out "$out/live"

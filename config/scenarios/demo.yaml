@@ -1,21 +1,42 @@
-# make demo, live: phri-sim + phri-arm-control over loopback DDS. Several obstacles moving through the workspace while the hand draws the ellipse of Eq 4.33:
-# two cross the forearm's region from opposite sides, a third passes above the elbow.
+# make demo, live: the human-guided walk through a cluttered room (chapter 6). phri-sim, phri-arm-control,
+# phri-base-control and phri-force-sensing over loopback DDS. The person holds the robot's hand and
+# walks between a table and a bin, through a 1.2 m passage in a partition and round a box; the
+# pull reaches the arm through the wrist F/T sensor and the admittance, the platform follows through
+# the VES and keeps clear of everything from the laser alone (a chair is pushed in on the way); early
+# on, a low shelf edge comes under the forearm and the arm's nullspace lifts it clear (8 mm; without
+# arm avoidance: -2 mm, see mobile_demo_baseline_no_arm_avoidance.yaml) while the hand keeps the pace.
 name: demo
+description: human-guided walk through a cluttered room
 robot: ../robots/aros.yaml
 dt_s: 0.01
-duration_s: 31.4
+duration_s: 60
 link_radius_mm: 40
-initial:
-  hand: {position_mm: [500, -400, -400], rpy_deg: [180, 0, 0], psi_deg: 0}
-task:
-  mode: hand_velocity
-  axes: [vx, vy, vz]
-  twist: {kind: ellipse, ax_mm_s: 40, ay_mm_s: 60, omega_rad_s: 0.2}
-obstacles:
-  - {name: crossing_1, position_mm: [505, -700, -218], velocity_mm_s: [0, 20, 0], radius_mm: 25, appear_s: 4, vanish_s: 24}
-  - {name: crossing_2, position_mm: [420, -150, -300], velocity_mm_s: [0, -15, 0], radius_mm: 25, appear_s: 8, vanish_s: 30}
-  - {name: above_elbow, position_mm: [150, -700, 50], velocity_mm_s: [15, 15, 0], radius_mm: 30, appear_s: 2, vanish_s: 31}
-noise: {amplitude_mm: 20, seed: 7}
+initial: {q_deg: [-20, -50, 0, -70, 0, -30, 0]}
+arm_obstacles:
+  - {name: low_shelf, position_mm: [800, -520, 800], radius_mm: 50, appear_s: 3, vanish_s: 12}
+platform:
+  start: {x_mm: 0, y_mm: 0, yaw_deg: 0}
+  ground_obstacles:
+    - {name: room_left_wall, shape: wall, from_mm: [-1500, 2500], to_mm: [9500, 2500], thickness_mm: 100}
+    - {name: room_right_wall, shape: wall, from_mm: [-1500, -2500], to_mm: [9500, -2500], thickness_mm: 100}
+    - {name: table, shape: box, center_mm: [2500, -850], size_mm: [800, 500], yaw_deg: 10}
+    - {name: bin, shape: circle, center_mm: [2600, 1250], radius_mm: 250}
+    - {name: partition_right, shape: wall, from_mm: [5000, -2450], to_mm: [5000, -300], thickness_mm: 80}
+    - {name: partition_left, shape: wall, from_mm: [5000, 900], to_mm: [5000, 2450], thickness_mm: 80}
+    - {name: box, shape: box, center_mm: [6700, 700], size_mm: [500, 500]}
+    - {name: plant, shape: circle, center_mm: [7400, -1100], radius_mm: 200}
+    - {name: chair_moved_in, shape: circle, center_mm: [3800, -1600], radius_mm: 250, velocity_mm_s: [0, 40], appear_s: 15, vanish_s: 40}
+  human:
+    path_mm: [[0, 0], [1800, 200], [3800, 200], [4800, 300], [5800, 300], [6300, -350], [7900, -350]]
+    speed_mm_s: 150
+    start_s: 1
+    stiffness_n_mm: 0.3
+    damping_n_s_mm: 0.02
+  admittance: {gain_mm_s_per_n: 15, max_speed_mm_s: 400, time_constant_s: 0.1}
+  ft_sensor: {plate_mass_kg: 0, tool_mass_kg: 0, offset: [0, 0, 0, 0, 0, 0], noise_force_n: 0.02, noise_torque_nm: 0.001}
 expect:
-  max_tracking_error_mm: {max: 2.0}
+  platform_collisions: {max: 0}
+  min_platform_clearance_mm: {min: 20}
+  hand_disturbance_rms_mm_s: {max: 2}
+  max_platform_x_mm: {min: 6500}
   min_obstacle_clearance_mm: {min: 0.001}

@@ -285,7 +285,7 @@ arm::ScenarioResult runMobileScenario(const MobileScenario& sc, const std::strin
       const double cy = std::cos(pose.yaw_rad), sy = std::sin(pose.yaw_rad);
       const Vec3 d(c.x() - pose.x_mm, c.y() - pose.y_mm, c.z() - ps.arm_base_height_mm);
       const Vec3 local(cy * d.x() + sy * d.y(), -sy * d.x() + cy * d.y(), d.z());
-      in.obstacles[static_cast<std::size_t>(na++)] = {M.transpose() * local, o.radius_mm + sc.link_radius_mm};
+      in.obstacles[static_cast<std::size_t>(na++)] = {M.transpose() * local, o.radius_mm};  // as the arm runner
       min_clear = std::min(min_clear, arm::linkClearance(M * kin::shoulder(model, data), pts.elbow, pts.wrist, hand0,
                                                          local, sc.link_radius_mm, o.radius_mm));
     }

@@ -4,8 +4,10 @@ target_compile_definitions(base_control_tests PRIVATE PHRI_SOURCE_DIR="${PHRI_SO
 phri_target_warnings(base_control_tests)
 gtest_discover_tests(base_control_tests PROPERTIES LABELS unit)
 
-# Every mobile scenario file is a test that asserts its own expected metrics.
-file(GLOB mobile_scenarios CONFIGURE_DEPENDS ${PHRI_SOURCE_DIR}/config/scenarios/mobile_*.yaml)
+# Every mobile scenario file is a test that asserts its own expected metrics (the live ones too,
+# offline).
+file(GLOB mobile_scenarios CONFIGURE_DEPENDS ${PHRI_SOURCE_DIR}/config/scenarios/mobile_*.yaml
+     ${PHRI_SOURCE_DIR}/config/scenarios/live_passage_left.yaml ${PHRI_SOURCE_DIR}/config/scenarios/demo.yaml)
 foreach(f ${mobile_scenarios})
   get_filename_component(name ${f} NAME_WE)
   add_test(NAME scenario_${name}

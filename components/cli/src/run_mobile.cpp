@@ -8,7 +8,9 @@
 
 #include "launch.hpp"
 #include "phri/base_control/mobile_scenario.hpp"
+#include "phri/arm_control/plot.hpp"
 #include "phri/core/dds.hpp"
+#include "phri/kinematics/kinematics.hpp"
 
 #include <phri_msgs/armPubSubTypes.h>
 #include <phri_msgs/commonPubSubTypes.h>
@@ -117,6 +119,15 @@ int runMobile(const std::string& file, const std::string& out_arg, double durati
     std::lock_guard<std::mutex> lock(mutex);
     truth.push_back(s);
   });
+  struct JointSample {
+    double t;
+    std::vector<double> q, qdot;
+  };
+  std::vector<JointSample> joints;
+  dds::Reader<sensor_msgs::msg::JointStatePubSubType> js(participant, "joint_states", 100, [&](const sensor_msgs::msg::JointState& m) {
+    std::lock_guard<std::mutex> lock(mutex);
+    joints.push_back({seconds(m.header().stamp()), m.position(), m.velocity()});
+  });
   dds::Reader<phri::msg::SimFaultPubSubType> fr(participant, "sim/faults", 0, [&](const phri::msg::SimFault& m) {
     std::lock_guard<std::mutex> lock(mutex);
     faults.push_back(m);
@@ -170,14 +181,58 @@ int runMobile(const std::string& file, const std::string& out_arg, double durati
     gcsv << s.t << "," << s.base.x_mm << "," << s.base.y_mm << "," << s.base.yaw_rad << "," << s.hand.x() << ","
          << s.hand.y() << "," << s.human.x() << "," << s.human.y() << "," << c << "\n";
   }
+  // The arm: joint velocities against their limits, and the links' clearance to the arm obstacles
+  // (world frame, through the platform pose of the same instant).
+  const kin::ChainModel model = kin::ChainModel::fromYamlFile(robot);
+  const int n = model.nq();
+  kin::ChainData d(model);
+  double max_v = 0, arm_clear = std::numeric_limits<double>::infinity();
+  std::vector<double> ts;
+  std::vector<std::vector<double>> vs(static_cast<std::size_t>(n));
+  std::ofstream jcsv(out / "recording" / "joint_states.csv");
+  jcsv << "t_s";
+  for (int i = 0; i < n; ++i) jcsv << ",q" << i + 1 << "_rad";
+  for (int i = 0; i < n; ++i) jcsv << ",qdot" << i + 1 << "_rad_s";
+  jcsv << "\n";
+  std::size_t ti = 0;
+  for (const auto& s : joints) {
+    if (static_cast<int>(s.q.size()) != n || static_cast<int>(s.qdot.size()) != n) continue;
+    jcsv << s.t;
+    for (double v : s.q) jcsv << "," << v;
+    for (double v : s.qdot) jcsv << "," << v;
+    jcsv << "\n";
+    ts.push_back(s.t);
+    for (int i = 0; i < n; ++i) {
+      max_v = std::max(max_v, std::abs(s.qdot[static_cast<std::size_t>(i)]) / model.limits()[static_cast<std::size_t>(i)].max_velocity_rad_s);
+      vs[static_cast<std::size_t>(i)].push_back(s.qdot[static_cast<std::size_t>(i)] * 180 / M_PI);
+    }
+    if (sc.arm_obstacles.empty() || truth.empty()) continue;
+    while (ti + 1 < truth.size() && truth[ti].t < s.t) ++ti;
+    const sim::Pose2& p = truth[ti].base;
+    kin::JointVector q(n);
+    for (int i = 0; i < n; ++i) q[i] = s.q[static_cast<std::size_t>(i)];
+    kin::forwardKinematics(model, d, q);
+    const double c = std::cos(p.yaw_rad), sn = std::sin(p.yaw_rad);
+    for (const auto& o : sc.arm_obstacles) {
+      if (s.t < o.appear_s || s.t >= o.vanish_s) continue;
+      const kin::Vec3 w = arm::obstacleAt(o, s.t);
+      const kin::Vec3 dd(w.x() - p.x_mm, w.y() - p.y_mm, w.z() - sc.platform.arm_base_height_mm);
+      const kin::Vec3 local(c * dd.x() + sn * dd.y(), -sn * dd.x() + c * dd.y(), dd.z());
+      arm_clear = std::min(arm_clear, arm::linkClearance(kin::shoulder(model, d), kin::elbow(model, d), kin::wrist(model, d),
+                                                         kin::hand(model, d), local, sc.link_radius_mm, o.radius_mm));
+    }
+  }
+  std::vector<double> lo_v, hi_v;
+  for (const auto& l : model.limits()) lo_v.push_back(-l.max_velocity_rad_s * 180 / M_PI), hi_v.push_back(l.max_velocity_rad_s * 180 / M_PI);
+  arm::plotJointSeries((out / "joint_velocities.png").string(), sc.name + " (live): joint velocities (deg/s) and limits", ts, vs, lo_v, hi_v);
   std::map<std::string, int> by_kind;
   std::ofstream fcsv(out / "recording" / "faults.csv");
   fcsv << "t_s,kind,joint,value,limit,detail\n";
   for (const auto& f : faults) {
-    const std::string d(f.detail().c_str());
-    by_kind[d.substr(0, d.find(':'))]++;
+    const std::string detail(f.detail().c_str());
+    by_kind[detail.substr(0, detail.find(':'))]++;
     fcsv << seconds(f.header().stamp()) << "," << static_cast<int>(f.kind()) << "," << f.joint() << "," << f.value() << ","
-         << f.limit() << ",\"" << d << "\"\n";
+         << f.limit() << ",\"" << detail << "\"\n";
   }
   // The live platform path against the offline one: largest distance to the offline polyline.
   double deviation = 0;
@@ -216,9 +271,12 @@ int runMobile(const std::string& file, const std::string& out_arg, double durati
   m["deadline_misses"] = {
       {"phri/arm/joint_velocity_command", arm_misses_end >= 0 ? arm_misses_end.load() : static_cast<long long>(arm_cmd.counters().deadline_missed.load())},
       {"cmd_vel", base_misses_end >= 0 ? base_misses_end.load() : static_cast<long long>(base_cmd.counters().deadline_missed.load())}};
-  m["samples"] = {{"sim/ground_truth", truth.size()}, {"phri/arm/joint_velocity_command", arm_cmd.counters().samples.load()},
+  m["samples"] = {{"sim/ground_truth", truth.size()}, {"joint_states", joints.size()}, {"phri/arm/joint_velocity_command", arm_cmd.counters().samples.load()},
                   {"cmd_vel", base_cmd.counters().samples.load()}};
   m["min_platform_clearance_mm"] = std::isfinite(min_clear) ? json(min_clear) : json(nullptr);
+  m["max_joint_velocity_ratio"] = max_v;
+  m["min_obstacle_clearance_mm"] = std::isfinite(arm_clear) ? json(arm_clear) : json(nullptr);
+
   m["max_platform_x_mm"] = max_x;
   json offm;
   for (const auto& [k, v] : off.metrics.values) offm[k] = v ? json(*v) : json(nullptr);

@@ -10,6 +10,7 @@
 
 #include <phri_msgs/armPubSubTypes.h>
 #include <phri_msgs/commonPubSubTypes.h>
+#include <phri_msgs/perceptionPubSubTypes.h>
 #include <phri_msgs/simPubSubTypes.h>
 
 #include <csignal>
@@ -57,6 +58,7 @@ class MobileSimComponent : public Component {
         scan_(ctx.participant, "scan", sc_.platform.laser.rate_hz),
         odom_(ctx.participant, "odom_pose", 50),
         wrench_(ctx.participant, "force/raw", sc_.platform.ft_sensor.rate_hz),
+        obstacles_(ctx.participant, "phri/perception/arm_obstacles", 30),
         mode_(ctx.participant, "phri/arm/mode"),
         twist_(ctx.participant, "phri/arm/hand_twist", 50),
         truth_(ctx.participant, "sim/ground_truth", 100),
@@ -123,6 +125,7 @@ class MobileSimComponent : public Component {
     ++tick_;
     if (tick_ % 10 == 0) publishJointStateAndTruth();
     if (tick_ % 20 == 0) publishOdomAndTask();
+    if (tick_ % 33 == 0) publishArmObstacles();
     if (tick_ % std::max(1, static_cast<int>(std::lround(1000 / sc_.platform.laser.rate_hz))) == 0) publishScan();
     if (tick_ % std::max(1, static_cast<int>(std::lround(1000 / sc_.platform.ft_sensor.rate_hz))) == 0) publishWrench(dt);
     publishFaults();
@@ -194,6 +197,25 @@ class MobileSimComponent : public Component {
     setTime(tw_.header().stamp(), t_);
     twist_.write(tw_);
   }
+  // The arm obstacles as perception would report them: in the arm base frame {0}.
+  void publishArmObstacles() {
+    obs_.points().clear();
+    const auto& p = base_.pose();
+    const double c = std::cos(p.yaw_rad), s = std::sin(p.yaw_rad);
+    for (std::size_t j = 0; j < sc_.arm_obstacles.size(); ++j) {
+      const auto& o = sc_.arm_obstacles[j];
+      if (!started_ || t_ < o.appear_s || t_ >= o.vanish_s) continue;
+      const kin::Vec3 w = arm::obstacleAt(o, t_);
+      const kin::Vec3 d(w.x() - p.x_mm, w.y() - p.y_mm, w.z() - sc_.platform.arm_base_height_mm);
+      phri::msg::ObstaclePoint op;
+      op.id(static_cast<uint32_t>(j));
+      op.position_mm().x(c * d.x() + s * d.y()), op.position_mm().y(-s * d.x() + c * d.y()), op.position_mm().z(d.z());
+      op.effective_radius_mm(o.radius_mm);
+      obs_.points().push_back(op);
+    }
+    setTime(obs_.header().stamp(), t_);
+    obstacles_.write(obs_);
+  }
   void publishScan() {
     laser_.scan(prims_, base_.pose(), ranges_);
     auto& r = scan_msg_.ranges();
@@ -257,6 +279,7 @@ class MobileSimComponent : public Component {
   phri::dds::Writer<sensor_msgs::msg::LaserScanPubSubType> scan_;
   phri::dds::Writer<geometry_msgs::msg::PoseStampedPubSubType> odom_;
   phri::dds::Writer<geometry_msgs::msg::WrenchStampedPubSubType> wrench_;
+  phri::dds::Writer<phri::msg::ObstacleArrayPubSubType> obstacles_;
   phri::dds::Writer<phri::msg::ArmModeRequestPubSubType> mode_;
   phri::dds::Writer<phri::msg::HandTwistCommandPubSubType> twist_;
   phri::dds::Writer<phri::msg::GroundTruthPubSubType> truth_;
@@ -274,6 +297,7 @@ class MobileSimComponent : public Component {
   geometry_msgs::msg::WrenchStamped wr_;
   phri::msg::HandTwistCommand tw_;
   phri::msg::GroundTruth gt_;
+  phri::msg::ObstacleArray obs_;
   double t_ = 0;
   Clock::time_point start_{};
   long tick_ = 0;
