@@ -104,6 +104,7 @@ void SimSpec::read(config::Reader& r) {
   r.optional("joint_state_rate_hz", joint_state_rate_hz);
   r.optional("controller_rate_hz", controller_rate_hz);
   r.optional("obstacle_rate_hz", obstacle_rate_hz);
+  r.optional("ft_sensor", ft_sensor);
 }
 config::Issues SimSpec::validate() const {
   config::Issues is;

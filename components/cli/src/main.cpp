@@ -16,6 +16,9 @@ void addCommands(CLI::App& app, int& rc);
 namespace phri::run_cli {
 void addCommands(CLI::App& app, int& rc);
 }
+namespace phri::calibrate_cli {
+void addCommands(CLI::App& app, int& rc);
+}
 
 int main(int argc, char** argv) {
   CLI::App app{"phri: physical human-robot interaction control for mobile manipulators"};
@@ -37,6 +40,7 @@ int main(int argc, char** argv) {
   phri::kinematics_cli::addCommands(app, rc);
   phri::scenario_cli::addCommands(app, rc);
   phri::run_cli::addCommands(app, rc);
+  phri::calibrate_cli::addCommands(app, rc);
 
   try {
     app.parse(argc, argv);

@@ -56,6 +56,8 @@ class SimComponent : public Component {
         twist_(ctx.participant, "phri/arm/hand_twist", 50),
         truth_(ctx.participant, "sim/ground_truth", scenario_.sim.joint_state_rate_hz),
         faults_(ctx.participant, "sim/faults"),
+        ft_(scenario_.sim.ft_sensor.value_or(sim::FtSensorParams{}), scenario_.noise.seed + 3),
+        wrench_(ctx.participant, "force/raw", scenario_.sim.ft_sensor ? scenario_.sim.ft_sensor->rate_hz : 0.0),
         commands_(ctx.participant, "phri/arm/joint_velocity_command", scenario_.sim.controller_rate_hz,
                   [this](const phri::msg::JointVelocityCommand& m) { onCommand(m); }) {
     commands_.onDeadlineMissed([this](std::uint64_t) { deadline_missed_ = true; });
@@ -68,6 +70,8 @@ class SimComponent : public Component {
     js_every_ = std::max(1, static_cast<int>(std::lround(scenario_.sim.rate_hz / scenario_.sim.joint_state_rate_hz)));
     obs_every_ = std::max(1, static_cast<int>(std::lround(scenario_.sim.rate_hz / scenario_.sim.obstacle_rate_hz)));
     twist_every_ = std::max(1, static_cast<int>(std::lround(scenario_.sim.rate_hz / 50.0)));
+    if (scenario_.sim.ft_sensor)
+      ft_every_ = std::max(1, static_cast<int>(std::lround(scenario_.sim.rate_hz / scenario_.sim.ft_sensor->rate_hz)));
     logger_->info("scenario '{}': {} s, waiting for the controller's first command", scenario_.name, scenario_.duration_s);
   }
 
@@ -119,6 +123,7 @@ class SimComponent : public Component {
     if (tick_ % js_every_ == 0) publishJointState();
     if (tick_ % twist_every_ == 0) publishTask();
     if (tick_ % obs_every_ == 0) publishObstacles();
+    if (scenario_.sim.ft_sensor && tick_ % ft_every_ == 0) publishWrench();
     publishFaults();
     if (started_ && t_ >= scenario_.duration_s) {
       logger_->info("scenario done at t = {:.2f} s, {} fault(s)", t_, arm_.faultCount());
@@ -180,6 +185,17 @@ class SimComponent : public Component {
     twist_.write(tw_);
   }
 
+  // The wrist sensor: nothing touches the hand here, so the reading is its orientation error alone.
+  void publishWrench() {
+    kin::forwardKinematics(model_, truth_data_, arm_.q());
+    const sim::Wrench w =
+        ft_.read(kin::handRotation(model_, truth_data_), sim::Wrench::Zero(), 1.0 / scenario_.sim.ft_sensor->rate_hz);
+    wr_.wrench().force().x(w[0]); wr_.wrench().force().y(w[1]); wr_.wrench().force().z(w[2]);
+    wr_.wrench().torque().x(w[3]); wr_.wrench().torque().y(w[4]); wr_.wrench().torque().z(w[5]);
+    wr_.header().frame_id("ft_sensor");
+    setTime(wr_.header().stamp(), t_);
+    wrench_.write(wr_);
+  }
   void publishObstacles() {
     obs_.points().clear();
     std::uniform_real_distribution<double> unit(0, 1);
@@ -228,6 +244,10 @@ class SimComponent : public Component {
   phri::dds::Writer<phri::msg::HandTwistCommandPubSubType> twist_;
   phri::dds::Writer<phri::msg::GroundTruthPubSubType> truth_;
   phri::dds::Writer<phri::msg::SimFaultPubSubType> faults_;
+  sim::FtSensorSim ft_;
+  phri::dds::Writer<geometry_msgs::msg::WrenchStampedPubSubType> wrench_;
+  geometry_msgs::msg::WrenchStamped wr_;
+  int ft_every_ = 10;
   std::mutex mutex_;
   kin::JointVector pending_cmd_;
   bool pending_ = false;

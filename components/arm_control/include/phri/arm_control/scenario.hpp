@@ -3,6 +3,7 @@
 #pragma once
 
 #include "phri/arm_control/controller.hpp"
+#include "phri/sim/ft_sensor.hpp"
 
 #include <map>
 #include <optional>
@@ -77,6 +78,7 @@ struct SimSpec {
   double joint_state_rate_hz = 100;  // joint_states publication
   double controller_rate_hz = 100;   // the arm controller's rate: command deadline = 2 periods
   double obstacle_rate_hz = 30;      // phri/perception/arm_obstacles publication
+  std::optional<sim::FtSensorParams> ft_sensor;  // when given: force/raw from the wrist sensor model
   void read(config::Reader& r);
   config::Issues validate() const;
 };
