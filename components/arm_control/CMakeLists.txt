@@ -3,7 +3,7 @@
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 add_library(phri_arm_control STATIC src/controller.cpp src/params.cpp src/scenario.cpp src/plot.cpp)
 target_include_directories(phri_arm_control PUBLIC include)
-target_link_libraries(phri_arm_control PUBLIC phri_kinematics phri_core_config phri_sim
+target_link_libraries(phri_arm_control PUBLIC phri_kinematics phri_core_config phri_sim phri_force_sensing
                       PRIVATE nlohmann_json::nlohmann_json ${OpenCV_LIBS})
 target_compile_options(phri_arm_control PRIVATE -fno-math-errno -fno-trapping-math -O3)
 phri_target_warnings(phri_arm_control)

@@ -11,6 +11,14 @@ namespace phri::arm {
 void plotJointSeries(const std::string& png, const std::string& title, const std::vector<double>& t,
                      const std::vector<std::vector<double>>& series, const std::vector<double>& lo,
                      const std::vector<double>& hi) {
+  std::vector<std::string> labels;
+  for (std::size_t j = 0; j < series.size(); ++j) labels.push_back("joint " + std::to_string(j + 1));
+  plotSeries(png, title, t, series, labels, lo, hi);
+}
+
+void plotSeries(const std::string& png, const std::string& title, const std::vector<double>& t,
+                const std::vector<std::vector<double>>& series, const std::vector<std::string>& labels,
+                const std::vector<double>& lo, const std::vector<double>& hi) {
   const int n = static_cast<int>(series.size());
   const int W = 1000, row_h = 130, top = 40, left = 80, right = 20;
   cv::Mat img(top + n * row_h + 30, W, CV_8UC3, cv::Scalar(255, 255, 255));
@@ -34,11 +42,11 @@ void plotJointSeries(const std::string& png, const std::string& title, const std
     for (std::size_t k = 1; k < s.size(); ++k)
       cv::line(img, {px(t[k - 1]), py(s[k - 1])}, {px(t[k]), py(s[k])}, {160, 60, 0}, 1, cv::LINE_AA);
     char label[64];
-    std::snprintf(label, sizeof label, "joint %d", j + 1);
+    std::snprintf(label, sizeof label, "%s", labels[static_cast<std::size_t>(j)].c_str());
     cv::putText(img, label, {5, y0 + h / 2}, cv::FONT_HERSHEY_SIMPLEX, 0.45, {0, 0, 0}, 1, cv::LINE_AA);
-    std::snprintf(label, sizeof label, "%.0f", ymax);
+    std::snprintf(label, sizeof label, "%.4g", ymax);
     cv::putText(img, label, {left - 45, y0 + 12}, cv::FONT_HERSHEY_SIMPLEX, 0.35, {90, 90, 90}, 1, cv::LINE_AA);
-    std::snprintf(label, sizeof label, "%.0f", ymin);
+    std::snprintf(label, sizeof label, "%.4g", ymin);
     cv::putText(img, label, {left - 45, y0 + h}, cv::FONT_HERSHEY_SIMPLEX, 0.35, {90, 90, 90}, 1, cv::LINE_AA);
   }
   char label[64];

@@ -126,10 +126,34 @@ const std::set<std::string>& metricNames() {
       "max_joint_velocity_ratio", "max_joint_acceleration_ratio", "joint_position_violations",
       "min_obstacle_clearance_mm", "max_tracking_error_mm", "rms_tracking_error_mm", "task_infeasible_steps",
       "peak_joint_velocity_deg_s", "hard_stage_clip_steps", "hard_stage_max_clip_deg_s", "max_orientation_error_rad",
-      "final_target_distance_mm", "min_manipulability", "steps", "max_joint_position_excess_deg"};
+      "final_target_distance_mm", "min_manipulability", "steps", "max_joint_position_excess_deg",
+      "contact_force_min_n", "contact_force_max_n", "uncompensated_contact_force_min_n",
+      "uncompensated_contact_force_max_n", "max_tilt_deg", "force_residual_max_n", "torque_residual_max_nm"};
   return names;
 }
 }  // namespace
+
+void ContactSpec::read(config::Reader& r) {
+  r.required("surface_z_mm", surface_z_mm);
+  r.optional("stiffness_n_mm", stiffness_n_mm);
+  r.optional("compensation", compensation);
+  r.optional("degree", degree);
+  r.optional("grid", grid);
+  r.optional("sensor", sensor);
+  r.required("admittance", admittance);
+  r.optional("settle_s", settle_s);
+  r.optional("compare_uncompensated", compare_uncompensated);
+}
+config::Issues ContactSpec::validate() const {
+  config::Issues is;
+  requireThat(is, stiffness_n_mm > 0, "stiffness_n_mm", "expected > 0, got " + formatNumber(stiffness_n_mm));
+  requireThat(is, compensation == "polynomial" || compensation == "mass_com" || compensation == "none", "compensation",
+              "expected polynomial, mass_com or none, got '" + compensation + "'");
+  requireThat(is, grid[0] >= 2 && grid[1] >= 2, "grid", "expected at least 2 x 2");
+  requireThat(is, admittance.force_axis == "fz", "admittance.force_axis", "expected fz (the surface is horizontal), got '" +
+              admittance.force_axis + "'");
+  return is;
+}
 
 void Scenario::read(config::Reader& r) {
   r.required("name", name);
@@ -145,6 +169,7 @@ void Scenario::read(config::Reader& r) {
   r.optional("obstacles", obstacles);
   r.optional("noise", noise);
   r.optional("sim", sim);
+  r.optional("contact", contact);
   r.optional("expect", expect);
 }
 config::Issues Scenario::validate() const {
@@ -291,6 +316,35 @@ ScenarioResult runScenario(const Scenario& sc, const std::string& out_dir) {
   const std::uint8_t lin_mask = in.mode == Mode::HandVelocity ? (in.axis_mask & kin::kLinear) : 0;
   const std::uint8_t ang_mask = in.mode == Mode::HandVelocity ? (in.axis_mask & kin::kAngular) : 0;
 
+  // Contact (Fig 5.3-5.5): calibrate the sensor first, as `phri calibrate force` would.
+  std::optional<sim::FtSensorSim> sensor;
+  std::optional<force::Compensator> compensator;
+  std::optional<force::Admittance> admittance;
+  force::FitReport fit;
+  if (sc.contact) {
+    const auto& c = *sc.contact;
+    sensor.emplace(c.sensor, sc.noise.seed + 5);
+    std::vector<force::Sample> samples;
+    std::mt19937 yaw_rng(sc.noise.seed + 6);
+    std::uniform_real_distribution<double> yaw(-M_PI, M_PI);
+    for (const auto& [a, b] : force::sampleGrid(c.grid[0], c.grid[1])) {
+      force::Sample smp;
+      smp.R = kin::rotationFromRpy(a, b, yaw(yaw_rng));
+      for (int k = 0; k < 50; ++k) smp.reading += sensor->read(smp.R, force::Wrench::Zero(), 0.01) / 50.0;
+      samples.push_back(smp);
+    }
+    force::Calibration cal;
+    cal.model = force::ModelKind::None;
+    if (c.compensation == "polynomial") cal = force::fitPolynomial(samples, c.degree[0], c.degree[1], "tool");
+    if (c.compensation == "mass_com") cal = force::fitMassCom(samples, "tool");
+    fit = cal.report;
+    compensator.emplace(cal);
+    admittance.emplace(c.admittance);
+  }
+  double contact_min = std::numeric_limits<double>::infinity(), contact_max = 0, max_tilt = 0;
+  ScenarioResult res;
+  const kin::Mat3 R_start = kin::handRotation(model, truth);
+
   const int steps = static_cast<int>(std::llround(sc.duration_s / sc.dt_s));
   double max_v_ratio = 0, max_a_ratio = 0, peak_v = 0, max_err = 0, sum_err2 = 0, max_rot_err = 0;
   double min_clear = std::numeric_limits<double>::infinity(), max_clip = 0, min_mu = std::numeric_limits<double>::infinity();
@@ -330,6 +384,24 @@ ScenarioResult runScenario(const Scenario& sc, const std::string& out_dir) {
         for (int c = 0; c < 3; ++c) seen.position_mm[c] += noise(rng);
       seen.radius_mm = o.radius_mm;
     }
+    double contact_n = 0;
+    if (sc.contact) {
+      // The surface pushes the tool up by its penetration; the sensor reads that plus its errors.
+      const Vec3& H0 = kin::hand(model, truth);
+      contact_n = sc.contact->stiffness_n_mm * std::max(0.0, sc.contact->surface_z_mm - H0.z());
+      force::Wrench ext = force::Wrench::Zero();
+      ext[2] = contact_n;
+      const kin::Mat3& R = kin::handRotation(model, truth);
+      const force::Wrench comp = compensator->compensate(sensor->read(R, ext, sc.dt_s), R);
+      in.force_twist = admittance->step(comp, true, sc.dt_s);
+      if (t >= sc.contact->settle_s) {
+        contact_min = std::min(contact_min, contact_n);
+        contact_max = std::max(contact_max, contact_n);
+      }
+      // Tilt: the tool axis against its start (a spin about it is no tilt).
+      max_tilt = std::max(max_tilt, std::acos(std::clamp(R.col(2).dot(R_start.col(2)), -1.0, 1.0)));
+      res.contact_trace.push_back({t, contact_n, comp[2]});
+    }
     const ArmCommand& cmd = ctl.step(in, sc.dt_s);
     const JointVector qdot = cmd.qdot;
     if (cmd.status == StepStatus::Infeasible) ++infeasible;
@@ -345,7 +417,7 @@ ScenarioResult runScenario(const Scenario& sc, const std::string& out_dir) {
     prev_qdot = qdot;
     // The kinematic arm: commanded velocity held over dt.
     q += qdot * sc.dt_s;
-    const Twist v = in.hand_twist;
+    const Twist v = in.hand_twist + in.force_twist;  // the reference follows the force axis too
     p_ref += v.head<3>() * sc.dt_s;
     const Vec3 w = v.tail<3>();
     if (w.norm() > 0) R_ref = Eigen::AngleAxisd(w.norm() * sc.dt_s, w.normalized()).toRotationMatrix() * R_ref;
@@ -407,7 +479,6 @@ ScenarioResult runScenario(const Scenario& sc, const std::string& out_dir) {
     }
   }
 
-  ScenarioResult res;
   auto& m = res.metrics.values;
   m["steps"] = steps;
   m["max_joint_velocity_ratio"] = max_v_ratio;
@@ -418,6 +489,35 @@ ScenarioResult runScenario(const Scenario& sc, const std::string& out_dir) {
   m["max_tracking_error_mm"] = err_samples ? std::optional<double>(max_err) : std::nullopt;
   m["rms_tracking_error_mm"] = err_samples ? std::optional<double>(std::sqrt(sum_err2 / err_samples)) : std::nullopt;
   m["max_orientation_error_rad"] = ang_mask ? std::optional<double>(max_rot_err) : std::nullopt;
+  if (sc.contact) {
+    m["contact_force_min_n"] = contact_min;
+    m["contact_force_max_n"] = contact_max;
+    m["max_tilt_deg"] = max_tilt / kDeg;
+    m["force_residual_max_n"] = std::max({fit.residual_max[0], fit.residual_max[1], fit.residual_max[2]});
+    m["torque_residual_max_nm"] = std::max({fit.residual_max[3], fit.residual_max[4], fit.residual_max[5]});
+    if (sc.contact->compare_uncompensated && sc.contact->compensation != "none") {
+      // The same run without compensation: its contact forces, and both traces in one plot.
+      Scenario raw = sc;
+      raw.contact->compensation = "none";
+      raw.contact->compare_uncompensated = false;
+      raw.expect.clear();
+      const ScenarioResult r = runScenario(raw, out_dir.empty() ? "" : (fs::path(out_dir) / "uncompensated").string());
+      m["uncompensated_contact_force_min_n"] = r.metrics.values.at("contact_force_min_n");
+      m["uncompensated_contact_force_max_n"] = r.metrics.values.at("contact_force_max_n");
+      if (!out_dir.empty()) {
+        std::vector<double> tt;
+        std::vector<std::vector<double>> series(2);
+        for (std::size_t k = 0; k < res.contact_trace.size() && k < r.contact_trace.size(); k += 5) {
+          tt.push_back(res.contact_trace[k][0]);
+          series[0].push_back(res.contact_trace[k][1]);
+          series[1].push_back(r.contact_trace[k][1]);
+        }
+        plotSeries((fs::path(out_dir) / "contact_force.png").string(),
+                   sc.name + ": contact force (N), compensated / uncompensated, band 1-3 N", tt,
+                   series, {"compensated", "uncompensated"}, {1.0, 1.0}, {3.0, 3.0});
+      }
+    }
+  }
   m["final_target_distance_mm"] = in.mode == Mode::TargetTracking ? std::optional<double>(final_target_distance) : std::nullopt;
   m["task_infeasible_steps"] = static_cast<double>(infeasible);
   m["peak_joint_velocity_deg_s"] = peak_v / kDeg;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "phri/arm_control/controller.hpp"
+#include "phri/force_sensing/admittance.hpp"
 #include "phri/sim/ft_sensor.hpp"
 
 #include <map>
@@ -83,6 +84,23 @@ struct SimSpec {
   config::Issues validate() const;
 };
 
+// Contact with a fragile horizontal surface (Fig 5.3-5.5): the wrist sensor (the simulator's error
+// model), calibrated first as `phri calibrate force` would (over the sample grid, sensor means), its
+// compensation, and the admittance holding the contact force along z while the task moves x, y.
+struct ContactSpec {
+  double surface_z_mm = -400;          // in the arm base frame
+  double stiffness_n_mm = 0.4;         // a stretched, floating paper sheet: soft
+  std::string compensation = "polynomial";  // polynomial | mass_com | none
+  std::array<int, 2> degree{6, 4};
+  std::array<int, 2> grid{9, 7};
+  sim::FtSensorParams sensor;
+  force::AdmittanceParams admittance;  // force_axis fz with its setpoint
+  double settle_s = 2;                 // contact metrics from then on
+  bool compare_uncompensated = true;   // also run without compensation; both force traces in one plot
+  void read(config::Reader& r);
+  config::Issues validate() const;
+};
+
 struct Bound {
   std::optional<double> min, max;
   void read(config::Reader& r);
@@ -102,6 +120,7 @@ struct Scenario {
   std::vector<ScenarioObstacle> obstacles;
   NoiseSpec noise;
   SimSpec sim;
+  std::optional<ContactSpec> contact;
   std::map<std::string, Bound> expect;
   void read(config::Reader& r);
   config::Issues validate() const;
@@ -117,6 +136,7 @@ struct Metrics {
 
 struct ScenarioResult {
   Metrics metrics;
+  std::vector<std::array<double, 3>> contact_trace;  // t, true contact force, compensated reading (N)
   std::vector<std::string> failures;  // expectations not met (and, for non-baselines, the safety rules)
 };
 
