@@ -57,6 +57,14 @@ bool hasNonFinite(const Msg& m) {
   } else if constexpr (std::is_same_v<Msg, geometry_msgs::msg::Twist>) {
     for (double v : {m.linear().x(), m.linear().y(), m.linear().z(), m.angular().x(), m.angular().y(), m.angular().z()})
       if (!std::isfinite(v)) return true;
+  } else if constexpr (std::is_same_v<Msg, geometry_msgs::msg::TwistStamped>) {
+    const auto& t = m.twist();
+    for (double v : {t.linear().x(), t.linear().y(), t.linear().z(), t.angular().x(), t.angular().y(), t.angular().z()})
+      if (!std::isfinite(v)) return true;
+  } else if constexpr (std::is_same_v<Msg, geometry_msgs::msg::WrenchStamped>) {
+    const auto& w = m.wrench();
+    for (double v : {w.force().x(), w.force().y(), w.force().z(), w.torque().x(), w.torque().y(), w.torque().z()})
+      if (!std::isfinite(v)) return true;
   }
   return false;
 }
@@ -115,6 +123,7 @@ struct PubArgs {
   long count = 0;
   int corrupt_every = 0;
   std::string twist = "0,0,0,0,0,0";  // hand_twist: mm/s, rad/s
+  std::string wrench = "0,0,5,0,0,0";  // force/raw: N, N.m (sensor frame)
   int mask = 0x07;
   double timeout_s = 0.5;
   std::string mode = "hand_velocity";
@@ -193,6 +202,41 @@ int pubJointStates(const PubArgs& a) {
     loop.waitNext();
   }
   emit({{"event", "stopped"}, {"samples", writer.counters().samples.load()}, {"overruns", loop.overruns()}});
+  return 0;
+}
+
+// A raw wrench at a fixed rate, the stand-in for a force sensor driver; --corrupt-every makes every
+// Nth sample NaN, Inf or saturated (1e4 N), in turn.
+int pubWrench(const PubArgs& a) {
+  std::vector<double> v;
+  {
+    std::stringstream ss(a.wrench);
+    std::string item;
+    while (std::getline(ss, item, ',')) v.push_back(std::stod(item));
+    if (v.size() != 6) throw std::invalid_argument("--wrench: expected 6 values, got " + std::to_string(v.size()));
+  }
+  auto logger = makeLogger("topic-pub", a.dds.log_level);
+  dds::Participant participant(a.dds.participant("phri-topic-pub"), logger);
+  dds::Writer<geometry_msgs::msg::WrenchStampedPubSubType> writer(participant, a.topic, a.rate_hz);
+  geometry_msgs::msg::WrenchStamped m;
+  installStopHandlers();
+  FixedRateLoop loop(a.rate_hz);
+  emit({{"event", "started"}, {"topic", a.topic}, {"pid", ::getpid()}, {"t_ns", steadyNs()}});
+  for (long n = 0; !stopRequested() && (a.count == 0 || n < a.count); ++n) {
+    std::vector<double> w = v;
+    if (a.corrupt_every > 0 && n % a.corrupt_every == a.corrupt_every - 1) {
+      switch ((n / a.corrupt_every) % 3) {
+        case 0: w[0] = std::numeric_limits<double>::quiet_NaN(); break;
+        case 1: w[4] = std::numeric_limits<double>::infinity(); break;
+        case 2: w[2] = 1e4; break;
+      }
+    }
+    m.wrench().force().x(w[0]), m.wrench().force().y(w[1]), m.wrench().force().z(w[2]);
+    m.wrench().torque().x(w[3]), m.wrench().torque().y(w[4]), m.wrench().torque().z(w[5]);
+    setTime(m.header().stamp(), static_cast<double>(n) / a.rate_hz);
+    writer.write(m);
+    loop.waitNext();
+  }
   return 0;
 }
 
@@ -323,6 +367,7 @@ void addCommands(CLI::App& app, int& rc) {
   p->add_option("--mask", pub.mask, "phri/arm/hand_twist: axis mask (bits vx..wz)")->check(CLI::Range(0, 63));
   p->add_option("--timeout", pub.timeout_s, "phri/arm/hand_twist: timeout_s");
   p->add_option("--mode", pub.mode, "phri/arm/mode: hold, hand_velocity, target_tracking, joint_move");
+  p->add_option("--wrench", pub.wrench, "force/raw: fx,fy,fz (N),tx,ty,tz (N.m), sensor frame");
   p->add_option("--points", pub.points, "phri/perception/arm_obstacles: number of points")->check(CLI::Range(0, 128));
   p->add_option("--corrupt-every", pub.corrupt_every, "every Nth sample carries NaN, Inf, an absurd value or a wrong length (robustness tests)");
   p->add_option("--config", "ignored: accepted for the launcher's uniform command line");
@@ -331,11 +376,12 @@ void addCommands(CLI::App& app, int& rc) {
     const auto& spec = dds::topicSpec(pub.topic);
     try {
       if (spec.type == "sensor_msgs::msg::JointState") rc = pubJointStates(pub);
+      else if (pub.topic == "force/raw") rc = pubWrench(pub);
       else if (pub.topic == "phri/arm/hand_twist" || pub.topic == "phri/arm/mode" ||
                pub.topic == "phri/perception/arm_obstacles")
         rc = pubArm(pub);
       else {
-        std::fprintf(stderr, "phri topic pub: supports joint_states, phri/arm/hand_twist, phri/arm/mode and phri/perception/arm_obstacles, got %s\n",
+        std::fprintf(stderr, "phri topic pub: supports joint_states, force/raw, phri/arm/hand_twist, phri/arm/mode and phri/perception/arm_obstacles, got %s\n",
                      pub.topic.c_str());
         rc = 2;
       }

@@ -89,7 +89,12 @@ class ForceSensingComponent : public Component {
         if (new_sample) reject("force/raw.wrench", "non-finite value");
         fresh = false;
       } else if (saturatedSample(w)) {
-        if (new_sample) ++saturated_, saturated_now_ = true;
+        if (new_sample) {
+          ++saturated_;
+          saturated_now_ = true;
+          if (saturated_ < 10 || saturated_ % 1000 == 0)
+            logger_->warn("force/raw.wrench saturated (at the measuring range): sample excluded ({} so far)", saturated_);
+        }
         fresh = false;  // a clipped reading says nothing about the real force
       } else {
         saturated_now_ = false;

@@ -1,0 +1,2 @@
+robot: ../../../config/robots/aros.yaml
+end_effector: hand
