@@ -26,6 +26,8 @@ platform:
     - {name: box, shape: box, center_mm: [6700, 700], size_mm: [500, 500]}
     - {name: plant, shape: circle, center_mm: [7400, -1100], radius_mm: 200}
     - {name: chair_moved_in, shape: circle, center_mm: [3800, -1600], radius_mm: 250, velocity_mm_s: [0, 40], appear_s: 15, vanish_s: 40}
+  objects:
+    - {name: crate_handle, handle_mm: [8600, -300, 800]}   # where the walk ends: the object to carry next
   human:
     path_mm: [[0, 0], [1800, 200], [3800, 200], [4800, 300], [5800, 300], [6300, -350], [7900, -350]]
     speed_mm_s: 150

@@ -1,7 +1,7 @@
 // phri calibrate force on the live system (phri-sim's arm and wrist sensor, phri-arm-control in
 // joint-move mode): the routine moves, settles, averages and fits; it writes a calibration within
-// the bounds; it refuses a model the samples cannot determine; an interrupted run leaves the
-// previous file as it was.
+// the bounds; it refuses a model the samples cannot determine and residuals above the bound; an
+// interrupted run leaves the previous file as it was.
 #include "process_util.hpp"
 
 #include <gtest/gtest.h>
@@ -58,6 +58,11 @@ TEST(CalibrateForce, WritesAMassComCalibrationWithinBoundsAndRefusesWhatItCannot
   // A polynomial of degree 6 x 4 needs 35 samples: a 3 x 3 grid is refused, the file stays.
   EXPECT_EQ(calibrate(domain, {"--out", out, "--model", "polynomial", "--grid", "3x3"}, log), 2) << log;
   EXPECT_NE(log.find("polynomial fit: expected at least 35 samples, got 9"), std::string::npos) << log;
+  EXPECT_EQ(slurp(out), cal);
+  // Residuals above the bound: refused, exit 1, the file stays.
+  EXPECT_EQ(calibrate(domain, {"--out", out, "--model", "mass_com", "--grid", "2x2", "--max-force-residual", "1e-9"}, log), 1)
+      << log;
+  EXPECT_NE(log.find("phri calibrate: refused: force residual"), std::string::npos) << log;
   EXPECT_EQ(slurp(out), cal);
   // Interrupted after two poses: the previous calibration is untouched.
   EXPECT_EQ(calibrate(domain, {"--out", out, "--model", "mass_com", "--grid", "3x3"}, log, 2), 130) << log;

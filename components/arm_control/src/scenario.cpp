@@ -128,13 +128,21 @@ const std::set<std::string>& metricNames() {
       "peak_joint_velocity_deg_s", "hard_stage_clip_steps", "hard_stage_max_clip_deg_s", "max_orientation_error_rad",
       "final_target_distance_mm", "min_manipulability", "steps", "max_joint_position_excess_deg",
       "contact_force_min_n", "contact_force_max_n", "uncompensated_contact_force_min_n",
-      "uncompensated_contact_force_max_n", "max_tilt_deg", "force_residual_max_n", "torque_residual_max_nm"};
+      "uncompensated_contact_force_max_n", "max_tilt_deg", "force_residual_max_n", "torque_residual_max_nm",
+      "min_pull_direction_cos", "min_pull_displacement_mm", "max_idle_hand_speed_mm_s"};
   return names;
 }
 }  // namespace
 
+void Pull::read(config::Reader& r) {
+  r.required("force_n", force_n);
+  r.required("from_s", from_s);
+  r.required("to_s", to_s);
+}
+
 void ContactSpec::read(config::Reader& r) {
-  r.required("surface_z_mm", surface_z_mm);
+  r.optional("surface_z_mm", surface_z_mm);
+  r.optional("pulls", pulls);
   r.optional("stiffness_n_mm", stiffness_n_mm);
   r.optional("compensation", compensation);
   r.optional("degree", degree);
@@ -150,8 +158,12 @@ config::Issues ContactSpec::validate() const {
   requireThat(is, compensation == "polynomial" || compensation == "mass_com" || compensation == "none", "compensation",
               "expected polynomial, mass_com or none, got '" + compensation + "'");
   requireThat(is, grid[0] >= 2 && grid[1] >= 2, "grid", "expected at least 2 x 2");
-  requireThat(is, admittance.force_axis == "fz", "admittance.force_axis", "expected fz (the surface is horizontal), got '" +
-              admittance.force_axis + "'");
+  if (surface_z_mm)
+    requireThat(is, admittance.force_axis == "fz", "admittance.force_axis",
+                "expected fz (the surface is horizontal), got '" + admittance.force_axis + "'");
+  for (std::size_t i = 0; i < pulls.size(); ++i)
+    requireThat(is, pulls[i].to_s > pulls[i].from_s, "pulls[" + std::to_string(i) + "].to_s",
+                "expected after from_s (" + formatNumber(pulls[i].from_s) + "), got " + formatNumber(pulls[i].to_s));
   return is;
 }
 
@@ -341,7 +353,10 @@ ScenarioResult runScenario(const Scenario& sc, const std::string& out_dir) {
     compensator.emplace(cal);
     admittance.emplace(c.admittance);
   }
-  double contact_min = std::numeric_limits<double>::infinity(), contact_max = 0, max_tilt = 0;
+  double contact_min = std::numeric_limits<double>::infinity(), contact_max = 0, max_tilt = 0, max_idle_speed = 0;
+  std::vector<std::optional<Vec3>> pull_start(sc.contact ? sc.contact->pulls.size() : 0);
+  std::vector<Vec3> pull_end(pull_start.size(), Vec3::Zero());
+  Vec3 last_hand = kin::hand(model, truth);
   ScenarioResult res;
   const kin::Mat3 R_start = kin::handRotation(model, truth);
 
@@ -388,9 +403,23 @@ ScenarioResult runScenario(const Scenario& sc, const std::string& out_dir) {
     if (sc.contact) {
       // The surface pushes the tool up by its penetration; the sensor reads that plus its errors.
       const Vec3& H0 = kin::hand(model, truth);
-      contact_n = sc.contact->stiffness_n_mm * std::max(0.0, sc.contact->surface_z_mm - H0.z());
+      if (sc.contact->surface_z_mm) contact_n = sc.contact->stiffness_n_mm * std::max(0.0, *sc.contact->surface_z_mm - H0.z());
       force::Wrench ext = force::Wrench::Zero();
       ext[2] = contact_n;
+      bool pulled = false, just_pulled = false;
+      for (std::size_t i = 0; i < sc.contact->pulls.size(); ++i) {
+        const auto& pl = sc.contact->pulls[i];
+        if (t >= pl.from_s && t < pl.to_s) {
+          ext.head<3>() += Vec3(pl.force_n[0], pl.force_n[1], pl.force_n[2]);
+          pulled = true;
+          if (!pull_start[i]) pull_start[i] = H0;
+          pull_end[i] = H0;
+        }
+        just_pulled = just_pulled || (t >= pl.to_s && t < pl.to_s + 1.0);  // the admittance's lag settles
+      }
+      if (t >= sc.contact->settle_s && !pulled && !just_pulled && k > 0)
+        max_idle_speed = std::max(max_idle_speed, (H0 - last_hand).norm() / sc.dt_s);
+      last_hand = H0;
       const kin::Mat3& R = kin::handRotation(model, truth);
       const force::Wrench comp = compensator->compensate(sensor->read(R, ext, sc.dt_s), R);
       in.force_twist = admittance->step(comp, true, sc.dt_s);
@@ -490,12 +519,27 @@ ScenarioResult runScenario(const Scenario& sc, const std::string& out_dir) {
   m["rms_tracking_error_mm"] = err_samples ? std::optional<double>(std::sqrt(sum_err2 / err_samples)) : std::nullopt;
   m["max_orientation_error_rad"] = ang_mask ? std::optional<double>(max_rot_err) : std::nullopt;
   if (sc.contact) {
-    m["contact_force_min_n"] = contact_min;
-    m["contact_force_max_n"] = contact_max;
+    if (sc.contact->surface_z_mm) {
+      m["contact_force_min_n"] = contact_min;
+      m["contact_force_max_n"] = contact_max;
+    }
+    if (!sc.contact->pulls.empty()) {
+      // Each pull moves the hand along it: the cosine between its displacement and the force.
+      double min_cos = 1, min_disp = std::numeric_limits<double>::infinity();
+      for (std::size_t i = 0; i < pull_start.size(); ++i) {
+        const auto& f = sc.contact->pulls[i].force_n;
+        const Vec3 d = pull_start[i] ? Vec3(pull_end[i] - *pull_start[i]) : Vec3::Zero();
+        min_disp = std::min(min_disp, d.norm());
+        min_cos = std::min(min_cos, d.norm() > 0 ? d.normalized().dot(Vec3(f[0], f[1], f[2]).normalized()) : -1.0);
+      }
+      m["min_pull_direction_cos"] = min_cos;
+      m["min_pull_displacement_mm"] = min_disp;
+      m["max_idle_hand_speed_mm_s"] = max_idle_speed;
+    }
     m["max_tilt_deg"] = max_tilt / kDeg;
     m["force_residual_max_n"] = std::max({fit.residual_max[0], fit.residual_max[1], fit.residual_max[2]});
     m["torque_residual_max_nm"] = std::max({fit.residual_max[3], fit.residual_max[4], fit.residual_max[5]});
-    if (sc.contact->compare_uncompensated && sc.contact->compensation != "none") {
+    if (sc.contact->compare_uncompensated && sc.contact->compensation != "none" && sc.contact->surface_z_mm) {
       // The same run without compensation: its contact forces, and both traces in one plot.
       Scenario raw = sc;
       raw.contact->compensation = "none";

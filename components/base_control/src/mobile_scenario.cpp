@@ -22,6 +22,13 @@ void PlatformStart::read(config::Reader& r) {
   r.optional("yaw_deg", yaw_deg);
 }
 
+void GraspObject::read(config::Reader& r) {
+  r.optional("name", name);
+  r.required("handle_mm", handle_mm);
+  r.optional("appear_s", appear_s);
+  r.optional("vanish_s", vanish_s);
+}
+
 void PlatformSpec::read(config::Reader& r) {
   r.optional("start", start);
   r.optional("arm_base_height_mm", arm_base_height_mm);
@@ -32,6 +39,7 @@ void PlatformSpec::read(config::Reader& r) {
   r.optional("ves", ves);
   r.optional("ground_obstacles", ground_obstacles);
   r.optional("human", human);
+  r.optional("objects", objects);
   r.optional("admittance", admittance);
   r.optional("ft_sensor", ft_sensor);
   r.optional("seed", seed);
@@ -41,6 +49,9 @@ config::Issues PlatformSpec::validate() const {
   config::Issues is;
   requireThat(is, control_rate_hz > 0 && control_rate_hz <= 1000, "control_rate_hz",
               "expected a value in (0, 1000], got " + formatNumber(control_rate_hz));
+  for (std::size_t i = 0; i < objects.size(); ++i)
+    requireThat(is, objects[i].vanish_s > objects[i].appear_s, "objects[" + std::to_string(i) + "].vanish_s",
+                "expected after appear_s (" + formatNumber(objects[i].appear_s) + "), got " + formatNumber(objects[i].vanish_s));
   requireThat(is, ves.holonomic() == base.holonomic(), "ves.platform",
               "expected the simulated platform's kind (" + base.kind + "), got " + ves.platform);
   return is;

@@ -59,6 +59,7 @@ class MobileSimComponent : public Component {
         odom_(ctx.participant, "odom_pose", 50),
         wrench_(ctx.participant, "force/raw", sc_.platform.ft_sensor.rate_hz),
         obstacles_(ctx.participant, "phri/perception/arm_obstacles", 30),
+        object_(ctx.participant, "phri/perception/tracked_object", 30),
         mode_(ctx.participant, "phri/arm/mode"),
         twist_(ctx.participant, "phri/arm/hand_twist", 50),
         truth_(ctx.participant, "sim/ground_truth", 100),
@@ -126,6 +127,7 @@ class MobileSimComponent : public Component {
     if (tick_ % 10 == 0) publishJointStateAndTruth();
     if (tick_ % 20 == 0) publishOdomAndTask();
     if (tick_ % 33 == 0) publishArmObstacles();
+    if (tick_ % 33 == 0 && !sc_.platform.objects.empty()) publishObject();
     if (tick_ % std::max(1, static_cast<int>(std::lround(1000 / sc_.platform.laser.rate_hz))) == 0) publishScan();
     if (tick_ % std::max(1, static_cast<int>(std::lround(1000 / sc_.platform.ft_sensor.rate_hz))) == 0) publishWrench(dt);
     publishFaults();
@@ -174,6 +176,24 @@ class MobileSimComponent : public Component {
     gt_.hand_mm().x(h.x()), gt_.hand_mm().y(h.y()), gt_.hand_mm().z(h.z());
     const kin::Vec3 hh = human();
     gt_.human_hand_mm().x(hh.x()), gt_.human_hand_mm().y(hh.y()), gt_.human_hand_mm().z(hh.z());
+    gt_.ground_obstacles().clear();
+    for (std::size_t j = 0; j < sc_.platform.ground_obstacles.size() && j < 128; ++j) {
+      const auto& o = sc_.platform.ground_obstacles[j];
+      if (t_ < o.appear_s || t_ >= o.vanish_s) continue;
+      const double dt_o = t_ - o.appear_s;
+      phri::msg::GroundObstacle g;
+      g.id(static_cast<uint32_t>(j));
+      g.shape(o.kind() == sim::GroundShape::Circle ? phri::msg::SHAPE_CIRCLE
+              : o.kind() == sim::GroundShape::Box  ? phri::msg::SHAPE_BOX
+                                                   : phri::msg::SHAPE_WALL);
+      const bool wall = o.kind() == sim::GroundShape::Wall;
+      g.x_mm((wall ? o.from_mm[0] : o.center_mm[0]) + o.velocity_mm_s[0] * dt_o);
+      g.y_mm((wall ? o.from_mm[1] : o.center_mm[1]) + o.velocity_mm_s[1] * dt_o);
+      g.x2_mm(o.to_mm[0] + o.velocity_mm_s[0] * dt_o), g.y2_mm(o.to_mm[1] + o.velocity_mm_s[1] * dt_o);
+      g.radius_mm(o.radius_mm), g.width_mm(wall ? o.thickness_mm : o.size_mm[1]), g.depth_mm(o.size_mm[0]);
+      g.yaw_rad(o.yaw_deg * kDeg);
+      gt_.ground_obstacles().push_back(g);
+    }
     setTime(gt_.header().stamp(), t_);
     truth_.write(gt_);
   }
@@ -215,6 +235,25 @@ class MobileSimComponent : public Component {
     }
     setTime(obs_.header().stamp(), t_);
     obstacles_.write(obs_);
+  }
+  // The nearest visible object's handle, in the arm base frame, as perception would track it.
+  void publishObject() {
+    const auto& p = base_.pose();
+    const double c = std::cos(p.yaw_rad), s = std::sin(p.yaw_rad);
+    double best = std::numeric_limits<double>::infinity();
+    obj_.visible(false);
+    for (std::size_t j = 0; j < sc_.platform.objects.size(); ++j) {
+      const auto& o = sc_.platform.objects[j];
+      if (t_ < o.appear_s || t_ >= o.vanish_s) continue;
+      const kin::Vec3 d(o.handle_mm[0] - p.x_mm, o.handle_mm[1] - p.y_mm, o.handle_mm[2] - sc_.platform.arm_base_height_mm);
+      if (d.norm() >= best) continue;
+      best = d.norm();
+      obj_.id(static_cast<uint32_t>(j));
+      obj_.visible(true);
+      obj_.handle_mm().x(c * d.x() + s * d.y()), obj_.handle_mm().y(-s * d.x() + c * d.y()), obj_.handle_mm().z(d.z());
+    }
+    setTime(obj_.header().stamp(), t_);
+    object_.write(obj_);
   }
   void publishScan() {
     laser_.scan(prims_, base_.pose(), ranges_);
@@ -280,6 +319,7 @@ class MobileSimComponent : public Component {
   phri::dds::Writer<geometry_msgs::msg::PoseStampedPubSubType> odom_;
   phri::dds::Writer<geometry_msgs::msg::WrenchStampedPubSubType> wrench_;
   phri::dds::Writer<phri::msg::ObstacleArrayPubSubType> obstacles_;
+  phri::dds::Writer<phri::msg::TrackedObjectPubSubType> object_;
   phri::dds::Writer<phri::msg::ArmModeRequestPubSubType> mode_;
   phri::dds::Writer<phri::msg::HandTwistCommandPubSubType> twist_;
   phri::dds::Writer<phri::msg::GroundTruthPubSubType> truth_;
@@ -298,6 +338,7 @@ class MobileSimComponent : public Component {
   phri::msg::HandTwistCommand tw_;
   phri::msg::GroundTruth gt_;
   phri::msg::ObstacleArray obs_;
+  phri::msg::TrackedObject obj_;
   double t_ = 0;
   Clock::time_point start_{};
   long tick_ = 0;

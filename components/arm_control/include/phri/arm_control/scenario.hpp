@@ -87,8 +87,15 @@ struct SimSpec {
 // Contact with a fragile horizontal surface (Fig 5.3-5.5): the wrist sensor (the simulator's error
 // model), calibrated first as `phri calibrate force` would (over the sample grid, sensor means), its
 // compensation, and the admittance holding the contact force along z while the task moves x, y.
+struct Pull {  // a person's pull on the hand (Fig 5.6), arm base frame
+  std::array<double, 3> force_n{};
+  double from_s = 0, to_s = 0;
+  void read(config::Reader& r);
+};
+
 struct ContactSpec {
-  double surface_z_mm = -400;          // in the arm base frame
+  std::optional<double> surface_z_mm;  // in the arm base frame; none: nothing underneath
+  std::vector<Pull> pulls;
   double stiffness_n_mm = 0.4;         // a stretched, floating paper sheet: soft
   std::string compensation = "polynomial";  // polynomial | mass_com | none
   std::array<int, 2> degree{6, 4};

@@ -18,6 +18,13 @@ struct PlatformStart {
   void read(config::Reader& r);
 };
 
+struct GraspObject {  // an object with a handle to grasp (world frame)
+  std::string name;
+  std::array<double, 3> handle_mm{};
+  double appear_s = 0, vanish_s = 1e9;
+  void read(config::Reader& r);
+};
+
 struct PlatformSpec {  // the `platform:` section of a scenario
   PlatformStart start;
   double arm_base_height_mm = 1000;  // frame {0} above the floor, on the platform's turning axis
@@ -28,6 +35,7 @@ struct PlatformSpec {  // the `platform:` section of a scenario
   VesParams ves;
   std::vector<sim::GroundObstacleSpec> ground_obstacles;
   std::optional<sim::HumanSpec> human;
+  std::vector<GraspObject> objects;  // live: phri-sim reports the nearest visible one's handle
   force::AdmittanceParams admittance;
   sim::FtSensorParams ft_sensor;  // live runs only (the offline runner feeds the pull directly)
   unsigned seed = 1;
