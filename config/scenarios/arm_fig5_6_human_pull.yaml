@@ -8,7 +8,7 @@ dt_s: 0.01
 duration_s: 30
 link_radius_mm: 40
 initial:
-  hand: {position_mm: [500, -400, -350], rpy_deg: [150, -30, 10], psi_deg: 0}
+  hand: {position_mm: [500, -400, -350], rpy_deg: [160, 20, 0], psi_deg: 0}
 task:
   mode: hand_velocity
   axes: [vx, vy, vz]
