@@ -9,6 +9,6 @@ file(GLOB scenario_files CONFIGURE_DEPENDS ${PHRI_SOURCE_DIR}/config/scenarios/a
 foreach(f ${scenario_files})
   get_filename_component(name ${f} NAME_WE)
   add_test(NAME scenario_${name}
-           COMMAND $<TARGET_FILE:phri> scenario run ${f} --out ${CMAKE_BINARY_DIR}/runs/${name} --check)
+           COMMAND $<TARGET_FILE:phri> scenario run ${f} --out ${CMAKE_BINARY_DIR}/runs/tests/${name} --check)
   set_tests_properties(scenario_${name} PROPERTIES LABELS scenario)
 endforeach()

@@ -11,6 +11,6 @@ file(GLOB mobile_scenarios CONFIGURE_DEPENDS ${PHRI_SOURCE_DIR}/config/scenarios
 foreach(f ${mobile_scenarios})
   get_filename_component(name ${f} NAME_WE)
   add_test(NAME scenario_${name}
-           COMMAND $<TARGET_FILE:phri> scenario run ${f} --out ${CMAKE_BINARY_DIR}/runs/${name} --check)
+           COMMAND $<TARGET_FILE:phri> scenario run ${f} --out ${CMAKE_BINARY_DIR}/runs/tests/${name} --check)
   set_tests_properties(scenario_${name} PROPERTIES LABELS scenario)
 endforeach()
