@@ -263,6 +263,22 @@ double linkClearance(const Vec3& S, const Vec3& E, const Vec3& W, const Vec3& H,
          obstacle_radius;
 }
 
+void checkExpectations(const Metrics& metrics, const std::map<std::string, Bound>& expect,
+                       std::vector<std::string>& failures) {
+  for (const auto& [key, bound] : expect) {
+    const auto it = metrics.values.find(key);
+    if (it == metrics.values.end() || !it->second) {
+      failures.push_back(key + ": expected a value, got null");
+      continue;
+    }
+    const double v = *it->second;
+    if (bound.min && !(v >= *bound.min))
+      failures.push_back(key + ": expected >= " + formatNumber(*bound.min) + ", got " + formatNumber(v));
+    if (bound.max && !(v <= *bound.max))
+      failures.push_back(key + ": expected <= " + formatNumber(*bound.max) + ", got " + formatNumber(v));
+  }
+}
+
 kin::ChainModel scenarioRobot(const Scenario& sc) {
   return kin::ChainModel::fromYamlFile((fs::path(sc.file).parent_path() / sc.robot).string());
 }
@@ -569,18 +585,7 @@ ScenarioResult runScenario(const Scenario& sc, const std::string& out_dir) {
   m["hard_stage_max_clip_deg_s"] = max_clip / kDeg;
   m["min_manipulability"] = min_mu;
 
-  for (const auto& [key, bound] : sc.expect) {
-    const auto it = m.find(key);
-    if (it == m.end() || !it->second) {
-      res.failures.push_back(key + ": expected a value, got null");
-      continue;
-    }
-    const double v = *it->second;
-    if (bound.min && !(v >= *bound.min))
-      res.failures.push_back(key + ": expected >= " + formatNumber(*bound.min) + ", got " + formatNumber(v));
-    if (bound.max && !(v <= *bound.max))
-      res.failures.push_back(key + ": expected <= " + formatNumber(*bound.max) + ", got " + formatNumber(v));
-  }
+  checkExpectations(res.metrics, sc.expect, res.failures);
   if (!sc.baseline) {
     // Every scenario that is not a baseline must be safe.
     if (max_v_ratio > 1) res.failures.push_back("max_joint_velocity_ratio: expected <= 1 (not a baseline), got " + formatNumber(max_v_ratio));

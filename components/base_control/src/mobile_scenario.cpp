@@ -372,16 +372,7 @@ arm::ScenarioResult runMobileScenario(const MobileScenario& sc, const std::strin
   m["min_l2_mm"] = min_l2, m["max_l2_mm"] = max_l2;
   m["final_phi1_deg"] = ves.state().phi1 / kDeg, m["final_l2_mm"] = ves.state().l2;
   m["max_platform_x_mm"] = maxx, m["min_platform_x_mm"] = minx, m["max_platform_y_mm"] = maxy, m["min_platform_y_mm"] = miny;
-  for (const auto& [key, bound] : sc.expect) {
-    const auto it = m.find(key);
-    if (it == m.end() || !it->second) {
-      res.failures.push_back(key + ": expected a value, got null");
-      continue;
-    }
-    const double v = *it->second;
-    if (bound.min && v < *bound.min) res.failures.push_back(key + ": expected >= " + formatNumber(*bound.min) + ", got " + formatNumber(v));
-    if (bound.max && v > *bound.max) res.failures.push_back(key + ": expected <= " + formatNumber(*bound.max) + ", got " + formatNumber(v));
-  }
+  arm::checkExpectations(res.metrics, sc.expect, res.failures);
   if (!sc.baseline) {
     if (max_v > 1) res.failures.push_back("max_joint_velocity_ratio: expected <= 1 (not a baseline), got " + formatNumber(max_v));
     if (max_a > 1 + 1e-9) res.failures.push_back("max_joint_acceleration_ratio: expected <= 1 (not a baseline), got " + formatNumber(max_a));

@@ -8,6 +8,7 @@
 #include "phri/core/process.hpp"
 #include "phri/sim/arm_sim.hpp"
 #include "mobile_sim.hpp"
+#include "fault_msg.hpp"
 
 #include <phri_msgs/armPubSubTypes.h>
 #include <phri_msgs/commonPubSubTypes.h>
@@ -24,19 +25,6 @@ using namespace phri;
 using Clock = std::chrono::steady_clock;
 
 
-phri::msg::FaultKind toMsg(sim::FaultKind k) {
-  switch (k) {
-    case sim::FaultKind::JointPosition: return phri::msg::FAULT_JOINT_POSITION;
-    case sim::FaultKind::JointVelocity: return phri::msg::FAULT_JOINT_VELOCITY;
-    case sim::FaultKind::JointAcceleration: return phri::msg::FAULT_JOINT_ACCELERATION;
-    case sim::FaultKind::CommandDeadline: return phri::msg::FAULT_COMMAND_DEADLINE;
-    case sim::FaultKind::PlatformCollision: return phri::msg::FAULT_PLATFORM_COLLISION;
-    case sim::FaultKind::WheelVelocity: return phri::msg::FAULT_WHEEL_VELOCITY;
-    case sim::FaultKind::WheelAcceleration: return phri::msg::FAULT_WHEEL_ACCELERATION;
-    case sim::FaultKind::BadCommand: return phri::msg::FAULT_BAD_COMMAND;
-  }
-  return phri::msg::FAULT_BAD_COMMAND;
-}
 
 class SimComponent : public Component {
  public:
@@ -218,13 +206,7 @@ class SimComponent : public Component {
 
   void publishFaults() {
     for (const auto& f : arm_.takeFaults()) {
-      phri::msg::SimFault m;
-      setTime(m.header().stamp(), f.t_s);
-      m.kind(toMsg(f.kind));
-      m.joint(f.joint);
-      m.value(f.value);
-      m.limit(f.limit);
-      m.detail(std::string(sim::toString(f.kind)) + (f.detail.empty() ? "" : ": " + f.detail));
+      phri::msg::SimFault m = sim_process::toMsg(f);
       faults_.write(m);
       logger_->warn("fault at t = {:.3f} s: {} joint {} value {:.4f} limit {:.4f} {}", f.t_s, sim::toString(f.kind),
                     f.joint + 1, f.value, f.limit, f.detail);

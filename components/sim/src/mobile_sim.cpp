@@ -3,6 +3,7 @@
 // odom_pose, force/raw; commands from phri/arm/joint_velocity_command and cmd_vel), plus the ground
 // truth. The scenario clock starts with the first arm command; the run ends at its duration.
 #include "mobile_sim.hpp"
+#include "fault_msg.hpp"
 
 #include "phri/base_control/mobile_scenario.hpp"
 #include "phri/core/msg_time.hpp"
@@ -21,19 +22,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 constexpr double kDeg = M_PI / 180.0;
 
-phri::msg::FaultKind toMsg(sim::FaultKind k) {
-  switch (k) {
-    case sim::FaultKind::JointPosition: return phri::msg::FAULT_JOINT_POSITION;
-    case sim::FaultKind::JointVelocity: return phri::msg::FAULT_JOINT_VELOCITY;
-    case sim::FaultKind::JointAcceleration: return phri::msg::FAULT_JOINT_ACCELERATION;
-    case sim::FaultKind::CommandDeadline: return phri::msg::FAULT_COMMAND_DEADLINE;
-    case sim::FaultKind::PlatformCollision: return phri::msg::FAULT_PLATFORM_COLLISION;
-    case sim::FaultKind::WheelVelocity: return phri::msg::FAULT_WHEEL_VELOCITY;
-    case sim::FaultKind::WheelAcceleration: return phri::msg::FAULT_WHEEL_ACCELERATION;
-    case sim::FaultKind::BadCommand: return phri::msg::FAULT_BAD_COMMAND;
-  }
-  return phri::msg::FAULT_BAD_COMMAND;
-}
 
 arm::Scenario armPart(const base::MobileScenario& sc) {
   arm::Scenario a;
@@ -286,13 +274,7 @@ class MobileSimComponent : public Component {
   }
   void publishFaults() {
     auto emit = [&](const sim::Fault& f) {
-      phri::msg::SimFault m;
-      setTime(m.header().stamp(), f.t_s);
-      m.kind(toMsg(f.kind));
-      m.joint(f.joint);
-      m.value(f.value);
-      m.limit(f.limit);
-      m.detail(std::string(sim::toString(f.kind)) + (f.detail.empty() ? "" : ": " + f.detail));
+      phri::msg::SimFault m = toMsg(f);
       faults_.write(m);
       logger_->warn("fault at t = {:.3f} s: {} ({}) value {:.4f} limit {:.4f} {}", f.t_s, sim::toString(f.kind), f.joint,
                     f.value, f.limit, f.detail);

@@ -147,7 +147,10 @@ struct ScenarioResult {
   std::vector<std::string> failures;  // expectations not met (and, for non-baselines, the safety rules)
 };
 
-// Pieces shared with the live runner and the simulator (one scenario schema for both).
+// Pieces shared with the live runner, the mobile runner and the simulator (one scenario schema).
+// The `expect:` bounds against the metrics: one failure line per bound not met.
+void checkExpectations(const Metrics& metrics, const std::map<std::string, Bound>& expect,
+                       std::vector<std::string>& failures);
 kin::ChainModel scenarioRobot(const Scenario& scenario);
 kin::JointVector initialConfiguration(const Scenario& scenario, const kin::ChainModel& model);
 std::uint8_t maskOf(const std::vector<std::string>& axes);
