@@ -9,6 +9,9 @@ initial: {q_deg: [-20, -50, 0, -70, 0, -30, 0]}
 platform:
   start: {x_mm: 0, y_mm: 0, yaw_deg: 0}
   base: {kind: holonomic}
+  # The hand keeps its orientation while the person leads it: then the wrist angle phi3 that the
+  # holonomic VES controls (Eq 6.33) moves with the platform, not with the arm's nullspace.
+  hand_axes: [vx, vy, vz, wx, wy, wz]
   ves: {platform: holonomic}
   ground_obstacles:
     - {name: wall_right_part, shape: wall, from_mm: [2300, -3000], to_mm: [2300, 200], thickness_mm: 100}

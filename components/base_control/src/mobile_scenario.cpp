@@ -34,6 +34,7 @@ void PlatformSpec::read(config::Reader& r) {
   r.optional("arm_base_height_mm", arm_base_height_mm);
   r.optional("arm_mount_rpy_deg", arm_mount_rpy_deg);
   r.optional("control_rate_hz", control_rate_hz);
+  r.optional("hand_axes", hand_axes);
   r.optional("base", base);
   r.optional("laser", laser);
   r.optional("ves", ves);
@@ -187,6 +188,7 @@ arm::ScenarioResult runMobileScenario(const MobileScenario& sc, const std::strin
   sim::Primitives prims;
   std::vector<float> ranges;
   const double dt = sc.dt_s;
+  const std::uint8_t hand_mask = arm::maskOf(ps.hand_axes);
   const int control_every = std::max(1, static_cast<int>(std::lround(1.0 / (ps.control_rate_hz * dt))));
   const int scan_every = std::max(1, static_cast<int>(std::lround(1.0 / (ps.laser.rate_hz * dt))));
   double scan_time = -1e9;
@@ -284,7 +286,7 @@ arm::ScenarioResult runMobileScenario(const MobileScenario& sc, const std::strin
     arm::ArmInput in;
     in.q = q;
     in.mode = arm::Mode::HandVelocity;
-    in.axis_mask = kin::kLinear;
+    in.axis_mask = hand_mask;
     in.hand_twist = twistToChain(v_task);
     in.decoupling_twist = twistToChain(bc.decoupling);
     in.task_fresh = true;

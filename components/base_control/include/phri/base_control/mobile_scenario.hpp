@@ -30,6 +30,7 @@ struct PlatformSpec {  // the `platform:` section of a scenario
   double arm_base_height_mm = 1000;  // frame {0} above the floor, on the platform's turning axis
   std::array<double, 3> arm_mount_rpy_deg{};  // the chain's base frame in {0} (x forward, z up)
   double control_rate_hz = 50;       // VES and platform commands
+  std::vector<std::string> hand_axes{"vx", "vy", "vz"};  // the hand task's axes (angular ones held)
   sim::BaseParams base;
   sim::LaserParams laser;
   VesParams ves;

@@ -1,18 +1,17 @@
-# OPEN PROBLEM, not a test: on the holonomic platform the robot drifts right past the passage and
-# stops at the lower wall (no collision: the hard stage holds it), the hand lags and is dragged.
-# The phi3 loop (Eq 6.33-6.37) does not close reliably while the hand's orientation is free: the
-# arm controller's nullspace moves phi3 too. See docs/thesis-notes.md.
 name: mobile_holonomic_passage_right
 description: >
   Holonomic platform (section 6.6.1, Eq 6.29-6.37), Fig 6.11 (right): the person leads the robot through a 1.2 m passage in a wall on its right (the arm side). The
   platform follows through the VES and keeps clear of the wall from the laser alone.
-robot: ../../robots/aros.yaml
+robot: ../robots/aros.yaml
 dt_s: 0.01
 duration_s: 36
 initial: {q_deg: [-20, -50, 0, -70, 0, -30, 0]}
 platform:
   start: {x_mm: 0, y_mm: 0, yaw_deg: 0}
   base: {kind: holonomic}
+  # The hand keeps its orientation while the person leads it: then the wrist angle phi3 that the
+  # holonomic VES controls (Eq 6.33) moves with the platform, not with the arm's nullspace.
+  hand_axes: [vx, vy, vz, wx, wy, wz]
   ves: {platform: holonomic}
   ground_obstacles:
     - {name: wall_left_part, shape: wall, from_mm: [2300, 3000], to_mm: [2300, -300], thickness_mm: 100}
