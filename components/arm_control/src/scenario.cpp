@@ -279,6 +279,15 @@ void checkExpectations(const Metrics& metrics, const std::map<std::string, Bound
   }
 }
 
+void checkArmSafety(double max_v, double max_a, long violations, std::optional<double> min_clear,
+                    std::vector<std::string>& failures) {
+  if (max_v > 1) failures.push_back("max_joint_velocity_ratio: expected <= 1 (not a baseline), got " + formatNumber(max_v));
+  if (max_a > 1 + 1e-9) failures.push_back("max_joint_acceleration_ratio: expected <= 1 (not a baseline), got " + formatNumber(max_a));
+  if (violations > 0) failures.push_back("joint_position_violations: expected 0 (not a baseline), got " + std::to_string(violations));
+  if (min_clear && !(*min_clear > 0))
+    failures.push_back("min_obstacle_clearance_mm: expected > 0 (not a baseline), got " + formatNumber(*min_clear));
+}
+
 kin::ChainModel scenarioRobot(const Scenario& sc) {
   return kin::ChainModel::fromYamlFile((fs::path(sc.file).parent_path() / sc.robot).string());
 }
@@ -587,11 +596,8 @@ ScenarioResult runScenario(const Scenario& sc, const std::string& out_dir) {
 
   checkExpectations(res.metrics, sc.expect, res.failures);
   if (!sc.baseline) {
-    // Every scenario that is not a baseline must be safe.
-    if (max_v_ratio > 1) res.failures.push_back("max_joint_velocity_ratio: expected <= 1 (not a baseline), got " + formatNumber(max_v_ratio));
-    if (max_a_ratio > 1 + 1e-9) res.failures.push_back("max_joint_acceleration_ratio: expected <= 1 (not a baseline), got " + formatNumber(max_a_ratio));
-    if (violations > 0) res.failures.push_back("joint_position_violations: expected 0 (not a baseline), got " + std::to_string(violations));
-    if (any_obstacle && !(min_clear > 0)) res.failures.push_back("min_obstacle_clearance_mm: expected > 0 (not a baseline), got " + formatNumber(min_clear));
+    checkArmSafety(max_v_ratio, max_a_ratio, violations, any_obstacle ? std::optional<double>(min_clear) : std::nullopt,
+                   res.failures);
   }
 
   if (!out_dir.empty()) {

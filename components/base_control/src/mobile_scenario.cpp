@@ -124,8 +124,6 @@ void plotTopView(const std::string& png, const std::string& title, const TopView
   const auto P = [&](double x, double y) { return cv::Point(m + static_cast<int>((x - x0) * s), H - m - static_cast<int>((y - y0) * s)); };
   for (const auto& o : v.obstacles) {
     const cv::Scalar magenta(200, 0, 200);
-    const double sx = o.velocity_mm_s[0], sy = o.velocity_mm_s[1];
-    (void)sx, (void)sy;
     switch (o.kind()) {
       case sim::GroundShape::Circle:
         cv::circle(img, P(o.center_mm[0], o.center_mm[1]), std::max(1, static_cast<int>(o.radius_mm * s)), magenta, cv::FILLED);
@@ -376,9 +374,8 @@ arm::ScenarioResult runMobileScenario(const MobileScenario& sc, const std::strin
   m["max_platform_x_mm"] = maxx, m["min_platform_x_mm"] = minx, m["max_platform_y_mm"] = maxy, m["min_platform_y_mm"] = miny;
   arm::checkExpectations(res.metrics, sc.expect, res.failures);
   if (!sc.baseline) {
-    if (max_v > 1) res.failures.push_back("max_joint_velocity_ratio: expected <= 1 (not a baseline), got " + formatNumber(max_v));
-    if (max_a > 1 + 1e-9) res.failures.push_back("max_joint_acceleration_ratio: expected <= 1 (not a baseline), got " + formatNumber(max_a));
-    if (violations > 0) res.failures.push_back("joint_position_violations: expected 0 (not a baseline), got " + std::to_string(violations));
+    // The arm obstacles' clearance is checked through `expect:` here, as before.
+    arm::checkArmSafety(max_v, max_a, violations, std::nullopt, res.failures);
     if (collisions > 0) res.failures.push_back("platform_collisions: expected 0 (not a baseline), got " + std::to_string(collisions));
     if (platform_faults > 0) res.failures.push_back("platform_faults: expected 0 (not a baseline), got " + std::to_string(platform_faults));
   }

@@ -199,7 +199,6 @@ VesController::VesController(const VesParams& p) : p_(p) {}
 void VesController::reset() {
   s1_ = s2_ = s3_ = {};
   cmd_ = {};
-  initialised_ = false;
 }
 
 double VesController::springStep(const SpringParams& p, double v, double force, Spring& s, double dt, double& steady) {
@@ -219,6 +218,7 @@ const BaseCommand& VesController::step(const ArmPoints& arm, const Ranges& scan,
   const double phi1 = phi1Of(arm, L_SB), l2 = l2Of(arm, L_SB), phi3 = phi3Of(arm);
   const bool arm_ok = std::isfinite(phi1) && std::isfinite(l2) && std::isfinite(phi3) && arm.hand.allFinite();
   state_.scan_stale = !scan.fresh;
+  if (scan.fresh) beams_.update(scan);  // once per step, for the repulsion and the hard stage
   double vx = 0, vy = 0, wz = 0;
   if (!arm_ok || !scan.fresh || !(dt > 0)) {
     // Controlled stop: decelerate within the platform's limits, forget the VES velocities.
@@ -226,7 +226,7 @@ const BaseCommand& VesController::step(const ArmPoints& arm, const Ranges& scan,
     cmd_.stopped = true;
   } else {
     cmd_.stopped = false;
-    const Repulsion rep = repulsion(p_.ds, L_SB, scan, &beams_.update(scan));
+    const Repulsion rep = repulsion(p_.ds, L_SB, scan, &beams_);
     state_.invalid_ranges = rep.invalid;
     state_.m1 = p_.holonomic() ? 0.0 : rep.m1;  // Eq 6.31: no moment on a holonomic platform
     state_.f2 = rep.f2;
@@ -255,7 +255,7 @@ const BaseCommand& VesController::step(const ArmPoints& arm, const Ranges& scan,
   const double speed = std::hypot(vx, vy);
   if (scan.fresh && speed > 1e-9) {
     const double free =
-        freeTravel(scan, p_.ds.robot_radius_mm + p_.guard_margin_mm, vx / speed, vy / speed, &beams_.update(scan));
+        freeTravel(scan, p_.ds.robot_radius_mm + p_.guard_margin_mm, vx / speed, vy / speed, &beams_);
     state_.free_ahead_mm = free;
     const double a = p_.max_acceleration_mm_s2, T = dt;
     const double vmax = std::isfinite(free) ? std::max(0.0, a * (-T + std::sqrt(T * T + 2.0 * free / a))) : speed;
@@ -297,7 +297,6 @@ const BaseCommand& VesController::step(const ArmPoints& arm, const Ranges& scan,
   state_.advice = (near & kPhi1Low) && (near & kL2High) && strong   ? Advice::MoveRight
                   : (near & kPhi1High) && (near & kL2High) && strong ? Advice::MoveLeft
                                                                      : Advice::None;
-  initialised_ = true;
   return cmd_;
 }
 

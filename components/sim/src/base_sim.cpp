@@ -100,7 +100,7 @@ bool BaseSim::command(const PlatformTwist& v, double t) {
 }
 
 void BaseSim::commandDeadlineMissed(double t) {
-  if (braking_) return;
+  if (braking_ || (commanded_ && t - last_cmd_t_ <= 1.5 * p_.command_period_s)) return;  // stale (see ArmSim)
   braking_ = true;
   setpoint_.setZero();
   fault(FaultKind::CommandDeadline, -1, t - last_cmd_t_, p_.command_deadline_s, t, "platform command stream silent");

@@ -99,10 +99,7 @@ class SimComponent : public Component {
         rest_reported_ = false;
       }
     }
-    // A deadline event that a command has overtaken (it fired while the first sample of a new
-    // writer was on its way) is stale: braking now would fight the command just applied.
-    if (deadline_missed_.exchange(false) && t_ - arm_.lastCommandTime() > 0.75 * 2.0 / scenario_.sim.controller_rate_hz)
-      arm_.commandDeadlineMissed(t_);
+    if (deadline_missed_.exchange(false)) arm_.commandDeadlineMissed(t_);
     const double dt = started_ ? std::chrono::duration<double>(now - start_).count() - t_ : elapsed;
     if (started_) t_ += std::max(0.0, dt);
     arm_.step(std::max(0.0, dt), t_);

@@ -103,10 +103,8 @@ class MobileSimComponent : public Component {
         base_pending_ = false;
       }
     }
-    // A deadline event that a command has overtaken is stale (see main.cpp).
-    if (arm_deadline_.exchange(false) && t_ - arm_.lastCommandTime() > 0.015) arm_.commandDeadlineMissed(t_);
-    if (base_deadline_.exchange(false) && started_ && t_ - base_.lastCommandTime() > 0.75 * 2.0 / sc_.platform.control_rate_hz)
-      base_.commandDeadlineMissed(t_);
+    if (arm_deadline_.exchange(false)) arm_.commandDeadlineMissed(t_);
+    if (base_deadline_.exchange(false) && started_) base_.commandDeadlineMissed(t_);
     const double dt = started_ ? std::max(0.0, std::chrono::duration<double>(now - start_).count() - t_) : 0.0;
     t_ += dt;
     world_.primitivesAt(t_, prims_);

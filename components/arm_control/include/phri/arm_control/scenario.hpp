@@ -151,6 +151,10 @@ struct ScenarioResult {
 // The `expect:` bounds against the metrics: one failure line per bound not met.
 void checkExpectations(const Metrics& metrics, const std::map<std::string, Bound>& expect,
                        std::vector<std::string>& failures);
+// What every non-baseline must keep: velocity and acceleration ratios <= 1, no position
+// violation, and (when given) a positive obstacle clearance.
+void checkArmSafety(double max_velocity_ratio, double max_acceleration_ratio, long position_violations,
+                    std::optional<double> min_clearance_mm, std::vector<std::string>& failures);
 kin::ChainModel scenarioRobot(const Scenario& scenario);
 kin::JointVector initialConfiguration(const Scenario& scenario, const kin::ChainModel& model);
 std::uint8_t maskOf(const std::vector<std::string>& axes);

@@ -142,7 +142,6 @@ class VesController {
   BaseCommand cmd_;
   Spring s1_, s2_, s3_;
   BeamTable beams_;
-  bool initialised_ = false;
 };
 
 }  // namespace phri::base
