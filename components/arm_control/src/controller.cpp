@@ -157,50 +157,88 @@ void ArmController::flushNullspace() {
 }
 
 namespace {
-// The obstacle loops, one part (the segment a + t (b - a), t in [0, 1]; a point when b = a) against
-// all obstacles by column: plain loops over restrict pointers that the compiler turns into packets.
-struct SegmentGeometry {
-  double ax, ay, az, bx, by, bz;  // a and b - a
-  double inv_l2;                  // 1 / |b - a|^2, 0 for a point
-  double k_off_mm, inv_k_r2_mm;
-};
-// Pass 1: closest point t (the thesis uses the infinite line, Eq 4.19-4.22), the difference e from
-// it to the obstacle, its length d, the gap d - R and x = (gap - K_off) / K_r2 (at most 41: past
-// 40 the modifier is below 1e-17).
-void segmentPass(const double* __restrict X, const double* __restrict Y, const double* __restrict Z,
-                 const double* __restrict R, int P, const SegmentGeometry g, double* __restrict t_out,
-                 double* __restrict d_out, double* __restrict ex_out, double* __restrict ey_out,
-                 double* __restrict ez_out, double* __restrict gap_out, double* __restrict x_out) {
-  for (int j = 0; j < P; ++j) {
-    const double rx = X[j] - g.ax, ry = Y[j] - g.ay, rz = Z[j] - g.az;
-    double t = (rx * g.bx + ry * g.by + rz * g.bz) * g.inv_l2;
-    t = t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t);
-    const double ex = rx - t * g.bx, ey = ry - t * g.by, ez = rz - t * g.bz;
-    const double d = std::sqrt(ex * ex + ey * ey + ez * ez);
-    const double gap = d - R[j];
-    const double x = (gap - g.k_off_mm) * g.inv_k_r2_mm;
-    t_out[j] = t, d_out[j] = d, ex_out[j] = ex, ey_out[j] = ey, ez_out[j] = ez, gap_out[j] = gap;
-    x_out[j] = x < 41.0 ? x : 41.0;
-  }
-}
-// Pass 2, from e = exp(x) in ca: grad xi = -c grad d with c = modifier / s^2 (Eq 4.25, 4.32),
-// modifier = K_r1 / (1 + e^x), s = Eq 4.16's denominator (at least 1); grad d =
-// -u^T ((1-t) J_a + t J_b), u = e / d: exact, every point allowed to move (errata on 4.26-4.28).
-// Out: c (1 - t) / d into ca and c t / d into cb. Out of range (x > 40) or on the skeleton (d = 0,
-// direction undefined): no pull.
-void pullPass(const double* __restrict d_in, const double* __restrict gap, const double* __restrict t, int P,
-              double k_off_mm, double k_r1, double* __restrict ca, double* __restrict cb) {
-  for (int j = 0; j < P; ++j) {
-    const double d = d_in[j], e = ca[j];
-    const double sd = k_off_mm + gap[j];
-    const double s2 = sd > 1.0 ? sd * sd : 1.0;
-    const bool pull = e < 2.35e17 && d >= 1e-9;  // e^40 = 2.35e17
-    const double c = pull ? k_r1 / ((1.0 + e) * s2 * (d > 1e-9 ? d : 1e-9)) : 0.0;
-    cb[j] = c * t[j];
-    ca[j] = c - cb[j];
-  }
-}
+constexpr int kFloatLanes = Eigen::internal::packet_traits<float>::size;  // 4 with SSE2, 8 with AVX
+static_assert(kObstacleAlignment % kFloatLanes == 0 && kMaxObstacles % kObstacleAlignment == 0);
 }  // namespace
+
+void ObstacleColumns::assign(const std::array<Obstacle, kMaxObstacles>& obstacles, int n) {
+  count = n;
+  padded = (n + kFloatLanes - 1) / kFloatLanes * kFloatLanes;  // whole packets
+  for (int j = 0; j < n; ++j) {
+    const Obstacle& o = obstacles[static_cast<std::size_t>(j)];
+    x_mm[static_cast<std::size_t>(j)] = static_cast<float>(o.position_mm.x());
+    y_mm[static_cast<std::size_t>(j)] = static_cast<float>(o.position_mm.y());
+    z_mm[static_cast<std::size_t>(j)] = static_cast<float>(o.position_mm.z());
+    radius_mm[static_cast<std::size_t>(j)] = static_cast<float>(o.radius_mm);
+  }
+  for (int j = n; j < padded; ++j) {
+    x_mm[static_cast<std::size_t>(j)] = kFarAway_mm;
+    y_mm[static_cast<std::size_t>(j)] = 0;
+    z_mm[static_cast<std::size_t>(j)] = 0, radius_mm[static_cast<std::size_t>(j)] = 0;
+  }
+}
+
+void obstaclePulls(const std::array<LinkPart, kLinkParts>& parts, const ObstacleParams& op, const ObstacleColumns& o,
+                   std::array<PartPull, kLinkParts>& out) {
+  // One pass over the obstacles in Eigen's float packets (4 with SSE2, 8 with AVX), all parts per
+  // packet of obstacles (independent chains that overlap the sqrt, exp and divide latencies), no
+  // scratch arrays. Single precision is ample: the points come with tens of mm of noise and a
+  // float resolves 1 um at 10 m; positions are taken relative to each part's start first, and the
+  // sums are returned in double. The far padding points are out of range.
+  namespace ei = Eigen::internal;
+  using Packet = ei::packet_traits<float>::type;
+  constexpr int K = kLinkParts;
+  const auto f = [](double v) { return ei::pset1<Packet>(static_cast<float>(v)); };
+  Packet ax[K], ay[K], az[K], bx[K], by[K], bz[K], inv_l2[K];
+  for (int k = 0; k < K; ++k) {
+    const LinkPart& part = parts[static_cast<std::size_t>(k)];
+    const Vec3 ab = part.b - part.a;
+    const double l2 = ab.squaredNorm();
+    ax[k] = f(part.a.x()), ay[k] = f(part.a.y()), az[k] = f(part.a.z());
+    bx[k] = f(ab.x()), by[k] = f(ab.y()), bz[k] = f(ab.z());
+    inv_l2[k] = f(l2 > 1e-12 ? 1.0 / l2 : 0.0);  // a point: t = 0
+  }
+  const Packet k_off = f(op.k_off_mm), inv_k_r2 = f(1.0 / op.k_r2_mm), k_r1 = f(op.k_r1);
+  const Packet zero = f(0.0), one = f(1.0);
+  const Packet x_max = f(41.0);    // past x = 40 the modifier is below 1e-17
+  const Packet e_40 = f(2.35e17);  // e^40
+  const Packet d_min = f(1e-4);    // on the skeleton (0.1 um) the direction is undefined
+  Packet fax[K], fay[K], faz[K], fbx[K], fby[K], fbz[K], nearest[K];
+  for (int k = 0; k < K; ++k) {
+    fax[k] = fay[k] = faz[k] = fbx[k] = fby[k] = fbz[k] = zero;
+    nearest[k] = f(std::numeric_limits<double>::infinity());
+  }
+  for (int j = 0; j < o.padded; j += kFloatLanes) {
+    const Packet X = ei::pload<Packet>(o.x_mm.data() + j), Y = ei::pload<Packet>(o.y_mm.data() + j);
+    const Packet Z = ei::pload<Packet>(o.z_mm.data() + j), R = ei::pload<Packet>(o.radius_mm.data() + j);
+    for (int k = 0; k < K; ++k) {
+      const Packet rx = ei::psub(X, ax[k]), ry = ei::psub(Y, ay[k]), rz = ei::psub(Z, az[k]);
+      // Closest point (the thesis uses the infinite line, Eq 4.19-4.22), clamped to the part.
+      Packet t = ei::pmul(ei::padd(ei::pmul(rx, bx[k]), ei::padd(ei::pmul(ry, by[k]), ei::pmul(rz, bz[k]))), inv_l2[k]);
+      t = ei::pmin(ei::pmax(t, zero), one);
+      const Packet ex = ei::psub(rx, ei::pmul(t, bx[k]));
+      const Packet ey = ei::psub(ry, ei::pmul(t, by[k]));
+      const Packet ez = ei::psub(rz, ei::pmul(t, bz[k]));
+      const Packet d = ei::psqrt(ei::padd(ei::pmul(ex, ex), ei::padd(ei::pmul(ey, ey), ei::pmul(ez, ez))));
+      const Packet gap = ei::psub(d, R);
+      nearest[k] = ei::pmin(nearest[k], gap);
+      const Packet e = ei::pexp(ei::pmin(ei::pmul(ei::psub(gap, k_off), inv_k_r2), x_max));
+      const Packet s = ei::pmax(ei::padd(k_off, gap), one);  // Eq 4.16's denominator, at least 1
+      Packet c = ei::pdiv(k_r1, ei::pmul(ei::pmul(ei::padd(one, e), ei::pmul(s, s)), ei::pmax(d, d_min)));
+      c = ei::pand(c, ei::pand(ei::pcmp_lt(e, e_40), ei::pcmp_le(d_min, d)));
+      const Packet cb = ei::pmul(c, t), ca = ei::psub(c, cb);
+      fax[k] = ei::padd(fax[k], ei::pmul(ca, ex)), fay[k] = ei::padd(fay[k], ei::pmul(ca, ey));
+      faz[k] = ei::padd(faz[k], ei::pmul(ca, ez)), fbx[k] = ei::padd(fbx[k], ei::pmul(cb, ex));
+      fby[k] = ei::padd(fby[k], ei::pmul(cb, ey)), fbz[k] = ei::padd(fbz[k], ei::pmul(cb, ez));
+    }
+  }
+  for (int k = 0; k < K; ++k) {
+    PartPull& r = out[static_cast<std::size_t>(k)];
+    r.on_a = Vec3(ei::predux(fax[k]), ei::predux(fay[k]), ei::predux(faz[k]));
+    r.on_b = Vec3(ei::predux(fbx[k]), ei::predux(fby[k]), ei::predux(fbz[k]));
+    r.nearest_gap_mm = o.count > 0 ? static_cast<double>(ei::predux_min(nearest[k])) : std::numeric_limits<double>::infinity();
+  }
+}
 
 void ArmController::obstacleGradients(const ArmInput& in, double dt) {
   const auto& op = params_.obstacles;
@@ -222,34 +260,21 @@ void ArmController::obstacleGradients(const ArmInput& in, double dt) {
                          {&W, &H, &data_.J_wrist, &J_hand_lin_, op.segment_wh},
                          {&E, &E, &data_.J_elbow, &data_.J_elbow, op.point_e},
                          {&W, &W, &data_.J_wrist, &data_.J_wrist, op.point_w}};
-  // Per part, the pull on each end point: grad_k = J_a^T f_a + J_b^T f_b, summed over obstacles
-  // first (3-vectors), projected through the Jacobians once. The obstacles are laid out by column
-  // so each part's distances, modifiers and sums run over all of them in packets.
-  const int P = in.obstacle_count;
-  for (int j = 0; j < P; ++j) {
-    const Obstacle& o = in.obstacles[static_cast<std::size_t>(j)];
-    ox_[j] = o.position_mm.x(), oy_[j] = o.position_mm.y(), oz_[j] = o.position_mm.z(), or_[j] = o.radius_mm;
-  }
+  // Per part, the pull on each end point summed over the obstacles first (3-vectors), projected
+  // through the Jacobians once: grad_k = J_a^T on_a + J_b^T on_b.
+  columns_.assign(in.obstacles, in.obstacle_count);
   Vec3 fa[5], fb[5];
   for (int k = 0; k < 5; ++k) fa[k].setZero(), fb[k].setZero();
   double nearest = std::numeric_limits<double>::infinity();
-  for (int k = 0; k < 5 && P > 0; ++k) {
-    const Part& p = parts[k];
-    if (!p.on) continue;
-    // Two passes over the obstacles with one packet exp between them, then six dot products.
-    const Vec3 ab = *p.b - *p.a;
-    const double l2 = ab.squaredNorm();
-    const SegmentGeometry geometry{p.a->x(), p.a->y(), p.a->z(), ab.x(),    ab.y(),
-                                   ab.z(),    l2 > 1e-12 ? 1.0 / l2 : 0.0, op.k_off_mm, 1.0 / op.k_r2_mm};
-    segmentPass(ox_.data(), oy_.data(), oz_.data(), or_.data(), P, geometry,
-                t_.data(), d_.data(), dx_.data(), dy_.data(), dz_.data(), gap_.data(), c_.data());
-    nearest = std::min(nearest, gap_.head(P).minCoeff());
-    c_.head(P) = c_.head(P).exp();
-    pullPass(d_.data(), gap_.data(), t_.data(), P, op.k_off_mm, op.k_r1, c_.data(), cb_.data());
-    const auto ca = c_.head(P).matrix(), cb = cb_.head(P).matrix();
-    const auto vx = dx_.head(P).matrix(), vy = dy_.head(P).matrix(), vz = dz_.head(P).matrix();
-    fa[k] = Vec3(ca.dot(vx), ca.dot(vy), ca.dot(vz));
-    fb[k] = Vec3(cb.dot(vx), cb.dot(vy), cb.dot(vz));
+  if (columns_.count > 0) {
+    std::array<LinkPart, kLinkParts> link;
+    for (int k = 0; k < 5; ++k) link[static_cast<std::size_t>(k)] = {*parts[k].a, *parts[k].b};
+    std::array<PartPull, kLinkParts> pulls;
+    obstaclePulls(link, op, columns_, pulls);
+    for (int k = 0; k < 5; ++k) {
+      fa[k] = pulls[static_cast<std::size_t>(k)].on_a, fb[k] = pulls[static_cast<std::size_t>(k)].on_b;
+      if (parts[k].on) nearest = std::min(nearest, pulls[static_cast<std::size_t>(k)].nearest_gap_mm);
+    }
   }
   cmd_.nearest_obstacle_mm = nearest;
   for (int k = 0; k < 5; ++k) {

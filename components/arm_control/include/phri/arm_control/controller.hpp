@@ -96,6 +96,36 @@ struct Obstacle {
   double radius_mm = 0;
 };
 
+// Obstacle points by column in single precision, padded to whole packets with far points that
+// pull nothing, so the distance kernel runs on aligned packets (SSE2 up to AVX-512).
+constexpr int kObstacleAlignment = 16;  // floats: the widest packet
+struct ObstacleColumns {
+  static constexpr float kFarAway_mm = 1e7f;
+  void assign(const std::array<Obstacle, kMaxObstacles>& obstacles, int count);
+  alignas(64) std::array<float, kMaxObstacles> x_mm{}, y_mm{}, z_mm{}, radius_mm{};
+  int count = 0;   // real points
+  int padded = 0;  // count rounded up to whole packets
+};
+
+// One link part: the segment a + t (b - a), t in [0, 1]; a point when b == a.
+struct LinkPart {
+  Vec3 a = Vec3::Zero(), b = Vec3::Zero();
+};
+
+// Every obstacle's pull on each link part, summed (Eq 4.25, 4.32 with the errata's exact
+// gradient): per obstacle, t = its closest point on the part, e = obstacle - closest point,
+// d = |e|, gap = d - radius, c = K_r1 / ((1 + e^((gap - K_off) / K_r2)) max(K_off + gap, 1)^2 d);
+// then on_a = sum c (1 - t) e and on_b = sum c t e, so grad xi = J_a^T on_a + J_b^T on_b. No pull
+// out of range (modifier below 1e-17) or on the skeleton (d = 0). The controller's parts are the
+// segments SE, EW, WH and the points E, W.
+constexpr int kLinkParts = 5;
+struct PartPull {
+  Vec3 on_a = Vec3::Zero(), on_b = Vec3::Zero();
+  double nearest_gap_mm = 0;  // smallest gap (inf without obstacles)
+};
+void obstaclePulls(const std::array<LinkPart, kLinkParts>& parts, const ObstacleParams& params,
+                   const ObstacleColumns& obstacles, std::array<PartPull, kLinkParts>& out);
+
 struct ArmInput {
   JointVector q;                 // measured joint positions, rad
   Mode mode = Mode::Hold;
@@ -168,10 +198,8 @@ class ArmController {
   Mode ref_mode_ = Mode::Hold;
   std::uint8_t ref_mask_ = 0;
   std::array<JointVector, 5> obstacle_grad_, obstacle_grad_filtered_;
-  // Obstacles by column (x, y, z, radius) and per-part scratch: the distance loop runs on packets.
-  using ObstacleColumn = Eigen::Array<double, kMaxObstacles, 1>;
   Eigen::Array<double, kin::kMaxJoints, 1> jl_center_, jl_inv_range_, jl_d_;  // Eq 4.5's normalisation
-  ObstacleColumn ox_, oy_, oz_, or_, t_, dx_, dy_, dz_, d_, gap_, c_, cb_;
+  ObstacleColumns columns_;
   kin::JointMatrix G_, NG_;                       // queued behaviour gradients, projected at once
   std::array<std::array<double, 3>, 7> scaling_{};  // k_max, k_rate, sign per queued behaviour
   int behaviours_ = 0;

@@ -1,0 +1,115 @@
+// The packet kernel of the obstacle pulls (single precision, all parts at once) against a plain
+// double-precision loop over obstacles written from Eq 4.16, 4.25 and 4.32, on random links and
+// obstacle clouds: near, far, touching, inside, on the skeleton, and every obstacle count.
+#include "phri/arm_control/controller.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+namespace {
+using namespace phri;
+using namespace phri::arm;
+
+// Per obstacle: closest point on the part, its distance, the pull's size c, then the share of
+// each end point; the thesis's formulation one obstacle at a time. tolerance: what single
+// precision may change, per obstacle: 1e-5 of its pull, plus the pull's turn when the coordinates
+// are rounded to floats (3e-4 mm at 4 m) at distance d; near the skeleton, the whole pull.
+PartPull reference(const LinkPart& part, const ObstacleParams& p, const std::array<Obstacle, kMaxObstacles>& obs,
+                   int count, double* tolerance = nullptr) {
+  PartPull r;
+  double tol = 0;
+  r.nearest_gap_mm = std::numeric_limits<double>::infinity();
+  for (int j = 0; j < count; ++j) {
+    const Obstacle& o = obs[static_cast<std::size_t>(j)];
+    const Vec3 ab = part.b - part.a;
+    const double t = ab.squaredNorm() > 1e-12 ? std::clamp((o.position_mm - part.a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
+    const Vec3 e = o.position_mm - (part.a + t * ab);
+    const double d = e.norm(), gap = d - o.radius_mm;
+    r.nearest_gap_mm = std::min(r.nearest_gap_mm, gap);
+    if (gap > p.k_off_mm + 40 * p.k_r2_mm) continue;  // out of range
+    const double modifier = p.k_r1 / (1 + std::exp((gap - p.k_off_mm) / p.k_r2_mm));
+    const double s = std::max(p.k_off_mm + gap, 1.0);
+    const double size = modifier / (s * s);
+    if (d < 1e-3) {  // on the skeleton: no direction; the kernel may pull either way or not at all
+      tol += size;
+      continue;
+    }
+    tol += size * (1e-5 + 3e-4 / d);
+    const Vec3 pull = size * e / d;  // -grad of the potential along the closest point's motion
+    r.on_a += (1 - t) * pull;
+    r.on_b += t * pull;
+  }
+  if (tolerance) *tolerance = tol;
+  return r;
+}
+
+TEST(ObstaclePull, PacketKernelMatchesThePlainFormulation) {
+  std::mt19937 rng(77);
+  std::uniform_real_distribution<double> u(-1, 1), u01(0, 1);
+  const ObstacleParams params;
+  int compared = 0, pulling = 0;
+  for (int trial = 0; trial < 500; ++trial) {
+    std::array<LinkPart, kLinkParts> parts;
+    const Vec3 base(400 * u(rng), 400 * u(rng), 400 * u(rng));
+    for (int k = 0; k < kLinkParts; ++k) {
+      const Vec3 a = base + Vec3(300 * u(rng), 300 * u(rng), 300 * u(rng));
+      parts[static_cast<std::size_t>(k)] = {a, k >= 3 ? a : Vec3(a + Vec3(300 * u(rng), 300 * u(rng), 300 * u(rng)))};
+    }
+    ArmInput in;
+    in.obstacle_count = trial % (kMaxObstacles + 1);
+    for (int j = 0; j < in.obstacle_count; ++j) {
+      const LinkPart& near = parts[static_cast<std::size_t>(j % kLinkParts)];
+      const double kind = u01(rng);
+      Vec3 o = near.a + u01(rng) * (near.b - near.a);
+      if (kind < 0.1) {
+        // on the skeleton: no direction, no pull
+      } else if (kind < 0.8) {
+        o += Vec3(u(rng), u(rng), u(rng)).normalized() * 500 * u01(rng);  // in range
+      } else {
+        o += Vec3(u(rng), u(rng), u(rng)).normalized() * (600 + 3000 * u01(rng));  // far
+      }
+      in.obstacles[static_cast<std::size_t>(j)] = {o, 60 * u01(rng)};
+    }
+    ObstacleColumns columns;
+    columns.assign(in.obstacles, in.obstacle_count);
+    std::array<PartPull, kLinkParts> got;
+    obstaclePulls(parts, params, columns, got);
+    for (int k = 0; k < kLinkParts; ++k) {
+      double tol = 0;
+      const PartPull want = reference(parts[static_cast<std::size_t>(k)], params, in.obstacles, in.obstacle_count, &tol);
+      const PartPull& g = got[static_cast<std::size_t>(k)];
+      EXPECT_LE((g.on_a - want.on_a).norm(), tol) << "trial " << trial << " part " << k;
+      EXPECT_LE((g.on_b - want.on_b).norm(), tol) << "trial " << trial << " part " << k;
+      if (in.obstacle_count == 0) {
+        EXPECT_EQ(g.nearest_gap_mm, std::numeric_limits<double>::infinity());
+      } else {
+        EXPECT_NEAR(g.nearest_gap_mm, want.nearest_gap_mm, 1e-3) << "trial " << trial << " part " << k;
+      }
+      ++compared;
+      pulling += want.on_a.norm() + want.on_b.norm() > 0 ? 1 : 0;
+    }
+  }
+  EXPECT_EQ(compared, 2500);
+  EXPECT_GT(pulling, 2000);  // most cases exercise a real pull
+}
+
+// The far padding never pulls and never counts as nearest, whatever the count's remainder.
+TEST(ObstaclePull, PaddingPullsNothing) {
+  const ObstacleParams params;
+  std::array<LinkPart, kLinkParts> parts;
+  for (auto& p : parts) p = {Vec3(0, 0, 0), Vec3(0, 0, 300)};
+  for (int n = 1; n <= 17; ++n) {
+    std::array<Obstacle, kMaxObstacles> obs{};
+    for (int j = 0; j < n; ++j) obs[static_cast<std::size_t>(j)] = {Vec3(250, 0, 10.0 * j), 0};
+    ObstacleColumns columns;
+    columns.assign(obs, n);
+    EXPECT_GE(columns.padded, n);
+    std::array<PartPull, kLinkParts> got;
+    obstaclePulls(parts, params, columns, got);
+    const PartPull want = reference(parts[0], params, obs, n);
+    EXPECT_NEAR(got[0].nearest_gap_mm, 250.0, 1e-4);
+    EXPECT_LE((got[0].on_a + got[0].on_b - want.on_a - want.on_b).norm(), 1e-5 * (want.on_a + want.on_b).norm());
+  }
+}
+}  // namespace
