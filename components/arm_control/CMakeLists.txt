@@ -1,7 +1,7 @@
 # phri_arm_control: the chapter-4 controller (pure math) and the offline scenario runner.
 # phri-arm-control: the process (DDS adapter).
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
-add_library(phri_arm_control STATIC src/controller.cpp src/params.cpp src/scenario.cpp src/plot.cpp)
+add_library(phri_arm_control STATIC src/controller.cpp src/obstacle_pull.cpp src/params.cpp src/scenario.cpp src/plot.cpp)
 target_include_directories(phri_arm_control PUBLIC include)
 target_link_libraries(phri_arm_control PUBLIC phri_kinematics phri_core_config phri_sim phri_force_sensing
                       PRIVATE nlohmann_json::nlohmann_json ${OpenCV_LIBS})

@@ -71,6 +71,7 @@ ArmController::ArmController(const kin::ChainModel& model, const ControllerParam
       G_(model.nq(), 7),
       NG_(model.nq(), 7) {
   if (!params_.damped_pseudo_inverse) pinv_.max_damping = 0;
+  pinv_.report_sigma_min = false;  // the step reads only log(mu)
   qdot_.setZero(n_);
   qdot_null_.setZero(n_);
   prev_qdot_.setZero(n_);
@@ -154,90 +155,6 @@ void ArmController::flushNullspace() {
     qdot_null_ += (sc[2] * sc[0] * (1.0 - ek) / (m[k] + params_.epsilon)) * NG_.col(k);
   }
   behaviours_ = 0;
-}
-
-namespace {
-constexpr int kFloatLanes = Eigen::internal::packet_traits<float>::size;  // 4 with SSE2, 8 with AVX
-static_assert(kObstacleAlignment % kFloatLanes == 0 && kMaxObstacles % kObstacleAlignment == 0);
-}  // namespace
-
-void ObstacleColumns::assign(const std::array<Obstacle, kMaxObstacles>& obstacles, int n) {
-  count = n;
-  padded = (n + kFloatLanes - 1) / kFloatLanes * kFloatLanes;  // whole packets
-  for (int j = 0; j < n; ++j) {
-    const Obstacle& o = obstacles[static_cast<std::size_t>(j)];
-    x_mm[static_cast<std::size_t>(j)] = static_cast<float>(o.position_mm.x());
-    y_mm[static_cast<std::size_t>(j)] = static_cast<float>(o.position_mm.y());
-    z_mm[static_cast<std::size_t>(j)] = static_cast<float>(o.position_mm.z());
-    radius_mm[static_cast<std::size_t>(j)] = static_cast<float>(o.radius_mm);
-  }
-  for (int j = n; j < padded; ++j) {
-    x_mm[static_cast<std::size_t>(j)] = kFarAway_mm;
-    y_mm[static_cast<std::size_t>(j)] = 0;
-    z_mm[static_cast<std::size_t>(j)] = 0, radius_mm[static_cast<std::size_t>(j)] = 0;
-  }
-}
-
-void obstaclePulls(const std::array<LinkPart, kLinkParts>& parts, const ObstacleParams& op, const ObstacleColumns& o,
-                   std::array<PartPull, kLinkParts>& out) {
-  // One pass over the obstacles in Eigen's float packets (4 with SSE2, 8 with AVX), all parts per
-  // packet of obstacles (independent chains that overlap the sqrt, exp and divide latencies), no
-  // scratch arrays. Single precision is ample: the points come with tens of mm of noise and a
-  // float resolves 1 um at 10 m; positions are taken relative to each part's start first, and the
-  // sums are returned in double. The far padding points are out of range.
-  namespace ei = Eigen::internal;
-  using Packet = ei::packet_traits<float>::type;
-  constexpr int K = kLinkParts;
-  const auto f = [](double v) { return ei::pset1<Packet>(static_cast<float>(v)); };
-  Packet ax[K], ay[K], az[K], bx[K], by[K], bz[K], inv_l2[K];
-  for (int k = 0; k < K; ++k) {
-    const LinkPart& part = parts[static_cast<std::size_t>(k)];
-    const Vec3 ab = part.b - part.a;
-    const double l2 = ab.squaredNorm();
-    ax[k] = f(part.a.x()), ay[k] = f(part.a.y()), az[k] = f(part.a.z());
-    bx[k] = f(ab.x()), by[k] = f(ab.y()), bz[k] = f(ab.z());
-    inv_l2[k] = f(l2 > 1e-12 ? 1.0 / l2 : 0.0);  // a point: t = 0
-  }
-  const Packet k_off = f(op.k_off_mm), inv_k_r2 = f(1.0 / op.k_r2_mm), k_r1 = f(op.k_r1);
-  const Packet zero = f(0.0), one = f(1.0);
-  const Packet x_max = f(41.0);    // past x = 40 the modifier is below 1e-17
-  const Packet e_40 = f(2.35e17);  // e^40
-  const Packet d_min = f(1e-4);    // on the skeleton (0.1 um) the direction is undefined
-  Packet fax[K], fay[K], faz[K], fbx[K], fby[K], fbz[K], nearest[K];
-  for (int k = 0; k < K; ++k) {
-    fax[k] = fay[k] = faz[k] = fbx[k] = fby[k] = fbz[k] = zero;
-    nearest[k] = f(std::numeric_limits<double>::infinity());
-  }
-  for (int j = 0; j < o.padded; j += kFloatLanes) {
-    const Packet X = ei::pload<Packet>(o.x_mm.data() + j), Y = ei::pload<Packet>(o.y_mm.data() + j);
-    const Packet Z = ei::pload<Packet>(o.z_mm.data() + j), R = ei::pload<Packet>(o.radius_mm.data() + j);
-    for (int k = 0; k < K; ++k) {
-      const Packet rx = ei::psub(X, ax[k]), ry = ei::psub(Y, ay[k]), rz = ei::psub(Z, az[k]);
-      // Closest point (the thesis uses the infinite line, Eq 4.19-4.22), clamped to the part.
-      Packet t = ei::pmul(ei::padd(ei::pmul(rx, bx[k]), ei::padd(ei::pmul(ry, by[k]), ei::pmul(rz, bz[k]))), inv_l2[k]);
-      t = ei::pmin(ei::pmax(t, zero), one);
-      const Packet ex = ei::psub(rx, ei::pmul(t, bx[k]));
-      const Packet ey = ei::psub(ry, ei::pmul(t, by[k]));
-      const Packet ez = ei::psub(rz, ei::pmul(t, bz[k]));
-      const Packet d = ei::psqrt(ei::padd(ei::pmul(ex, ex), ei::padd(ei::pmul(ey, ey), ei::pmul(ez, ez))));
-      const Packet gap = ei::psub(d, R);
-      nearest[k] = ei::pmin(nearest[k], gap);
-      const Packet e = ei::pexp(ei::pmin(ei::pmul(ei::psub(gap, k_off), inv_k_r2), x_max));
-      const Packet s = ei::pmax(ei::padd(k_off, gap), one);  // Eq 4.16's denominator, at least 1
-      Packet c = ei::pdiv(k_r1, ei::pmul(ei::pmul(ei::padd(one, e), ei::pmul(s, s)), ei::pmax(d, d_min)));
-      c = ei::pand(c, ei::pand(ei::pcmp_lt(e, e_40), ei::pcmp_le(d_min, d)));
-      const Packet cb = ei::pmul(c, t), ca = ei::psub(c, cb);
-      fax[k] = ei::padd(fax[k], ei::pmul(ca, ex)), fay[k] = ei::padd(fay[k], ei::pmul(ca, ey));
-      faz[k] = ei::padd(faz[k], ei::pmul(ca, ez)), fbx[k] = ei::padd(fbx[k], ei::pmul(cb, ex));
-      fby[k] = ei::padd(fby[k], ei::pmul(cb, ey)), fbz[k] = ei::padd(fbz[k], ei::pmul(cb, ez));
-    }
-  }
-  for (int k = 0; k < K; ++k) {
-    PartPull& r = out[static_cast<std::size_t>(k)];
-    r.on_a = Vec3(ei::predux(fax[k]), ei::predux(fay[k]), ei::predux(faz[k]));
-    r.on_b = Vec3(ei::predux(fbx[k]), ei::predux(fby[k]), ei::predux(fbz[k]));
-    r.nearest_gap_mm = o.count > 0 ? static_cast<double>(ei::predux_min(nearest[k])) : std::numeric_limits<double>::infinity();
-  }
 }
 
 void ArmController::obstacleGradients(const ArmInput& in, double dt) {

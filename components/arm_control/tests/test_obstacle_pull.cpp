@@ -44,7 +44,14 @@ PartPull reference(const LinkPart& part, const ObstacleParams& p, const std::arr
   return r;
 }
 
-TEST(ObstaclePull, PacketKernelMatchesThePlainFormulation) {
+class ObstaclePull : public ::testing::TestWithParam<ObstacleKernel> {
+ protected:
+  void SetUp() override {
+    if (!obstacleKernelAvailable(GetParam())) GTEST_SKIP() << "this CPU lacks the " << toString(GetParam()) << " kernel";
+  }
+};
+
+TEST_P(ObstaclePull, PacketKernelMatchesThePlainFormulation) {
   std::mt19937 rng(77);
   std::uniform_real_distribution<double> u(-1, 1), u01(0, 1);
   const ObstacleParams params;
@@ -74,7 +81,7 @@ TEST(ObstaclePull, PacketKernelMatchesThePlainFormulation) {
     ObstacleColumns columns;
     columns.assign(in.obstacles, in.obstacle_count);
     std::array<PartPull, kLinkParts> got;
-    obstaclePulls(parts, params, columns, got);
+    obstaclePulls(parts, params, columns, got, GetParam());
     for (int k = 0; k < kLinkParts; ++k) {
       double tol = 0;
       const PartPull want = reference(parts[static_cast<std::size_t>(k)], params, in.obstacles, in.obstacle_count, &tol);
@@ -95,7 +102,7 @@ TEST(ObstaclePull, PacketKernelMatchesThePlainFormulation) {
 }
 
 // The far padding never pulls and never counts as nearest, whatever the count's remainder.
-TEST(ObstaclePull, PaddingPullsNothing) {
+TEST_P(ObstaclePull, PaddingPullsNothing) {
   const ObstacleParams params;
   std::array<LinkPart, kLinkParts> parts;
   for (auto& p : parts) p = {Vec3(0, 0, 0), Vec3(0, 0, 300)};
@@ -106,10 +113,13 @@ TEST(ObstaclePull, PaddingPullsNothing) {
     columns.assign(obs, n);
     EXPECT_GE(columns.padded, n);
     std::array<PartPull, kLinkParts> got;
-    obstaclePulls(parts, params, columns, got);
+    obstaclePulls(parts, params, columns, got, GetParam());
     const PartPull want = reference(parts[0], params, obs, n);
     EXPECT_NEAR(got[0].nearest_gap_mm, 250.0, 1e-4);
     EXPECT_LE((got[0].on_a + got[0].on_b - want.on_a - want.on_b).norm(), 1e-5 * (want.on_a + want.on_b).norm());
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(Kernels, ObstaclePull, ::testing::Values(ObstacleKernel::Portable, ObstacleKernel::Avx2),
+                         [](const auto& param_info) { return std::string(toString(param_info.param)); });
 }  // namespace

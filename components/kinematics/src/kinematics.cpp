@@ -146,26 +146,29 @@ bool choleskyPinv(const PinvSettings& s, int linear_rows, PinvWorkspace& ws, Pse
                   JointMatrix& nullspace, PinvResult& r) {
   using C = SmallCholesky<M>;
   const double t2 = s.sigma_threshold * s.sigma_threshold;
-  if (!C::factor(ws.A, 0.0, ws.L, ws.L_inv)) return false;
-  // Is sigma_min^2 = lambda_min(A) >= threshold^2? A cheap sufficient test first:
-  // lambda_min >= 1 / trace(A^-1) = 1 / |L^-1|_F^2 (within a factor M of lambda_min). When it
-  // fails, the exact test: A - threshold^2 I is positive definite, which one more Cholesky decides.
-  if (C::inverseFrobenius2(ws.L, ws.L_inv) * t2 > 1.0) {
-    double Ls[6][6], inv_s[6];
-    if (!C::factor(ws.A, t2, Ls, inv_s)) return false;
-  }
   const int n = static_cast<int>(ws.WJ.cols());
+  // Views of the same storage with the sizes known at compile time (dynamic-size storage is packed).
+  const Eigen::Map<const Eigen::Matrix<double, M, N>> WJ(ws.WJ.data(), M, n);
+  ws.A.resize(M, M);
+  Eigen::Map<Eigen::Matrix<double, M, M>>(ws.A.data()).noalias() = WJ.lazyProduct(WJ.transpose());
+  if (!C::factor(ws.A, 0.0, ws.L, ws.L_inv)) return false;
   J_pinv.resize(n, M);
   ws.X.resize(M, n);
   nullspace.resize(n, n);
-  // Views of the same storage with the sizes known at compile time (dynamic-size storage is packed).
-  const Eigen::Map<const Eigen::Matrix<double, M, N>> WJ(ws.WJ.data(), M, n);
   Eigen::Map<Eigen::Matrix<double, N, M>> P(J_pinv.data(), n, M);
   Eigen::Map<Eigen::Matrix<double, M, N>> X(ws.X.data(), M, n);
   Eigen::Map<Eigen::Matrix<double, N, N>> Ns(nullspace.data(), n, n);
   // J+ = (W J)^T A^-1 W: the transpose of X = A^-1 (W J), solved for all joints at once.
   P = WJ.transpose();
   C::solveRight(ws.L, ws.L_inv, P);
+  // Is sigma_min^2 = lambda_min(A) >= threshold^2? A cheap sufficient test first: lambda_min >=
+  // 1 / trace(A^-1) (within a factor M of lambda_min), and trace(A^-1) = |P|_F^2 since
+  // P^T P = A^-1. When it fails, the exact test: A - threshold^2 I is positive definite, which one
+  // more Cholesky decides.
+  if (P.squaredNorm() * t2 > 1.0) {
+    double Ls[6][6], inv_s[6];
+    if (!C::factor(ws.A, t2, Ls, inv_s)) return false;
+  }
   X = P.transpose();
   double det_L = 1;  // sqrt(det A) = prod L_ii, within range here (sigma_min >= threshold)
   for (int i = 0; i < M; ++i) det_L *= ws.L[i][i];
@@ -173,12 +176,16 @@ bool choleskyPinv(const PinvSettings& s, int linear_rows, PinvWorkspace& ws, Pse
   Ns.setIdentity();
   Ns.noalias() -= WJ.transpose().lazyProduct(X);
   P.leftCols(linear_rows) *= 1.0 / s.length_scale_mm;
-  // sigma_min for the report: one step of inverse iteration, warm-started from the last call
-  // (the loop changes slowly); an upper bound that converges, never below the threshold here.
-  if (ws.v.size() != M || !(ws.v.norm() > 0)) ws.v.setOnes(M);
-  C::solve(ws.L, ws.L_inv, ws.v.data());
-  ws.v.normalize();
-  r.sigma_min = std::max(s.sigma_threshold, std::sqrt(std::max(0.0, ws.v.dot(ws.A * ws.v))));
+  if (s.report_sigma_min) {
+    // sigma_min for the report: one step of inverse iteration, warm-started from the last call
+    // (the loop changes slowly); an upper bound that converges, never below the threshold here.
+    if (ws.v.size() != M || !(ws.v.norm() > 0)) ws.v.setOnes(M);
+    C::solve(ws.L, ws.L_inv, ws.v.data());
+    ws.v.normalize();
+    r.sigma_min = std::max(s.sigma_threshold, std::sqrt(std::max(0.0, ws.v.dot(ws.A * ws.v))));
+  } else {
+    r.sigma_min = s.sigma_threshold;  // a lower bound: the fast path proved sigma_min >= threshold
+  }
   r.sigma_max = std::sqrt(ws.A.diagonal().maxCoeff());  // within sqrt(m) of the true one
   r.rank = M;
   return true;
@@ -218,7 +225,6 @@ PinvResult pseudoInverse(const TaskJacobian& J, std::uint8_t mask, const PinvSet
   // which never divides by a singular value, so it stays bounded at a singularity.
   ws.WJ = J;
   ws.WJ.topRows(linear_rows) *= w;
-  ws.A.noalias() = ws.WJ.lazyProduct(ws.WJ.transpose());  // tiny: no blocked GEMM
   PinvResult r;
   if (m == 0) {
     J_pinv.setZero(n, 0);
@@ -226,7 +232,7 @@ PinvResult pseudoInverse(const TaskJacobian& J, std::uint8_t mask, const PinvSet
     return r;
   }
   // Fast path, exact: while sigma_min >= threshold, J+ is the plain Moore-Penrose inverse, from A's
-  // Cholesky factor.
+  // Cholesky factor. It leaves A = (W J)(W J)^T in ws.A either way.
   if (choleskyPinv(m, s, linear_rows, ws, J_pinv, nullspace, r)) return r;
   // The full 6D task takes a fixed-size solver (several times faster than the dynamic one).
   if (m == 6) {

@@ -96,8 +96,8 @@ struct Obstacle {
   double radius_mm = 0;
 };
 
-// Obstacle points by column in single precision, padded to whole packets with far points that
-// pull nothing, so the distance kernel runs on aligned packets (SSE2 up to AVX-512).
+// Obstacle points by column in single precision, padded to whole packets of the best kernel with
+// far points that pull nothing, so the distance kernel runs on aligned packets.
 constexpr int kObstacleAlignment = 16;  // floats: the widest packet
 struct ObstacleColumns {
   static constexpr float kFarAway_mm = 1e7f;
@@ -123,8 +123,15 @@ struct PartPull {
   Vec3 on_a = Vec3::Zero(), on_b = Vec3::Zero();
   double nearest_gap_mm = 0;  // smallest gap (inf without obstacles)
 };
+// Portable: Eigen's float packets (SSE2, NEON). Avx2: 8 lanes with FMA, where the CPU has them.
+enum class ObstacleKernel : std::uint8_t { Portable, Avx2 };
+ObstacleKernel bestObstacleKernel();  // what this CPU runs best, decided once
+bool obstacleKernelAvailable(ObstacleKernel kernel);
+int obstacleKernelLanes(ObstacleKernel kernel);
+const char* toString(ObstacleKernel kernel);
 void obstaclePulls(const std::array<LinkPart, kLinkParts>& parts, const ObstacleParams& params,
-                   const ObstacleColumns& obstacles, std::array<PartPull, kLinkParts>& out);
+                   const ObstacleColumns& obstacles, std::array<PartPull, kLinkParts>& out,
+                   ObstacleKernel kernel = bestObstacleKernel());
 
 struct ArmInput {
   JointVector q;                 // measured joint positions, rad

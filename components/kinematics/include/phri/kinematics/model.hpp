@@ -62,6 +62,9 @@ struct PinvSettings {
   double length_scale_mm = 1000.0;
   double sigma_threshold = 0.05;  // damping starts when sigma_min(W J) falls below this
   double max_damping = 0.05;      // lambda at sigma_min = 0
+  // Estimate sigma_min on the fast path too (one inverse iteration); off, it reports the threshold,
+  // a proven lower bound. Not a robot parameter: a controller that never reads it turns it off.
+  bool report_sigma_min = true;
 };
 
 // The S-R-S lengths for the closed-form IK (section 3.2), present when the chain has the

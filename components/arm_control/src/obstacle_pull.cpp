@@ -1,0 +1,230 @@
+// The obstacle pulls on the link parts (see controller.hpp): the one loop of the controller whose
+// cost grows with the obstacle count, so it runs on packets. A portable kernel on Eigen's packets
+// (SSE2 on any x86-64, NEON on ARM) and, where the CPU has them, AVX2 + FMA intrinsics, chosen at
+// run time: a Debian build targets the baseline ISA, the robot's computer usually has more.
+// The AVX2 kernel uses intrinsics only (no Eigen code compiled for AVX2, so no inline function of
+// the library exists in two instruction sets).
+#include "phri/arm_control/controller.hpp"
+
+#include <cmath>
+#include <limits>
+
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#define PHRI_OBSTACLE_KERNEL_AVX2 1
+#endif
+
+namespace phri::arm {
+
+namespace {
+constexpr int kFloatLanes = Eigen::internal::packet_traits<float>::size;  // 4 with SSE2, 8 with AVX
+static_assert(kObstacleAlignment % kFloatLanes == 0 && kObstacleAlignment % 8 == 0 &&
+              kMaxObstacles % kObstacleAlignment == 0);
+
+// Constants shared by both kernels (single precision).
+constexpr float kXMax = 41.0f;     // past x = 40 the modifier is below 1e-17
+constexpr float kE40 = 2.35e17f;   // e^40
+constexpr float kDMin = 1e-4f;     // on the skeleton (0.1 um) the direction is undefined
+
+void pullsPortable(const std::array<LinkPart, kLinkParts>& parts, const ObstacleParams& op, const ObstacleColumns& o,
+                   std::array<PartPull, kLinkParts>& out) {
+  // One pass over the obstacles in Eigen's float packets (4 with SSE2, 8 with AVX), all parts per
+  // packet of obstacles (independent chains that overlap the sqrt, exp and divide latencies), no
+  // scratch arrays. Single precision is ample: the points come with tens of mm of noise and a
+  // float resolves 1 um at 10 m; positions are taken relative to each part's start first, and the
+  // sums are returned in double. The far padding points are out of range.
+  namespace ei = Eigen::internal;
+  using Packet = ei::packet_traits<float>::type;
+  constexpr int K = kLinkParts;
+  const auto f = [](double v) { return ei::pset1<Packet>(static_cast<float>(v)); };
+  Packet ax[K], ay[K], az[K], bx[K], by[K], bz[K], inv_l2[K];
+  for (int k = 0; k < K; ++k) {
+    const LinkPart& part = parts[static_cast<std::size_t>(k)];
+    const Vec3 ab = part.b - part.a;
+    const double l2 = ab.squaredNorm();
+    ax[k] = f(part.a.x()), ay[k] = f(part.a.y()), az[k] = f(part.a.z());
+    bx[k] = f(ab.x()), by[k] = f(ab.y()), bz[k] = f(ab.z());
+    inv_l2[k] = f(l2 > 1e-12 ? 1.0 / l2 : 0.0);  // a point: t = 0
+  }
+  const Packet k_off = f(op.k_off_mm), inv_k_r2 = f(1.0 / op.k_r2_mm), k_r1 = f(op.k_r1);
+  const Packet zero = f(0.0), one = f(1.0);
+  const Packet x_max = ei::pset1<Packet>(kXMax), e_40 = ei::pset1<Packet>(kE40), d_min = ei::pset1<Packet>(kDMin);
+  Packet fax[K], fay[K], faz[K], fbx[K], fby[K], fbz[K], nearest[K];
+  for (int k = 0; k < K; ++k) {
+    fax[k] = fay[k] = faz[k] = fbx[k] = fby[k] = fbz[k] = zero;
+    nearest[k] = f(std::numeric_limits<double>::infinity());
+  }
+  for (int j = 0; j < o.padded; j += kFloatLanes) {
+    const Packet X = ei::pload<Packet>(o.x_mm.data() + j), Y = ei::pload<Packet>(o.y_mm.data() + j);
+    const Packet Z = ei::pload<Packet>(o.z_mm.data() + j), R = ei::pload<Packet>(o.radius_mm.data() + j);
+    for (int k = 0; k < K; ++k) {
+      const Packet rx = ei::psub(X, ax[k]), ry = ei::psub(Y, ay[k]), rz = ei::psub(Z, az[k]);
+      // Closest point (the thesis uses the infinite line, Eq 4.19-4.22), clamped to the part.
+      Packet t = ei::pmul(ei::padd(ei::pmul(rx, bx[k]), ei::padd(ei::pmul(ry, by[k]), ei::pmul(rz, bz[k]))), inv_l2[k]);
+      t = ei::pmin(ei::pmax(t, zero), one);
+      const Packet ex = ei::psub(rx, ei::pmul(t, bx[k]));
+      const Packet ey = ei::psub(ry, ei::pmul(t, by[k]));
+      const Packet ez = ei::psub(rz, ei::pmul(t, bz[k]));
+      const Packet d = ei::psqrt(ei::padd(ei::pmul(ex, ex), ei::padd(ei::pmul(ey, ey), ei::pmul(ez, ez))));
+      const Packet gap = ei::psub(d, R);
+      nearest[k] = ei::pmin(nearest[k], gap);
+      const Packet e = ei::pexp(ei::pmin(ei::pmul(ei::psub(gap, k_off), inv_k_r2), x_max));
+      const Packet s = ei::pmax(ei::padd(k_off, gap), one);  // Eq 4.16's denominator, at least 1
+      Packet c = ei::pdiv(k_r1, ei::pmul(ei::pmul(ei::padd(one, e), ei::pmul(s, s)), ei::pmax(d, d_min)));
+      c = ei::pand(c, ei::pand(ei::pcmp_lt(e, e_40), ei::pcmp_le(d_min, d)));
+      const Packet cb = ei::pmul(c, t), ca = ei::psub(c, cb);
+      fax[k] = ei::padd(fax[k], ei::pmul(ca, ex)), fay[k] = ei::padd(fay[k], ei::pmul(ca, ey));
+      faz[k] = ei::padd(faz[k], ei::pmul(ca, ez)), fbx[k] = ei::padd(fbx[k], ei::pmul(cb, ex));
+      fby[k] = ei::padd(fby[k], ei::pmul(cb, ey)), fbz[k] = ei::padd(fbz[k], ei::pmul(cb, ez));
+    }
+  }
+  for (int k = 0; k < K; ++k) {
+    PartPull& r = out[static_cast<std::size_t>(k)];
+    r.on_a = Vec3(ei::predux(fax[k]), ei::predux(fay[k]), ei::predux(faz[k]));
+    r.on_b = Vec3(ei::predux(fbx[k]), ei::predux(fby[k]), ei::predux(fbz[k]));
+    r.nearest_gap_mm = o.count > 0 ? static_cast<double>(ei::predux_min(nearest[k])) : std::numeric_limits<double>::infinity();
+  }
+}
+
+#ifdef PHRI_OBSTACLE_KERNEL_AVX2
+// e^x for x in [-87, 88] (Cephes' expf: x = n ln 2 + r, |r| <= ln 2 / 2, a degree-7 polynomial in
+// r, 2^n into the exponent): relative error below 2e-7, like Eigen's float exp.
+__attribute__((target("avx2,fma"))) inline __m256 exp8(__m256 x) {
+  x = _mm256_min_ps(_mm256_max_ps(x, _mm256_set1_ps(-87.0f)), _mm256_set1_ps(88.0f));
+  const __m256 n = _mm256_round_ps(_mm256_mul_ps(x, _mm256_set1_ps(1.44269504088896341f)),
+                                   _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
+  __m256 r = _mm256_fnmadd_ps(n, _mm256_set1_ps(0.693359375f), x);
+  r = _mm256_fnmadd_ps(n, _mm256_set1_ps(-2.12194440e-4f), r);
+  __m256 p = _mm256_set1_ps(1.9875691500e-4f);
+  p = _mm256_fmadd_ps(p, r, _mm256_set1_ps(1.3981999507e-3f));
+  p = _mm256_fmadd_ps(p, r, _mm256_set1_ps(8.3334519073e-3f));
+  p = _mm256_fmadd_ps(p, r, _mm256_set1_ps(4.1665795894e-2f));
+  p = _mm256_fmadd_ps(p, r, _mm256_set1_ps(1.6666665459e-1f));
+  p = _mm256_fmadd_ps(p, r, _mm256_set1_ps(5.0000001201e-1f));
+  p = _mm256_fmadd_ps(p, _mm256_mul_ps(r, r), _mm256_add_ps(r, _mm256_set1_ps(1.0f)));
+  const __m256i two_n = _mm256_slli_epi32(_mm256_add_epi32(_mm256_cvtps_epi32(n), _mm256_set1_epi32(127)), 23);
+  return _mm256_mul_ps(p, _mm256_castsi256_ps(two_n));
+}
+
+__attribute__((target("avx2,fma"))) inline __m256 broadcast8(double v) { return _mm256_set1_ps(static_cast<float>(v)); }
+
+__attribute__((target("avx2,fma"))) inline double sum8(__m256 v) {
+  const __m128 s = _mm_add_ps(_mm256_castps256_ps128(v), _mm256_extractf128_ps(v, 1));
+  const __m128 h = _mm_add_ps(s, _mm_movehl_ps(s, s));
+  return static_cast<double>(_mm_cvtss_f32(_mm_add_ss(h, _mm_shuffle_ps(h, h, 1))));
+}
+
+__attribute__((target("avx2,fma"))) inline double min8(__m256 v) {
+  const __m128 s = _mm_min_ps(_mm256_castps256_ps128(v), _mm256_extractf128_ps(v, 1));
+  const __m128 h = _mm_min_ps(s, _mm_movehl_ps(s, s));
+  return static_cast<double>(_mm_cvtss_f32(_mm_min_ss(h, _mm_shuffle_ps(h, h, 1))));
+}
+
+// The same arithmetic as pullsPortable, 8 obstacles per packet, with fused multiply-adds.
+__attribute__((target("avx2,fma"))) void pullsAvx2(const std::array<LinkPart, kLinkParts>& parts,
+                                                   const ObstacleParams& op, const ObstacleColumns& o,
+                                                   std::array<PartPull, kLinkParts>& out) {
+  constexpr int K = kLinkParts;
+  const auto f = broadcast8;
+  __m256 ax[K], ay[K], az[K], bx[K], by[K], bz[K], inv_l2[K];
+  for (int k = 0; k < K; ++k) {
+    const LinkPart& part = parts[static_cast<std::size_t>(k)];
+    const Vec3 ab = part.b - part.a;
+    const double l2 = ab.squaredNorm();
+    ax[k] = f(part.a.x()), ay[k] = f(part.a.y()), az[k] = f(part.a.z());
+    bx[k] = f(ab.x()), by[k] = f(ab.y()), bz[k] = f(ab.z());
+    inv_l2[k] = f(l2 > 1e-12 ? 1.0 / l2 : 0.0);
+  }
+  const __m256 k_off = f(op.k_off_mm), inv_k_r2 = f(1.0 / op.k_r2_mm), k_r1 = f(op.k_r1);
+  const __m256 zero = _mm256_setzero_ps(), one = _mm256_set1_ps(1.0f);
+  const __m256 x_max = _mm256_set1_ps(kXMax), e_40 = _mm256_set1_ps(kE40), d_min = _mm256_set1_ps(kDMin);
+  __m256 fax[K], fay[K], faz[K], fbx[K], fby[K], fbz[K], nearest[K];
+  for (int k = 0; k < K; ++k) {
+    fax[k] = fay[k] = faz[k] = fbx[k] = fby[k] = fbz[k] = zero;
+    nearest[k] = _mm256_set1_ps(std::numeric_limits<float>::infinity());
+  }
+  for (int j = 0; j < o.padded; j += 8) {
+    const __m256 X = _mm256_load_ps(o.x_mm.data() + j), Y = _mm256_load_ps(o.y_mm.data() + j);
+    const __m256 Z = _mm256_load_ps(o.z_mm.data() + j), R = _mm256_load_ps(o.radius_mm.data() + j);
+    for (int k = 0; k < K; ++k) {
+      const __m256 rx = _mm256_sub_ps(X, ax[k]), ry = _mm256_sub_ps(Y, ay[k]), rz = _mm256_sub_ps(Z, az[k]);
+      __m256 t = _mm256_mul_ps(_mm256_fmadd_ps(rx, bx[k], _mm256_fmadd_ps(ry, by[k], _mm256_mul_ps(rz, bz[k]))), inv_l2[k]);
+      t = _mm256_min_ps(_mm256_max_ps(t, zero), one);
+      const __m256 ex = _mm256_fnmadd_ps(t, bx[k], rx), ey = _mm256_fnmadd_ps(t, by[k], ry);
+      const __m256 ez = _mm256_fnmadd_ps(t, bz[k], rz);
+      const __m256 d = _mm256_sqrt_ps(_mm256_fmadd_ps(ex, ex, _mm256_fmadd_ps(ey, ey, _mm256_mul_ps(ez, ez))));
+      const __m256 gap = _mm256_sub_ps(d, R);
+      nearest[k] = _mm256_min_ps(nearest[k], gap);
+      const __m256 e = exp8(_mm256_min_ps(_mm256_mul_ps(_mm256_sub_ps(gap, k_off), inv_k_r2), x_max));
+      const __m256 s = _mm256_max_ps(_mm256_add_ps(k_off, gap), one);
+      __m256 c = _mm256_div_ps(k_r1, _mm256_mul_ps(_mm256_mul_ps(_mm256_add_ps(one, e), _mm256_mul_ps(s, s)),
+                                                   _mm256_max_ps(d, d_min)));
+      c = _mm256_and_ps(c, _mm256_and_ps(_mm256_cmp_ps(e, e_40, _CMP_LT_OQ), _mm256_cmp_ps(d_min, d, _CMP_LE_OQ)));
+      const __m256 cb = _mm256_mul_ps(c, t), ca = _mm256_sub_ps(c, cb);
+      fax[k] = _mm256_fmadd_ps(ca, ex, fax[k]), fay[k] = _mm256_fmadd_ps(ca, ey, fay[k]);
+      faz[k] = _mm256_fmadd_ps(ca, ez, faz[k]), fbx[k] = _mm256_fmadd_ps(cb, ex, fbx[k]);
+      fby[k] = _mm256_fmadd_ps(cb, ey, fby[k]), fbz[k] = _mm256_fmadd_ps(cb, ez, fbz[k]);
+    }
+  }
+  for (int k = 0; k < K; ++k) {
+    PartPull& r = out[static_cast<std::size_t>(k)];
+    r.on_a = Vec3(sum8(fax[k]), sum8(fay[k]), sum8(faz[k]));
+    r.on_b = Vec3(sum8(fbx[k]), sum8(fby[k]), sum8(fbz[k]));
+    r.nearest_gap_mm = o.count > 0 ? min8(nearest[k]) : std::numeric_limits<double>::infinity();
+  }
+}
+#endif
+
+ObstacleKernel detectBestKernel() {
+#ifdef PHRI_OBSTACLE_KERNEL_AVX2
+  __builtin_cpu_init();
+  if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) return ObstacleKernel::Avx2;
+#endif
+  return ObstacleKernel::Portable;
+}
+}  // namespace
+
+ObstacleKernel bestObstacleKernel() {
+  static const ObstacleKernel best = detectBestKernel();
+  return best;
+}
+
+bool obstacleKernelAvailable(ObstacleKernel kernel) {
+  return kernel == ObstacleKernel::Portable || bestObstacleKernel() == ObstacleKernel::Avx2;
+}
+
+int obstacleKernelLanes(ObstacleKernel kernel) { return kernel == ObstacleKernel::Avx2 ? 8 : kFloatLanes; }
+
+const char* toString(ObstacleKernel kernel) { return kernel == ObstacleKernel::Avx2 ? "avx2" : "portable"; }
+
+void ObstacleColumns::assign(const std::array<Obstacle, kMaxObstacles>& obstacles, int n) {
+  count = n;
+  const int lanes = obstacleKernelLanes(bestObstacleKernel());
+  padded = (n + lanes - 1) / lanes * lanes;  // whole packets of the kernel in use
+  for (int j = 0; j < n; ++j) {
+    const Obstacle& o = obstacles[static_cast<std::size_t>(j)];
+    x_mm[static_cast<std::size_t>(j)] = static_cast<float>(o.position_mm.x());
+    y_mm[static_cast<std::size_t>(j)] = static_cast<float>(o.position_mm.y());
+    z_mm[static_cast<std::size_t>(j)] = static_cast<float>(o.position_mm.z());
+    radius_mm[static_cast<std::size_t>(j)] = static_cast<float>(o.radius_mm);
+  }
+  for (int j = n; j < padded; ++j) {
+    x_mm[static_cast<std::size_t>(j)] = kFarAway_mm;
+    y_mm[static_cast<std::size_t>(j)] = 0;
+    z_mm[static_cast<std::size_t>(j)] = 0, radius_mm[static_cast<std::size_t>(j)] = 0;
+  }
+}
+
+void obstaclePulls(const std::array<LinkPart, kLinkParts>& parts, const ObstacleParams& params,
+                   const ObstacleColumns& obstacles, std::array<PartPull, kLinkParts>& out, ObstacleKernel kernel) {
+#ifdef PHRI_OBSTACLE_KERNEL_AVX2
+  if (kernel == ObstacleKernel::Avx2 && obstacles.padded % 8 == 0 && obstacleKernelAvailable(kernel)) {
+    pullsAvx2(parts, params, obstacles, out);
+    return;
+  }
+#endif
+  (void)kernel;
+  pullsPortable(parts, params, obstacles, out);
+}
+
+}  // namespace phri::arm
