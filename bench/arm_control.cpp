@@ -153,6 +153,31 @@ void BM_ControlStepThesisBaseline(benchmark::State& s) {
   for (auto _ : s) benchmark::DoNotOptimize(baseline.step(in, 0.01));
 }
 BENCHMARK(BM_ControlStepThesisBaseline)->Arg(0)->Arg(10)->Arg(100);
+
+// The obstacle kernel alone (five link parts at the benchmark pose), each instruction set this CPU
+// runs: the part of the step that grows with P.
+void obstaclePullsOn(benchmark::State& s, ObstacleKernel kernel) {
+  if (!obstacleKernelAvailable(kernel)) {
+    s.SkipWithError("this CPU lacks the kernel");
+    return;
+  }
+  const ArmInput in = makeInput(static_cast<int>(s.range(0)));
+  kin::ChainData d(model());
+  kin::forwardKinematics(model(), d, in.q);
+  const Vec3 S = kin::shoulder(model(), d), E = kin::elbow(model(), d), W = kin::wrist(model(), d), H = kin::hand(model(), d);
+  const std::array<LinkPart, kLinkParts> parts{LinkPart{S, E}, LinkPart{E, W}, LinkPart{W, H}, LinkPart{E, E}, LinkPart{W, W}};
+  ObstacleColumns columns;
+  columns.assign(in.obstacles, in.obstacle_count);
+  std::array<PartPull, kLinkParts> out;
+  for (auto _ : s) {
+    obstaclePulls(parts, ObstacleParams{}, columns, out, kernel);
+    benchmark::DoNotOptimize(out.data());
+  }
+}
+void BM_ObstaclePullsPortable(benchmark::State& s) { obstaclePullsOn(s, ObstacleKernel::Portable); }
+void BM_ObstaclePullsAvx2(benchmark::State& s) { obstaclePullsOn(s, ObstacleKernel::Avx2); }
+BENCHMARK(BM_ObstaclePullsPortable)->Arg(10)->Arg(100);
+BENCHMARK(BM_ObstaclePullsAvx2)->Arg(1)->Arg(8)->Arg(10)->Arg(16)->Arg(24)->Arg(32)->Arg(100);
 }  // namespace
 
 BENCHMARK_MAIN();

@@ -3,7 +3,7 @@
 add_library(phri_kinematics STATIC src/model.cpp src/kinematics.cpp src/singularity.cpp)
 target_include_directories(phri_kinematics PUBLIC include)
 target_link_libraries(phri_kinematics PUBLIC Eigen3::Eigen PRIVATE phri_core_config)
-target_compile_options(phri_kinematics PRIVATE -fno-math-errno -fno-trapping-math -O3)
+target_compile_options(phri_kinematics PRIVATE -fno-math-errno -fno-trapping-math -fno-tree-loop-distribute-patterns -O3)
 phri_target_warnings(phri_kinematics)
 
 add_subdirectory(tests)

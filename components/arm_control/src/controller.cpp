@@ -1,4 +1,5 @@
 #include "phri/arm_control/controller.hpp"
+#include "phri/kinematics/multiversion.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -68,8 +69,8 @@ ArmController::ArmController(const kin::ChainModel& model, const ControllerParam
       N_(model.nq(), model.nq()),
       J_hand_lin_(3, model.nq()),
       J_shoulder_(3, model.nq()),
-      G_(model.nq(), 7),
-      NG_(model.nq(), 7) {
+      G_(model.nq(), kQueue),
+      NG_(model.nq(), kQueue) {
   if (!params_.damped_pseudo_inverse) pinv_.max_damping = 0;
   pinv_.report_sigma_min = false;  // the step reads only log(mu)
   qdot_.setZero(n_);
@@ -81,13 +82,18 @@ ArmController::ArmController(const kin::ChainModel& model, const ControllerParam
   for (auto& g : obstacle_grad_filtered_) g.setZero(n_);
   cmd_.qdot.setZero(n_);
   last_q_.setZero(n_);
-  G_.setZero();  // the fixed-size projection reads all its columns
+  G_.setZero();  // the projection reads all its columns
+  gain_.setZero();
+  inv_rate_.setZero();
   jl_center_.setZero();
   jl_inv_range_.setZero();
+  limit_max_.setConstant(1.0), limit_min_.setConstant(-1.0), limit_acc_.setOnes(), limit_inv_acc_.setOnes();
   for (int i = 0; i < n_; ++i) {
     const auto& l = model.limits()[static_cast<std::size_t>(i)];
     jl_center_[i] = 0.5 * (l.max_rad + l.min_rad);
     jl_inv_range_[i] = 1.0 / (l.max_rad - l.min_rad);
+    limit_max_[i] = l.max_rad, limit_min_[i] = l.min_rad;
+    limit_acc_[i] = l.max_acceleration_rad_s2, limit_inv_acc_[i] = 1.0 / l.max_acceleration_rad_s2;
   }
 }
 
@@ -130,34 +136,38 @@ void ArmController::desiredTwist(const ArmInput& in, Twist& v, std::uint8_t& mas
 void ArmController::addScaledNullspace(const JointVector& gradient, double k_max, double k_rate, double sign) {
   // Queued: every behaviour's gradient is projected in one product (flushNullspace).
   G_.col(behaviours_) = gradient;
-  scaling_[static_cast<std::size_t>(behaviours_)] = {k_max, k_rate, sign};
+  gain_[behaviours_] = sign * k_max;
+  inv_rate_[behaviours_] = 1.0 / k_rate;
   ++behaviours_;
 }
 
-void ArmController::flushNullspace() {
-  if (behaviours_ == 0) return;
-  const int b = behaviours_;
-  if (n_ == 7) {  // the 7-DOF arm: every size fixed (G_'s unused columns are finite and discarded)
-    const Eigen::Map<const Eigen::Matrix<double, 7, 7>> N(N_.data()), G(G_.data());
-    Eigen::Map<Eigen::Matrix<double, 7, 7>>(NG_.data()).noalias() = N * G;
-  } else {
-    NG_.leftCols(b).noalias() = N_.lazyProduct(G_.leftCols(b));
-  }
+template <int N>
+PHRI_MULTIVERSION void ArmController::flushNullspace() {
+  // N = 7 for the 7-DOF arm (every size fixed), Dynamic otherwise. The unused columns of the queue
+  // are zero with zero gain.
+  const int n = n_;
+  const Eigen::Map<const Eigen::Matrix<double, N, N>> Np(N_.data(), n, n);
+  const Eigen::Map<const Eigen::Matrix<double, N, kQueue>> G(G_.data(), n, kQueue);
+  Eigen::Map<Eigen::Matrix<double, N, kQueue>> NG(NG_.data(), n, kQueue);
+  NG.noalias() = Np.lazyProduct(G);
   // Eq 4.7 / 4.11: each projected gradient's largest speed m grows toward k_max, never beyond:
   // alpha = sign k_max (1 - e^(-m / k_rate)) / (m + epsilon), the exponentials in one packet.
-  Eigen::Array<double, 7, 1> m, e;
-  for (int k = 0; k < b; ++k) m[k] = NG_.col(k).cwiseAbs().maxCoeff();
-  for (int k = 0; k < b; ++k) e[k] = -std::min(m[k] / scaling_[static_cast<std::size_t>(k)][1], 40.0);
-  e.head(b) = e.head(b).exp();
-  for (int k = 0; k < b; ++k) {
-    const auto& sc = scaling_[static_cast<std::size_t>(k)];
-    const double ek = e[k] < 4.3e-18 ? 0.0 : e[k];  // e^-40: the speed is k_max
-    qdot_null_ += (sc[2] * sc[0] * (1.0 - ek) / (m[k] + params_.epsilon)) * NG_.col(k);
-  }
+  const Eigen::Array<double, 1, kQueue> m = NG.cwiseAbs().colwise().maxCoeff();
+  Eigen::Array<double, 1, kQueue> e = (-(m * inv_rate_).min(40.0)).exp();
+  e = (e < 4.3e-18).select(0.0, e);  // e^-40: the speed is k_max
+  const Eigen::Matrix<double, kQueue, 1> alpha = (gain_ * (1.0 - e) / (m + params_.epsilon)).matrix().transpose();
+  Eigen::Map<Eigen::Matrix<double, N, 1>>(qdot_null_.data(), n).noalias() += NG * alpha;
+}
+
+PHRI_MULTIVERSION void ArmController::flushNullspace() {
+  if (behaviours_ == 0) return;
+  for (int k = behaviours_; k < kQueue; ++k) G_.col(k).setZero(), gain_[k] = 0, inv_rate_[k] = 0;
+  if (n_ == 7) flushNullspace<7>();
+  else flushNullspace<Eigen::Dynamic>();
   behaviours_ = 0;
 }
 
-void ArmController::obstacleGradients(const ArmInput& in, double dt) {
+PHRI_MULTIVERSION void ArmController::obstacleGradients(const ArmInput& in, double dt) {
   const auto& op = params_.obstacles;
   const Vec3& S = kin::shoulder(model_, data_);
   const Vec3& E = kin::elbow(model_, data_);
@@ -194,63 +204,71 @@ void ArmController::obstacleGradients(const ArmInput& in, double dt) {
     }
   }
   cmd_.nearest_obstacle_mm = nearest;
-  for (int k = 0; k < 5; ++k) {
-    auto& g = obstacle_grad_[static_cast<std::size_t>(k)];
-    if (!parts[k].on) { g.setZero(n_); continue; }
+  const kin::PointJacobian* ja[5];
+  const kin::PointJacobian* jb[5];
+  bool on[5];
+  for (int k = 0; k < 5; ++k) ja[k] = parts[k].ja, jb[k] = parts[k].jb, on[k] = parts[k].on;
+  if (n_ == 7) projectObstaclePulls<7>(ja, jb, on, fa, fb, dt);
+  else projectObstaclePulls<Eigen::Dynamic>(ja, jb, on, fa, fb, dt);
+}
+
+template <int N>
+void ArmController::projectObstaclePulls(const kin::PointJacobian* const (&ja)[5], const kin::PointJacobian* const (&jb)[5],
+                                         const bool (&on)[5], const Vec3 (&fa)[5], const Vec3 (&fb)[5], double dt) {
+  using Col = Eigen::Map<Eigen::Matrix<double, N, 1>>;
+  using Jac = Eigen::Map<const Eigen::Matrix<double, 3, N>>;
+  const int n = n_;
+  const auto& fp = params_.obstacle_filter;
+  Eigen::Array<double, 5, 1> change;
+  for (std::size_t k = 0; k < 5; ++k) {
+    Col g(obstacle_grad_[k].data(), n);
     // grad xi = -c grad d = c ((1-t) J_a^T u + t J_b^T u)
-    g.noalias() = parts[k].ja->transpose() * fa[k];
-    g.noalias() += parts[k].jb->transpose() * fb[k];
+    if (on[k]) g.noalias() = Jac(ja[k]->data(), 3, n).transpose() * fa[k] + Jac(jb[k]->data(), 3, n).transpose() * fb[k];
+    else g.setZero();
+    change[static_cast<Eigen::Index>(k)] = (g - Col(obstacle_grad_filtered_[k].data(), n)).cwiseAbs().maxCoeff();
   }
-  if (!params_.obstacle_filter.enabled) {
-    obstacle_grad_filtered_ = obstacle_grad_;
+  if (!fp.enabled) {
+    for (std::size_t k = 0; k < 5; ++k) Col(obstacle_grad_filtered_[k].data(), n) = Col(obstacle_grad_[k].data(), n);
     return;
   }
   // Eq 4.34-4.37: beta = dt / (dt + K_f1 (1 - e^(-mf / K_f2))), mf the largest change.
-  Eigen::Array<double, 5, 1> e;
-  for (std::size_t k = 0; k < 5; ++k)
-    e[static_cast<Eigen::Index>(k)] = -(obstacle_grad_[k] - obstacle_grad_filtered_[k]).cwiseAbs().maxCoeff() /
-                                      params_.obstacle_filter.k_f2;                       // Eq 4.37
-  e = e.exp();
+  const Eigen::Array<double, 5, 1> beta = dt / (dt + fp.k_f1_s * (1.0 - (-change / fp.k_f2).exp()));
   for (std::size_t k = 0; k < 5; ++k) {
-    JointVector& f = obstacle_grad_filtered_[k];
-    const double kf = params_.obstacle_filter.k_f1_s * (1.0 - e[static_cast<Eigen::Index>(k)]);
-    const double beta = dt / (dt + kf);                                                  // Eq 4.35
-    f = beta * obstacle_grad_[k] + (1.0 - beta) * f;                                     // Eq 4.34
+    const double bk = beta[static_cast<Eigen::Index>(k)];
+    Col f(obstacle_grad_filtered_[k].data(), n);
+    f = bk * Col(obstacle_grad_[k].data(), n) + (1.0 - bk) * f;  // Eq 4.34
   }
 }
 
-namespace {
-// Largest speed toward a limit `distance` away that can still stop in time at deceleration `a`,
-// for commands held over dt (distance covered: v^2 / (2a) + 1.5 v dt, conservative).
-inline double brakingBound(double distance, double a, double dt) {
-  if (distance <= 0) return 0;
-  return a * (-1.5 * dt + std::sqrt(2.25 * dt * dt + 2.0 * distance / a));
-}
-}  // namespace
-
-void ArmController::hardStage(const JointVector& q, double dt) {
+PHRI_MULTIVERSION void ArmController::hardStage(const JointVector& q, double dt) {
   const auto& limits = model_.limits();
   // A hair inside every limit, so rounding never shows a limit exceeded.
   constexpr double kInside = 1.0 - 1e-9;
   tmp_ = qdot_ + qdot_null_;  // what the task and the behaviours asked for
-  std::array<double, kin::kMaxJoints> pos_hi, pos_lo;  // braking bounds toward each limit
-  for (int i = 0; i < n_; ++i) {
-    const auto& l = limits[static_cast<std::size_t>(i)];
-    pos_hi[static_cast<std::size_t>(i)] = brakingBound(l.max_rad - q[i], l.max_acceleration_rad_s2, dt);
-    pos_lo[static_cast<std::size_t>(i)] = -brakingBound(q[i] - l.min_rad, l.max_acceleration_rad_s2, dt);
-  }
+  // Braking bounds toward each limit: the largest speed toward a limit d away that can still stop
+  // in time at deceleration a, for commands held over dt (distance covered: v^2 / (2a) + 1.5 v dt,
+  // conservative): a (sqrt(2.25 dt^2 + 2 d / a) - 1.5 dt), 0 at or past the limit. All joints in
+  // packets (the joints past n_ are padding).
+  JointArray qa = jl_center_;  // padding past n_: any finite value (a copy, not a memset)
+  qa.head(n_) = q.array();
+  const JointArray d_hi = limit_max_ - qa, d_lo = qa - limit_min_;
+  const double c = 2.25 * dt * dt, h = 1.5 * dt;
+  const JointArray b_hi = limit_acc_ * ((c + 2.0 * d_hi.max(0.0) * limit_inv_acc_).sqrt() - h);
+  const JointArray b_lo = limit_acc_ * ((c + 2.0 * d_lo.max(0.0) * limit_inv_acc_).sqrt() - h);
+  const JointArray pos_hi = (d_hi > 0.0).select(b_hi, 0.0), pos_lo = (d_lo > 0.0).select(-b_lo, 0.0);
   // Per joint: velocity limit, braking distance to the position limits, acceleration from the last command.
   double beta_lo = 0.0, beta_hi = 1.0;  // feasible fraction of the nullspace part, task kept whole
   for (int i = 0; i < n_; ++i) {
     const auto& l = limits[static_cast<std::size_t>(i)];
     const double vmax = kInside * l.max_velocity_rad_s, dv = kInside * l.max_acceleration_rad_s2 * dt;
-    const double hi = std::min({vmax, pos_hi[static_cast<std::size_t>(i)], prev_qdot_[i] + dv});
-    const double lo = std::max({-vmax, pos_lo[static_cast<std::size_t>(i)], prev_qdot_[i] - dv});
+    const double hi = std::min({vmax, pos_hi[i], prev_qdot_[i] + dv});
+    const double lo = std::max({-vmax, pos_lo[i], prev_qdot_[i] - dv});
     const double t = qdot_[i], nv = qdot_null_[i];
     if (std::abs(nv) < 1e-15) {
       if (t > hi || t < lo) beta_hi = -1.0;  // the task alone does not fit
     } else {
-      const double b1 = (lo - t) / nv, b2 = (hi - t) / nv;
+      const double inv_nv = 1.0 / nv;
+      const double b1 = (lo - t) * inv_nv, b2 = (hi - t) * inv_nv;
       beta_lo = std::max(beta_lo, std::min(b1, b2));
       beta_hi = std::min(beta_hi, std::max(b1, b2));
     }
@@ -268,8 +286,8 @@ void ArmController::hardStage(const JointVector& q, double dt) {
     for (int i = 0; i < n_; ++i) {
       const auto& l = limits[static_cast<std::size_t>(i)];
       const double vmax = kInside * l.max_velocity_rad_s;
-      const double hi = std::min(vmax, pos_hi[static_cast<std::size_t>(i)]);
-      const double lo = std::max(-vmax, pos_lo[static_cast<std::size_t>(i)]);
+      const double hi = std::min(vmax, pos_hi[i]);
+      const double lo = std::max(-vmax, pos_lo[i]);
       if (qdot_[i] > hi) s = std::min(s, std::max(0.0, hi) / qdot_[i]);
       if (qdot_[i] < lo) s = std::min(s, std::min(0.0, lo) / qdot_[i]);
     }
@@ -289,7 +307,7 @@ void ArmController::hardStage(const JointVector& q, double dt) {
     const double dv_max = kInside * l.max_acceleration_rad_s2 * dt, vmax = kInside * l.max_velocity_rad_s;
     const double acc_lo = prev_qdot_[i] - dv_max, acc_hi = prev_qdot_[i] + dv_max;
     double v = std::clamp(qdot_[i], std::max(acc_lo, -vmax), std::min(acc_hi, vmax));
-    const double hi = pos_hi[static_cast<std::size_t>(i)], lo = pos_lo[static_cast<std::size_t>(i)];
+    const double hi = pos_hi[i], lo = pos_lo[i];
     if (v > hi) v = std::max(hi, acc_lo);
     if (v < lo) v = std::min(lo, acc_hi);
     changed = changed || std::abs(v - qdot_[i]) > 1e-12;
@@ -301,7 +319,7 @@ void ArmController::hardStage(const JointVector& q, double dt) {
   if (!task_met || changed) cmd_.status = StepStatus::Infeasible;
 }
 
-void ArmController::trackingCorrection(const Twist& v, std::uint8_t mask, Mode mode, double dt, Twist& v_out) {
+PHRI_MULTIVERSION void ArmController::trackingCorrection(const Twist& v, std::uint8_t mask, Mode mode, double dt, Twist& v_out) {
   const Vec3& p = kin::hand(model_, data_);
   const kin::Mat3& R = kin::handRotation(model_, data_);
   if (!ref_valid_ || mode != ref_mode_ || mask != ref_mask_) {

@@ -16,6 +16,8 @@
 
 namespace phri::arm {
 
+// The loops over the five parts are unrolled (#pragma GCC unroll): the accumulators then live in
+// registers, not in stack arrays that the compiler would clear with a slow rep stos.
 namespace {
 constexpr int kFloatLanes = Eigen::internal::packet_traits<float>::size;  // 4 with SSE2, 8 with AVX
 static_assert(kObstacleAlignment % kFloatLanes == 0 && kObstacleAlignment % 8 == 0 &&
@@ -38,6 +40,7 @@ void pullsPortable(const std::array<LinkPart, kLinkParts>& parts, const Obstacle
   constexpr int K = kLinkParts;
   const auto f = [](double v) { return ei::pset1<Packet>(static_cast<float>(v)); };
   Packet ax[K], ay[K], az[K], bx[K], by[K], bz[K], inv_l2[K];
+#pragma GCC unroll 5
   for (int k = 0; k < K; ++k) {
     const LinkPart& part = parts[static_cast<std::size_t>(k)];
     const Vec3 ab = part.b - part.a;
@@ -50,6 +53,7 @@ void pullsPortable(const std::array<LinkPart, kLinkParts>& parts, const Obstacle
   const Packet zero = f(0.0), one = f(1.0);
   const Packet x_max = ei::pset1<Packet>(kXMax), e_40 = ei::pset1<Packet>(kE40), d_min = ei::pset1<Packet>(kDMin);
   Packet fax[K], fay[K], faz[K], fbx[K], fby[K], fbz[K], nearest[K];
+#pragma GCC unroll 5
   for (int k = 0; k < K; ++k) {
     fax[k] = fay[k] = faz[k] = fbx[k] = fby[k] = fbz[k] = zero;
     nearest[k] = f(std::numeric_limits<double>::infinity());
@@ -57,6 +61,7 @@ void pullsPortable(const std::array<LinkPart, kLinkParts>& parts, const Obstacle
   for (int j = 0; j < o.padded; j += kFloatLanes) {
     const Packet X = ei::pload<Packet>(o.x_mm.data() + j), Y = ei::pload<Packet>(o.y_mm.data() + j);
     const Packet Z = ei::pload<Packet>(o.z_mm.data() + j), R = ei::pload<Packet>(o.radius_mm.data() + j);
+#pragma GCC unroll 5
     for (int k = 0; k < K; ++k) {
       const Packet rx = ei::psub(X, ax[k]), ry = ei::psub(Y, ay[k]), rz = ei::psub(Z, az[k]);
       // Closest point (the thesis uses the infinite line, Eq 4.19-4.22), clamped to the part.
@@ -78,6 +83,7 @@ void pullsPortable(const std::array<LinkPart, kLinkParts>& parts, const Obstacle
       fby[k] = ei::padd(fby[k], ei::pmul(cb, ey)), fbz[k] = ei::padd(fbz[k], ei::pmul(cb, ez));
     }
   }
+#pragma GCC unroll 5
   for (int k = 0; k < K; ++k) {
     PartPull& r = out[static_cast<std::size_t>(k)];
     r.on_a = Vec3(ei::predux(fax[k]), ei::predux(fay[k]), ei::predux(faz[k]));
@@ -108,10 +114,11 @@ __attribute__((target("avx2,fma"))) inline __m256 exp8(__m256 x) {
 
 __attribute__((target("avx2,fma"))) inline __m256 broadcast8(double v) { return _mm256_set1_ps(static_cast<float>(v)); }
 
-__attribute__((target("avx2,fma"))) inline double sum8(__m256 v) {
-  const __m128 s = _mm_add_ps(_mm256_castps256_ps128(v), _mm256_extractf128_ps(v, 1));
-  const __m128 h = _mm_add_ps(s, _mm_movehl_ps(s, s));
-  return static_cast<double>(_mm_cvtss_f32(_mm_add_ss(h, _mm_shuffle_ps(h, h, 1))));
+// Eight sums at once: lane i of the result is the sum of v[i]'s lanes (a transposing hadd tree).
+__attribute__((target("avx2,fma"))) inline __m256 sums8(const __m256 (&v)[8]) {
+  const __m256 u0 = _mm256_hadd_ps(_mm256_hadd_ps(v[0], v[1]), _mm256_hadd_ps(v[2], v[3]));
+  const __m256 u1 = _mm256_hadd_ps(_mm256_hadd_ps(v[4], v[5]), _mm256_hadd_ps(v[6], v[7]));
+  return _mm256_add_ps(_mm256_permute2f128_ps(u0, u1, 0x20), _mm256_permute2f128_ps(u0, u1, 0x31));
 }
 
 __attribute__((target("avx2,fma"))) inline double min8(__m256 v) {
@@ -127,6 +134,7 @@ __attribute__((target("avx2,fma"))) void pullsAvx2(const std::array<LinkPart, kL
   constexpr int K = kLinkParts;
   const auto f = broadcast8;
   __m256 ax[K], ay[K], az[K], bx[K], by[K], bz[K], inv_l2[K];
+#pragma GCC unroll 5
   for (int k = 0; k < K; ++k) {
     const LinkPart& part = parts[static_cast<std::size_t>(k)];
     const Vec3 ab = part.b - part.a;
@@ -139,6 +147,7 @@ __attribute__((target("avx2,fma"))) void pullsAvx2(const std::array<LinkPart, kL
   const __m256 zero = _mm256_setzero_ps(), one = _mm256_set1_ps(1.0f);
   const __m256 x_max = _mm256_set1_ps(kXMax), e_40 = _mm256_set1_ps(kE40), d_min = _mm256_set1_ps(kDMin);
   __m256 fax[K], fay[K], faz[K], fbx[K], fby[K], fbz[K], nearest[K];
+#pragma GCC unroll 5
   for (int k = 0; k < K; ++k) {
     fax[k] = fay[k] = faz[k] = fbx[k] = fby[k] = fbz[k] = zero;
     nearest[k] = _mm256_set1_ps(std::numeric_limits<float>::infinity());
@@ -146,6 +155,7 @@ __attribute__((target("avx2,fma"))) void pullsAvx2(const std::array<LinkPart, kL
   for (int j = 0; j < o.padded; j += 8) {
     const __m256 X = _mm256_load_ps(o.x_mm.data() + j), Y = _mm256_load_ps(o.y_mm.data() + j);
     const __m256 Z = _mm256_load_ps(o.z_mm.data() + j), R = _mm256_load_ps(o.radius_mm.data() + j);
+#pragma GCC unroll 5
     for (int k = 0; k < K; ++k) {
       const __m256 rx = _mm256_sub_ps(X, ax[k]), ry = _mm256_sub_ps(Y, ay[k]), rz = _mm256_sub_ps(Z, az[k]);
       __m256 t = _mm256_mul_ps(_mm256_fmadd_ps(rx, bx[k], _mm256_fmadd_ps(ry, by[k], _mm256_mul_ps(rz, bz[k]))), inv_l2[k]);
@@ -166,10 +176,23 @@ __attribute__((target("avx2,fma"))) void pullsAvx2(const std::array<LinkPart, kL
       fby[k] = _mm256_fmadd_ps(cb, ey, fby[k]), fbz[k] = _mm256_fmadd_ps(cb, ez, fbz[k]);
     }
   }
+  // The 30 sums in four transposed batches of eight.
+  __m256 acc[32];
+#pragma GCC unroll 5
+  for (int k = 0; k < K; ++k) {
+    acc[6 * k + 0] = fax[k], acc[6 * k + 1] = fay[k], acc[6 * k + 2] = faz[k];
+    acc[6 * k + 3] = fbx[k], acc[6 * k + 4] = fby[k], acc[6 * k + 5] = fbz[k];
+  }
+  acc[30] = acc[31] = zero;
+  alignas(32) float sums[32];
+  for (int batch = 0; batch < 4; ++batch)
+    _mm256_store_ps(sums + 8 * batch, sums8(*reinterpret_cast<const __m256(*)[8]>(acc + 8 * batch)));
+#pragma GCC unroll 5
   for (int k = 0; k < K; ++k) {
     PartPull& r = out[static_cast<std::size_t>(k)];
-    r.on_a = Vec3(sum8(fax[k]), sum8(fay[k]), sum8(faz[k]));
-    r.on_b = Vec3(sum8(fbx[k]), sum8(fby[k]), sum8(fbz[k]));
+    const float* v = sums + 6 * k;
+    r.on_a = Vec3(v[0], v[1], v[2]);
+    r.on_b = Vec3(v[3], v[4], v[5]);
     r.nearest_gap_mm = o.count > 0 ? min8(nearest[k]) : std::numeric_limits<double>::infinity();
   }
 }

@@ -1,4 +1,5 @@
 #include "phri/kinematics/kinematics.hpp"
+#include "phri/kinematics/multiversion.hpp"
 
 #include <Eigen/Cholesky>
 
@@ -90,8 +91,9 @@ struct SmallCholesky {
       double d = A(j, j) - shift;
       for (int k = 0; k < j; ++k) d -= L[j][k] * L[j][k];
       if (!(d > 0)) return false;
+      const double r = 1.0 / d;  // beside the sqrt, not after it: 1 / sqrt(d) = sqrt(d) / d
       L[j][j] = std::sqrt(d);
-      inv[j] = 1.0 / L[j][j];
+      inv[j] = L[j][j] * r;
       for (int i = j + 1; i < M; ++i) {
         double v = A(i, j);
         for (int k = 0; k < j; ++k) v -= L[i][k] * L[j][k];
@@ -152,6 +154,14 @@ bool choleskyPinv(const PinvSettings& s, int linear_rows, PinvWorkspace& ws, Pse
   ws.A.resize(M, M);
   Eigen::Map<Eigen::Matrix<double, M, M>>(ws.A.data()).noalias() = WJ.lazyProduct(WJ.transpose());
   if (!C::factor(ws.A, 0.0, ws.L, ws.L_inv)) return false;
+  // Is sigma_min^2 = lambda_min(A) >= threshold^2? A cheap sufficient test first:
+  // lambda_min >= 1 / trace(A^-1) = 1 / |L^-1|_F^2 (within a factor M of lambda_min). When it
+  // fails, the exact test: A - threshold^2 I is positive definite, which one more Cholesky decides.
+  // (Not |J+|_F^2, equal in exact arithmetic: near a singularity its rounding hides 1 / sigma_min^2.)
+  if (!(C::inverseFrobenius2(ws.L, ws.L_inv) * t2 <= 1.0)) {
+    double Ls[6][6], inv_s[6];
+    if (!C::factor(ws.A, t2, Ls, inv_s)) return false;
+  }
   J_pinv.resize(n, M);
   ws.X.resize(M, n);
   nullspace.resize(n, n);
@@ -161,14 +171,6 @@ bool choleskyPinv(const PinvSettings& s, int linear_rows, PinvWorkspace& ws, Pse
   // J+ = (W J)^T A^-1 W: the transpose of X = A^-1 (W J), solved for all joints at once.
   P = WJ.transpose();
   C::solveRight(ws.L, ws.L_inv, P);
-  // Is sigma_min^2 = lambda_min(A) >= threshold^2? A cheap sufficient test first: lambda_min >=
-  // 1 / trace(A^-1) (within a factor M of lambda_min), and trace(A^-1) = |P|_F^2 since
-  // P^T P = A^-1. When it fails, the exact test: A - threshold^2 I is positive definite, which one
-  // more Cholesky decides.
-  if (P.squaredNorm() * t2 > 1.0) {
-    double Ls[6][6], inv_s[6];
-    if (!C::factor(ws.A, t2, Ls, inv_s)) return false;
-  }
   X = P.transpose();
   double det_L = 1;  // sqrt(det A) = prod L_ii, within range here (sigma_min >= threshold)
   for (int i = 0; i < M; ++i) det_L *= ws.L[i][i];

@@ -182,7 +182,12 @@ class ArmController {
   void desiredTwist(const ArmInput& in, Twist& v, std::uint8_t& mask) const;
   void addScaledNullspace(const JointVector& gradient, double k_max, double k_rate, double sign);
   void flushNullspace();
+  template <int N>
+  void flushNullspace();
   void obstacleGradients(const ArmInput& in, double dt);
+  template <int N>
+  void projectObstaclePulls(const kin::PointJacobian* const (&ja)[5], const kin::PointJacobian* const (&jb)[5],
+                            const bool (&on)[5], const Vec3 (&fa)[5], const Vec3 (&fb)[5], double dt);
   void hardStage(const JointVector& q, double dt);
   void trackingCorrection(const Twist& v, std::uint8_t mask, Mode mode, double dt, Twist& v_out);
 
@@ -206,9 +211,12 @@ class ArmController {
   std::uint8_t ref_mask_ = 0;
   std::array<JointVector, 5> obstacle_grad_, obstacle_grad_filtered_;
   Eigen::Array<double, kin::kMaxJoints, 1> jl_center_, jl_inv_range_, jl_d_;  // Eq 4.5's normalisation
+  using JointArray = Eigen::Array<double, kin::kMaxJoints, 1>;  // per joint, padded past n_
+  JointArray limit_max_, limit_min_, limit_acc_, limit_inv_acc_;
   ObstacleColumns columns_;
-  kin::JointMatrix G_, NG_;                       // queued behaviour gradients, projected at once
-  std::array<std::array<double, 3>, 7> scaling_{};  // k_max, k_rate, sign per queued behaviour
+  static constexpr int kQueue = 7;                 // joint limits, singularity, five link parts
+  kin::JointMatrix G_, NG_;                        // queued behaviour gradients, projected at once
+  Eigen::Array<double, 1, kQueue> gain_, inv_rate_;  // sign k_max and 1 / k_rate per queued behaviour
   int behaviours_ = 0;
   JointVector last_q_;
   bool has_q_ = false;
