@@ -33,26 +33,37 @@ std::uint32_t activeBehaviours(const ControllerParams& p) {
          (p.hard_limits.enabled ? 0x10u : 0u);
 }
 
+namespace {
+// A twist is absurd past the task's speed bounds (squared: no sqrt per message); NaN fails too.
+bool twistOk(const Twist& v, const TaskParams& task) {
+  return v.head<3>().squaredNorm() <= task.hand_max_speed_mm_s * task.hand_max_speed_mm_s &&
+         v.tail<3>().squaredNorm() <= task.hand_max_rate_rad_s * task.hand_max_rate_rad_s;
+}
+}  // namespace
+
 const char* checkInput(const ArmInput& in, int nq, const TaskParams& task) {
-  if (in.q.size() != nq || !in.q.allFinite() || in.q.cwiseAbs().maxCoeff() > 4 * M_PI) return "q";
-  if (!in.hand_twist.allFinite() || in.hand_twist.head<3>().norm() > task.hand_max_speed_mm_s ||
-      in.hand_twist.tail<3>().norm() > task.hand_max_rate_rad_s)
-    return "hand_twist";
-  if (!in.force_twist.allFinite() || in.force_twist.head<3>().norm() > task.hand_max_speed_mm_s ||
-      in.force_twist.tail<3>().norm() > task.hand_max_rate_rad_s)
-    return "force_twist";
-  if (!in.decoupling_twist.allFinite() || in.decoupling_twist.head<3>().norm() > task.hand_max_speed_mm_s ||
-      in.decoupling_twist.tail<3>().norm() > task.hand_max_rate_rad_s)
-    return "decoupling_twist";
+  if (in.q.size() != nq || !(in.q.array().abs() <= 4 * M_PI).all()) return "q";  // NaN fails the bound
+  if (!twistOk(in.hand_twist, task)) return "hand_twist";
+  if (!twistOk(in.force_twist, task)) return "force_twist";
+  if (!twistOk(in.decoupling_twist, task)) return "decoupling_twist";
   if (in.axis_mask > 0x3F) return "axis_mask";
-  if (!in.target_mm.allFinite() || in.target_mm.norm() > 1e5) return "target_mm";
+  if (!(in.target_mm.squaredNorm() <= 1e10)) return "target_mm";
   if (in.mode == Mode::JointMove && (in.joint_target.size() != nq || !in.joint_target.allFinite()))
     return "joint_target";
   if (in.obstacle_count < 0 || in.obstacle_count > kMaxObstacles) return "obstacle_count";
+  // One pass over the obstacles, then the field of the first bad one: the bounds also reject NaN
+  // (every comparison with NaN is false) and +-inf.
+  bool all_ok = true;
   for (int j = 0; j < in.obstacle_count; ++j) {
     const auto& o = in.obstacles[static_cast<std::size_t>(j)];
-    if (!o.position_mm.allFinite() || o.position_mm.norm() > 1e5) return "obstacles.position_mm";
-    if (!std::isfinite(o.radius_mm) || o.radius_mm < 0 || o.radius_mm > 1e4) return "obstacles.effective_radius_mm";
+    all_ok &= o.position_mm.squaredNorm() <= 1e10 && o.radius_mm >= 0 && o.radius_mm <= 1e4;
+  }
+  if (!all_ok) {
+    for (int j = 0; j < in.obstacle_count; ++j) {
+      const auto& o = in.obstacles[static_cast<std::size_t>(j)];
+      if (!(o.position_mm.squaredNorm() <= 1e10)) return "obstacles.position_mm";
+      if (!(o.radius_mm >= 0 && o.radius_mm <= 1e4)) return "obstacles.effective_radius_mm";
+    }
   }
   return nullptr;
 }
@@ -73,6 +84,7 @@ ArmController::ArmController(const kin::ChainModel& model, const ControllerParam
       NG_(model.nq(), kQueue) {
   if (!params_.damped_pseudo_inverse) pinv_.max_damping = 0;
   pinv_.report_sigma_min = false;  // the step reads only log(mu)
+  log_length_scale_ = std::log(pinv_.length_scale_mm);
   qdot_.setZero(n_);
   qdot_null_.setZero(n_);
   prev_qdot_.setZero(n_);
@@ -333,8 +345,7 @@ PHRI_MULTIVERSION void ArmController::trackingCorrection(const Twist& v, std::ui
   const double k = params_.task.tracking_gain_1_s;
   if (k > 0 && mode == Mode::HandVelocity) {
     const Vec3 ep = ref_position_ - p;
-    const Eigen::AngleAxisd aa(ref_rotation_ * R.transpose());
-    const Vec3 eo = aa.angle() * aa.axis();
+    const Vec3 eo = kin::rotationLog(ref_rotation_ * R.transpose());
     for (int c = 0; c < 3; ++c) {
       if (mask & (1u << c)) v_out[c] += k * ep[c];
       if (mask & (8u << c)) v_out[3 + c] += k * eo[c];
@@ -354,8 +365,7 @@ const ArmCommand& ArmController::step(const ArmInput& in, double dt) {
   cmd_.clipped = false;
   cmd_.max_clip_rad_s = 0;
   cmd_.nearest_obstacle_mm = std::numeric_limits<double>::infinity();
-  const bool q_ok = in.q.size() == n_ && in.q.allFinite() && in.q.cwiseAbs().maxCoeff() <= 4 * M_PI && dt > 0 &&
-                    std::isfinite(dt);
+  const bool q_ok = in.q.size() == n_ && (in.q.array().abs() <= 4 * M_PI).all() && dt > 0 && std::isfinite(dt);
   const bool bad = !q_ok || checkInput(in, n_, params_.task) != nullptr;
   qdot_.setZero(n_);
   qdot_null_.setZero(n_);
@@ -388,7 +398,7 @@ const ArmCommand& ArmController::step(const ArmInput& in, double dt) {
         if (mask & (1u << i)) v_task[r++] = v[i];
       const kin::PinvResult pr = kin::pseudoInverse(J_task_, mask, pinv_, ws_, J_pinv_, N_);
       // mu of the task rows in mm units (Eq 4.9), from the pseudo-inverse's factorisation.
-      cmd_.manipulability = std::exp(pr.log_mu + kin::taskRows(mask & kin::kLinear) * std::log(pinv_.length_scale_mm));
+      cmd_.manipulability = std::exp(pr.log_mu + kin::taskRows(mask & kin::kLinear) * log_length_scale_);
       qdot_.noalias() = J_pinv_ * v_task;  // Eq 3.53, first term
       // The behaviours accumulate into qdot_null_ (addScaledNullspace), kept apart for the hard stage.
       if (params_.joint_limits.enabled) {

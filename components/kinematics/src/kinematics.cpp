@@ -85,36 +85,30 @@ namespace {
 // unrolls (dynamic-size Eigen LLT and triangular solvers cost more than the math at M <= 6).
 template <int M>
 struct SmallCholesky {
-  // Lower factor of A - shift I into L (and 1 / L_jj into inv); false if not positive definite.
-  static bool factor(const PinvWorkspace::TaskSquare& A, double shift, double (&L)[6][6], double (&inv)[6]) {
+  // The lower factor of A (into L, and 1 / L_jj into inv; false if A is not positive definite) and,
+  // interleaved in the same loop so that their sqrt and divide
+  // latencies overlap, whether A - shift I is positive definite too (its factor is discarded).
+  static bool factorWithShiftTest(const PinvWorkspace::TaskSquare& A, double shift, double (&L)[6][6],
+                                  double (&inv)[6], bool& shifted_ok) {
+    double Ls[6][6], inv_s[6];
+    bool ok = true, ok_s = true;
     for (int j = 0; j < M; ++j) {
-      double d = A(j, j) - shift;
-      for (int k = 0; k < j; ++k) d -= L[j][k] * L[j][k];
-      if (!(d > 0)) return false;
-      const double r = 1.0 / d;  // beside the sqrt, not after it: 1 / sqrt(d) = sqrt(d) / d
-      L[j][j] = std::sqrt(d);
-      inv[j] = L[j][j] * r;
+      double d = A(j, j), ds = A(j, j) - shift;
+      for (int k = 0; k < j; ++k) d -= L[j][k] * L[j][k], ds -= Ls[j][k] * Ls[j][k];
+      ok = ok && d > 0, ok_s = ok_s && ds > 0;
+      if (!ok) break;
+      if (!ok_s) ds = 1.0;  // keep the loop finite; the answer is already no
+      const double r = 1.0 / d, rs = 1.0 / ds;  // 1 / sqrt(d) = sqrt(d) / d, beside the sqrt
+      L[j][j] = std::sqrt(d), Ls[j][j] = std::sqrt(ds);
+      inv[j] = L[j][j] * r, inv_s[j] = Ls[j][j] * rs;
       for (int i = j + 1; i < M; ++i) {
-        double v = A(i, j);
-        for (int k = 0; k < j; ++k) v -= L[i][k] * L[j][k];
-        L[i][j] = v * inv[j];
+        double v = A(i, j), vs = A(i, j);
+        for (int k = 0; k < j; ++k) v -= L[i][k] * L[j][k], vs -= Ls[i][k] * Ls[j][k];
+        L[i][j] = v * inv[j], Ls[i][j] = vs * inv_s[j];
       }
     }
-    return true;
-  }
-  // |L^-1|_F^2 = trace(A^-1), by forward substitution of the unit vectors.
-  static double inverseFrobenius2(const double (&L)[6][6], const double (&inv)[6]) {
-    double sum = 0;
-    for (int j = 0; j < M; ++j) {
-      double y[M];
-      for (int i = j; i < M; ++i) {
-        double v = i == j ? 1.0 : 0.0;
-        for (int k = j; k < i; ++k) v -= L[i][k] * y[k];
-        y[i] = v * inv[i];
-        sum += y[i] * y[i];
-      }
-    }
-    return sum;
+    shifted_ok = ok_s;
+    return ok;
   }
   // Solves L L^T x = b in place.
   static void solve(const double (&L)[6][6], const double (&inv)[6], double* x) {
@@ -153,15 +147,10 @@ bool choleskyPinv(const PinvSettings& s, int linear_rows, PinvWorkspace& ws, Pse
   const Eigen::Map<const Eigen::Matrix<double, M, N>> WJ(ws.WJ.data(), M, n);
   ws.A.resize(M, M);
   Eigen::Map<Eigen::Matrix<double, M, M>>(ws.A.data()).noalias() = WJ.lazyProduct(WJ.transpose());
-  if (!C::factor(ws.A, 0.0, ws.L, ws.L_inv)) return false;
-  // Is sigma_min^2 = lambda_min(A) >= threshold^2? A cheap sufficient test first:
-  // lambda_min >= 1 / trace(A^-1) = 1 / |L^-1|_F^2 (within a factor M of lambda_min). When it
-  // fails, the exact test: A - threshold^2 I is positive definite, which one more Cholesky decides.
-  // (Not |J+|_F^2, equal in exact arithmetic: near a singularity its rounding hides 1 / sigma_min^2.)
-  if (!(C::inverseFrobenius2(ws.L, ws.L_inv) * t2 <= 1.0)) {
-    double Ls[6][6], inv_s[6];
-    if (!C::factor(ws.A, t2, Ls, inv_s)) return false;
-  }
+  // sigma_min >= threshold exactly when A - threshold^2 I is positive definite: its Cholesky runs
+  // beside A's own.
+  bool above_threshold = false;
+  if (!C::factorWithShiftTest(ws.A, t2, ws.L, ws.L_inv, above_threshold) || !above_threshold) return false;
   J_pinv.resize(n, M);
   ws.X.resize(M, n);
   nullspace.resize(n, n);
@@ -347,6 +336,20 @@ void logManipulabilityGradient(const ChainModel& model, const ChainData& d, cons
   for (int row = 0, r = 0; row < 6; ++row)
     if (mask & (1u << row)) Y.row(row) = (row < 3 ? w : 1.0) * ws.X.row(r++);
   traceGradient(model, d, Y, grad);
+}
+
+Vec3 rotationLog(const Mat3& R) {
+  // Directly from R's skew part below 90 degrees, where it is well conditioned; Eigen's quaternion
+  // route beyond.
+  const Vec3 v = 0.5 * Vec3(R(2, 1) - R(1, 2), R(0, 2) - R(2, 0), R(1, 0) - R(0, 1));  // sin(angle) axis
+  const double c = 0.5 * (R.trace() - 1.0), s2 = v.squaredNorm();                   // cos(angle), sin^2
+  if (c > 0.0) {
+    if (s2 < 1e-12) return (1.0 + s2 / 6.0) * v;  // angle / sin(angle) to O(angle^4)
+    const double s = std::sqrt(s2);
+    return (std::atan2(s, c) / s) * v;
+  }
+  const Eigen::AngleAxisd aa(R);
+  return aa.angle() * aa.axis();
 }
 
 Mat3 rotationFromRpy(double roll, double pitch, double yaw) {

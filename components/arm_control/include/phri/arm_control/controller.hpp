@@ -194,6 +194,7 @@ class ArmController {
   const kin::ChainModel& model_;
   ControllerParams params_;
   kin::PinvSettings pinv_;
+  double log_length_scale_ = 0;
   int n_;
   kin::ChainData data_;
   kin::PinvWorkspace ws_;

@@ -93,6 +93,8 @@ struct IkBranch {
 };
 IkBranch branchOf(const JointVector& q);
 
+// The rotation vector (angle * axis, angle in [0, pi]) of a rotation matrix.
+Vec3 rotationLog(const Mat3& R);
 // R = Rz(yaw) Ry(pitch) Rx(roll) (Eq 3.4's fixed angles).
 Mat3 rotationFromRpy(double roll, double pitch, double yaw);
 Vec3 rpyFromRotation(const Mat3& R);  // (roll, pitch, yaw)
