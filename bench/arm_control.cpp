@@ -46,6 +46,18 @@ void BM_ControlStep(benchmark::State& s) {
 }
 BENCHMARK(BM_ControlStep)->Arg(0)->Arg(10)->Arg(100);
 
+// The same step with the portable obstacle kernel (what a CPU without AVX2 + FMA runs).
+void BM_ControlStepPortableKernel(benchmark::State& s) {
+  ArmController ctl(model(), ControllerParams{});
+  ctl.setObstacleKernel(ObstacleKernel::Portable);
+  ArmInput in = makeInput(static_cast<int>(s.range(0)));
+  for (auto _ : s) {
+    const ArmCommand& cmd = ctl.step(in, 0.01);
+    benchmark::DoNotOptimize(cmd.qdot.data());
+  }
+}
+BENCHMARK(BM_ControlStepPortableKernel)->Arg(10)->Arg(100);
+
 // The thesis's step, written as chapter 4 describes it.
 class ThesisStep {
  public:
@@ -177,7 +189,7 @@ void obstaclePullsOn(benchmark::State& s, ObstacleKernel kernel) {
 void BM_ObstaclePullsPortable(benchmark::State& s) { obstaclePullsOn(s, ObstacleKernel::Portable); }
 void BM_ObstaclePullsAvx2(benchmark::State& s) { obstaclePullsOn(s, ObstacleKernel::Avx2); }
 BENCHMARK(BM_ObstaclePullsPortable)->Arg(10)->Arg(100);
-BENCHMARK(BM_ObstaclePullsAvx2)->Arg(1)->Arg(8)->Arg(10)->Arg(16)->Arg(24)->Arg(32)->Arg(100);
+BENCHMARK(BM_ObstaclePullsAvx2)->Arg(10)->Arg(100);
 }  // namespace
 
 BENCHMARK_MAIN();

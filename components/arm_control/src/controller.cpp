@@ -209,7 +209,7 @@ PHRI_MULTIVERSION void ArmController::obstacleGradients(const ArmInput& in, doub
     std::array<LinkPart, kLinkParts> link;
     for (int k = 0; k < 5; ++k) link[static_cast<std::size_t>(k)] = {*parts[k].a, *parts[k].b};
     std::array<PartPull, kLinkParts> pulls;
-    obstaclePulls(link, op, columns_, pulls);
+    obstaclePulls(link, op, columns_, pulls, kernel_);
     for (int k = 0; k < 5; ++k) {
       fa[k] = pulls[static_cast<std::size_t>(k)].on_a, fb[k] = pulls[static_cast<std::size_t>(k)].on_b;
       if (parts[k].on) nearest = std::min(nearest, pulls[static_cast<std::size_t>(k)].nearest_gap_mm);

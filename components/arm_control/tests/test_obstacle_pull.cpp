@@ -120,6 +120,37 @@ TEST_P(ObstaclePull, PaddingPullsNothing) {
   }
 }
 
+// Whole control steps with either kernel: the commands agree to single-precision rounding over a
+// run among moving obstacles (the kernel choice never changes what the arm does).
+TEST(ObstaclePullKernels, ControllersAgreeWhicheverKernel) {
+  if (!obstacleKernelAvailable(ObstacleKernel::Avx2)) GTEST_SKIP() << "this CPU has only the portable kernel";
+  const auto model = kin::ChainModel::fromYamlFile(std::string(PHRI_SOURCE_DIR) + "/config/robots/aros.yaml");
+  ArmController a(model, ControllerParams{}), b(model, ControllerParams{});
+  a.setObstacleKernel(ObstacleKernel::Portable);
+  b.setObstacleKernel(ObstacleKernel::Avx2);
+  ArmInput in;
+  in.q = (kin::JointVector(7) << 0, -0.7, 0.2, -1.2, 0.3, 0.8, 0).finished();
+  in.mode = Mode::HandVelocity;
+  in.axis_mask = kin::kLinear;
+  in.hand_twist << 20, -10, 5, 0, 0, 0;
+  std::mt19937 rng(12);
+  std::uniform_real_distribution<double> u(-1, 1);
+  in.obstacle_count = 37;
+  for (int j = 0; j < in.obstacle_count; ++j)
+    in.obstacles[static_cast<std::size_t>(j)] = {Vec3(350 + 200 * u(rng), -400 + 200 * u(rng), -150 + 200 * u(rng)), 30};
+  double max_diff = 0, max_qdot = 0;
+  for (int step = 0; step < 300; ++step) {
+    for (int j = 0; j < in.obstacle_count; ++j) in.obstacles[static_cast<std::size_t>(j)].position_mm.y() += 0.5;
+    const kin::JointVector qa = a.step(in, 0.01).qdot;
+    const kin::JointVector qb = b.step(in, 0.01).qdot;
+    max_diff = std::max(max_diff, (qa - qb).cwiseAbs().maxCoeff());
+    max_qdot = std::max(max_qdot, qa.cwiseAbs().maxCoeff());
+    in.q += qa * 0.01;
+  }
+  EXPECT_GT(max_qdot, 0.01);     // the arm moves, the obstacles pull
+  EXPECT_LT(max_diff, 1e-5);     // rad/s
+}
+
 INSTANTIATE_TEST_SUITE_P(Kernels, ObstaclePull, ::testing::Values(ObstacleKernel::Portable, ObstacleKernel::Avx2),
                          [](const auto& param_info) { return std::string(toString(param_info.param)); });
 }  // namespace

@@ -177,6 +177,9 @@ class ArmController {
   const ControllerParams& params() const { return params_; }
   const kin::ChainData& data() const { return data_; }
   const JointVector& previousCommand() const { return prev_qdot_; }
+  // The obstacle kernel (bestObstacleKernel() by default); an unavailable one falls back to portable.
+  void setObstacleKernel(ObstacleKernel kernel) { kernel_ = obstacleKernelAvailable(kernel) ? kernel : ObstacleKernel::Portable; }
+  ObstacleKernel obstacleKernel() const { return kernel_; }
 
  private:
   void desiredTwist(const ArmInput& in, Twist& v, std::uint8_t& mask) const;
@@ -215,6 +218,7 @@ class ArmController {
   using JointArray = Eigen::Array<double, kin::kMaxJoints, 1>;  // per joint, padded past n_
   JointArray limit_max_, limit_min_, limit_acc_, limit_inv_acc_;
   ObstacleColumns columns_;
+  ObstacleKernel kernel_ = bestObstacleKernel();
   static constexpr int kQueue = 7;                 // joint limits, singularity, five link parts
   kin::JointMatrix G_, NG_;                        // queued behaviour gradients, projected at once
   Eigen::Array<double, 1, kQueue> gain_, inv_rate_;  // sign k_max and 1 / k_rate per queued behaviour
