@@ -29,10 +29,11 @@ nlohmann::json liveRun(const std::string& out, std::string& log) {
 TEST(LiveMobile, PassageOnTheLeftOverDds) {
   const std::string out = testing::TempDir() + "phri_live_passage_left";
   std::string log;
-  // As in LiveRun: a VM stall shows as a deadline miss; such a run is repeated (at most 3 times),
-  // every attempt printed, and the last must meet every criterion.
+  // As in LiveRun: a VM stall shows as a deadline miss; such a run is repeated (at most 5 times:
+  // a stall stops every process at once, the sensor streams too, and on a shared 2-core VM one
+  // comes every 20-40 s), every attempt printed, and the last must meet every criterion.
   nlohmann::json m;
-  for (int attempt = 1; attempt <= 3; ++attempt) {
+  for (int attempt = 1; attempt <= 5; ++attempt) {
     m = liveRun(out, log);
     ASSERT_FALSE(m.is_null()) << log;
     const int arm = m["deadline_misses"]["phri/arm/joint_velocity_command"].get<int>();
