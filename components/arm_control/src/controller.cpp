@@ -187,46 +187,31 @@ PHRI_MULTIVERSION void ArmController::obstacleGradients(const ArmInput& in, doub
   const Vec3& H = kin::hand(model_, data_);
   kin::pointJacobian(model_, data_, model_.keyFrames().shoulder, S, J_shoulder_);  // fixed for the LWA, not in general
   J_hand_lin_ = data_.J.topRows<3>();
-  struct Part {
-    const Vec3* a;
-    const Vec3* b;
-    const kin::PointJacobian* ja;
-    const kin::PointJacobian* jb;
-    bool on;
-  };
-  const Part parts[5] = {{&S, &E, &J_shoulder_, &data_.J_elbow, op.segment_se},
-                         {&E, &W, &data_.J_elbow, &data_.J_wrist, op.segment_ew},
-                         {&W, &H, &data_.J_wrist, &J_hand_lin_, op.segment_wh},
-                         {&E, &E, &data_.J_elbow, &data_.J_elbow, op.point_e},
-                         {&W, &W, &data_.J_wrist, &data_.J_wrist, op.point_w}};
+  const LinkJacobians parts[kLinkParts] = {{&J_shoulder_, &data_.J_elbow, op.segment_se},
+                                            {&data_.J_elbow, &data_.J_wrist, op.segment_ew},
+                                            {&data_.J_wrist, &J_hand_lin_, op.segment_wh},
+                                            {&data_.J_elbow, &data_.J_elbow, op.point_e},
+                                            {&data_.J_wrist, &data_.J_wrist, op.point_w}};
   // Per part, the pull on each end point summed over the obstacles first (3-vectors), projected
-  // through the Jacobians once: grad_k = J_a^T on_a + J_b^T on_b.
+  // through the Jacobians once: grad_k = J_a^T on_a + J_b^T on_b. Without obstacles, no pull.
   columns_.assign(in.obstacles, in.obstacle_count);
-  Vec3 fa[5], fb[5];
-  for (int k = 0; k < 5; ++k) fa[k].setZero(), fb[k].setZero();
+  std::array<PartPull, kLinkParts> pulls{};
   double nearest = std::numeric_limits<double>::infinity();
   if (columns_.count > 0) {
-    std::array<LinkPart, kLinkParts> link;
-    for (int k = 0; k < 5; ++k) link[static_cast<std::size_t>(k)] = {*parts[k].a, *parts[k].b};
-    std::array<PartPull, kLinkParts> pulls;
+    const std::array<LinkPart, kLinkParts> link{LinkPart{S, E}, LinkPart{E, W}, LinkPart{W, H}, LinkPart{E, E},
+                                               LinkPart{W, W}};
     obstaclePulls(link, op, columns_, pulls, kernel_);
-    for (int k = 0; k < 5; ++k) {
-      fa[k] = pulls[static_cast<std::size_t>(k)].on_a, fb[k] = pulls[static_cast<std::size_t>(k)].on_b;
-      if (parts[k].on) nearest = std::min(nearest, pulls[static_cast<std::size_t>(k)].nearest_gap_mm);
-    }
+    for (std::size_t k = 0; k < kLinkParts; ++k)
+      if (parts[k].on) nearest = std::min(nearest, pulls[k].nearest_gap_mm);
   }
   cmd_.nearest_obstacle_mm = nearest;
-  const kin::PointJacobian* ja[5];
-  const kin::PointJacobian* jb[5];
-  bool on[5];
-  for (int k = 0; k < 5; ++k) ja[k] = parts[k].ja, jb[k] = parts[k].jb, on[k] = parts[k].on;
-  if (n_ == 7) projectObstaclePulls<7>(ja, jb, on, fa, fb, dt);
-  else projectObstaclePulls<Eigen::Dynamic>(ja, jb, on, fa, fb, dt);
+  if (n_ == 7) projectObstaclePulls<7>(parts, pulls, dt);
+  else projectObstaclePulls<Eigen::Dynamic>(parts, pulls, dt);
 }
 
 template <int N>
-void ArmController::projectObstaclePulls(const kin::PointJacobian* const (&ja)[5], const kin::PointJacobian* const (&jb)[5],
-                                         const bool (&on)[5], const Vec3 (&fa)[5], const Vec3 (&fb)[5], double dt) {
+void ArmController::projectObstaclePulls(const LinkJacobians (&parts)[kLinkParts],
+                                         const std::array<PartPull, kLinkParts>& pulls, double dt) {
   using Col = Eigen::Map<Eigen::Matrix<double, N, 1>>;
   using Jac = Eigen::Map<const Eigen::Matrix<double, 3, N>>;
   const int n = n_;
@@ -235,7 +220,9 @@ void ArmController::projectObstaclePulls(const kin::PointJacobian* const (&ja)[5
   for (std::size_t k = 0; k < 5; ++k) {
     Col g(obstacle_grad_[k].data(), n);
     // grad xi = -c grad d = c ((1-t) J_a^T u + t J_b^T u)
-    if (on[k]) g.noalias() = Jac(ja[k]->data(), 3, n).transpose() * fa[k] + Jac(jb[k]->data(), 3, n).transpose() * fb[k];
+    if (parts[k].on)
+      g.noalias() = Jac(parts[k].ja->data(), 3, n).transpose() * pulls[k].on_a +
+                    Jac(parts[k].jb->data(), 3, n).transpose() * pulls[k].on_b;
     else g.setZero();
     change[static_cast<Eigen::Index>(k)] = (g - Col(obstacle_grad_filtered_[k].data(), n)).cwiseAbs().maxCoeff();
   }

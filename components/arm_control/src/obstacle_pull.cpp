@@ -28,8 +28,31 @@ constexpr float kXMax = 41.0f;     // past x = 40 the modifier is below 1e-17
 constexpr float kE40 = 2.35e17f;   // e^40
 constexpr float kDMin = 1e-4f;     // on the skeleton (0.1 um) the direction is undefined
 
-void pullsPortable(const std::array<LinkPart, kLinkParts>& parts, const ObstacleParams& op, const ObstacleColumns& o,
-                   std::array<PartPull, kLinkParts>& out) {
+// What both kernels broadcast, prepared once in single precision: per part its start a, its
+// direction b - a and 1 / |b - a|^2 (0 for a point: t = 0), and the avoidance parameters.
+struct KernelInputs {
+  float ax[kLinkParts], ay[kLinkParts], az[kLinkParts], bx[kLinkParts], by[kLinkParts], bz[kLinkParts];
+  float inv_l2[kLinkParts];
+  float k_off_mm, inv_k_r2_mm, k_r1;
+};
+
+KernelInputs kernelInputs(const std::array<LinkPart, kLinkParts>& parts, const ObstacleParams& op) {
+  KernelInputs in{};
+  for (std::size_t k = 0; k < kLinkParts; ++k) {
+    const Vec3 ab = parts[k].b - parts[k].a;
+    const double l2 = ab.squaredNorm();
+    in.ax[k] = static_cast<float>(parts[k].a.x()), in.ay[k] = static_cast<float>(parts[k].a.y());
+    in.az[k] = static_cast<float>(parts[k].a.z());
+    in.bx[k] = static_cast<float>(ab.x()), in.by[k] = static_cast<float>(ab.y()), in.bz[k] = static_cast<float>(ab.z());
+    in.inv_l2[k] = static_cast<float>(l2 > 1e-12 ? 1.0 / l2 : 0.0);
+  }
+  in.k_off_mm = static_cast<float>(op.k_off_mm);
+  in.inv_k_r2_mm = static_cast<float>(1.0 / op.k_r2_mm);
+  in.k_r1 = static_cast<float>(op.k_r1);
+  return in;
+}
+
+void pullsPortable(const KernelInputs& in, const ObstacleColumns& o, std::array<PartPull, kLinkParts>& out) {
   // One pass over the obstacles in Eigen's float packets (4 with SSE2, 8 with AVX), all parts per
   // packet of obstacles (independent chains that overlap the sqrt, exp and divide latencies), no
   // scratch arrays. Single precision is ample: the points come with tens of mm of noise and a
@@ -38,25 +61,20 @@ void pullsPortable(const std::array<LinkPart, kLinkParts>& parts, const Obstacle
   namespace ei = Eigen::internal;
   using Packet = ei::packet_traits<float>::type;
   constexpr int K = kLinkParts;
-  const auto f = [](double v) { return ei::pset1<Packet>(static_cast<float>(v)); };
+  const auto f = [](float v) { return ei::pset1<Packet>(v); };
   Packet ax[K], ay[K], az[K], bx[K], by[K], bz[K], inv_l2[K];
 #pragma GCC unroll 5
   for (int k = 0; k < K; ++k) {
-    const LinkPart& part = parts[static_cast<std::size_t>(k)];
-    const Vec3 ab = part.b - part.a;
-    const double l2 = ab.squaredNorm();
-    ax[k] = f(part.a.x()), ay[k] = f(part.a.y()), az[k] = f(part.a.z());
-    bx[k] = f(ab.x()), by[k] = f(ab.y()), bz[k] = f(ab.z());
-    inv_l2[k] = f(l2 > 1e-12 ? 1.0 / l2 : 0.0);  // a point: t = 0
+    ax[k] = f(in.ax[k]), ay[k] = f(in.ay[k]), az[k] = f(in.az[k]);
+    bx[k] = f(in.bx[k]), by[k] = f(in.by[k]), bz[k] = f(in.bz[k]), inv_l2[k] = f(in.inv_l2[k]);
   }
-  const Packet k_off = f(op.k_off_mm), inv_k_r2 = f(1.0 / op.k_r2_mm), k_r1 = f(op.k_r1);
-  const Packet zero = f(0.0), one = f(1.0);
-  const Packet x_max = ei::pset1<Packet>(kXMax), e_40 = ei::pset1<Packet>(kE40), d_min = ei::pset1<Packet>(kDMin);
+  const Packet k_off = f(in.k_off_mm), inv_k_r2 = f(in.inv_k_r2_mm), k_r1 = f(in.k_r1);
+  const Packet zero = f(0.0f), one = f(1.0f), x_max = f(kXMax), e_40 = f(kE40), d_min = f(kDMin);
   Packet fax[K], fay[K], faz[K], fbx[K], fby[K], fbz[K], nearest[K];
 #pragma GCC unroll 5
   for (int k = 0; k < K; ++k) {
     fax[k] = fay[k] = faz[k] = fbx[k] = fby[k] = fbz[k] = zero;
-    nearest[k] = f(std::numeric_limits<double>::infinity());
+    nearest[k] = f(std::numeric_limits<float>::infinity());
   }
   for (int j = 0; j < o.padded; j += kFloatLanes) {
     const Packet X = ei::pload<Packet>(o.x_mm.data() + j), Y = ei::pload<Packet>(o.y_mm.data() + j);
@@ -112,8 +130,6 @@ __attribute__((target("avx2,fma"))) inline __m256 exp8(__m256 x) {
   return _mm256_mul_ps(p, _mm256_castsi256_ps(two_n));
 }
 
-__attribute__((target("avx2,fma"))) inline __m256 broadcast8(double v) { return _mm256_set1_ps(static_cast<float>(v)); }
-
 // Eight sums at once: lane i of the result is the sum of v[i]'s lanes (a transposing hadd tree).
 __attribute__((target("avx2,fma"))) inline __m256 sums8(const __m256 (&v)[8]) {
   const __m256 u0 = _mm256_hadd_ps(_mm256_hadd_ps(v[0], v[1]), _mm256_hadd_ps(v[2], v[3]));
@@ -128,22 +144,18 @@ __attribute__((target("avx2,fma"))) inline double min8(__m256 v) {
 }
 
 // The same arithmetic as pullsPortable, 8 obstacles per packet, with fused multiply-adds.
-__attribute__((target("avx2,fma"))) void pullsAvx2(const std::array<LinkPart, kLinkParts>& parts,
-                                                   const ObstacleParams& op, const ObstacleColumns& o,
+__attribute__((target("avx2,fma"))) void pullsAvx2(const KernelInputs& in, const ObstacleColumns& o,
                                                    std::array<PartPull, kLinkParts>& out) {
   constexpr int K = kLinkParts;
-  const auto f = broadcast8;
   __m256 ax[K], ay[K], az[K], bx[K], by[K], bz[K], inv_l2[K];
 #pragma GCC unroll 5
   for (int k = 0; k < K; ++k) {
-    const LinkPart& part = parts[static_cast<std::size_t>(k)];
-    const Vec3 ab = part.b - part.a;
-    const double l2 = ab.squaredNorm();
-    ax[k] = f(part.a.x()), ay[k] = f(part.a.y()), az[k] = f(part.a.z());
-    bx[k] = f(ab.x()), by[k] = f(ab.y()), bz[k] = f(ab.z());
-    inv_l2[k] = f(l2 > 1e-12 ? 1.0 / l2 : 0.0);
+    ax[k] = _mm256_set1_ps(in.ax[k]), ay[k] = _mm256_set1_ps(in.ay[k]), az[k] = _mm256_set1_ps(in.az[k]);
+    bx[k] = _mm256_set1_ps(in.bx[k]), by[k] = _mm256_set1_ps(in.by[k]), bz[k] = _mm256_set1_ps(in.bz[k]);
+    inv_l2[k] = _mm256_set1_ps(in.inv_l2[k]);
   }
-  const __m256 k_off = f(op.k_off_mm), inv_k_r2 = f(1.0 / op.k_r2_mm), k_r1 = f(op.k_r1);
+  const __m256 k_off = _mm256_set1_ps(in.k_off_mm), inv_k_r2 = _mm256_set1_ps(in.inv_k_r2_mm);
+  const __m256 k_r1 = _mm256_set1_ps(in.k_r1);
   const __m256 zero = _mm256_setzero_ps(), one = _mm256_set1_ps(1.0f);
   const __m256 x_max = _mm256_set1_ps(kXMax), e_40 = _mm256_set1_ps(kE40), d_min = _mm256_set1_ps(kDMin);
   __m256 fax[K], fay[K], faz[K], fbx[K], fby[K], fbz[K], nearest[K];
@@ -240,14 +252,15 @@ void ObstacleColumns::assign(const std::array<Obstacle, kMaxObstacles>& obstacle
 
 void obstaclePulls(const std::array<LinkPart, kLinkParts>& parts, const ObstacleParams& params,
                    const ObstacleColumns& obstacles, std::array<PartPull, kLinkParts>& out, ObstacleKernel kernel) {
+  const KernelInputs in = kernelInputs(parts, params);
 #ifdef PHRI_OBSTACLE_KERNEL_AVX2
   if (kernel == ObstacleKernel::Avx2 && obstacles.padded % 8 == 0 && obstacleKernelAvailable(kernel)) {
-    pullsAvx2(parts, params, obstacles, out);
+    pullsAvx2(in, obstacles, out);
     return;
   }
 #endif
   (void)kernel;
-  pullsPortable(parts, params, obstacles, out);
+  pullsPortable(in, obstacles, out);
 }
 
 }  // namespace phri::arm

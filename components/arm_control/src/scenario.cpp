@@ -318,13 +318,6 @@ kin::JointVector initialConfiguration(const Scenario& sc, const kin::ChainModel&
   return q;
 }
 
-namespace {
-Vec3 rotationError(const kin::Mat3& R, const kin::Mat3& R_ref) {
-  Eigen::AngleAxisd aa(R * R_ref.transpose());
-  return aa.angle() * aa.axis();
-}
-}  // namespace
-
 ScenarioResult runScenario(const Scenario& sc, const std::string& out_dir) {
   const kin::ChainModel model = scenarioRobot(sc);
   const int n = model.nq();
@@ -504,7 +497,7 @@ ScenarioResult runScenario(const Scenario& sc, const std::string& out_dir) {
       ++err_samples;
     }
     if (ang_mask) {
-      Vec3 e = rotationError(kin::handRotation(model, truth), R_ref);
+      Vec3 e = kin::rotationLog(kin::handRotation(model, truth) * R_ref.transpose());
       for (int c = 0; c < 3; ++c)
         if (!(ang_mask & (8u << c))) e[c] = 0;
       max_rot_err = std::max(max_rot_err, e.norm());

@@ -1,5 +1,4 @@
 #include "phri/kinematics/kinematics.hpp"
-#include "phri/kinematics/multiversion.hpp"
 
 #include <Eigen/Cholesky>
 
@@ -85,9 +84,9 @@ namespace {
 // unrolls (dynamic-size Eigen LLT and triangular solvers cost more than the math at M <= 6).
 template <int M>
 struct SmallCholesky {
-  // The lower factor of A (into L, and 1 / L_jj into inv; false if A is not positive definite) and,
-  // interleaved in the same loop so that their sqrt and divide
-  // latencies overlap, whether A - shift I is positive definite too (its factor is discarded).
+  // The lower factor of A (into L, and 1 / L_jj into inv; false if A is not positive definite)
+  // and whether A - shift I is positive definite too (its factor discarded), both in one loop so
+  // that their sqrt and divide latencies overlap.
   static bool factorWithShiftTest(const PinvWorkspace::TaskSquare& A, double shift, double (&L)[6][6],
                                   double (&inv)[6], bool& shifted_ok) {
     double Ls[6][6], inv_s[6];

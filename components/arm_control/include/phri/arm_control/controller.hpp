@@ -188,9 +188,14 @@ class ArmController {
   template <int N>
   void flushNullspace();
   void obstacleGradients(const ArmInput& in, double dt);
+  struct LinkJacobians {  // a link part's end-point Jacobians, and whether the part avoids obstacles
+    const kin::PointJacobian* ja;
+    const kin::PointJacobian* jb;
+    bool on;
+  };
   template <int N>
-  void projectObstaclePulls(const kin::PointJacobian* const (&ja)[5], const kin::PointJacobian* const (&jb)[5],
-                            const bool (&on)[5], const Vec3 (&fa)[5], const Vec3 (&fb)[5], double dt);
+  void projectObstaclePulls(const LinkJacobians (&parts)[kLinkParts], const std::array<PartPull, kLinkParts>& pulls,
+                            double dt);
   void hardStage(const JointVector& q, double dt);
   void trackingCorrection(const Twist& v, std::uint8_t mask, Mode mode, double dt, Twist& v_out);
 
