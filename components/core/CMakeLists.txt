@@ -1,8 +1,9 @@
-# phri_core_config: strict YAML config, logging, the fixed-rate loop. No DDS, usable by the
+# phri_core_config: strict YAML config, logging, the fixed-rate loop, host stalls. No DDS, usable by the
 # algorithm libraries. phri_core: adds the DDS layer and the process frame.
-add_library(phri_core_config STATIC src/config.cpp src/log.cpp)
+add_library(phri_core_config STATIC src/config.cpp src/log.cpp src/host_stall.cpp)
 target_include_directories(phri_core_config PUBLIC include)
-target_link_libraries(phri_core_config PUBLIC yaml-cpp spdlog::spdlog)
+find_package(Threads REQUIRED)
+target_link_libraries(phri_core_config PUBLIC yaml-cpp spdlog::spdlog Threads::Threads)
 phri_target_warnings(phri_core_config)
 
 add_library(phri_core STATIC src/topics.cpp src/dds.cpp src/process.cpp)

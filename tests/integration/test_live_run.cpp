@@ -1,6 +1,7 @@
 // phri run: phri-sim and phri-arm-control on loopback play the ellipse-with-obstacle scenario for
-// one period: no faults, zero deadline misses on the command topic, the hand path within 2 mm of
-// the offline run's.
+// one period: no faults, zero deadline misses on the command topic, the hand path within 1 mm of
+// the offline run's (the live controller counts the time that really passed, so a skipped tick does
+// not shift the rest of the path).
 #include "process_util.hpp"
 
 #include <nlohmann/json.hpp>
@@ -45,7 +46,7 @@ TEST(LiveRun, EllipseWithObstacleMatchesTheOfflineRun) {
   }
   EXPECT_EQ(m["deadline_misses"]["phri/arm/joint_velocity_command"].get<int>(), 0) << log;
   EXPECT_EQ(m["faults"].get<int>(), 0) << log;
-  EXPECT_LE(m["hand_path_deviation_from_offline_mm"].get<double>(), 2.0);
+  EXPECT_LE(m["hand_path_deviation_from_offline_mm"].get<double>(), 1.0);
   EXPECT_GT(m["min_obstacle_clearance_mm"].get<double>(), 0.0);
   EXPECT_GT(m["samples"]["joint_states"].get<int>(), 3000);  // 31.4 s at 100 Hz
   for (const char* file : {"/scenario.yaml", "/arm_control.yaml", "/recording/joint_states.csv",

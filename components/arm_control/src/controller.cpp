@@ -27,6 +27,20 @@ const char* toString(StepStatus s) {
   return "unknown";
 }
 
+bool drivesFollowRecentCommands(const kin::ChainModel& model, const JointVector& measured_qdot,
+                                const JointVector* recent, std::size_t count, double dt) {
+  const int n = model.nq();
+  if (measured_qdot.size() != n) return false;
+  for (std::size_t c = 0; c < count; ++c) {
+    if (recent[c].size() != n) continue;
+    bool near = true;
+    for (int i = 0; i < n && near; ++i)  // written so that NaN is never near
+      near = std::abs(measured_qdot[i] - recent[c][i]) <= model.limits()[static_cast<std::size_t>(i)].max_acceleration_rad_s2 * dt;
+    if (near) return true;
+  }
+  return false;
+}
+
 std::uint32_t activeBehaviours(const ControllerParams& p) {
   return (p.joint_limits.enabled ? 0x1u : 0u) | (p.singularity.enabled ? 0x2u : 0u) |
          (p.obstacles.enabled ? 0x4u : 0u) | (p.obstacle_filter.enabled ? 0x8u : 0u) |
@@ -112,15 +126,18 @@ ArmController::ArmController(const kin::ChainModel& model, const ControllerParam
 void ArmController::resume(const JointVector& measured_qdot, double gap_s) {
   // The task goes on: its reference pose advances over the gap with the last commanded twist, so a
   // short gap neither shifts the rest of the hand's path nor is forgotten.
-  if (ref_valid_ && std::isfinite(gap_s) && gap_s > 0) {
-    ref_position_ += last_v_.head<3>() * gap_s;
-    const Vec3 w = last_v_.tail<3>();
-    const double wn = w.norm();
-    if (wn > 0) ref_rotation_ = Eigen::AngleAxisd(wn * gap_s, w / wn).toRotationMatrix() * ref_rotation_;
-  }
+  if (std::isfinite(gap_s) && gap_s > 0) advanceReference(gap_s);
   if (measured_qdot.size() == n_ && measured_qdot.allFinite()) prev_qdot_ = measured_qdot;
   else prev_qdot_.setZero(n_);
   for (auto& g : obstacle_grad_filtered_) g.setZero(n_);
+}
+
+void ArmController::advanceReference(double extra_s) {
+  if (!ref_valid_ || !std::isfinite(extra_s) || extra_s == 0) return;
+  ref_position_ += last_v_.head<3>() * extra_s;
+  const Vec3 w = last_v_.tail<3>();
+  const double wn = w.norm();
+  if (wn > 0) ref_rotation_ = Eigen::AngleAxisd(wn * extra_s, w / wn).toRotationMatrix() * ref_rotation_;
 }
 
 void ArmController::reset() {

@@ -8,6 +8,8 @@
 #include <phri_msgs/commonPubSubTypes.h>
 #include <phri_msgs/perceptionPubSubTypes.h>
 
+#include <algorithm>
+#include <array>
 #include <atomic>
 #include <filesystem>
 #include <memory>
@@ -62,6 +64,7 @@ class ArmControlComponent : public Component {
     const int n = model_.nq();
     input_.q.setZero(n);
     candidate_.setZero(n);
+    measured_qdot_.setZero(n);
     input_.joint_target.setZero(n);
     cmd_msg_.velocity_rad_s().assign(static_cast<std::size_t>(n), 0.0);
     cmd_msg_.header().frame_id("arm_base");
@@ -77,6 +80,7 @@ class ArmControlComponent : public Component {
   void step() override {
     const int n = model_.nq();
     const double dt = 1.0 / params_.rate_hz;
+    const auto step_start = Clock::now();
     // Joint state. Older than 3 periods (past its 2-period DDS deadline and a period of slack):
     // stale, stop commanding (the drives brake on their own deadline). Younger: used; a late one is
     // predicted forward with the last command, so a late sample neither gaps the command stream nor
@@ -102,6 +106,7 @@ class ArmControlComponent : public Component {
       logger_->info("joint_states fresh again after {:.0f} ms: resuming from the measured joint velocities", 1000 * gap);
       controller_.resume(measured, gap);
       stale_ = false;
+      commanded_last_tick_ = false;  // the gap is counted
     }
     // A bad sample is rejected and counted; the last good state holds while it is fresh (3 periods),
     // after that the controller stops commanding like for a stale stream.
@@ -123,18 +128,21 @@ class ArmControlComponent : public Component {
         return;
       }
     } else {
-      // The drives may not be where our last command left them (they brake on a late command):
-      // when a measured velocity is off by more than one acceleration step, count from it.
-      if (js_.velocity().size() == static_cast<std::size_t>(n) && controller_.previousCommand().size() == n) {
-        bool off = false;
-        for (int i = 0; i < n; ++i)
-          off = off || std::abs(js_.velocity()[static_cast<std::size_t>(i)] - controller_.previousCommand()[i]) >
-                           model_.limits()[static_cast<std::size_t>(i)].max_acceleration_rad_s2 * dt;
-        if (off) {
-          kin::JointVector measured(n);
-          for (int i = 0; i < n; ++i) measured[i] = js_.velocity()[static_cast<std::size_t>(i)];
-          if (!measured.allFinite()) measured.setZero(n);
-          controller_.resume(measured, 0.0);
+      // The drives may not be where our last commands left them (they brake on a late command):
+      // then count from what they do. A non-finite velocity says nothing; it is rejected.
+      if (js_.velocity().size() == static_cast<std::size_t>(n) && sent_count_ > 0) {
+        for (int i = 0; i < n; ++i) measured_qdot_[i] = js_.velocity()[static_cast<std::size_t>(i)];
+        if (!measured_qdot_.allFinite()) {
+          if (js_time_ != rejected_sample_time_) {
+            rejected_sample_time_ = js_time_;
+            reject("joint_states.velocity", "non-finite value");
+          }
+        } else if (!arm::drivesFollowRecentCommands(model_, measured_qdot_, recent_cmds_.data(),
+                                                    std::min(sent_count_, kRecentCommands), dt)) {
+          if (++velocity_resumes_ < 10 || velocity_resumes_ % 1000 == 0)
+            logger_->warn("measured joint velocities match none of the last {} commands within an acceleration step: "
+                          "resuming from them ({} so far)", kRecentCommands, velocity_resumes_);
+          controller_.resume(measured_qdot_, 0.0);
         }
       }
       const double age = std::chrono::duration<double>(Clock::now() - js_time_).count();
@@ -153,7 +161,13 @@ class ArmControlComponent : public Component {
       reject(field, "rejected by the controller's input check");
       input_.mode = arm::Mode::Hold;
     }
+    // The loop skips a tick it overran (and the scheduler wakes it late or early): the drives held
+    // the last command for the time that really passed, which the task's reference must count.
+    if (commanded_last_tick_)
+      controller_.advanceReference(std::clamp(std::chrono::duration<double>(step_start - last_step_start_).count() - dt,
+                                              -dt, 3.0 * dt));
     const arm::ArmCommand& cmd = controller_.step(input_, dt);
+    commanded_last_tick_ = false;
     if (!cmd.qdot.allFinite()) {  // invariant of the controller; a non-finite command is never sent
       logger_->critical("non-finite command suppressed");
       return;
@@ -163,7 +177,10 @@ class ArmControlComponent : public Component {
     setTimeNow(cmd_msg_.header().stamp());
     command_.write(cmd_msg_);
     last_cmd_ = cmd;
+    recent_cmds_[sent_count_++ % kRecentCommands] = cmd.qdot;
     last_step_time_ = Clock::now();
+    last_step_start_ = step_start;
+    commanded_last_tick_ = true;
     if (cmd.status == arm::StepStatus::Infeasible) ++infeasible_;
     publishStatus(false);
   }
@@ -361,7 +378,13 @@ class ArmControlComponent : public Component {
   double task_timeout_s_ = 0.5;
   Clock::time_point task_time_{};
   bool stale_ = false;
-  Clock::time_point stale_since_{}, last_step_time_{};
+  Clock::time_point stale_since_{}, last_step_time_{}, last_step_start_{};
+  bool commanded_last_tick_ = false;
+  static constexpr std::size_t kRecentCommands = 3;
+  std::array<kin::JointVector, kRecentCommands> recent_cmds_{};
+  std::size_t sent_count_ = 0;
+  kin::JointVector measured_qdot_;
+  std::uint64_t velocity_resumes_ = 0;
   int status_every_ = 10;
   int status_tick_ = 0;
 };

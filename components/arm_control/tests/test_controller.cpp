@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <atomic>
+#include <cstdio>
 #include <functional>
 #include <limits>
 #include <random>
@@ -169,6 +171,83 @@ TEST(ArmController, StaleTaskDeceleratesToRestWithinAccelerationLimits) {
   }
   EXPECT_LT(k, 200);
   EXPECT_EQ(ctl.previousCommand().cwiseAbs().maxCoeff(), 0.0);
+}
+
+// A live loop skips a tick it overran: the drives hold the last command for two periods. Told the
+// time that really passed, the controller keeps the hand on the integral of the twist over real
+// time; counting periods instead, each skip would shift the rest of the path by a period's motion.
+TEST(ArmController, SkippedTicksDoNotShiftTheHandsPath) {
+  const auto model = lwa();
+  const double dt = 0.01;
+  auto endError = [&](bool told) {
+    ArmController ctl(model, ControllerParams{});
+    kin::ChainData d(model);
+    ArmInput in;
+    in.q = (kin::JointVector(7) << 0, -0.7, 0.2, -1.2, 0.3, 0.8, 0).finished();
+    in.mode = Mode::HandVelocity;
+    in.axis_mask = kin::kLinear;
+    kin::forwardKinematics(model, d, in.q);
+    Vec3 ref = kin::hand(model, d);  // the twist integrated over the time the drives held each command
+    std::mt19937 rng(11);
+    double t = 0;
+    int skips = 0;
+    bool late = false;
+    while (t < 3.0) {
+      in.hand_twist << 40 * std::cos(t), 40 * std::sin(t), 10, 0, 0, 0;
+      if (told && late) ctl.advanceReference(dt);
+      const auto& cmd = ctl.step(in, dt);
+      late = std::uniform_int_distribution<int>(0, 9)(rng) == 0;
+      const double held = late ? 2 * dt : dt;
+      skips += late ? 1 : 0;
+      in.q += cmd.qdot * held;
+      ref += in.hand_twist.head<3>() * held;
+      t += held;
+    }
+    kin::forwardKinematics(model, d, in.q);
+    EXPECT_GT(skips, 15);
+    return (kin::hand(model, d) - ref).norm();
+  };
+  const double told = endError(true), counted = endError(false);
+  std::printf("hand off the twist's integral after 3 s: %.3f mm told the real time, %.3f mm counting periods\n", told,
+              counted);
+  EXPECT_LT(told, 0.2);    // mm
+  EXPECT_GT(counted, 3.0);  // each skip leaves up to 0.4 mm behind
+}
+
+// The joint state crosses our commands on the wire: a sample one or two commands behind is the
+// drives following; braking, or NaN, is not.
+TEST(ArmController, DrivesFollowRecentCommandsToleratesASampleTwoCommandsBehind) {
+  const auto model = lwa();
+  const double dt = 0.01;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int trial = 0; trial < 200; ++trial) {
+    // Three commands ramping at the acceleration limits, a full step apart (what the hard stage allows).
+    std::array<kin::JointVector, 3> recent;
+    kin::JointVector step(7);
+    recent[0] = kin::JointVector::Zero(7);
+    for (int i = 0; i < 7; ++i) {
+      recent[0][i] = 0.3 * u(rng);
+      step[i] = (u(rng) > 0 ? 1 : -1) * model.limits()[static_cast<std::size_t>(i)].max_acceleration_rad_s2 * dt;
+    }
+    for (int c = 1; c < 3; ++c) recent[c] = recent[c - 1] + step;
+    const kin::JointVector& newest = recent[2];
+    // Two commands behind (plus sensor noise well inside a step): following.
+    kin::JointVector two_behind = recent[0];
+    two_behind[trial % 7] += 0.1 * model.limits()[static_cast<std::size_t>(trial % 7)].max_acceleration_rad_s2 * dt;
+    EXPECT_TRUE(drivesFollowRecentCommands(model, two_behind, recent.data(), 3, dt));
+    // Judged against the newest command alone, the same sample is off by two steps on every joint.
+    EXPECT_FALSE(drivesFollowRecentCommands(model, two_behind, &newest, 1, dt));
+    // One joint braked for 50 ms at its acceleration limit: off every command.
+    kin::JointVector braked = newest;
+    const int j = trial % 7;
+    braked[j] -= std::copysign(5 * model.limits()[static_cast<std::size_t>(j)].max_acceleration_rad_s2 * dt, newest[j]);
+    EXPECT_FALSE(drivesFollowRecentCommands(model, braked, recent.data(), 3, dt));
+    kin::JointVector nan = recent[1];
+    nan[trial % 7] = std::numeric_limits<double>::quiet_NaN();
+    EXPECT_FALSE(drivesFollowRecentCommands(model, nan, recent.data(), 3, dt));
+  }
+  EXPECT_FALSE(drivesFollowRecentCommands(model, kin::JointVector::Zero(6), nullptr, 0, dt));  // wrong size
 }
 
 TEST(ArmController, BadInputIsRejectedAndTheArmHolds) {

@@ -279,7 +279,11 @@ int run(const Args& a) {
   std::ofstream fcsv(out / "recording" / "faults.csv");
   fcsv << "t_s,kind,joint,value,limit,detail\n";
   for (const auto& f : rec.faults) fcsv << f.t << "," << f.kind << "," << f.joint << "," << f.value << "," << f.limit << ",\"" << f.detail << "\"\n";
-  const double deviation = pathDeviation(live_path, offlineHandPath(out / "offline" / "trace.csv"));
+  // The offline trace starts after its first step: its path starts at the initial hand position.
+  std::vector<kin::Vec3> offline_path = offlineHandPath(out / "offline" / "trace.csv");
+  kin::forwardKinematics(model, d, arm::initialConfiguration(offline, model));
+  offline_path.insert(offline_path.begin(), kin::hand(model, d));
+  const double deviation = pathDeviation(live_path, offline_path);
 
   json m;
   m["scenario"] = sc.name;

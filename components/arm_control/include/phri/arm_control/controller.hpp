@@ -164,6 +164,13 @@ struct ArmCommand {
 // Behaviour bits for status reporting (same values as the IDL's BEHAVIOUR_*).
 std::uint32_t activeBehaviours(const ControllerParams& p);
 
+// Whether the drives' measured velocities are one of the last commands sent (recent[0..count)), each
+// joint within one acceleration step (max_acceleration * dt). A measured sample is often a command
+// or two behind when it crosses ours on the wire; matching none means the drives did something
+// else (they braked on a late command), and the controller must count from what they do.
+bool drivesFollowRecentCommands(const kin::ChainModel& model, const JointVector& measured_qdot,
+                                const JointVector* recent, std::size_t count, double dt);
+
 class ArmController {
  public:
   ArmController(const kin::ChainModel& model, const ControllerParams& params);
@@ -173,6 +180,11 @@ class ArmController {
   // resume from the measured joint velocities (the drives may still be moving) with the task going on.
   void reset();
   void resume(const JointVector& measured_qdot, double gap_s);
+  // A live loop whose step came extra_s later (or earlier, if negative) than the dt it last passed:
+  // the drives held the last command that much longer, so the task's reference pose moves on with
+  // the last commanded twist over extra_s. Without it every skipped tick of a live loop would shift
+  // the rest of the hand's path by one period's motion.
+  void advanceReference(double extra_s);
   const kin::ChainModel& model() const { return model_; }
   const ControllerParams& params() const { return params_; }
   const kin::ChainData& data() const { return data_; }

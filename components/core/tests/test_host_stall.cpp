@@ -1,0 +1,90 @@
+// The host-stall bookkeeping on synthetic tick times, and the watch on a stall it is made to see.
+#include "phri/core/host_stall.hpp"
+
+#include <gtest/gtest.h>
+
+#include <csignal>
+#include <random>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace {
+using phri::StallLog;
+
+TEST(StallLog, RecordsOnlyGapsPastTheThreshold) {
+  StallLog log(0.001, 0.005);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> jitter(0.0, 0.004);  // late ticks, not stalls
+  double t = 0;
+  for (int k = 0; k < 5000; ++k) log.tick(t += 0.001 + jitter(rng));
+  EXPECT_EQ(log.count(), 0u);
+  log.tick(t += 0.040);  // a 40 ms gap: 39 ms stalled
+  log.tick(t += 0.001);
+  log.tick(t += 0.007);  // 6 ms
+  ASSERT_EQ(log.count(), 2u);
+  EXPECT_NEAR(log.longestSeconds(), 0.039, 1e-12);
+  EXPECT_NEAR(log.totalSeconds(), 0.045, 1e-12);
+  EXPECT_NEAR(log.spans()[0].end_s - log.spans()[0].start_s, 0.039, 1e-12);
+}
+
+TEST(StallLog, StalledTimeIsTheOverlapWithTheWindow) {
+  StallLog log(0.001, 0.005);
+  log.tick(1.000);
+  log.tick(1.031);  // stalled [1.001, 1.031]
+  EXPECT_NEAR(log.stalledWithin(0.0, 2.0), 0.030, 1e-12);
+  EXPECT_NEAR(log.stalledWithin(1.011, 1.021), 0.010, 1e-12);
+  EXPECT_NEAR(log.stalledWithin(1.021, 1.100), 0.010, 1e-12);
+  EXPECT_EQ(log.stalledWithin(1.031, 1.100), 0.0);
+  EXPECT_EQ(log.stalledWithin(0.5, 1.001), 0.0);
+}
+
+TEST(StallLog, ExplainsASilenceOnlyWhenTheHostStalledThroughMostOfIt) {
+  StallLog log(0.001, 0.005);
+  for (double t = 0; t < 1.0; t += 0.001) log.tick(t);
+  log.tick(1.040);  // stalled [1.000, 1.040]
+  const double D = 0.020;
+  EXPECT_TRUE(log.explainsSilence(1.045, 0.050, D));   // 40 of 50 ms stalled
+  EXPECT_TRUE(log.explainsSilence(1.070, 0.075, D));   // 35 ms not stalled: under 2 D
+  EXPECT_FALSE(log.explainsSilence(1.090, 0.095, D));  // 55 ms not stalled: the publisher's own
+  EXPECT_FALSE(log.explainsSilence(0.990, 0.025, D));  // before the stall
+  // A silence that only touches the stall's end: 5 ms of it stalled, under half the deadline.
+  EXPECT_FALSE(log.explainsSilence(1.055, 0.020, D));
+}
+
+TEST(StallLog, KeepsCountingPastItsSpanCap) {
+  StallLog log(0.001, 0.005, 3);
+  double t = 0;
+  for (int k = 0; k < 10; ++k) log.tick(t += 0.010);
+  EXPECT_EQ(log.count(), 9u);
+  EXPECT_EQ(log.spans().size(), 3u);
+}
+
+// The watch sees a stall it is made to have: a child process runs one and is stopped for 150 ms.
+TEST(StallWatch, SeesItsProcessStopped) {
+  int fds[2];
+  ASSERT_EQ(pipe(fds), 0);
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    close(fds[0]);
+    phri::StallWatch watch;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    const char ready = 'r';
+    if (write(fds[1], &ready, 1) != 1) _exit(3);
+    std::this_thread::sleep_for(std::chrono::milliseconds(400));  // stopped for 150 ms of this
+    watch.stop();
+    const phri::StallLog log = watch.snapshot();
+    _exit(log.longestSeconds() >= 0.140 && log.longestSeconds() < 1.0 ? 0 : 1);
+  }
+  close(fds[1]);
+  char ready;
+  ASSERT_EQ(read(fds[0], &ready, 1), 1);
+  kill(pid, SIGSTOP);
+  std::this_thread::sleep_for(std::chrono::milliseconds(150));
+  kill(pid, SIGCONT);
+  int status = 0;
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  EXPECT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0) << "the watch's longest stall was not the 150 ms stop";
+}
+}  // namespace
