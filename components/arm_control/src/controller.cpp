@@ -41,6 +41,15 @@ bool drivesFollowRecentCommands(const kin::ChainModel& model, const JointVector&
   return false;
 }
 
+JointVector brakingContinuation(const kin::ChainModel& model, const JointVector& measured_qdot, double horizon_s) {
+  JointVector v = measured_qdot;
+  for (int i = 0; i < v.size() && i < model.nq(); ++i) {
+    const double dv = model.limits()[static_cast<std::size_t>(i)].max_acceleration_rad_s2 * std::max(0.0, horizon_s);
+    v[i] = std::abs(v[i]) <= dv ? 0.0 : v[i] - std::copysign(dv, v[i]);
+  }
+  return v;
+}
+
 std::uint32_t activeBehaviours(const ControllerParams& p) {
   return (p.joint_limits.enabled ? 0x1u : 0u) | (p.singularity.enabled ? 0x2u : 0u) |
          (p.obstacles.enabled ? 0x4u : 0u) | (p.obstacle_filter.enabled ? 0x8u : 0u) |

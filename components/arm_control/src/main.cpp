@@ -96,15 +96,12 @@ class ArmControlComponent : public Component {
       publishStatus(true);
       return;
     }
+    // After a stale stream the task resumes where it would be: it missed every step since the last
+    // one that commanded. How the joints resume depends on what the drives did (below).
+    double resume_gap = -1;
     if (stale_) {
-      // Resume from the drives' measured velocities (they brake on their own deadline, maybe not yet).
-      kin::JointVector measured = kin::JointVector::Zero(n);
-      if (js_.velocity().size() == static_cast<std::size_t>(n))
-        for (int i = 0; i < n; ++i) measured[i] = js_.velocity()[static_cast<std::size_t>(i)];
-      // The task missed every step since the last one that commanded.
-      const double gap = std::chrono::duration<double>(Clock::now() - last_step_time_).count() - dt;
-      logger_->info("joint_states fresh again after {:.0f} ms: resuming from the measured joint velocities", 1000 * gap);
-      controller_.resume(measured, gap);
+      resume_gap = std::chrono::duration<double>(Clock::now() - last_step_time_).count() - dt;
+      logger_->info("joint_states fresh again after {:.0f} ms: resuming", 1000 * resume_gap);
       stale_ = false;
       commanded_last_tick_ = false;  // the gap is counted
     }
@@ -127,9 +124,17 @@ class ArmControlComponent : public Component {
         publishStatus(true);
         return;
       }
+      if (resume_gap >= 0) controller_.resume(controller_.previousCommand(), resume_gap);
     } else {
-      // The drives may not be where our last commands left them (they brake on a late command):
-      // then count from what they do. A non-finite velocity says nothing; it is rejected.
+      good_state_time_ = js_time_;
+      has_good_state_ = true;
+      // The drives may not be where our last commands left them: they brake on a late command. A
+      // sample that matches none of the last few commands (it may be a command or two behind ours on
+      // the wire) shows them braking; then the first command goes on braking for a period past the
+      // sample's age, within one acceleration step of them whenever it arrives, and the controller
+      // resumes from it. A non-finite velocity says nothing; it is rejected.
+      const double age = std::chrono::duration<double>(Clock::now() - js_time_).count();
+      bool braking = false;
       if (js_.velocity().size() == static_cast<std::size_t>(n) && sent_count_ > 0) {
         for (int i = 0; i < n; ++i) measured_qdot_[i] = js_.velocity()[static_cast<std::size_t>(i)];
         if (!measured_qdot_.allFinite()) {
@@ -137,20 +142,25 @@ class ArmControlComponent : public Component {
             rejected_sample_time_ = js_time_;
             reject("joint_states.velocity", "non-finite value");
           }
-        } else if (!arm::drivesFollowRecentCommands(model_, measured_qdot_, recent_cmds_.data(),
-                                                    std::min(sent_count_, kRecentCommands), dt)) {
-          if (++velocity_resumes_ < 10 || velocity_resumes_ % 1000 == 0)
-            logger_->warn("measured joint velocities match none of the last {} commands within an acceleration step: "
-                          "resuming from them ({} so far)", kRecentCommands, velocity_resumes_);
-          controller_.resume(measured_qdot_, 0.0);
+        } else {
+          braking = !arm::drivesFollowRecentCommands(model_, measured_qdot_, recent_cmds_.data(),
+                                                     std::min(sent_count_, kRecentCommands), dt);
         }
       }
-      const double age = std::chrono::duration<double>(Clock::now() - js_time_).count();
+      if (braking) {
+        if (++velocity_resumes_ < 10 || velocity_resumes_ % 1000 == 0)
+          logger_->warn("measured joint velocities match none of the last {} commands: the drives brake; resuming "
+                        "from their braking ({} so far)", kRecentCommands, velocity_resumes_);
+        const kin::JointVector brake = arm::brakingContinuation(model_, measured_qdot_, age + dt);
+        controller_.resume(brake, std::max(0.0, resume_gap));
+        publishCommand(brake, step_start);
+        publishStatus(false);
+        return;
+      }
+      if (resume_gap >= 0) controller_.resume(controller_.previousCommand(), resume_gap);  // they follow
       input_.q = candidate_;
       // A late sample (older than a period) is moved forward by the time it is late.
-      if (age > dt && last_cmd_.qdot.size() == n) input_.q += last_cmd_.qdot * (std::min(age, 3.0 * dt) - dt);
-      good_state_time_ = js_time_;
-      has_good_state_ = true;
+      if (age > dt && last_qdot_.size() == n) input_.q += last_qdot_ * (std::min(age, 3.0 * dt) - dt);
     }
     readMode();
     readTask();
@@ -172,15 +182,8 @@ class ArmControlComponent : public Component {
       logger_->critical("non-finite command suppressed");
       return;
     }
-    for (int i = 0; i < n; ++i) cmd_msg_.velocity_rad_s()[static_cast<std::size_t>(i)] = cmd.qdot[i];
-    cmd_msg_.sequence_number(++sequence_);
-    setTimeNow(cmd_msg_.header().stamp());
-    command_.write(cmd_msg_);
     last_cmd_ = cmd;
-    recent_cmds_[sent_count_++ % kRecentCommands] = cmd.qdot;
-    last_step_time_ = Clock::now();
-    last_step_start_ = step_start;
-    commanded_last_tick_ = true;
+    publishCommand(cmd.qdot, step_start);
     if (cmd.status == arm::StepStatus::Infeasible) ++infeasible_;
     publishStatus(false);
   }
@@ -208,6 +211,18 @@ class ArmControlComponent : public Component {
   }
 
  private:
+  void publishCommand(const kin::JointVector& qdot, Clock::time_point step_start) {
+    for (int i = 0; i < model_.nq(); ++i) cmd_msg_.velocity_rad_s()[static_cast<std::size_t>(i)] = qdot[i];
+    cmd_msg_.sequence_number(++sequence_);
+    setTimeNow(cmd_msg_.header().stamp());
+    command_.write(cmd_msg_);
+    last_qdot_ = qdot;
+    recent_cmds_[sent_count_++ % kRecentCommands] = qdot;
+    last_step_time_ = Clock::now();
+    last_step_start_ = step_start;
+    commanded_last_tick_ = true;
+  }
+
   void reject(const std::string& field, const std::string& why) {
     ++rejected_;
     if (rejected_ < 10 || rejected_ % 1000 == 0)
@@ -364,7 +379,8 @@ class ArmControlComponent : public Component {
   kin::JointVector candidate_;
   Clock::time_point good_state_time_{}, rejected_sample_time_{};
   bool has_good_state_ = false;
-  arm::ArmCommand last_cmd_;
+  arm::ArmCommand last_cmd_;  // the controller's last (for the status)
+  kin::JointVector last_qdot_;  // the last sent
   sensor_msgs::msg::JointState js_;
   Clock::time_point js_time_;
   phri::msg::HandTwistCommand twist_msg_;

@@ -250,6 +250,32 @@ TEST(ArmController, DrivesFollowRecentCommandsToleratesASampleTwoCommandsBehind)
   EXPECT_FALSE(drivesFollowRecentCommands(model, kin::JointVector::Zero(6), nullptr, 0, dt));  // wrong size
 }
 
+// Drives braking on their own: the first command goes on braking past the sample's age, and
+// wherever in the next period it reaches them, it is within one acceleration step of them.
+TEST(ArmController, BrakingContinuationIsWithinOneStepOfTheDrivesWheneverItArrives) {
+  const auto model = lwa();
+  const double dt = 0.01;
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<double> u(-1, 1), age_s(0.0, 0.03), within(0.0, 1.0);
+  for (int trial = 0; trial < 500; ++trial) {
+    kin::JointVector measured(7);
+    for (int i = 0; i < 7; ++i) measured[i] = u(rng) * model.limits()[static_cast<std::size_t>(i)].max_velocity_rad_s;
+    const double age = age_s(rng);
+    const kin::JointVector c = brakingContinuation(model, measured, age + dt);
+    for (int k = 0; k < 5; ++k) {
+      const double arrival = age + within(rng) * dt;  // the drives have braked this long since the sample
+      const kin::JointVector drives = brakingContinuation(model, measured, arrival);
+      for (int i = 0; i < 7; ++i) {
+        const double step = model.limits()[static_cast<std::size_t>(i)].max_acceleration_rad_s2 * dt;
+        ASSERT_LE(std::abs(c[i] - drives[i]), step * (1 + 1e-12)) << "joint " << i << " trial " << trial;
+        // Braking never reverses a joint.
+        ASSERT_GE(c[i] * measured[i], 0.0);
+        ASSERT_LE(std::abs(c[i]), std::abs(measured[i]));
+      }
+    }
+  }
+}
+
 TEST(ArmController, BadInputIsRejectedAndTheArmHolds) {
   const auto model = lwa();
   ArmController ctl(model, ControllerParams{});

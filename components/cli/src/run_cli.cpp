@@ -4,6 +4,7 @@
 // the offline run of the same scenario for comparison.
 #include "launch.hpp"
 #include "run_mobile.hpp"
+#include "stall_ledger.hpp"
 #include "phri/base_control/mobile_scenario.hpp"
 #include "phri/arm_control/plot.hpp"
 #include "phri/arm_control/scenario.hpp"
@@ -45,6 +46,7 @@ struct FaultRecord {
   int kind = 0, joint = -1;
   double value = 0, limit = 0;
   std::string detail;
+  bool during_host_stall = false;
 };
 
 struct Recording {
@@ -166,10 +168,12 @@ int run(const Args& a) {
   dds::Participant participant({lo.domain_id, dds::resolveProfilesFile(""), "phri_loopback", "phri-run"}, logger);
   dds::Reader<phri::msg::JointVelocityCommandPubSubType> commands(participant, "phri/arm/joint_velocity_command",
                                                                   sc.sim.controller_rate_hz);
-  // Deadline misses count while the scenario plays: frozen when its last joint state arrives
-  // (after that the simulator stops and the controller, rightly, stops commanding).
-  std::atomic<long long> misses_at_end{-1}, js_misses_at_end{-1};
-  dds::Reader<sensor_msgs::msg::JointStatePubSubType>* js_ptr = nullptr;
+  // Deadline misses count while the scenario plays: until its last joint state arrives (after that
+  // the simulator stops and the controller, rightly, stops commanding).
+  StallWatch stall_watch;
+  const double watch_t0 = StallWatch::nowSeconds();
+  std::atomic<bool> playing{true};
+  MissLedger command_misses(commands, sc.sim.controller_rate_hz, playing);
   dds::Reader<sensor_msgs::msg::JointStatePubSubType> js(participant, "joint_states", sc.sim.joint_state_rate_hz,
       [&](const sensor_msgs::msg::JointState& m) {
         const double t = seconds(m.header().stamp());
@@ -178,12 +182,9 @@ int run(const Args& a) {
           rec.joints.push_back({t, m.position(), m.velocity()});
         }
         rec.t = t;
-        if (t >= duration - 1.5 / sc.sim.joint_state_rate_hz && misses_at_end < 0) {
-          misses_at_end = static_cast<long long>(commands.counters().deadline_missed.load());
-          if (js_ptr) js_misses_at_end = static_cast<long long>(js_ptr->counters().deadline_missed.load());
-        }
+        if (t >= duration - 1.5 / sc.sim.joint_state_rate_hz) playing = false;
       });
-  js_ptr = &js;
+  MissLedger js_misses(js, sc.sim.joint_state_rate_hz, playing);
   dds::Reader<phri::msg::GroundTruthPubSubType> gt(participant, "sim/ground_truth", sc.sim.joint_state_rate_hz,
       [&rec](const phri::msg::GroundTruth& m) {
         Truth t;
@@ -196,7 +197,8 @@ int run(const Args& a) {
       });
   dds::Reader<phri::msg::SimFaultPubSubType> faults(participant, "sim/faults", 0, [&rec](const phri::msg::SimFault& m) {
     std::lock_guard<std::mutex> lock(rec.mutex);
-    rec.faults.push_back(FaultRecord{seconds(m.header().stamp()), static_cast<int>(m.kind()), m.joint(), m.value(), m.limit(), std::string(m.detail())});
+    rec.faults.push_back(FaultRecord{seconds(m.header().stamp()), static_cast<int>(m.kind()), m.joint(), m.value(), m.limit(), std::string(m.detail()),
+                                     m.during_host_stall()});
   });
 
   std::atomic<bool> done{false};
@@ -216,8 +218,7 @@ int run(const Args& a) {
       std::printf("%s[run] t = %5.1f / %.1f s [%s%s] faults %zu, command deadline misses %llu%s", tty ? "\r" : "", t,
                   duration, std::string(static_cast<std::size_t>(filled), '#').c_str(),
                   std::string(static_cast<std::size_t>(30 - filled), '.').c_str(), nf,
-                  static_cast<unsigned long long>(misses_at_end >= 0 ? misses_at_end.load()
-                                                                    : static_cast<long long>(commands.counters().deadline_missed.load())),
+                  static_cast<unsigned long long>(command_misses.misses()),
                   tty ? "" : "\n");
       std::fflush(stdout);
     }
@@ -277,8 +278,13 @@ int run(const Args& a) {
     }
   }
   std::ofstream fcsv(out / "recording" / "faults.csv");
-  fcsv << "t_s,kind,joint,value,limit,detail\n";
-  for (const auto& f : rec.faults) fcsv << f.t << "," << f.kind << "," << f.joint << "," << f.value << "," << f.limit << ",\"" << f.detail << "\"\n";
+  fcsv << "t_s,kind,joint,value,limit,during_host_stall,detail\n";
+  std::size_t faults_in_stalls = 0;
+  for (const auto& f : rec.faults) {
+    fcsv << f.t << "," << f.kind << "," << f.joint << "," << f.value << "," << f.limit << "," << f.during_host_stall
+         << ",\"" << f.detail << "\"\n";
+    faults_in_stalls += f.during_host_stall ? 1 : 0;
+  }
   // The offline trace starts after its first step: its path starts at the initial hand position.
   std::vector<kin::Vec3> offline_path = offlineHandPath(out / "offline" / "trace.csv");
   kin::forwardKinematics(model, d, arm::initialConfiguration(offline, model));
@@ -290,9 +296,16 @@ int run(const Args& a) {
   m["duration_s"] = duration;
   m["launch_exit_code"] = rc;
   m["faults"] = rec.faults.size();
-  const long long cmd_misses = misses_at_end >= 0 ? misses_at_end.load() : static_cast<long long>(commands.counters().deadline_missed.load());
-  const long long js_misses = js_misses_at_end >= 0 ? js_misses_at_end.load() : static_cast<long long>(js.counters().deadline_missed.load());
-  m["deadline_misses"] = {{"phri/arm/joint_velocity_command", cmd_misses}, {"joint_states", js_misses}};
+  m["faults_during_host_stalls"] = faults_in_stalls;
+  stall_watch.stop();
+  const StallLog stalls = stall_watch.snapshot();
+  const long long cmd_misses = static_cast<long long>(command_misses.misses());
+  m["deadline_misses"] = {{"phri/arm/joint_velocity_command", cmd_misses}, {"joint_states", js_misses.misses()}};
+  m["deadline_misses_during_host_stalls"] = {{"phri/arm/joint_velocity_command", command_misses.duringHostStalls(stalls)},
+                                             {"joint_states", js_misses.duringHostStalls(stalls)}};
+  m["host_stalls"] = stallsJson(stalls);
+  writeStallRecordings(out / "recording", stalls, watch_t0,
+                       {{"phri/arm/joint_velocity_command", &command_misses}, {"joint_states", &js_misses}});
   m["samples"] = {{"joint_states", rec.joints.size()}, {"sim/ground_truth", rec.truth.size()},
                   {"phri/arm/joint_velocity_command", commands.counters().samples.load()}};
   m["max_joint_velocity_ratio"] = max_v;
@@ -311,6 +324,7 @@ int run(const Args& a) {
                        ts, vs, lo_v, hi_v);
   std::printf("[run] %s: %zu fault(s), %lld command deadline miss(es), hand path within %.2f mm of the offline run\n",
               sc.name.c_str(), rec.faults.size(), cmd_misses, deviation);
+  printStallSummary(stalls, faults_in_stalls, command_misses.duringHostStalls(stalls));
   std::printf("[run] run folder: %s\n", out.string().c_str());
   return rc;
 }

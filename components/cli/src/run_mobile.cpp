@@ -5,6 +5,7 @@
 // scenario played, the generated component configs, the recording (CSV), metrics.json, a top view
 // and the offline run of the same scenario for comparison.
 #include "run_mobile.hpp"
+#include "stall_ledger.hpp"
 
 #include "launch.hpp"
 #include "phri/base_control/mobile_scenario.hpp"
@@ -100,9 +101,12 @@ int runMobile(const std::string& file, const std::string& out_arg, double durati
   std::vector<TruthSample> truth;
   std::vector<phri::msg::SimFault> faults;
   std::atomic<double> sim_t{0};
-  std::atomic<long long> arm_misses_end{-1}, base_misses_end{-1};
   dds::Reader<phri::msg::JointVelocityCommandPubSubType> arm_cmd(participant, "phri/arm/joint_velocity_command", 100);
   dds::Reader<geometry_msgs::msg::TwistPubSubType> base_cmd(participant, "cmd_vel", sc.platform.control_rate_hz);
+  StallWatch stall_watch;
+  const double watch_t0 = StallWatch::nowSeconds();
+  std::atomic<bool> playing{true};
+  MissLedger arm_misses(arm_cmd, 100, playing), base_misses(base_cmd, sc.platform.control_rate_hz, playing);
   dds::Reader<phri::msg::GroundTruthPubSubType> gt(participant, "sim/ground_truth", 100, [&](const phri::msg::GroundTruth& m) {
     TruthSample s;
     s.t = seconds(m.header().stamp());
@@ -112,10 +116,7 @@ int runMobile(const std::string& file, const std::string& out_arg, double durati
     s.human = {m.human_hand_mm().x(), m.human_hand_mm().y()};
     sim_t = s.t;
     // Deadline misses count while the scenario plays (after it the controllers rightly stop).
-    if (s.t >= duration - 0.02 && arm_misses_end < 0) {
-      arm_misses_end = static_cast<long long>(arm_cmd.counters().deadline_missed.load());
-      base_misses_end = static_cast<long long>(base_cmd.counters().deadline_missed.load());
-    }
+    if (s.t >= duration - 0.02) playing = false;
     std::lock_guard<std::mutex> lock(mutex);
     truth.push_back(s);
   });
@@ -227,12 +228,14 @@ int runMobile(const std::string& file, const std::string& out_arg, double durati
   arm::plotJointSeries((out / "joint_velocities.png").string(), sc.name + " (live): joint velocities (deg/s) and limits", ts, vs, lo_v, hi_v);
   std::map<std::string, int> by_kind;
   std::ofstream fcsv(out / "recording" / "faults.csv");
-  fcsv << "t_s,kind,joint,value,limit,detail\n";
+  fcsv << "t_s,kind,joint,value,limit,during_host_stall,detail\n";
+  std::size_t faults_in_stalls = 0;
   for (const auto& f : faults) {
     const std::string detail(f.detail().c_str());
     by_kind[detail.substr(0, detail.find(':'))]++;
+    faults_in_stalls += f.during_host_stall() ? 1 : 0;
     fcsv << seconds(f.header().stamp()) << "," << static_cast<int>(f.kind()) << "," << f.joint() << "," << f.value() << ","
-         << f.limit() << ",\"" << detail << "\"\n";
+         << f.limit() << "," << f.during_host_stall() << ",\"" << detail << "\"\n";
   }
   // The live platform path against the offline one: largest distance to the offline polyline.
   double deviation = 0;
@@ -267,10 +270,16 @@ int runMobile(const std::string& file, const std::string& out_arg, double durati
   m["launch_exit_code"] = rc;
   m["faults"] = faults.size();
   m["faults_by_kind"] = by_kind;
+  m["faults_during_host_stalls"] = faults_in_stalls;
   m["platform_collisions"] = by_kind.count("platform_collision") ? by_kind["platform_collision"] : 0;
-  m["deadline_misses"] = {
-      {"phri/arm/joint_velocity_command", arm_misses_end >= 0 ? arm_misses_end.load() : static_cast<long long>(arm_cmd.counters().deadline_missed.load())},
-      {"cmd_vel", base_misses_end >= 0 ? base_misses_end.load() : static_cast<long long>(base_cmd.counters().deadline_missed.load())}};
+  stall_watch.stop();
+  const StallLog stalls = stall_watch.snapshot();
+  m["deadline_misses"] = {{"phri/arm/joint_velocity_command", arm_misses.misses()}, {"cmd_vel", base_misses.misses()}};
+  m["deadline_misses_during_host_stalls"] = {{"phri/arm/joint_velocity_command", arm_misses.duringHostStalls(stalls)},
+                                             {"cmd_vel", base_misses.duringHostStalls(stalls)}};
+  m["host_stalls"] = stallsJson(stalls);
+  writeStallRecordings(out / "recording", stalls, watch_t0,
+                       {{"phri/arm/joint_velocity_command", &arm_misses}, {"cmd_vel", &base_misses}});
   m["samples"] = {{"sim/ground_truth", truth.size()}, {"joint_states", joints.size()}, {"phri/arm/joint_velocity_command", arm_cmd.counters().samples.load()},
                   {"cmd_vel", base_cmd.counters().samples.load()}};
   m["min_platform_clearance_mm"] = std::isfinite(min_clear) ? json(min_clear) : json(nullptr);
@@ -285,6 +294,7 @@ int runMobile(const std::string& file, const std::string& out_arg, double durati
   base::plotTopView((out / "top_view.png").string(), sc.name + " (live): top view", view);
   std::printf("[run] %s: %zu fault(s), platform clearance min %.0f mm, platform x max %.0f mm, path within %.0f mm of "
               "the offline run's\n", sc.name.c_str(), faults.size(), min_clear, max_x, deviation);
+  printStallSummary(stalls, faults_in_stalls, arm_misses.duringHostStalls(stalls) + base_misses.duringHostStalls(stalls));
   std::printf("[run] run folder: %s\n", out.string().c_str());
   return rc;
 }

@@ -36,16 +36,21 @@ bool ArmSim::command(const JointVector& qdot, double t) {
     return false;
   }
   const double slack = 1.0 + params_.tolerance;
+  // A drive that braked on a deadline ramps back to the command stream at its acceleration limits
+  // (what it does, not what it is asked: nothing to judge until it has caught up).
+  ramping_ = ramping_ || braking_;
+  // The drive gets a new setpoint each controller period: the step it asks for, over the time since
+  // the last one (two commands that the network delivers together are two periods' steps).
+  const double period = commanded_ ? std::max(params_.command_period_s, t - last_cmd_t_) : params_.command_period_s;
   for (int i = 0; i < n; ++i) {
     const auto& l = model_.limits()[static_cast<std::size_t>(i)];
     if (std::abs(qdot[i]) > l.max_velocity_rad_s * slack)
       fault(FaultKind::JointVelocity, i, qdot[i], l.max_velocity_rad_s, t);
-    // The drive gets a new setpoint each controller period: the step it asks for, over that period.
-    const double accel = std::abs(qdot[i] - v_[i]) / params_.command_period_s;
-    if (accel > l.max_acceleration_rad_s2 * slack)
+    const double accel = std::abs(qdot[i] - v_[i]) / period;
+    if (!ramping_ && accel > l.max_acceleration_rad_s2 * slack)
       fault(FaultKind::JointAcceleration, i, accel, l.max_acceleration_rad_s2, t);
   }
-  v_ = qdot;
+  if (!ramping_) v_ = qdot;
   last_cmd_ = qdot;
   last_cmd_t_ = t;
   commanded_ = true;
@@ -67,11 +72,16 @@ void ArmSim::step(double dt, double t) {
     braking_ = true;
     fault(FaultKind::CommandDeadline, -1, t - last_cmd_t_, params_.command_deadline_s, t, "braking at the acceleration limits");
   }
-  if (braking_) {
+  if (braking_ || ramping_) {
+    // Toward rest, or back to the last command, at the acceleration limits.
+    bool caught_up = true;
     for (int i = 0; i < n; ++i) {
       const double dv = model_.limits()[static_cast<std::size_t>(i)].max_acceleration_rad_s2 * dt;
-      v_[i] = std::abs(v_[i]) <= dv ? 0.0 : v_[i] - std::copysign(dv, v_[i]);
+      const double target = braking_ ? 0.0 : last_cmd_[i];
+      v_[i] = std::abs(target - v_[i]) <= dv ? target : v_[i] + std::copysign(dv, target - v_[i]);
+      caught_up = caught_up && v_[i] == target;
     }
+    if (ramping_ && caught_up) ramping_ = false;
   }
   q_ += v_ * dt;
   for (int i = 0; i < n; ++i) {

@@ -82,7 +82,9 @@ bool BaseSim::command(const PlatformTwist& v, double t) {
   }
   Eigen::Vector3d w = toActuators(v);
   const int axes = p_.holonomic() ? 3 : 2;
-  const double period = commanded_ && !braking_ ? std::max(p_.command_period_s, t - last_cmd_t_) : p_.command_period_s;
+  // Judged over the time since the last command; the first command after braking on a deadline is
+  // not judged: the drives ramp back to it at their limits (as they always follow their setpoint).
+  const double period = commanded_ ? std::max(p_.command_period_s, t - last_cmd_t_) : p_.command_period_s;
   for (int i = 0; i < axes; ++i) {
     const double tol = 1e-6 * speed_limit_[i];
     if (std::abs(w[i]) > speed_limit_[i] + tol) {
@@ -90,7 +92,7 @@ bool BaseSim::command(const PlatformTwist& v, double t) {
       w[i] = std::copysign(speed_limit_[i], w[i]);
     }
     const double dv = std::abs(w[i] - actuators_[i]);
-    if (dv > accel_limit_[i] * period * (1 + 1e-6)) fault(FaultKind::WheelAcceleration, i, dv / period, accel_limit_[i], t, "");
+    if (!braking_ && dv > accel_limit_[i] * period * (1 + 1e-6)) fault(FaultKind::WheelAcceleration, i, dv / period, accel_limit_[i], t, "");
   }
   setpoint_ = w;
   last_cmd_t_ = t;

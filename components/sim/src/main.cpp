@@ -17,6 +17,7 @@
 
 #include <atomic>
 #include <csignal>
+#include <memory>
 #include <mutex>
 #include <random>
 
@@ -67,6 +68,7 @@ class SimComponent : public Component {
   std::uint32_t rejectedInputs() const override { return bad_commands_; }
 
   void activate() override {
+    stall_watch_ = std::make_unique<StallWatch>();
     phri::msg::ArmModeRequest m;
     m.mode(static_cast<phri::msg::ArmMode>(static_cast<int>(arm::modeOf(scenario_.task.mode))));
     const auto& t = scenario_.task.target.start_mm;
@@ -205,7 +207,8 @@ class SimComponent : public Component {
   }
 
   void publishFaults() {
-    for (const auto& f : arm_.takeFaults()) {
+    for (auto& f : arm_.takeFaults()) {
+      sim_process::markHostStall(f, stall_watch_.get(), t_, StallWatch::nowSeconds());
       phri::msg::SimFault m = sim_process::toMsg(f);
       faults_.write(m);
       logger_->warn("fault at t = {:.3f} s: {} joint {} value {:.4f} limit {:.4f} {}", f.t_s, sim::toString(f.kind),
@@ -217,6 +220,7 @@ class SimComponent : public Component {
   arm::Scenario scenario_;
   kin::ChainModel model_;
   sim::ArmSim arm_;
+  std::unique_ptr<StallWatch> stall_watch_;  // started when active: it runs at the loop's priority
   kin::ChainData truth_data_;
   std::mt19937 rng_;
   std::uniform_real_distribution<double> noise_;

@@ -15,6 +15,7 @@
 #include <phri_msgs/simPubSubTypes.h>
 
 #include <csignal>
+#include <memory>
 #include <mutex>
 
 namespace phri::sim_process {
@@ -80,6 +81,7 @@ class MobileSimComponent : public Component {
   double rateHz() const override { return 1000; }
 
   void activate() override {
+    stall_watch_ = std::make_unique<StallWatch>();
     phri::msg::ArmModeRequest m;
     m.mode(phri::msg::ARM_HAND_VELOCITY);
     mode_.write(m);
@@ -273,14 +275,15 @@ class MobileSimComponent : public Component {
     wrench_.write(wr_);
   }
   void publishFaults() {
-    auto emit = [&](const sim::Fault& f) {
+    auto emit = [&](sim::Fault& f) {
+      markHostStall(f, stall_watch_.get(), t_, StallWatch::nowSeconds());
       phri::msg::SimFault m = toMsg(f);
       faults_.write(m);
       logger_->warn("fault at t = {:.3f} s: {} ({}) value {:.4f} limit {:.4f} {}", f.t_s, sim::toString(f.kind), f.joint,
                     f.value, f.limit, f.detail);
     };
-    for (const auto& f : arm_.takeFaults()) emit(f);
-    for (const auto& f : base_.takeFaults()) emit(f);
+    for (auto& f : arm_.takeFaults()) emit(f);
+    for (auto& f : base_.takeFaults()) emit(f);
   }
 
   Logger logger_;
@@ -288,6 +291,7 @@ class MobileSimComponent : public Component {
   kin::ChainModel model_;
   sim::ArmSim arm_;
   sim::BaseSim base_;
+  std::unique_ptr<StallWatch> stall_watch_;  // started when active: it runs at the loop's priority
   sim::LaserSim laser_;
   sim::FtSensorSim ft_;
   sim::World world_;

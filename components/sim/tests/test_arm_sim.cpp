@@ -58,6 +58,53 @@ TEST(ArmSim, BrakesAtTheAccelerationLimitWhenCommandsStop) {
   EXPECT_TRUE(arm.braking());
 }
 
+// Two commands the network delivers together are two periods' steps; after braking on a deadline
+// the drives ramp back to the commands at their limits, never faster.
+TEST(ArmSim, JudgesStepsOverTheirIntervalAndRampsBackAfterBraking) {
+  const auto m = lwa();
+  ArmSim arm(m, kin::JointVector::Zero(7), {0.01, 0.02, 1e-6});
+  const double step = m.limits()[0].max_acceleration_rad_s2 * 0.01;
+  kin::JointVector v = kin::JointVector::Zero(7);
+  double t = 0;
+  for (int k = 0; k < 20; ++k) {
+    v[0] += step;
+    arm.command(v, t);
+    for (int s = 0; s < 10; ++s) arm.step(0.001, t += 0.001);
+  }
+  v[0] += step;  // this one is delivered late, together with the next: 20.5 ms after the last
+  for (int s = 0; s < 9; ++s) arm.step(0.001, t += 0.001);
+  v[0] += step;
+  arm.command(v, t += 0.0015);
+  EXPECT_EQ(arm.faultCount(), 0u);
+  // Two steps in one period: an excess.
+  v[0] += 2 * step;
+  arm.command(v, t + 0.01);
+  auto faults = arm.takeFaults();
+  ASSERT_EQ(faults.size(), 1u);
+  EXPECT_EQ(faults[0].kind, FaultKind::JointAcceleration);
+  t += 0.01;
+  // Silent: the drives brake. A command arrives after 50 ms at the old speed: ramp back, not a jump.
+  for (int s = 0; s < 50; ++s) arm.step(0.001, t += 0.001);
+  ASSERT_TRUE(arm.braking());
+  arm.takeFaults();
+  const double braked = arm.qdot()[0];
+  arm.command(v, t);
+  EXPECT_TRUE(arm.rampingBack());
+  EXPECT_EQ(arm.qdot()[0], braked);
+  double prev = braked;
+  int ticks = 0;
+  while (arm.rampingBack() && ticks < 1000) {
+    arm.step(0.001, t += 0.001);
+    EXPECT_LE(arm.qdot()[0] - prev, m.limits()[0].max_acceleration_rad_s2 * 0.001 * (1 + 1e-12));
+    prev = arm.qdot()[0];
+    ++ticks;
+    if (ticks % 10 == 0) arm.command(v, t);  // the stream goes on meanwhile
+  }
+  EXPECT_FALSE(arm.rampingBack());
+  EXPECT_EQ(arm.qdot()[0], v[0]);
+  EXPECT_EQ(arm.takeFaults().size(), 0u);
+}
+
 TEST(ArmSim, PositionExcessOncePerExcursionAndBadCommandsRefused) {
   const auto m = lwa();
   kin::JointVector q0 = kin::JointVector::Zero(7);

@@ -171,6 +171,12 @@ std::uint32_t activeBehaviours(const ControllerParams& p);
 bool drivesFollowRecentCommands(const kin::ChainModel& model, const JointVector& measured_qdot,
                                 const JointVector* recent, std::size_t count, double dt);
 
+// Where drives braking on their own at their acceleration limits from measured_qdot are horizon_s
+// later (at rest at the latest). Sent as the first command after such braking with horizon = the
+// sample's age + one period, it is within one acceleration step of the drives whenever in that
+// period it arrives, so that resuming never asks for more than the limit.
+JointVector brakingContinuation(const kin::ChainModel& model, const JointVector& measured_qdot, double horizon_s);
+
 class ArmController {
  public:
   ArmController(const kin::ChainModel& model, const ControllerParams& params);

@@ -37,6 +37,7 @@ struct Fault {
   double limit = 0;
   double t_s = 0;
   std::string detail;
+  bool during_host_stall = false;  // set by the process: see markHostStall
 };
 
 class ArmSim {
@@ -44,7 +45,9 @@ class ArmSim {
   ArmSim(const kin::ChainModel& model, const JointVector& q0, const ArmSimParams& params);
 
   // A velocity command arriving at sim time t. Non-finite or wrong-size commands are refused
-  // (recorded as BadCommand faults) and the drives keep their last setpoint.
+  // (recorded as BadCommand faults) and the drives keep their last setpoint. Its step is judged
+  // against the acceleration limits over the time since the last command (at least the controller's
+  // period); after braking on a deadline the drives ramp back to the commands at their limits.
   bool command(const JointVector& qdot, double t);
   // The command stream missed its deadline (the DDS event): brake now.
   void commandDeadlineMissed(double t);
@@ -54,6 +57,7 @@ class ArmSim {
   const JointVector& q() const { return q_; }
   const JointVector& qdot() const { return v_; }
   bool braking() const { return braking_; }
+  bool rampingBack() const { return ramping_; }  // after braking, back to the commands at the limits
   bool atRest() const { return v_.cwiseAbs().maxCoeff() == 0.0; }
   double lastCommandTime() const { return last_cmd_t_; }
   bool everCommanded() const { return commanded_; }
@@ -68,7 +72,7 @@ class ArmSim {
   ArmSimParams params_;
   JointVector q_, v_, last_cmd_;
   double last_cmd_t_ = 0;
-  bool commanded_ = false, braking_ = false;
+  bool commanded_ = false, braking_ = false, ramping_ = false;
   std::vector<bool> position_fault_active_;
   std::vector<Fault> faults_;
   std::size_t fault_count_ = 0;
