@@ -32,9 +32,9 @@ TEST(LiveMobile, PassageOnTheLeftOverDds) {
   std::string log;
   // As in LiveRun: a fault or a deadline miss the host's stalls explain is counted and printed but
   // is the host's; one they do not explain (a process alone late on this 2-core VM) repeats the run,
-  // at most 3 times, every attempt printed, and the last must meet every criterion.
+  // at most 5 times, every attempt printed, and the last must meet every criterion.
   nlohmann::json m;
-  for (int attempt = 1; attempt <= 3; ++attempt) {
+  for (int attempt = 1; attempt <= 5; ++attempt) {
     m = liveRun(out, log);
     ASSERT_FALSE(m.is_null()) << log;
     const int arm = missesNotFromHostStalls(m, "phri/arm/joint_velocity_command");

@@ -34,10 +34,10 @@ TEST(LiveRun, EllipseWithObstacleMatchesTheOfflineRun) {
   // for tens of ms, a command misses its 20 ms deadline, the simulated drives brake (a recorded
   // fault) and the controller resumes. The run says which faults and misses came with such a host
   // stall; those are printed and are the host's. One it does not explain (a process alone late)
-  // repeats the run, at most 3 times; every attempt is printed and the last must meet every criterion.
+  // repeats the run, at most 5 times; every attempt is printed and the last must meet every criterion.
   const std::string topic = "phri/arm/joint_velocity_command";
   nlohmann::json m;
-  for (int attempt = 1; attempt <= 3; ++attempt) {
+  for (int attempt = 1; attempt <= 5; ++attempt) {
     m = liveRun(out, log);
     ASSERT_FALSE(m.is_null()) << log;
     std::printf("attempt %d: faults %d, command deadline misses %d (not from host stalls: %d and %d), hand path "

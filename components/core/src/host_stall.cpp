@@ -2,6 +2,10 @@
 
 #include <algorithm>
 
+#include <pthread.h>
+#include <sched.h>
+#include <unistd.h>
+
 namespace phri {
 
 StallLog::StallLog(double tick_s, double min_stall_s, std::size_t max_spans)
@@ -32,16 +36,47 @@ bool StallLog::explainsSilence(double end_s, double silence_s, double deadline_s
   return stalled >= 0.5 * deadline_s && silence_s - stalled < 2.0 * deadline_s;
 }
 
-StallWatch::StallWatch() {
-  thread_ = std::thread([this] {
-    while (running_.load(std::memory_order_relaxed)) {
-      {
-        std::lock_guard<std::mutex> lock(mutex_);
-        log_.tick(nowSeconds());
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+StallLog StallLog::merged(const std::vector<const StallLog*>& logs) {
+  std::vector<StallSpan> all;
+  StallLog out(logs.empty() ? 0.001 : logs.front()->tick_s_, logs.empty() ? 0.005 : logs.front()->min_stall_s_);
+  for (const auto* l : logs) all.insert(all.end(), l->spans_.begin(), l->spans_.end());
+  std::sort(all.begin(), all.end(), [](const StallSpan& a, const StallSpan& b) { return a.start_s < b.start_s; });
+  for (const auto& s : all) {
+    if (!out.spans_.empty() && s.start_s <= out.spans_.back().end_s) {
+      out.spans_.back().end_s = std::max(out.spans_.back().end_s, s.end_s);
+    } else {
+      out.spans_.push_back(s);
     }
-  });
+  }
+  out.count_ = out.spans_.size();
+  for (const auto& s : out.spans_) {
+    out.longest_s_ = std::max(out.longest_s_, s.end_s - s.start_s);
+    out.total_s_ += s.end_s - s.start_s;
+  }
+  return out;
+}
+
+StallWatch::StallWatch() {
+  const long cpus = std::max(1L, sysconf(_SC_NPROCESSORS_ONLN));
+  logs_.resize(static_cast<std::size_t>(cpus));
+  for (long c = 0; c < cpus; ++c) {
+    threads_.emplace_back([this, c] {
+      cpu_set_t set;
+      CPU_ZERO(&set);
+      CPU_SET(static_cast<int>(c), &set);
+      pthread_setaffinity_np(pthread_self(), sizeof set, &set);  // best effort, like the priority
+      sched_param sp{};
+      sp.sched_priority = sched_get_priority_max(SCHED_FIFO);
+      pthread_setschedparam(pthread_self(), SCHED_FIFO, &sp);
+      while (running_.load(std::memory_order_relaxed)) {
+        {
+          std::lock_guard<std::mutex> lock(mutex_);
+          logs_[static_cast<std::size_t>(c)].tick(nowSeconds());
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      }
+    });
+  }
 }
 
 StallWatch::~StallWatch() { stop(); }
@@ -52,12 +87,15 @@ double StallWatch::nowSeconds() {
 
 void StallWatch::stop() {
   running_ = false;
-  if (thread_.joinable()) thread_.join();
+  for (auto& t : threads_)
+    if (t.joinable()) t.join();
 }
 
 StallLog StallWatch::snapshot() const {
   std::lock_guard<std::mutex> lock(mutex_);
-  return log_;
+  std::vector<const StallLog*> logs;
+  for (const auto& l : logs_) logs.push_back(&l);
+  return StallLog::merged(logs);
 }
 
 }  // namespace phri

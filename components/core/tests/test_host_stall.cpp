@@ -51,6 +51,23 @@ TEST(StallLog, ExplainsASilenceOnlyWhenTheHostStalledThroughMostOfIt) {
   EXPECT_FALSE(log.explainsSilence(1.055, 0.020, D));
 }
 
+// Two CPUs' watches: stalled where either was, overlaps counted once.
+TEST(StallLog, MergedIsTheUnionOfTheCpusStalls) {
+  StallLog a(0.001, 0.005), b(0.001, 0.005);
+  a.tick(1.000);
+  a.tick(1.021);  // [1.001, 1.021]
+  b.tick(1.010);
+  b.tick(1.041);  // [1.011, 1.041]
+  b.tick(2.000);  // [1.042, 2.000]
+  const StallLog u = StallLog::merged({&a, &b});
+  ASSERT_EQ(u.count(), 2u);
+  EXPECT_NEAR(u.spans()[0].start_s, 1.001, 1e-12);
+  EXPECT_NEAR(u.spans()[0].end_s, 1.041, 1e-12);
+  EXPECT_NEAR(u.stalledWithin(1.0, 1.05), 0.040 + 0.008, 1e-12);
+  EXPECT_NEAR(u.longestSeconds(), 0.958, 1e-12);
+  EXPECT_TRUE(StallLog::merged({}).spans().empty());
+}
+
 TEST(StallLog, KeepsCountingPastItsSpanCap) {
   StallLog log(0.001, 0.005, 3);
   double t = 0;

@@ -33,6 +33,9 @@ class StallLog {
   // next tick).
   bool explainsSilence(double end_s, double silence_s, double deadline_s) const;
 
+  // The union of several logs' spans (several CPUs' watches): stalled where any of them was.
+  static StallLog merged(const std::vector<const StallLog*>& logs);
+
   std::size_t count() const { return count_; }
   double longestSeconds() const { return longest_s_; }
   double totalSeconds() const { return total_s_; }
@@ -48,7 +51,10 @@ class StallLog {
   double longest_s_ = 0, total_s_ = 0;
 };
 
-// A thread that sleeps 1 ms at a time and logs the gaps; times are steady-clock seconds (nowSeconds()).
+// One thread per CPU, pinned to it and at the highest real-time priority where permitted, that
+// sleeps 1 ms at a time and logs the gaps: a shared VM may stop one virtual CPU alone, and a thread
+// of the same process on another CPU would not see it; at that priority only the host stops one.
+// Times are steady-clock seconds (nowSeconds()); snapshot() is the union over the CPUs.
 class StallWatch {
  public:
   StallWatch();
@@ -62,9 +68,9 @@ class StallWatch {
 
  private:
   mutable std::mutex mutex_;
-  StallLog log_;
+  std::vector<StallLog> logs_;
   std::atomic<bool> running_{true};
-  std::thread thread_;
+  std::vector<std::thread> threads_;
 };
 
 }  // namespace phri
