@@ -1,6 +1,7 @@
 // Process A publishes joint_states at 100 Hz (deadline 2 periods = 20 ms); process B subscribes and
 // sees the data; after A is killed with SIGKILL, B reports the deadline miss within 3 periods.
 // Repeated 20 times; prints the median and the max detection delay in periods.
+#include "phri/core/host_stall.hpp"
 #include "process_util.hpp"
 
 #include <nlohmann/json.hpp>
@@ -79,12 +80,26 @@ TEST(DeadlineAfterSigkill, NoMissWhilePublisherAlive) {
   std::vector<std::string> watch{PHRI_BIN, "topic", "watch", "joint_states", "--rate", "100", "--duration", "1.5"};
   std::vector<std::string> pub{PHRI_BIN, "topic", "pub", "joint_states", "--rate", "100"};
   for (const auto& a : ddsArgs(domain)) { watch.push_back(a); pub.push_back(a); }
-  ChildProcess a(pub);
-  ChildProcess b(watch);
-  ASSERT_TRUE(nextEvent(b, "first_sample", std::chrono::seconds(10)));
-  auto stopped = nextEvent(b, "stopped", std::chrono::seconds(5));
-  ASSERT_TRUE(stopped);
-  EXPECT_EQ(stopped->value("deadline_missed", 1), 0);
-  EXPECT_GT(stopped->value("samples", 0), 50);
+  // A miss is allowed only where the host stalled (this process's stall watch saw a gap of at least
+  // half the 20 ms deadline); then the measurement is repeated, at most 3 times.
+  int misses = -1;
+  for (int attempt = 1; attempt <= 3 && misses != 0; ++attempt) {
+    phri::StallWatch host;
+    ChildProcess a(pub);
+    ChildProcess b(watch);
+    ASSERT_TRUE(nextEvent(b, "first_sample", std::chrono::seconds(10)));
+    auto stopped = nextEvent(b, "stopped", std::chrono::seconds(5));
+    ASSERT_TRUE(stopped);
+    host.stop();
+    const phri::StallLog stalls = host.snapshot();
+    misses = stopped->value("deadline_missed", 1);
+    std::printf("attempt %d: %d deadline miss(es), %zu host stall(s), longest %.0f ms\n", attempt, misses, stalls.count(),
+                1000 * stalls.longestSeconds());
+    EXPECT_GT(stopped->value("samples", 0), 50);
+    if (misses != 0) {
+      ASSERT_GE(stalls.longestSeconds(), 0.010) << "a deadline miss with no host stall to explain it";
+    }
+  }
+  EXPECT_EQ(misses, 0);
 }
 }  // namespace
