@@ -116,15 +116,11 @@ class ArmControlComponent : public Component {
       else if (candidate_.cwiseAbs().maxCoeff() > 4 * M_PI) why = "absurd value (beyond 4 pi rad)";
     }
     if (why) {
-      if (js_time_ != rejected_sample_time_) {
-        rejected_sample_time_ = js_time_;
-        reject("joint_states.position", why);
-      }
+      rejectSampleOnce("joint_states.position", why);
       if (!has_good_state_ || Clock::now() - good_state_time_ > std::chrono::duration<double>(3.0 * dt)) {
         publishStatus(true);
         return;
       }
-      if (resume_gap >= 0) controller_.resume(controller_.previousCommand(), resume_gap);
     } else {
       good_state_time_ = js_time_;
       has_good_state_ = true;
@@ -137,15 +133,11 @@ class ArmControlComponent : public Component {
       bool braking = false;
       if (js_.velocity().size() == static_cast<std::size_t>(n) && sent_count_ > 0) {
         for (int i = 0; i < n; ++i) measured_qdot_[i] = js_.velocity()[static_cast<std::size_t>(i)];
-        if (!measured_qdot_.allFinite()) {
-          if (js_time_ != rejected_sample_time_) {
-            rejected_sample_time_ = js_time_;
-            reject("joint_states.velocity", "non-finite value");
-          }
-        } else {
+        if (!measured_qdot_.allFinite())
+          rejectSampleOnce("joint_states.velocity", "non-finite value");
+        else
           braking = !arm::drivesFollowRecentCommands(model_, measured_qdot_, recent_cmds_.data(),
                                                      std::min(sent_count_, kRecentCommands), dt);
-        }
       }
       if (braking) {
         if (++velocity_resumes_ < 10 || velocity_resumes_ % 1000 == 0)
@@ -157,11 +149,11 @@ class ArmControlComponent : public Component {
         publishStatus(false);
         return;
       }
-      if (resume_gap >= 0) controller_.resume(controller_.previousCommand(), resume_gap);  // they follow
       input_.q = candidate_;
       // A late sample (older than a period) is moved forward by the time it is late.
-      if (age > dt && last_qdot_.size() == n) input_.q += last_qdot_ * (std::min(age, 3.0 * dt) - dt);
+      if (age > dt && sent_count_ > 0) input_.q += lastSent() * (std::min(age, 3.0 * dt) - dt);
     }
+    if (resume_gap >= 0) controller_.resume(controller_.previousCommand(), resume_gap);  // the drives follow
     readMode();
     readTask();
     readTwists();
@@ -216,11 +208,19 @@ class ArmControlComponent : public Component {
     cmd_msg_.sequence_number(++sequence_);
     setTimeNow(cmd_msg_.header().stamp());
     command_.write(cmd_msg_);
-    last_qdot_ = qdot;
     recent_cmds_[sent_count_++ % kRecentCommands] = qdot;
     last_step_time_ = Clock::now();
     last_step_start_ = step_start;
     commanded_last_tick_ = true;
+  }
+
+  const kin::JointVector& lastSent() const { return recent_cmds_[(sent_count_ - 1) % kRecentCommands]; }
+
+  // Each bad joint-state sample counts once, however many ticks read it.
+  void rejectSampleOnce(const char* field, const char* why) {
+    if (js_time_ == rejected_sample_time_) return;
+    rejected_sample_time_ = js_time_;
+    reject(field, why);
   }
 
   void reject(const std::string& field, const std::string& why) {
@@ -380,7 +380,6 @@ class ArmControlComponent : public Component {
   Clock::time_point good_state_time_{}, rejected_sample_time_{};
   bool has_good_state_ = false;
   arm::ArmCommand last_cmd_;  // the controller's last (for the status)
-  kin::JointVector last_qdot_;  // the last sent
   sensor_msgs::msg::JointState js_;
   Clock::time_point js_time_;
   phri::msg::HandTwistCommand twist_msg_;
