@@ -1,2 +1,8 @@
 # Integration tests: several processes over loopback DDS.
 add_subdirectory(integration)
+
+# Behaviour kept: every offline scenario's metrics.json against its golden file (1e-9 relative).
+add_test(NAME golden_metrics
+         COMMAND bash ${PHRI_SOURCE_DIR}/tests/golden/check.sh $<TARGET_FILE:phri> ${CMAKE_BINARY_DIR}/runs/golden)
+add_test(NAME golden_metrics_diff_selftest COMMAND python3 ${PHRI_SOURCE_DIR}/tests/golden/selftest.py)
+set_tests_properties(golden_metrics golden_metrics_diff_selftest PROPERTIES LABELS unit)
