@@ -5,7 +5,7 @@ target_link_libraries(phri_sim PUBLIC phri_kinematics phri_core_config)
 phri_target_warnings(phri_sim)
 
 add_executable(phri-sim src/main.cpp src/mobile_sim.cpp)
-target_link_libraries(phri-sim PRIVATE phri_sim phri_arm_control phri_mobile_scenario phri_core)
+target_link_libraries(phri-sim PRIVATE phri_scenario_schema phri_sim phri_core)
 phri_target_warnings(phri-sim)
 
 add_subdirectory(tests)

@@ -7,16 +7,6 @@
 
 namespace phri::arm {
 
-const char* toString(Mode m) {
-  switch (m) {
-    case Mode::Hold: return "hold";
-    case Mode::HandVelocity: return "hand_velocity";
-    case Mode::TargetTracking: return "target_tracking";
-    case Mode::JointMove: return "joint_move";
-  }
-  return "unknown";
-}
-
 const char* toString(StepStatus s) {
   switch (s) {
     case StepStatus::Ok: return "ok";

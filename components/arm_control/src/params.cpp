@@ -1,8 +1,18 @@
 // YAML sections of the arm controller: every key optional (defaults in code, Table C.1 where
 // they work), every value range-checked.
-#include "phri/arm_control/controller.hpp"
+#include "phri/arm_control/params.hpp"
 
 namespace phri::arm {
+const char* toString(Mode m) {
+  switch (m) {
+    case Mode::Hold: return "hold";
+    case Mode::HandVelocity: return "hand_velocity";
+    case Mode::TargetTracking: return "target_tracking";
+    case Mode::JointMove: return "joint_move";
+  }
+  return "unknown";
+}
+
 using config::formatNumber;
 using config::requireThat;
 

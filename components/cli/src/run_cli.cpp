@@ -5,9 +5,8 @@
 #include "launch.hpp"
 #include "run_mobile.hpp"
 #include "stall_ledger.hpp"
-#include "phri/base_control/mobile_scenario.hpp"
-#include "phri/arm_control/plot.hpp"
-#include "phri/arm_control/scenario.hpp"
+#include "phri/scenario/plot.hpp"
+#include "phri/scenario/runner.hpp"
 #include "phri/core/dds.hpp"
 
 #include <phri_msgs/armPubSubTypes.h>
@@ -60,7 +59,7 @@ struct Recording {
 double seconds(const builtin_interfaces::msg::Time& t) { return t.sec() + t.nanosec() * 1e-9; }
 
 // The scenario as played: duration overridden, robot path made absolute.
-std::string writePlayedScenario(const arm::Scenario& sc, double duration, const fs::path& out) {
+std::string writePlayedScenario(const scenario::Scenario& sc, double duration, const fs::path& out) {
   YAML::Node node = YAML::LoadFile(sc.file);
   node["duration_s"] = duration;
   node["robot"] = fs::absolute(fs::path(sc.file).parent_path() / sc.robot).lexically_normal().string();
@@ -69,7 +68,7 @@ std::string writePlayedScenario(const arm::Scenario& sc, double duration, const 
   return file.string();
 }
 
-std::string writeControllerConfig(const arm::Scenario& sc, const fs::path& out) {
+std::string writeControllerConfig(const scenario::Scenario& sc, const fs::path& out) {
   YAML::Node src = YAML::LoadFile(sc.file);
   YAML::Node cfg;
   cfg["robot"] = fs::absolute(fs::path(sc.file).parent_path() / sc.robot).lexically_normal().string();
@@ -126,14 +125,14 @@ struct Args {
 };
 
 int run(const Args& a) {
-  if (base::isMobileScenario(a.file)) return runMobile(a.file, a.out, a.duration, a.domain, a.log_level);
-  const arm::Scenario sc = arm::loadScenario(a.file);
+  const scenario::Scenario sc = scenario::loadScenario(a.file);
+  if (sc.mobile()) return runMobile(a.file, a.out, a.duration, a.domain, a.log_level);
   const double duration = a.duration > 0 ? a.duration : sc.duration_s;
   const fs::path out = a.out.empty() ? fs::path("runs") / sc.name : fs::path(a.out);
   fs::create_directories(out / "recording");
   const std::string played = writePlayedScenario(sc, duration, out);
   const std::string arm_cfg = writeControllerConfig(sc, out);
-  const kin::ChainModel model = arm::scenarioRobot(sc);
+  const kin::ChainModel model = scenario::scenarioRobot(sc);
 
   launch::SystemConfig sys;
   sys.profile = "phri_loopback";
@@ -229,8 +228,8 @@ int run(const Args& a) {
   if (tty) std::printf("\n");
 
   // The offline run of the same scenario, for comparison.
-  arm::Scenario offline = arm::loadScenario(played);
-  const arm::ScenarioResult off = arm::runScenario(offline, (out / "offline").string());
+  scenario::Scenario offline = scenario::loadScenario(played);
+  const scenario::ScenarioResult off = scenario::runArmScenario(offline, (out / "offline").string());
 
   std::lock_guard<std::mutex> lock(rec.mutex);
   const int n = model.nq();
@@ -272,7 +271,7 @@ int run(const Args& a) {
       kin::forwardKinematics(model, d, q);
       for (const auto& [c, r] : t.obstacles) {
         any_obstacle = true;
-        min_clear = std::min(min_clear, arm::linkClearance(kin::shoulder(model, d), kin::elbow(model, d), kin::wrist(model, d),
+        min_clear = std::min(min_clear, scenario::linkClearance(kin::shoulder(model, d), kin::elbow(model, d), kin::wrist(model, d),
                                                            kin::hand(model, d), c, sc.link_radius_mm, r));
       }
     }
@@ -287,7 +286,7 @@ int run(const Args& a) {
   }
   // The offline trace starts after its first step: its path starts at the initial hand position.
   std::vector<kin::Vec3> offline_path = offlineHandPath(out / "offline" / "trace.csv");
-  kin::forwardKinematics(model, d, arm::initialConfiguration(offline, model));
+  kin::forwardKinematics(model, d, scenario::initialConfiguration(offline, model));
   offline_path.insert(offline_path.begin(), kin::hand(model, d));
   const double deviation = pathDeviation(live_path, offline_path);
 
@@ -320,7 +319,7 @@ int run(const Args& a) {
     lo_v.push_back(-l.max_velocity_rad_s * 180 / M_PI);
     hi_v.push_back(l.max_velocity_rad_s * 180 / M_PI);
   }
-  arm::plotJointSeries((out / "joint_velocities.png").string(), sc.name + " (live): joint velocities (deg/s) and limits",
+  scenario::plotJointSeries((out / "joint_velocities.png").string(), sc.name + " (live): joint velocities (deg/s) and limits",
                        ts, vs, lo_v, hi_v);
   std::printf("[run] %s: %zu fault(s), %lld command deadline miss(es), hand path within %.2f mm of the offline run\n",
               sc.name.c_str(), rec.faults.size(), cmd_misses, deviation);

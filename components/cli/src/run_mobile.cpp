@@ -8,8 +8,8 @@
 #include "stall_ledger.hpp"
 
 #include "launch.hpp"
-#include "phri/base_control/mobile_scenario.hpp"
-#include "phri/arm_control/plot.hpp"
+#include "phri/scenario/plot.hpp"
+#include "phri/scenario/runner.hpp"
 #include "phri/core/dds.hpp"
 #include "phri/kinematics/kinematics.hpp"
 
@@ -44,7 +44,7 @@ struct TruthSample {
 
 int runMobile(const std::string& file, const std::string& out_arg, double duration_arg, int domain,
               const std::string& log_level) {
-  const base::MobileScenario sc = base::loadMobileScenario(file);
+  const scenario::Scenario sc = scenario::loadScenario(file);
   const double duration = duration_arg > 0 ? duration_arg : sc.duration_s;
   const fs::path out = out_arg.empty() ? fs::path("runs") / sc.name : fs::path(out_arg);
   fs::create_directories(out / "recording");
@@ -63,16 +63,16 @@ int runMobile(const std::string& file, const std::string& out_arg, double durati
     std::ofstream(out / "arm_control.yaml") << arm << "\n";
     YAML::Node b;
     b["robot"] = robot;
-    b["rate_hz"] = sc.platform.control_rate_hz;
+    b["rate_hz"] = sc.platform->control_rate_hz;
     YAML::Node mount(YAML::NodeType::Sequence);
-    for (double v : sc.platform.laser.mount_xy_yaw) mount.push_back(v);
+    for (double v : sc.platform->laser.mount_xy_yaw) mount.push_back(v);
     b["laser_mount_xy_yaw"] = mount;
     if (platform["ves"]) b["ves"] = platform["ves"];
     std::ofstream(out / "base_control.yaml") << b << "\n";
     YAML::Node f;
     f["robot"] = robot;
     f["end_effector"] = "hand";
-    f["rate_hz"] = sc.platform.ft_sensor.rate_hz;
+    f["rate_hz"] = sc.platform->ft_sensor.rate_hz;
     if (platform["admittance"]) f["admittance"] = platform["admittance"];
     std::ofstream(out / "force_sensing.yaml") << f << "\n";
   }
@@ -102,11 +102,11 @@ int runMobile(const std::string& file, const std::string& out_arg, double durati
   std::vector<phri::msg::SimFault> faults;
   std::atomic<double> sim_t{0};
   dds::Reader<phri::msg::JointVelocityCommandPubSubType> arm_cmd(participant, "phri/arm/joint_velocity_command", 100);
-  dds::Reader<geometry_msgs::msg::TwistPubSubType> base_cmd(participant, "cmd_vel", sc.platform.control_rate_hz);
+  dds::Reader<geometry_msgs::msg::TwistPubSubType> base_cmd(participant, "cmd_vel", sc.platform->control_rate_hz);
   StallWatch stall_watch;
   const double watch_t0 = StallWatch::nowSeconds();
   std::atomic<bool> playing{true};
-  MissLedger arm_misses(arm_cmd, 100, playing), base_misses(base_cmd, sc.platform.control_rate_hz, playing);
+  MissLedger arm_misses(arm_cmd, 100, playing), base_misses(base_cmd, sc.platform->control_rate_hz, playing);
   dds::Reader<phri::msg::GroundTruthPubSubType> gt(participant, "sim/ground_truth", 100, [&](const phri::msg::GroundTruth& m) {
     TruthSample s;
     s.t = seconds(m.header().stamp());
@@ -159,21 +159,21 @@ int runMobile(const std::string& file, const std::string& out_arg, double durati
   done = true;
   progress.join();
   if (tty) std::printf("\n");
-  const base::MobileScenario played = base::loadMobileScenario((out / "scenario.yaml").string());
-  const arm::ScenarioResult off = base::runMobileScenario(played, (out / "offline").string());
+  const scenario::Scenario played = scenario::loadScenario((out / "scenario.yaml").string());
+  const scenario::ScenarioResult off = scenario::runMobileScenario(played, (out / "offline").string());
 
   std::lock_guard<std::mutex> lock(mutex);
-  const sim::World world(sc.platform.ground_obstacles);
+  const sim::World world(sc.platform->ground_obstacles);
   sim::Primitives prims;
   double min_clear = std::numeric_limits<double>::infinity(), max_x = -1e18;
-  base::TopView view;
-  view.obstacles = sc.platform.ground_obstacles;
-  view.footprint_radius_mm = sc.platform.base.footprint_radius_mm;
+  scenario::TopView view;
+  view.obstacles = sc.platform->ground_obstacles;
+  view.footprint_radius_mm = sc.platform->base.footprint_radius_mm;
   std::ofstream gcsv(out / "recording" / "ground_truth.csv");
   gcsv << "t_s,platform_x_mm,platform_y_mm,platform_yaw_rad,hand_x_mm,hand_y_mm,human_x_mm,human_y_mm,clearance_mm\n";
   for (const auto& s : truth) {
     world.primitivesAt(s.t, prims);
-    const double c = sim::signedDistance(prims, s.base.position()) - sc.platform.base.footprint_radius_mm;
+    const double c = sim::signedDistance(prims, s.base.position()) - sc.platform->base.footprint_radius_mm;
     min_clear = std::min(min_clear, c);
     max_x = std::max(max_x, s.base.x_mm);
     view.platform.push_back(s.base);
@@ -216,16 +216,16 @@ int runMobile(const std::string& file, const std::string& out_arg, double durati
     const double c = std::cos(p.yaw_rad), sn = std::sin(p.yaw_rad);
     for (const auto& o : sc.arm_obstacles) {
       if (s.t < o.appear_s || s.t >= o.vanish_s) continue;
-      const kin::Vec3 w = arm::obstacleAt(o, s.t);
-      const kin::Vec3 dd(w.x() - p.x_mm, w.y() - p.y_mm, w.z() - sc.platform.arm_base_height_mm);
+      const kin::Vec3 w = scenario::obstacleAt(o, s.t);
+      const kin::Vec3 dd(w.x() - p.x_mm, w.y() - p.y_mm, w.z() - sc.platform->arm_base_height_mm);
       const kin::Vec3 local(c * dd.x() + sn * dd.y(), -sn * dd.x() + c * dd.y(), dd.z());
-      arm_clear = std::min(arm_clear, arm::linkClearance(kin::shoulder(model, d), kin::elbow(model, d), kin::wrist(model, d),
+      arm_clear = std::min(arm_clear, scenario::linkClearance(kin::shoulder(model, d), kin::elbow(model, d), kin::wrist(model, d),
                                                          kin::hand(model, d), local, sc.link_radius_mm, o.radius_mm));
     }
   }
   std::vector<double> lo_v, hi_v;
   for (const auto& l : model.limits()) lo_v.push_back(-l.max_velocity_rad_s * 180 / M_PI), hi_v.push_back(l.max_velocity_rad_s * 180 / M_PI);
-  arm::plotJointSeries((out / "joint_velocities.png").string(), sc.name + " (live): joint velocities (deg/s) and limits", ts, vs, lo_v, hi_v);
+  scenario::plotJointSeries((out / "joint_velocities.png").string(), sc.name + " (live): joint velocities (deg/s) and limits", ts, vs, lo_v, hi_v);
   std::map<std::string, int> by_kind;
   std::ofstream fcsv(out / "recording" / "faults.csv");
   fcsv << "t_s,kind,joint,value,limit,during_host_stall,detail\n";
@@ -291,7 +291,7 @@ int runMobile(const std::string& file, const std::string& out_arg, double durati
   for (const auto& [k, v] : off.metrics.values) offm[k] = v ? json(*v) : json(nullptr);
   m["offline"] = offm;
   std::ofstream(out / "metrics.json") << m.dump(2) << "\n";
-  base::plotTopView((out / "top_view.png").string(), sc.name + " (live): top view", view);
+  scenario::plotTopView((out / "top_view.png").string(), sc.name + " (live): top view", view);
   std::printf("[run] %s: %zu fault(s), platform clearance min %.0f mm, platform x max %.0f mm, path within %.0f mm of "
               "the offline run's\n", sc.name.c_str(), faults.size(), min_clear, max_x, deviation);
   printStallSummary(stalls, faults_in_stalls, arm_misses.duringHostStalls(stalls) + base_misses.duringHostStalls(stalls));

@@ -1,6 +1,5 @@
 // phri scenario run FILE.yaml --out DIR [--check]: the offline runner (deterministic, one process).
-#include "phri/arm_control/scenario.hpp"
-#include "phri/base_control/mobile_scenario.hpp"
+#include "phri/scenario/runner.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -20,19 +19,9 @@ void addCommands(CLI::App& app, int& rc) {
   run->callback([&rc] {
     try {
       // A `platform:` section makes it a mobile scenario (arm + platform + laser + human).
-      std::string name;
-      bool baseline = false;
-      arm::ScenarioResult result;
-      if (base::isMobileScenario(file)) {
-        const auto scenario = base::loadMobileScenario(file);
-        name = scenario.name, baseline = scenario.baseline;
-        result = base::runMobileScenario(scenario, out);
-      } else {
-        const auto scenario = arm::loadScenario(file);
-        name = scenario.name, baseline = scenario.baseline;
-        result = arm::runScenario(scenario, out);
-      }
-      std::cout << name << (baseline ? " (baseline)" : "") << ":\n";
+      const scenario::Scenario s = scenario::loadScenario(file);
+      const scenario::ScenarioResult result = scenario::runScenario(s, out);
+      std::cout << s.name << (s.baseline ? " (baseline)" : "") << ":\n";
       for (const auto& [k, v] : result.metrics.values)
         std::cout << "  " << k << ": " << (v ? std::to_string(*v) : std::string("null")) << "\n";
       for (const auto& f : result.failures) std::cout << "  FAILED " << f << "\n";

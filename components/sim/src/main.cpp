@@ -3,7 +3,7 @@
 // (phri/arm/mode once, phri/arm/hand_twist), and the ground truth (sim/...); subscribes to the joint
 // velocity commands. The scenario clock starts with the first command (the controller is ready);
 // at the end of the scenario the process exits 0, which ends a `phri run`.
-#include "phri/arm_control/scenario.hpp"
+#include "phri/scenario/scenario.hpp"
 #include "phri/core/msg_time.hpp"
 #include "phri/core/process.hpp"
 #include "phri/sim/arm_sim.hpp"
@@ -29,11 +29,11 @@ using Clock = std::chrono::steady_clock;
 
 class SimComponent : public Component {
  public:
-  explicit SimComponent(ProcessContext& ctx)
+  SimComponent(ProcessContext& ctx, scenario::Scenario sc)
       : logger_(ctx.logger),
-        scenario_(arm::loadScenario(ctx.options.config_file)),
-        model_(arm::scenarioRobot(scenario_)),
-        arm_(model_, arm::initialConfiguration(scenario_, model_),
+        scenario_(std::move(sc)),
+        model_(scenario::scenarioRobot(scenario_)),
+        arm_(model_, scenario::initialConfiguration(scenario_, model_),
              // The DDS deadline (2 periods) triggers braking; the sim's own clock is the fallback at 4.
              sim::ArmSimParams{1.0 / scenario_.sim.controller_rate_hz, 4.0 / scenario_.sim.controller_rate_hz, 1e-6}),
         truth_data_(model_),
@@ -70,7 +70,7 @@ class SimComponent : public Component {
   void activate() override {
     stall_watch_ = std::make_unique<StallWatch>();
     phri::msg::ArmModeRequest m;
-    m.mode(static_cast<phri::msg::ArmMode>(static_cast<int>(arm::modeOf(scenario_.task.mode))));
+    m.mode(static_cast<phri::msg::ArmMode>(static_cast<int>(scenario::modeOf(scenario_.task.mode))));
     const auto& t = scenario_.task.target.start_mm;
     m.target_mm().x(t[0]); m.target_mm().y(t[1]); m.target_mm().z(t[2]);
     for (double v : scenario_.task.joint_target_deg) m.joint_target_rad().push_back(v * M_PI / 180.0);
@@ -155,7 +155,7 @@ class SimComponent : public Component {
     for (const auto& o : scenario_.obstacles) {
       if (!started_ || t_ < o.appear_s || t_ >= o.vanish_s) continue;
       phri::msg::ObstaclePoint p;
-      const auto c = arm::obstacleAt(o, t_);
+      const auto c = scenario::obstacleAt(o, t_);
       p.position_mm().x(c.x()); p.position_mm().y(c.y()); p.position_mm().z(c.z());
       p.effective_radius_mm(o.radius_mm);
       gt_.arm_obstacles().push_back(p);
@@ -165,11 +165,11 @@ class SimComponent : public Component {
   }
 
   void publishTask() {
-    if (arm::modeOf(scenario_.task.mode) != arm::Mode::HandVelocity) return;
-    const arm::Twist v = started_ ? arm::twistAt(scenario_.task.twist, t_) : arm::Twist::Zero();
+    if (scenario::modeOf(scenario_.task.mode) != arm::Mode::HandVelocity) return;
+    const arm::Twist v = started_ ? scenario::twistAt(scenario_.task.twist, t_) : arm::Twist::Zero();
     tw_.twist().linear().x(v[0]); tw_.twist().linear().y(v[1]); tw_.twist().linear().z(v[2]);
     tw_.twist().angular().x(v[3]); tw_.twist().angular().y(v[4]); tw_.twist().angular().z(v[5]);
-    tw_.axis_mask(arm::maskOf(scenario_.task.axes));
+    tw_.axis_mask(scenario::maskOf(scenario_.task.axes));
     tw_.timeout_s(0.2);
     setTime(tw_.header().stamp(), t_);
     twist_.write(tw_);
@@ -193,7 +193,7 @@ class SimComponent : public Component {
       const auto& o = scenario_.obstacles[j];
       if (!started_ || t_ < o.appear_s || t_ >= o.vanish_s) continue;
       if (scenario_.noise.dropout > 0 && unit(rng_) < scenario_.noise.dropout) continue;
-      auto c = arm::obstacleAt(o, t_);
+      auto c = scenario::obstacleAt(o, t_);
       if (scenario_.noise.amplitude_mm > 0)
         for (int k = 0; k < 3; ++k) c[k] += noise_(rng_);
       phri::msg::ObstaclePoint p;
@@ -217,7 +217,7 @@ class SimComponent : public Component {
   }
 
   Logger logger_;
-  arm::Scenario scenario_;
+  scenario::Scenario scenario_;
   kin::ChainModel model_;
   sim::ArmSim arm_;
   std::unique_ptr<StallWatch> stall_watch_;  // started when active: it runs at the loop's priority
@@ -257,7 +257,8 @@ class SimComponent : public Component {
 int main(int argc, char** argv) {
   return phri::runComponent(argc, argv, "sim", [](phri::ProcessContext& ctx) -> std::unique_ptr<phri::Component> {
     // A scenario with a `platform:` section: the mobile manipulator; otherwise the arm alone.
-    if (phri::sim_process::isMobile(ctx.options.config_file)) return phri::sim_process::makeMobileSim(ctx);
-    return std::make_unique<SimComponent>(ctx);
+    phri::scenario::Scenario sc = phri::scenario::loadScenario(ctx.options.config_file);
+    if (sc.mobile()) return phri::sim_process::makeMobileSim(ctx, std::move(sc));
+    return std::make_unique<SimComponent>(ctx, std::move(sc));
   });
 }

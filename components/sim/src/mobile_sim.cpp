@@ -5,7 +5,7 @@
 #include "mobile_sim.hpp"
 #include "fault_msg.hpp"
 
-#include "phri/base_control/mobile_scenario.hpp"
+#include "phri/scenario/scenario.hpp"
 #include "phri/core/msg_time.hpp"
 #include "phri/kinematics/kinematics.hpp"
 
@@ -24,29 +24,24 @@ using Clock = std::chrono::steady_clock;
 constexpr double kDeg = M_PI / 180.0;
 
 
-arm::Scenario armPart(const base::MobileScenario& sc) {
-  arm::Scenario a;
-  a.name = sc.name, a.robot = sc.robot, a.initial = sc.initial, a.file = sc.file;
-  return a;
-}
 
 class MobileSimComponent : public Component {
  public:
-  MobileSimComponent(ProcessContext& ctx, base::MobileScenario sc)
+  MobileSimComponent(ProcessContext& ctx, scenario::Scenario sc)
       : logger_(ctx.logger),
         sc_(std::move(sc)),
-        model_(arm::scenarioRobot(armPart(sc_))),
-        arm_(model_, arm::initialConfiguration(armPart(sc_), model_), sim::ArmSimParams{0.01, 0.04, 1e-6}),
-        base_(sc_.platform.base, {sc_.platform.start.x_mm, sc_.platform.start.y_mm, sc_.platform.start.yaw_deg * kDeg},
-              sc_.platform.seed),
-        laser_(sc_.platform.laser, sc_.platform.seed + 1),
-        ft_(sc_.platform.ft_sensor, sc_.platform.seed + 2),
-        world_(sc_.platform.ground_obstacles),
+        model_(scenario::scenarioRobot(sc_)),
+        arm_(model_, scenario::initialConfiguration(sc_, model_), sim::ArmSimParams{0.01, 0.04, 1e-6}),
+        base_(sc_.platform->base, {sc_.platform->start.x_mm, sc_.platform->start.y_mm, sc_.platform->start.yaw_deg * kDeg},
+              sc_.platform->seed),
+        laser_(sc_.platform->laser, sc_.platform->seed + 1),
+        ft_(sc_.platform->ft_sensor, sc_.platform->seed + 2),
+        world_(sc_.platform->ground_obstacles),
         data_(model_),
         joint_states_(ctx.participant, "joint_states", 100),
-        scan_(ctx.participant, "scan", sc_.platform.laser.rate_hz),
+        scan_(ctx.participant, "scan", sc_.platform->laser.rate_hz),
         odom_(ctx.participant, "odom_pose", 50),
-        wrench_(ctx.participant, "force/raw", sc_.platform.ft_sensor.rate_hz),
+        wrench_(ctx.participant, "force/raw", sc_.platform->ft_sensor.rate_hz),
         obstacles_(ctx.participant, "phri/perception/arm_obstacles", 30),
         object_(ctx.participant, "phri/perception/tracked_object", 30),
         mode_(ctx.participant, "phri/arm/mode"),
@@ -55,9 +50,9 @@ class MobileSimComponent : public Component {
         faults_(ctx.participant, "sim/faults"),
         arm_cmd_(ctx.participant, "phri/arm/joint_velocity_command", 100,
                  [this](const phri::msg::JointVelocityCommand& m) { onArm(m); }),
-        base_cmd_(ctx.participant, "cmd_vel", sc_.platform.control_rate_hz,
+        base_cmd_(ctx.participant, "cmd_vel", sc_.platform->control_rate_hz,
                   [this](const geometry_msgs::msg::Twist& m) { onBase(m); }) {
-    if (sc_.platform.arm_mount_rpy_deg != std::array<double, 3>{})
+    if (sc_.platform->arm_mount_rpy_deg != std::array<double, 3>{})
       throw config::Error(sc_.file + ": platform.arm_mount_rpy_deg: the live system needs the chain's base frame to be {0}");
     arm_cmd_.onDeadlineMissed([this](std::uint64_t) { arm_deadline_ = true; });
     base_cmd_.onDeadlineMissed([this](std::uint64_t) { base_deadline_ = true; });
@@ -65,7 +60,7 @@ class MobileSimComponent : public Component {
     js_.position().assign(static_cast<std::size_t>(model_.nq()), 0.0);
     js_.velocity().assign(static_cast<std::size_t>(model_.nq()), 0.0);
     js_.header().frame_id("arm_base");
-    const auto& lp = sc_.platform.laser;
+    const auto& lp = sc_.platform->laser;
     scan_msg_.header().frame_id("laser");
     scan_msg_.angle_min(static_cast<float>(lp.angleMin()));
     scan_msg_.angle_max(static_cast<float>(-lp.angleMin()));
@@ -117,9 +112,9 @@ class MobileSimComponent : public Component {
     if (tick_ % 10 == 0) publishJointStateAndTruth();
     if (tick_ % 20 == 0) publishOdomAndTask();
     if (tick_ % 33 == 0) publishArmObstacles();
-    if (tick_ % 33 == 0 && !sc_.platform.objects.empty()) publishObject();
-    if (tick_ % std::max(1, static_cast<int>(std::lround(1000 / sc_.platform.laser.rate_hz))) == 0) publishScan();
-    if (tick_ % std::max(1, static_cast<int>(std::lround(1000 / sc_.platform.ft_sensor.rate_hz))) == 0) publishWrench(dt);
+    if (tick_ % 33 == 0 && !sc_.platform->objects.empty()) publishObject();
+    if (tick_ % std::max(1, static_cast<int>(std::lround(1000 / sc_.platform->laser.rate_hz))) == 0) publishScan();
+    if (tick_ % std::max(1, static_cast<int>(std::lround(1000 / sc_.platform->ft_sensor.rate_hz))) == 0) publishWrench(dt);
     publishFaults();
     if (started_ && t_ >= sc_.duration_s) {
       logger_->info("scenario done at t = {:.2f} s, {} arm and {} platform fault(s)", t_, arm_.faultCount(), base_.faultCount());
@@ -139,7 +134,7 @@ class MobileSimComponent : public Component {
     const auto& p = base_.pose();
     const kin::Vec3 h = kin::hand(model_, data_);
     const double c = std::cos(p.yaw_rad), s = std::sin(p.yaw_rad);
-    return {p.x_mm + c * h.x() - s * h.y(), p.y_mm + s * h.x() + c * h.y(), sc_.platform.arm_base_height_mm + h.z()};
+    return {p.x_mm + c * h.x() - s * h.y(), p.y_mm + s * h.x() + c * h.y(), sc_.platform->arm_base_height_mm + h.z()};
   }
   void onArm(const phri::msg::JointVelocityCommand& m) {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -167,8 +162,8 @@ class MobileSimComponent : public Component {
     const kin::Vec3 hh = human();
     gt_.human_hand_mm().x(hh.x()), gt_.human_hand_mm().y(hh.y()), gt_.human_hand_mm().z(hh.z());
     gt_.ground_obstacles().clear();
-    for (std::size_t j = 0; j < sc_.platform.ground_obstacles.size() && j < 128; ++j) {
-      const auto& o = sc_.platform.ground_obstacles[j];
+    for (std::size_t j = 0; j < sc_.platform->ground_obstacles.size() && j < 128; ++j) {
+      const auto& o = sc_.platform->ground_obstacles[j];
       if (t_ < o.appear_s || t_ >= o.vanish_s) continue;
       const double dt_o = t_ - o.appear_s;
       phri::msg::GroundObstacle g;
@@ -188,9 +183,9 @@ class MobileSimComponent : public Component {
     truth_.write(gt_);
   }
   kin::Vec3 human(kin::Vec3* v = nullptr) const {
-    if (!sc_.platform.human) return handWorld();
+    if (!sc_.platform->human) return handWorld();
     kin::Vec3 vh;
-    const kin::Vec3 p = grip_ + sc_.platform.human->handAt(started_ ? t_ : 0, &vh) - sc_.platform.human->handAt(0);
+    const kin::Vec3 p = grip_ + sc_.platform->human->handAt(started_ ? t_ : 0, &vh) - sc_.platform->human->handAt(0);
     if (v) *v = vh;
     return p;
   }
@@ -215,8 +210,8 @@ class MobileSimComponent : public Component {
     for (std::size_t j = 0; j < sc_.arm_obstacles.size(); ++j) {
       const auto& o = sc_.arm_obstacles[j];
       if (!started_ || t_ < o.appear_s || t_ >= o.vanish_s) continue;
-      const kin::Vec3 w = arm::obstacleAt(o, t_);
-      const kin::Vec3 d(w.x() - p.x_mm, w.y() - p.y_mm, w.z() - sc_.platform.arm_base_height_mm);
+      const kin::Vec3 w = scenario::obstacleAt(o, t_);
+      const kin::Vec3 d(w.x() - p.x_mm, w.y() - p.y_mm, w.z() - sc_.platform->arm_base_height_mm);
       phri::msg::ObstaclePoint op;
       op.id(static_cast<uint32_t>(j));
       op.position_mm().x(c * d.x() + s * d.y()), op.position_mm().y(-s * d.x() + c * d.y()), op.position_mm().z(d.z());
@@ -232,10 +227,10 @@ class MobileSimComponent : public Component {
     const double c = std::cos(p.yaw_rad), s = std::sin(p.yaw_rad);
     double best = std::numeric_limits<double>::infinity();
     obj_.visible(false);
-    for (std::size_t j = 0; j < sc_.platform.objects.size(); ++j) {
-      const auto& o = sc_.platform.objects[j];
+    for (std::size_t j = 0; j < sc_.platform->objects.size(); ++j) {
+      const auto& o = sc_.platform->objects[j];
       if (t_ < o.appear_s || t_ >= o.vanish_s) continue;
-      const kin::Vec3 d(o.handle_mm[0] - p.x_mm, o.handle_mm[1] - p.y_mm, o.handle_mm[2] - sc_.platform.arm_base_height_mm);
+      const kin::Vec3 d(o.handle_mm[0] - p.x_mm, o.handle_mm[1] - p.y_mm, o.handle_mm[2] - sc_.platform->arm_base_height_mm);
       if (d.norm() >= best) continue;
       best = d.norm();
       obj_.id(static_cast<uint32_t>(j));
@@ -260,14 +255,14 @@ class MobileSimComponent : public Component {
     const kin::Vec3 hand_v = last_hand_valid_ && dt > 0 ? kin::Vec3((hand - last_hand_) / std::max(dt, 1e-3)) : kin::Vec3::Zero();
     last_hand_ = hand, last_hand_valid_ = true;
     sim::Wrench ext = sim::Wrench::Zero();
-    if (sc_.platform.human && started_) {
-      const auto& hs = *sc_.platform.human;
+    if (sc_.platform->human && started_) {
+      const auto& hs = *sc_.platform->human;
       kin::Vec3 f = hs.stiffness_n_mm * (target - hand) + hs.damping_n_s_mm * (vh - hand_v);
       if (f.norm() > hs.max_force_n) f *= hs.max_force_n / f.norm();
       const double c = std::cos(base_.pose().yaw_rad), s = std::sin(base_.pose().yaw_rad);
       ext.head<3>() << c * f.x() + s * f.y(), -s * f.x() + c * f.y(), f.z();
     }
-    const sim::Wrench w = ft_.read(kin::handRotation(model_, data_), ext, 1.0 / sc_.platform.ft_sensor.rate_hz);
+    const sim::Wrench w = ft_.read(kin::handRotation(model_, data_), ext, 1.0 / sc_.platform->ft_sensor.rate_hz);
     wr_.wrench().force().x(w[0]), wr_.wrench().force().y(w[1]), wr_.wrench().force().z(w[2]);
     wr_.wrench().torque().x(w[3]), wr_.wrench().torque().y(w[4]), wr_.wrench().torque().z(w[5]);
     wr_.header().frame_id("ft_sensor");
@@ -287,7 +282,7 @@ class MobileSimComponent : public Component {
   }
 
   Logger logger_;
-  base::MobileScenario sc_;
+  scenario::Scenario sc_;
   kin::ChainModel model_;
   sim::ArmSim arm_;
   sim::BaseSim base_;
@@ -332,10 +327,9 @@ class MobileSimComponent : public Component {
 };
 }  // namespace
 
-bool isMobile(const std::string& file) { return base::isMobileScenario(file); }
 
-std::unique_ptr<Component> makeMobileSim(ProcessContext& ctx) {
-  return std::make_unique<MobileSimComponent>(ctx, base::loadMobileScenario(ctx.options.config_file));
+std::unique_ptr<Component> makeMobileSim(ProcessContext& ctx, scenario::Scenario sc) {
+  return std::make_unique<MobileSimComponent>(ctx, std::move(sc));
 }
 
 }  // namespace phri::sim_process

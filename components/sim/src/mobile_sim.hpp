@@ -1,11 +1,11 @@
 #pragma once
 
 #include "phri/core/process.hpp"
+#include "phri/scenario/scenario.hpp"
 
 #include <memory>
 #include <string>
 
 namespace phri::sim_process {
-bool isMobile(const std::string& scenario_file);
-std::unique_ptr<Component> makeMobileSim(ProcessContext& ctx);
+std::unique_ptr<Component> makeMobileSim(ProcessContext& ctx, scenario::Scenario sc);
 }  // namespace phri::sim_process

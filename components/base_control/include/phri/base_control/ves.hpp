@@ -4,6 +4,7 @@
 // side); the platform turns about z through its origin. Units: mm, rad, s.
 #pragma once
 
+#include "phri/base_control/ves_params.hpp"
 #include "phri/core/config.hpp"
 #include "phri/kinematics/model.hpp"
 
@@ -13,52 +14,6 @@
 namespace phri::base {
 
 using kin::Vec3;
-
-// One VES spring (Eq 6.1-6.18 for phi1, L2; 6.33 for phi3), Table C.1 names.
-struct SpringParams {
-  double min = 0, max = 0, rest = 0;  // limits and the equilibrium value (phi_{1,0}, L_{2,0})
-  double sigma_f = 0;                 // K_f decay (Eq 6.8, 6.15)
-  double lambda_e = 0, kappa_e = 0, sigma_e = 0;  // stiffness (Eq 6.9, 6.16)
-  double lambda_m = 1, sigma_m = 0;   // inertia (Eq 6.10, 6.17)
-  double low = 0, high = 0;           // "near the limit" thresholds for the speech rules
-  void read(config::Reader& r);
-  config::Issues validate() const;
-};
-
-struct DsParams {  // Eq 6.22-6.26 (mm; Table C.1's cm values times 10)
-  int sectors = 31;        // virtual distance sensors over the scan (Eq 6.25's sensors)
-  double beta1 = 45, beta2_mm = 300;
-  double robot_radius_mm = 300;  // R_robot
-  double kappa = 1000, d_mm = 300;  // re-tuned (Table C.1: 200, 20 cm): L2 moves by F2 / K_e2 mm
-  double delta_theta_rad = 1e-3;
-  double range_cutoff_mm = 2000;  // beyond: no effect (e^-10)
-  void read(config::Reader& r);
-  config::Issues validate() const;
-};
-
-struct VesParams {
-  std::string platform = "differential";  // differential | holonomic
-  double shoulder_base_mm = 340;  // L_SB
-  SpringParams phi1{100 * M_PI / 180, 220 * M_PI / 180, 130 * M_PI / 180, 3 * M_PI / 180,
-                    10, 40, 2 * M_PI / 180, 1, 10 * M_PI / 180, 110 * M_PI / 180, 200 * M_PI / 180};
-  SpringParams l2{580, 700, 630, 3, 30, 70, 3, 1, 600, 590, 690};
-  SpringParams phi3{150 * M_PI / 180, 270 * M_PI / 180, 210 * M_PI / 180, 3 * M_PI / 180,
-                    10, 40, 2 * M_PI / 180, 1, 10 * M_PI / 180, 160 * M_PI / 180, 260 * M_PI / 180};
-  DsParams ds;
-  double f2_high = 150;           // Eq 6.27-6.28: "repulsive force strong enough"
-  // Output saturation: within the platform's limits, and slow enough that the arm can cancel the
-  // hand motion it causes (Eq 6.21; 0.35 rad/s moves a hand 0.75 m away at 260 mm/s).
-  double max_speed_mm_s = 350, max_yaw_rate_rad_s = 0.35;
-  double max_acceleration_mm_s2 = 600, max_yaw_acceleration_rad_s2 = 1.0;
-  double scan_timeout_s = 0.3;    // older scan: stop the platform
-  // The hard stage: whatever the VES asks, the platform's speed along its motion stays within what
-  // it can brake from before the footprint (plus the margin) meets a laser point in its corridor.
-  double guard_margin_mm = 60;
-  double max_reverse_mm_s = 100;  // the laser does not see behind
-  void read(config::Reader& r);
-  config::Issues validate() const;
-  bool holonomic() const { return platform == "holonomic"; }
-};
 
 enum class Advice { None, MoveRight, MoveLeft };
 const char* toString(Advice a);

@@ -1,6 +1,10 @@
-#include "phri/arm_control/scenario.hpp"
-
-#include "phri/arm_control/plot.hpp"
+// The arm runner: the chapter-4 controller against a kinematic arm, with the chapter-5 contact and
+// pull physics when the scenario has a contact section.
+#include "phri/arm_control/controller.hpp"
+#include "phri/force_sensing/admittance.hpp"
+#include "phri/scenario/plot.hpp"
+#include "phri/scenario/runner.hpp"
+#include "phri/sim/ft_sensor.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -9,316 +13,17 @@
 #include <fstream>
 #include <limits>
 #include <random>
-#include <set>
 
-namespace phri::arm {
+namespace phri::scenario {
 namespace fs = std::filesystem;
-using config::formatNumber;
-using config::requireThat;
+using arm::ArmCommand;
+using arm::ArmController;
+using arm::ArmInput;
+using arm::StepStatus;
+using arm::kMaxObstacles;
 constexpr double kDeg = M_PI / 180.0;
 
-void ScenarioObstacle::read(config::Reader& r) {
-  r.optional("name", name);
-  r.required("position_mm", position_mm);
-  r.optional("velocity_mm_s", velocity_mm_s);
-  r.required("radius_mm", radius_mm);
-  r.optional("appear_s", appear_s);
-  r.optional("vanish_s", vanish_s);
-}
-config::Issues ScenarioObstacle::validate() const {
-  config::Issues is;
-  requireThat(is, radius_mm >= 0, "radius_mm", "expected >= 0, got " + formatNumber(radius_mm));
-  requireThat(is, vanish_s > appear_s, "vanish_s",
-              "expected after appear_s (" + formatNumber(appear_s) + "), got " + formatNumber(vanish_s));
-  return is;
-}
-
-void HandStart::read(config::Reader& r) {
-  r.required("position_mm", position_mm);
-  r.required("rpy_deg", rpy_deg);
-  r.required("psi_deg", psi_deg);
-  r.optional("branch", branch);
-}
-
-void InitialState::read(config::Reader& r) {
-  r.optional("q_deg", q_deg);
-  r.optional("hand", hand);
-  if (q_deg.empty() == !hand.has_value()) r.fail("q_deg", "give exactly one of q_deg and hand");
-}
-
-void TwistProfile::read(config::Reader& r) {
-  r.optional("kind", kind);
-  r.optional("linear_mm_s", linear_mm_s);
-  r.optional("angular_rad_s", angular_rad_s);
-  r.optional("ax_mm_s", ax_mm_s);
-  r.optional("ay_mm_s", ay_mm_s);
-  r.optional("omega_rad_s", omega_rad_s);
-}
-config::Issues TwistProfile::validate() const {
-  config::Issues is;
-  requireThat(is, kind == "constant" || kind == "ellipse", "kind", "expected constant or ellipse, got '" + kind + "'");
-  return is;
-}
-
-void TargetPath::read(config::Reader& r) {
-  r.required("start_mm", start_mm);
-  r.optional("velocity_mm_s", velocity_mm_s);
-  r.optional("circle_radius_mm", circle_radius_mm);
-  r.optional("circle_omega_rad_s", circle_omega_rad_s);
-}
-
-void TaskSpec::read(config::Reader& r) {
-  r.required("mode", mode);
-  r.optional("axes", axes);
-  r.optional("twist", twist);
-  if (mode == "target_tracking") r.required("target", target);
-  else r.optional("target", target);
-  r.optional("joint_target_deg", joint_target_deg);
-}
-config::Issues TaskSpec::validate() const {
-  config::Issues is;
-  const std::set<std::string> modes{"hold", "hand_velocity", "target_tracking", "joint_move"};
-  requireThat(is, modes.count(mode) == 1, "mode",
-              "expected hold, hand_velocity, target_tracking or joint_move, got '" + mode + "'");
-  const std::set<std::string> names{"vx", "vy", "vz", "wx", "wy", "wz"};
-  for (std::size_t i = 0; i < axes.size(); ++i)
-    requireThat(is, names.count(axes[i]) == 1, "axes[" + std::to_string(i) + "]",
-                "expected one of vx, vy, vz, wx, wy, wz, got '" + axes[i] + "'");
-  return is;
-}
-
-void NoiseSpec::read(config::Reader& r) {
-  r.optional("amplitude_mm", amplitude_mm);
-  r.optional("dropout", dropout);
-  r.optional("seed", seed);
-}
-config::Issues NoiseSpec::validate() const {
-  config::Issues is;
-  requireThat(is, amplitude_mm >= 0, "amplitude_mm", "expected >= 0, got " + formatNumber(amplitude_mm));
-  requireThat(is, dropout >= 0 && dropout < 1, "dropout", "expected a value in [0, 1), got " + formatNumber(dropout));
-  return is;
-}
-
-void SimSpec::read(config::Reader& r) {
-  r.optional("rate_hz", rate_hz);
-  r.optional("joint_state_rate_hz", joint_state_rate_hz);
-  r.optional("controller_rate_hz", controller_rate_hz);
-  r.optional("obstacle_rate_hz", obstacle_rate_hz);
-  r.optional("ft_sensor", ft_sensor);
-}
-config::Issues SimSpec::validate() const {
-  config::Issues is;
-  for (auto [key, v] : {std::pair{"rate_hz", rate_hz}, std::pair{"joint_state_rate_hz", joint_state_rate_hz},
-                        std::pair{"controller_rate_hz", controller_rate_hz}, std::pair{"obstacle_rate_hz", obstacle_rate_hz}})
-    requireThat(is, v > 0 && v <= 5000, key, "expected a value in (0, 5000], got " + formatNumber(v));
-  requireThat(is, joint_state_rate_hz <= rate_hz, "joint_state_rate_hz", "expected <= rate_hz");
-  return is;
-}
-
-void Bound::read(config::Reader& r) {
-  r.optional("min", min);
-  r.optional("max", max);
-}
-
-namespace {
-const std::set<std::string>& metricNames() {
-  static const std::set<std::string> names{
-      "max_joint_velocity_ratio", "max_joint_acceleration_ratio", "joint_position_violations",
-      "min_obstacle_clearance_mm", "max_tracking_error_mm", "rms_tracking_error_mm", "task_infeasible_steps",
-      "peak_joint_velocity_deg_s", "hard_stage_clip_steps", "hard_stage_max_clip_deg_s", "max_orientation_error_rad",
-      "final_target_distance_mm", "min_manipulability", "steps", "max_joint_position_excess_deg",
-      "contact_force_min_n", "contact_force_max_n", "uncompensated_contact_force_min_n",
-      "uncompensated_contact_force_max_n", "max_tilt_deg", "force_residual_max_n", "torque_residual_max_nm",
-      "min_pull_direction_cos", "min_pull_displacement_mm", "max_idle_hand_speed_mm_s"};
-  return names;
-}
-}  // namespace
-
-void Pull::read(config::Reader& r) {
-  r.required("force_n", force_n);
-  r.required("from_s", from_s);
-  r.required("to_s", to_s);
-}
-
-void ContactSpec::read(config::Reader& r) {
-  r.optional("surface_z_mm", surface_z_mm);
-  r.optional("pulls", pulls);
-  r.optional("stiffness_n_mm", stiffness_n_mm);
-  r.optional("compensation", compensation);
-  r.optional("degree", degree);
-  r.optional("grid", grid);
-  r.optional("sensor", sensor);
-  r.required("admittance", admittance);
-  r.optional("settle_s", settle_s);
-  r.optional("compare_uncompensated", compare_uncompensated);
-}
-config::Issues ContactSpec::validate() const {
-  config::Issues is;
-  requireThat(is, stiffness_n_mm > 0, "stiffness_n_mm", "expected > 0, got " + formatNumber(stiffness_n_mm));
-  requireThat(is, compensation == "polynomial" || compensation == "mass_com" || compensation == "none", "compensation",
-              "expected polynomial, mass_com or none, got '" + compensation + "'");
-  requireThat(is, grid[0] >= 2 && grid[1] >= 2, "grid", "expected at least 2 x 2");
-  if (surface_z_mm)
-    requireThat(is, admittance.force_axis == "fz", "admittance.force_axis",
-                "expected fz (the surface is horizontal), got '" + admittance.force_axis + "'");
-  for (std::size_t i = 0; i < pulls.size(); ++i)
-    requireThat(is, pulls[i].to_s > pulls[i].from_s, "pulls[" + std::to_string(i) + "].to_s",
-                "expected after from_s (" + formatNumber(pulls[i].from_s) + "), got " + formatNumber(pulls[i].to_s));
-  return is;
-}
-
-void Scenario::read(config::Reader& r) {
-  r.required("name", name);
-  r.optional("description", description);
-  r.required("robot", robot);
-  r.optional("dt_s", dt_s);
-  r.required("duration_s", duration_s);
-  r.optional("baseline", baseline);
-  r.optional("link_radius_mm", link_radius_mm);
-  r.required("initial", initial);
-  r.optional("controller", controller);
-  r.required("task", task);
-  r.optional("obstacles", obstacles);
-  r.optional("noise", noise);
-  r.optional("sim", sim);
-  r.optional("contact", contact);
-  r.optional("expect", expect);
-}
-config::Issues Scenario::validate() const {
-  config::Issues is;
-  requireThat(is, dt_s > 0 && dt_s <= 0.1, "dt_s", "expected a value in (0, 0.1], got " + formatNumber(dt_s));
-  requireThat(is, duration_s > 0, "duration_s", "expected > 0, got " + formatNumber(duration_s));
-  requireThat(is, link_radius_mm >= 0, "link_radius_mm", "expected >= 0, got " + formatNumber(link_radius_mm));
-  for (const auto& [k, b] : expect) {
-    requireThat(is, metricNames().count(k) == 1, "expect." + k, "unknown metric");
-    requireThat(is, b.min || b.max, "expect." + k, "expected min or max");
-  }
-  return is;
-}
-
-Scenario loadScenario(const std::string& file) {
-  Scenario s = config::loadFile<Scenario>(file);
-  s.file = file;
-  return s;
-}
-
-namespace {
-double segmentDistance(const Vec3& a, const Vec3& b, const Vec3& p) {
-  const Vec3 ab = b - a;
-  const double l2 = ab.squaredNorm();
-  const double t = l2 > 1e-12 ? std::clamp((p - a).dot(ab) / l2, 0.0, 1.0) : 0.0;
-  return (p - (a + t * ab)).norm();
-}
-
-}  // namespace
-
-std::uint8_t maskOf(const std::vector<std::string>& axes) {
-  static const char* names[] = {"vx", "vy", "vz", "wx", "wy", "wz"};
-  std::uint8_t m = 0;
-  for (const auto& a : axes)
-    for (int i = 0; i < 6; ++i)
-      if (a == names[i]) m |= static_cast<std::uint8_t>(1u << i);
-  return m;
-}
-
-Mode modeOf(const std::string& s) {
-  if (s == "hand_velocity") return Mode::HandVelocity;
-  if (s == "target_tracking") return Mode::TargetTracking;
-  if (s == "joint_move") return Mode::JointMove;
-  return Mode::Hold;
-}
-
-Twist twistAt(const TwistProfile& p, double t) {
-  Twist v = Twist::Zero();
-  if (p.kind == "ellipse") {
-    v[0] = p.ax_mm_s * std::cos(p.omega_rad_s * t - M_PI / 2);   // Eq 4.33
-    v[1] = -p.ay_mm_s * std::sin(p.omega_rad_s * t - M_PI / 2);
-  } else {
-    for (int i = 0; i < 3; ++i) {
-      v[i] = p.linear_mm_s[static_cast<std::size_t>(i)];
-      v[3 + i] = p.angular_rad_s[static_cast<std::size_t>(i)];
-    }
-  }
-  return v;
-}
-
-Vec3 targetAt(const TargetPath& p, double t) {
-  Vec3 x(p.start_mm[0] + p.velocity_mm_s[0] * t, p.start_mm[1] + p.velocity_mm_s[1] * t,
-         p.start_mm[2] + p.velocity_mm_s[2] * t);
-  if (p.circle_radius_mm > 0) {
-    x.x() += p.circle_radius_mm * (std::cos(p.circle_omega_rad_s * t) - 1);
-    x.y() += p.circle_radius_mm * std::sin(p.circle_omega_rad_s * t);
-  }
-  return x;
-}
-
-Vec3 obstacleAt(const ScenarioObstacle& o, double t) {
-  return Vec3(o.position_mm[0], o.position_mm[1], o.position_mm[2]) +
-         Vec3(o.velocity_mm_s[0], o.velocity_mm_s[1], o.velocity_mm_s[2]) * (t - o.appear_s);
-}
-
-double linkClearance(const Vec3& S, const Vec3& E, const Vec3& W, const Vec3& H, const Vec3& c, double link_radius,
-                     double obstacle_radius) {
-  return std::min({segmentDistance(S, E, c), segmentDistance(E, W, c), segmentDistance(W, H, c)}) - link_radius -
-         obstacle_radius;
-}
-
-void checkExpectations(const Metrics& metrics, const std::map<std::string, Bound>& expect,
-                       std::vector<std::string>& failures) {
-  for (const auto& [key, bound] : expect) {
-    const auto it = metrics.values.find(key);
-    if (it == metrics.values.end() || !it->second) {
-      failures.push_back(key + ": expected a value, got null");
-      continue;
-    }
-    const double v = *it->second;
-    if (bound.min && !(v >= *bound.min))
-      failures.push_back(key + ": expected >= " + formatNumber(*bound.min) + ", got " + formatNumber(v));
-    if (bound.max && !(v <= *bound.max))
-      failures.push_back(key + ": expected <= " + formatNumber(*bound.max) + ", got " + formatNumber(v));
-  }
-}
-
-void checkArmSafety(double max_v, double max_a, long violations, std::optional<double> min_clear,
-                    std::vector<std::string>& failures) {
-  if (max_v > 1) failures.push_back("max_joint_velocity_ratio: expected <= 1 (not a baseline), got " + formatNumber(max_v));
-  if (max_a > 1 + 1e-9) failures.push_back("max_joint_acceleration_ratio: expected <= 1 (not a baseline), got " + formatNumber(max_a));
-  if (violations > 0) failures.push_back("joint_position_violations: expected 0 (not a baseline), got " + std::to_string(violations));
-  if (min_clear && !(*min_clear > 0))
-    failures.push_back("min_obstacle_clearance_mm: expected > 0 (not a baseline), got " + formatNumber(*min_clear));
-}
-
-kin::ChainModel scenarioRobot(const Scenario& sc) {
-  return kin::ChainModel::fromYamlFile((fs::path(sc.file).parent_path() / sc.robot).string());
-}
-
-kin::JointVector initialConfiguration(const Scenario& sc, const kin::ChainModel& model) {
-  const int n = model.nq();
-  const std::string where = sc.file.empty() ? sc.name : sc.file;
-  JointVector q(n);
-  if (sc.initial.hand) {
-    const auto& h = *sc.initial.hand;
-    const auto st = kin::inverseKinematics(
-        model, Vec3(h.position_mm[0], h.position_mm[1], h.position_mm[2]),
-        kin::rotationFromRpy(h.rpy_deg[0] * kDeg, h.rpy_deg[1] * kDeg, h.rpy_deg[2] * kDeg), h.psi_deg * kDeg,
-        {h.branch[0], h.branch[1], h.branch[2]}, q);
-    if (st != kin::IkStatus::Ok) throw config::Error(where + ": initial.hand: " + kin::toString(st));
-  } else {
-    if (static_cast<int>(sc.initial.q_deg.size()) != n)
-      throw config::Error(where + ": initial.q_deg: expected " + std::to_string(n) + " values, got " +
-                          std::to_string(sc.initial.q_deg.size()));
-    for (int i = 0; i < n; ++i) q[i] = sc.initial.q_deg[static_cast<std::size_t>(i)] * kDeg;
-  }
-  for (int i = 0; i < n; ++i) {
-    const auto& l = model.limits()[static_cast<std::size_t>(i)];
-    if (q[i] < l.min_rad || q[i] > l.max_rad)
-      throw config::Error(where + ": initial configuration: joint " + std::to_string(i + 1) + " at " +
-                          formatNumber(q[i] / kDeg) + " deg is outside its limits");
-  }
-  return q;
-}
-
-ScenarioResult runScenario(const Scenario& sc, const std::string& out_dir) {
+ScenarioResult runArmScenario(const Scenario& sc, const std::string& out_dir) {
   const kin::ChainModel model = scenarioRobot(sc);
   const int n = model.nq();
   const std::string where = sc.file.empty() ? sc.name : sc.file;
@@ -563,7 +268,7 @@ ScenarioResult runScenario(const Scenario& sc, const std::string& out_dir) {
       raw.contact->compensation = "none";
       raw.contact->compare_uncompensated = false;
       raw.expect.clear();
-      const ScenarioResult r = runScenario(raw, out_dir.empty() ? "" : (fs::path(out_dir) / "uncompensated").string());
+      const ScenarioResult r = runArmScenario(raw, out_dir.empty() ? "" : (fs::path(out_dir) / "uncompensated").string());
       m["uncompensated_contact_force_min_n"] = r.metrics.values.at("contact_force_min_n");
       m["uncompensated_contact_force_max_n"] = r.metrics.values.at("contact_force_max_n");
       if (!out_dir.empty()) {
@@ -615,4 +320,4 @@ ScenarioResult runScenario(const Scenario& sc, const std::string& out_dir) {
   return res;
 }
 
-}  // namespace phri::arm
+}  // namespace phri::scenario

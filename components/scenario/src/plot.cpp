@@ -1,4 +1,4 @@
-#include "phri/arm_control/plot.hpp"
+#include "phri/scenario/plot.hpp"
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <cstdio>
 
-namespace phri::arm {
+namespace phri::scenario {
 
 void plotJointSeries(const std::string& png, const std::string& title, const std::vector<double>& t,
                      const std::vector<std::vector<double>>& series, const std::vector<double>& lo,
@@ -55,4 +55,4 @@ void plotSeries(const std::string& png, const std::string& title, const std::vec
   cv::imwrite(png, img);
 }
 
-}  // namespace phri::arm
+}  // namespace phri::scenario

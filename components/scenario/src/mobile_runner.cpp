@@ -1,181 +1,34 @@
-#include "phri/base_control/mobile_scenario.hpp"
-
-#include "phri/arm_control/plot.hpp"
+// The mobile runner (chapter 6): the arm controller on a platform driven by the VES, a laser
+// ray-cast against the ground world, and a human who leads the hand by a spring-damper pull turned
+// into a hand twist by the admittance.
+#include "phri/arm_control/controller.hpp"
+#include "phri/base_control/ves.hpp"
+#include "phri/force_sensing/admittance.hpp"
+#include "phri/scenario/plot.hpp"
+#include "phri/scenario/runner.hpp"
 
 #include <nlohmann/json.hpp>
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
 
 #include <filesystem>
 #include <fstream>
 
-namespace phri::base {
+namespace phri::scenario {
 
 namespace fs = std::filesystem;
-using config::formatNumber;
-using config::requireThat;
+using base::Advice;
+using base::ArmPoints;
+using base::BaseCommand;
+using base::Ranges;
+using base::VesController;
+using base::VesState;
 constexpr double kDeg = M_PI / 180.0;
 
-void PlatformStart::read(config::Reader& r) {
-  r.optional("x_mm", x_mm);
-  r.optional("y_mm", y_mm);
-  r.optional("yaw_deg", yaw_deg);
-}
-
-void GraspObject::read(config::Reader& r) {
-  r.optional("name", name);
-  r.required("handle_mm", handle_mm);
-  r.optional("appear_s", appear_s);
-  r.optional("vanish_s", vanish_s);
-}
-
-void PlatformSpec::read(config::Reader& r) {
-  r.optional("start", start);
-  r.optional("arm_base_height_mm", arm_base_height_mm);
-  r.optional("arm_mount_rpy_deg", arm_mount_rpy_deg);
-  r.optional("control_rate_hz", control_rate_hz);
-  r.optional("hand_axes", hand_axes);
-  r.optional("base", base);
-  r.optional("laser", laser);
-  r.optional("ves", ves);
-  r.optional("ground_obstacles", ground_obstacles);
-  r.optional("human", human);
-  r.optional("objects", objects);
-  r.optional("admittance", admittance);
-  r.optional("ft_sensor", ft_sensor);
-  r.optional("seed", seed);
-}
-
-config::Issues PlatformSpec::validate() const {
-  config::Issues is;
-  requireThat(is, control_rate_hz > 0 && control_rate_hz <= 1000, "control_rate_hz",
-              "expected a value in (0, 1000], got " + formatNumber(control_rate_hz));
-  for (std::size_t i = 0; i < objects.size(); ++i)
-    requireThat(is, objects[i].vanish_s > objects[i].appear_s, "objects[" + std::to_string(i) + "].vanish_s",
-                "expected after appear_s (" + formatNumber(objects[i].appear_s) + "), got " + formatNumber(objects[i].vanish_s));
-  requireThat(is, ves.holonomic() == base.holonomic(), "ves.platform",
-              "expected the simulated platform's kind (" + base.kind + "), got " + ves.platform);
-  return is;
-}
-
-void MobileScenario::read(config::Reader& r) {
-  r.required("name", name);
-  r.optional("description", description);
-  r.required("robot", robot);
-  r.optional("dt_s", dt_s);
-  r.required("duration_s", duration_s);
-  r.optional("baseline", baseline);
-  r.optional("link_radius_mm", link_radius_mm);
-  r.required("initial", initial);
-  r.optional("controller", controller);
-  r.optional("arm_obstacles", arm_obstacles);
-  r.required("platform", platform);
-  r.optional("expect", expect);
-}
-
-config::Issues MobileScenario::validate() const {
-  config::Issues is;
-  requireThat(is, dt_s > 0 && dt_s <= 0.05, "dt_s", "expected a value in (0, 0.05], got " + formatNumber(dt_s));
-  requireThat(is, duration_s > 0, "duration_s", "expected > 0, got " + formatNumber(duration_s));
-  for (const auto& [k, b] : expect) {
-    requireThat(is, mobileMetricNames().count(k) == 1, "expect." + k, "unknown metric");
-    requireThat(is, b.min || b.max, "expect." + k, "expected min or max");
-  }
-  return is;
-}
-
-const std::set<std::string>& mobileMetricNames() {
-  static const std::set<std::string> names = {
-      "max_joint_velocity_ratio", "max_joint_acceleration_ratio", "joint_position_violations",
-      "min_obstacle_clearance_mm", "task_infeasible_steps", "platform_collisions", "min_platform_clearance_mm",
-      "ves_limit_violations", "hand_disturbance_rms_mm_s", "platform_faults", "advice_move_right_steps",
-      "advice_move_left_steps", "max_hand_lag_mm", "platform_travel_mm", "min_phi1_deg", "max_phi1_deg", "min_l2_mm",
-      "max_l2_mm", "final_phi1_deg", "final_l2_mm", "max_platform_x_mm", "min_platform_x_mm", "max_platform_y_mm", "min_platform_y_mm"};
-  return names;
-}
-
-bool isMobileScenario(const std::string& file) {
-  const YAML::Node n = config::parseFile(file);
-  return n.IsMap() && n["platform"].IsDefined();
-}
-
-MobileScenario loadMobileScenario(const std::string& file) {
-  MobileScenario s = config::loadFile<MobileScenario>(file);
-  s.file = file;
-  return s;
-}
-
-void plotTopView(const std::string& png, const std::string& title, const TopView& v) {
-  double x0 = 1e18, x1 = -1e18, y0 = 1e18, y1 = -1e18;
-  const auto grow = [&](double x, double y, double r) {
-    x0 = std::min(x0, x - r), x1 = std::max(x1, x + r), y0 = std::min(y0, y - r), y1 = std::max(y1, y + r);
-  };
-  for (const auto& p : v.platform) grow(p.x_mm, p.y_mm, v.footprint_radius_mm);
-  for (const auto& p : v.hand) grow(p.x(), p.y(), 50);
-  for (const auto& p : v.human) grow(p.x(), p.y(), 50);
-  for (const auto& o : v.obstacles) {
-    if (o.kind() == sim::GroundShape::Wall) grow(o.from_mm[0], o.from_mm[1], 0), grow(o.to_mm[0], o.to_mm[1], 0);
-    else grow(o.center_mm[0], o.center_mm[1], std::max({o.radius_mm, o.size_mm[0], o.size_mm[1]}));
-  }
-  if (x0 > x1) x0 = -1000, x1 = 1000, y0 = -1000, y1 = 1000;
-  const int W = 1000, H = 1000, m = 40;
-  const double s = std::min((W - 2 * m) / (x1 - x0), (H - 2 * m) / (y1 - y0));
-  cv::Mat img(H, W, CV_8UC3, cv::Scalar(255, 255, 255));
-  const auto P = [&](double x, double y) { return cv::Point(m + static_cast<int>((x - x0) * s), H - m - static_cast<int>((y - y0) * s)); };
-  for (const auto& o : v.obstacles) {
-    const cv::Scalar magenta(200, 0, 200);
-    switch (o.kind()) {
-      case sim::GroundShape::Circle:
-        cv::circle(img, P(o.center_mm[0], o.center_mm[1]), std::max(1, static_cast<int>(o.radius_mm * s)), magenta, cv::FILLED);
-        break;
-      case sim::GroundShape::Wall:
-        cv::line(img, P(o.from_mm[0], o.from_mm[1]), P(o.to_mm[0], o.to_mm[1]), magenta,
-                 std::max(1, static_cast<int>(o.thickness_mm * s)));
-        break;
-      case sim::GroundShape::Box: {
-        const double c = std::cos(o.yaw_deg * kDeg), sn = std::sin(o.yaw_deg * kDeg);
-        std::vector<cv::Point> pts;
-        for (auto [a, b] : {std::pair{1, 1}, {-1, 1}, {-1, -1}, {1, -1}}) {
-          const double lx = 0.5 * a * o.size_mm[0], ly = 0.5 * b * o.size_mm[1];
-          pts.push_back(P(o.center_mm[0] + c * lx - sn * ly, o.center_mm[1] + sn * lx + c * ly));
-        }
-        cv::fillConvexPoly(img, pts, magenta);
-        break;
-      }
-    }
-  }
-  for (std::size_t k = 0; k < v.platform.size(); k += std::max<std::size_t>(1, v.platform.size() / 12)) {
-    const auto& p = v.platform[k];
-    cv::circle(img, P(p.x_mm, p.y_mm), static_cast<int>(v.footprint_radius_mm * s), {170, 170, 255}, 1, cv::LINE_AA);
-    cv::line(img, P(p.x_mm, p.y_mm), P(p.x_mm + v.footprint_radius_mm * std::cos(p.yaw_rad), p.y_mm + v.footprint_radius_mm * std::sin(p.yaw_rad)),
-             {120, 120, 255}, 1, cv::LINE_AA);
-  }
-  const auto path = [&](const auto& pts, auto xy, cv::Scalar color) {
-    for (std::size_t k = 1; k < pts.size(); ++k) {
-      const auto [ax, ay] = xy(pts[k - 1]);
-      const auto [bx, by] = xy(pts[k]);
-      cv::line(img, P(ax, ay), P(bx, by), color, 2, cv::LINE_AA);
-    }
-  };
-  path(v.human, [](const Eigen::Vector2d& p) { return std::pair{p.x(), p.y()}; }, {200, 120, 0});
-  path(v.platform, [](const sim::Pose2& p) { return std::pair{p.x_mm, p.y_mm}; }, {0, 0, 220});
-  path(v.hand, [](const Eigen::Vector2d& p) { return std::pair{p.x(), p.y()}; }, {0, 160, 0});
-  cv::putText(img, title, {m, 25}, cv::FONT_HERSHEY_SIMPLEX, 0.6, {0, 0, 0}, 1, cv::LINE_AA);
-  cv::putText(img, "red: platform (footprints), green: hand, blue: human hand, magenta: obstacles; 1 m grid",
-              {m, H - 12}, cv::FONT_HERSHEY_SIMPLEX, 0.45, {60, 60, 60}, 1, cv::LINE_AA);
-  for (double gx = std::ceil(x0 / 1000) * 1000; gx <= x1; gx += 1000)
-    cv::line(img, P(gx, y0), P(gx, y0 + 60 / s), {150, 150, 150}, 1);
-  cv::imwrite(png, img);
-}
-
-arm::ScenarioResult runMobileScenario(const MobileScenario& sc, const std::string& out_dir) {
-  arm::Scenario as;  // the arm's shared pieces (robot, initial configuration)
-  as.name = sc.name, as.robot = sc.robot, as.initial = sc.initial, as.file = sc.file;
-  const kin::ChainModel model = arm::scenarioRobot(as);
+ScenarioResult runMobileScenario(const Scenario& sc, const std::string& out_dir) {
+  const kin::ChainModel model = scenarioRobot(sc);
   const int n = model.nq();
-  kin::JointVector q = arm::initialConfiguration(as, model);
+  kin::JointVector q = initialConfiguration(sc, model);
   kin::JointVector prev_qdot = kin::JointVector::Zero(n);
-  const auto& ps = sc.platform;
+  const auto& ps = *sc.platform;
   arm::ArmController ctl(model, sc.controller);
   VesController ves(ps.ves);
   sim::World world(ps.ground_obstacles);
@@ -186,7 +39,7 @@ arm::ScenarioResult runMobileScenario(const MobileScenario& sc, const std::strin
   sim::Primitives prims;
   std::vector<float> ranges;
   const double dt = sc.dt_s;
-  const std::uint8_t hand_mask = arm::maskOf(ps.hand_axes);
+  const std::uint8_t hand_mask = maskOf(ps.hand_axes);
   const int control_every = std::max(1, static_cast<int>(std::lround(1.0 / (ps.control_rate_hz * dt))));
   const int scan_every = std::max(1, static_cast<int>(std::lround(1.0 / (ps.laser.rate_hz * dt))));
   double scan_time = -1e9;
@@ -292,12 +145,12 @@ arm::ScenarioResult runMobileScenario(const MobileScenario& sc, const std::strin
     int na = 0;
     for (const auto& o : sc.arm_obstacles) {
       if (t < o.appear_s || t >= o.vanish_s || na >= arm::kMaxObstacles) continue;
-      const Vec3 c = arm::obstacleAt(o, t);
+      const Vec3 c = obstacleAt(o, t);
       const double cy = std::cos(pose.yaw_rad), sy = std::sin(pose.yaw_rad);
       const Vec3 d(c.x() - pose.x_mm, c.y() - pose.y_mm, c.z() - ps.arm_base_height_mm);
       const Vec3 local(cy * d.x() + sy * d.y(), -sy * d.x() + cy * d.y(), d.z());
       in.obstacles[static_cast<std::size_t>(na++)] = {M.transpose() * local, o.radius_mm};  // as the arm runner
-      min_clear = std::min(min_clear, arm::linkClearance(M * kin::shoulder(model, data), pts.elbow, pts.wrist, hand0,
+      min_clear = std::min(min_clear, linkClearance(M * kin::shoulder(model, data), pts.elbow, pts.wrist, hand0,
                                                          local, sc.link_radius_mm, o.radius_mm));
     }
     in.obstacle_count = na;
@@ -352,7 +205,7 @@ arm::ScenarioResult runMobileScenario(const MobileScenario& sc, const std::strin
       }
     }
   }
-  arm::ScenarioResult res;
+  ScenarioResult res;
   auto& m = res.metrics.values;
   m["max_joint_velocity_ratio"] = max_v;
   m["max_joint_acceleration_ratio"] = max_a;
@@ -372,10 +225,10 @@ arm::ScenarioResult runMobileScenario(const MobileScenario& sc, const std::strin
   m["min_l2_mm"] = min_l2, m["max_l2_mm"] = max_l2;
   m["final_phi1_deg"] = ves.state().phi1 / kDeg, m["final_l2_mm"] = ves.state().l2;
   m["max_platform_x_mm"] = maxx, m["min_platform_x_mm"] = minx, m["max_platform_y_mm"] = maxy, m["min_platform_y_mm"] = miny;
-  arm::checkExpectations(res.metrics, sc.expect, res.failures);
+  checkExpectations(res.metrics, sc.expect, res.failures);
   if (!sc.baseline) {
     // The arm obstacles' clearance is checked through `expect:` here, as before.
-    arm::checkArmSafety(max_v, max_a, violations, std::nullopt, res.failures);
+    checkArmSafety(max_v, max_a, violations, std::nullopt, res.failures);
     if (collisions > 0) res.failures.push_back("platform_collisions: expected 0 (not a baseline), got " + std::to_string(collisions));
     if (platform_faults > 0) res.failures.push_back("platform_faults: expected 0 (not a baseline), got " + std::to_string(platform_faults));
   }
@@ -392,10 +245,10 @@ arm::ScenarioResult runMobileScenario(const MobileScenario& sc, const std::strin
       lo.push_back(l.min_rad / kDeg), hi.push_back(l.max_rad / kDeg);
       vlo.push_back(-l.max_velocity_rad_s / kDeg), vhi.push_back(l.max_velocity_rad_s / kDeg);
     }
-    arm::plotJointSeries((fs::path(out_dir) / "joint_positions.png").string(), sc.name + ": joint positions (deg)", ts, qs, lo, hi);
-    arm::plotJointSeries((fs::path(out_dir) / "joint_velocities.png").string(), sc.name + ": joint velocities (deg/s)", ts, vs, vlo, vhi);
+    plotJointSeries((fs::path(out_dir) / "joint_positions.png").string(), sc.name + ": joint positions (deg)", ts, qs, lo, hi);
+    plotJointSeries((fs::path(out_dir) / "joint_velocities.png").string(), sc.name + ": joint velocities (deg/s)", ts, vs, vlo, vhi);
   }
   return res;
 }
 
-}  // namespace phri::base
+}  // namespace phri::scenario

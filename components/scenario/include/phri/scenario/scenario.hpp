@@ -1,19 +1,34 @@
-// Offline scenario runner: the controller against a kinematic arm at a fixed dt, in one process,
-// deterministically (seeded noise). Writes DIR/metrics.json, DIR/trace.csv and PNG plots.
+// The scenario schema: one Scenario for every offline and live run. An arm scenario has a task,
+// obstacles in the arm base frame, noise, live-play rates and an optional contact section; a
+// scenario with a `platform:` section is a mobile one (arm + platform + laser + human, arm
+// obstacles in the world frame). Plain aggregates read strictly from YAML (file:line: key errors)
+// and the pure functions of a scenario's time line. No runner here: the simulator reads this
+// without linking any controller.
 #pragma once
 
-#include "phri/arm_control/controller.hpp"
-#include "phri/force_sensing/admittance.hpp"
+#include "phri/arm_control/params.hpp"
+#include "phri/base_control/ves_params.hpp"
+#include "phri/force_sensing/admittance_params.hpp"
+#include "phri/kinematics/kinematics.hpp"
+#include "phri/sim/base_sim.hpp"
 #include "phri/sim/ft_sensor.hpp"
+#include "phri/sim/laser.hpp"
+#include "phri/sim/world.hpp"
 
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
-namespace phri::arm {
+namespace phri::scenario {
 
-struct ScenarioObstacle {
+using arm::Mode;
+using arm::Twist;
+using kin::JointVector;
+using kin::Vec3;
+
+struct Obstacle {
   std::string name;
   std::array<double, 3> position_mm{};
   std::array<double, 3> velocity_mm_s{};
@@ -113,6 +128,37 @@ struct Bound {
   void read(config::Reader& r);
 };
 
+struct PlatformStart {
+  double x_mm = 0, y_mm = 0, yaw_deg = 0;
+  void read(config::Reader& r);
+};
+
+struct GraspObject {  // an object with a handle to grasp (world frame)
+  std::string name;
+  std::array<double, 3> handle_mm{};
+  double appear_s = 0, vanish_s = 1e9;
+  void read(config::Reader& r);
+};
+
+struct PlatformSpec {  // the `platform:` section of a scenario
+  PlatformStart start;
+  double arm_base_height_mm = 1000;  // frame {0} above the floor, on the platform's turning axis
+  std::array<double, 3> arm_mount_rpy_deg{};  // the chain's base frame in {0} (x forward, z up)
+  double control_rate_hz = 50;       // VES and platform commands
+  std::vector<std::string> hand_axes{"vx", "vy", "vz"};  // the hand task's axes (angular ones held)
+  sim::BaseParams base;
+  sim::LaserParams laser;
+  base::VesParams ves;
+  std::vector<sim::GroundObstacleSpec> ground_obstacles;
+  std::optional<sim::HumanSpec> human;
+  std::vector<GraspObject> objects;  // live: phri-sim reports the nearest visible one's handle
+  force::AdmittanceParams admittance;
+  sim::FtSensorParams ft_sensor;  // live runs only (the offline runner feeds the pull directly)
+  unsigned seed = 1;
+  void read(config::Reader& r);
+  config::Issues validate() const;
+};
+
 struct Scenario {
   std::string name;
   std::string description;
@@ -122,51 +168,40 @@ struct Scenario {
   bool baseline = false;
   double link_radius_mm = 40;
   InitialState initial;
-  ControllerParams controller;
+  arm::ControllerParams controller;
+  // Arm scenarios (no platform):
   TaskSpec task;
-  std::vector<ScenarioObstacle> obstacles;
+  std::vector<Obstacle> obstacles;  // arm base frame
   NoiseSpec noise;
   SimSpec sim;
   std::optional<ContactSpec> contact;
+  // Mobile scenarios:
+  std::vector<Obstacle> arm_obstacles;  // world frame
+  std::optional<PlatformSpec> platform;
   std::map<std::string, Bound> expect;
   void read(config::Reader& r);
   config::Issues validate() const;
+  bool mobile() const { return platform.has_value(); }
 
   std::string file;  // where it was loaded from
 };
 
 Scenario loadScenario(const std::string& file);
 
-struct Metrics {
-  std::map<std::string, std::optional<double>> values;  // null -> nullopt
-};
+// The metrics an `expect:` may bound, per kind of scenario.
+const std::set<std::string>& armMetricNames();
+const std::set<std::string>& mobileMetricNames();
 
-struct ScenarioResult {
-  Metrics metrics;
-  std::vector<std::array<double, 3>> contact_trace;  // t, true contact force, compensated reading (N)
-  std::vector<std::string> failures;  // expectations not met (and, for non-baselines, the safety rules)
-};
-
-// Pieces shared with the live runner, the mobile runner and the simulator (one scenario schema).
-// The `expect:` bounds against the metrics: one failure line per bound not met.
-void checkExpectations(const Metrics& metrics, const std::map<std::string, Bound>& expect,
-                       std::vector<std::string>& failures);
-// What every non-baseline must keep: velocity and acceleration ratios <= 1, no position
-// violation, and (when given) a positive obstacle clearance.
-void checkArmSafety(double max_velocity_ratio, double max_acceleration_ratio, long position_violations,
-                    std::optional<double> min_clearance_mm, std::vector<std::string>& failures);
+// The time line of a scenario, pure functions of it.
 kin::ChainModel scenarioRobot(const Scenario& scenario);
 kin::JointVector initialConfiguration(const Scenario& scenario, const kin::ChainModel& model);
 std::uint8_t maskOf(const std::vector<std::string>& axes);
 Mode modeOf(const std::string& mode);
 Twist twistAt(const TwistProfile& profile, double t);
 Vec3 targetAt(const TargetPath& path, double t);
-Vec3 obstacleAt(const ScenarioObstacle& obstacle, double t);  // centre at scenario time t
+Vec3 obstacleAt(const Obstacle& obstacle, double t);  // centre at scenario time t
 // Link capsules (S-E, E-W, W-H, radius link_radius) to an obstacle sphere: surface distance.
 double linkClearance(const Vec3& S, const Vec3& E, const Vec3& W, const Vec3& H, const Vec3& centre,
                      double link_radius, double obstacle_radius);
 
-// Runs the scenario; writes the run folder when out_dir is non-empty.
-ScenarioResult runScenario(const Scenario& scenario, const std::string& out_dir);
-
-}  // namespace phri::arm
+}  // namespace phri::scenario

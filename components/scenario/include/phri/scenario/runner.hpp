@@ -1,0 +1,40 @@
+// The offline runners: a scenario against the pure controllers and the simulator's models, in one
+// process at a fixed dt, deterministically (seeded noise). Each writes a run folder (metrics.json,
+// trace.csv, plots) when given one.
+#pragma once
+
+#include "phri/scenario/scenario.hpp"
+
+#include <array>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace phri::scenario {
+
+struct Metrics {
+  std::map<std::string, std::optional<double>> values;  // null -> nullopt
+};
+
+struct ScenarioResult {
+  Metrics metrics;
+  std::vector<std::array<double, 3>> contact_trace;  // t, true contact force, compensated reading (N)
+  std::vector<std::string> failures;  // expectations not met (and, for non-baselines, the safety rules)
+};
+
+// The `expect:` bounds against the metrics: one failure line per bound not met.
+void checkExpectations(const Metrics& metrics, const std::map<std::string, Bound>& expect,
+                       std::vector<std::string>& failures);
+// What every non-baseline must keep: velocity and acceleration ratios <= 1, no position
+// violation, and (when given) a positive obstacle clearance.
+void checkArmSafety(double max_velocity_ratio, double max_acceleration_ratio, long position_violations,
+                    std::optional<double> min_clearance_mm, std::vector<std::string>& failures);
+
+// Runs the scenario (the arm or the mobile runner by its kind); writes the run folder when out_dir
+// is non-empty.
+ScenarioResult runScenario(const Scenario& scenario, const std::string& out_dir);
+ScenarioResult runArmScenario(const Scenario& scenario, const std::string& out_dir);
+ScenarioResult runMobileScenario(const Scenario& scenario, const std::string& out_dir);
+
+}  // namespace phri::scenario

@@ -1,0 +1,64 @@
+// A bad scenario file is refused with file, line and key.
+#include "phri/scenario/scenario.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+namespace {
+std::string errorOfFile(const std::string& text) {
+  const std::string file = testing::TempDir() + "phri_bad_scenario.yaml";
+  std::ofstream(file) << text;
+  try {
+    phri::scenario::loadScenario(file);
+  } catch (const phri::config::Error& e) {
+    const std::string what = e.what();
+    return what.substr(what.find(".yaml:") + 6);  // from the line number on
+  }
+  return "no error";
+}
+const char* kHead = "name: bad\nrobot: robots/aros.yaml\nduration_s: 5\ninitial: {q_deg: [0, 0, 0, -60, 0, 0, 0]}\n";
+std::string errorOf(const std::string& body) {
+  return errorOfFile(std::string(kHead) + "task: {mode: hand_velocity, axes: [vx]}\n" + body);
+}
+
+TEST(ScenarioFile, UnknownKey) {
+  EXPECT_EQ(errorOf("obstacles:\n  - {position_mm: [0, 0, 0], radius_mm: 10, apear_s: 3}\n"),
+            "7: obstacles[0].apear_s: unknown key (expected one of: appear_s, name, position_mm, radius_mm, "
+            "vanish_s, velocity_mm_s)");
+}
+
+TEST(ScenarioFile, ObstacleWithoutRadius) {
+  EXPECT_EQ(errorOf("obstacles:\n  - {position_mm: [0, 0, 0]}\n"), "7: obstacles[0].radius_mm: missing required key");
+}
+
+TEST(ScenarioFile, TimeGoingBackwards) {
+  EXPECT_EQ(errorOf("obstacles:\n  - {position_mm: [0, 0, 0], radius_mm: 10, appear_s: 12, vanish_s: 4}\n"),
+            "7: obstacles[0].vanish_s: expected after appear_s (12), got 4");
+}
+
+TEST(ScenarioFile, BadRate) {
+  EXPECT_EQ(errorOf("sim: {rate_hz: 0}\n"), "6: sim.rate_hz: expected a value in (0, 5000], got 0");
+}
+
+TEST(ScenarioFile, BadAxis) {
+  EXPECT_EQ(errorOfFile(std::string(kHead) + "task: {mode: hand_velocity, axes: [vx, vq]}\n"),
+            "5: task.axes[1]: expected one of vx, vy, vz, wx, wy, wz, got 'vq'");
+}
+
+// One schema: a platform section makes it a mobile scenario, whose arm takes no task of its own,
+// and an arm scenario has no world-frame arm obstacles.
+TEST(ScenarioFile, MobileScenarioRefusesATask) {
+  const std::string e = errorOfFile(std::string(kHead) + "platform: {}\ntask: {mode: hold}\n");
+  EXPECT_EQ(e.substr(0, e.find(" (")), "6: task: unknown key");
+}
+
+TEST(ScenarioFile, ArmScenarioRefusesWorldObstacles) {
+  const std::string e = errorOf("arm_obstacles: []\n");
+  EXPECT_EQ(e.substr(0, e.find(" (")), "6: arm_obstacles: unknown key");
+}
+
+TEST(ScenarioFile, MobileDtRange) {
+  EXPECT_EQ(errorOfFile(std::string(kHead) + "dt_s: 0.08\nplatform: {}\n"), "5: dt_s: expected a value in (0, 0.05], got 0.08");
+}
+}  // namespace
