@@ -61,3 +61,7 @@ add_test(NAME architecture_layers
 add_test(NAME architecture_layers_selftest
          COMMAND python3 ${PHRI_SOURCE_DIR}/tests/architecture/check_layers.py --self-test ${CMAKE_BINARY_DIR}/link_graph.tsv ${PHRI_SOURCE_DIR})
 set_tests_properties(architecture_layers architecture_layers_selftest PROPERTIES LABELS unit)
+add_test(NAME architecture_equations COMMAND python3 ${PHRI_SOURCE_DIR}/tests/architecture/check_equations.py ${PHRI_SOURCE_DIR})
+add_test(NAME architecture_equations_selftest
+         COMMAND python3 ${PHRI_SOURCE_DIR}/tests/architecture/check_equations.py ${PHRI_SOURCE_DIR} --self-test)
+set_tests_properties(architecture_equations architecture_equations_selftest PROPERTIES LABELS unit)

@@ -6,7 +6,9 @@ target_include_directories(phri_arm_control_params PUBLIC include)
 target_link_libraries(phri_arm_control_params PUBLIC phri_kinematics phri_core_config)
 phri_target_warnings(phri_arm_control_params)
 
-add_library(phri_arm_control STATIC src/controller.cpp src/obstacle_pull.cpp)
+add_library(phri_arm_control STATIC src/controller.cpp src/nullspace_scaling.cpp src/joint_limit_avoidance.cpp
+            src/singularity_avoidance.cpp src/obstacle_avoidance.cpp src/obstacle_avoidance_kernels.cpp
+            src/hard_stage.cpp src/braking_continuation.cpp)
 target_include_directories(phri_arm_control PUBLIC include)
 target_link_libraries(phri_arm_control PUBLIC phri_arm_control_params phri_kinematics phri_core_config)
 target_compile_options(phri_arm_control PRIVATE -fno-math-errno -fno-trapping-math -fno-tree-loop-distribute-patterns -O3)

@@ -1,4 +1,6 @@
 #include "phri/arm_control/controller.hpp"
+#include "phri/arm_control/joint_limit_avoidance.hpp"
+#include "phri/arm_control/singularity_avoidance.hpp"
 #include "phri/kinematics/multiversion.hpp"
 
 #include <algorithm>
@@ -17,28 +19,7 @@ const char* toString(StepStatus s) {
   return "unknown";
 }
 
-bool drivesFollowRecentCommands(const kin::ChainModel& model, const JointVector& measured_qdot,
-                                const JointVector* recent, std::size_t count, double dt) {
-  const int n = model.nq();
-  if (measured_qdot.size() != n) return false;
-  for (std::size_t c = 0; c < count; ++c) {
-    if (recent[c].size() != n) continue;
-    bool near = true;
-    for (int i = 0; i < n && near; ++i)  // written so that NaN is never near
-      near = std::abs(measured_qdot[i] - recent[c][i]) <= model.limits()[static_cast<std::size_t>(i)].max_acceleration_rad_s2 * dt;
-    if (near) return true;
-  }
-  return false;
-}
 
-JointVector brakingContinuation(const kin::ChainModel& model, const JointVector& measured_qdot, double horizon_s) {
-  JointVector v = measured_qdot;
-  for (int i = 0; i < v.size() && i < model.nq(); ++i) {
-    const double dv = model.limits()[static_cast<std::size_t>(i)].max_acceleration_rad_s2 * std::max(0.0, horizon_s);
-    v[i] = std::abs(v[i]) <= dv ? 0.0 : v[i] - std::copysign(dv, v[i]);
-  }
-  return v;
-}
 
 std::uint32_t activeBehaviours(const ControllerParams& p) {
   return (p.joint_limits.enabled ? 0x1u : 0u) | (p.singularity.enabled ? 0x2u : 0u) |
@@ -161,178 +142,11 @@ void ArmController::desiredTwist(const ArmInput& in, Twist& v, std::uint8_t& mas
   v += in.force_twist - in.decoupling_twist;
 }
 
-void ArmController::addScaledNullspace(const JointVector& gradient, double k_max, double k_rate, double sign) {
-  // Queued: every behaviour's gradient is projected in one product (flushNullspace).
-  G_.col(behaviours_) = gradient;
-  gain_[behaviours_] = sign * k_max;
-  inv_rate_[behaviours_] = 1.0 / k_rate;
-  ++behaviours_;
-}
 
-template <int N>
-PHRI_MULTIVERSION void ArmController::flushNullspace() {
-  // N = 7 for the 7-DOF arm (every size fixed), Dynamic otherwise. The unused columns of the queue
-  // are zero with zero gain.
-  const int n = n_;
-  const Eigen::Map<const Eigen::Matrix<double, N, N>> Np(N_.data(), n, n);
-  const Eigen::Map<const Eigen::Matrix<double, N, kQueue>> G(G_.data(), n, kQueue);
-  Eigen::Map<Eigen::Matrix<double, N, kQueue>> NG(NG_.data(), n, kQueue);
-  NG.noalias() = Np.lazyProduct(G);
-  // Eq 4.7 / 4.11: each projected gradient's largest speed m grows toward k_max, never beyond:
-  // alpha = sign k_max (1 - e^(-m / k_rate)) / (m + epsilon), the exponentials in one packet.
-  const Eigen::Array<double, 1, kQueue> m = NG.cwiseAbs().colwise().maxCoeff();
-  Eigen::Array<double, 1, kQueue> e = (-(m * inv_rate_).min(40.0)).exp();
-  e = (e < 4.3e-18).select(0.0, e);  // e^-40: the speed is k_max
-  const Eigen::Matrix<double, kQueue, 1> alpha = (gain_ * (1.0 - e) / (m + params_.epsilon)).matrix().transpose();
-  Eigen::Map<Eigen::Matrix<double, N, 1>>(qdot_null_.data(), n).noalias() += NG * alpha;
-}
 
-PHRI_MULTIVERSION void ArmController::flushNullspace() {
-  if (behaviours_ == 0) return;
-  for (int k = behaviours_; k < kQueue; ++k) G_.col(k).setZero(), gain_[k] = 0, inv_rate_[k] = 0;
-  if (n_ == 7) flushNullspace<7>();
-  else flushNullspace<Eigen::Dynamic>();
-  behaviours_ = 0;
-}
 
-PHRI_MULTIVERSION void ArmController::obstacleGradients(const ArmInput& in, double dt) {
-  const auto& op = params_.obstacles;
-  const Vec3& S = kin::shoulder(model_, data_);
-  const Vec3& E = kin::elbow(model_, data_);
-  const Vec3& W = kin::wrist(model_, data_);
-  const Vec3& H = kin::hand(model_, data_);
-  kin::pointJacobian(model_, data_, model_.keyFrames().shoulder, S, J_shoulder_);  // fixed for the LWA, not in general
-  J_hand_lin_ = data_.J.topRows<3>();
-  const LinkJacobians parts[kLinkParts] = {{&J_shoulder_, &data_.J_elbow, op.segment_se},
-                                            {&data_.J_elbow, &data_.J_wrist, op.segment_ew},
-                                            {&data_.J_wrist, &J_hand_lin_, op.segment_wh},
-                                            {&data_.J_elbow, &data_.J_elbow, op.point_e},
-                                            {&data_.J_wrist, &data_.J_wrist, op.point_w}};
-  // Per part, the pull on each end point summed over the obstacles first (3-vectors), projected
-  // through the Jacobians once: grad_k = J_a^T on_a + J_b^T on_b. Without obstacles, no pull.
-  columns_.assign(in.obstacles, in.obstacle_count);
-  std::array<PartPull, kLinkParts> pulls{};
-  double nearest = std::numeric_limits<double>::infinity();
-  if (columns_.count > 0) {
-    const std::array<LinkPart, kLinkParts> link{LinkPart{S, E}, LinkPart{E, W}, LinkPart{W, H}, LinkPart{E, E},
-                                               LinkPart{W, W}};
-    obstaclePulls(link, op, columns_, pulls, kernel_);
-    for (std::size_t k = 0; k < kLinkParts; ++k)
-      if (parts[k].on) nearest = std::min(nearest, pulls[k].nearest_gap_mm);
-  }
-  cmd_.nearest_obstacle_mm = nearest;
-  if (n_ == 7) projectObstaclePulls<7>(parts, pulls, dt);
-  else projectObstaclePulls<Eigen::Dynamic>(parts, pulls, dt);
-}
 
-template <int N>
-void ArmController::projectObstaclePulls(const LinkJacobians (&parts)[kLinkParts],
-                                         const std::array<PartPull, kLinkParts>& pulls, double dt) {
-  using Col = Eigen::Map<Eigen::Matrix<double, N, 1>>;
-  using Jac = Eigen::Map<const Eigen::Matrix<double, 3, N>>;
-  const int n = n_;
-  const auto& fp = params_.obstacle_filter;
-  Eigen::Array<double, 5, 1> change;
-  for (std::size_t k = 0; k < 5; ++k) {
-    Col g(obstacle_grad_[k].data(), n);
-    // grad xi = -c grad d = c ((1-t) J_a^T u + t J_b^T u)
-    if (parts[k].on)
-      g.noalias() = Jac(parts[k].ja->data(), 3, n).transpose() * pulls[k].on_a +
-                    Jac(parts[k].jb->data(), 3, n).transpose() * pulls[k].on_b;
-    else g.setZero();
-    change[static_cast<Eigen::Index>(k)] = (g - Col(obstacle_grad_filtered_[k].data(), n)).cwiseAbs().maxCoeff();
-  }
-  if (!fp.enabled) {
-    for (std::size_t k = 0; k < 5; ++k) Col(obstacle_grad_filtered_[k].data(), n) = Col(obstacle_grad_[k].data(), n);
-    return;
-  }
-  // Eq 4.34-4.37: beta = dt / (dt + K_f1 (1 - e^(-mf / K_f2))), mf the largest change.
-  const Eigen::Array<double, 5, 1> beta = dt / (dt + fp.k_f1_s * (1.0 - (-change / fp.k_f2).exp()));
-  for (std::size_t k = 0; k < 5; ++k) {
-    const double bk = beta[static_cast<Eigen::Index>(k)];
-    Col f(obstacle_grad_filtered_[k].data(), n);
-    f = bk * Col(obstacle_grad_[k].data(), n) + (1.0 - bk) * f;  // Eq 4.34
-  }
-}
 
-PHRI_MULTIVERSION void ArmController::hardStage(const JointVector& q, double dt) {
-  const auto& limits = model_.limits();
-  // A hair inside every limit, so rounding never shows a limit exceeded.
-  constexpr double kInside = 1.0 - 1e-9;
-  tmp_ = qdot_ + qdot_null_;  // what the task and the behaviours asked for
-  // Braking bounds toward each limit: the largest speed toward a limit d away that can still stop
-  // in time at deceleration a, for commands held over dt (distance covered: v^2 / (2a) + 1.5 v dt,
-  // conservative): a (sqrt(2.25 dt^2 + 2 d / a) - 1.5 dt), 0 at or past the limit. All joints in
-  // packets (the joints past n_ are padding).
-  JointArray qa = jl_center_;  // padding past n_: any finite value (a copy, not a memset)
-  qa.head(n_) = q.array();
-  const JointArray d_hi = limit_max_ - qa, d_lo = qa - limit_min_;
-  const double c = 2.25 * dt * dt, h = 1.5 * dt;
-  const JointArray b_hi = limit_acc_ * ((c + 2.0 * d_hi.max(0.0) * limit_inv_acc_).sqrt() - h);
-  const JointArray b_lo = limit_acc_ * ((c + 2.0 * d_lo.max(0.0) * limit_inv_acc_).sqrt() - h);
-  const JointArray pos_hi = (d_hi > 0.0).select(b_hi, 0.0), pos_lo = (d_lo > 0.0).select(-b_lo, 0.0);
-  // Per joint: velocity limit, braking distance to the position limits, acceleration from the last command.
-  double beta_lo = 0.0, beta_hi = 1.0;  // feasible fraction of the nullspace part, task kept whole
-  for (int i = 0; i < n_; ++i) {
-    const auto& l = limits[static_cast<std::size_t>(i)];
-    const double vmax = kInside * l.max_velocity_rad_s, dv = kInside * l.max_acceleration_rad_s2 * dt;
-    const double hi = std::min({vmax, pos_hi[i], prev_qdot_[i] + dv});
-    const double lo = std::max({-vmax, pos_lo[i], prev_qdot_[i] - dv});
-    const double t = qdot_[i], nv = qdot_null_[i];
-    if (std::abs(nv) < 1e-15) {
-      if (t > hi || t < lo) beta_hi = -1.0;  // the task alone does not fit
-    } else {
-      const double inv_nv = 1.0 / nv;
-      const double b1 = (lo - t) * inv_nv, b2 = (hi - t) * inv_nv;
-      beta_lo = std::max(beta_lo, std::min(b1, b2));
-      beta_hi = std::min(beta_hi, std::max(b1, b2));
-    }
-  }
-  bool task_met = beta_hi >= beta_lo && beta_hi >= 0.0;
-  double s = 1.0, tau = 1.0;
-  if (task_met) {
-    // 1) The task whole, as much of the avoidance behaviours as fits (saturation in the nullspace).
-    cmd_.nullspace_scale = beta_hi;
-    qdot_ += beta_hi * qdot_null_;
-  } else {
-    // 2) Infeasible: drop the behaviours, scale the task keeping its direction to the velocity and
-    //    position limits, then move from the last command toward it as fast as the acceleration allows.
-    cmd_.nullspace_scale = 0;
-    for (int i = 0; i < n_; ++i) {
-      const auto& l = limits[static_cast<std::size_t>(i)];
-      const double vmax = kInside * l.max_velocity_rad_s;
-      const double hi = std::min(vmax, pos_hi[i]);
-      const double lo = std::max(-vmax, pos_lo[i]);
-      if (qdot_[i] > hi) s = std::min(s, std::max(0.0, hi) / qdot_[i]);
-      if (qdot_[i] < lo) s = std::min(s, std::min(0.0, lo) / qdot_[i]);
-    }
-    for (int i = 0; i < n_; ++i) {
-      const double dv = std::abs(s * qdot_[i] - prev_qdot_[i]);
-      const double dv_max = kInside * limits[static_cast<std::size_t>(i)].max_acceleration_rad_s2 * dt;
-      if (dv > dv_max) tau = std::min(tau, dv_max / dv);
-    }
-    for (int i = 0; i < n_; ++i) qdot_[i] = prev_qdot_[i] + tau * (s * qdot_[i] - prev_qdot_[i]);
-  }
-  cmd_.scale = task_met ? 1.0 : s * tau;
-  // 3) Per joint, the guarantees whatever happened before (rounding, a limit reached mid-way).
-  double max_clip = 0;
-  bool changed = false;
-  for (int i = 0; i < n_; ++i) {
-    const auto& l = limits[static_cast<std::size_t>(i)];
-    const double dv_max = kInside * l.max_acceleration_rad_s2 * dt, vmax = kInside * l.max_velocity_rad_s;
-    const double acc_lo = prev_qdot_[i] - dv_max, acc_hi = prev_qdot_[i] + dv_max;
-    double v = std::clamp(qdot_[i], std::max(acc_lo, -vmax), std::min(acc_hi, vmax));
-    const double hi = pos_hi[i], lo = pos_lo[i];
-    if (v > hi) v = std::max(hi, acc_lo);
-    if (v < lo) v = std::min(lo, acc_hi);
-    changed = changed || std::abs(v - qdot_[i]) > 1e-12;
-    cmd_.qdot[i] = v;
-  }
-  for (int i = 0; i < n_; ++i) max_clip = std::max(max_clip, std::abs(cmd_.qdot[i] - tmp_[i]));
-  cmd_.max_clip_rad_s = max_clip;
-  cmd_.clipped = !task_met || changed || beta_hi < 1.0 - 1e-12;
-  if (!task_met || changed) cmd_.status = StepStatus::Infeasible;
-}
 
 PHRI_MULTIVERSION void ArmController::trackingCorrection(const Twist& v, std::uint8_t mask, Mode mode, double dt, Twist& v_out) {
   const Vec3& p = kin::hand(model_, data_);
@@ -407,14 +221,12 @@ const ArmCommand& ArmController::step(const ArmInput& in, double dt) {
       if (params_.joint_limits.enabled) {
         // Eq 4.5-4.6, with |d| in the exponential (errata): amplified near both limits.
         const auto& jl = params_.joint_limits;
-        auto d = jl_d_.head(n_);
-        d = (in.q.array() - jl_center_.head(n_)) * jl_inv_range_.head(n_);
-        grad_.array() = d * (1.0 + ((d.abs() - jl.k_j1) * (1.0 / jl.k_j2)).exp());
+        jointLimitGradient(jl, in.q, jl_center_, jl_inv_range_, jl_d_, grad_);
         addScaledNullspace(grad_, jl.k_j3_rad_s, jl.k_j4, -1.0);
       }
       if (params_.singularity.enabled && std::isfinite(pr.log_mu)) {
         // Gradient of log(mu) (unit-free), exact, from the same factorisation.
-        kin::logManipulabilityGradient(model_, data_, ws_, mask, pinv_, grad_);
+        singularityGradient(model_, data_, ws_, mask, pinv_, grad_);
         addScaledNullspace(grad_, params_.singularity.k_s1_rad_s, params_.singularity.k_s2, +1.0);
       }
       if (params_.obstacles.enabled) {

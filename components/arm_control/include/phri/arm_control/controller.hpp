@@ -5,6 +5,7 @@
 // No allocation in step() (tested); every command is finite or the arm holds.
 #pragma once
 
+#include "phri/arm_control/joint_limit_avoidance.hpp"
 #include "phri/arm_control/params.hpp"
 #include "phri/kinematics/kinematics.hpp"
 
@@ -161,8 +162,7 @@ class ArmController {
   Mode ref_mode_ = Mode::Hold;
   std::uint8_t ref_mask_ = 0;
   std::array<JointVector, 5> obstacle_grad_, obstacle_grad_filtered_;
-  Eigen::Array<double, kin::kMaxJoints, 1> jl_center_, jl_inv_range_, jl_d_;  // Eq 4.5's normalisation
-  using JointArray = Eigen::Array<double, kin::kMaxJoints, 1>;  // per joint, padded past n_
+  JointArray jl_center_, jl_inv_range_, jl_d_;  // Eq 4.5's normalisation
   JointArray limit_max_, limit_min_, limit_acc_, limit_inv_acc_;
   ObstacleColumns columns_;
   ObstacleKernel kernel_ = bestObstacleKernel();

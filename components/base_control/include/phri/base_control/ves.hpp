@@ -90,7 +90,6 @@ class VesController {
   struct Spring {
     double rate = 0;  // the VES state's derivative (integrated)
   };
-  double springStep(const SpringParams& p, double value, double force, Spring& s, double dt, double& steady);
 
   VesParams p_;
   VesState state_;
