@@ -1,6 +1,8 @@
 // phri-arm-control: the chapter-4 controller as a process. A thin adapter: IDL messages in,
 // checked and converted into ArmInput; ArmCommand out as JointVelocityCommand.
 #include "phri/arm_control/controller.hpp"
+#include "phri/arm_control/joint_state_gate.hpp"
+#include "phri/core/rejections.hpp"
 #include "phri/core/msg_time.hpp"
 #include "phri/core/process.hpp"
 
@@ -53,6 +55,7 @@ class ArmControlComponent : public Component {
         model_(kin::ChainModel::fromYamlFile(
             (std::filesystem::path(ctx.options.config_file).parent_path() / params_.robot).string())),
         controller_(model_, params_.controller),
+        gate_(model_, 1.0 / params_.rate_hz),
         joint_state_(ctx.participant, "joint_states", params_.rate_hz),
         hand_twist_(ctx.participant, "phri/arm/hand_twist"),
         mode_(ctx.participant, "phri/arm/mode"),
@@ -63,8 +66,6 @@ class ArmControlComponent : public Component {
         status_(ctx.participant, "phri/arm/status") {
     const int n = model_.nq();
     input_.q.setZero(n);
-    candidate_.setZero(n);
-    measured_qdot_.setZero(n);
     input_.joint_target.setZero(n);
     cmd_msg_.velocity_rad_s().assign(static_cast<std::size_t>(n), 0.0);
     cmd_msg_.header().frame_id("arm_base");
@@ -72,12 +73,12 @@ class ArmControlComponent : public Component {
   }
 
   double rateHz() const override { return params_.rate_hz; }
-  std::uint32_t rejectedInputs() const override { return rejected_; }
+  std::uint32_t rejectedInputs() const override { return rejected_.total(); }
   std::uint32_t deadlineMisses() const override {
     return static_cast<std::uint32_t>(joint_state_.counters().deadline_missed.load());
   }
 
-  void step() override {
+  Step step() override {
     const int n = model_.nq();
     const double dt = 1.0 / params_.rate_hz;
     const auto step_start = Clock::now();
@@ -85,74 +86,43 @@ class ArmControlComponent : public Component {
     // stale, stop commanding (the drives brake on their own deadline). Younger: used; a late one is
     // predicted forward with the last command, so a late sample neither gaps the command stream nor
     // lets the limits be judged on an old position.
-    const bool fresh = joint_state_.latest(js_, &js_time_) &&
-                       Clock::now() - js_time_ < std::chrono::duration<double>(3.0 * dt);
-    if (!fresh) {
-      if (!stale_) {
-        logger_->warn("joint_states stale: not commanding");
-        stale_since_ = Clock::now();
-      }
-      stale_ = true;
+    arm::JointSample sample;
+    const bool have = joint_state_.latest(js_, &js_time_);
+    if (have) {
+      sample.position = js_.position().data(), sample.position_count = js_.position().size();
+      sample.velocity = js_.velocity().data(), sample.velocity_count = js_.velocity().size();
+      sample.received_s = seconds(js_time_);
+    }
+    const std::size_t recent = std::min(sent_count_, kRecentCommands);
+    const arm::GateDecision& g = gate_.tick(seconds(Clock::now()), have ? &sample : nullptr, recent_cmds_.data(), recent,
+                                            recent > 0 ? lastSent() : recent_cmds_[0], seconds(last_step_time_));
+    if (g.rejected_field) reject(g.rejected_field, g.rejected_why);
+    if (g.verdict == arm::GateVerdict::Stale) {
+      if (g.became_stale) logger_->warn("joint_states stale: not commanding");
       publishStatus(true);
-      return;
+      return Step::Continue;
     }
     // After a stale stream the task resumes where it would be: it missed every step since the last
-    // one that commanded. How the joints resume depends on what the drives did (below).
-    double resume_gap = -1;
-    if (stale_) {
-      resume_gap = std::chrono::duration<double>(Clock::now() - last_step_time_).count() - dt;
+    // one that commanded. How the joints resume depends on what the drives did (the gate).
+    const double resume_gap = g.resume_gap_s;
+    if (resume_gap >= 0) {
       logger_->info("joint_states fresh again after {:.0f} ms: resuming", 1000 * resume_gap);
-      stale_ = false;
       commanded_last_tick_ = false;  // the gap is counted
     }
-    // A bad sample is rejected and counted; the last good state holds while it is fresh (3 periods),
-    // after that the controller stops commanding like for a stale stream.
-    const char* why = nullptr;
-    if (js_.position().size() != static_cast<std::size_t>(n)) {
-      why = "wrong number of positions";
-    } else {
-      for (int i = 0; i < n; ++i) candidate_[i] = js_.position()[static_cast<std::size_t>(i)];
-      if (!candidate_.allFinite()) why = "non-finite value";
-      else if (candidate_.cwiseAbs().maxCoeff() > 4 * M_PI) why = "absurd value (beyond 4 pi rad)";
+    if (g.verdict == arm::GateVerdict::BadAndStale) {
+      publishStatus(true);
+      return Step::Continue;
     }
-    if (why) {
-      rejectSampleOnce("joint_states.position", why);
-      if (!has_good_state_ || Clock::now() - good_state_time_ > std::chrono::duration<double>(3.0 * dt)) {
-        publishStatus(true);
-        return;
-      }
-    } else {
-      good_state_time_ = js_time_;
-      has_good_state_ = true;
-      // The drives may not be where our last commands left them: they brake on a late command. A
-      // sample that matches none of the last few commands (it may be a command or two behind ours on
-      // the wire) shows them braking; then the first command goes on braking for a period past the
-      // sample's age, within one acceleration step of them whenever it arrives, and the controller
-      // resumes from it. A non-finite velocity says nothing; it is rejected.
-      const double age = std::chrono::duration<double>(Clock::now() - js_time_).count();
-      bool braking = false;
-      if (js_.velocity().size() == static_cast<std::size_t>(n) && sent_count_ > 0) {
-        for (int i = 0; i < n; ++i) measured_qdot_[i] = js_.velocity()[static_cast<std::size_t>(i)];
-        if (!measured_qdot_.allFinite())
-          rejectSampleOnce("joint_states.velocity", "non-finite value");
-        else
-          braking = !arm::drivesFollowRecentCommands(model_, measured_qdot_, recent_cmds_.data(),
-                                                     std::min(sent_count_, kRecentCommands), dt);
-      }
-      if (braking) {
-        if (++velocity_resumes_ < 10 || velocity_resumes_ % 1000 == 0)
-          logger_->warn("measured joint velocities match none of the last {} commands: the drives brake; resuming "
-                        "from their braking ({} so far)", kRecentCommands, velocity_resumes_);
-        const kin::JointVector brake = arm::brakingContinuation(model_, measured_qdot_, age + dt);
-        controller_.resume(brake, std::max(0.0, resume_gap));
-        publishCommand(brake, step_start);
-        publishStatus(false);
-        return;
-      }
-      input_.q = candidate_;
-      // A late sample (older than a period) is moved forward by the time it is late.
-      if (age > dt && sent_count_ > 0) input_.q += lastSent() * (std::min(age, 3.0 * dt) - dt);
+    if (g.verdict == arm::GateVerdict::Braking) {
+      if (++velocity_resumes_ < 10 || velocity_resumes_ % 1000 == 0)
+        logger_->warn("measured joint velocities match none of the last {} commands: the drives brake; resuming "
+                      "from their braking ({} so far)", kRecentCommands, velocity_resumes_);
+      controller_.resume(g.command, std::max(0.0, resume_gap));
+      publishCommand(g.command, step_start);
+      publishStatus(false);
+      return Step::Continue;
     }
+    input_.q = g.q;
     if (resume_gap >= 0) controller_.resume(controller_.previousCommand(), resume_gap);  // the drives follow
     readMode();
     readTask();
@@ -172,18 +142,19 @@ class ArmControlComponent : public Component {
     commanded_last_tick_ = false;
     if (!cmd.qdot.allFinite()) {  // invariant of the controller; a non-finite command is never sent
       logger_->critical("non-finite command suppressed");
-      return;
+      return Step::Continue;
     }
     last_cmd_ = cmd;
     publishCommand(cmd.qdot, step_start);
     if (cmd.status == arm::StepStatus::Infeasible) ++infeasible_;
     publishStatus(false);
+    return Step::Continue;
   }
 
   void safeStop() noexcept override {
     // Decelerate to rest within the acceleration limits, then a zero command.
     try {
-      if (!stale_ && controller_.previousCommand().size() == model_.nq()) {
+      if (!gate_.stale() && controller_.previousCommand().size() == model_.nq()) {
         input_.mode = arm::Mode::Hold;
         const double dt = 1.0 / params_.rate_hz;
         for (int k = 0; k < 500 && controller_.previousCommand().cwiseAbs().maxCoeff() > 0; ++k) {
@@ -216,18 +187,10 @@ class ArmControlComponent : public Component {
 
   const kin::JointVector& lastSent() const { return recent_cmds_[(sent_count_ - 1) % kRecentCommands]; }
 
-  // Each bad joint-state sample counts once, however many ticks read it.
-  void rejectSampleOnce(const char* field, const char* why) {
-    if (js_time_ == rejected_sample_time_) return;
-    rejected_sample_time_ = js_time_;
-    reject(field, why);
-  }
-
   void reject(const std::string& field, const std::string& why) {
-    ++rejected_;
-    if (rejected_ < 10 || rejected_ % 1000 == 0)
-      logger_->warn("rejected input {}: {} ({} rejected so far)", field, why, rejected_);
+    if (rejected_.count()) logger_->warn("rejected input {}: {} ({} rejected so far)", field, why, rejected_.total());
   }
+  static double seconds(Clock::time_point t) { return std::chrono::duration<double>(t.time_since_epoch()).count(); }
 
   void readMode() {
     if (!mode_.latest(mode_msg_)) return;
@@ -355,7 +318,7 @@ class ArmControlComponent : public Component {
     status_msg_.task_feasible(last_cmd_.status != arm::StepStatus::Infeasible);
     status_msg_.command_scale(last_cmd_.scale);
     status_msg_.joint_state_stale(stale);
-    status_msg_.rejected_inputs(rejected_);
+    status_msg_.rejected_inputs(rejected_.total());
     status_msg_.truncated_obstacles(truncated_);
     status_msg_.infeasible_steps(infeasible_);
     setTimeNow(status_msg_.header().stamp());
@@ -366,6 +329,7 @@ class ArmControlComponent : public Component {
   ProcessParams params_;
   kin::ChainModel model_;
   arm::ArmController controller_;
+  arm::JointStateGate gate_;
   phri::dds::Reader<sensor_msgs::msg::JointStatePubSubType> joint_state_;
   phri::dds::Reader<phri::msg::HandTwistCommandPubSubType> hand_twist_;
   phri::dds::Reader<phri::msg::ArmModeRequestPubSubType> mode_;
@@ -376,9 +340,6 @@ class ArmControlComponent : public Component {
   phri::dds::Writer<phri::msg::ArmStatusPubSubType> status_;
 
   arm::ArmInput input_;
-  kin::JointVector candidate_;
-  Clock::time_point good_state_time_{}, rejected_sample_time_{};
-  bool has_good_state_ = false;
   arm::ArmCommand last_cmd_;  // the controller's last (for the status)
   sensor_msgs::msg::JointState js_;
   Clock::time_point js_time_;
@@ -389,16 +350,15 @@ class ArmControlComponent : public Component {
   phri::msg::JointVelocityCommand cmd_msg_;
   phri::msg::ArmStatus status_msg_;
   std::uint64_t sequence_ = 0, mode_seen_ = 0, twist_seen_ = 0, infeasible_ = 0;
-  std::uint32_t rejected_ = 0, truncated_ = 0;
+  RejectionCounter rejected_;
+  std::uint32_t truncated_ = 0;
   double task_timeout_s_ = 0.5;
   Clock::time_point task_time_{};
-  bool stale_ = false;
-  Clock::time_point stale_since_{}, last_step_time_{}, last_step_start_{};
+  Clock::time_point last_step_time_{}, last_step_start_{};
   bool commanded_last_tick_ = false;
   static constexpr std::size_t kRecentCommands = 3;
   std::array<kin::JointVector, kRecentCommands> recent_cmds_{};
   std::size_t sent_count_ = 0;
-  kin::JointVector measured_qdot_;
   std::uint64_t velocity_resumes_ = 0;
   int status_every_ = 10;
   int status_tick_ = 0;

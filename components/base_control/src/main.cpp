@@ -4,6 +4,7 @@
 #include "phri/base_control/ves.hpp"
 #include "phri/core/msg_time.hpp"
 #include "phri/core/process.hpp"
+#include "phri/core/rejections.hpp"
 #include "phri/kinematics/kinematics.hpp"
 
 #include <phri_msgs/basePubSubTypes.h>
@@ -56,12 +57,12 @@ class BaseControlComponent : public Component {
   }
 
   double rateHz() const override { return params_.rate_hz; }
-  std::uint32_t rejectedInputs() const override { return rejected_; }
+  std::uint32_t rejectedInputs() const override { return rejected_.total(); }
   std::uint32_t deadlineMisses() const override {
     return static_cast<std::uint32_t>(scan_.counters().deadline_missed.load());
   }
 
-  void step() override {
+  Step step() override {
     const double dt = 1.0 / params_.rate_hz;
     base::ArmPoints arm;
     arm.hand.setConstant(std::nan(""));  // no fresh, good joint state: the VES stops the platform
@@ -103,7 +104,7 @@ class BaseControlComponent : public Component {
     const base::BaseCommand& c = ves_.step(arm, scan, dt);
     if (!std::isfinite(c.vx_mm_s) || !std::isfinite(c.vy_mm_s) || !std::isfinite(c.wz_rad_s) || !c.decoupling.allFinite()) {
       logger_->critical("non-finite platform command suppressed");  // an invariant of the VES
-      return;
+      return Step::Continue;
     }
     tw_.linear().x(c.vx_mm_s * 1e-3), tw_.linear().y(c.vy_mm_s * 1e-3), tw_.angular().z(c.wz_rad_s);
     cmd_.write(tw_);
@@ -112,6 +113,7 @@ class BaseControlComponent : public Component {
     setTimeNow(dec_.header().stamp());
     decoupling_.write(dec_);
     publishState();
+    return Step::Continue;
   }
 
   void safeStop() noexcept override {
@@ -124,8 +126,7 @@ class BaseControlComponent : public Component {
 
  private:
   void reject(const std::string& field, const std::string& why) {
-    ++rejected_;
-    if (rejected_ < 10 || rejected_ % 1000 == 0) logger_->warn("rejected input {}: {} ({} so far)", field, why, rejected_);
+    if (rejected_.count()) logger_->warn("rejected input {}: {} ({} so far)", field, why, rejected_.total());
   }
   void publishState() {
     const auto& s = ves_.state();
@@ -159,7 +160,7 @@ class BaseControlComponent : public Component {
   geometry_msgs::msg::TwistStamped dec_;
   phri::msg::VesState st_;
   kin::JointVector q_;
-  std::uint32_t rejected_ = 0;
+  RejectionCounter rejected_;
   std::int32_t rejected_stamp_ = -1;
   bool stale_ = true;
 };

@@ -109,7 +109,7 @@ int runComponent(int argc, char** argv, const std::string& name, const Component
     publishHealth(phri::msg::LIFECYCLE_ACTIVE, 0, "");
     while (!stopRequested()) {
       loop.waitNext();
-      component->step();
+      if (component->step() == Step::Finished) break;
       if (loop.ticks() % health_every == 0) publishHealth(phri::msg::LIFECYCLE_ACTIVE, loop.overruns(), "");
     }
   } catch (const std::exception& e) {

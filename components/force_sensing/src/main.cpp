@@ -2,6 +2,7 @@
 // base frame, the admittance twist and a status out. A thin adapter over phri_force_sensing.
 #include "phri/core/msg_time.hpp"
 #include "phri/core/process.hpp"
+#include "phri/core/rejections.hpp"
 #include "phri/force_sensing/admittance.hpp"
 #include "phri/kinematics/kinematics.hpp"
 
@@ -66,12 +67,12 @@ class ForceSensingComponent : public Component {
   }
 
   double rateHz() const override { return params_.rate_hz; }
-  std::uint32_t rejectedInputs() const override { return rejected_; }
+  std::uint32_t rejectedInputs() const override { return rejected_.total(); }
   std::uint32_t deadlineMisses() const override {
     return static_cast<std::uint32_t>(raw_.counters().deadline_missed.load());
   }
 
-  void step() override {
+  Step step() override {
     const double dt = 1.0 / params_.rate_hz;
     const auto stale_after = std::chrono::duration<double>(params_.stale_periods * dt);
     readJoints(stale_after);
@@ -120,6 +121,7 @@ class ForceSensingComponent : public Component {
       twist_.write(tw_);
     }
     if (++ticks_ % std::max(1, static_cast<int>(params_.rate_hz / 10)) == 0) publishStatus();
+    return Step::Continue;
   }
 
   void safeStop() noexcept override {
@@ -194,8 +196,7 @@ class ForceSensingComponent : public Component {
   }
 
   void reject(const std::string& field, const std::string& why) {
-    ++rejected_;
-    if (rejected_ < 10 || rejected_ % 1000 == 0) logger_->warn("rejected input {}: {} ({} so far)", field, why, rejected_);
+    if (rejected_.count()) logger_->warn("rejected input {}: {} ({} so far)", field, why, rejected_.total());
   }
 
   void publishStatus() {
@@ -206,7 +207,7 @@ class ForceSensingComponent : public Component {
     st_.saturated(saturated_now_);
     st_.wrench_stale(stale_);
     st_.end_effector(params_.end_effector);
-    st_.rejected_samples(rejected_);
+    st_.rejected_samples(rejected_.total());
     st_.saturated_samples(saturated_);
     st_.bias_age_s(std::chrono::duration<double>(Clock::now() - bias_time_).count());
     setTimeNow(st_.header().stamp());
@@ -236,7 +237,8 @@ class ForceSensingComponent : public Component {
   kin::Mat3 R_ = kin::Mat3::Identity();
   bool have_q_ = false, stale_ = true, saturated_now_ = false;
   std::uint64_t seen_ = 0, zero_seen_ = 0, ticks_ = 0;
-  std::uint32_t rejected_ = 0, saturated_ = 0, zero_remaining_ = 0, zero_count_ = 0;
+  RejectionCounter rejected_;
+  std::uint32_t saturated_ = 0, zero_remaining_ = 0, zero_count_ = 0;
   force::Wrench zero_sum_ = force::Wrench::Zero();
   Clock::time_point bias_time_ = Clock::now();
 };

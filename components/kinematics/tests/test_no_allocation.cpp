@@ -50,29 +50,24 @@ void runCycle(const char* robot) {
   JointMatrix N;
   JointVector q_ik;
   double psi = 0;
-  // Warm up once (first-use sizing), then count.
-  {
-    AllocationCounter counter;
-    EXPECT_EQ(counter.count(), 0);  // the counter itself works: see the positive control below
-  }
-  {
-    AllocationCounter counter;
-    for (int t = 0; t < 100; ++t) {
-      q = randomQ(model, rng);
-      forwardKinematics(model, data, q);
-      computeJacobian(model, data);
-      computeKeyPointJacobians(model, data);
-      selectRows(data.J, kLinear | kWz, J);
-      pseudoInverse(J, kLinear | kWz, model.pinv(), ws, P, N);
-      selectRows(data.J, kAll6, J);
-      pseudoInverse(J, kAll6, model.pinv(), ws, P, N);
-      manipulabilityGradient(model, data, kAll6, grad);
-      manipulability(data, kLinear);
-      if (model.srs() && armAngle(model, data, psi) == IkStatus::Ok)
-        inverseKinematics(model, hand(model, data), handRotation(model, data), psi, branchOf(q), q_ik);
-    }
-    EXPECT_EQ(counter.count(), 0) << robot;
-  }
+  const auto cycle = [&] {
+    q = randomQ(model, rng);
+    forwardKinematics(model, data, q);
+    computeJacobian(model, data);
+    computeKeyPointJacobians(model, data);
+    selectRows(data.J, kLinear | kWz, J);
+    pseudoInverse(J, kLinear | kWz, model.pinv(), ws, P, N);
+    selectRows(data.J, kAll6, J);
+    pseudoInverse(J, kAll6, model.pinv(), ws, P, N);
+    manipulabilityGradient(model, data, kAll6, grad);
+    manipulability(data, kLinear);
+    if (model.srs() && armAngle(model, data, psi) == IkStatus::Ok)
+      inverseKinematics(model, hand(model, data), handRotation(model, data), psi, branchOf(q), q_ik);
+  };
+  cycle();  // warm up once, uncounted: first-use sizing of the outputs may allocate
+  AllocationCounter counter;
+  for (int t = 0; t < 100; ++t) cycle();
+  EXPECT_EQ(counter.count(), 0) << robot;
 }
 
 TEST(NoAllocation, ControlCycle7) { runCycle("aros"); }

@@ -55,7 +55,6 @@ class SimComponent : public Component {
     js_.position().assign(static_cast<std::size_t>(n), 0.0);
     js_.velocity().assign(static_cast<std::size_t>(n), 0.0);
     js_.header().frame_id("arm_base");
-    dt_ = 1.0 / scenario_.sim.rate_hz;
     js_every_ = std::max(1, static_cast<int>(std::lround(scenario_.sim.rate_hz / scenario_.sim.joint_state_rate_hz)));
     obs_every_ = std::max(1, static_cast<int>(std::lround(scenario_.sim.rate_hz / scenario_.sim.obstacle_rate_hz)));
     twist_every_ = std::max(1, static_cast<int>(std::lround(scenario_.sim.rate_hz / 50.0)));
@@ -77,7 +76,7 @@ class SimComponent : public Component {
     mode_.write(m);  // transient-local: the controller gets it whenever it joins
   }
 
-  void step() override {
+  Step step() override {
     // Commands arrive on the listener thread; the arm is advanced here.
     // Scenario time is wall time since the first command: a late tick integrates the time it was
     // late (never slower than the controller's clock, whose twists it plays).
@@ -117,8 +116,9 @@ class SimComponent : public Component {
     publishFaults();
     if (started_ && t_ >= scenario_.duration_s) {
       logger_->info("scenario done at t = {:.2f} s, {} fault(s)", t_, arm_.faultCount());
-      requestStop();
+      return Step::Finished;
     }
+    return Step::Continue;
   }
 
   void safeStop() noexcept override {
@@ -129,7 +129,6 @@ class SimComponent : public Component {
   }
 
  private:
-  void requestStop() { std::raise(SIGTERM); }
 
   void onCommand(const phri::msg::JointVelocityCommand& m) {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -244,7 +243,7 @@ class SimComponent : public Component {
   phri::msg::ObstacleArray obs_;
   phri::msg::HandTwistCommand tw_;
   phri::msg::GroundTruth gt_;
-  double dt_ = 0.001, t_ = 0;
+  double t_ = 0;
   Clock::time_point start_{}, last_tick_ = Clock::now();
   long tick_ = 0;
   int js_every_ = 10, obs_every_ = 33, twist_every_ = 20;

@@ -82,7 +82,7 @@ class MobileSimComponent : public Component {
     mode_.write(m);
   }
 
-  void step() override {
+  Step step() override {
     const auto now = Clock::now();
     {
       std::lock_guard<std::mutex> lock(mutex_);
@@ -118,8 +118,9 @@ class MobileSimComponent : public Component {
     publishFaults();
     if (started_ && t_ >= sc_.duration_s) {
       logger_->info("scenario done at t = {:.2f} s, {} arm and {} platform fault(s)", t_, arm_.faultCount(), base_.faultCount());
-      std::raise(SIGTERM);
+      return Step::Finished;
     }
+    return Step::Continue;
   }
 
   void safeStop() noexcept override {

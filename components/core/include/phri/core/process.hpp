@@ -21,12 +21,16 @@ struct ProcessOptions {
   std::string log_level = "info";
 };
 
+// What one tick of a component says: go on, or its job is done (the loop then stops it as on
+// SIGTERM: safeStop, then exit 0).
+enum class Step : std::uint8_t { Continue, Finished };
+
 class Component {
  public:
   virtual ~Component() = default;
   virtual double rateHz() const = 0;
   virtual void activate() {}
-  virtual void step() = 0;           // one tick of the fixed-rate loop
+  virtual Step step() = 0;           // one tick of the fixed-rate loop
   virtual void safeStop() noexcept {}  // send the final stop; must not throw
   virtual std::uint32_t rejectedInputs() const { return 0; }
   virtual std::uint32_t deadlineMisses() const { return 0; }
