@@ -6,3 +6,5 @@ add_test(NAME golden_metrics
          COMMAND bash ${PHRI_SOURCE_DIR}/tests/golden/check.sh $<TARGET_FILE:phri> ${CMAKE_BINARY_DIR}/runs/golden)
 add_test(NAME golden_metrics_diff_selftest COMMAND python3 ${PHRI_SOURCE_DIR}/tests/golden/selftest.py)
 set_tests_properties(golden_metrics golden_metrics_diff_selftest PROPERTIES LABELS unit)
+add_test(NAME cli_exit_codes COMMAND bash ${PHRI_SOURCE_DIR}/tests/cli/test_exit_codes.sh $<TARGET_FILE:phri> ${PHRI_SOURCE_DIR})
+set_tests_properties(cli_exit_codes PROPERTIES LABELS unit)

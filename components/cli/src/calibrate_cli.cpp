@@ -4,6 +4,8 @@
 // for it to settle, averages the readings of force/raw, fits the model and writes the calibration
 // YAML with its residuals. It refuses to write a calibration whose residuals or conditioning are
 // out of bounds, and writes nothing before the end: an interrupted run leaves the previous file.
+#include "exit_codes.hpp"
+#include "list_option.hpp"
 #include "phri/core/dds.hpp"
 #include "phri/core/log.hpp"
 #include "phri/core/process.hpp"
@@ -209,7 +211,7 @@ void addCommands(CLI::App& app, int& rc) {
   f->add_option("--model", a.model, "polynomial | mass_com");
   f->add_option("--grid", a.grid, "roll x pitch samples (the 5x5 of Eq 5.4 is the minimum for 4x4)");
   f->add_option("--degree", a.degree, "polynomial degrees in roll x pitch");
-  f->add_option("--hand-position", a.hand_mm, "hand position (mm, arm base frame) for every sample")->expected(3)->delimiter(',');
+  cli::addList(f, "--hand-position", a.hand_mm, "hand position (mm, arm base frame) for every sample", 3);
   f->add_option("--samples", a.samples, "readings averaged per pose");
   f->add_option("--settle", a.settle_s, "seconds to wait at rest before sampling");
   f->add_option("--max-force-residual", a.max_force_residual_n, "refuse above this (N)");
@@ -218,12 +220,7 @@ void addCommands(CLI::App& app, int& rc) {
   f->add_option("--domain", a.domain, "DDS domain id");
   f->add_option("--log-level", a.log_level, "log level");
   f->callback([&rc] {
-    try {
-      rc = run(a);
-    } catch (const std::exception& e) {
-      std::cerr << "phri calibrate: " << e.what() << "\n";
-      rc = 2;
-    }
+    rc = cli::guarded("phri calibrate", [] { return run(a); });
   });
 }
 

@@ -1,5 +1,7 @@
 // phri kinematics fk|jacobian|ik|psi|singularity --robot FILE ...: JSON on stdout,
 // lengths in mm, angles in rad (or degrees with --deg).
+#include "exit_codes.hpp"
+#include "list_option.hpp"
 #include "phri/core/config.hpp"
 #include "phri/kinematics/kinematics.hpp"
 #include "phri/kinematics/singularity.hpp"
@@ -18,39 +20,20 @@ constexpr double kDeg = M_PI / 180.0;
 
 struct Args {
   std::string robot;
-  std::string q;
-  std::string position;
-  std::string rpy;
+  std::vector<double> q;
+  std::vector<double> position;
+  std::vector<double> rpy;
   double psi = 0;
   bool deg = false;
-  std::string branch = "-1,-1,-1";
+  std::vector<int> branch{-1, -1, -1};
   double threshold = 5.0;  // degrees
 };
 
-std::vector<double> parseList(const std::string& flag, const std::string& text) {
-  std::vector<double> out;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    std::size_t used = 0;
-    double v = 0;
-    try { v = std::stod(item, &used); } catch (...) { used = 0; }
-    if (used == 0 || used != item.size() || !std::isfinite(v))
-      throw std::invalid_argument(flag + ": expected finite numbers separated by commas, got '" + item + "'");
-    out.push_back(v);
-  }
-  return out;
-}
-
-std::vector<double> parseFixed(const std::string& flag, const std::string& text, std::size_t n) {
-  auto v = parseList(flag, text);
-  if (v.size() != n)
-    throw std::invalid_argument(flag + ": expected " + std::to_string(n) + " values, got " + std::to_string(v.size()));
-  return v;
-}
-
 kin::JointVector parseQ(const Args& a, const kin::ChainModel& m) {
-  auto v = parseFixed("--q", a.q, static_cast<std::size_t>(m.nq()));
+  const auto& v = a.q;
+  if (v.size() != static_cast<std::size_t>(m.nq()))
+    throw std::invalid_argument("--q: expected " + std::to_string(m.nq()) + " values, got " +
+                                std::to_string(v.size()));
   kin::JointVector q(m.nq());
   for (int i = 0; i < m.nq(); ++i) q[i] = v[static_cast<std::size_t>(i)] * (a.deg ? kDeg : 1.0);
   return q;
@@ -87,11 +70,11 @@ int run(const std::string& cmd, const Args& a) {
     }
     out["J"] = J;
   } else if (cmd == "ik") {
-    const auto p = parseFixed("--position", a.position, 3);
-    auto rpy = parseFixed("--rpy", a.rpy, 3);
+    const auto& p = a.position;
+    const auto& rpy = a.rpy;
     const double f = a.deg ? kDeg : 1.0;
-    const auto b = parseFixed("--branch", a.branch, 3);
-    for (double s : b)
+    const auto& b = a.branch;
+    for (int s : b)
       if (s != 1 && s != -1) throw std::invalid_argument("--branch: expected signs of theta2,theta4,theta6 as +-1");
     kin::JointVector q;
     const auto st = kin::inverseKinematics(model, kin::Vec3(p[0], p[1], p[2]),
@@ -138,24 +121,16 @@ void addCommands(CLI::App& app, int& rc) {
     s->add_flag("--deg", args.deg, "angles in degrees (input and output)");
     const std::string cmd = name;
     if (cmd == "ik") {
-      s->add_option("--position", args.position, "hand position x,y,z in mm")->required();
-      s->add_option("--rpy", args.rpy, "roll,pitch,yaw: R = Rz(yaw) Ry(pitch) Rx(roll)")->required();
+      cli::addList(s, "--position", args.position, "hand position x,y,z in mm", 3)->required();
+      cli::addList(s, "--rpy", args.rpy, "roll,pitch,yaw: R = Rz(yaw) Ry(pitch) Rx(roll)", 3)->required();
       s->add_option("--psi", args.psi, "arm angle psi")->required();
-      s->add_option("--branch", args.branch, "signs of theta2,theta4,theta6 (default -1,-1,-1, the thesis's)");
+      cli::addList(s, "--branch", args.branch, "signs of theta2,theta4,theta6 (default -1,-1,-1, the thesis's)", 3);
     } else {
-      s->add_option("--q", args.q, "joint values v1,...,vN")->required();
+      cli::addList(s, "--q", args.q, "joint values v1,...,vN")->required();
     }
     if (cmd == "singularity") s->add_option("--threshold-deg", args.threshold, "report conditions within this (deg)");
     s->callback([&rc, cmd] {
-      try {
-        rc = run(cmd, args);
-      } catch (const config::Error& e) {
-        std::cerr << "phri kinematics: " << e.what() << "\n";
-        rc = 2;
-      } catch (const std::exception& e) {
-        std::cerr << "phri kinematics " << cmd << ": " << e.what() << "\n";
-        rc = 2;
-      }
+      rc = cli::guarded("phri kinematics " + cmd, [&cmd] { return run(cmd, args); });
     });
   }
 }

@@ -1,4 +1,5 @@
 // phri: the front-end command line. Each area adds its subcommands here.
+#include "exit_codes.hpp"
 #include "launch.hpp"
 #include "topic.hpp"
 
@@ -23,6 +24,7 @@ void addCommands(CLI::App& app, int& rc);
 int main(int argc, char** argv) {
   CLI::App app{"phri: physical human-robot interaction control for mobile manipulators"};
   app.require_subcommand(1);
+  app.footer(phri::cli::kExitCodesHelp);
   int rc = 0;
 
   phri::launch::LaunchOptions launch;
@@ -33,7 +35,7 @@ int main(int argc, char** argv) {
   l->add_option("--log-level", launch.log_level, "log level passed to every component");
   l->callback([&] {
     launch.self_dir = std::filesystem::canonical("/proc/self/exe").parent_path().string();
-    rc = phri::launch::run(launch);
+    rc = phri::cli::guarded("phri launch", [&] { return phri::launch::run(launch); });
   });
 
   phri::topic_cli::addCommands(app, rc);
@@ -45,10 +47,10 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
-  } catch (const std::exception& e) {
+    return app.exit(e) == 0 ? phri::cli::kExitOk : phri::cli::kExitUsage;
+  } catch (const std::exception& e) {  // a verb's exceptions are mapped in its callback; this is set-up
     std::cerr << "phri: " << e.what() << "\n";
-    return 2;
+    return phri::cli::kExitUsage;
   }
   return rc;
 }

@@ -2,6 +2,7 @@
 // (which plays the scenario) and phri-arm-control through the launcher, records the topics, shows
 // progress, and writes the run folder: the scenario played, the recording, metrics.json, plots, and
 // the offline run of the same scenario for comparison.
+#include "exit_codes.hpp"
 #include "launch.hpp"
 #include "run_mobile.hpp"
 #include "stall_ledger.hpp"
@@ -338,15 +339,7 @@ void addCommands(CLI::App& app, int& rc) {
   r->add_option("--domain", args.domain, "DDS domain id (default: a fresh one)");
   r->add_option("--log-level", args.log_level, "log level of the components");
   r->callback([&rc] {
-    try {
-      rc = run(args);
-    } catch (const config::Error& e) {
-      std::cerr << "phri run: " << e.what() << "\n";
-      rc = 2;
-    } catch (const std::exception& e) {
-      std::cerr << "phri run: " << e.what() << "\n";
-      rc = 1;
-    }
+    rc = cli::guarded("phri run", [] { return run(args); });
   });
 }
 

@@ -1,4 +1,5 @@
 // phri scenario run FILE.yaml --out DIR [--check]: the offline runner (deterministic, one process).
+#include "exit_codes.hpp"
 #include "phri/scenario/runner.hpp"
 
 #include <CLI/CLI.hpp>
@@ -17,7 +18,7 @@ void addCommands(CLI::App& app, int& rc) {
   run->add_option("--out", out, "run folder")->required();
   run->add_flag("--check", check, "exit 1 when an expected metric is not met");
   run->callback([&rc] {
-    try {
+    rc = cli::guarded("phri scenario", [] {
       // A `platform:` section makes it a mobile scenario (arm + platform + laser + human).
       const scenario::Scenario s = scenario::loadScenario(file);
       const scenario::ScenarioResult result = scenario::runScenario(s, out);
@@ -26,14 +27,8 @@ void addCommands(CLI::App& app, int& rc) {
         std::cout << "  " << k << ": " << (v ? std::to_string(*v) : std::string("null")) << "\n";
       for (const auto& f : result.failures) std::cout << "  FAILED " << f << "\n";
       std::cout << "  run folder: " << out << "\n";
-      rc = (check && !result.failures.empty()) ? 1 : 0;
-    } catch (const config::Error& e) {
-      std::cerr << "phri scenario: " << e.what() << "\n";
-      rc = 2;
-    } catch (const std::exception& e) {
-      std::cerr << "phri scenario: " << e.what() << "\n";
-      rc = 2;
-    }
+      return (check && !result.failures.empty()) ? cli::kExitFailure : cli::kExitOk;
+    });
   });
 }
 

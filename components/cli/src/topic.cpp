@@ -1,3 +1,5 @@
+#include "exit_codes.hpp"
+#include "list_option.hpp"
 #include "topic.hpp"
 
 #include "common_flags.hpp"
@@ -122,8 +124,8 @@ struct PubArgs {
   int joints = 7;
   long count = 0;
   int corrupt_every = 0;
-  std::string twist = "0,0,0,0,0,0";  // hand_twist: mm/s, rad/s
-  std::string wrench = "0,0,5,0,0,0";  // force/raw: N, N.m (sensor frame)
+  std::vector<double> twist{0, 0, 0, 0, 0, 0};   // hand_twist: mm/s, rad/s
+  std::vector<double> wrench{0, 0, 5, 0, 0, 0};  // force/raw: N, N.m (sensor frame)
   int mask = 0x07;
   double timeout_s = 0.5;
   std::string mode = "hand_velocity";
@@ -208,13 +210,7 @@ int pubJointStates(const PubArgs& a) {
 // A raw wrench at a fixed rate, the stand-in for a force sensor driver; --corrupt-every makes every
 // Nth sample NaN, Inf or saturated (1e4 N), in turn.
 int pubWrench(const PubArgs& a) {
-  std::vector<double> v;
-  {
-    std::stringstream ss(a.wrench);
-    std::string item;
-    while (std::getline(ss, item, ',')) v.push_back(std::stod(item));
-    if (v.size() != 6) throw std::invalid_argument("--wrench: expected 6 values, got " + std::to_string(v.size()));
-  }
+  const std::vector<double>& v = a.wrench;  // 6 finite values (CLI11)
   auto logger = makeLogger("topic-pub", a.dds.log_level);
   dds::Participant participant(a.dds.participant("phri-topic-pub"), logger);
   dds::Writer<geometry_msgs::msg::WrenchStampedPubSubType> writer(participant, a.topic, a.rate_hz);
@@ -279,13 +275,7 @@ int pubArm(const PubArgs& a) {
     }
     return 0;
   }
-  std::vector<double> v;
-  {
-    std::stringstream ss(a.twist);
-    std::string item;
-    while (std::getline(ss, item, ',')) v.push_back(std::stod(item));
-    if (v.size() != 6) throw std::invalid_argument("--twist: expected 6 values, got " + std::to_string(v.size()));
-  }
+  const std::vector<double>& v = a.twist;  // 6 finite values (CLI11)
   dds::Writer<phri::msg::HandTwistCommandPubSubType> writer(participant, a.topic, a.rate_hz);
   phri::msg::HandTwistCommand m;
   m.twist().linear().x(v[0]); m.twist().linear().y(v[1]); m.twist().linear().z(v[2]);
@@ -363,32 +353,25 @@ void addCommands(CLI::App& app, int& rc) {
   p->add_option("--rate", pub.rate_hz, "rate in Hz")->check(CLI::PositiveNumber);
   p->add_option("--joints", pub.joints, "joint count")->check(CLI::Range(1, 12));
   p->add_option("--count", pub.count, "samples to send (0: until stopped)");
-  p->add_option("--twist", pub.twist, "phri/arm/hand_twist: vx,vy,vz (mm/s),wx,wy,wz (rad/s)");
+  cli::addList(p, "--twist", pub.twist, "phri/arm/hand_twist: vx,vy,vz (mm/s),wx,wy,wz (rad/s)", 6);
   p->add_option("--mask", pub.mask, "phri/arm/hand_twist: axis mask (bits vx..wz)")->check(CLI::Range(0, 63));
   p->add_option("--timeout", pub.timeout_s, "phri/arm/hand_twist: timeout_s");
   p->add_option("--mode", pub.mode, "phri/arm/mode: hold, hand_velocity, target_tracking, joint_move");
-  p->add_option("--wrench", pub.wrench, "force/raw: fx,fy,fz (N),tx,ty,tz (N.m), sensor frame");
+  cli::addList(p, "--wrench", pub.wrench, "force/raw: fx,fy,fz (N),tx,ty,tz (N.m), sensor frame", 6);
   p->add_option("--points", pub.points, "phri/perception/arm_obstacles: number of points")->check(CLI::Range(0, 128));
   p->add_option("--corrupt-every", pub.corrupt_every, "every Nth sample carries NaN, Inf, an absurd value or a wrong length (robustness tests)");
   p->add_option("--config", "ignored: accepted for the launcher's uniform command line");
   pub.dds.add(p);
   p->callback([&rc] {
-    const auto& spec = dds::topicSpec(pub.topic);
-    try {
-      if (spec.type == "sensor_msgs::msg::JointState") rc = pubJointStates(pub);
-      else if (pub.topic == "force/raw") rc = pubWrench(pub);
-      else if (pub.topic == "phri/arm/hand_twist" || pub.topic == "phri/arm/mode" ||
-               pub.topic == "phri/perception/arm_obstacles")
-        rc = pubArm(pub);
-      else {
-        std::fprintf(stderr, "phri topic pub: supports joint_states, force/raw, phri/arm/hand_twist, phri/arm/mode and phri/perception/arm_obstacles, got %s\n",
-                     pub.topic.c_str());
-        rc = 2;
-      }
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "phri topic pub: %s\n", e.what());
-      rc = 2;
-    }
+    rc = cli::guarded("phri topic pub", [] {
+      const auto& spec = dds::topicSpec(pub.topic);
+      if (spec.type == "sensor_msgs::msg::JointState") return pubJointStates(pub);
+      if (pub.topic == "force/raw") return pubWrench(pub);
+      if (pub.topic == "phri/arm/hand_twist" || pub.topic == "phri/arm/mode" || pub.topic == "phri/perception/arm_obstacles")
+        return pubArm(pub);
+      throw std::invalid_argument("supports joint_states, force/raw, phri/arm/hand_twist, phri/arm/mode and "
+                                  "phri/perception/arm_obstacles, got " + pub.topic);
+    });
   });
 
   static WatchArgs w;
@@ -397,7 +380,7 @@ void addCommands(CLI::App& app, int& rc) {
   wc->add_option("--rate", w.rate_hz, "expected rate in Hz (sets the deadline)");
   wc->add_option("--duration", w.duration_s, "seconds to watch (0: until stopped)");
   w.dds.add(wc);
-  wc->callback([&rc] { rc = watch(w); });
+  wc->callback([&rc] { rc = cli::guarded("phri topic watch", [] { return watch(w); }); });
 }
 
 }  // namespace phri::topic_cli

@@ -11,7 +11,7 @@ check() {  # name, expected substring, command...
 check fk-shape '"points":{"elbow":[0.0,-735.0,' "$phri" kinematics fk --robot "$robot" --q 0,0,0,0,0,0,0
 check fk-hand '"hand":[0.0,-1365.0,' "$phri" kinematics fk --robot "$robot" --q 0,0,0,0,0,0,0
 check fk-wrong-length 'phri kinematics fk: --q: expected 7 values, got 2' "$phri" kinematics fk --robot "$robot" --q 0,0
-check fk-bad-number "--q: expected finite numbers separated by commas, got 'x'" "$phri" kinematics fk --robot "$robot" --q 0,0,x,0,0,0,0
+check fk-bad-number "--q: expected a finite number, got 'x'" "$phri" kinematics fk --robot "$robot" --q 0,0,x,0,0,0,0
 check jacobian-shape '{"J":[[' "$phri" kinematics jacobian --robot "$robot" --q 0.1,0.2,0.3,0.4,0.5,0.6,0.7
 check psi '{"psi":' "$phri" kinematics psi --robot "$robot" --q 0,-10,100,-90,-60,120,40 --deg
 check singularity '"near":[{"condition":"shoulder_theta2_0_theta3_90","distance":0.0}' "$phri" kinematics singularity --robot "$robot" --q 0,0,90,-50,20,30,40 --deg

@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# phri's one mapping of outcomes to exit codes: 0 success, 1 run-time failure, 2 usage or config error.
+set -u
+phri=$1; src=$(cd "$2" && pwd)
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+fail=0
+expect() {  # name, expected rc, expected substring of the output, command...
+  local name=$1 want_rc=$2 want=$3; shift 3
+  local out rc; out=$("$@" 2>&1); rc=$?
+  if [ "$rc" -ne "$want_rc" ] || [[ "$out" != *"$want"* ]]; then
+    echo "FAIL $name: expected rc $want_rc and '$want', got rc $rc: $out"; fail=1
+  else echo "ok   $name"; fi
+}
+robot=$src/config/robots/aros.yaml
+expect success 0 '"points"' "$phri" kinematics fk --robot "$robot" --q 0,0,0,0,0,0,0
+expect unknown-option 2 'The following argument was not expected: --bogus' "$phri" kinematics fk --robot "$robot" --q 0 --bogus
+expect bad-list-entry 2 "--wrench: expected a finite number, got 'x'" "$phri" topic pub force/raw --wrench 1,2,x,0,0,0 --count 1
+expect list-length 2 '--twist: At least 6 required but received 2' "$phri" topic pub phri/arm/hand_twist --twist 1,2 --count 1
+cp "$src/config/scenarios/arm_fig4_4_both.yaml" "$tmp/s.yaml"
+sed -i "s#^robot: .*#robot: $src/config/robots/aros.yaml#" "$tmp/s.yaml"
+printf 'bogus_key: 1\n' >> "$tmp/s.yaml"
+expect config-error 2 's.yaml:' "$phri" scenario run "$tmp/s.yaml" --out "$tmp/run"
+cp "$src/config/scenarios/arm_fig4_4_both.yaml" "$tmp/e.yaml"
+sed -i "s#^robot: .*#robot: $src/config/robots/aros.yaml#; /^expect:/,\$d" "$tmp/e.yaml"
+printf 'expect:\n  steps: {max: 1}\n' >> "$tmp/e.yaml"
+expect expectation-not-met 1 'FAILED steps: expected <= 1' "$phri" scenario run "$tmp/e.yaml" --out "$tmp/run2" --check
+expect help-states-codes 0 'Exit codes: 0 success; 1 run-time failure' "$phri" --help
+exit $fail
