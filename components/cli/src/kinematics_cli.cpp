@@ -16,7 +16,7 @@
 namespace phri::kinematics_cli {
 namespace {
 using nlohmann::json;
-constexpr double kDeg = M_PI / 180.0;
+using kin::kDeg;
 
 struct Args {
   std::string robot;

@@ -7,6 +7,7 @@
 #include "run_mobile.hpp"
 #include "stall_ledger.hpp"
 #include "phri/scenario/plot.hpp"
+#include "phri/scenario/run_folder.hpp"
 #include "phri/scenario/runner.hpp"
 #include "phri/core/dds.hpp"
 
@@ -314,7 +315,7 @@ int run(const Args& a) {
   json offm;
   for (const auto& [k, v] : off.metrics.values) offm[k] = v ? json(*v) : json(nullptr);
   m["offline"] = offm;
-  std::ofstream(out / "metrics.json") << m.dump(2) << "\n";
+  scenario::writeMetrics(out, m);  // atomically
   std::vector<double> lo_v, hi_v;
   for (const auto& l : model.limits()) {
     lo_v.push_back(-l.max_velocity_rad_s * 180 / M_PI);

@@ -9,6 +9,7 @@
 
 #include "launch.hpp"
 #include "phri/scenario/plot.hpp"
+#include "phri/scenario/run_folder.hpp"
 #include "phri/scenario/runner.hpp"
 #include "phri/core/dds.hpp"
 #include "phri/kinematics/kinematics.hpp"
@@ -290,7 +291,7 @@ int runMobile(const std::string& file, const std::string& out_arg, double durati
   json offm;
   for (const auto& [k, v] : off.metrics.values) offm[k] = v ? json(*v) : json(nullptr);
   m["offline"] = offm;
-  std::ofstream(out / "metrics.json") << m.dump(2) << "\n";
+  scenario::writeMetrics(out, m);  // atomically
   scenario::plotTopView((out / "top_view.png").string(), sc.name + " (live): top view", view);
   std::printf("[run] %s: %zu fault(s), platform clearance min %.0f mm, platform x max %.0f mm, path within %.0f mm of "
               "the offline run's\n", sc.name.c_str(), faults.size(), min_clear, max_x, deviation);

@@ -6,19 +6,13 @@
 namespace phri::force {
 
 namespace {
-constexpr const char* kAxes[6] = {"vx", "vy", "vz", "wx", "wy", "wz"};
-int axisIndex(const std::string& a) {
-  for (int i = 0; i < 6; ++i)
-    if (a == kAxes[i]) return i;
-  return -1;
-}
 double deadband(double x, double band) { return std::copysign(std::max(0.0, std::abs(x) - band), x); }
 }  // namespace
 
 
 Admittance::Admittance(const AdmittanceParams& p) : p_(p) {
   for (const auto& a : p_.axes) {
-    const int i = axisIndex(a);
+    const int i = twistAxisIndex(a);
     if (i >= 0) mask_ |= static_cast<std::uint8_t>(1u << i);
   }
   if (!p_.force_axis.empty()) {

@@ -2,14 +2,12 @@
 
 namespace phri::force {
 
-namespace {
-constexpr const char* kAxes[6] = {"vx", "vy", "vz", "wx", "wy", "wz"};
-int axisIndex(const std::string& a) {
+int twistAxisIndex(const std::string& a) {
+  static constexpr const char* kAxes[6] = {"vx", "vy", "vz", "wx", "wy", "wz"};
   for (int i = 0; i < 6; ++i)
     if (a == kAxes[i]) return i;
   return -1;
 }
-}  // namespace
 
 void AdmittanceParams::read(config::Reader& r) {
   r.optional("axes", axes);
@@ -31,7 +29,7 @@ config::Issues AdmittanceParams::validate() const {
   using config::requireThat;
   config::Issues is;
   for (std::size_t i = 0; i < axes.size(); ++i)
-    requireThat(is, axisIndex(axes[i]) >= 0, "axes",
+    requireThat(is, twistAxisIndex(axes[i]) >= 0, "axes",
                 "entry " + std::to_string(i) + ": expected one of vx vy vz wx wy wz, got '" + axes[i] + "'");
   requireThat(is, deadband_n >= 0 && deadband_nm >= 0, "deadband_n", "expected deadbands >= 0");
   requireThat(is, gain_mm_s_per_n >= 0 && gain_rad_s_per_nm >= 0, "gain_mm_s_per_n", "expected gains >= 0");

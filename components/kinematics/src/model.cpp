@@ -6,7 +6,6 @@
 
 namespace phri::kin {
 namespace {
-constexpr double kDeg = M_PI / 180.0;
 
 struct JointYaml {
   std::string name;

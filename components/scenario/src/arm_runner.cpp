@@ -1,12 +1,12 @@
 // The arm runner: the chapter-4 controller against a kinematic arm, with the chapter-5 contact and
-// pull physics when the scenario has a contact section.
+// pull physics when the scenario has a contact section. Set-up, one step, the metric accumulators
+// and the run-folder writer are apart; the loop in runArmScenario only strings them together.
 #include "phri/arm_control/controller.hpp"
 #include "phri/force_sensing/admittance.hpp"
 #include "phri/scenario/plot.hpp"
 #include "phri/scenario/runner.hpp"
 #include "phri/sim/ft_sensor.hpp"
-
-#include <nlohmann/json.hpp>
+#include "phri/scenario/run_folder.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -19,238 +19,62 @@ namespace fs = std::filesystem;
 using arm::ArmCommand;
 using arm::ArmController;
 using arm::ArmInput;
-using arm::StepStatus;
 using arm::kMaxObstacles;
-constexpr double kDeg = M_PI / 180.0;
+using arm::StepStatus;
+using kin::kDeg;
 
-ScenarioResult runArmScenario(const Scenario& sc, const std::string& out_dir) {
-  const kin::ChainModel model = scenarioRobot(sc);
-  const int n = model.nq();
-  const std::string where = sc.file.empty() ? sc.name : sc.file;
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
 
-  JointVector q = initialConfiguration(sc, model);
-  if (sc.task.mode == "joint_move" && static_cast<int>(sc.task.joint_target_deg.size()) != n)
-    throw config::Error(where + ": task.joint_target_deg: expected " + std::to_string(n) + " values, got " +
-                        std::to_string(sc.task.joint_target_deg.size()));
-
-  ArmController ctl(model, sc.controller);
-  kin::ChainData truth(model);
-  ArmInput in;
-  in.mode = modeOf(sc.task.mode);
-  in.axis_mask = maskOf(sc.task.axes);
-  in.joint_target.setZero(n);
-  for (int i = 0; i < n && sc.task.mode == "joint_move"; ++i)
-    in.joint_target[i] = sc.task.joint_target_deg[static_cast<std::size_t>(i)] * kDeg;
-  std::mt19937 rng(sc.noise.seed);
-  std::uniform_real_distribution<double> noise(-sc.noise.amplitude_mm, sc.noise.amplitude_mm);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-
-  kin::forwardKinematics(model, truth, q);
-  Vec3 p_ref = kin::hand(model, truth);
-  kin::Mat3 R_ref = kin::handRotation(model, truth);
-  const std::uint8_t lin_mask = in.mode == Mode::HandVelocity ? (in.axis_mask & kin::kLinear) : 0;
-  const std::uint8_t ang_mask = in.mode == Mode::HandVelocity ? (in.axis_mask & kin::kAngular) : 0;
-
-  // Contact (Fig 5.3-5.5): calibrate the sensor first, as `phri calibrate force` would.
+// Fig 5.3-5.5: the wrist sensor (the simulator's error model) calibrated first, as `phri calibrate
+// force` would (over the sample grid, sensor means), its compensation, and the admittance.
+struct ContactRig {
   std::optional<sim::FtSensorSim> sensor;
   std::optional<force::Compensator> compensator;
   std::optional<force::Admittance> admittance;
   force::FitReport fit;
-  if (sc.contact) {
-    const auto& c = *sc.contact;
-    sensor.emplace(c.sensor, sc.noise.seed + 5);
-    std::vector<force::Sample> samples;
-    std::mt19937 yaw_rng(sc.noise.seed + 6);
-    std::uniform_real_distribution<double> yaw(-M_PI, M_PI);
-    for (const auto& [a, b] : force::sampleGrid(c.grid[0], c.grid[1])) {
-      force::Sample smp;
-      smp.R = kin::rotationFromRpy(a, b, yaw(yaw_rng));
-      for (int k = 0; k < 50; ++k) smp.reading += sensor->read(smp.R, force::Wrench::Zero(), 0.01) / 50.0;
-      samples.push_back(smp);
-    }
-    force::Calibration cal;
-    cal.model = force::ModelKind::None;
-    if (c.compensation == "polynomial") cal = force::fitPolynomial(samples, c.degree[0], c.degree[1], "tool");
-    if (c.compensation == "mass_com") cal = force::fitMassCom(samples, "tool");
-    fit = cal.report;
-    compensator.emplace(cal);
-    admittance.emplace(c.admittance);
+};
+
+void calibrateContact(const Scenario& sc, ContactRig& rig) {
+  const auto& c = *sc.contact;
+  rig.sensor.emplace(c.sensor, sc.noise.seed + 5);
+  std::vector<force::Sample> samples;
+  std::mt19937 yaw_rng(sc.noise.seed + 6);
+  std::uniform_real_distribution<double> yaw(-M_PI, M_PI);
+  for (const auto& [a, b] : force::sampleGrid(c.grid[0], c.grid[1])) {
+    force::Sample smp;
+    smp.R = kin::rotationFromRpy(a, b, yaw(yaw_rng));
+    for (int k = 0; k < 50; ++k) smp.reading += rig.sensor->read(smp.R, force::Wrench::Zero(), 0.01) / 50.0;
+    samples.push_back(smp);
   }
-  double contact_min = std::numeric_limits<double>::infinity(), contact_max = 0, max_tilt = 0, max_idle_speed = 0;
-  std::vector<std::optional<Vec3>> pull_start(sc.contact ? sc.contact->pulls.size() : 0);
-  std::vector<Vec3> pull_end(pull_start.size(), Vec3::Zero());
-  Vec3 last_hand = kin::hand(model, truth);
-  ScenarioResult res;
-  const kin::Mat3 R_start = kin::handRotation(model, truth);
+  force::Calibration cal;
+  cal.model = force::ModelKind::None;
+  if (c.compensation == "polynomial") cal = force::fitPolynomial(samples, c.degree[0], c.degree[1], "tool");
+  if (c.compensation == "mass_com") cal = force::fitMassCom(samples, "tool");
+  rig.fit = cal.report;
+  rig.compensator.emplace(cal);
+  rig.admittance.emplace(c.admittance);
+}
 
-  const int steps = static_cast<int>(std::llround(sc.duration_s / sc.dt_s));
-  double max_v_ratio = 0, max_a_ratio = 0, peak_v = 0, max_err = 0, sum_err2 = 0, max_rot_err = 0;
-  double min_clear = std::numeric_limits<double>::infinity(), max_clip = 0, min_mu = std::numeric_limits<double>::infinity();
-  double max_excess = 0;
-  long violations = 0, infeasible = 0, clip_steps = 0, err_samples = 0;
-  bool any_obstacle = false;
-  JointVector prev_qdot = JointVector::Zero(n);
-  double final_target_distance = 0;
+// The contact's and the pulls' metrics (Fig 5.5, 5.6), accumulated step by step.
+struct ContactMetrics {
+  double contact_min = kInf, contact_max = 0, max_tilt = 0, max_idle_speed = 0;
+  std::vector<std::optional<Vec3>> pull_start;
+  std::vector<Vec3> pull_end;
+  Vec3 last_hand = Vec3::Zero();
+  kin::Mat3 R_start = kin::Mat3::Identity();
 
-  std::ofstream trace;
-  std::vector<double> ts;
-  std::vector<std::vector<double>> qs(static_cast<std::size_t>(n)), vs(static_cast<std::size_t>(n));
-  if (!out_dir.empty()) {
-    fs::create_directories(out_dir);
-    trace.open(fs::path(out_dir) / "trace.csv");
-    trace << "t_s";
-    for (int i = 0; i < n; ++i) trace << ",q" << i + 1 << "_rad";
-    for (int i = 0; i < n; ++i) trace << ",qdot" << i + 1 << "_rad_s";
-    trace << ",hand_x_mm,hand_y_mm,hand_z_mm,ref_x_mm,ref_y_mm,ref_z_mm,tracking_error_mm,clearance_mm,"
-             "scale,nullspace_scale,nearest_seen_mm,status,obstacles_seen\n";
-  }
-
-  for (int k = 0; k < steps; ++k) {
-    const double t = k * sc.dt_s;
-    in.q = q;
-    in.hand_twist = twistAt(sc.task.twist, t);
-    in.target_mm = targetAt(sc.task.target, t);
-    // Obstacles as the controller sees them: noisy, with dropouts.
-    in.obstacle_count = 0;
-    for (const auto& o : sc.obstacles) {
-      if (t < o.appear_s || t >= o.vanish_s) continue;
-      if (sc.noise.dropout > 0 && unit(rng) < sc.noise.dropout) continue;
-      if (in.obstacle_count >= kMaxObstacles) break;
-      auto& seen = in.obstacles[static_cast<std::size_t>(in.obstacle_count++)];
-      seen.position_mm = obstacleAt(o, t);
-      if (sc.noise.amplitude_mm > 0)
-        for (int c = 0; c < 3; ++c) seen.position_mm[c] += noise(rng);
-      seen.radius_mm = o.radius_mm;
-    }
-    double contact_n = 0;
-    if (sc.contact) {
-      // The surface pushes the tool up by its penetration; the sensor reads that plus its errors.
-      const Vec3& H0 = kin::hand(model, truth);
-      if (sc.contact->surface_z_mm) contact_n = sc.contact->stiffness_n_mm * std::max(0.0, *sc.contact->surface_z_mm - H0.z());
-      force::Wrench ext = force::Wrench::Zero();
-      ext[2] = contact_n;
-      bool pulled = false, just_pulled = false;
-      for (std::size_t i = 0; i < sc.contact->pulls.size(); ++i) {
-        const auto& pl = sc.contact->pulls[i];
-        if (t >= pl.from_s && t < pl.to_s) {
-          ext.head<3>() += Vec3(pl.force_n[0], pl.force_n[1], pl.force_n[2]);
-          pulled = true;
-          if (!pull_start[i]) pull_start[i] = H0;
-          pull_end[i] = H0;
-        }
-        just_pulled = just_pulled || (t >= pl.to_s && t < pl.to_s + 1.0);  // the admittance's lag settles
-      }
-      if (t >= sc.contact->settle_s && !pulled && !just_pulled && k > 0)
-        max_idle_speed = std::max(max_idle_speed, (H0 - last_hand).norm() / sc.dt_s);
-      last_hand = H0;
-      const kin::Mat3& R = kin::handRotation(model, truth);
-      const force::Wrench comp = compensator->compensate(sensor->read(R, ext, sc.dt_s), R);
-      in.force_twist = admittance->step(comp, true, sc.dt_s);
-      if (t >= sc.contact->settle_s) {
-        contact_min = std::min(contact_min, contact_n);
-        contact_max = std::max(contact_max, contact_n);
-      }
-      // Tilt: the tool axis against its start (a spin about it is no tilt).
-      max_tilt = std::max(max_tilt, std::acos(std::clamp(R.col(2).dot(R_start.col(2)), -1.0, 1.0)));
-      res.contact_trace.push_back({t, contact_n, comp[2]});
-    }
-    const ArmCommand& cmd = ctl.step(in, sc.dt_s);
-    const JointVector qdot = cmd.qdot;
-    if (cmd.status == StepStatus::Infeasible) ++infeasible;
-    if (cmd.clipped) ++clip_steps;
-    max_clip = std::max(max_clip, cmd.max_clip_rad_s);
-    min_mu = std::min(min_mu, cmd.manipulability);
-    for (int i = 0; i < n; ++i) {
-      const auto& l = model.limits()[static_cast<std::size_t>(i)];
-      max_v_ratio = std::max(max_v_ratio, std::abs(qdot[i]) / l.max_velocity_rad_s);
-      max_a_ratio = std::max(max_a_ratio, std::abs(qdot[i] - prev_qdot[i]) / sc.dt_s / l.max_acceleration_rad_s2);
-      peak_v = std::max(peak_v, std::abs(qdot[i]));
-    }
-    prev_qdot = qdot;
-    // The kinematic arm: commanded velocity held over dt.
-    q += qdot * sc.dt_s;
-    const Twist v = in.hand_twist + in.force_twist;  // the reference follows the force axis too
-    p_ref += v.head<3>() * sc.dt_s;
-    const Vec3 w = v.tail<3>();
-    if (w.norm() > 0) R_ref = Eigen::AngleAxisd(w.norm() * sc.dt_s, w.normalized()).toRotationMatrix() * R_ref;
-    bool violated = false;
-    for (int i = 0; i < n; ++i) {
-      const auto& l = model.limits()[static_cast<std::size_t>(i)];
-      const double excess = std::max(q[i] - l.max_rad, l.min_rad - q[i]);
-      if (excess > 1e-9) violated = true;
-      max_excess = std::max(max_excess, excess);
-    }
-    violations += violated ? 1 : 0;
-    kin::forwardKinematics(model, truth, q);
-    const Vec3& S = kin::shoulder(model, truth);
-    const Vec3& E = kin::elbow(model, truth);
-    const Vec3& W = kin::wrist(model, truth);
-    const Vec3& H = kin::hand(model, truth);
-    double err = 0;
-    if (in.mode == Mode::TargetTracking) {
-      err = (H - targetAt(sc.task.target, t + sc.dt_s)).norm();
-      final_target_distance = err;
-    } else if (lin_mask) {
-      Vec3 e = H - p_ref;
-      for (int c = 0; c < 3; ++c)
-        if (!(lin_mask & (1u << c))) e[c] = 0;
-      err = e.norm();
-    }
-    if (in.mode == Mode::TargetTracking || lin_mask) {
-      max_err = std::max(max_err, err);
-      sum_err2 += err * err;
-      ++err_samples;
-    }
-    if (ang_mask) {
-      Vec3 e = kin::rotationLog(kin::handRotation(model, truth) * R_ref.transpose());
-      for (int c = 0; c < 3; ++c)
-        if (!(ang_mask & (8u << c))) e[c] = 0;
-      max_rot_err = std::max(max_rot_err, e.norm());
-    }
-    // Clearance against the true obstacles: links as capsules of link_radius_mm.
-    double clear = std::numeric_limits<double>::infinity();
-    const double t1 = t + sc.dt_s;
-    for (const auto& o : sc.obstacles) {
-      if (t1 < o.appear_s || t1 >= o.vanish_s) continue;
-      any_obstacle = true;
-      clear = std::min(clear, linkClearance(S, E, W, H, obstacleAt(o, t1), sc.link_radius_mm, o.radius_mm));
-    }
-    min_clear = std::min(min_clear, clear);
-    if (trace.is_open()) {
-      trace << t1;
-      for (int i = 0; i < n; ++i) trace << "," << q[i];
-      for (int i = 0; i < n; ++i) trace << "," << qdot[i];
-      trace << "," << H.x() << "," << H.y() << "," << H.z() << "," << p_ref.x() << "," << p_ref.y() << ","
-            << p_ref.z() << "," << err << "," << (std::isfinite(clear) ? clear : -1.0) << "," << cmd.scale << "," << cmd.nullspace_scale << "," << cmd.nearest_obstacle_mm << ","
-            << toString(cmd.status) << "," << in.obstacle_count << "\n";
-      ts.push_back(t1);
-      for (int i = 0; i < n; ++i) {
-        qs[static_cast<std::size_t>(i)].push_back(q[i] / kDeg);
-        vs[static_cast<std::size_t>(i)].push_back(qdot[i] / kDeg);
-      }
-    }
-  }
-
-  auto& m = res.metrics.values;
-  m["steps"] = steps;
-  m["max_joint_velocity_ratio"] = max_v_ratio;
-  m["max_joint_acceleration_ratio"] = max_a_ratio;
-  m["joint_position_violations"] = static_cast<double>(violations);
-  m["max_joint_position_excess_deg"] = std::max(0.0, max_excess) / kDeg;
-  m["min_obstacle_clearance_mm"] = any_obstacle ? std::optional<double>(min_clear) : std::nullopt;
-  m["max_tracking_error_mm"] = err_samples ? std::optional<double>(max_err) : std::nullopt;
-  m["rms_tracking_error_mm"] = err_samples ? std::optional<double>(std::sqrt(sum_err2 / err_samples)) : std::nullopt;
-  m["max_orientation_error_rad"] = ang_mask ? std::optional<double>(max_rot_err) : std::nullopt;
-  if (sc.contact) {
-    if (sc.contact->surface_z_mm) {
+  void write(const ContactSpec& c, const force::FitReport& fit, Metrics& metrics) const {
+    auto& m = metrics.values;
+    if (c.surface_z_mm) {
       m["contact_force_min_n"] = contact_min;
       m["contact_force_max_n"] = contact_max;
     }
-    if (!sc.contact->pulls.empty()) {
+    if (!c.pulls.empty()) {
       // Each pull moves the hand along it: the cosine between its displacement and the force.
-      double min_cos = 1, min_disp = std::numeric_limits<double>::infinity();
+      double min_cos = 1, min_disp = kInf;
       for (std::size_t i = 0; i < pull_start.size(); ++i) {
-        const auto& f = sc.contact->pulls[i].force_n;
+        const auto& f = c.pulls[i].force_n;
         const Vec3 d = pull_start[i] ? Vec3(pull_end[i] - *pull_start[i]) : Vec3::Zero();
         min_disp = std::min(min_disp, d.norm());
         min_cos = std::min(min_cos, d.norm() > 0 ? d.normalized().dot(Vec3(f[0], f[1], f[2]).normalized()) : -1.0);
@@ -262,49 +86,148 @@ ScenarioResult runArmScenario(const Scenario& sc, const std::string& out_dir) {
     m["max_tilt_deg"] = max_tilt / kDeg;
     m["force_residual_max_n"] = std::max({fit.residual_max[0], fit.residual_max[1], fit.residual_max[2]});
     m["torque_residual_max_nm"] = std::max({fit.residual_max[3], fit.residual_max[4], fit.residual_max[5]});
-    if (sc.contact->compare_uncompensated && sc.contact->compensation != "none" && sc.contact->surface_z_mm) {
-      // The same run without compensation: its contact forces, and both traces in one plot.
-      Scenario raw = sc;
-      raw.contact->compensation = "none";
-      raw.contact->compare_uncompensated = false;
-      raw.expect.clear();
-      const ScenarioResult r = runArmScenario(raw, out_dir.empty() ? "" : (fs::path(out_dir) / "uncompensated").string());
-      m["uncompensated_contact_force_min_n"] = r.metrics.values.at("contact_force_min_n");
-      m["uncompensated_contact_force_max_n"] = r.metrics.values.at("contact_force_max_n");
-      if (!out_dir.empty()) {
-        std::vector<double> tt;
-        std::vector<std::vector<double>> series(2);
-        for (std::size_t k = 0; k < res.contact_trace.size() && k < r.contact_trace.size(); k += 5) {
-          tt.push_back(res.contact_trace[k][0]);
-          series[0].push_back(res.contact_trace[k][1]);
-          series[1].push_back(r.contact_trace[k][1]);
-        }
-        plotSeries((fs::path(out_dir) / "contact_force.png").string(),
-                   sc.name + ": contact force (N), compensated / uncompensated, band 1-3 N", tt,
-                   series, {"compensated", "uncompensated"}, {1.0, 1.0}, {3.0, 3.0});
-      }
+  }
+};
+
+// One step of the surface and the pulls on the tool: the sensor reads them plus its errors, the
+// compensation and the admittance turn that into the hand's force twist.
+arm::Twist contactStep(const Scenario& sc, int k, double t, const kin::ChainModel& model, const kin::ChainData& truth,
+                       ContactRig& rig, ContactMetrics& cm, ScenarioResult& res) {
+  const auto& c = *sc.contact;
+  // The surface pushes the tool up by its penetration.
+  const Vec3& H0 = kin::hand(model, truth);
+  double contact_n = 0;
+  if (c.surface_z_mm) contact_n = c.stiffness_n_mm * std::max(0.0, *c.surface_z_mm - H0.z());
+  force::Wrench ext = force::Wrench::Zero();
+  ext[2] = contact_n;
+  bool pulled = false, just_pulled = false;
+  for (std::size_t i = 0; i < c.pulls.size(); ++i) {
+    const auto& pl = c.pulls[i];
+    if (t >= pl.from_s && t < pl.to_s) {
+      ext.head<3>() += Vec3(pl.force_n[0], pl.force_n[1], pl.force_n[2]);
+      pulled = true;
+      if (!cm.pull_start[i]) cm.pull_start[i] = H0;
+      cm.pull_end[i] = H0;
+    }
+    just_pulled = just_pulled || (t >= pl.to_s && t < pl.to_s + 1.0);  // the admittance's lag settles
+  }
+  if (t >= c.settle_s && !pulled && !just_pulled && k > 0)
+    cm.max_idle_speed = std::max(cm.max_idle_speed, (H0 - cm.last_hand).norm() / sc.dt_s);
+  cm.last_hand = H0;
+  const kin::Mat3& R = kin::handRotation(model, truth);
+  const force::Wrench comp = rig.compensator->compensate(rig.sensor->read(R, ext, sc.dt_s), R);
+  const arm::Twist v = rig.admittance->step(comp, true, sc.dt_s);
+  if (t >= c.settle_s) {
+    cm.contact_min = std::min(cm.contact_min, contact_n);
+    cm.contact_max = std::max(cm.contact_max, contact_n);
+  }
+  // Tilt: the tool axis against its start (a spin about it is no tilt).
+  cm.max_tilt = std::max(cm.max_tilt, std::acos(std::clamp(R.col(2).dot(cm.R_start.col(2)), -1.0, 1.0)));
+  res.contact_trace.push_back({t, contact_n, comp[2]});
+  return v;
+}
+
+// The obstacles as the controller sees them at t: noisy, with dropouts (the draws in file order).
+template <class Rng>
+void senseObstacles(const Scenario& sc, double t, Rng& rng, std::uniform_real_distribution<double>& noise,
+                    std::uniform_real_distribution<double>& unit, ArmInput& in) {
+  in.obstacle_count = 0;
+  for (const auto& o : sc.obstacles) {
+    if (t < o.appear_s || t >= o.vanish_s) continue;
+    if (sc.noise.dropout > 0 && unit(rng) < sc.noise.dropout) continue;
+    if (in.obstacle_count >= kMaxObstacles) break;
+    auto& seen = in.obstacles[static_cast<std::size_t>(in.obstacle_count++)];
+    seen.position_mm = obstacleAt(o, t);
+    if (sc.noise.amplitude_mm > 0)
+      for (int c = 0; c < 3; ++c) seen.position_mm[c] += noise(rng);
+    seen.radius_mm = o.radius_mm;
+  }
+}
+
+// The arm's metrics, accumulated step by step against the true state.
+struct ArmMetrics {
+  double max_v_ratio = 0, max_a_ratio = 0, peak_v = 0, max_err = 0, sum_err2 = 0, max_rot_err = 0;
+  double min_clear = kInf, max_clip = 0, min_mu = kInf, max_excess = 0, final_target_distance = 0;
+  long violations = 0, infeasible = 0, clip_steps = 0, err_samples = 0;
+  bool any_obstacle = false;
+
+  void addCommand(const kin::ChainModel& model, const ArmCommand& cmd, const JointVector& prev_qdot, double dt) {
+    if (cmd.status == StepStatus::Infeasible) ++infeasible;
+    if (cmd.clipped) ++clip_steps;
+    max_clip = std::max(max_clip, cmd.max_clip_rad_s);
+    min_mu = std::min(min_mu, cmd.manipulability);
+    for (int i = 0; i < model.nq(); ++i) {
+      const auto& l = model.limits()[static_cast<std::size_t>(i)];
+      max_v_ratio = std::max(max_v_ratio, std::abs(cmd.qdot[i]) / l.max_velocity_rad_s);
+      max_a_ratio = std::max(max_a_ratio, std::abs(cmd.qdot[i] - prev_qdot[i]) / dt / l.max_acceleration_rad_s2);
+      peak_v = std::max(peak_v, std::abs(cmd.qdot[i]));
     }
   }
-  m["final_target_distance_mm"] = in.mode == Mode::TargetTracking ? std::optional<double>(final_target_distance) : std::nullopt;
-  m["task_infeasible_steps"] = static_cast<double>(infeasible);
-  m["peak_joint_velocity_deg_s"] = peak_v / kDeg;
-  m["hard_stage_clip_steps"] = static_cast<double>(clip_steps);
-  m["hard_stage_max_clip_deg_s"] = max_clip / kDeg;
-  m["min_manipulability"] = min_mu;
-
-  checkExpectations(res.metrics, sc.expect, res.failures);
-  if (!sc.baseline) {
-    checkArmSafety(max_v_ratio, max_a_ratio, violations, any_obstacle ? std::optional<double>(min_clear) : std::nullopt,
-                   res.failures);
+  void addPosition(const kin::ChainModel& model, const JointVector& q) {
+    bool violated = false;
+    for (int i = 0; i < model.nq(); ++i) {
+      const auto& l = model.limits()[static_cast<std::size_t>(i)];
+      const double excess = std::max(q[i] - l.max_rad, l.min_rad - q[i]);
+      if (excess > 1e-9) violated = true;
+      max_excess = std::max(max_excess, excess);
+    }
+    violations += violated ? 1 : 0;
   }
+  void addTrackingError(double err) {
+    max_err = std::max(max_err, err);
+    sum_err2 += err * err;
+    ++err_samples;
+  }
+  std::optional<double> clearance() const { return any_obstacle ? std::optional<double>(min_clear) : std::nullopt; }
+  void write(int steps, bool tracking, std::uint8_t ang_mask, Metrics& metrics) const {
+    auto& m = metrics.values;
+    m["steps"] = steps;
+    m["max_joint_velocity_ratio"] = max_v_ratio;
+    m["max_joint_acceleration_ratio"] = max_a_ratio;
+    m["joint_position_violations"] = static_cast<double>(violations);
+    m["max_joint_position_excess_deg"] = std::max(0.0, max_excess) / kDeg;
+    m["min_obstacle_clearance_mm"] = clearance();
+    m["max_tracking_error_mm"] = err_samples ? std::optional<double>(max_err) : std::nullopt;
+    m["rms_tracking_error_mm"] = err_samples ? std::optional<double>(std::sqrt(sum_err2 / err_samples)) : std::nullopt;
+    m["max_orientation_error_rad"] = ang_mask ? std::optional<double>(max_rot_err) : std::nullopt;
+    m["final_target_distance_mm"] = tracking ? std::optional<double>(final_target_distance) : std::nullopt;
+    m["task_infeasible_steps"] = static_cast<double>(infeasible);
+    m["peak_joint_velocity_deg_s"] = peak_v / kDeg;
+    m["hard_stage_clip_steps"] = static_cast<double>(clip_steps);
+    m["hard_stage_max_clip_deg_s"] = max_clip / kDeg;
+    m["min_manipulability"] = min_mu;
+  }
+};
 
-  if (!out_dir.empty()) {
-    nlohmann::json j;
-    j["scenario"] = sc.name;
-    j["baseline"] = sc.baseline;
-    for (const auto& [k, v] : m) j[k] = v ? nlohmann::json(*v) : nlohmann::json(nullptr);
-    j["expectations_failed"] = res.failures;
-    std::ofstream(fs::path(out_dir) / "metrics.json") << j.dump(2) << "\n";
+// trace.csv and the joint series of the plots.
+class ArmTrace {
+ public:
+  ArmTrace(const std::string& out_dir, int n) : n_(n), qs_(static_cast<std::size_t>(n)), vs_(static_cast<std::size_t>(n)) {
+    if (out_dir.empty()) return;
+    fs::create_directories(out_dir);
+    f_.open(fs::path(out_dir) / "trace.csv");
+    f_ << "t_s";
+    for (int i = 0; i < n; ++i) f_ << ",q" << i + 1 << "_rad";
+    for (int i = 0; i < n; ++i) f_ << ",qdot" << i + 1 << "_rad_s";
+    f_ << ",hand_x_mm,hand_y_mm,hand_z_mm,ref_x_mm,ref_y_mm,ref_z_mm,tracking_error_mm,clearance_mm,"
+          "scale,nullspace_scale,nearest_seen_mm,status,obstacles_seen\n";
+  }
+  void row(double t, const JointVector& q, const JointVector& qdot, const Vec3& H, const Vec3& p_ref, double err,
+           double clear, const ArmCommand& cmd, int seen) {
+    if (!f_.is_open()) return;
+    f_ << t;
+    for (int i = 0; i < n_; ++i) f_ << "," << q[i];
+    for (int i = 0; i < n_; ++i) f_ << "," << qdot[i];
+    f_ << "," << H.x() << "," << H.y() << "," << H.z() << "," << p_ref.x() << "," << p_ref.y() << "," << p_ref.z()
+       << "," << err << "," << (std::isfinite(clear) ? clear : -1.0) << "," << cmd.scale << "," << cmd.nullspace_scale
+       << "," << cmd.nearest_obstacle_mm << "," << toString(cmd.status) << "," << seen << "\n";
+    ts_.push_back(t);
+    for (int i = 0; i < n_; ++i) {
+      qs_[static_cast<std::size_t>(i)].push_back(q[i] / kDeg);
+      vs_[static_cast<std::size_t>(i)].push_back(qdot[i] / kDeg);
+    }
+  }
+  void plots(const std::string& out_dir, const kin::ChainModel& model, const std::string& name) const {
     std::vector<double> lo, hi, vlo, vhi;
     for (const auto& l : model.limits()) {
       lo.push_back(l.min_rad / kDeg);
@@ -312,10 +235,149 @@ ScenarioResult runArmScenario(const Scenario& sc, const std::string& out_dir) {
       vlo.push_back(-l.max_velocity_rad_s / kDeg);
       vhi.push_back(l.max_velocity_rad_s / kDeg);
     }
-    plotJointSeries((fs::path(out_dir) / "joint_positions.png").string(), sc.name + ": joint positions (deg) and limits",
-                    ts, qs, lo, hi);
-    plotJointSeries((fs::path(out_dir) / "joint_velocities.png").string(), sc.name + ": joint velocities (deg/s) and limits",
-                    ts, vs, vlo, vhi);
+    plotJointSeries((fs::path(out_dir) / "joint_positions.png").string(), name + ": joint positions (deg) and limits",
+                    ts_, qs_, lo, hi);
+    plotJointSeries((fs::path(out_dir) / "joint_velocities.png").string(), name + ": joint velocities (deg/s) and limits",
+                    ts_, vs_, vlo, vhi);
+  }
+
+ private:
+  int n_;
+  std::ofstream f_;
+  std::vector<double> ts_;
+  std::vector<std::vector<double>> qs_, vs_;
+};
+
+// The same contact run without compensation: its contact forces, and both traces in one plot.
+void compareUncompensated(const Scenario& sc, const std::string& out_dir, ScenarioResult& res) {
+  Scenario raw = sc;
+  raw.contact->compensation = "none";
+  raw.contact->compare_uncompensated = false;
+  raw.expect.clear();
+  const ScenarioResult r = runArmScenario(raw, out_dir.empty() ? "" : (fs::path(out_dir) / "uncompensated").string());
+  auto& m = res.metrics.values;
+  m["uncompensated_contact_force_min_n"] = r.metrics.values.at("contact_force_min_n");
+  m["uncompensated_contact_force_max_n"] = r.metrics.values.at("contact_force_max_n");
+  if (out_dir.empty()) return;
+  std::vector<double> tt;
+  std::vector<std::vector<double>> series(2);
+  for (std::size_t k = 0; k < res.contact_trace.size() && k < r.contact_trace.size(); k += 5) {
+    tt.push_back(res.contact_trace[k][0]);
+    series[0].push_back(res.contact_trace[k][1]);
+    series[1].push_back(r.contact_trace[k][1]);
+  }
+  plotSeries((fs::path(out_dir) / "contact_force.png").string(),
+             sc.name + ": contact force (N), compensated / uncompensated, band 1-3 N", tt, series,
+             {"compensated", "uncompensated"}, {1.0, 1.0}, {3.0, 3.0});
+}
+
+ArmInput initialInput(const Scenario& sc, int n) {
+  const std::string where = sc.file.empty() ? sc.name : sc.file;
+  if (sc.task.mode == "joint_move" && static_cast<int>(sc.task.joint_target_deg.size()) != n)
+    throw config::Error(where + ": task.joint_target_deg: expected " + std::to_string(n) + " values, got " +
+                        std::to_string(sc.task.joint_target_deg.size()));
+  ArmInput in;
+  in.mode = modeOf(sc.task.mode);
+  in.axis_mask = maskOf(sc.task.axes);
+  in.joint_target.setZero(n);
+  for (int i = 0; i < n && sc.task.mode == "joint_move"; ++i)
+    in.joint_target[i] = sc.task.joint_target_deg[static_cast<std::size_t>(i)] * kDeg;
+  return in;
+}
+}  // namespace
+
+ScenarioResult runArmScenario(const Scenario& sc, const std::string& out_dir) {
+  const kin::ChainModel model = scenarioRobot(sc);
+  const int n = model.nq();
+  JointVector q = initialConfiguration(sc, model);
+  ArmInput in = initialInput(sc, n);
+  ArmController ctl(model, sc.controller);
+  kin::ChainData truth(model);
+  std::mt19937 rng(sc.noise.seed);
+  std::uniform_real_distribution<double> noise(-sc.noise.amplitude_mm, sc.noise.amplitude_mm);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+
+  kin::forwardKinematics(model, truth, q);
+  Vec3 p_ref = kin::hand(model, truth);
+  kin::Mat3 R_ref = kin::handRotation(model, truth);
+  const std::uint8_t lin_mask = in.mode == Mode::HandVelocity ? (in.axis_mask & kin::kLinear) : 0;
+  const std::uint8_t ang_mask = in.mode == Mode::HandVelocity ? (in.axis_mask & kin::kAngular) : 0;
+
+  ContactRig rig;
+  if (sc.contact) calibrateContact(sc, rig);
+  ContactMetrics cm;
+  cm.pull_start.resize(sc.contact ? sc.contact->pulls.size() : 0);
+  cm.pull_end.assign(cm.pull_start.size(), Vec3::Zero());
+  cm.last_hand = kin::hand(model, truth);
+  cm.R_start = kin::handRotation(model, truth);
+  ScenarioResult res;
+  ArmMetrics am;
+  ArmTrace trace(out_dir, n);
+  JointVector prev_qdot = JointVector::Zero(n);
+
+  const int steps = static_cast<int>(std::llround(sc.duration_s / sc.dt_s));
+  for (int k = 0; k < steps; ++k) {
+    const double t = k * sc.dt_s;
+    in.q = q;
+    in.hand_twist = twistAt(sc.task.twist, t);
+    in.target_mm = targetAt(sc.task.target, t);
+    senseObstacles(sc, t, rng, noise, unit, in);
+    if (sc.contact) in.force_twist = contactStep(sc, k, t, model, truth, rig, cm, res);
+    const ArmCommand& cmd = ctl.step(in, sc.dt_s);
+    const JointVector qdot = cmd.qdot;
+    am.addCommand(model, cmd, prev_qdot, sc.dt_s);
+    prev_qdot = qdot;
+    // The kinematic arm: commanded velocity held over dt.
+    q += qdot * sc.dt_s;
+    const arm::Twist v = in.hand_twist + in.force_twist;  // the reference follows the force axis too
+    p_ref += v.head<3>() * sc.dt_s;
+    const Vec3 w = v.tail<3>();
+    if (w.norm() > 0) R_ref = Eigen::AngleAxisd(w.norm() * sc.dt_s, w.normalized()).toRotationMatrix() * R_ref;
+    am.addPosition(model, q);
+    kin::forwardKinematics(model, truth, q);
+    const Vec3& H = kin::hand(model, truth);
+    double err = 0;
+    if (in.mode == Mode::TargetTracking) {
+      err = (H - targetAt(sc.task.target, t + sc.dt_s)).norm();
+      am.final_target_distance = err;
+    } else if (lin_mask) {
+      Vec3 e = H - p_ref;
+      for (int c = 0; c < 3; ++c)
+        if (!(lin_mask & (1u << c))) e[c] = 0;
+      err = e.norm();
+    }
+    if (in.mode == Mode::TargetTracking || lin_mask) am.addTrackingError(err);
+    if (ang_mask) {
+      Vec3 e = kin::rotationLog(kin::handRotation(model, truth) * R_ref.transpose());
+      for (int c = 0; c < 3; ++c)
+        if (!(ang_mask & (8u << c))) e[c] = 0;
+      am.max_rot_err = std::max(am.max_rot_err, e.norm());
+    }
+    // Clearance against the true obstacles: links as capsules of link_radius_mm.
+    double clear = kInf;
+    const double t1 = t + sc.dt_s;
+    for (const auto& o : sc.obstacles) {
+      if (t1 < o.appear_s || t1 >= o.vanish_s) continue;
+      am.any_obstacle = true;
+      clear = std::min(clear, linkClearance(kin::shoulder(model, truth), kin::elbow(model, truth), kin::wrist(model, truth),
+                                            H, obstacleAt(o, t1), sc.link_radius_mm, o.radius_mm));
+    }
+    am.min_clear = std::min(am.min_clear, clear);
+    trace.row(t1, q, qdot, H, p_ref, err, clear, cmd, in.obstacle_count);
+  }
+
+  am.write(steps, in.mode == Mode::TargetTracking, ang_mask, res.metrics);
+  if (sc.contact) {
+    cm.write(*sc.contact, rig.fit, res.metrics);
+    if (sc.contact->compare_uncompensated && sc.contact->compensation != "none" && sc.contact->surface_z_mm)
+      compareUncompensated(sc, out_dir, res);
+  }
+  checkExpectations(res.metrics, sc.expect, res.failures);
+  if (!sc.baseline)
+    checkArmSafety(am.max_v_ratio, am.max_a_ratio, am.violations, am.clearance(), res.failures);
+  if (!out_dir.empty()) {
+    writeMetrics(out_dir, metricsDocument(sc, res, false));
+    trace.plots(out_dir, model, sc.name);
   }
   return res;
 }

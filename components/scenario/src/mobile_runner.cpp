@@ -5,9 +5,8 @@
 #include "phri/base_control/ves.hpp"
 #include "phri/force_sensing/admittance.hpp"
 #include "phri/scenario/plot.hpp"
+#include "phri/scenario/run_folder.hpp"
 #include "phri/scenario/runner.hpp"
-
-#include <nlohmann/json.hpp>
 
 #include <filesystem>
 #include <fstream>
@@ -21,7 +20,23 @@ using base::BaseCommand;
 using base::Ranges;
 using base::VesController;
 using base::VesState;
-constexpr double kDeg = M_PI / 180.0;
+using kin::kDeg;
+
+namespace {
+// The top view and the joint series of a mobile run folder.
+void writeMobilePlots(const std::string& out_dir, const std::string& name, const kin::ChainModel& model,
+                      const TopView& view, const std::vector<double>& ts, const std::vector<std::vector<double>>& qs,
+                      const std::vector<std::vector<double>>& vs) {
+  plotTopView((fs::path(out_dir) / "top_view.png").string(), name + ": top view", view);
+  std::vector<double> lo, hi, vlo, vhi;
+  for (const auto& l : model.limits()) {
+    lo.push_back(l.min_rad / kDeg), hi.push_back(l.max_rad / kDeg);
+    vlo.push_back(-l.max_velocity_rad_s / kDeg), vhi.push_back(l.max_velocity_rad_s / kDeg);
+  }
+  plotJointSeries((fs::path(out_dir) / "joint_positions.png").string(), name + ": joint positions (deg)", ts, qs, lo, hi);
+  plotJointSeries((fs::path(out_dir) / "joint_velocities.png").string(), name + ": joint velocities (deg/s)", ts, vs, vlo, vhi);
+}
+}  // namespace
 
 ScenarioResult runMobileScenario(const Scenario& sc, const std::string& out_dir) {
   const kin::ChainModel model = scenarioRobot(sc);
@@ -233,20 +248,8 @@ ScenarioResult runMobileScenario(const Scenario& sc, const std::string& out_dir)
     if (platform_faults > 0) res.failures.push_back("platform_faults: expected 0 (not a baseline), got " + std::to_string(platform_faults));
   }
   if (!out_dir.empty()) {
-    nlohmann::json j;
-    j["scenario"] = sc.name;
-    j["runner"] = "offline-mobile";
-    for (const auto& [k, v] : m) j["metrics"][k] = v ? nlohmann::json(*v) : nlohmann::json(nullptr);
-    j["expectations_failed"] = res.failures;
-    std::ofstream(fs::path(out_dir) / "metrics.json") << j.dump(2) << "\n";
-    plotTopView((fs::path(out_dir) / "top_view.png").string(), sc.name + ": top view", view);
-    std::vector<double> lo, hi, vlo, vhi;
-    for (const auto& l : model.limits()) {
-      lo.push_back(l.min_rad / kDeg), hi.push_back(l.max_rad / kDeg);
-      vlo.push_back(-l.max_velocity_rad_s / kDeg), vhi.push_back(l.max_velocity_rad_s / kDeg);
-    }
-    plotJointSeries((fs::path(out_dir) / "joint_positions.png").string(), sc.name + ": joint positions (deg)", ts, qs, lo, hi);
-    plotJointSeries((fs::path(out_dir) / "joint_velocities.png").string(), sc.name + ": joint velocities (deg/s)", ts, vs, vlo, vhi);
+    writeMetrics(out_dir, metricsDocument(sc, res, true));
+    writeMobilePlots(out_dir, sc.name, model, view, ts, qs, vs);
   }
   return res;
 }

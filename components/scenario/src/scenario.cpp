@@ -11,7 +11,7 @@ namespace phri::scenario {
 namespace fs = std::filesystem;
 using config::formatNumber;
 using config::requireThat;
-constexpr double kDeg = M_PI / 180.0;
+using kin::kDeg;
 
 void Obstacle::read(config::Reader& r) {
   r.optional("name", name);

@@ -1,4 +1,5 @@
 #include "phri/scenario/plot.hpp"
+#include "phri/kinematics/model.hpp"
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -7,7 +8,7 @@
 #include <cmath>
 
 namespace phri::scenario {
-constexpr double kDeg = M_PI / 180.0;
+using kin::kDeg;
 
 void plotTopView(const std::string& png, const std::string& title, const TopView& v) {
   double x0 = 1e18, x1 = -1e18, y0 = 1e18, y1 = -1e18;

@@ -21,7 +21,7 @@
 namespace phri::sim_process {
 namespace {
 using Clock = std::chrono::steady_clock;
-constexpr double kDeg = M_PI / 180.0;
+using kin::kDeg;
 
 
 

@@ -13,6 +13,9 @@ namespace phri::force {
 
 using Twist = Eigen::Matrix<double, 6, 1>;  // mm/s, rad/s
 
+// The index of a twist axis name (vx vy vz wx wy wz), -1 for none.
+int twistAxisIndex(const std::string& axis);
+
 struct AdmittanceParams {
   std::vector<std::string> axes{"vx", "vy", "vz"};  // which twist components follow the wrench
   double deadband_n = 1.0, deadband_nm = 0.1;

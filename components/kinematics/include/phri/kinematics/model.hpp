@@ -14,6 +14,7 @@
 namespace phri::kin {
 
 constexpr int kMaxJoints = 12;
+constexpr double kDeg = M_PI / 180.0;  // one degree in rad
 
 using Vec3 = Eigen::Vector3d;
 using Mat3 = Eigen::Matrix3d;

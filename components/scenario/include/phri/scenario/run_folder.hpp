@@ -1,0 +1,21 @@
+// The one writer of run folders: every file written atomically (a temporary beside it, then
+// renamed), so a reader never sees half a metrics.json; the metrics document built in one place.
+#pragma once
+
+#include "phri/scenario/runner.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <string>
+
+namespace phri::scenario {
+
+void writeFileAtomically(const std::filesystem::path& file, const std::string& content);
+
+// {"scenario", "baseline", metrics..., "expectations_failed"}; nested: the mobile runner's layout
+// {"scenario", "runner", "metrics": {...}, "expectations_failed"}.
+nlohmann::json metricsDocument(const Scenario& sc, const ScenarioResult& res, bool nested);
+void writeMetrics(const std::filesystem::path& dir, const nlohmann::json& doc);
+
+}  // namespace phri::scenario
