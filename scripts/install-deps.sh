@@ -11,6 +11,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev nlohmann-json3-dev
   liborocos-kdl-dev                           # test and benchmark oracle only
+  python3-matplotlib                          # the run folders' plots (scripts/phri_plot.py)
 )
 
 missing=()

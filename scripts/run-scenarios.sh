@@ -6,6 +6,7 @@ phri=${1:?usage: run-scenarios.sh PHRI_BIN OUT}
 out=${2:?usage: run-scenarios.sh PHRI_BIN OUT}
 root="$(cd "$(dirname "$0")/.." && pwd)"
 mkdir -p "$out"
+export PHRI_NO_PLOTS=1  # the metrics are compared, not the figures
 for f in "$root"/config/scenarios/*.yaml; do
   name=$(basename "$f" .yaml)
   "$phri" scenario run "$f" --out "$out/$name" > "$out/$name.log" 2>&1 || {

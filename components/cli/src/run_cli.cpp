@@ -321,8 +321,9 @@ int run(const Args& a) {
     lo_v.push_back(-l.max_velocity_rad_s * 180 / M_PI);
     hi_v.push_back(l.max_velocity_rad_s * 180 / M_PI);
   }
-  scenario::plotJointSeries((out / "joint_velocities.png").string(), sc.name + " (live): joint velocities (deg/s) and limits",
+  scenario::plotJointSeries((out / "joint_velocities.png").string(), sc.name + " (live): joint velocities and limits", "deg/s",
                        ts, vs, lo_v, hi_v);
+  scenario::renderFigures(out.string());
   std::printf("[run] %s: %zu fault(s), %lld command deadline miss(es), hand path within %.2f mm of the offline run\n",
               sc.name.c_str(), rec.faults.size(), cmd_misses, deviation);
   printStallSummary(stalls, faults_in_stalls, command_misses.duringHostStalls(stalls));

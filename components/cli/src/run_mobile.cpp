@@ -226,7 +226,7 @@ int runMobile(const std::string& file, const std::string& out_arg, double durati
   }
   std::vector<double> lo_v, hi_v;
   for (const auto& l : model.limits()) lo_v.push_back(-l.max_velocity_rad_s * 180 / M_PI), hi_v.push_back(l.max_velocity_rad_s * 180 / M_PI);
-  scenario::plotJointSeries((out / "joint_velocities.png").string(), sc.name + " (live): joint velocities (deg/s) and limits", ts, vs, lo_v, hi_v);
+  scenario::plotJointSeries((out / "joint_velocities.png").string(), sc.name + " (live): joint velocities and limits", "deg/s", ts, vs, lo_v, hi_v);
   std::map<std::string, int> by_kind;
   std::ofstream fcsv(out / "recording" / "faults.csv");
   fcsv << "t_s,kind,joint,value,limit,during_host_stall,detail\n";
@@ -293,6 +293,7 @@ int runMobile(const std::string& file, const std::string& out_arg, double durati
   m["offline"] = offm;
   scenario::writeMetrics(out, m);  // atomically
   scenario::plotTopView((out / "top_view.png").string(), sc.name + " (live): top view", view);
+  scenario::renderFigures(out.string());
   std::printf("[run] %s: %zu fault(s), platform clearance min %.0f mm, platform x max %.0f mm, path within %.0f mm of "
               "the offline run's\n", sc.name.c_str(), faults.size(), min_clear, max_x, deviation);
   printStallSummary(stalls, faults_in_stalls, arm_misses.duringHostStalls(stalls) + base_misses.duringHostStalls(stalls));

@@ -235,10 +235,10 @@ class ArmTrace {
       vlo.push_back(-l.max_velocity_rad_s / kDeg);
       vhi.push_back(l.max_velocity_rad_s / kDeg);
     }
-    plotJointSeries((fs::path(out_dir) / "joint_positions.png").string(), name + ": joint positions (deg) and limits",
+    plotJointSeries((fs::path(out_dir) / "joint_positions.png").string(), name + ": joint positions and limits", "deg",
                     ts_, qs_, lo, hi);
-    plotJointSeries((fs::path(out_dir) / "joint_velocities.png").string(), name + ": joint velocities (deg/s) and limits",
-                    ts_, vs_, vlo, vhi);
+    plotJointSeries((fs::path(out_dir) / "joint_velocities.png").string(), name + ": joint velocities and limits",
+                    "deg/s", ts_, vs_, vlo, vhi);
   }
 
  private:
@@ -266,9 +266,8 @@ void compareUncompensated(const Scenario& sc, const std::string& out_dir, Scenar
     series[0].push_back(res.contact_trace[k][1]);
     series[1].push_back(r.contact_trace[k][1]);
   }
-  plotSeries((fs::path(out_dir) / "contact_force.png").string(),
-             sc.name + ": contact force (N), compensated / uncompensated, band 1-3 N", tt, series,
-             {"compensated", "uncompensated"}, {1.0, 1.0}, {3.0, 3.0});
+  plotSeries((fs::path(out_dir) / "contact_force.png").string(), sc.name + ": contact force with and without compensation",
+             "contact force [N]", tt, series, {"compensated", "uncompensated"}, 1.0, 3.0);
 }
 
 ArmInput initialInput(const Scenario& sc, int n) {
@@ -378,6 +377,7 @@ ScenarioResult runArmScenario(const Scenario& sc, const std::string& out_dir) {
   if (!out_dir.empty()) {
     writeMetrics(out_dir, metricsDocument(sc, res, false));
     trace.plots(out_dir, model, sc.name);
+    renderFigures(out_dir);
   }
   return res;
 }

@@ -33,8 +33,11 @@ void writeMobilePlots(const std::string& out_dir, const std::string& name, const
     lo.push_back(l.min_rad / kDeg), hi.push_back(l.max_rad / kDeg);
     vlo.push_back(-l.max_velocity_rad_s / kDeg), vhi.push_back(l.max_velocity_rad_s / kDeg);
   }
-  plotJointSeries((fs::path(out_dir) / "joint_positions.png").string(), name + ": joint positions (deg)", ts, qs, lo, hi);
-  plotJointSeries((fs::path(out_dir) / "joint_velocities.png").string(), name + ": joint velocities (deg/s)", ts, vs, vlo, vhi);
+  plotJointSeries((fs::path(out_dir) / "joint_positions.png").string(), name + ": joint positions and limits", "deg", ts, qs,
+                  lo, hi);
+  plotJointSeries((fs::path(out_dir) / "joint_velocities.png").string(), name + ": joint velocities and limits", "deg/s", ts,
+                  vs, vlo, vhi);
+  renderFigures(out_dir);
 }
 }  // namespace
 

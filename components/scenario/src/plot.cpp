@@ -1,58 +1,116 @@
 #include "phri/scenario/plot.hpp"
 
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
+#include "phri/kinematics/model.hpp"
+#include "phri/scenario/run_folder.hpp"
 
-#include <algorithm>
-#include <cstdio>
+#include <nlohmann/json.hpp>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
 
 namespace phri::scenario {
+namespace fs = std::filesystem;
+using nlohmann::json;
 
-void plotJointSeries(const std::string& png, const std::string& title, const std::vector<double>& t,
-                     const std::vector<std::vector<double>>& series, const std::vector<double>& lo,
-                     const std::vector<double>& hi) {
-  std::vector<std::string> labels;
-  for (std::size_t j = 0; j < series.size(); ++j) labels.push_back("joint " + std::to_string(j + 1));
-  plotSeries(png, title, t, series, labels, lo, hi);
+namespace {
+bool plotsEnabled() { return std::getenv("PHRI_NO_PLOTS") == nullptr; }
+
+// JSON has no inf or NaN: such a sample is written as null and drawn as a gap.
+json numbers(const std::vector<double>& v) {
+  json a = json::array();
+  for (double x : v) a.push_back(std::isfinite(x) ? json(x) : json(nullptr));
+  return a;
 }
 
-void plotSeries(const std::string& png, const std::string& title, const std::vector<double>& t,
-                const std::vector<std::vector<double>>& series, const std::vector<std::string>& labels,
-                const std::vector<double>& lo, const std::vector<double>& hi) {
-  const int n = static_cast<int>(series.size());
-  const int W = 1000, row_h = 130, top = 40, left = 80, right = 20;
-  cv::Mat img(top + n * row_h + 30, W, CV_8UC3, cv::Scalar(255, 255, 255));
-  cv::putText(img, title, {left, 25}, cv::FONT_HERSHEY_SIMPLEX, 0.6, {0, 0, 0}, 1, cv::LINE_AA);
-  const double t0 = t.empty() ? 0 : t.front(), t1 = t.empty() ? 1 : std::max(t.back(), t0 + 1e-9);
-  for (int j = 0; j < n; ++j) {
-    const auto& s = series[static_cast<std::size_t>(j)];
-    double ymin = lo[static_cast<std::size_t>(j)], ymax = hi[static_cast<std::size_t>(j)];
-    for (double v : s) { ymin = std::min(ymin, v); ymax = std::max(ymax, v); }
-    const double pad = 0.05 * (ymax - ymin + 1e-9);
-    ymin -= pad;
-    ymax += pad;
-    const int y0 = top + j * row_h + 10, h = row_h - 25;
-    const cv::Rect box(left, y0, W - left - right, h);
-    cv::rectangle(img, box, {180, 180, 180});
-    auto px = [&](double tt) { return left + static_cast<int>((tt - t0) / (t1 - t0) * (W - left - right)); };
-    auto py = [&](double v) { return y0 + h - static_cast<int>((v - ymin) / (ymax - ymin) * h); };
-    for (double limit : {lo[static_cast<std::size_t>(j)], hi[static_cast<std::size_t>(j)]}) {
-      for (int x = left; x < W - right; x += 12) cv::line(img, {x, py(limit)}, {std::min(x + 6, W - right), py(limit)}, {0, 0, 220}, 1);
-    }
-    for (std::size_t k = 1; k < s.size(); ++k)
-      cv::line(img, {px(t[k - 1]), py(s[k - 1])}, {px(t[k]), py(s[k])}, {160, 60, 0}, 1, cv::LINE_AA);
-    char label[64];
-    std::snprintf(label, sizeof label, "%s", labels[static_cast<std::size_t>(j)].c_str());
-    cv::putText(img, label, {5, y0 + h / 2}, cv::FONT_HERSHEY_SIMPLEX, 0.45, {0, 0, 0}, 1, cv::LINE_AA);
-    std::snprintf(label, sizeof label, "%.4g", ymax);
-    cv::putText(img, label, {left - 45, y0 + 12}, cv::FONT_HERSHEY_SIMPLEX, 0.35, {90, 90, 90}, 1, cv::LINE_AA);
-    std::snprintf(label, sizeof label, "%.4g", ymin);
-    cv::putText(img, label, {left - 45, y0 + h}, cv::FONT_HERSHEY_SIMPLEX, 0.35, {90, 90, 90}, 1, cv::LINE_AA);
+void writeSpec(const std::string& png, const json& spec) { writeFileAtomically(png + ".fig.json", spec.dump()); }
+}  // namespace
+
+void plotJointSeries(const std::string& png, const std::string& title, const std::string& unit,
+                     const std::vector<double>& t, const std::vector<std::vector<double>>& series,
+                     const std::vector<double>& lo, const std::vector<double>& hi) {
+  if (!plotsEnabled()) return;
+  json s{{"kind", "joints"}, {"title", title}, {"unit", unit}, {"t_s", numbers(t)}, {"lo", numbers(lo)}, {"hi", numbers(hi)}};
+  s["series"] = json::array();
+  s["labels"] = json::array();
+  for (std::size_t j = 0; j < series.size(); ++j) {
+    s["series"].push_back(numbers(series[j]));
+    s["labels"].push_back("q" + std::to_string(j + 1));
   }
-  char label[64];
-  std::snprintf(label, sizeof label, "t = %.1f .. %.1f s", t0, t1);
-  cv::putText(img, label, {left, top + n * row_h + 15}, cv::FONT_HERSHEY_SIMPLEX, 0.45, {0, 0, 0}, 1, cv::LINE_AA);
-  cv::imwrite(png, img);
+  writeSpec(png, s);
+}
+
+void plotSeries(const std::string& png, const std::string& title, const std::string& ylabel,
+                const std::vector<double>& t, const std::vector<std::vector<double>>& series,
+                const std::vector<std::string>& labels, double band_lo, double band_hi) {
+  if (!plotsEnabled()) return;
+  json s{{"kind", "series"}, {"title", title}, {"ylabel", ylabel}, {"t_s", numbers(t)}, {"labels", labels},
+         {"band", {band_lo, band_hi}}, {"band_label", "target band"}};
+  s["series"] = json::array();
+  for (const auto& v : series) s["series"].push_back(numbers(v));
+  writeSpec(png, s);
+}
+
+void plotTopView(const std::string& png, const std::string& title, const TopView& v) {
+  if (!plotsEnabled()) return;
+  json s{{"kind", "top_view"}, {"title", title}, {"footprint_radius_mm", v.footprint_radius_mm}};
+  s["platform"] = json::array();
+  for (const auto& p : v.platform)
+    if (std::isfinite(p.x_mm) && std::isfinite(p.y_mm)) s["platform"].push_back({p.x_mm, p.y_mm, p.yaw_rad});
+  for (const auto& [key, pts] : {std::pair{"hand", &v.hand}, std::pair{"human", &v.human}}) {
+    s[key] = json::array();
+    for (const auto& p : *pts)
+      if (p.allFinite()) s[key].push_back({p.x(), p.y()});
+  }
+  s["obstacles"] = json::array();
+  for (const auto& o : v.obstacles) {
+    switch (o.kind()) {
+      case sim::GroundShape::Wall:
+        s["obstacles"].push_back({{"kind", "wall"}, {"from_mm", o.from_mm}, {"to_mm", o.to_mm}, {"thickness_mm", o.thickness_mm}});
+        break;
+      case sim::GroundShape::Circle:
+        s["obstacles"].push_back({{"kind", "circle"}, {"center_mm", o.center_mm}, {"radius_mm", o.radius_mm}});
+        break;
+      case sim::GroundShape::Box: {
+        const double c = std::cos(o.yaw_deg * kin::kDeg), sn = std::sin(o.yaw_deg * kin::kDeg);
+        json corners = json::array();
+        for (auto [a, b] : {std::pair{1, 1}, {-1, 1}, {-1, -1}, {1, -1}}) {
+          const double lx = 0.5 * a * o.size_mm[0], ly = 0.5 * b * o.size_mm[1];
+          corners.push_back({o.center_mm[0] + c * lx - sn * ly, o.center_mm[1] + sn * lx + c * ly});
+        }
+        s["obstacles"].push_back({{"kind", "box"}, {"corners_mm", corners}});
+        break;
+      }
+    }
+  }
+  writeSpec(png, s);
+}
+
+bool renderFigures(const std::string& dir) {
+  if (!plotsEnabled()) return true;
+  std::error_code ec;
+  const fs::path plotter = fs::canonical("/proc/self/exe", ec).parent_path() / "phri_plot.py";
+  if (ec || !fs::exists(plotter)) {
+    std::cerr << "phri: no plotter beside the binary (" << plotter.string() << "): figures left as *.fig.json in " << dir << "\n";
+    return false;
+  }
+  // Debian's interpreter, where python3-matplotlib is installed, whatever python3 PATH finds first.
+  const std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+  const pid_t pid = fork();
+  if (pid == 0) {
+    execlp(python.c_str(), python.c_str(), plotter.c_str(), dir.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  int status = 0;
+  if (pid < 0 || waitpid(pid, &status, 0) != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    std::cerr << "phri: the plotter failed on " << dir << " (figures left as *.fig.json; is python3-matplotlib installed?)\n";
+    return false;
+  }
+  return true;
 }
 
 }  // namespace phri::scenario
