@@ -4,6 +4,7 @@
 #include "phri/arm_control/joint_state_gate.hpp"
 #include "phri/core/rejections.hpp"
 #include "phri/core/msg_time.hpp"
+#include "phri/arm_control/process_params.hpp"
 #include "phri/core/process.hpp"
 
 #include <phri_msgs/armPubSubTypes.h>
@@ -20,38 +21,13 @@ namespace {
 using namespace phri;
 using Clock = std::chrono::steady_clock;
 
-struct ProcessParams {
-  std::string robot;  // relative to the config file
-  double rate_hz = 100;
-  double default_task_timeout_s = 0.5;  // when a HandTwistCommand says 0
-  int max_obstacles = 64;
-  arm::ControllerParams controller;
-  void read(config::Reader& r) {
-    r.required("robot", robot);
-    r.optional("rate_hz", rate_hz);
-    r.optional("default_task_timeout_s", default_task_timeout_s);
-    r.optional("max_obstacles", max_obstacles);
-    r.optional("controller", controller);
-  }
-  config::Issues validate() const {
-    config::Issues is;
-    config::requireThat(is, rate_hz > 0 && rate_hz <= 2000, "rate_hz",
-                        "expected a value in (0, 2000], got " + config::formatNumber(rate_hz));
-    config::requireThat(is, default_task_timeout_s > 0, "default_task_timeout_s", "expected > 0");
-    config::requireThat(is, max_obstacles >= 0 && max_obstacles <= arm::kMaxObstacles, "max_obstacles",
-                        "expected 0 to " + std::to_string(arm::kMaxObstacles) + ", got " + std::to_string(max_obstacles));
-    config::requireThat(is, controller.hard_limits.enabled, "controller.hard_limits.enabled",
-                        "the hard limit stage cannot be disabled on a live arm (only in offline baselines)");
-    return is;
-  }
-};
 
 
 class ArmControlComponent : public Component {
  public:
   explicit ArmControlComponent(ProcessContext& ctx)
       : logger_(ctx.logger),
-        params_(config::loadFile<ProcessParams>(ctx.options.config_file)),
+        params_(config::loadFile<arm::ArmProcessParams>(ctx.options.config_file)),
         model_(kin::ChainModel::fromYamlFile(
             (std::filesystem::path(ctx.options.config_file).parent_path() / params_.robot).string())),
         controller_(model_, params_.controller),
@@ -326,7 +302,7 @@ class ArmControlComponent : public Component {
   }
 
   Logger logger_;
-  ProcessParams params_;
+  arm::ArmProcessParams params_;
   kin::ChainModel model_;
   arm::ArmController controller_;
   arm::JointStateGate gate_;

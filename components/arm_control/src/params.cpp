@@ -22,7 +22,8 @@ void positive(config::Issues& is, double v, const char* key) {
 }
 }  // namespace
 
-void JointLimitParams::read(config::Reader& r) {
+template <class A>
+void JointLimitParams::fields(A& r) {
   r.optional("enabled", enabled);
   r.optional("k_j1", k_j1);
   r.optional("k_j2", k_j2);
@@ -37,7 +38,8 @@ config::Issues JointLimitParams::validate() const {
   return is;
 }
 
-void SingularityParams::read(config::Reader& r) {
+template <class A>
+void SingularityParams::fields(A& r) {
   r.optional("enabled", enabled);
   r.optional("k_s1_rad_s", k_s1_rad_s);
   r.optional("k_s2", k_s2);
@@ -49,7 +51,8 @@ config::Issues SingularityParams::validate() const {
   return is;
 }
 
-void ObstacleParams::read(config::Reader& r) {
+template <class A>
+void ObstacleParams::fields(A& r) {
   r.optional("enabled", enabled);
   r.optional("k_off_mm", k_off_mm);
   r.optional("k_r1", k_r1);
@@ -72,7 +75,8 @@ config::Issues ObstacleParams::validate() const {
   return is;
 }
 
-void ObstacleFilterParams::read(config::Reader& r) {
+template <class A>
+void ObstacleFilterParams::fields(A& r) {
   r.optional("enabled", enabled);
   r.optional("k_f1_s", k_f1_s);
   r.optional("k_f2", k_f2);
@@ -84,10 +88,12 @@ config::Issues ObstacleFilterParams::validate() const {
   return is;
 }
 
-void HardLimitParams::read(config::Reader& r) { r.optional("enabled", enabled); }
+template <class A>
+void HardLimitParams::fields(A& r) { r.optional("enabled", enabled); }
 config::Issues HardLimitParams::validate() const { return {}; }
 
-void TaskParams::read(config::Reader& r) {
+template <class A>
+void TaskParams::fields(A& r) {
   r.optional("target_gain_1_s", target_gain_1_s);
   r.optional("target_max_speed_mm_s", target_max_speed_mm_s);
   r.optional("joint_move_gain_1_s", joint_move_gain_1_s);
@@ -109,7 +115,8 @@ config::Issues TaskParams::validate() const {
   return is;
 }
 
-void ControllerParams::read(config::Reader& r) {
+template <class A>
+void ControllerParams::fields(A& r) {
   r.optional("joint_limits", joint_limits);
   r.optional("singularity", singularity);
   r.optional("obstacles", obstacles);
@@ -124,5 +131,20 @@ config::Issues ControllerParams::validate() const {
   positive(is, epsilon, "epsilon");
   return is;
 }
+
+template void JointLimitParams::fields(config::Reader&);
+template void JointLimitParams::fields(config::Writer&);
+template void SingularityParams::fields(config::Reader&);
+template void SingularityParams::fields(config::Writer&);
+template void ObstacleParams::fields(config::Reader&);
+template void ObstacleParams::fields(config::Writer&);
+template void ObstacleFilterParams::fields(config::Reader&);
+template void ObstacleFilterParams::fields(config::Writer&);
+template void HardLimitParams::fields(config::Reader&);
+template void HardLimitParams::fields(config::Writer&);
+template void TaskParams::fields(config::Reader&);
+template void TaskParams::fields(config::Writer&);
+template void ControllerParams::fields(config::Reader&);
+template void ControllerParams::fields(config::Writer&);
 
 }  // namespace phri::arm

@@ -3,6 +3,7 @@
 // out. A thin adapter over phri_base_control.
 #include "phri/base_control/ves.hpp"
 #include "phri/core/msg_time.hpp"
+#include "phri/base_control/process_params.hpp"
 #include "phri/core/process.hpp"
 #include "phri/core/rejections.hpp"
 #include "phri/kinematics/kinematics.hpp"
@@ -16,33 +17,12 @@ namespace {
 using namespace phri;
 using Clock = std::chrono::steady_clock;
 
-struct ProcessParams {
-  std::string robot;  // relative to the config file
-  double rate_hz = 50;
-  std::array<double, 3> laser_mount_xy_yaw{};  // mm, mm, deg on the platform
-  double joint_state_timeout_s = 0.05;
-  base::VesParams ves;
-  void read(config::Reader& r) {
-    r.required("robot", robot);
-    r.optional("rate_hz", rate_hz);
-    r.optional("laser_mount_xy_yaw", laser_mount_xy_yaw);
-    r.optional("joint_state_timeout_s", joint_state_timeout_s);
-    r.optional("ves", ves);
-  }
-  config::Issues validate() const {
-    config::Issues is;
-    config::requireThat(is, rate_hz > 0 && rate_hz <= 1000, "rate_hz",
-                        "expected a value in (0, 1000], got " + config::formatNumber(rate_hz));
-    config::requireThat(is, joint_state_timeout_s > 0, "joint_state_timeout_s", "expected > 0");
-    return is;
-  }
-};
 
 class BaseControlComponent : public Component {
  public:
   explicit BaseControlComponent(ProcessContext& ctx)
       : logger_(ctx.logger),
-        params_(config::loadFile<ProcessParams>(ctx.options.config_file)),
+        params_(config::loadFile<base::BaseProcessParams>(ctx.options.config_file)),
         model_(kin::ChainModel::fromYamlFile(
             (std::filesystem::path(ctx.options.config_file).parent_path() / params_.robot).string())),
         data_(model_),
@@ -144,7 +124,7 @@ class BaseControlComponent : public Component {
   }
 
   Logger logger_;
-  ProcessParams params_;
+  base::BaseProcessParams params_;
   kin::ChainModel model_;
   kin::ChainData data_;
   base::VesController ves_;

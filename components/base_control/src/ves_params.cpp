@@ -5,7 +5,8 @@ namespace phri::base {
 using config::formatNumber;
 using config::requireThat;
 
-void SpringParams::read(config::Reader& r) {
+template <class A>
+void SpringParams::fields(A& r) {
   r.required("min", min);
   r.required("max", max);
   r.required("rest", rest);
@@ -28,7 +29,8 @@ config::Issues SpringParams::validate() const {
   return is;
 }
 
-void DsParams::read(config::Reader& r) {
+template <class A>
+void DsParams::fields(A& r) {
   r.optional("sectors", sectors);
   r.optional("beta1", beta1);
   r.optional("beta2_mm", beta2_mm);
@@ -47,7 +49,8 @@ config::Issues DsParams::validate() const {
   return is;
 }
 
-void VesParams::read(config::Reader& r) {
+template <class A>
+void VesParams::fields(A& r) {
   r.optional("platform", platform);
   r.optional("shoulder_base_mm", shoulder_base_mm);
   r.optional("phi1", phi1);
@@ -78,5 +81,12 @@ config::Issues VesParams::validate() const {
   requireThat(is, max_reverse_mm_s >= 0, "max_reverse_mm_s", "expected >= 0, got " + formatNumber(max_reverse_mm_s));
   return is;
 }
+
+template void SpringParams::fields(config::Reader&);
+template void SpringParams::fields(config::Writer&);
+template void DsParams::fields(config::Reader&);
+template void DsParams::fields(config::Writer&);
+template void VesParams::fields(config::Reader&);
+template void VesParams::fields(config::Writer&);
 
 }  // namespace phri::base

@@ -6,6 +6,7 @@
 #include "launch.hpp"
 #include "run_mobile.hpp"
 #include "stall_ledger.hpp"
+#include "phri/arm_control/process_params.hpp"
 #include "phri/scenario/plot.hpp"
 #include "phri/scenario/run_folder.hpp"
 #include "phri/scenario/runner.hpp"
@@ -70,14 +71,14 @@ std::string writePlayedScenario(const scenario::Scenario& sc, double duration, c
   return file.string();
 }
 
+// The arm controller's config, written from the structs the scenario was read into.
 std::string writeControllerConfig(const scenario::Scenario& sc, const fs::path& out) {
-  YAML::Node src = YAML::LoadFile(sc.file);
-  YAML::Node cfg;
-  cfg["robot"] = fs::absolute(fs::path(sc.file).parent_path() / sc.robot).lexically_normal().string();
-  cfg["rate_hz"] = sc.sim.controller_rate_hz;
-  if (src["controller"]) cfg["controller"] = src["controller"];
+  arm::ArmProcessParams p;
+  p.robot = fs::absolute(fs::path(sc.file).parent_path() / sc.robot).lexically_normal().string();
+  p.rate_hz = sc.sim.controller_rate_hz;
+  p.controller = sc.controller;
   const fs::path file = out / "arm_control.yaml";
-  std::ofstream(file) << cfg << "\n";
+  scenario::writeFileAtomically(file, config::toYaml(p));
   return file.string();
 }
 
@@ -97,27 +98,6 @@ double pathDeviation(const std::vector<kin::Vec3>& live, const std::vector<kin::
   return worst;
 }
 
-std::vector<kin::Vec3> offlineHandPath(const fs::path& trace) {
-  std::ifstream f(trace);
-  std::string line;
-  std::getline(f, line);
-  std::vector<std::string> cols;
-  {
-    std::stringstream ss(line);
-    std::string c;
-    while (std::getline(ss, c, ',')) cols.push_back(c);
-  }
-  const auto idx = std::find(cols.begin(), cols.end(), "hand_x_mm") - cols.begin();
-  std::vector<kin::Vec3> path;
-  while (std::getline(f, line)) {
-    std::stringstream ss(line);
-    std::string c;
-    std::vector<double> v;
-    while (std::getline(ss, c, ',')) v.push_back(std::atof(c.c_str()));
-    if (static_cast<long>(v.size()) > idx + 2) path.emplace_back(v[static_cast<std::size_t>(idx)], v[static_cast<std::size_t>(idx) + 1], v[static_cast<std::size_t>(idx) + 2]);
-  }
-  return path;
-}
 
 struct Args {
   std::string file, out;
@@ -286,11 +266,8 @@ int run(const Args& a) {
          << ",\"" << f.detail << "\"\n";
     faults_in_stalls += f.during_host_stall ? 1 : 0;
   }
-  // The offline trace starts after its first step: its path starts at the initial hand position.
-  std::vector<kin::Vec3> offline_path = offlineHandPath(out / "offline" / "trace.csv");
-  kin::forwardKinematics(model, d, scenario::initialConfiguration(offline, model));
-  offline_path.insert(offline_path.begin(), kin::hand(model, d));
-  const double deviation = pathDeviation(live_path, offline_path);
+  // Against the offline run's hand path, in memory (it starts at the initial hand position).
+  const double deviation = pathDeviation(live_path, off.hand_path);
 
   json m;
   m["scenario"] = sc.name;

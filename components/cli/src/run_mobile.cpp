@@ -6,8 +6,12 @@
 // and the offline run of the same scenario for comparison.
 #include "run_mobile.hpp"
 #include "stall_ledger.hpp"
+#include "fault_kind.hpp"
 
 #include "launch.hpp"
+#include "phri/arm_control/process_params.hpp"
+#include "phri/base_control/process_params.hpp"
+#include "phri/force_sensing/process_params.hpp"
 #include "phri/scenario/plot.hpp"
 #include "phri/scenario/run_folder.hpp"
 #include "phri/scenario/runner.hpp"
@@ -55,27 +59,24 @@ int runMobile(const std::string& file, const std::string& out_arg, double durati
   node["duration_s"] = duration;
   node["robot"] = robot;
   std::ofstream(out / "scenario.yaml") << "# played by phri run from " << sc.file << "\n" << node << "\n";
-  const YAML::Node platform = node["platform"];
-  {
-    YAML::Node arm;
-    arm["robot"] = robot;
-    arm["rate_hz"] = 100;
-    if (node["controller"]) arm["controller"] = node["controller"];
-    std::ofstream(out / "arm_control.yaml") << arm << "\n";
-    YAML::Node b;
-    b["robot"] = robot;
-    b["rate_hz"] = sc.platform->control_rate_hz;
-    YAML::Node mount(YAML::NodeType::Sequence);
-    for (double v : sc.platform->laser.mount_xy_yaw) mount.push_back(v);
-    b["laser_mount_xy_yaw"] = mount;
-    if (platform["ves"]) b["ves"] = platform["ves"];
-    std::ofstream(out / "base_control.yaml") << b << "\n";
-    YAML::Node f;
-    f["robot"] = robot;
-    f["end_effector"] = "hand";
-    f["rate_hz"] = sc.platform->ft_sensor.rate_hz;
-    if (platform["admittance"]) f["admittance"] = platform["admittance"];
-    std::ofstream(out / "force_sensing.yaml") << f << "\n";
+  {  // the components' configs, written from the structs the scenario was read into
+    arm::ArmProcessParams a;
+    a.robot = robot;
+    a.rate_hz = 100;
+    a.controller = sc.controller;
+    scenario::writeFileAtomically(out / "arm_control.yaml", config::toYaml(a));
+    base::BaseProcessParams b;
+    b.robot = robot;
+    b.rate_hz = sc.platform->control_rate_hz;
+    b.laser_mount_xy_yaw = sc.platform->laser.mount_xy_yaw;
+    b.ves = sc.platform->ves;
+    scenario::writeFileAtomically(out / "base_control.yaml", config::toYaml(b));
+    force::ForceProcessParams f;
+    f.robot = robot;
+    f.end_effector = "hand";
+    f.rate_hz = sc.platform->ft_sensor.rate_hz;
+    f.admittance = sc.platform->admittance;
+    scenario::writeFileAtomically(out / "force_sensing.yaml", config::toYaml(f));
   }
   launch::SystemConfig sys;
   sys.profile = "phri_loopback";
@@ -233,7 +234,7 @@ int runMobile(const std::string& file, const std::string& out_arg, double durati
   std::size_t faults_in_stalls = 0;
   for (const auto& f : faults) {
     const std::string detail(f.detail().c_str());
-    by_kind[detail.substr(0, detail.find(':'))]++;
+    by_kind[faultKindName(f.kind())]++;
     faults_in_stalls += f.during_host_stall() ? 1 : 0;
     fcsv << seconds(f.header().stamp()) << "," << static_cast<int>(f.kind()) << "," << f.joint() << "," << f.value() << ","
          << f.limit() << "," << f.during_host_stall() << ",\"" << detail << "\"\n";
@@ -241,17 +242,7 @@ int runMobile(const std::string& file, const std::string& out_arg, double durati
   // The live platform path against the offline one: largest distance to the offline polyline.
   double deviation = 0;
   {
-    std::vector<Eigen::Vector2d> ref;
-    std::ifstream f(out / "offline" / "trace.csv");
-    std::string line;
-    std::getline(f, line);
-    while (std::getline(f, line)) {
-      std::stringstream ss(line);
-      std::string c;
-      std::vector<double> v;
-      while (std::getline(ss, c, ',') && v.size() < 3) v.push_back(std::atof(c.c_str()));
-      if (v.size() == 3) ref.emplace_back(v[1], v[2]);
-    }
+    const std::vector<Eigen::Vector2d>& ref = off.platform_path;  // in memory
     for (const auto& s : truth) {
       double best = std::numeric_limits<double>::infinity();
       for (std::size_t k = 1; k < ref.size(); ++k) {

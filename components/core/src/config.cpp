@@ -1,5 +1,7 @@
 #include "phri/core/config.hpp"
 
+#include <charconv>
+
 #include <sstream>
 
 namespace phri::config {
@@ -111,6 +113,25 @@ YAML::Node parseString(const std::string& text, const std::string& name) {
   } catch (const YAML::ParserException& e) {
     throw Error(name + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
   }
+}
+
+bool Writer::has(const std::string& key) const { return node_[key].IsDefined(); }
+
+void Writer::fail(const std::string& key, const std::string& message) const {
+  throw Error("writing " + key + ": " + message);
+}
+
+std::string Writer::formatExact(double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);  // shortest round trip
+  return std::string(buf, r.ptr);
+}
+
+std::string dumpYaml(const YAML::Node& node) {
+  YAML::Emitter e;
+  e.SetSeqFormat(YAML::Flow);
+  e << node;
+  return std::string(e.c_str()) + "\n";
 }
 
 }  // namespace phri::config

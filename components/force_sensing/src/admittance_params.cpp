@@ -9,7 +9,8 @@ int twistAxisIndex(const std::string& a) {
   return -1;
 }
 
-void AdmittanceParams::read(config::Reader& r) {
+template <class A>
+void AdmittanceParams::fields(A& r) {
   r.optional("axes", axes);
   r.optional("deadband_n", deadband_n);
   r.optional("deadband_nm", deadband_nm);
@@ -40,5 +41,8 @@ config::Issues AdmittanceParams::validate() const {
   requireThat(is, force_max_speed_mm_s > 0, "force_max_speed_mm_s", "expected > 0, got " + formatNumber(force_max_speed_mm_s));
   return is;
 }
+
+template void AdmittanceParams::fields(config::Reader&);
+template void AdmittanceParams::fields(config::Writer&);
 
 }  // namespace phri::force

@@ -1,6 +1,7 @@
 // phri-force-sensing: raw wrench (sensor frame) + joint states in; the compensated wrench in the arm
 // base frame, the admittance twist and a status out. A thin adapter over phri_force_sensing.
 #include "phri/core/msg_time.hpp"
+#include "phri/force_sensing/process_params.hpp"
 #include "phri/core/process.hpp"
 #include "phri/core/rejections.hpp"
 #include "phri/force_sensing/admittance.hpp"
@@ -15,41 +16,12 @@ namespace {
 using namespace phri;
 using Clock = std::chrono::steady_clock;
 
-struct ProcessParams {
-  std::string robot;        // relative to the config file
-  std::string calibration;  // relative to the config file; empty: no compensation
-  std::string end_effector;  // must match the calibration's
-  double rate_hz = 100;
-  double range_force_n = 200, range_torque_nm = 10;  // the sensor's measuring range: saturation
-  double stale_periods = 3;
-  bool publish_twist = true;
-  force::AdmittanceParams admittance;
-  void read(config::Reader& r) {
-    r.required("robot", robot);
-    r.optional("calibration", calibration);
-    r.required("end_effector", end_effector);
-    r.optional("rate_hz", rate_hz);
-    r.optional("range_force_n", range_force_n);
-    r.optional("range_torque_nm", range_torque_nm);
-    r.optional("stale_periods", stale_periods);
-    r.optional("publish_twist", publish_twist);
-    r.optional("admittance", admittance);
-  }
-  config::Issues validate() const {
-    config::Issues is;
-    config::requireThat(is, rate_hz > 0 && rate_hz <= 2000, "rate_hz",
-                        "expected a value in (0, 2000], got " + config::formatNumber(rate_hz));
-    config::requireThat(is, range_force_n > 0 && range_torque_nm > 0, "range_force_n", "expected ranges > 0");
-    config::requireThat(is, stale_periods >= 1, "stale_periods", "expected >= 1");
-    return is;
-  }
-};
 
 class ForceSensingComponent : public Component {
  public:
   explicit ForceSensingComponent(ProcessContext& ctx)
       : logger_(ctx.logger),
-        params_(config::loadFile<ProcessParams>(ctx.options.config_file)),
+        params_(config::loadFile<force::ForceProcessParams>(ctx.options.config_file)),
         dir_(std::filesystem::path(ctx.options.config_file).parent_path()),
         model_(kin::ChainModel::fromYamlFile((dir_ / params_.robot).string())),
         data_(model_),
@@ -215,7 +187,7 @@ class ForceSensingComponent : public Component {
   }
 
   Logger logger_;
-  ProcessParams params_;
+  force::ForceProcessParams params_;
   std::filesystem::path dir_;
   kin::ChainModel model_;
   kin::ChainData data_;

@@ -310,6 +310,8 @@ ScenarioResult runArmScenario(const Scenario& sc, const std::string& out_dir) {
   cm.last_hand = kin::hand(model, truth);
   cm.R_start = kin::handRotation(model, truth);
   ScenarioResult res;
+  res.hand_path.reserve(static_cast<std::size_t>(std::llround(sc.duration_s / sc.dt_s)) + 1);
+  res.hand_path.push_back(kin::hand(model, truth));
   ArmMetrics am;
   ArmTrace trace(out_dir, n);
   JointVector prev_qdot = JointVector::Zero(n);
@@ -363,6 +365,7 @@ ScenarioResult runArmScenario(const Scenario& sc, const std::string& out_dir) {
     }
     am.min_clear = std::min(am.min_clear, clear);
     trace.row(t1, q, qdot, H, p_ref, err, clear, cmd, in.obstacle_count);
+    res.hand_path.push_back(H);
   }
 
   am.write(steps, in.mode == Mode::TargetTracking, ang_mask, res.metrics);

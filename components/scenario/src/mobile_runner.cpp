@@ -106,6 +106,7 @@ ScenarioResult runMobileScenario(const Scenario& sc, const std::string& out_dir)
   }
   std::vector<double> ts;
   std::vector<std::vector<double>> qs(static_cast<std::size_t>(n)), vs(static_cast<std::size_t>(n));
+  std::vector<Eigen::Vector2d> platform_path;
   Vec3 cmd_world_v = Vec3::Zero();
   const int steps = static_cast<int>(std::lround(sc.duration_s / dt));
   sim::Pose2 last_pose = base.pose();
@@ -210,6 +211,7 @@ ScenarioResult runMobileScenario(const Scenario& sc, const std::string& out_dir)
     view.platform.push_back(pose);
     view.hand.emplace_back(hand_world.x(), hand_world.y());
     view.human.emplace_back(human.x(), human.y());
+    if (k % 5 == 0) platform_path.emplace_back(pose.x_mm, pose.y_mm);
     if (trace.is_open() && k % 5 == 0)
       trace << t << "," << pose.x_mm << "," << pose.y_mm << "," << pose.yaw_rad << "," << hand_world.x() << ","
             << hand_world.y() << "," << hand_world.z() << "," << human.x() << "," << human.y() << "," << vst.phi1 << ","
@@ -224,6 +226,7 @@ ScenarioResult runMobileScenario(const Scenario& sc, const std::string& out_dir)
     }
   }
   ScenarioResult res;
+  res.platform_path = std::move(platform_path);
   auto& m = res.metrics.values;
   m["max_joint_velocity_ratio"] = max_v;
   m["max_joint_acceleration_ratio"] = max_a;

@@ -1,4 +1,4 @@
-add_executable(scenario_tests test_scenario_file.cpp)
+add_executable(scenario_tests test_scenario_file.cpp test_config_write.cpp)
 target_link_libraries(scenario_tests PRIVATE phri_scenario GTest::gtest_main)
 target_compile_definitions(scenario_tests PRIVATE PHRI_SOURCE_DIR="${PHRI_SOURCE_DIR}")
 phri_target_warnings(scenario_tests)

@@ -20,7 +20,8 @@ enum class Mode : std::uint8_t { Hold, HandVelocity, TargetTracking, JointMove }
 const char* toString(Mode m);
 
 struct JointLimitParams {  // Eq 4.2-4.8, Table C.1
-  void read(config::Reader& r);
+  template <class A>
+  void fields(A& a);  // the one field list: read and write (config::Reader, config::Writer)
   config::Issues validate() const;
   bool enabled = true;
   double k_j1 = 0.4, k_j2 = 0.05;
@@ -29,7 +30,8 @@ struct JointLimitParams {  // Eq 4.2-4.8, Table C.1
 };
 
 struct SingularityParams {  // Eq 4.3, 4.9-4.12
-  void read(config::Reader& r);
+  template <class A>
+  void fields(A& a);  // the one field list: read and write (config::Reader, config::Writer)
   config::Issues validate() const;
   bool enabled = true;
   double k_s1_rad_s = 0.3;  // errata: a speed like K_j3 (Table C.1's 1e-5 is negligible with mm)
@@ -37,7 +39,8 @@ struct SingularityParams {  // Eq 4.3, 4.9-4.12
 };
 
 struct ObstacleParams {  // Eq 4.13-4.32
-  void read(config::Reader& r);
+  template <class A>
+  void fields(A& a);  // the one field list: read and write (config::Reader, config::Writer)
   config::Issues validate() const;
   bool enabled = true;
   double k_off_mm = 200;     // safe distance (Table C.1: 70; re-tuned, see docs/thesis-notes.md)
@@ -48,20 +51,23 @@ struct ObstacleParams {  // Eq 4.13-4.32
 };
 
 struct ObstacleFilterParams {  // Eq 4.34-4.37
-  void read(config::Reader& r);
+  template <class A>
+  void fields(A& a);  // the one field list: read and write (config::Reader, config::Writer)
   config::Issues validate() const;
   bool enabled = true;
   double k_f1_s = 3.0, k_f2 = 0.1;
 };
 
 struct HardLimitParams {
-  void read(config::Reader& r);
+  template <class A>
+  void fields(A& a);  // the one field list: read and write (config::Reader, config::Writer)
   config::Issues validate() const;
   bool enabled = true;  // off only in offline baseline scenarios (the process refuses it)
 };
 
 struct TaskParams {
-  void read(config::Reader& r);
+  template <class A>
+  void fields(A& a);  // the one field list: read and write (config::Reader, config::Writer)
   config::Issues validate() const;
   double target_gain_1_s = 1.0;            // target tracking: v = gain * (target - hand), saturated
   double target_max_speed_mm_s = 100;
@@ -75,7 +81,8 @@ struct TaskParams {
 };
 
 struct ControllerParams {
-  void read(config::Reader& r);
+  template <class A>
+  void fields(A& a);  // the one field list: read and write (config::Reader, config::Writer)
   config::Issues validate() const;
   JointLimitParams joint_limits;
   SingularityParams singularity;

@@ -16,7 +16,8 @@ struct SpringParams {
   double lambda_e = 0, kappa_e = 0, sigma_e = 0;  // stiffness (Eq 6.9, 6.16)
   double lambda_m = 1, sigma_m = 0;   // inertia (Eq 6.10, 6.17)
   double low = 0, high = 0;           // "near the limit" thresholds for the speech rules
-  void read(config::Reader& r);
+  template <class A>
+  void fields(A& a);  // the one field list: read and write (config::Reader, config::Writer)
   config::Issues validate() const;
 };
 
@@ -27,7 +28,8 @@ struct DsParams {  // Eq 6.22-6.26 (mm; Table C.1's cm values times 10)
   double kappa = 1000, d_mm = 300;  // re-tuned (Table C.1: 200, 20 cm): L2 moves by F2 / K_e2 mm
   double delta_theta_rad = 1e-3;
   double range_cutoff_mm = 2000;  // beyond: no effect (e^-10)
-  void read(config::Reader& r);
+  template <class A>
+  void fields(A& a);  // the one field list: read and write (config::Reader, config::Writer)
   config::Issues validate() const;
 };
 
@@ -50,7 +52,8 @@ struct VesParams {
   // it can brake from before the footprint (plus the margin) meets a laser point in its corridor.
   double guard_margin_mm = 60;
   double max_reverse_mm_s = 100;  // the laser does not see behind
-  void read(config::Reader& r);
+  template <class A>
+  void fields(A& a);  // the one field list: read and write (config::Reader, config::Writer)
   config::Issues validate() const;
   bool holonomic() const { return platform == "holonomic"; }
 };

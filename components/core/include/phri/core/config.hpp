@@ -46,6 +46,14 @@ template <class T>
 struct HasRead<T, std::void_t<decltype(std::declval<T&>().read(std::declval<Reader&>()))>>
     : std::true_type {};
 
+// Drake's manner: a struct's one field list, `template <class A> void fields(A& a)`, serves both the
+// Reader (read, strict) and the Writer (write, the same keys in the same order).
+template <class T, class = void>
+struct HasFields : std::false_type {};
+template <class T>
+struct HasFields<T, std::void_t<decltype(std::declval<T&>().fields(std::declval<Reader&>()))>>
+    : std::true_type {};
+
 template <class T>
 struct IsOptional : std::false_type {};
 template <class T>
@@ -124,10 +132,11 @@ class Reader {
       out = static_cast<T>(v);
     } else if constexpr (std::is_same_v<T, std::string>) {
       out = scalar(node, full_key, "a string");
-    } else if constexpr (HasRead<T>::value) {
+    } else if constexpr (HasRead<T>::value || HasFields<T>::value) {
       if (!node.IsMap()) failAt(node, full_key, "expected a mapping, got " + detail::describe(node));
       Reader sub(node, marks_, full_key);
-      out.read(sub);
+      if constexpr (HasFields<T>::value) out.fields(sub);
+      else out.read(sub);
       sub.finish();
       if constexpr (HasValidate<T>::value) raise(out.validate(), *marks_, full_key);
     } else {
@@ -173,6 +182,75 @@ class Reader {
 };
 
 // Parses a YAML document. Syntax errors become Error with file and line.
+// Writes a struct through its field list: every key, in the order of the list; numbers in the
+// shortest form that reads back to the same double; optionals only when set.
+class Writer {
+ public:
+  template <class T>
+  void required(const std::string& key, const T& value) {
+    node_[key] = emit(value);
+  }
+  template <class T>
+  void optional(const std::string& key, const T& value) {
+    if constexpr (IsOptional<T>::value) {
+      if (value) node_[key] = emit(*value);
+    } else {
+      node_[key] = emit(value);
+    }
+  }
+  bool has(const std::string& key) const;  // whether the field list wrote key already
+  [[noreturn]] void fail(const std::string& key, const std::string& message) const;
+  const YAML::Node& node() const { return node_; }
+
+  template <class T>
+  static YAML::Node emit(const T& v) {
+    if constexpr (std::is_same_v<T, bool>) {
+      return YAML::Node(v ? "true" : "false");
+    } else if constexpr (std::is_integral_v<T>) {
+      return YAML::Node(std::to_string(v));
+    } else if constexpr (std::is_floating_point_v<T>) {
+      return YAML::Node(formatExact(static_cast<double>(v)));
+    } else if constexpr (std::is_same_v<T, std::string>) {
+      return YAML::Node(v);
+    } else if constexpr (HasFields<T>::value) {
+      Writer sub;
+      const_cast<T&>(v).fields(sub);  // the field list only reads through a Writer
+      return sub.node_.size() ? sub.node_ : YAML::Node(YAML::NodeType::Map);
+    } else {
+      return emitContainer(v);
+    }
+  }
+
+ private:
+  static std::string formatExact(double v);
+  template <class T>
+  static YAML::Node emitContainer(const std::vector<T>& v) {
+    YAML::Node n(YAML::NodeType::Sequence);
+    for (const auto& x : v) n.push_back(emit(x));
+    return n;
+  }
+  template <class T, std::size_t N>
+  static YAML::Node emitContainer(const std::array<T, N>& v) {
+    YAML::Node n(YAML::NodeType::Sequence);
+    for (const auto& x : v) n.push_back(emit(x));
+    return n;
+  }
+  template <class T>
+  static YAML::Node emitContainer(const std::map<std::string, T>& v) {
+    YAML::Node n(YAML::NodeType::Map);
+    for (const auto& [k, x] : v) n[k] = emit(x);
+    return n;
+  }
+  YAML::Node node_{YAML::NodeType::Map};
+};
+
+// A struct with a field list as YAML text (flow style for lists of numbers).
+std::string dumpYaml(const YAML::Node& node);
+template <class T>
+std::string toYaml(const T& value) {
+  return dumpYaml(Writer::emit(value));
+}
+
 YAML::Node parseFile(const std::string& file);
 YAML::Node parseString(const std::string& text, const std::string& name);
 
@@ -187,7 +265,8 @@ T loadNode(const YAML::Node& root, const std::string& name) {
                 ": expected a mapping at the top level, got " + detail::describe(root));
   T out{};
   Reader reader(root, marks, "");
-  out.read(reader);
+  if constexpr (HasFields<T>::value) out.fields(reader);
+  else out.read(reader);
   reader.finish();
   if constexpr (HasValidate<T>::value) Reader::raise(out.validate(), *marks, "");
   return out;

@@ -26,7 +26,8 @@ struct AdmittanceParams {
   std::string force_axis;         // fx | fy | fz
   double force_setpoint_n = 2.0;  // contact force the surface exerts on the tool along +axis
   double force_gain_mm_s_per_n = 4.0, force_max_speed_mm_s = 20;
-  void read(config::Reader& r);
+  template <class A>
+  void fields(A& a);  // the one field list: read and write (config::Reader, config::Writer)
   config::Issues validate() const;
 };
 

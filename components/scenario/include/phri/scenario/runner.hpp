@@ -21,6 +21,10 @@ struct ScenarioResult {
   Metrics metrics;
   std::vector<std::array<double, 3>> contact_trace;  // t, true contact force, compensated reading (N)
   std::vector<std::string> failures;  // expectations not met (and, for non-baselines, the safety rules)
+  // The paths a live run is compared with, in memory: the arm runner's hand (the initial position,
+  // then after every step; arm base frame), the mobile runner's platform (as in its trace.csv).
+  std::vector<Vec3> hand_path;
+  std::vector<Eigen::Vector2d> platform_path;
 };
 
 // The `expect:` bounds against the metrics: one failure line per bound not met.

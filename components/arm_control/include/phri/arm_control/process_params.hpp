@@ -1,0 +1,38 @@
+// phri-arm-control's config file (one field list: the process reads it, `phri run` writes it).
+#pragma once
+
+#include "phri/arm_control/params.hpp"
+
+#include <array>
+#include <string>
+
+namespace phri::arm {
+
+struct ArmProcessParams {
+  std::string robot;  // relative to the config file
+  double rate_hz = 100;
+  double default_task_timeout_s = 0.5;  // when a HandTwistCommand says 0
+  int max_obstacles = 64;
+  arm::ControllerParams controller;
+  template <class A>
+  void fields(A& r) {
+    r.required("robot", robot);
+    r.optional("rate_hz", rate_hz);
+    r.optional("default_task_timeout_s", default_task_timeout_s);
+    r.optional("max_obstacles", max_obstacles);
+    r.optional("controller", controller);
+  }
+  config::Issues validate() const {
+    config::Issues is;
+    config::requireThat(is, rate_hz > 0 && rate_hz <= 2000, "rate_hz",
+                        "expected a value in (0, 2000], got " + config::formatNumber(rate_hz));
+    config::requireThat(is, default_task_timeout_s > 0, "default_task_timeout_s", "expected > 0");
+    config::requireThat(is, max_obstacles >= 0 && max_obstacles <= arm::kMaxObstacles, "max_obstacles",
+                        "expected 0 to " + std::to_string(arm::kMaxObstacles) + ", got " + std::to_string(max_obstacles));
+    config::requireThat(is, controller.hard_limits.enabled, "controller.hard_limits.enabled",
+                        "the hard limit stage cannot be disabled on a live arm (only in offline baselines)");
+    return is;
+  }
+};
+
+}  // namespace phri::arm

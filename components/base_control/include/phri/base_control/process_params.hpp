@@ -1,0 +1,34 @@
+// phri-base-control's config file (one field list: the process reads it, `phri run` writes it).
+#pragma once
+
+#include "phri/base_control/ves_params.hpp"
+
+#include <array>
+#include <string>
+
+namespace phri::base {
+
+struct BaseProcessParams {
+  std::string robot;  // relative to the config file
+  double rate_hz = 50;
+  std::array<double, 3> laser_mount_xy_yaw{};  // mm, mm, deg on the platform
+  double joint_state_timeout_s = 0.05;
+  base::VesParams ves;
+  template <class A>
+  void fields(A& r) {
+    r.required("robot", robot);
+    r.optional("rate_hz", rate_hz);
+    r.optional("laser_mount_xy_yaw", laser_mount_xy_yaw);
+    r.optional("joint_state_timeout_s", joint_state_timeout_s);
+    r.optional("ves", ves);
+  }
+  config::Issues validate() const {
+    config::Issues is;
+    config::requireThat(is, rate_hz > 0 && rate_hz <= 1000, "rate_hz",
+                        "expected a value in (0, 1000], got " + config::formatNumber(rate_hz));
+    config::requireThat(is, joint_state_timeout_s > 0, "joint_state_timeout_s", "expected > 0");
+    return is;
+  }
+};
+
+}  // namespace phri::base
