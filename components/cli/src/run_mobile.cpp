@@ -62,7 +62,7 @@ int runMobile(const std::string& file, const std::string& out_arg, double durati
   {  // the components' configs, written from the structs the scenario was read into
     arm::ArmProcessParams a;
     a.robot = robot;
-    a.rate_hz = 100;
+    a.rate_hz = sc.sim.controller_rate_hz;
     a.controller = sc.controller;
     scenario::writeFileAtomically(out / "arm_control.yaml", config::toYaml(a));
     base::BaseProcessParams b;
@@ -103,13 +103,13 @@ int runMobile(const std::string& file, const std::string& out_arg, double durati
   std::vector<TruthSample> truth;
   std::vector<phri::msg::SimFault> faults;
   std::atomic<double> sim_t{0};
-  dds::Reader<phri::msg::JointVelocityCommandPubSubType> arm_cmd(participant, "phri/arm/joint_velocity_command", 100);
+  dds::Reader<phri::msg::JointVelocityCommandPubSubType> arm_cmd(participant, "phri/arm/joint_velocity_command", sc.sim.controller_rate_hz);
   dds::Reader<geometry_msgs::msg::TwistPubSubType> base_cmd(participant, "cmd_vel", sc.platform->control_rate_hz);
   StallWatch stall_watch;
   const double watch_t0 = StallWatch::nowSeconds();
   std::atomic<bool> playing{true};
-  MissLedger arm_misses(arm_cmd, 100, playing), base_misses(base_cmd, sc.platform->control_rate_hz, playing);
-  dds::Reader<phri::msg::GroundTruthPubSubType> gt(participant, "sim/ground_truth", 100, [&](const phri::msg::GroundTruth& m) {
+  MissLedger arm_misses(arm_cmd, sc.sim.controller_rate_hz, playing), base_misses(base_cmd, sc.platform->control_rate_hz, playing);
+  dds::Reader<phri::msg::GroundTruthPubSubType> gt(participant, "sim/ground_truth", sc.sim.joint_state_rate_hz, [&](const phri::msg::GroundTruth& m) {
     TruthSample s;
     s.t = seconds(m.header().stamp());
     const auto& q = m.base_pose_mm().orientation();
@@ -127,7 +127,7 @@ int runMobile(const std::string& file, const std::string& out_arg, double durati
     std::vector<double> q, qdot;
   };
   std::vector<JointSample> joints;
-  dds::Reader<sensor_msgs::msg::JointStatePubSubType> js(participant, "joint_states", 100, [&](const sensor_msgs::msg::JointState& m) {
+  dds::Reader<sensor_msgs::msg::JointStatePubSubType> js(participant, "joint_states", sc.sim.joint_state_rate_hz, [&](const sensor_msgs::msg::JointState& m) {
     std::lock_guard<std::mutex> lock(mutex);
     joints.push_back({seconds(m.header().stamp()), m.position(), m.velocity()});
   });

@@ -100,12 +100,15 @@ void SimSpec::read(config::Reader& r) {
   r.optional("joint_state_rate_hz", joint_state_rate_hz);
   r.optional("controller_rate_hz", controller_rate_hz);
   r.optional("obstacle_rate_hz", obstacle_rate_hz);
+  r.optional("task_rate_hz", task_rate_hz);
+  r.optional("odom_rate_hz", odom_rate_hz);
   r.optional("ft_sensor", ft_sensor);
 }
 config::Issues SimSpec::validate() const {
   config::Issues is;
   for (auto [key, v] : {std::pair{"rate_hz", rate_hz}, std::pair{"joint_state_rate_hz", joint_state_rate_hz},
-                        std::pair{"controller_rate_hz", controller_rate_hz}, std::pair{"obstacle_rate_hz", obstacle_rate_hz}})
+                        std::pair{"controller_rate_hz", controller_rate_hz}, std::pair{"obstacle_rate_hz", obstacle_rate_hz},
+                        std::pair{"task_rate_hz", task_rate_hz}, std::pair{"odom_rate_hz", odom_rate_hz}})
     requireThat(is, v > 0 && v <= 5000, key, "expected a value in (0, 5000], got " + formatNumber(v));
   requireThat(is, joint_state_rate_hz <= rate_hz, "joint_state_rate_hz", "expected <= rate_hz");
   return is;
@@ -216,6 +219,7 @@ void Scenario::read(config::Reader& r) {
   if (r.has("platform")) {  // a mobile scenario: the arm's task comes from the person's pull
     r.optional("arm_obstacles", arm_obstacles);
     r.required("platform", platform);
+    r.optional("sim", sim);
   } else {
     r.required("task", task);
     r.optional("obstacles", obstacles);

@@ -58,6 +58,12 @@ TEST(ScenarioFile, ArmScenarioRefusesWorldObstacles) {
   EXPECT_EQ(e.substr(0, e.find(" (")), "6: arm_obstacles: unknown key");
 }
 
+TEST(ScenarioFile, BothKindsTakeTheLiveRates) {
+  EXPECT_EQ(errorOfFile(std::string(kHead) + "platform: {}\nsim: {task_rate_hz: 0}\n"),
+            "6: sim.task_rate_hz: expected a value in (0, 5000], got 0");
+  EXPECT_EQ(errorOf("sim: {odom_rate_hz: 6000}\n"), "6: sim.odom_rate_hz: expected a value in (0, 5000], got 6000");
+}
+
 TEST(ScenarioFile, MobileDtRange) {
   EXPECT_EQ(errorOfFile(std::string(kHead) + "dt_s: 0.08\nplatform: {}\n"), "5: dt_s: expected a value in (0, 0.05], got 0.08");
 }

@@ -42,7 +42,7 @@ class SimComponent : public Component {
         joint_states_(ctx.participant, "joint_states", scenario_.sim.joint_state_rate_hz),
         obstacles_(ctx.participant, "phri/perception/arm_obstacles", scenario_.sim.obstacle_rate_hz),
         mode_(ctx.participant, "phri/arm/mode"),
-        twist_(ctx.participant, "phri/arm/hand_twist", 50),
+        twist_(ctx.participant, "phri/arm/hand_twist", scenario_.sim.task_rate_hz),
         truth_(ctx.participant, "sim/ground_truth", scenario_.sim.joint_state_rate_hz),
         faults_(ctx.participant, "sim/faults"),
         ft_(scenario_.sim.ft_sensor.value_or(sim::FtSensorParams{}), scenario_.noise.seed + 3),
@@ -57,7 +57,7 @@ class SimComponent : public Component {
     js_.header().frame_id("arm_base");
     js_every_ = std::max(1, static_cast<int>(std::lround(scenario_.sim.rate_hz / scenario_.sim.joint_state_rate_hz)));
     obs_every_ = std::max(1, static_cast<int>(std::lround(scenario_.sim.rate_hz / scenario_.sim.obstacle_rate_hz)));
-    twist_every_ = std::max(1, static_cast<int>(std::lround(scenario_.sim.rate_hz / 50.0)));
+    twist_every_ = std::max(1, static_cast<int>(std::lround(scenario_.sim.rate_hz / scenario_.sim.task_rate_hz)));
     if (scenario_.sim.ft_sensor)
       ft_every_ = std::max(1, static_cast<int>(std::lround(scenario_.sim.rate_hz / scenario_.sim.ft_sensor->rate_hz)));
     logger_->info("scenario '{}': {} s, waiting for the controller's first command", scenario_.name, scenario_.duration_s);

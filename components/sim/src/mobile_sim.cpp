@@ -31,24 +31,25 @@ class MobileSimComponent : public Component {
       : logger_(ctx.logger),
         sc_(std::move(sc)),
         model_(scenario::scenarioRobot(sc_)),
-        arm_(model_, scenario::initialConfiguration(sc_, model_), sim::ArmSimParams{0.01, 0.04, 1e-6}),
+        arm_(model_, scenario::initialConfiguration(sc_, model_),
+             sim::ArmSimParams{1.0 / sc_.sim.controller_rate_hz, 4.0 / sc_.sim.controller_rate_hz, 1e-6}),
         base_(sc_.platform->base, {sc_.platform->start.x_mm, sc_.platform->start.y_mm, sc_.platform->start.yaw_deg * kDeg},
               sc_.platform->seed),
         laser_(sc_.platform->laser, sc_.platform->seed + 1),
         ft_(sc_.platform->ft_sensor, sc_.platform->seed + 2),
         world_(sc_.platform->ground_obstacles),
         data_(model_),
-        joint_states_(ctx.participant, "joint_states", 100),
+        joint_states_(ctx.participant, "joint_states", sc_.sim.joint_state_rate_hz),
         scan_(ctx.participant, "scan", sc_.platform->laser.rate_hz),
-        odom_(ctx.participant, "odom_pose", 50),
+        odom_(ctx.participant, "odom_pose", sc_.sim.odom_rate_hz),
         wrench_(ctx.participant, "force/raw", sc_.platform->ft_sensor.rate_hz),
-        obstacles_(ctx.participant, "phri/perception/arm_obstacles", 30),
-        object_(ctx.participant, "phri/perception/tracked_object", 30),
+        obstacles_(ctx.participant, "phri/perception/arm_obstacles", sc_.sim.obstacle_rate_hz),
+        object_(ctx.participant, "phri/perception/tracked_object", sc_.sim.obstacle_rate_hz),
         mode_(ctx.participant, "phri/arm/mode"),
-        twist_(ctx.participant, "phri/arm/hand_twist", 50),
-        truth_(ctx.participant, "sim/ground_truth", 100),
+        twist_(ctx.participant, "phri/arm/hand_twist", sc_.sim.task_rate_hz),
+        truth_(ctx.participant, "sim/ground_truth", sc_.sim.joint_state_rate_hz),
         faults_(ctx.participant, "sim/faults"),
-        arm_cmd_(ctx.participant, "phri/arm/joint_velocity_command", 100,
+        arm_cmd_(ctx.participant, "phri/arm/joint_velocity_command", sc_.sim.controller_rate_hz,
                  [this](const phri::msg::JointVelocityCommand& m) { onArm(m); }),
         base_cmd_(ctx.participant, "cmd_vel", sc_.platform->control_rate_hz,
                   [this](const geometry_msgs::msg::Twist& m) { onBase(m); }) {
@@ -73,7 +74,7 @@ class MobileSimComponent : public Component {
     logger_->info("mobile scenario '{}': {} s, waiting for the arm controller's first command", sc_.name, sc_.duration_s);
   }
 
-  double rateHz() const override { return 1000; }
+  double rateHz() const override { return sc_.sim.rate_hz; }
 
   void activate() override {
     stall_watch_ = std::make_unique<StallWatch>();
@@ -109,12 +110,12 @@ class MobileSimComponent : public Component {
     if (started_) base_.step(dt, t_, prims_);
     kin::forwardKinematics(model_, data_, arm_.q());
     ++tick_;
-    if (tick_ % 10 == 0) publishJointStateAndTruth();
-    if (tick_ % 20 == 0) publishOdomAndTask();
-    if (tick_ % 33 == 0) publishArmObstacles();
-    if (tick_ % 33 == 0 && !sc_.platform->objects.empty()) publishObject();
-    if (tick_ % std::max(1, static_cast<int>(std::lround(1000 / sc_.platform->laser.rate_hz))) == 0) publishScan();
-    if (tick_ % std::max(1, static_cast<int>(std::lround(1000 / sc_.platform->ft_sensor.rate_hz))) == 0) publishWrench(dt);
+    if (tick_ % js_every_ == 0) publishJointStateAndTruth();
+    if (tick_ % task_every_ == 0) publishOdomAndTask();
+    if (tick_ % obs_every_ == 0) publishArmObstacles();
+    if (tick_ % obs_every_ == 0 && !sc_.platform->objects.empty()) publishObject();
+    if (tick_ % scan_every_ == 0) publishScan();
+    if (tick_ % ft_every_ == 0) publishWrench(dt);
     publishFaults();
     if (started_ && t_ >= sc_.duration_s) {
       logger_->info("scenario done at t = {:.2f} s, {} arm and {} platform fault(s)", t_, arm_.faultCount(), base_.faultCount());
@@ -131,6 +132,7 @@ class MobileSimComponent : public Component {
   }
 
  private:
+  long every(double rate_hz) const { return std::max(1L, std::lround(sc_.sim.rate_hz / rate_hz)); }
   kin::Vec3 handWorld() const {
     const auto& p = base_.pose();
     const kin::Vec3 h = kin::hand(model_, data_);
@@ -324,6 +326,10 @@ class MobileSimComponent : public Component {
   double t_ = 0;
   Clock::time_point start_{};
   long tick_ = 0;
+  // Publication dividers of the loop, from the scenario's rates.
+  long js_every_ = every(sc_.sim.joint_state_rate_hz), task_every_ = every(sc_.sim.task_rate_hz),
+       obs_every_ = every(sc_.sim.obstacle_rate_hz), scan_every_ = every(sc_.platform->laser.rate_hz),
+       ft_every_ = every(sc_.platform->ft_sensor.rate_hz);
   bool started_ = false;
 };
 }  // namespace

@@ -88,12 +88,15 @@ struct NoiseSpec {
   config::Issues validate() const;
 };
 
-// How phri-sim plays the scenario live (ignored by the offline runner).
+// How phri-sim plays the scenario live (ignored by the offline runner); every rate and divider of
+// both players and of `phri run` comes from here.
 struct SimSpec {
-  double rate_hz = 1000;             // arm integration
-  double joint_state_rate_hz = 100;  // joint_states publication
+  double rate_hz = 1000;             // the simulator's loop: integration of arm and platform
+  double joint_state_rate_hz = 100;  // joint_states (and sim/ground_truth) publication
   double controller_rate_hz = 100;   // the arm controller's rate: command deadline = 2 periods
-  double obstacle_rate_hz = 30;      // phri/perception/arm_obstacles publication
+  double obstacle_rate_hz = 30;      // phri/perception/arm_obstacles (and tracked_object) publication
+  double task_rate_hz = 50;          // phri/arm/hand_twist publication
+  double odom_rate_hz = 50;          // odom_pose publication (mobile)
   std::optional<sim::FtSensorParams> ft_sensor;  // when given: force/raw from the wrist sensor model
   void read(config::Reader& r);
   config::Issues validate() const;
