@@ -78,7 +78,7 @@ std::string writeControllerConfig(const scenario::Scenario& sc, const fs::path& 
   p.rate_hz = sc.sim.controller_rate_hz;
   p.controller = sc.controller;
   const fs::path file = out / "arm_control.yaml";
-  scenario::writeFileAtomically(file, config::toYaml(p));
+  writeFileAtomically(file.string(), config::toYaml(p));
   return file.string();
 }
 

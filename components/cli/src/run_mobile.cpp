@@ -64,19 +64,19 @@ int runMobile(const std::string& file, const std::string& out_arg, double durati
     a.robot = robot;
     a.rate_hz = sc.sim.controller_rate_hz;
     a.controller = sc.controller;
-    scenario::writeFileAtomically(out / "arm_control.yaml", config::toYaml(a));
+    writeFileAtomically((out / "arm_control.yaml").string(), config::toYaml(a));
     base::BaseProcessParams b;
     b.robot = robot;
     b.rate_hz = sc.platform->control_rate_hz;
     b.laser_mount_xy_yaw = sc.platform->laser.mount_xy_yaw;
     b.ves = sc.platform->ves;
-    scenario::writeFileAtomically(out / "base_control.yaml", config::toYaml(b));
+    writeFileAtomically((out / "base_control.yaml").string(), config::toYaml(b));
     force::ForceProcessParams f;
     f.robot = robot;
     f.end_effector = "hand";
     f.rate_hz = sc.platform->ft_sensor.rate_hz;
     f.admittance = sc.platform->admittance;
-    scenario::writeFileAtomically(out / "force_sensing.yaml", config::toYaml(f));
+    writeFileAtomically((out / "force_sensing.yaml").string(), config::toYaml(f));
   }
   launch::SystemConfig sys;
   sys.profile = "phri_loopback";

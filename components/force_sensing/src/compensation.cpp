@@ -1,4 +1,5 @@
 #include "phri/force_sensing/compensation.hpp"
+#include "phri/core/atomic_file.hpp"
 
 #include "phri/kinematics/kinematics.hpp"
 
@@ -292,14 +293,7 @@ void writeCalibration(const Calibration& c, const std::string& file) {
   out << YAML::Comment("phri force calibration (polynomial: coefficients of (alpha/pi)^i (beta/(pi/2))^k, "
                        "column i*(degree_pitch+1)+k; rows Fx Fy Fz Tx Ty Tz)")
       << YAML::Newline << n;
-  const std::string tmp = file + ".tmp";
-  {
-    std::ofstream f(tmp);
-    if (!f) throw std::runtime_error(tmp + ": cannot write");
-    f << out.c_str() << "\n";
-    if (!f) throw std::runtime_error(tmp + ": write failed");
-  }
-  if (std::rename(tmp.c_str(), file.c_str()) != 0) throw std::runtime_error(file + ": cannot replace");
+  writeFileAtomically(file, std::string(out.c_str()) + "\n");
 }
 
 Calibration loadCalibration(const std::string& file) {

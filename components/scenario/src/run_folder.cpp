@@ -1,23 +1,8 @@
 #include "phri/scenario/run_folder.hpp"
 
-#include <fstream>
-#include <stdexcept>
-#include <system_error>
 
 namespace phri::scenario {
 
-void writeFileAtomically(const std::filesystem::path& file, const std::string& content) {
-  const std::filesystem::path tmp = file.string() + ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary);
-    if (!f) throw std::runtime_error(tmp.string() + ": cannot write");
-    f << content;
-    if (!f) throw std::runtime_error(tmp.string() + ": write failed");
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, file, ec);
-  if (ec) throw std::runtime_error(file.string() + ": cannot replace (" + ec.message() + ")");
-}
 
 nlohmann::json metricsDocument(const Scenario& sc, const ScenarioResult& res, bool nested) {
   nlohmann::json j;
@@ -31,7 +16,7 @@ nlohmann::json metricsDocument(const Scenario& sc, const ScenarioResult& res, bo
 }
 
 void writeMetrics(const std::filesystem::path& dir, const nlohmann::json& doc) {
-  writeFileAtomically(dir / "metrics.json", doc.dump(2) + "\n");
+  writeFileAtomically((dir / "metrics.json").string(), doc.dump(2) + "\n");
 }
 
 }  // namespace phri::scenario

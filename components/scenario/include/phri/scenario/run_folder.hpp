@@ -1,7 +1,8 @@
-// The one writer of run folders: every file written atomically (a temporary beside it, then
-// renamed), so a reader never sees half a metrics.json; the metrics document built in one place.
+// The one writer of run folders: every file written atomically (phri::writeFileAtomically), so a
+// reader never sees half a metrics.json; the metrics document built in one place.
 #pragma once
 
+#include "phri/core/atomic_file.hpp"
 #include "phri/scenario/runner.hpp"
 
 #include <nlohmann/json.hpp>
@@ -11,7 +12,6 @@
 
 namespace phri::scenario {
 
-void writeFileAtomically(const std::filesystem::path& file, const std::string& content);
 
 // {"scenario", "baseline", metrics..., "expectations_failed"}; nested: the mobile runner's layout
 // {"scenario", "runner", "metrics": {...}, "expectations_failed"}.
