@@ -201,6 +201,7 @@ class ArmControlComponent : public Component {
         break;
       }
     }
+    mode_changed_ = true;
     logger_->info("mode {}", arm::toString(input_.mode));
   }
 
@@ -286,7 +287,10 @@ class ArmControlComponent : public Component {
   }
 
   void publishStatus(bool stale) {
-    if (++status_tick_ % status_every_ != 0) return;  // 10 Hz whatever the loop rate
+    // 10 Hz whatever the loop rate, and at once after a mode change (the simulator starts its
+    // scenario clock when the controller reports the requested mode).
+    if (++status_tick_ % status_every_ != 0 && !mode_changed_) return;
+    mode_changed_ = false;
     status_msg_.mode(static_cast<phri::msg::ArmMode>(static_cast<int>(input_.mode)));
     status_msg_.active_behaviours(arm::activeBehaviours(params_.controller));
     status_msg_.nearest_obstacle_mm(std::isfinite(last_cmd_.nearest_obstacle_mm) ? last_cmd_.nearest_obstacle_mm : -1.0);
@@ -325,6 +329,7 @@ class ArmControlComponent : public Component {
   geometry_msgs::msg::TwistStamped tw_msg_;
   phri::msg::JointVelocityCommand cmd_msg_;
   phri::msg::ArmStatus status_msg_;
+  bool mode_changed_ = false;
   std::uint64_t sequence_ = 0, mode_seen_ = 0, twist_seen_ = 0, infeasible_ = 0;
   RejectionCounter rejected_;
   std::uint32_t truncated_ = 0;

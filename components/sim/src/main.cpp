@@ -1,7 +1,7 @@
 // phri-sim --config SCENARIO.yaml: the simulated robot on the real topics, playing a scenario.
 // Publishes joint_states, the obstacles as perception would see them (noise, dropouts), the task
 // (phri/arm/mode once, phri/arm/hand_twist), and the ground truth (sim/...); subscribes to the joint
-// velocity commands. The scenario clock starts with the first command (the controller is ready);
+// velocity commands. The scenario clock starts when the controller commands in the requested mode;
 // at the end of the scenario the process exits 0, which ends a `phri run`.
 #include "phri/scenario/scenario.hpp"
 #include "phri/core/msg_time.hpp"
@@ -9,6 +9,7 @@
 #include "phri/sim/arm_sim.hpp"
 #include "mobile_sim.hpp"
 #include "fault_msg.hpp"
+#include "scenario_clock.hpp"
 
 #include <phri_msgs/armPubSubTypes.h>
 #include <phri_msgs/commonPubSubTypes.h>
@@ -48,7 +49,10 @@ class SimComponent : public Component {
         ft_(scenario_.sim.ft_sensor.value_or(sim::FtSensorParams{}), scenario_.noise.seed + 3),
         wrench_(ctx.participant, "force/raw", scenario_.sim.ft_sensor ? scenario_.sim.ft_sensor->rate_hz : 0.0),
         commands_(ctx.participant, "phri/arm/joint_velocity_command", scenario_.sim.controller_rate_hz,
-                  [this](const phri::msg::JointVelocityCommand& m) { onCommand(m); }) {
+                  [this](const phri::msg::JointVelocityCommand& m) { onCommand(m); }),
+        clock_(static_cast<int>(scenario::modeOf(scenario_.task.mode))),
+        status_(ctx.participant, "phri/arm/status", 0,
+                [this](const phri::msg::ArmStatus& m) { clock_.onControllerMode(static_cast<int>(m.mode())); }) {
     commands_.onDeadlineMissed([this](std::uint64_t) { deadline_missed_ = true; });
     const int n = model_.nq();
     js_.name(model_.jointNames());
@@ -86,23 +90,19 @@ class SimComponent : public Component {
     {
       std::lock_guard<std::mutex> lock(mutex_);
       if (pending_) {
-        if (!started_) {
-          started_ = true;
-          start_ = now;
-          logger_->info("first command: scenario clock starts");
-        }
+        if (clock_.tryStart(true, now)) logger_->info("controller commanding in its mode: scenario clock starts");
         if (arm_.braking()) logger_->info("commands resumed at t = {:.3f} s", t_);
         // Judged at its arrival (the listener's clock), not at this tick: the loop's own jitter
         // must not count as a late command.
-        const double arrived = started_ ? std::max(0.0, std::chrono::duration<double>(pending_at_ - start_).count()) : t_;
+        const double arrived = clock_.started() ? std::max(0.0, clock_.since(pending_at_)) : t_;
         if (!arm_.command(pending_cmd_, std::min(arrived, t_ + 1.0))) ++bad_commands_;
         pending_ = false;
         rest_reported_ = false;
       }
     }
     if (deadline_missed_.exchange(false)) arm_.commandDeadlineMissed(t_);
-    const double dt = started_ ? std::chrono::duration<double>(now - start_).count() - t_ : elapsed;
-    if (started_) t_ += std::max(0.0, dt);
+    const double dt = clock_.started() ? clock_.since(now) - t_ : elapsed;
+    if (clock_.started()) t_ += std::max(0.0, dt);
     arm_.step(std::max(0.0, dt), t_);
     if (arm_.braking() && arm_.atRest() && !rest_reported_) {
       rest_reported_ = true;
@@ -114,7 +114,7 @@ class SimComponent : public Component {
     if (tick_ % obs_every_ == 0) publishObstacles();
     if (scenario_.sim.ft_sensor && tick_ % ft_every_ == 0) publishWrench();
     publishFaults();
-    if (started_ && t_ >= scenario_.duration_s) {
+    if (clock_.started() && t_ >= scenario_.duration_s) {
       logger_->info("scenario done at t = {:.2f} s, {} fault(s)", t_, arm_.faultCount());
       return Step::Finished;
     }
@@ -152,7 +152,7 @@ class SimComponent : public Component {
     gt_.hand_mm().x(h.x()); gt_.hand_mm().y(h.y()); gt_.hand_mm().z(h.z());
     gt_.arm_obstacles().clear();
     for (const auto& o : scenario_.obstacles) {
-      if (!started_ || t_ < o.appear_s || t_ >= o.vanish_s) continue;
+      if (!clock_.started() || t_ < o.appear_s || t_ >= o.vanish_s) continue;
       phri::msg::ObstaclePoint p;
       const auto c = scenario::obstacleAt(o, t_);
       p.position_mm().x(c.x()); p.position_mm().y(c.y()); p.position_mm().z(c.z());
@@ -165,7 +165,7 @@ class SimComponent : public Component {
 
   void publishTask() {
     if (scenario::modeOf(scenario_.task.mode) != arm::Mode::HandVelocity) return;
-    const arm::Twist v = started_ ? scenario::twistAt(scenario_.task.twist, t_) : arm::Twist::Zero();
+    const arm::Twist v = clock_.started() ? scenario::twistAt(scenario_.task.twist, t_) : arm::Twist::Zero();
     tw_.twist().linear().x(v[0]); tw_.twist().linear().y(v[1]); tw_.twist().linear().z(v[2]);
     tw_.twist().angular().x(v[3]); tw_.twist().angular().y(v[4]); tw_.twist().angular().z(v[5]);
     tw_.axis_mask(scenario::maskOf(scenario_.task.axes));
@@ -190,7 +190,7 @@ class SimComponent : public Component {
     std::uniform_real_distribution<double> unit(0, 1);
     for (std::size_t j = 0; j < scenario_.obstacles.size(); ++j) {
       const auto& o = scenario_.obstacles[j];
-      if (!started_ || t_ < o.appear_s || t_ >= o.vanish_s) continue;
+      if (!clock_.started() || t_ < o.appear_s || t_ >= o.vanish_s) continue;
       if (scenario_.noise.dropout > 0 && unit(rng_) < scenario_.noise.dropout) continue;
       auto c = scenario::obstacleAt(o, t_);
       if (scenario_.noise.amplitude_mm > 0)
@@ -239,15 +239,16 @@ class SimComponent : public Component {
   Clock::time_point pending_at_{};
   std::atomic<bool> deadline_missed_{false};
   phri::dds::Reader<phri::msg::JointVelocityCommandPubSubType> commands_;
+  sim_process::ScenarioClock clock_;
+  phri::dds::Reader<phri::msg::ArmStatusPubSubType> status_;
   sensor_msgs::msg::JointState js_;
   phri::msg::ObstacleArray obs_;
   phri::msg::HandTwistCommand tw_;
   phri::msg::GroundTruth gt_;
   double t_ = 0;
-  Clock::time_point start_{}, last_tick_ = Clock::now();
+  Clock::time_point last_tick_ = Clock::now();
   long tick_ = 0;
   int js_every_ = 10, obs_every_ = 33, twist_every_ = 20;
-  bool started_ = false;
   bool rest_reported_ = false;
   std::uint32_t bad_commands_ = 0;
 };

@@ -1,9 +1,11 @@
 // phri-sim with a `platform:` scenario: the arm on the platform, the laser, the wrist F/T sensor and
 // the human who walks the path holding the hand, on the hardware topics (joint_states, scan,
 // odom_pose, force/raw; commands from phri/arm/joint_velocity_command and cmd_vel), plus the ground
-// truth. The scenario clock starts with the first arm command; the run ends at its duration.
+// truth. The scenario clock starts when the arm controller commands in hand-velocity mode; the run
+// ends at its duration.
 #include "mobile_sim.hpp"
 #include "fault_msg.hpp"
+#include "scenario_clock.hpp"
 
 #include "phri/scenario/scenario.hpp"
 #include "phri/core/msg_time.hpp"
@@ -52,7 +54,10 @@ class MobileSimComponent : public Component {
         arm_cmd_(ctx.participant, "phri/arm/joint_velocity_command", sc_.sim.controller_rate_hz,
                  [this](const phri::msg::JointVelocityCommand& m) { onArm(m); }),
         base_cmd_(ctx.participant, "cmd_vel", sc_.platform->control_rate_hz,
-                  [this](const geometry_msgs::msg::Twist& m) { onBase(m); }) {
+                  [this](const geometry_msgs::msg::Twist& m) { onBase(m); }),
+        clock_(static_cast<int>(phri::msg::ARM_HAND_VELOCITY)),
+        arm_status_(ctx.participant, "phri/arm/status", 0,
+                    [this](const phri::msg::ArmStatus& m) { clock_.onControllerMode(static_cast<int>(m.mode())); }) {
     if (sc_.platform->arm_mount_rpy_deg != std::array<double, 3>{})
       throw config::Error(sc_.file + ": platform.arm_mount_rpy_deg: the live system needs the chain's base frame to be {0}");
     arm_cmd_.onDeadlineMissed([this](std::uint64_t) { arm_deadline_ = true; });
@@ -88,11 +93,7 @@ class MobileSimComponent : public Component {
     {
       std::lock_guard<std::mutex> lock(mutex_);
       if (arm_pending_) {
-        if (!started_) {
-          started_ = true;
-          start_ = now;
-          logger_->info("first command: scenario clock starts");
-        }
+        if (clock_.tryStart(true, now)) logger_->info("arm controller commanding in its mode: scenario clock starts");
         arm_.command(arm_cmd_v_, t_);
         arm_pending_ = false;
       }
@@ -102,12 +103,12 @@ class MobileSimComponent : public Component {
       }
     }
     if (arm_deadline_.exchange(false)) arm_.commandDeadlineMissed(t_);
-    if (base_deadline_.exchange(false) && started_) base_.commandDeadlineMissed(t_);
-    const double dt = started_ ? std::max(0.0, std::chrono::duration<double>(now - start_).count() - t_) : 0.0;
+    if (base_deadline_.exchange(false) && clock_.started()) base_.commandDeadlineMissed(t_);
+    const double dt = clock_.started() ? std::max(0.0, clock_.since(now) - t_) : 0.0;
     t_ += dt;
     world_.primitivesAt(t_, prims_);
     arm_.step(dt, t_);
-    if (started_) base_.step(dt, t_, prims_);
+    if (clock_.started()) base_.step(dt, t_, prims_);
     kin::forwardKinematics(model_, data_, arm_.q());
     ++tick_;
     if (tick_ % js_every_ == 0) publishJointStateAndTruth();
@@ -117,7 +118,7 @@ class MobileSimComponent : public Component {
     if (tick_ % scan_every_ == 0) publishScan();
     if (tick_ % ft_every_ == 0) publishWrench(dt);
     publishFaults();
-    if (started_ && t_ >= sc_.duration_s) {
+    if (clock_.started() && t_ >= sc_.duration_s) {
       logger_->info("scenario done at t = {:.2f} s, {} arm and {} platform fault(s)", t_, arm_.faultCount(), base_.faultCount());
       return Step::Finished;
     }
@@ -188,7 +189,7 @@ class MobileSimComponent : public Component {
   kin::Vec3 human(kin::Vec3* v = nullptr) const {
     if (!sc_.platform->human) return handWorld();
     kin::Vec3 vh;
-    const kin::Vec3 p = grip_ + sc_.platform->human->handAt(started_ ? t_ : 0, &vh) - sc_.platform->human->handAt(0);
+    const kin::Vec3 p = grip_ + sc_.platform->human->handAt(clock_.started() ? t_ : 0, &vh) - sc_.platform->human->handAt(0);
     if (v) *v = vh;
     return p;
   }
@@ -212,7 +213,7 @@ class MobileSimComponent : public Component {
     const double c = std::cos(p.yaw_rad), s = std::sin(p.yaw_rad);
     for (std::size_t j = 0; j < sc_.arm_obstacles.size(); ++j) {
       const auto& o = sc_.arm_obstacles[j];
-      if (!started_ || t_ < o.appear_s || t_ >= o.vanish_s) continue;
+      if (!clock_.started() || t_ < o.appear_s || t_ >= o.vanish_s) continue;
       const kin::Vec3 w = scenario::obstacleAt(o, t_);
       const kin::Vec3 d(w.x() - p.x_mm, w.y() - p.y_mm, w.z() - sc_.platform->arm_base_height_mm);
       phri::msg::ObstaclePoint op;
@@ -258,7 +259,7 @@ class MobileSimComponent : public Component {
     const kin::Vec3 hand_v = last_hand_valid_ && dt > 0 ? kin::Vec3((hand - last_hand_) / std::max(dt, 1e-3)) : kin::Vec3::Zero();
     last_hand_ = hand, last_hand_valid_ = true;
     sim::Wrench ext = sim::Wrench::Zero();
-    if (sc_.platform->human && started_) {
+    if (sc_.platform->human && clock_.started()) {
       const auto& hs = *sc_.platform->human;
       kin::Vec3 f = hs.stiffness_n_mm * (target - hand) + hs.damping_n_s_mm * (vh - hand_v);
       if (f.norm() > hs.max_force_n) f *= hs.max_force_n / f.norm();
@@ -315,6 +316,8 @@ class MobileSimComponent : public Component {
   std::atomic<bool> arm_deadline_{false}, base_deadline_{false};
   phri::dds::Reader<phri::msg::JointVelocityCommandPubSubType> arm_cmd_;
   phri::dds::Reader<geometry_msgs::msg::TwistPubSubType> base_cmd_;
+  ScenarioClock clock_;
+  phri::dds::Reader<phri::msg::ArmStatusPubSubType> arm_status_;
   sensor_msgs::msg::JointState js_;
   sensor_msgs::msg::LaserScan scan_msg_;
   geometry_msgs::msg::PoseStamped odom_msg_;
@@ -324,13 +327,11 @@ class MobileSimComponent : public Component {
   phri::msg::ObstacleArray obs_;
   phri::msg::TrackedObject obj_;
   double t_ = 0;
-  Clock::time_point start_{};
   long tick_ = 0;
   // Publication dividers of the loop, from the scenario's rates.
   long js_every_ = every(sc_.sim.joint_state_rate_hz), task_every_ = every(sc_.sim.task_rate_hz),
        obs_every_ = every(sc_.sim.obstacle_rate_hz), scan_every_ = every(sc_.platform->laser.rate_hz),
        ft_every_ = every(sc_.platform->ft_sensor.rate_hz);
-  bool started_ = false;
 };
 }  // namespace
 
