@@ -17,7 +17,7 @@ std::vector<float> clutteredScan() {
   std::vector<sim::GroundObstacleSpec> obs;
   for (int i = 0; i < 50; ++i) {
     sim::GroundObstacleSpec o;
-    o.shape = "circle";
+    o.shape = phri::sim::GroundShape::Circle;
     const double r = 600 + 2500 * std::abs(u(rng)), a = M_PI * u(rng);
     o.center_mm = {r * std::cos(a), r * std::sin(a)};
     o.radius_mm = 80 + 100 * std::abs(u(rng));

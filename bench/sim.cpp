@@ -37,14 +37,14 @@ phri::sim::World clutter() {
     const double r = 800 + 2500 * std::abs(u(rng)), a = M_PI * u(rng);
     o.center_mm = {r * std::cos(a), r * std::sin(a)};
     if (i < 20) {
-      o.shape = "circle";
+      o.shape = phri::sim::GroundShape::Circle;
       o.radius_mm = 60 + 100 * std::abs(u(rng));
     } else if (i < 40) {
-      o.shape = "box";
+      o.shape = phri::sim::GroundShape::Box;
       o.size_mm = {100 + 300 * std::abs(u(rng)), 100 + 300 * std::abs(u(rng))};
       o.yaw_deg = 180 * u(rng);
     } else {
-      o.shape = "wall";
+      o.shape = phri::sim::GroundShape::Wall;
       o.from_mm = o.center_mm;
       o.to_mm = {o.center_mm[0] + 600 * u(rng), o.center_mm[1] + 600 * u(rng)};
     }

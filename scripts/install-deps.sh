@@ -12,6 +12,7 @@ packages=(
   libcli11-dev nlohmann-json3-dev
   liborocos-kdl-dev                           # test and benchmark oracle only
   python3-matplotlib                          # the run folders' plots (scripts/phri_plot.py)
+  python3-yaml                                # tests: the parameter reference against the shipped scenarios
 )
 
 missing=()

@@ -8,5 +8,7 @@ add_test(NAME golden_metrics_diff_selftest COMMAND python3 ${PHRI_SOURCE_DIR}/te
 set_tests_properties(golden_metrics golden_metrics_diff_selftest PROPERTIES LABELS unit)
 add_test(NAME cli_exit_codes COMMAND bash ${PHRI_SOURCE_DIR}/tests/cli/test_exit_codes.sh $<TARGET_FILE:phri> ${PHRI_SOURCE_DIR})
 set_tests_properties(cli_exit_codes PROPERTIES LABELS unit)
+add_test(NAME parameter_reference COMMAND bash ${PHRI_SOURCE_DIR}/tests/cli/test_parameter_reference.sh $<TARGET_FILE:phri> ${PHRI_SOURCE_DIR})
+set_tests_properties(parameter_reference PROPERTIES LABELS unit)
 add_test(NAME run_folder_plots COMMAND bash ${PHRI_SOURCE_DIR}/tests/golden/plots_test.sh $<TARGET_FILE:phri> ${PHRI_SOURCE_DIR})
 set_tests_properties(run_folder_plots PROPERTIES LABELS unit)

@@ -40,7 +40,7 @@ TEST(SimFault, ControllerKilledMidMotionArmBrakesAndResumes) {
   std::string sim_log, line;
   {
     ChildProcess arm(with({bin("phri-arm-control"), "--config", arm_cfg}));
-    ASSERT_TRUE(waitFor(sim, "first command: scenario clock starts", std::chrono::seconds(20), sim_log)) << sim_log;
+    ASSERT_TRUE(waitFor(sim, "scenario clock starts", std::chrono::seconds(20), sim_log)) << sim_log;
     std::this_thread::sleep_for(std::chrono::seconds(3));  // mid-motion: the hand moves at 60 mm/s
     arm.signal(SIGKILL);
     arm.wait(std::chrono::seconds(5));

@@ -44,7 +44,8 @@ const GateDecision& JointStateGate::tick(double now_s, const JointSample* s, con
     return d_;
   }
   if (stale_) {
-    d_.resume_gap_s = now_s - last_command_s - dt_;
+    // Nothing was ever commanded: the first sample starts the task, it resumes nothing.
+    if (recent_count > 0) d_.resume_gap_s = now_s - last_command_s - dt_;
     stale_ = false;
   }
   const char* why = nullptr;

@@ -132,19 +132,12 @@ config::Issues ControllerParams::validate() const {
   return is;
 }
 
-template void JointLimitParams::fields(config::Reader&);
-template void JointLimitParams::fields(config::Writer&);
-template void SingularityParams::fields(config::Reader&);
-template void SingularityParams::fields(config::Writer&);
-template void ObstacleParams::fields(config::Reader&);
-template void ObstacleParams::fields(config::Writer&);
-template void ObstacleFilterParams::fields(config::Reader&);
-template void ObstacleFilterParams::fields(config::Writer&);
-template void HardLimitParams::fields(config::Reader&);
-template void HardLimitParams::fields(config::Writer&);
-template void TaskParams::fields(config::Reader&);
-template void TaskParams::fields(config::Writer&);
-template void ControllerParams::fields(config::Reader&);
-template void ControllerParams::fields(config::Writer&);
+PHRI_CONFIG_FIELDS(JointLimitParams)
+PHRI_CONFIG_FIELDS(SingularityParams)
+PHRI_CONFIG_FIELDS(ObstacleParams)
+PHRI_CONFIG_FIELDS(ObstacleFilterParams)
+PHRI_CONFIG_FIELDS(HardLimitParams)
+PHRI_CONFIG_FIELDS(TaskParams)
+PHRI_CONFIG_FIELDS(ControllerParams)
 
 }  // namespace phri::arm

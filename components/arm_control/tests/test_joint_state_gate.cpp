@@ -64,6 +64,14 @@ TEST_F(Gate, FreshAgainSaysHowLongTheTaskMissed) {
   EXPECT_LT(tick(1.51, &s).resume_gap_s, 0);  // once
 }
 
+TEST_F(Gate, TheFirstSampleBeforeAnyCommandResumesNothing) {
+  EXPECT_EQ(tick(1.0, nullptr, 0).verdict, arm::GateVerdict::Stale);
+  auto s = sample(1.5);
+  const auto& d = tick(1.5, &s, /*no command sent yet*/ 0, 0.0);
+  EXPECT_EQ(d.verdict, arm::GateVerdict::Use);
+  EXPECT_LT(d.resume_gap_s, 0);
+}
+
 TEST_F(Gate, ALateSampleIsMovedForwardWithTheLastCommand) {
   last_.setConstant(0.2);
   recent_[0] = last_;

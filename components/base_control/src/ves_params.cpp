@@ -68,8 +68,6 @@ void VesParams::fields(A& r) {
 }
 config::Issues VesParams::validate() const {
   config::Issues is;
-  requireThat(is, platform == "differential" || platform == "holonomic", "platform",
-              "expected differential or holonomic, got '" + platform + "'");
   requireThat(is, shoulder_base_mm > 0, "shoulder_base_mm", "expected > 0, got " + formatNumber(shoulder_base_mm));
   for (auto [key, s] : {std::pair<const char*, const SpringParams*>{"phi1", &phi1}, {"l2", &l2}, {"phi3", &phi3}})
     for (auto i : s->validate()) is.push_back({std::string(key) + "." + i.key, i.message});
@@ -82,11 +80,8 @@ config::Issues VesParams::validate() const {
   return is;
 }
 
-template void SpringParams::fields(config::Reader&);
-template void SpringParams::fields(config::Writer&);
-template void DsParams::fields(config::Reader&);
-template void DsParams::fields(config::Writer&);
-template void VesParams::fields(config::Reader&);
-template void VesParams::fields(config::Writer&);
+PHRI_CONFIG_FIELDS(SpringParams)
+PHRI_CONFIG_FIELDS(DsParams)
+PHRI_CONFIG_FIELDS(VesParams)
 
 }  // namespace phri::base

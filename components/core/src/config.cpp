@@ -115,6 +115,12 @@ YAML::Node parseString(const std::string& text, const std::string& name) {
   }
 }
 
+std::string Lister::dumpYamlFlow(const YAML::Node& n) {
+  YAML::Emitter e;
+  e << YAML::Flow << n;
+  return e.c_str();
+}
+
 bool Writer::has(const std::string& key) const { return node_[key].IsDefined(); }
 
 void Writer::fail(const std::string& key, const std::string& message) const {

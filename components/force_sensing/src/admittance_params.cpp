@@ -42,7 +42,6 @@ config::Issues AdmittanceParams::validate() const {
   return is;
 }
 
-template void AdmittanceParams::fields(config::Reader&);
-template void AdmittanceParams::fields(config::Writer&);
+PHRI_CONFIG_FIELDS(AdmittanceParams)
 
 }  // namespace phri::force

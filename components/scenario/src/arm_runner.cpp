@@ -49,8 +49,8 @@ void calibrateContact(const Scenario& sc, ContactRig& rig) {
   }
   force::Calibration cal;
   cal.model = force::ModelKind::None;
-  if (c.compensation == "polynomial") cal = force::fitPolynomial(samples, c.degree[0], c.degree[1], "tool");
-  if (c.compensation == "mass_com") cal = force::fitMassCom(samples, "tool");
+  if (c.compensation == force::ModelKind::Polynomial) cal = force::fitPolynomial(samples, c.degree[0], c.degree[1], "tool");
+  if (c.compensation == force::ModelKind::MassCom) cal = force::fitMassCom(samples, "tool");
   rig.fit = cal.report;
   rig.compensator.emplace(cal);
   rig.admittance.emplace(c.admittance);
@@ -251,7 +251,7 @@ class ArmTrace {
 // The same contact run without compensation: its contact forces, and both traces in one plot.
 void compareUncompensated(const Scenario& sc, const std::string& out_dir, ScenarioResult& res) {
   Scenario raw = sc;
-  raw.contact->compensation = "none";
+  raw.contact->compensation = force::ModelKind::None;
   raw.contact->compare_uncompensated = false;
   raw.expect.clear();
   const ScenarioResult r = runArmScenario(raw, out_dir.empty() ? "" : (fs::path(out_dir) / "uncompensated").string());
@@ -272,14 +272,14 @@ void compareUncompensated(const Scenario& sc, const std::string& out_dir, Scenar
 
 ArmInput initialInput(const Scenario& sc, int n) {
   const std::string where = sc.file.empty() ? sc.name : sc.file;
-  if (sc.task.mode == "joint_move" && static_cast<int>(sc.task.joint_target_deg.size()) != n)
+  if (sc.task.mode == Mode::JointMove && static_cast<int>(sc.task.joint_target_deg.size()) != n)
     throw config::Error(where + ": task.joint_target_deg: expected " + std::to_string(n) + " values, got " +
                         std::to_string(sc.task.joint_target_deg.size()));
   ArmInput in;
-  in.mode = modeOf(sc.task.mode);
+  in.mode = sc.task.mode;
   in.axis_mask = maskOf(sc.task.axes);
   in.joint_target.setZero(n);
-  for (int i = 0; i < n && sc.task.mode == "joint_move"; ++i)
+  for (int i = 0; i < n && sc.task.mode == Mode::JointMove; ++i)
     in.joint_target[i] = sc.task.joint_target_deg[static_cast<std::size_t>(i)] * kDeg;
   return in;
 }
@@ -371,7 +371,7 @@ ScenarioResult runArmScenario(const Scenario& sc, const std::string& out_dir) {
   am.write(steps, in.mode == Mode::TargetTracking, ang_mask, res.metrics);
   if (sc.contact) {
     cm.write(*sc.contact, rig.fit, res.metrics);
-    if (sc.contact->compare_uncompensated && sc.contact->compensation != "none" && sc.contact->surface_z_mm)
+    if (sc.contact->compare_uncompensated && sc.contact->compensation != force::ModelKind::None && sc.contact->surface_z_mm)
       compareUncompensated(sc, out_dir, res);
   }
   checkExpectations(res.metrics, sc.expect, res.failures);

@@ -68,7 +68,7 @@ void plotTopView(const std::string& png, const std::string& title, const TopView
   }
   s["obstacles"] = json::array();
   for (const auto& o : v.obstacles) {
-    switch (o.kind()) {
+    switch (o.shape) {
       case sim::GroundShape::Wall:
         s["obstacles"].push_back({{"kind", "wall"}, {"from_mm", o.from_mm}, {"to_mm", o.to_mm}, {"thickness_mm", o.thickness_mm}});
         break;

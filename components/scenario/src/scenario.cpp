@@ -13,7 +13,8 @@ using config::formatNumber;
 using config::requireThat;
 using kin::kDeg;
 
-void Obstacle::read(config::Reader& r) {
+template <class A>
+void Obstacle::fields(A& r) {
   r.optional("name", name);
   r.required("position_mm", position_mm);
   r.optional("velocity_mm_s", velocity_mm_s);
@@ -29,20 +30,23 @@ config::Issues Obstacle::validate() const {
   return is;
 }
 
-void HandStart::read(config::Reader& r) {
+template <class A>
+void HandStart::fields(A& r) {
   r.required("position_mm", position_mm);
   r.required("rpy_deg", rpy_deg);
   r.required("psi_deg", psi_deg);
   r.optional("branch", branch);
 }
 
-void InitialState::read(config::Reader& r) {
+template <class A>
+void InitialState::fields(A& r) {
   r.optional("q_deg", q_deg);
   r.optional("hand", hand);
   if (q_deg.empty() == !hand.has_value()) r.fail("q_deg", "give exactly one of q_deg and hand");
 }
 
-void TwistProfile::read(config::Reader& r) {
+template <class A>
+void TwistProfile::fields(A& r) {
   r.optional("kind", kind);
   r.optional("linear_mm_s", linear_mm_s);
   r.optional("angular_rad_s", angular_rad_s);
@@ -50,40 +54,26 @@ void TwistProfile::read(config::Reader& r) {
   r.optional("ay_mm_s", ay_mm_s);
   r.optional("omega_rad_s", omega_rad_s);
 }
-config::Issues TwistProfile::validate() const {
-  config::Issues is;
-  requireThat(is, kind == "constant" || kind == "ellipse", "kind", "expected constant or ellipse, got '" + kind + "'");
-  return is;
-}
 
-void TargetPath::read(config::Reader& r) {
+template <class A>
+void TargetPath::fields(A& r) {
   r.required("start_mm", start_mm);
   r.optional("velocity_mm_s", velocity_mm_s);
   r.optional("circle_radius_mm", circle_radius_mm);
   r.optional("circle_omega_rad_s", circle_omega_rad_s);
 }
 
-void TaskSpec::read(config::Reader& r) {
+template <class A>
+void TaskSpec::fields(A& r) {
   r.required("mode", mode);
   r.optional("axes", axes);
   r.optional("twist", twist);
-  if (mode == "target_tracking") r.required("target", target);
+  if (mode == Mode::TargetTracking) r.required("target", target);
   else r.optional("target", target);
   r.optional("joint_target_deg", joint_target_deg);
 }
-config::Issues TaskSpec::validate() const {
-  config::Issues is;
-  const std::set<std::string> modes{"hold", "hand_velocity", "target_tracking", "joint_move"};
-  requireThat(is, modes.count(mode) == 1, "mode",
-              "expected hold, hand_velocity, target_tracking or joint_move, got '" + mode + "'");
-  const std::set<std::string> names{"vx", "vy", "vz", "wx", "wy", "wz"};
-  for (std::size_t i = 0; i < axes.size(); ++i)
-    requireThat(is, names.count(axes[i]) == 1, "axes[" + std::to_string(i) + "]",
-                "expected one of vx, vy, vz, wx, wy, wz, got '" + axes[i] + "'");
-  return is;
-}
-
-void NoiseSpec::read(config::Reader& r) {
+template <class A>
+void NoiseSpec::fields(A& r) {
   r.optional("amplitude_mm", amplitude_mm);
   r.optional("dropout", dropout);
   r.optional("seed", seed);
@@ -95,7 +85,8 @@ config::Issues NoiseSpec::validate() const {
   return is;
 }
 
-void SimSpec::read(config::Reader& r) {
+template <class A>
+void SimSpec::fields(A& r) {
   r.optional("rate_hz", rate_hz);
   r.optional("joint_state_rate_hz", joint_state_rate_hz);
   r.optional("controller_rate_hz", controller_rate_hz);
@@ -114,7 +105,8 @@ config::Issues SimSpec::validate() const {
   return is;
 }
 
-void Bound::read(config::Reader& r) {
+template <class A>
+void Bound::fields(A& r) {
   r.optional("min", min);
   r.optional("max", max);
 }
@@ -131,13 +123,15 @@ const std::set<std::string>& armMetricNames() {
   return names;
 }
 
-void Pull::read(config::Reader& r) {
+template <class A>
+void Pull::fields(A& r) {
   r.required("force_n", force_n);
   r.required("from_s", from_s);
   r.required("to_s", to_s);
 }
 
-void ContactSpec::read(config::Reader& r) {
+template <class A>
+void ContactSpec::fields(A& r) {
   r.optional("surface_z_mm", surface_z_mm);
   r.optional("pulls", pulls);
   r.optional("stiffness_n_mm", stiffness_n_mm);
@@ -152,8 +146,6 @@ void ContactSpec::read(config::Reader& r) {
 config::Issues ContactSpec::validate() const {
   config::Issues is;
   requireThat(is, stiffness_n_mm > 0, "stiffness_n_mm", "expected > 0, got " + formatNumber(stiffness_n_mm));
-  requireThat(is, compensation == "polynomial" || compensation == "mass_com" || compensation == "none", "compensation",
-              "expected polynomial, mass_com or none, got '" + compensation + "'");
   requireThat(is, grid[0] >= 2 && grid[1] >= 2, "grid", "expected at least 2 x 2");
   if (surface_z_mm)
     requireThat(is, admittance.force_axis == "fz", "admittance.force_axis",
@@ -164,20 +156,23 @@ config::Issues ContactSpec::validate() const {
   return is;
 }
 
-void PlatformStart::read(config::Reader& r) {
+template <class A>
+void PlatformStart::fields(A& r) {
   r.optional("x_mm", x_mm);
   r.optional("y_mm", y_mm);
   r.optional("yaw_deg", yaw_deg);
 }
 
-void GraspObject::read(config::Reader& r) {
+template <class A>
+void GraspObject::fields(A& r) {
   r.optional("name", name);
   r.required("handle_mm", handle_mm);
   r.optional("appear_s", appear_s);
   r.optional("vanish_s", vanish_s);
 }
 
-void PlatformSpec::read(config::Reader& r) {
+template <class A>
+void PlatformSpec::fields(A& r) {
   r.optional("start", start);
   r.optional("arm_base_height_mm", arm_base_height_mm);
   r.optional("arm_mount_rpy_deg", arm_mount_rpy_deg);
@@ -202,11 +197,13 @@ config::Issues PlatformSpec::validate() const {
     requireThat(is, objects[i].vanish_s > objects[i].appear_s, "objects[" + std::to_string(i) + "].vanish_s",
                 "expected after appear_s (" + formatNumber(objects[i].appear_s) + "), got " + formatNumber(objects[i].vanish_s));
   requireThat(is, ves.holonomic() == base.holonomic(), "ves.platform",
-              "expected the simulated platform's kind (" + base.kind + "), got " + ves.platform);
+              std::string("expected the simulated platform's kind (") + config::enumName(base.kind) + "), got " +
+                  config::enumName(ves.platform));
   return is;
 }
 
-void Scenario::read(config::Reader& r) {
+template <class A>
+void Scenario::fields(A& r) {
   r.required("name", name);
   r.optional("description", description);
   r.required("robot", robot);
@@ -216,11 +213,13 @@ void Scenario::read(config::Reader& r) {
   r.optional("link_radius_mm", link_radius_mm);
   r.required("initial", initial);
   r.optional("controller", controller);
-  if (r.has("platform")) {  // a mobile scenario: the arm's task comes from the person's pull
+  const bool with_platform = config::present(r, "platform", platform);
+  if (with_platform || config::listsAll(r)) {  // a mobile scenario: the arm's task comes from the person's pull
     r.optional("arm_obstacles", arm_obstacles);
     r.required("platform", platform);
     r.optional("sim", sim);
-  } else {
+  }
+  if (!with_platform || config::listsAll(r)) {
     r.required("task", task);
     r.optional("obstacles", obstacles);
     r.optional("noise", noise);
@@ -271,25 +270,16 @@ double segmentDistance(const Vec3& a, const Vec3& b, const Vec3& p) {
 
 }  // namespace
 
-std::uint8_t maskOf(const std::vector<std::string>& axes) {
-  static const char* names[] = {"vx", "vy", "vz", "wx", "wy", "wz"};
+std::uint8_t maskOf(const std::vector<TaskAxis>& axes) {
   std::uint8_t m = 0;
-  for (const auto& a : axes)
-    for (int i = 0; i < 6; ++i)
-      if (a == names[i]) m |= static_cast<std::uint8_t>(1u << i);
+  for (const TaskAxis a : axes) m |= static_cast<std::uint8_t>(1u << static_cast<int>(a));
   return m;
 }
 
-Mode modeOf(const std::string& s) {
-  if (s == "hand_velocity") return Mode::HandVelocity;
-  if (s == "target_tracking") return Mode::TargetTracking;
-  if (s == "joint_move") return Mode::JointMove;
-  return Mode::Hold;
-}
 
 Twist twistAt(const TwistProfile& p, double t) {
   Twist v = Twist::Zero();
-  if (p.kind == "ellipse") {
+  if (p.kind == TwistKind::Ellipse) {
     v[0] = p.ax_mm_s * std::cos(p.omega_rad_s * t - M_PI / 2);   // Eq 4.33
     v[1] = -p.ay_mm_s * std::sin(p.omega_rad_s * t - M_PI / 2);
   } else {
@@ -351,5 +341,21 @@ kin::JointVector initialConfiguration(const Scenario& sc, const kin::ChainModel&
   }
   return q;
 }
+
+PHRI_CONFIG_FIELDS(Obstacle)
+PHRI_CONFIG_FIELDS(HandStart)
+PHRI_CONFIG_FIELDS(InitialState)
+PHRI_CONFIG_FIELDS(TwistProfile)
+PHRI_CONFIG_FIELDS(TargetPath)
+PHRI_CONFIG_FIELDS(TaskSpec)
+PHRI_CONFIG_FIELDS(NoiseSpec)
+PHRI_CONFIG_FIELDS(SimSpec)
+PHRI_CONFIG_FIELDS(Bound)
+PHRI_CONFIG_FIELDS(Pull)
+PHRI_CONFIG_FIELDS(ContactSpec)
+PHRI_CONFIG_FIELDS(PlatformStart)
+PHRI_CONFIG_FIELDS(GraspObject)
+PHRI_CONFIG_FIELDS(PlatformSpec)
+PHRI_CONFIG_FIELDS(Scenario)
 
 }  // namespace phri::scenario

@@ -55,6 +55,39 @@ TEST(ConfigWrite, EveryShippedScenariosSectionsReadBackUnchanged) {
   EXPECT_GE(n, 20);
 }
 
+// The whole scenario, arm and mobile, through its field lists: enums by name, optional sections only
+// when present.
+TEST(ConfigWrite, EveryShippedScenarioReadsBackUnchanged) {
+  int n = 0, mobile = 0;
+  for (const auto& e : std::filesystem::directory_iterator(std::string(PHRI_SOURCE_DIR) + "/config/scenarios")) {
+    const scenario::Scenario sc = scenario::loadScenario(e.path().string());
+    std::string text;
+    const scenario::Scenario back = roundTrip(sc, &text);
+    EXPECT_EQ(config::toYaml(back), text) << e.path().filename();
+    EXPECT_EQ(back.mobile(), sc.mobile()) << e.path().filename();
+    EXPECT_EQ(back.task.mode, sc.task.mode) << e.path().filename();
+    EXPECT_EQ(text.find("platform:") != std::string::npos, sc.mobile()) << e.path().filename();
+    mobile += sc.mobile() ? 1 : 0;
+    ++n;
+  }
+  EXPECT_GE(n, 20);
+  EXPECT_GE(mobile, 3);
+}
+
+TEST(ConfigWrite, EnumsAreWrittenAndReadByName) {
+  scenario::TwistProfile t;
+  t.kind = scenario::TwistKind::Ellipse;
+  std::string text;
+  EXPECT_EQ(roundTrip(t, &text).kind, scenario::TwistKind::Ellipse);
+  EXPECT_NE(text.find("kind: ellipse"), std::string::npos) << text;
+  try {
+    config::loadString<scenario::TwistProfile>("kind: spiral\n", "t.yaml");
+    FAIL() << "accepted kind: spiral";
+  } catch (const config::Error& e) {
+    EXPECT_STREQ(e.what(), "t.yaml:1: kind: expected constant or ellipse, got 'spiral'");
+  }
+}
+
 TEST(ConfigWrite, NumbersReadBackBitForBit) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(1e-6, 10.0);

@@ -43,7 +43,7 @@ TEST(ScenarioFile, BadRate) {
 
 TEST(ScenarioFile, BadAxis) {
   EXPECT_EQ(errorOfFile(std::string(kHead) + "task: {mode: hand_velocity, axes: [vx, vq]}\n"),
-            "5: task.axes[1]: expected one of vx, vy, vz, wx, wy, wz, got 'vq'");
+            "5: task.axes[1]: expected vx, vy, vz, wx, wy or wz, got 'vq'");
 }
 
 // One schema: a platform section makes it a mobile scenario, whose arm takes no task of its own,

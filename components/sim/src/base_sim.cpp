@@ -4,7 +4,8 @@
 
 namespace phri::sim {
 
-void BaseParams::read(config::Reader& r) {
+template <class A>
+void BaseParams::fields(A& r) {
   r.optional("kind", kind);
   r.optional("footprint_radius_mm", footprint_radius_mm);
   r.optional("wheel_radius_mm", wheel_radius_mm);
@@ -24,8 +25,6 @@ config::Issues BaseParams::validate() const {
   using config::formatNumber;
   using config::requireThat;
   config::Issues is;
-  requireThat(is, kind == "differential" || kind == "holonomic", "kind",
-              "expected differential or holonomic, got '" + kind + "'");
   const std::pair<const char*, double> positive[] = {
       {"footprint_radius_mm", footprint_radius_mm}, {"wheel_radius_mm", wheel_radius_mm},
       {"track_mm", track_mm}, {"max_wheel_speed_rad_s", max_wheel_speed_rad_s},
@@ -143,5 +142,7 @@ void BaseSim::step(double dt, double t, const Primitives& world) {
     fault(FaultKind::PlatformCollision, id, clearance_, 0, t, "platform footprint touches ground obstacle " + std::to_string(id));
   in_collision_ = hit;
 }
+
+PHRI_CONFIG_FIELDS(BaseParams)
 
 }  // namespace phri::sim

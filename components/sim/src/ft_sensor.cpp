@@ -11,7 +11,8 @@ constexpr double kG = 9.81;
 Eigen::Vector3d vec(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
 }  // namespace
 
-void FtSensorParams::read(config::Reader& r) {
+template <class A>
+void FtSensorParams::fields(A& r) {
   r.optional("plate_mass_kg", plate_mass_kg);
   r.optional("plate_com_mm", plate_com_mm);
   r.optional("zero_rpy_deg", zero_rpy_deg);
@@ -86,7 +87,8 @@ bool FtSensorSim::saturated(const Wrench& w) const {
   return false;
 }
 
-void HumanSpec::read(config::Reader& r) {
+template <class A>
+void HumanSpec::fields(A& r) {
   r.required("path_mm", path_mm);
   r.optional("speed_mm_s", speed_mm_s);
   r.optional("start_s", start_s);
@@ -132,5 +134,8 @@ Eigen::Vector3d HumanSpec::pull(double t, const Eigen::Vector3d& robot_hand, con
   if (n > max_force_n) f *= max_force_n / n;
   return f;
 }
+
+PHRI_CONFIG_FIELDS(FtSensorParams)
+PHRI_CONFIG_FIELDS(HumanSpec)
 
 }  // namespace phri::sim

@@ -4,7 +4,8 @@
 
 namespace phri::sim {
 
-void LaserParams::read(config::Reader& r) {
+template <class A>
+void LaserParams::fields(A& r) {
   r.optional("beams", beams);
   r.optional("fov_deg", fov_deg);
   r.optional("range_min_mm", range_min_mm);
@@ -51,5 +52,7 @@ void LaserSim::scan(const Primitives& world, const Pose2& platform, std::vector<
     ranges_mm[i] = static_cast<float>(r);
   }
 }
+
+PHRI_CONFIG_FIELDS(LaserParams)
 
 }  // namespace phri::sim

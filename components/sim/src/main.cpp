@@ -50,7 +50,7 @@ class SimComponent : public Component {
         wrench_(ctx.participant, "force/raw", scenario_.sim.ft_sensor ? scenario_.sim.ft_sensor->rate_hz : 0.0),
         commands_(ctx.participant, "phri/arm/joint_velocity_command", scenario_.sim.controller_rate_hz,
                   [this](const phri::msg::JointVelocityCommand& m) { onCommand(m); }),
-        clock_(static_cast<int>(scenario::modeOf(scenario_.task.mode))),
+        clock_(static_cast<int>(scenario_.task.mode)),
         status_(ctx.participant, "phri/arm/status", 0,
                 [this](const phri::msg::ArmStatus& m) { clock_.onControllerMode(static_cast<int>(m.mode())); }) {
     commands_.onDeadlineMissed([this](std::uint64_t) { deadline_missed_ = true; });
@@ -73,7 +73,7 @@ class SimComponent : public Component {
   void activate() override {
     stall_watch_ = std::make_unique<StallWatch>();
     phri::msg::ArmModeRequest m;
-    m.mode(static_cast<phri::msg::ArmMode>(static_cast<int>(scenario::modeOf(scenario_.task.mode))));
+    m.mode(static_cast<phri::msg::ArmMode>(static_cast<int>(scenario_.task.mode)));
     const auto& t = scenario_.task.target.start_mm;
     m.target_mm().x(t[0]); m.target_mm().y(t[1]); m.target_mm().z(t[2]);
     for (double v : scenario_.task.joint_target_deg) m.joint_target_rad().push_back(v * M_PI / 180.0);
@@ -164,7 +164,7 @@ class SimComponent : public Component {
   }
 
   void publishTask() {
-    if (scenario::modeOf(scenario_.task.mode) != arm::Mode::HandVelocity) return;
+    if (scenario_.task.mode != arm::Mode::HandVelocity) return;
     const arm::Twist v = clock_.started() ? scenario::twistAt(scenario_.task.twist, t_) : arm::Twist::Zero();
     tw_.twist().linear().x(v[0]); tw_.twist().linear().y(v[1]); tw_.twist().linear().z(v[2]);
     tw_.twist().angular().x(v[3]); tw_.twist().angular().y(v[4]); tw_.twist().angular().z(v[5]);

@@ -172,10 +172,10 @@ class MobileSimComponent : public Component {
       const double dt_o = t_ - o.appear_s;
       phri::msg::GroundObstacle g;
       g.id(static_cast<uint32_t>(j));
-      g.shape(o.kind() == sim::GroundShape::Circle ? phri::msg::SHAPE_CIRCLE
-              : o.kind() == sim::GroundShape::Box  ? phri::msg::SHAPE_BOX
+      g.shape(o.shape == sim::GroundShape::Circle ? phri::msg::SHAPE_CIRCLE
+              : o.shape == sim::GroundShape::Box  ? phri::msg::SHAPE_BOX
                                                    : phri::msg::SHAPE_WALL);
-      const bool wall = o.kind() == sim::GroundShape::Wall;
+      const bool wall = o.shape == sim::GroundShape::Wall;
       g.x_mm((wall ? o.from_mm[0] : o.center_mm[0]) + o.velocity_mm_s[0] * dt_o);
       g.y_mm((wall ? o.from_mm[1] : o.center_mm[1]) + o.velocity_mm_s[1] * dt_o);
       g.x2_mm(o.to_mm[0] + o.velocity_mm_s[0] * dt_o), g.y2_mm(o.to_mm[1] + o.velocity_mm_s[1] * dt_o);

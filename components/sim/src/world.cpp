@@ -14,22 +14,24 @@ const char* toString(GroundShape s) {
   return "?";
 }
 
-void GroundObstacleSpec::read(config::Reader& r) {
+template <class A>
+void GroundObstacleSpec::fields(A& r) {
   r.optional("name", name);
   r.required("shape", shape);
-  if (shape == "circle") {
+  const bool all = config::listsAll(r);
+  if (shape == GroundShape::Circle || all) {
     r.required("center_mm", center_mm);
     r.required("radius_mm", radius_mm);
-  } else if (shape == "box") {
+  }
+  if (shape == GroundShape::Box || all) {
     r.required("center_mm", center_mm);
     r.required("size_mm", size_mm);
     r.optional("yaw_deg", yaw_deg);
-  } else if (shape == "wall") {
+  }
+  if (shape == GroundShape::Wall || all) {
     r.required("from_mm", from_mm);
     r.required("to_mm", to_mm);
     r.optional("thickness_mm", thickness_mm);
-  } else {
-    r.fail("shape", "expected one of circle, box, wall, got '" + shape + "'");
   }
   r.optional("velocity_mm_s", velocity_mm_s);
   r.optional("appear_s", appear_s);
@@ -40,7 +42,7 @@ config::Issues GroundObstacleSpec::validate() const {
   config::Issues is;
   using config::formatNumber;
   using config::requireThat;
-  const GroundShape k = kind();
+  const GroundShape k = shape;
   if (k == GroundShape::Circle)
     requireThat(is, radius_mm > 0, "radius_mm", "expected > 0, got " + formatNumber(radius_mm));
   if (k == GroundShape::Box)
@@ -56,11 +58,6 @@ config::Issues GroundObstacleSpec::validate() const {
   return is;
 }
 
-GroundShape GroundObstacleSpec::kind() const {
-  if (shape == "box") return GroundShape::Box;
-  if (shape == "wall") return GroundShape::Wall;
-  return GroundShape::Circle;
-}
 
 World::World(std::vector<GroundObstacleSpec> obstacles) : obstacles_(std::move(obstacles)) {}
 
@@ -71,7 +68,7 @@ void World::primitivesAt(double t, Primitives& out) const {
     if (t < o.appear_s || t >= o.vanish_s) continue;
     const Vec2 shift = (t - o.appear_s) * Vec2(o.velocity_mm_s[0], o.velocity_mm_s[1]);
     const int id = static_cast<int>(i);
-    switch (o.kind()) {
+    switch (o.shape) {
       case GroundShape::Circle: {
         const Vec2 c = Vec2(o.center_mm[0], o.center_mm[1]) + shift;
         out.capsules.push_back({c, c, o.radius_mm, id});
@@ -183,5 +180,7 @@ double castRay(const Primitives& p, const Vec2& origin, const Vec2& dir, double 
   for (const auto& b : p.boxes) best = std::min(best, rayBox(origin, dir, b));
   return best <= max_mm ? best : std::numeric_limits<double>::infinity();
 }
+
+PHRI_CONFIG_FIELDS(GroundObstacleSpec)
 
 }  // namespace phri::sim

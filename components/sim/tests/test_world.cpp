@@ -14,7 +14,7 @@ using namespace phri::sim;
 
 GroundObstacleSpec circle(double x, double y, double r) {
   GroundObstacleSpec o;
-  o.shape = "circle";
+  o.shape = sim::GroundShape::Circle;
   o.center_mm = {x, y};
   o.radius_mm = r;
   return o;
@@ -62,8 +62,8 @@ TEST(Laser, RayCastAgreesWithSphereTracingOnRandomWorlds) {
       o.center_mm = {2000 * u(rng), 2000 * u(rng)};
       const int k = i % 3;
       if (k == 0) o = circle(o.center_mm[0], o.center_mm[1], 50 + 200 * std::abs(u(rng)));
-      if (k == 1) o.shape = "box", o.size_mm = {100 + 400 * std::abs(u(rng)), 100 + 400 * std::abs(u(rng))}, o.yaw_deg = 180 * u(rng);
-      if (k == 2) o.shape = "wall", o.from_mm = o.center_mm, o.to_mm = {o.center_mm[0] + 800 * u(rng), o.center_mm[1] + 800 * u(rng)}, o.thickness_mm = 20 + 80 * std::abs(u(rng));
+      if (k == 1) o.shape = sim::GroundShape::Box, o.size_mm = {100 + 400 * std::abs(u(rng)), 100 + 400 * std::abs(u(rng))}, o.yaw_deg = 180 * u(rng);
+      if (k == 2) o.shape = sim::GroundShape::Wall, o.from_mm = o.center_mm, o.to_mm = {o.center_mm[0] + 800 * u(rng), o.center_mm[1] + 800 * u(rng)}, o.thickness_mm = 20 + 80 * std::abs(u(rng));
       obs.push_back(o);
     }
     World w(obs);
@@ -128,7 +128,7 @@ TEST(World, ScenarioErrorsNameFileLineAndKey) {
     load("shape: blob\n");
     FAIL();
   } catch (const config::Error& e) {
-    EXPECT_STREQ(e.what(), "world.yaml:1: shape: expected one of circle, box, wall, got 'blob'");
+    EXPECT_STREQ(e.what(), "world.yaml:1: shape: expected circle, box or wall, got 'blob'");
   }
 }
 
@@ -200,7 +200,7 @@ TEST(BaseSim, BrakesToRestWhenCommandsStop) {
 
 TEST(BaseSim, HolonomicMovesSideways) {
   BaseParams bp;
-  bp.kind = "holonomic";
+  bp.kind = sim::DriveKind::Holonomic;
   BaseSim base(bp, {0, 0, M_PI / 2});
   Primitives none;
   for (int k = 1; k <= 50; ++k) {

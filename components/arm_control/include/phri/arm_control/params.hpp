@@ -6,6 +6,7 @@
 #include "phri/core/config.hpp"
 #include "phri/kinematics/model.hpp"
 
+#include <array>
 #include <cstdint>
 
 namespace phri::arm {
@@ -18,6 +19,11 @@ constexpr int kMaxObstacles = 128;
 
 enum class Mode : std::uint8_t { Hold, HandVelocity, TargetTracking, JointMove };
 const char* toString(Mode m);
+constexpr auto enumNames(Mode) {  // the names scenario files use
+  return std::array{config::EnumName<Mode>{"hold", Mode::Hold}, config::EnumName<Mode>{"hand_velocity", Mode::HandVelocity},
+                    config::EnumName<Mode>{"target_tracking", Mode::TargetTracking},
+                    config::EnumName<Mode>{"joint_move", Mode::JointMove}};
+}
 
 struct JointLimitParams {  // Eq 4.2-4.8, Table C.1
   template <class A>

@@ -4,6 +4,7 @@
 
 #include "phri/core/config.hpp"
 
+#include <array>
 #include <cmath>
 #include <string>
 
@@ -33,8 +34,14 @@ struct DsParams {  // Eq 6.22-6.26 (mm; Table C.1's cm values times 10)
   config::Issues validate() const;
 };
 
+enum class PlatformKind { Differential, Holonomic };
+constexpr auto enumNames(PlatformKind) {
+  return std::array{config::EnumName<PlatformKind>{"differential", PlatformKind::Differential},
+                    config::EnumName<PlatformKind>{"holonomic", PlatformKind::Holonomic}};
+}
+
 struct VesParams {
-  std::string platform = "differential";  // differential | holonomic
+  PlatformKind platform = PlatformKind::Differential;  // differential | holonomic
   double shoulder_base_mm = 340;  // L_SB
   SpringParams phi1{100 * M_PI / 180, 220 * M_PI / 180, 130 * M_PI / 180, 3 * M_PI / 180,
                     10, 40, 2 * M_PI / 180, 1, 10 * M_PI / 180, 110 * M_PI / 180, 200 * M_PI / 180};
@@ -55,7 +62,7 @@ struct VesParams {
   template <class A>
   void fields(A& a);  // the one field list: read and write (config::Reader, config::Writer)
   config::Issues validate() const;
-  bool holonomic() const { return platform == "holonomic"; }
+  bool holonomic() const { return platform == PlatformKind::Holonomic; }
 };
 
 }  // namespace phri::base

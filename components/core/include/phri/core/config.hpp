@@ -54,6 +54,47 @@ template <class T>
 struct HasFields<T, std::void_t<decltype(std::declval<T&>().fields(std::declval<Reader&>()))>>
     : std::true_type {};
 
+// Enums are parsed at load time, never compared as strings in a loop. An enum E is read and written
+// by name when its namespace declares `constexpr auto enumNames(E)` (found by ADL) returning an
+// array of EnumName<E>, in the order the error message lists them.
+template <class E>
+struct EnumName {
+  const char* name;
+  E value;
+};
+template <class E, class = void>
+struct HasEnumNames : std::false_type {};
+template <class E>
+struct HasEnumNames<E, std::void_t<decltype(enumNames(std::declval<E>()))>> : std::true_type {};
+
+// "a", "a or b", "a, b or c".
+template <class E>
+std::string enumChoices() {
+  const auto names = enumNames(E{});
+  std::string s;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (i > 0) s += i + 1 == names.size() ? " or " : ", ";
+    s += names[i].name;
+  }
+  return s;
+}
+template <class E>
+const char* enumName(E value) {
+  for (const auto& n : enumNames(E{}))
+    if (n.value == value) return n.name;
+  return "?";
+}
+// The value named `s`; false if none is.
+template <class E>
+bool enumFromName(const std::string& s, E& out) {
+  for (const auto& n : enumNames(E{}))
+    if (s == n.name) {
+      out = n.value;
+      return true;
+    }
+  return false;
+}
+
 template <class T>
 struct IsOptional : std::false_type {};
 template <class T>
@@ -107,6 +148,10 @@ class Reader {
       typename T::value_type value{};
       parse(node, full_key, value);
       out = std::move(value);
+    } else if constexpr (std::is_enum_v<T> && HasEnumNames<T>::value) {
+      const std::string choices = enumChoices<T>();
+      const std::string s = scalar(node, full_key, choices.c_str());
+      if (!enumFromName(s, out)) failAt(node, full_key, "expected " + enumChoices<T>() + ", got '" + s + "'");
     } else if constexpr (std::is_same_v<T, bool>) {
       std::string s = scalar(node, full_key, "true or false");
       if (s == "true") out = true;
@@ -188,7 +233,11 @@ class Writer {
  public:
   template <class T>
   void required(const std::string& key, const T& value) {
-    node_[key] = emit(value);
+    if constexpr (IsOptional<T>::value) {
+      if (value) node_[key] = emit(*value);
+    } else {
+      node_[key] = emit(value);
+    }
   }
   template <class T>
   void optional(const std::string& key, const T& value) {
@@ -204,7 +253,9 @@ class Writer {
 
   template <class T>
   static YAML::Node emit(const T& v) {
-    if constexpr (std::is_same_v<T, bool>) {
+    if constexpr (std::is_enum_v<T> && HasEnumNames<T>::value) {
+      return YAML::Node(std::string(enumName(v)));
+    } else if constexpr (std::is_same_v<T, bool>) {
       return YAML::Node(v ? "true" : "false");
     } else if constexpr (std::is_integral_v<T>) {
       return YAML::Node(std::to_string(v));
@@ -243,6 +294,125 @@ class Writer {
   }
   YAML::Node node_{YAML::NodeType::Map};
 };
+
+// Lists a field list's keys for the parameter reference: the key path, whether it is required, its
+// type and its default (the value of a default-constructed struct), nested structs expanded.
+struct FieldDoc {
+  std::string key;
+  bool required = false;
+  std::string type;
+  std::string default_yaml;  // empty: no default (a required key, an unset optional)
+};
+
+class Lister {
+ public:
+  explicit Lister(std::string prefix = "", std::vector<FieldDoc>* out = nullptr) : prefix_(std::move(prefix)), out_(out ? out : &own_) {}
+  template <class T>
+  void required(const std::string& key, const T& v) {
+    add(key, true, v);
+  }
+  template <class T>
+  void optional(const std::string& key, const T& v) {
+    add(key, false, v);
+  }
+  bool has(const std::string&) const { return true; }  // every branch is listed
+  void fail(const std::string&, const std::string&) const {}
+  const std::vector<FieldDoc>& docs() const { return *out_; }
+
+  template <class T>
+  static std::vector<FieldDoc> list() {
+    Lister l;
+    T value{};
+    value.fields(l);
+    return l.docs();
+  }
+
+ private:
+  template <class T>
+  void add(const std::string& key, bool required, const T& v) {
+    const std::string full = prefix_ + key;
+    for (const auto& d : *out_)
+      if (d.key == full) return;  // a key both branches of a field list name
+    FieldDoc d{full, required, typeName<T>(), ""};
+    if constexpr (!HasFields<T>::value && !IsOptional<T>::value && !IsStructVector<T>::value) {
+      const YAML::Node n = Writer::emit(v);
+      d.default_yaml = dumpYamlFlow(n);
+    }
+    out_->push_back(d);
+    if constexpr (HasFields<T>::value) {
+      Lister sub(full + ".", out_);
+      const_cast<T&>(v).fields(sub);
+    } else if constexpr (IsOptional<T>::value) {
+      if constexpr (HasFields<typename T::value_type>::value) {
+        typename T::value_type inner{};
+        Lister sub(full + ".", out_);
+        inner.fields(sub);
+      } else if (v) {
+        out_->back().default_yaml = dumpYamlFlow(Writer::emit(*v));
+      }
+    } else if constexpr (IsStructVector<T>::value) {
+      typename T::value_type inner{};
+      Lister sub(full + "[].", out_);
+      inner.fields(sub);
+    }
+  }
+
+  template <class T>
+  struct IsStructVector : std::false_type {};
+  template <class T>
+  struct IsStructVector<std::vector<T>> : HasFields<T> {};
+
+  template <class T>
+  static std::string typeName() {
+    if constexpr (IsOptional<T>::value) return typeName<typename T::value_type>();
+    else if constexpr (std::is_enum_v<T> && HasEnumNames<T>::value) {
+      std::string s = "one of:";
+      for (const auto& n : enumNames(T{})) s += std::string(" ") + n.name;
+      return s;
+    }
+    else if constexpr (std::is_same_v<T, bool>) return "true or false";
+    else if constexpr (std::is_integral_v<T>) return "integer";
+    else if constexpr (std::is_floating_point_v<T>) return "number";
+    else if constexpr (std::is_same_v<T, std::string>) return "string";
+    else if constexpr (HasFields<T>::value) return "mapping";
+    else return containerName(static_cast<const T*>(nullptr));
+  }
+  template <class T, std::size_t N>
+  static std::string containerName(const std::array<T, N>*) {
+    return "list of " + std::to_string(N) + " (" + typeName<T>() + ")";
+  }
+  template <class T>
+  static std::string containerName(const std::vector<T>*) {
+    return "list of (" + typeName<T>() + ")";
+  }
+  template <class T>
+  static std::string containerName(const std::map<std::string, T>*) {
+    return "mapping of name to (" + typeName<T>() + ")";
+  }
+  static std::string dumpYamlFlow(const YAML::Node& n);
+
+  std::string prefix_;
+  std::vector<FieldDoc> own_;
+  std::vector<FieldDoc>* out_;
+};
+
+// A field list that branches on the data takes every branch when it is listed for the docs.
+template <class A>
+constexpr bool listsAll(const A&) {
+  return std::is_same_v<A, Lister>;
+}
+// Whether a section is present: in the file being read, or in the struct being written.
+template <class A, class T>
+bool present(const A& a, const std::string& key, const std::optional<T>& value) {
+  if constexpr (std::is_same_v<A, Reader>) return a.has(key);
+  else return value.has_value();
+}
+
+// Explicit instantiations of a struct's field list for the reader, the writer and the lister.
+#define PHRI_CONFIG_FIELDS(T)                          \
+  template void T::fields(::phri::config::Reader&);    \
+  template void T::fields(::phri::config::Writer&);    \
+  template void T::fields(::phri::config::Lister&);
 
 // A struct with a field list as YAML text (flow style for lists of numbers).
 std::string dumpYaml(const YAML::Node& node);

@@ -31,6 +31,7 @@ class FixedRateLoop {
   }
 
   Clock::duration period() const { return period_; }
+  Clock::time_point nextDeadline() const { return next_; }
   double periodSeconds() const { return std::chrono::duration<double>(period_).count(); }
   std::uint64_t overruns() const { return overruns_; }
   std::uint64_t ticks() const { return ticks_; }

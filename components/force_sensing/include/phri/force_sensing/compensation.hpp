@@ -6,6 +6,7 @@
 #pragma once
 
 #include "phri/core/config.hpp"
+#include "phri/force_sensing/model_kind.hpp"
 #include "phri/kinematics/model.hpp"
 
 #include <string>
@@ -17,7 +18,6 @@ using Wrench = Eigen::Matrix<double, 6, 1>;  // N, N.m
 using kin::Mat3;
 using kin::Vec3;
 
-enum class ModelKind { None, Polynomial, MassCom };
 const char* toString(ModelKind k);
 ModelKind modelKindFromString(const std::string& s);  // throws std::invalid_argument
 

@@ -9,12 +9,14 @@
 #include "phri/arm_control/params.hpp"
 #include "phri/base_control/ves_params.hpp"
 #include "phri/force_sensing/admittance_params.hpp"
+#include "phri/force_sensing/model_kind.hpp"
 #include "phri/kinematics/kinematics.hpp"
 #include "phri/sim/base_sim.hpp"
 #include "phri/sim/ft_sensor.hpp"
 #include "phri/sim/laser.hpp"
 #include "phri/sim/world.hpp"
 
+#include <array>
 #include <map>
 #include <optional>
 #include <set>
@@ -35,7 +37,8 @@ struct Obstacle {
   double radius_mm = 0;
   double appear_s = 0;
   double vanish_s = 1e9;
-  void read(config::Reader& r);
+  template <class A>
+  void fields(A& a);  // the one field list: read, write and list (config::Reader, Writer, Lister)
   config::Issues validate() const;
 };
 
@@ -44,47 +47,65 @@ struct HandStart {
   std::array<double, 3> rpy_deg{};
   double psi_deg = 0;
   std::array<int, 3> branch{-1, -1, -1};
-  void read(config::Reader& r);
+  template <class A>
+  void fields(A& a);  // the one field list: read, write and list (config::Reader, Writer, Lister)
 };
 
 struct InitialState {
   std::vector<double> q_deg;      // either the joints ...
   std::optional<HandStart> hand;  // ... or a hand pose + arm angle (closed-form IK)
-  void read(config::Reader& r);
+  template <class A>
+  void fields(A& a);  // the one field list: read, write and list (config::Reader, Writer, Lister)
 };
 
+enum class TwistKind { Constant, Ellipse };
+constexpr auto enumNames(TwistKind) {
+  return std::array{config::EnumName<TwistKind>{"constant", TwistKind::Constant},
+                    config::EnumName<TwistKind>{"ellipse", TwistKind::Ellipse}};
+}
+
 struct TwistProfile {
-  std::string kind = "constant";  // constant | ellipse (Eq 4.33)
+  TwistKind kind = TwistKind::Constant;  // constant | ellipse (Eq 4.33)
   std::array<double, 3> linear_mm_s{};
   std::array<double, 3> angular_rad_s{};
   double ax_mm_s = 40, ay_mm_s = 60, omega_rad_s = 0.2;  // ellipse: vx = ax cos(wt - pi/2), vy = -ay sin(wt - pi/2)
-  void read(config::Reader& r);
-  config::Issues validate() const;
+  template <class A>
+  void fields(A& a);  // the one field list: read, write and list (config::Reader, Writer, Lister)
 };
+
+// A hand-task axis; its bit in a HandTwistCommand's axis_mask is 1 << its value.
+enum class TaskAxis { Vx, Vy, Vz, Wx, Wy, Wz };
+constexpr auto enumNames(TaskAxis) {
+  using N = config::EnumName<TaskAxis>;
+  return std::array{N{"vx", TaskAxis::Vx}, N{"vy", TaskAxis::Vy}, N{"vz", TaskAxis::Vz},
+                    N{"wx", TaskAxis::Wx}, N{"wy", TaskAxis::Wy}, N{"wz", TaskAxis::Wz}};
+}
 
 struct TargetPath {
   std::array<double, 3> start_mm{};
   std::array<double, 3> velocity_mm_s{};
   double circle_radius_mm = 0;   // optional circular motion in the horizontal plane
   double circle_omega_rad_s = 0;
-  void read(config::Reader& r);
+  template <class A>
+  void fields(A& a);  // the one field list: read, write and list (config::Reader, Writer, Lister)
 };
 
 struct TaskSpec {
-  std::string mode = "hand_velocity";  // hold | hand_velocity | target_tracking | joint_move
-  std::vector<std::string> axes;       // vx vy vz wx wy wz
+  arm::Mode mode = arm::Mode::HandVelocity;  // hold | hand_velocity | target_tracking | joint_move
+  std::vector<TaskAxis> axes;          // vx vy vz wx wy wz
   TwistProfile twist;
   TargetPath target;
   std::vector<double> joint_target_deg;
-  void read(config::Reader& r);
-  config::Issues validate() const;
+  template <class A>
+  void fields(A& a);  // the one field list: read, write and list (config::Reader, Writer, Lister)
 };
 
 struct NoiseSpec {
   double amplitude_mm = 0;  // uniform in [-a, a] per coordinate (the thesis's +-20 mm)
   double dropout = 0;       // probability that an obstacle is missing from a sample
   unsigned seed = 1;
-  void read(config::Reader& r);
+  template <class A>
+  void fields(A& a);  // the one field list: read, write and list (config::Reader, Writer, Lister)
   config::Issues validate() const;
 };
 
@@ -98,7 +119,8 @@ struct SimSpec {
   double task_rate_hz = 50;          // phri/arm/hand_twist publication
   double odom_rate_hz = 50;          // odom_pose publication (mobile)
   std::optional<sim::FtSensorParams> ft_sensor;  // when given: force/raw from the wrist sensor model
-  void read(config::Reader& r);
+  template <class A>
+  void fields(A& a);  // the one field list: read, write and list (config::Reader, Writer, Lister)
   config::Issues validate() const;
 };
 
@@ -108,39 +130,44 @@ struct SimSpec {
 struct Pull {  // a person's pull on the hand (Fig 5.6), arm base frame
   std::array<double, 3> force_n{};
   double from_s = 0, to_s = 0;
-  void read(config::Reader& r);
+  template <class A>
+  void fields(A& a);  // the one field list: read, write and list (config::Reader, Writer, Lister)
 };
 
 struct ContactSpec {
   std::optional<double> surface_z_mm;  // in the arm base frame; none: nothing underneath
   std::vector<Pull> pulls;
   double stiffness_n_mm = 0.4;         // a stretched, floating paper sheet: soft
-  std::string compensation = "polynomial";  // polynomial | mass_com | none
+  force::ModelKind compensation = force::ModelKind::Polynomial;  // polynomial | mass_com | none
   std::array<int, 2> degree{6, 4};
   std::array<int, 2> grid{9, 7};
   sim::FtSensorParams sensor;
   force::AdmittanceParams admittance;  // force_axis fz with its setpoint
   double settle_s = 2;                 // contact metrics from then on
   bool compare_uncompensated = true;   // also run without compensation; both force traces in one plot
-  void read(config::Reader& r);
+  template <class A>
+  void fields(A& a);  // the one field list: read, write and list (config::Reader, Writer, Lister)
   config::Issues validate() const;
 };
 
 struct Bound {
   std::optional<double> min, max;
-  void read(config::Reader& r);
+  template <class A>
+  void fields(A& a);  // the one field list: read, write and list (config::Reader, Writer, Lister)
 };
 
 struct PlatformStart {
   double x_mm = 0, y_mm = 0, yaw_deg = 0;
-  void read(config::Reader& r);
+  template <class A>
+  void fields(A& a);  // the one field list: read, write and list (config::Reader, Writer, Lister)
 };
 
 struct GraspObject {  // an object with a handle to grasp (world frame)
   std::string name;
   std::array<double, 3> handle_mm{};
   double appear_s = 0, vanish_s = 1e9;
-  void read(config::Reader& r);
+  template <class A>
+  void fields(A& a);  // the one field list: read, write and list (config::Reader, Writer, Lister)
 };
 
 struct PlatformSpec {  // the `platform:` section of a scenario
@@ -148,7 +175,7 @@ struct PlatformSpec {  // the `platform:` section of a scenario
   double arm_base_height_mm = 1000;  // frame {0} above the floor, on the platform's turning axis
   std::array<double, 3> arm_mount_rpy_deg{};  // the chain's base frame in {0} (x forward, z up)
   double control_rate_hz = 50;       // VES and platform commands
-  std::vector<std::string> hand_axes{"vx", "vy", "vz"};  // the hand task's axes (angular ones held)
+  std::vector<TaskAxis> hand_axes{TaskAxis::Vx, TaskAxis::Vy, TaskAxis::Vz};  // the hand task's axes (angular ones held)
   sim::BaseParams base;
   sim::LaserParams laser;
   base::VesParams ves;
@@ -158,7 +185,8 @@ struct PlatformSpec {  // the `platform:` section of a scenario
   force::AdmittanceParams admittance;
   sim::FtSensorParams ft_sensor;  // live runs only (the offline runner feeds the pull directly)
   unsigned seed = 1;
-  void read(config::Reader& r);
+  template <class A>
+  void fields(A& a);  // the one field list: read, write and list (config::Reader, Writer, Lister)
   config::Issues validate() const;
 };
 
@@ -182,7 +210,8 @@ struct Scenario {
   std::vector<Obstacle> arm_obstacles;  // world frame
   std::optional<PlatformSpec> platform;
   std::map<std::string, Bound> expect;
-  void read(config::Reader& r);
+  template <class A>
+  void fields(A& a);  // the one field list: read, write and list (config::Reader, Writer, Lister)
   config::Issues validate() const;
   bool mobile() const { return platform.has_value(); }
 
@@ -198,8 +227,7 @@ const std::set<std::string>& mobileMetricNames();
 // The time line of a scenario, pure functions of it.
 kin::ChainModel scenarioRobot(const Scenario& scenario);
 kin::JointVector initialConfiguration(const Scenario& scenario, const kin::ChainModel& model);
-std::uint8_t maskOf(const std::vector<std::string>& axes);
-Mode modeOf(const std::string& mode);
+std::uint8_t maskOf(const std::vector<TaskAxis>& axes);
 Twist twistAt(const TwistProfile& profile, double t);
 Vec3 targetAt(const TargetPath& path, double t);
 Vec3 obstacleAt(const Obstacle& obstacle, double t);  // centre at scenario time t

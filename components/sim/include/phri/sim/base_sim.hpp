@@ -6,12 +6,19 @@
 #include "phri/sim/arm_sim.hpp"
 #include "phri/sim/world.hpp"
 
+#include <array>
 #include <random>
 
 namespace phri::sim {
 
+enum class DriveKind { Differential, Holonomic };
+constexpr auto enumNames(DriveKind) {
+  return std::array{config::EnumName<DriveKind>{"differential", DriveKind::Differential},
+                    config::EnumName<DriveKind>{"holonomic", DriveKind::Holonomic}};
+}
+
 struct BaseParams {
-  std::string kind = "differential";  // differential | holonomic
+  DriveKind kind = DriveKind::Differential;  // differential | holonomic
   double footprint_radius_mm = 300;   // Table C.1 R_robot = 30 (cm)
   // differential
   double wheel_radius_mm = 100, track_mm = 500;
@@ -21,9 +28,10 @@ struct BaseParams {
   double max_acceleration_mm_s2 = 1200, max_yaw_acceleration_rad_s2 = 3;
   double command_period_s = 0.02, command_deadline_s = 0.04;
   double odometry_slip = 0;  // relative noise on each wheel's travel (seeded)
-  void read(config::Reader& r);
+  template <class A>
+  void fields(A& a);  // the one field list: read, write and list (config::Reader, Writer, Lister)
   config::Issues validate() const;
-  bool holonomic() const { return kind == "holonomic"; }
+  bool holonomic() const { return kind == DriveKind::Holonomic; }
 };
 
 struct PlatformTwist {

@@ -24,7 +24,8 @@ struct FtSensorParams {
   double drift_force_n_sqrt_s = 0.0, drift_torque_nm_sqrt_s = 0.0;  // random walk of the bias
   double range_force_n = 200, range_torque_nm = 10;
   double rate_hz = 100;
-  void read(config::Reader& r);
+  template <class A>
+  void fields(A& a);  // the one field list: read, write and list (config::Reader, Writer, Lister)
   config::Issues validate() const;
 };
 
@@ -56,7 +57,8 @@ struct HumanSpec {
   double hand_height_mm = 900;                // above the floor
   double stiffness_n_mm = 0.05, damping_n_s_mm = 0.01;  // the arm's pull: spring-damper
   double max_force_n = 40;
-  void read(config::Reader& r);
+  template <class A>
+  void fields(A& a);  // the one field list: read, write and list (config::Reader, Writer, Lister)
   config::Issues validate() const;
   // Where the human's hand is at t, and how fast it moves.
   Eigen::Vector3d handAt(double t, Eigen::Vector3d* velocity = nullptr) const;

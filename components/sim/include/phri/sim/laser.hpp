@@ -16,7 +16,8 @@ struct LaserParams {
   double noise_sd_mm = 10;   // URG-04LX: +-10 mm up to 1 m (1 % beyond: ignored here)
   double rate_hz = 10;
   std::array<double, 3> mount_xy_yaw{};  // on the platform: x_mm, y_mm, yaw_deg
-  void read(config::Reader& r);
+  template <class A>
+  void fields(A& a);  // the one field list: read, write and list (config::Reader, Writer, Lister)
   config::Issues validate() const;
   double angleMin() const { return -0.5 * fov_deg * M_PI / 180.0; }
   double angleIncrement() const { return beams > 1 ? fov_deg * M_PI / 180.0 / (beams - 1) : 0.0; }

@@ -7,6 +7,8 @@
 
 #include <Eigen/Core>
 
+#include <array>
+
 #include <limits>
 #include <string>
 #include <vector>
@@ -22,11 +24,16 @@ struct Pose2 {
 
 enum class GroundShape { Circle, Box, Wall };
 const char* toString(GroundShape s);
+constexpr auto enumNames(GroundShape) {
+  return std::array{config::EnumName<GroundShape>{"circle", GroundShape::Circle},
+                    config::EnumName<GroundShape>{"box", GroundShape::Box},
+                    config::EnumName<GroundShape>{"wall", GroundShape::Wall}};
+}
 
 // One obstacle as the scenario file gives it.
 struct GroundObstacleSpec {
   std::string name;
-  std::string shape;                         // circle | box | wall
+  GroundShape shape = GroundShape::Circle;   // circle | box | wall
   std::array<double, 2> center_mm{};         // circle, box
   double radius_mm = 0;                      // circle
   std::array<double, 2> size_mm{};           // box: length along its x, width along its y
@@ -36,9 +43,9 @@ struct GroundObstacleSpec {
   std::array<double, 2> velocity_mm_s{};     // every shape moves rigidly
   double appear_s = 0;
   double vanish_s = 1e9;
-  void read(config::Reader& r);
+  template <class A>
+  void fields(A& a);  // the one field list: read, write and list (config::Reader, Writer, Lister)
   config::Issues validate() const;
-  GroundShape kind() const;
 };
 
 // The obstacles present at one instant, as primitives: capsules (a wall is one, a circle is one of
