@@ -215,12 +215,9 @@ int runMobile(const std::string& file, const std::string& out_arg, double durati
     kin::JointVector q(n);
     for (int i = 0; i < n; ++i) q[i] = s.q[static_cast<std::size_t>(i)];
     kin::forwardKinematics(model, d, q);
-    const double c = std::cos(p.yaw_rad), sn = std::sin(p.yaw_rad);
     for (const auto& o : sc.arm_obstacles) {
       if (s.t < o.appear_s || s.t >= o.vanish_s) continue;
-      const kin::Vec3 w = scenario::obstacleAt(o, s.t);
-      const kin::Vec3 dd(w.x() - p.x_mm, w.y() - p.y_mm, w.z() - sc.platform->arm_base_height_mm);
-      const kin::Vec3 local(c * dd.x() + sn * dd.y(), -sn * dd.x() + c * dd.y(), dd.z());
+      const kin::Vec3 local = p.pointToBase(scenario::obstacleAt(o, s.t), sc.platform->arm_base_height_mm);
       arm_clear = std::min(arm_clear, scenario::linkClearance(kin::shoulder(model, d), kin::elbow(model, d), kin::wrist(model, d),
                                                          kin::hand(model, d), local, sc.link_radius_mm, o.radius_mm));
     }

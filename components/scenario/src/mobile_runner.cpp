@@ -64,14 +64,8 @@ ScenarioResult runMobileScenario(const Scenario& sc, const std::string& out_dir)
   BaseCommand bc;
 
   // Frame {0} in the world: on the platform's axis at arm_base_height, turned with the platform.
-  const auto toWorld = [&](const sim::Pose2& p, const Vec3& x0) {
-    const double c = std::cos(p.yaw_rad), s = std::sin(p.yaw_rad);
-    return Vec3(p.x_mm + c * x0.x() - s * x0.y(), p.y_mm + s * x0.x() + c * x0.y(), ps.arm_base_height_mm + x0.z());
-  };
-  const auto toBaseFrame = [](const sim::Pose2& p, const Vec3& w) {  // a free vector, world -> {0}
-    const double c = std::cos(p.yaw_rad), s = std::sin(p.yaw_rad);
-    return Vec3(c * w.x() + s * w.y(), -s * w.x() + c * w.y(), w.z());
-  };
+  const auto toWorld = [&](const sim::Pose2& p, const Vec3& x0) { return p.pointToWorld(x0, ps.arm_base_height_mm); };
+  const auto toBaseFrame = [](const sim::Pose2& p, const Vec3& w) { return p.vectorToBase(w); };
 
   // The chain's base frame in {0}: points and twists go through it.
   const kin::Mat3 M = kin::rotationFromRpy(ps.arm_mount_rpy_deg[0] * kDeg, ps.arm_mount_rpy_deg[1] * kDeg,
@@ -129,11 +123,10 @@ ScenarioResult runMobileScenario(const Scenario& sc, const std::string& out_dir)
     Vec3 human = hand_world;
     if (ps.human) {
       Vec3 vh;
-      human = grip + ps.human->handAt(t, &vh) - ps.human->handAt(0);
+      human = ps.human->handFrom(grip, t, &vh);
       const double lag = (human - hand_world).norm();
       max_lag = std::max(max_lag, lag);
-      pull = ps.human->stiffness_n_mm * (human - hand_world) + ps.human->damping_n_s_mm * (vh - hand_v);
-      if (pull.norm() > ps.human->max_force_n) pull *= ps.human->max_force_n / pull.norm();
+      pull = ps.human->pull(human, vh, hand_world, hand_v);
     }
     force::Wrench w = force::Wrench::Zero();
     w.head<3>() = toBaseFrame(pose, pull);
@@ -165,17 +158,14 @@ ScenarioResult runMobileScenario(const Scenario& sc, const std::string& out_dir)
     for (const auto& o : sc.arm_obstacles) {
       if (t < o.appear_s || t >= o.vanish_s || na >= arm::kMaxObstacles) continue;
       const Vec3 c = obstacleAt(o, t);
-      const double cy = std::cos(pose.yaw_rad), sy = std::sin(pose.yaw_rad);
-      const Vec3 d(c.x() - pose.x_mm, c.y() - pose.y_mm, c.z() - ps.arm_base_height_mm);
-      const Vec3 local(cy * d.x() + sy * d.y(), -sy * d.x() + cy * d.y(), d.z());
+      const Vec3 local = pose.pointToBase(c, ps.arm_base_height_mm);
       in.obstacles[static_cast<std::size_t>(na++)] = {M.transpose() * local, o.radius_mm};  // as the arm runner
       min_clear = std::min(min_clear, linkClearance(M * kin::shoulder(model, data), pts.elbow, pts.wrist, hand0,
                                                          local, sc.link_radius_mm, o.radius_mm));
     }
     in.obstacle_count = na;
     const arm::ArmCommand& cmd = ctl.step(in, dt);
-    cmd_world_v = Vec3(std::cos(pose.yaw_rad) * v_task[0] - std::sin(pose.yaw_rad) * v_task[1],
-                       std::sin(pose.yaw_rad) * v_task[0] + std::cos(pose.yaw_rad) * v_task[1], v_task[2]);
+    cmd_world_v = pose.vectorToWorld(v_task.head<3>());
     if (cmd.status == arm::StepStatus::Infeasible) ++infeasible;
     for (int i = 0; i < n; ++i) {
       const auto& l = model.limits()[static_cast<std::size_t>(i)];

@@ -126,10 +126,9 @@ Eigen::Vector3d HumanSpec::handAt(double t, Eigen::Vector3d* velocity) const {
   return {path_mm.back()[0], path_mm.back()[1], hand_height_mm};
 }
 
-Eigen::Vector3d HumanSpec::pull(double t, const Eigen::Vector3d& robot_hand, const Eigen::Vector3d& robot_velocity) const {
-  Eigen::Vector3d vh;
-  const Eigen::Vector3d ph = handAt(t, &vh);
-  Eigen::Vector3d f = stiffness_n_mm * (ph - robot_hand) + damping_n_s_mm * (vh - robot_velocity);
+Eigen::Vector3d HumanSpec::pull(const Eigen::Vector3d& human_hand, const Eigen::Vector3d& human_velocity,
+                                const Eigen::Vector3d& robot_hand, const Eigen::Vector3d& robot_velocity) const {
+  Eigen::Vector3d f = stiffness_n_mm * (human_hand - robot_hand) + damping_n_s_mm * (human_velocity - robot_velocity);
   const double n = f.norm();
   if (n > max_force_n) f *= max_force_n / n;
   return f;

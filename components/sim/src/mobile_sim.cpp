@@ -135,10 +135,7 @@ class MobileSimComponent : public Component {
  private:
   long every(double rate_hz) const { return std::max(1L, std::lround(sc_.sim.rate_hz / rate_hz)); }
   kin::Vec3 handWorld() const {
-    const auto& p = base_.pose();
-    const kin::Vec3 h = kin::hand(model_, data_);
-    const double c = std::cos(p.yaw_rad), s = std::sin(p.yaw_rad);
-    return {p.x_mm + c * h.x() - s * h.y(), p.y_mm + s * h.x() + c * h.y(), sc_.platform->arm_base_height_mm + h.z()};
+    return base_.pose().pointToWorld(kin::hand(model_, data_), sc_.platform->arm_base_height_mm);
   }
   void onArm(const phri::msg::JointVelocityCommand& m) {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -189,7 +186,7 @@ class MobileSimComponent : public Component {
   kin::Vec3 human(kin::Vec3* v = nullptr) const {
     if (!sc_.platform->human) return handWorld();
     kin::Vec3 vh;
-    const kin::Vec3 p = grip_ + sc_.platform->human->handAt(clock_.started() ? t_ : 0, &vh) - sc_.platform->human->handAt(0);
+    const kin::Vec3 p = sc_.platform->human->handFrom(grip_, clock_.started() ? t_ : 0, &vh);
     if (v) *v = vh;
     return p;
   }
@@ -210,15 +207,13 @@ class MobileSimComponent : public Component {
   void publishArmObstacles() {
     obs_.points().clear();
     const auto& p = base_.pose();
-    const double c = std::cos(p.yaw_rad), s = std::sin(p.yaw_rad);
     for (std::size_t j = 0; j < sc_.arm_obstacles.size(); ++j) {
       const auto& o = sc_.arm_obstacles[j];
       if (!clock_.started() || t_ < o.appear_s || t_ >= o.vanish_s) continue;
-      const kin::Vec3 w = scenario::obstacleAt(o, t_);
-      const kin::Vec3 d(w.x() - p.x_mm, w.y() - p.y_mm, w.z() - sc_.platform->arm_base_height_mm);
+      const kin::Vec3 local = p.pointToBase(scenario::obstacleAt(o, t_), sc_.platform->arm_base_height_mm);
       phri::msg::ObstaclePoint op;
       op.id(static_cast<uint32_t>(j));
-      op.position_mm().x(c * d.x() + s * d.y()), op.position_mm().y(-s * d.x() + c * d.y()), op.position_mm().z(d.z());
+      op.position_mm().x(local.x()), op.position_mm().y(local.y()), op.position_mm().z(local.z());
       op.effective_radius_mm(o.radius_mm);
       obs_.points().push_back(op);
     }
@@ -228,7 +223,6 @@ class MobileSimComponent : public Component {
   // The nearest visible object's handle, in the arm base frame, as perception would track it.
   void publishObject() {
     const auto& p = base_.pose();
-    const double c = std::cos(p.yaw_rad), s = std::sin(p.yaw_rad);
     double best = std::numeric_limits<double>::infinity();
     obj_.visible(false);
     for (std::size_t j = 0; j < sc_.platform->objects.size(); ++j) {
@@ -239,7 +233,8 @@ class MobileSimComponent : public Component {
       best = d.norm();
       obj_.id(static_cast<uint32_t>(j));
       obj_.visible(true);
-      obj_.handle_mm().x(c * d.x() + s * d.y()), obj_.handle_mm().y(-s * d.x() + c * d.y()), obj_.handle_mm().z(d.z());
+      const kin::Vec3 local = p.vectorToBase(d);
+      obj_.handle_mm().x(local.x()), obj_.handle_mm().y(local.y()), obj_.handle_mm().z(local.z());
     }
     setTime(obj_.header().stamp(), t_);
     object_.write(obj_);
@@ -260,11 +255,7 @@ class MobileSimComponent : public Component {
     last_hand_ = hand, last_hand_valid_ = true;
     sim::Wrench ext = sim::Wrench::Zero();
     if (sc_.platform->human && clock_.started()) {
-      const auto& hs = *sc_.platform->human;
-      kin::Vec3 f = hs.stiffness_n_mm * (target - hand) + hs.damping_n_s_mm * (vh - hand_v);
-      if (f.norm() > hs.max_force_n) f *= hs.max_force_n / f.norm();
-      const double c = std::cos(base_.pose().yaw_rad), s = std::sin(base_.pose().yaw_rad);
-      ext.head<3>() << c * f.x() + s * f.y(), -s * f.x() + c * f.y(), f.z();
+      ext.head<3>() = base_.pose().vectorToBase(sc_.platform->human->pull(target, vh, hand, hand_v));
     }
     const sim::Wrench w = ft_.read(kin::handRotation(model_, data_), ext, 1.0 / sc_.platform->ft_sensor.rate_hz);
     wr_.wrench().force().x(w[0]), wr_.wrench().force().y(w[1]), wr_.wrench().force().z(w[2]);

@@ -258,8 +258,28 @@ TEST(Human, WalksThePathAndPullsWithABoundedForce) {
   EXPECT_NEAR(h.handAt(1.0).x(), 500, 1e-12);
   EXPECT_NEAR(h.handAt(3.0).y(), 500, 1e-12);
   EXPECT_NEAR(h.handAt(100).y(), 1000, 1e-12);
-  const Eigen::Vector3d f = h.pull(1.0, Eigen::Vector3d(-5000, 0, 900), Eigen::Vector3d::Zero());
+  Eigen::Vector3d vh;
+  const Eigen::Vector3d ph = h.handAt(1.0, &vh);
+  const Eigen::Vector3d f = h.pull(ph, vh, Eigen::Vector3d(-5000, 0, 900), Eigen::Vector3d::Zero());
   EXPECT_NEAR(f.norm(), h.max_force_n, 1e-9);
   EXPECT_GT(f.x(), 0);
+  // Below the limit: the spring-damper itself.
+  const Eigen::Vector3d g = h.pull(ph, vh, ph - Eigen::Vector3d(10, 0, 0), vh);
+  EXPECT_NEAR(g.x(), h.stiffness_n_mm * 10, 1e-12);
+  EXPECT_NEAR(g.y(), 0, 1e-12);
+  // Taken by the hand at the grip: the person's hand starts there and moves as the path does.
+  const Eigen::Vector3d grip(100, 200, 900);
+  EXPECT_NEAR((h.handFrom(grip, 0, &vh) - grip).norm(), 0, 1e-12);
+  EXPECT_NEAR((h.handFrom(grip, 1.0, &vh) - grip).x(), 500, 1e-12);
+}
+
+TEST(Pose2, FramesRoundTripAndTurnWithTheYaw) {
+  Pose2 p{1000, -500, 0.7};
+  const Eigen::Vector3d x0(300, -200, 150);
+  EXPECT_NEAR((p.pointToBase(p.pointToWorld(x0, 1000), 1000) - x0).norm(), 0, 1e-9);
+  EXPECT_NEAR((p.vectorToBase(p.vectorToWorld(x0)) - x0).norm(), 0, 1e-12);
+  const Pose2 quarter{0, 0, M_PI / 2};
+  EXPECT_NEAR((quarter.vectorToWorld(Eigen::Vector3d(1, 0, 0)) - Eigen::Vector3d(0, 1, 0)).norm(), 0, 1e-12);
+  EXPECT_NEAR((quarter.pointToWorld(Eigen::Vector3d(1, 0, 0), 1000) - Eigen::Vector3d(0, 1, 1000)).norm(), 0, 1e-12);
 }
 }  // namespace

@@ -62,8 +62,15 @@ struct HumanSpec {
   config::Issues validate() const;
   // Where the human's hand is at t, and how fast it moves.
   Eigen::Vector3d handAt(double t, Eigen::Vector3d* velocity = nullptr) const;
-  // The pull on the robot's hand (world frame, N): spring-damper toward the human's hand, limited.
-  Eigen::Vector3d pull(double t, const Eigen::Vector3d& robot_hand, const Eigen::Vector3d& robot_velocity) const;
+  // Where the person's hand is at t when they took the robot's hand at `grip` at t = 0 (the path
+  // moved to start there), and how fast it moves.
+  Eigen::Vector3d handFrom(const Eigen::Vector3d& grip, double t, Eigen::Vector3d* velocity) const {
+    return grip + handAt(t, velocity) - handAt(0);
+  }
+  // The pull on the robot's hand (world frame, N): spring-damper toward the person's hand, limited
+  // to max_force_n. The offline runner and the simulator both use it.
+  Eigen::Vector3d pull(const Eigen::Vector3d& human_hand, const Eigen::Vector3d& human_velocity,
+                       const Eigen::Vector3d& robot_hand, const Eigen::Vector3d& robot_velocity) const;
 };
 
 }  // namespace phri::sim

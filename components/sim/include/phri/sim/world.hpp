@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 
 #include <array>
+#include <cmath>
 
 #include <limits>
 #include <string>
@@ -17,9 +18,29 @@ namespace phri::sim {
 
 using Vec2 = Eigen::Vector2d;
 
+// The platform's pose in the world. Frame {0}, the arm's base, sits on the platform's turning axis
+// at a height and turns with it: the one place the platform <-> world rotation is written.
 struct Pose2 {
   double x_mm = 0, y_mm = 0, yaw_rad = 0;
   Vec2 position() const { return {x_mm, y_mm}; }
+
+  // A point of {0} (at height_mm above the floor) in the world, and back.
+  Eigen::Vector3d pointToWorld(const Eigen::Vector3d& p0, double height_mm) const {
+    const double c = std::cos(yaw_rad), s = std::sin(yaw_rad);
+    return {x_mm + c * p0.x() - s * p0.y(), y_mm + s * p0.x() + c * p0.y(), height_mm + p0.z()};
+  }
+  Eigen::Vector3d pointToBase(const Eigen::Vector3d& w, double height_mm) const {
+    return vectorToBase(Eigen::Vector3d(w.x() - x_mm, w.y() - y_mm, w.z() - height_mm));
+  }
+  // A free vector (velocity, force) of {0} in the world, and back.
+  Eigen::Vector3d vectorToWorld(const Eigen::Vector3d& v) const {
+    const double c = std::cos(yaw_rad), s = std::sin(yaw_rad);
+    return {c * v.x() - s * v.y(), s * v.x() + c * v.y(), v.z()};
+  }
+  Eigen::Vector3d vectorToBase(const Eigen::Vector3d& w) const {
+    const double c = std::cos(yaw_rad), s = std::sin(yaw_rad);
+    return {c * w.x() + s * w.y(), -s * w.x() + c * w.y(), w.z()};
+  }
 };
 
 enum class GroundShape { Circle, Box, Wall };
