@@ -4,7 +4,7 @@ target_include_directories(phri_sim PUBLIC include)
 target_link_libraries(phri_sim PUBLIC phri_kinematics phri_core_config)
 phri_target_warnings(phri_sim)
 
-add_executable(phri-sim src/main.cpp src/mobile_sim.cpp)
+add_executable(phri-sim src/main.cpp src/arm_player.cpp src/arm_stage.cpp src/platform_stage.cpp)
 target_link_libraries(phri-sim PRIVATE phri_scenario_schema phri_sim phri_core)
 phri_target_warnings(phri-sim)
 

@@ -1,0 +1,97 @@
+#include "arm_player.hpp"
+
+#include "phri/core/msg_time.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace phri::sim_process {
+
+ArmPlayer::ArmPlayer(ProcessContext& ctx, const scenario::Scenario& sc, const kin::ChainModel& model, arm::Mode requested)
+    : logger_(ctx.logger),
+      model_(model),
+      arm_(model_, scenario::initialConfiguration(sc, model_),
+           // The DDS deadline (2 periods) triggers braking; the sim's own clock is the fallback at 4.
+           sim::ArmSimParams{1.0 / sc.sim.controller_rate_hz, 4.0 / sc.sim.controller_rate_hz, 1e-6}),
+      joint_states_(ctx.participant, "joint_states", sc.sim.joint_state_rate_hz),
+      mode_(ctx.participant, "phri/arm/mode"),
+      faults_(ctx.participant, "sim/faults"),
+      commands_(ctx.participant, "phri/arm/joint_velocity_command", sc.sim.controller_rate_hz,
+                [this](const phri::msg::JointVelocityCommand& m) { onCommand(m); }),
+      clock_(static_cast<int>(requested)),
+      status_(ctx.participant, "phri/arm/status", 0,
+              [this](const phri::msg::ArmStatus& m) { clock_.onControllerMode(static_cast<int>(m.mode())); }) {
+  commands_.onDeadlineMissed([this](std::uint64_t) { deadline_missed_ = true; });
+  const auto n = static_cast<std::size_t>(model_.nq());
+  js_.name(model_.jointNames());
+  js_.position().assign(n, 0.0);
+  js_.velocity().assign(n, 0.0);
+  js_.header().frame_id("arm_base");
+}
+
+void ArmPlayer::activate(const phri::msg::ArmModeRequest& request) {
+  stall_watch_ = std::make_unique<StallWatch>();
+  phri::msg::ArmModeRequest m = request;
+  mode_.write(m);
+}
+
+void ArmPlayer::onCommand(const phri::msg::JointVelocityCommand& m) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  pending_cmd_.resize(static_cast<Eigen::Index>(std::min<std::size_t>(m.velocity_rad_s().size(), kin::kMaxJoints)));
+  for (Eigen::Index i = 0; i < pending_cmd_.size(); ++i) pending_cmd_[i] = m.velocity_rad_s()[static_cast<std::size_t>(i)];
+  if (m.velocity_rad_s().size() > static_cast<std::size_t>(kin::kMaxJoints)) pending_cmd_.setConstant(NAN);
+  pending_ = true;
+  pending_at_ = Clock::now();
+}
+
+double ArmPlayer::advance(Clock::time_point now) {
+  // Scenario time is wall time since t = 0: a late tick integrates the time it was late (never
+  // slower than the controller's clock, whose twists it plays).
+  const double elapsed = std::min(0.005, std::chrono::duration<double>(now - last_tick_).count());
+  last_tick_ = now;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (pending_) {
+      if (clock_.tryStart(true, now)) logger_->info("controller commanding in its mode: scenario clock starts");
+      if (arm_.braking()) logger_->info("commands resumed at t = {:.3f} s", t_);
+      // Judged at its arrival (the listener's clock), not at this tick: the loop's own jitter must
+      // not count as a late command.
+      const double arrived = clock_.started() ? std::max(0.0, clock_.since(pending_at_)) : t_;
+      if (!arm_.command(pending_cmd_, std::min(arrived, t_ + 1.0))) ++bad_commands_;
+      pending_ = false;
+      rest_reported_ = false;
+    }
+  }
+  if (deadline_missed_.exchange(false)) arm_.commandDeadlineMissed(t_);
+  const double dt = std::max(0.0, clock_.started() ? clock_.since(now) - t_ : elapsed);
+  if (clock_.started()) t_ += dt;
+  arm_.step(dt, t_);
+  if (arm_.braking() && arm_.atRest() && !rest_reported_) {
+    rest_reported_ = true;
+    logger_->info("at rest at t = {:.3f} s, {:.3f} s after the last command", t_, t_ - arm_.lastCommandTime());
+  }
+  return clock_.started() ? dt : 0.0;
+}
+
+void ArmPlayer::publishJointState() {
+  for (int i = 0; i < model_.nq(); ++i) {
+    js_.position()[static_cast<std::size_t>(i)] = arm_.q()[i];
+    js_.velocity()[static_cast<std::size_t>(i)] = arm_.qdot()[i];
+  }
+  setTime(js_.header().stamp(), t_);
+  joint_states_.write(js_);
+}
+
+void ArmPlayer::publishFaults(std::vector<sim::Fault> more) {
+  auto emit = [&](sim::Fault& f) {
+    markHostStall(f, stall_watch_.get(), t_, StallWatch::nowSeconds());
+    phri::msg::SimFault m = toMsg(f);
+    faults_.write(m);
+    logger_->warn("fault at t = {:.3f} s: {} (joint or wheel {}) value {:.4f} limit {:.4f} {}", f.t_s,
+                  sim::toString(f.kind), f.joint, f.value, f.limit, f.detail);
+  };
+  for (auto& f : arm_.takeFaults()) emit(f);
+  for (auto& f : more) emit(f);
+}
+
+}  // namespace phri::sim_process

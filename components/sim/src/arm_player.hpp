@@ -1,0 +1,80 @@
+// The part of phri-sim that every scenario has: the simulated arm on joint_states and
+// phri/arm/joint_velocity_command, the arm's mode request, the scenario clock (t = 0 when the
+// controller commands in the requested mode), the faults of every model on sim/faults, and the
+// host-stall watch. What else a scenario has (its task and obstacles, or a platform in a world) is
+// a stage (player.hpp) that the one player steps after the arm.
+#pragma once
+
+#include "fault_msg.hpp"
+#include "scenario_clock.hpp"
+
+#include "phri/core/dds.hpp"
+#include "phri/core/host_stall.hpp"
+#include "phri/core/log.hpp"
+#include "phri/core/process.hpp"
+#include "phri/kinematics/kinematics.hpp"
+#include "phri/scenario/scenario.hpp"
+#include "phri/sim/arm_sim.hpp"
+
+#include <phri_msgs/armPubSubTypes.h>
+#include <phri_msgs/commonPubSubTypes.h>
+#include <phri_msgs/simPubSubTypes.h>
+
+#include <atomic>
+#include <chrono>
+#include <memory>
+#include <mutex>
+#include <vector>
+
+namespace phri::sim_process {
+
+class ArmPlayer {
+ public:
+  using Clock = std::chrono::steady_clock;
+
+  ArmPlayer(ProcessContext& ctx, const scenario::Scenario& sc, const kin::ChainModel& model, arm::Mode requested);
+
+  // Active: the stall watch starts (at the loop's priority) and the mode request goes out
+  // (transient-local: the controller gets it whenever it joins).
+  void activate(const phri::msg::ArmModeRequest& request);
+
+  // One loop tick: the pending command (judged at its arrival), a missed command deadline, the
+  // scenario time, the arm's motion. Returns the tick's dt in scenario time.
+  double advance(Clock::time_point now);
+
+  void publishJointState();
+  // The arm's faults and `more` (the other models'), each marked when a host stall explains it.
+  void publishFaults(std::vector<sim::Fault> more = {});
+
+  bool started() const { return clock_.started(); }
+  double t() const { return t_; }
+  const sim::ArmSim& arm() const { return arm_; }
+  std::uint32_t badCommands() const { return bad_commands_; }
+  std::size_t faultCount() const { return arm_.faultCount(); }
+
+ private:
+  void onCommand(const phri::msg::JointVelocityCommand& m);
+
+  Logger logger_;
+  const kin::ChainModel& model_;
+  sim::ArmSim arm_;
+  std::unique_ptr<StallWatch> stall_watch_;
+  phri::dds::Writer<sensor_msgs::msg::JointStatePubSubType> joint_states_;
+  phri::dds::Writer<phri::msg::ArmModeRequestPubSubType> mode_;
+  phri::dds::Writer<phri::msg::SimFaultPubSubType> faults_;
+  std::mutex mutex_;
+  kin::JointVector pending_cmd_;
+  bool pending_ = false;
+  Clock::time_point pending_at_{};
+  std::atomic<bool> deadline_missed_{false};
+  phri::dds::Reader<phri::msg::JointVelocityCommandPubSubType> commands_;
+  ScenarioClock clock_;
+  phri::dds::Reader<phri::msg::ArmStatusPubSubType> status_;
+  sensor_msgs::msg::JointState js_;
+  double t_ = 0;
+  Clock::time_point last_tick_ = Clock::now();
+  bool rest_reported_ = false;
+  std::uint32_t bad_commands_ = 0;
+};
+
+}  // namespace phri::sim_process

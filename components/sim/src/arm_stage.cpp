@@ -1,0 +1,140 @@
+// The stage of an arm scenario: the task (mode once, the hand twist of the scenario's profile), the
+// obstacles as perception would see them, the ground truth, and the wrist sensor.
+#include "player.hpp"
+
+#include "phri/core/msg_time.hpp"
+#include "phri/sim/ft_sensor.hpp"
+
+#include <phri_msgs/perceptionPubSubTypes.h>
+
+#include <random>
+
+namespace phri::sim_process {
+namespace {
+
+class ArmStage : public Stage {
+ public:
+  ArmStage(ProcessContext& ctx, const scenario::Scenario& sc, const kin::ChainModel& model)
+      : sc_(sc),
+        model_(model),
+        truth_data_(model),
+        rng_(sc.noise.seed),
+        noise_(-sc.noise.amplitude_mm, sc.noise.amplitude_mm),
+        obstacles_(ctx.participant, "phri/perception/arm_obstacles", sc.sim.obstacle_rate_hz),
+        twist_(ctx.participant, "phri/arm/hand_twist", sc.sim.task_rate_hz),
+        truth_(ctx.participant, "sim/ground_truth", sc.sim.joint_state_rate_hz),
+        ft_(sc.sim.ft_sensor.value_or(sim::FtSensorParams{}), sc.noise.seed + 3),
+        wrench_(ctx.participant, "force/raw", sc.sim.ft_sensor ? sc.sim.ft_sensor->rate_hz : 0.0) {
+    js_every_ = every(sc.sim.joint_state_rate_hz);
+    obs_every_ = every(sc.sim.obstacle_rate_hz);
+    twist_every_ = every(sc.sim.task_rate_hz);
+    if (sc.sim.ft_sensor) ft_every_ = every(sc.sim.ft_sensor->rate_hz);
+  }
+
+  arm::Mode requestedMode() const override { return sc_.task.mode; }
+  phri::msg::ArmModeRequest modeRequest() const override {
+    phri::msg::ArmModeRequest m;
+    m.mode(static_cast<phri::msg::ArmMode>(static_cast<int>(sc_.task.mode)));
+    const auto& t = sc_.task.target.start_mm;
+    m.target_mm().x(t[0]), m.target_mm().y(t[1]), m.target_mm().z(t[2]);
+    for (double v : sc_.task.joint_target_deg) m.joint_target_rad().push_back(v * M_PI / 180.0);
+    return m;
+  }
+
+  void step(const ArmPlayer& arm, double /*dt*/, long tick) override {
+    if (tick % js_every_ == 0) publishTruth(arm);
+    if (tick % twist_every_ == 0) publishTask(arm);
+    if (tick % obs_every_ == 0) publishObstacles(arm);
+    if (sc_.sim.ft_sensor && tick % ft_every_ == 0) publishWrench(arm);
+  }
+
+ private:
+  long every(double rate_hz) const { return std::max(1L, std::lround(sc_.sim.rate_hz / rate_hz)); }
+  bool present(const scenario::Obstacle& o, const ArmPlayer& arm) const {
+    return arm.started() && arm.t() >= o.appear_s && arm.t() < o.vanish_s;
+  }
+
+  // The hand and the true obstacles, at the joint states' rate.
+  void publishTruth(const ArmPlayer& arm) {
+    kin::forwardKinematics(model_, truth_data_, arm.arm().q());
+    const auto& h = kin::hand(model_, truth_data_);
+    gt_.hand_mm().x(h.x()), gt_.hand_mm().y(h.y()), gt_.hand_mm().z(h.z());
+    gt_.arm_obstacles().clear();
+    for (const auto& o : sc_.obstacles) {
+      if (!present(o, arm)) continue;
+      phri::msg::ObstaclePoint p;
+      const auto c = scenario::obstacleAt(o, arm.t());
+      p.position_mm().x(c.x()), p.position_mm().y(c.y()), p.position_mm().z(c.z());
+      p.effective_radius_mm(o.radius_mm);
+      gt_.arm_obstacles().push_back(p);
+    }
+    setTime(gt_.header().stamp(), arm.t());
+    truth_.write(gt_);
+  }
+
+  void publishTask(const ArmPlayer& arm) {
+    if (sc_.task.mode != arm::Mode::HandVelocity) return;
+    const arm::Twist v = arm.started() ? scenario::twistAt(sc_.task.twist, arm.t()) : arm::Twist::Zero();
+    tw_.twist().linear().x(v[0]), tw_.twist().linear().y(v[1]), tw_.twist().linear().z(v[2]);
+    tw_.twist().angular().x(v[3]), tw_.twist().angular().y(v[4]), tw_.twist().angular().z(v[5]);
+    tw_.axis_mask(scenario::maskOf(sc_.task.axes));
+    tw_.timeout_s(0.2);
+    setTime(tw_.header().stamp(), arm.t());
+    twist_.write(tw_);
+  }
+
+  // Nothing touches the hand here, so the reading is the sensor's orientation error alone.
+  void publishWrench(const ArmPlayer& arm) {
+    kin::forwardKinematics(model_, truth_data_, arm.arm().q());
+    const sim::Wrench w = ft_.read(kin::handRotation(model_, truth_data_), sim::Wrench::Zero(), 1.0 / sc_.sim.ft_sensor->rate_hz);
+    wr_.wrench().force().x(w[0]), wr_.wrench().force().y(w[1]), wr_.wrench().force().z(w[2]);
+    wr_.wrench().torque().x(w[3]), wr_.wrench().torque().y(w[4]), wr_.wrench().torque().z(w[5]);
+    wr_.header().frame_id("ft_sensor");
+    setTime(wr_.header().stamp(), arm.t());
+    wrench_.write(wr_);
+  }
+
+  void publishObstacles(const ArmPlayer& arm) {
+    obs_.points().clear();
+    std::uniform_real_distribution<double> unit(0, 1);
+    for (std::size_t j = 0; j < sc_.obstacles.size(); ++j) {
+      const auto& o = sc_.obstacles[j];
+      if (!present(o, arm)) continue;
+      if (sc_.noise.dropout > 0 && unit(rng_) < sc_.noise.dropout) continue;
+      auto c = scenario::obstacleAt(o, arm.t());
+      if (sc_.noise.amplitude_mm > 0)
+        for (int k = 0; k < 3; ++k) c[k] += noise_(rng_);
+      phri::msg::ObstaclePoint p;
+      p.id(static_cast<uint32_t>(j));
+      p.position_mm().x(c.x()), p.position_mm().y(c.y()), p.position_mm().z(c.z());
+      p.effective_radius_mm(o.radius_mm);
+      obs_.points().push_back(p);
+    }
+    setTime(obs_.header().stamp(), arm.t());
+    obstacles_.write(obs_);
+  }
+
+  const scenario::Scenario& sc_;
+  const kin::ChainModel& model_;
+  kin::ChainData truth_data_;
+  std::mt19937 rng_;
+  std::uniform_real_distribution<double> noise_;
+  phri::dds::Writer<phri::msg::ObstacleArrayPubSubType> obstacles_;
+  phri::dds::Writer<phri::msg::HandTwistCommandPubSubType> twist_;
+  phri::dds::Writer<phri::msg::GroundTruthPubSubType> truth_;
+  sim::FtSensorSim ft_;
+  phri::dds::Writer<geometry_msgs::msg::WrenchStampedPubSubType> wrench_;
+  phri::msg::ObstacleArray obs_;
+  phri::msg::HandTwistCommand tw_;
+  phri::msg::GroundTruth gt_;
+  geometry_msgs::msg::WrenchStamped wr_;
+  long js_every_ = 10, obs_every_ = 33, twist_every_ = 20, ft_every_ = 10;
+};
+
+}  // namespace
+
+std::unique_ptr<Stage> makeArmStage(ProcessContext& ctx, const scenario::Scenario& sc, const kin::ChainModel& model) {
+  return std::make_unique<ArmStage>(ctx, sc, model);
+}
+
+}  // namespace phri::sim_process
