@@ -8,6 +8,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <atomic>
 #include <csignal>
 #include <cstring>
@@ -18,6 +19,8 @@
 namespace phri {
 namespace {
 std::atomic<bool> g_stop{false};
+// The middleware's threads run this many SCHED_FIFO levels above the process's loop.
+constexpr int kMiddlewarePriorityAbove = 10;
 extern "C" void onStopSignal(int) { g_stop.store(true); }
 
 }  // namespace
@@ -61,6 +64,17 @@ int runComponent(int argc, char** argv, const std::string& name, const Component
   }
 
   installStopHandlers();
+  // With --rt-priority, the middleware's threads (reception, event timers, discovery) are created
+  // from a SCHED_FIFO thread a few levels above the loops and inherit it: a sample's reception and a
+  // deadline event preempt every control loop instead of waiting behind them on a busy host (at
+  // normal priority the simulator's receive thread fell behind its own 1 kHz loop and the other
+  // processes' loops, so its reader saw a deadline that the wire had met).
+  bool rt_ok = rt_priority > 0;
+  if (rt_ok) {
+    sched_param sp{};
+    sp.sched_priority = std::min(99, rt_priority + kMiddlewarePriorityAbove);
+    rt_ok = sched_setscheduler(0, SCHED_FIFO, &sp) == 0;
+  }
   std::unique_ptr<dds::Participant> participant;
   std::unique_ptr<Component> component;
   try {
@@ -94,11 +108,12 @@ int runComponent(int argc, char** argv, const std::string& name, const Component
     // Real-time scheduling for the control loop, memory locked so no page fault stalls a cycle.
     sched_param sp{};
     sp.sched_priority = rt_priority;
-    if (sched_setscheduler(0, SCHED_FIFO, &sp) != 0 || mlockall(MCL_CURRENT | MCL_FUTURE) != 0)
+    if (!rt_ok || sched_setscheduler(0, SCHED_FIFO, &sp) != 0 || mlockall(MCL_CURRENT | MCL_FUTURE) != 0)
       logger->warn("--rt-priority {}: not permitted here ({}); running with normal scheduling", rt_priority,
                    std::strerror(errno));
     else
-      logger->info("SCHED_FIFO priority {}, memory locked", rt_priority);
+      logger->info("SCHED_FIFO priority {} (middleware threads {}), memory locked", rt_priority,
+                   std::min(99, rt_priority + kMiddlewarePriorityAbove));
   }
   int rc = 0;
   FixedRateLoop loop(component->rateHz());
