@@ -1,6 +1,8 @@
 #pragma once
-#include <string>
+
+#include "live_recorder.hpp"
+
 namespace phri::run_cli {
 // The live run of a mobile scenario (see run_mobile.cpp); returns the launcher's exit code.
-int runMobile(const std::string& file, const std::string& out, double duration, int domain, const std::string& log_level);
+int runMobile(const scenario::Scenario& sc, LivePlan& plan);
 }  // namespace phri::run_cli

@@ -4,13 +4,19 @@
 namespace phri::scenario {
 
 
+nlohmann::json metricsJson(const Metrics& metrics) {
+  nlohmann::json m = nlohmann::json::object();
+  for (const auto& [k, v] : metrics.values) m[k] = v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+  return m;
+}
+
 nlohmann::json metricsDocument(const Scenario& sc, const ScenarioResult& res, bool nested) {
   nlohmann::json j;
   j["scenario"] = sc.name;
   if (nested) j["runner"] = "offline-mobile";
   else j["baseline"] = sc.baseline;
-  nlohmann::json& m = nested ? j["metrics"] : j;
-  for (const auto& [k, v] : res.metrics.values) m[k] = v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+  if (nested) j["metrics"] = metricsJson(res.metrics);
+  else j.update(metricsJson(res.metrics));
   j["expectations_failed"] = res.failures;
   return j;
 }

@@ -12,7 +12,8 @@
 
 namespace phri::scenario {
 
-
+// The metrics as a JSON object (a metric without a value is null).
+nlohmann::json metricsJson(const Metrics& metrics);
 // {"scenario", "baseline", metrics..., "expectations_failed"}; nested: the mobile runner's layout
 // {"scenario", "runner", "metrics": {...}, "expectations_failed"}.
 nlohmann::json metricsDocument(const Scenario& sc, const ScenarioResult& res, bool nested);

@@ -1,0 +1,110 @@
+// phri run's one live recorder, for arm and mobile scenarios alike: on the run's domain (real-time
+// where permitted, so a deadline miss it reports is the publishers' and not its own scheduling) it
+// records joint_states, sim/ground_truth and sim/faults, counts each command stream's deadline misses
+// while the scenario plays against its own host-stall watch, shows progress, and writes what every
+// live run folder has: recording/joint_states.csv, faults.csv, host_stalls.csv, deadline_misses.csv,
+// the joint-velocity figure and the common metrics. What is particular to a kind of scenario (the
+// hand path and obstacle clearance of an arm run, the platform's path and clearance of a mobile one)
+// the caller computes from truth().
+#pragma once
+
+#include "launch.hpp"
+#include "stall_ledger.hpp"
+
+#include "phri/core/dds.hpp"
+#include "phri/core/log.hpp"
+#include "phri/kinematics/model.hpp"
+#include "phri/scenario/scenario.hpp"
+
+#include <phri_msgs/armPubSubTypes.h>
+#include <phri_msgs/commonPubSubTypes.h>
+#include <phri_msgs/simPubSubTypes.h>
+
+#include <nlohmann/json.hpp>
+
+#include <atomic>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace phri::run_cli {
+
+double seconds(const builtin_interfaces::msg::Time& t);
+
+struct JointRecord {
+  double t = 0;
+  std::vector<double> q, qdot;
+};
+
+// The played scenario (duration set, robot path absolute) and the components' launch entries.
+struct LivePlan {
+  std::filesystem::path out;
+  std::string robot;  // absolute
+  double duration_s = 0;
+  launch::SystemConfig system;
+  launch::LaunchOptions launch;
+};
+LivePlan planLiveRun(const scenario::Scenario& sc, const std::string& out, double duration, int domain,
+                     const std::string& log_level);
+// The arm controller's config (arm_control.yaml in the run folder), written from the structs the
+// scenario was read into.
+void writeArmControlConfig(const scenario::Scenario& sc, const LivePlan& plan);
+// A component of the run, its config in the run folder, at a real-time priority (where permitted).
+launch::ComponentEntry liveComponent(const LivePlan& plan, const std::string& name, const std::string& executable,
+                                     const std::string& config, int rt_priority, bool ends_run = false);
+
+class LiveRecorder {
+ public:
+  // cmd_vel is recorded and its misses counted when the scenario has a platform.
+  LiveRecorder(const LivePlan& plan, const scenario::Scenario& sc);
+  ~LiveRecorder();
+
+  // Runs the system with a progress line (status(): what the caller adds to it); returns the
+  // launcher's exit code.
+  int run(const LivePlan& plan, std::function<std::string()> status);
+
+  // After run(): the recordings (no sample arrives any more).
+  const std::vector<JointRecord>& joints() const { return joints_; }
+  const std::vector<phri::msg::GroundTruth>& truth() const { return truth_; }
+  const std::vector<phri::msg::SimFault>& faults() const { return faults_; }
+  std::mutex& mutex() { return mutex_; }  // for status() while running
+  double lastTime() const { return t_.load(); }
+
+  // Writes the recordings and the joint-velocity figure; fills the metrics every live run has.
+  void finish(const LivePlan& plan, const kin::ChainModel& model, const std::string& title, nlohmann::json& m);
+  std::size_t faultsDuringHostStalls() const { return faults_in_stalls_; }
+  std::uint64_t missesDuringHostStalls() const { return misses_in_stalls_; }
+  std::uint64_t armCommandMisses() const { return arm_misses_->misses(); }
+  void printStallSummary() const;
+
+ private:
+  bool realtime_;  // first: the participant's threads inherit the policy
+  Logger logger_;
+  dds::Participant participant_;
+  StallWatch stall_watch_;
+  double watch_t0_ = StallWatch::nowSeconds();
+  std::atomic<bool> playing_{true};
+  double duration_s_;
+  std::mutex mutex_;
+  std::vector<JointRecord> joints_;
+  std::vector<phri::msg::GroundTruth> truth_;
+  std::vector<phri::msg::SimFault> faults_;
+  std::atomic<double> t_{0};
+  dds::Reader<phri::msg::JointVelocityCommandPubSubType> arm_cmd_;
+  std::unique_ptr<MissLedger> arm_misses_;
+  std::unique_ptr<dds::Reader<geometry_msgs::msg::TwistPubSubType>> base_cmd_;
+  std::unique_ptr<MissLedger> base_misses_;
+  std::unique_ptr<dds::Reader<sensor_msgs::msg::JointStatePubSubType>> js_;
+  std::unique_ptr<MissLedger> js_misses_;
+  std::unique_ptr<dds::Reader<phri::msg::GroundTruthPubSubType>> gt_;
+  std::unique_ptr<dds::Reader<phri::msg::SimFaultPubSubType>> fr_;
+  StallLog stalls_;
+  std::size_t faults_in_stalls_ = 0;
+  std::uint64_t misses_in_stalls_ = 0;
+};
+
+}  // namespace phri::run_cli
