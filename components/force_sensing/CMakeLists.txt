@@ -6,7 +6,7 @@ target_include_directories(phri_force_sensing_params PUBLIC include)
 target_link_libraries(phri_force_sensing_params PUBLIC phri_core_config Eigen3::Eigen)
 phri_target_warnings(phri_force_sensing_params)
 
-add_library(phri_force_sensing STATIC src/compensation.cpp src/admittance.cpp)
+add_library(phri_force_sensing STATIC src/compensation.cpp src/admittance.cpp src/input_gate.cpp)
 target_include_directories(phri_force_sensing PUBLIC include)
 target_link_libraries(phri_force_sensing PUBLIC phri_force_sensing_params phri_kinematics phri_core_config)
 phri_target_warnings(phri_force_sensing)

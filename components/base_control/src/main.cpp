@@ -1,6 +1,7 @@
 // phri-base-control: the VES as a process. joint_states + scan in; cmd_vel (m/s, rad/s as in ROS),
 // the decoupling twist for the arm controller (Eq 6.21, mm/s in the arm base frame) and the VES state
 // out. A thin adapter over phri_base_control.
+#include "phri/base_control/input_gate.hpp"
 #include "phri/base_control/ves.hpp"
 #include "phri/core/msg_time.hpp"
 #include "phri/base_control/process_params.hpp"
@@ -17,7 +18,6 @@ namespace {
 using namespace phri;
 using Clock = std::chrono::steady_clock;
 
-
 class BaseControlComponent : public Component {
  public:
   explicit BaseControlComponent(ProcessContext& ctx)
@@ -25,14 +25,13 @@ class BaseControlComponent : public Component {
         params_(config::loadFile<base::BaseProcessParams>(ctx.options.config_file)),
         model_(kin::ChainModel::fromYamlFile(
             (std::filesystem::path(ctx.options.config_file).parent_path() / params_.robot).string())),
-        data_(model_),
+        gate_(model_, params_),
         ves_(params_.ves),
         joints_(ctx.participant, "joint_states"),
         scan_(ctx.participant, "scan", 10),
         cmd_(ctx.participant, "cmd_vel", params_.rate_hz),
         decoupling_(ctx.participant, "phri/base/decoupling_twist", params_.rate_hz),
         state_(ctx.participant, "phri/base/ves_state", params_.rate_hz) {
-    q_.setZero(model_.nq());
     dec_.header().frame_id("arm_base");
   }
 
@@ -44,41 +43,20 @@ class BaseControlComponent : public Component {
 
   Step step() override {
     const double dt = 1.0 / params_.rate_hz;
-    base::ArmPoints arm;
-    arm.hand.setConstant(std::nan(""));  // no fresh, good joint state: the VES stops the platform
+    // Input handling in base::BaseInputGate (unit-tested); here only the DDS side.
     Clock::time_point at;
-    if (joints_.latest(js_, &at) && Clock::now() - at < std::chrono::duration<double>(params_.joint_state_timeout_s)) {
-      if (js_.position().size() != static_cast<std::size_t>(model_.nq())) {
-        reject("joint_states.position", "wrong size");
-      } else {
-        for (int i = 0; i < model_.nq(); ++i) q_[i] = js_.position()[static_cast<std::size_t>(i)];
-        if (!q_.allFinite()) {
-          reject("joint_states.position", "non-finite value");
-        } else {
-          kin::forwardKinematics(model_, data_, q_);
-          arm = {kin::elbow(model_, data_), kin::wrist(model_, data_), kin::hand(model_, data_)};
-        }
-      }
-    }
-    base::Ranges scan;
+    base::JointPositions js;
+    const bool have_js = joints_.latest(js_, &at);
+    if (have_js) js = {js_.position().data(), js_.position().size(), age(at)};
+    const base::ArmPoints& arm = gate_.arm(have_js ? &js : nullptr);
+    if (gate_.rejection().field) reject(gate_.rejection().field, gate_.rejection().why);
+    base::ScanSample ss;
     const bool have_scan = scan_.latest(scan_msg_, &at);
-    if (have_scan) {
-      const auto& r = scan_msg_.ranges();
-      ranges_mm_.resize(r.size());
-      for (std::size_t i = 0; i < r.size(); ++i) ranges_mm_[i] = r[i] * 1000.0f;  // ROS metres; NaN and inf pass
-      scan.ranges_mm = ranges_mm_.data();
-      scan.count = static_cast<int>(ranges_mm_.size());
-      scan.angle_min_rad = scan_msg_.angle_min();
-      scan.angle_increment_rad = scan_msg_.angle_increment();
-      scan.mount = {params_.laser_mount_xy_yaw[0], params_.laser_mount_xy_yaw[1], params_.laser_mount_xy_yaw[2] * M_PI / 180};
-      const bool sane = std::isfinite(scan.angle_min_rad) && std::isfinite(scan.angle_increment_rad) &&
-                        scan.angle_increment_rad > 0 && scan.count > 0;
-      if (!sane && scan_msg_.header().stamp().sec() != rejected_stamp_) {
-        rejected_stamp_ = scan_msg_.header().stamp().sec();
-        reject("scan.angle_increment", "non-finite or non-positive scan geometry");
-      }
-      scan.fresh = sane && Clock::now() - at < std::chrono::duration<double>(params_.ves.scan_timeout_s);
-    }
+    if (have_scan)
+      ss = {scan_msg_.ranges().data(), scan_msg_.ranges().size(), scan_msg_.angle_min(), scan_msg_.angle_increment(),
+            age(at), scan_.counters().samples.load()};
+    const base::Ranges& scan = gate_.scan(have_scan ? &ss : nullptr);
+    if (gate_.rejection().field) reject(gate_.rejection().field, gate_.rejection().why);
     if (!scan.fresh && !stale_) logger_->warn("scan stale or unusable: stopping the platform");
     stale_ = !scan.fresh;
     const base::BaseCommand& c = ves_.step(arm, scan, dt);
@@ -105,6 +83,7 @@ class BaseControlComponent : public Component {
   }
 
  private:
+  static double age(Clock::time_point at) { return std::chrono::duration<double>(Clock::now() - at).count(); }
   void reject(const std::string& field, const std::string& why) {
     if (rejected_.count()) logger_->warn("rejected input {}: {} ({} so far)", field, why, rejected_.total());
   }
@@ -126,7 +105,7 @@ class BaseControlComponent : public Component {
   Logger logger_;
   base::BaseProcessParams params_;
   kin::ChainModel model_;
-  kin::ChainData data_;
+  base::BaseInputGate gate_;
   base::VesController ves_;
   phri::dds::Reader<sensor_msgs::msg::JointStatePubSubType> joints_;
   phri::dds::Reader<sensor_msgs::msg::LaserScanPubSubType> scan_;
@@ -135,13 +114,10 @@ class BaseControlComponent : public Component {
   phri::dds::Writer<phri::msg::VesStatePubSubType> state_;
   sensor_msgs::msg::JointState js_;
   sensor_msgs::msg::LaserScan scan_msg_;
-  std::vector<float> ranges_mm_;
   geometry_msgs::msg::Twist tw_;
   geometry_msgs::msg::TwistStamped dec_;
   phri::msg::VesState st_;
-  kin::JointVector q_;
   RejectionCounter rejected_;
-  std::int32_t rejected_stamp_ = -1;
   bool stale_ = true;
 };
 }  // namespace

@@ -5,6 +5,7 @@
 #include "phri/core/process.hpp"
 #include "phri/core/rejections.hpp"
 #include "phri/force_sensing/admittance.hpp"
+#include "phri/force_sensing/input_gate.hpp"
 #include "phri/kinematics/kinematics.hpp"
 
 #include <phri_msgs/commonPubSubTypes.h>
@@ -24,7 +25,6 @@ class ForceSensingComponent : public Component {
         params_(config::loadFile<force::ForceProcessParams>(ctx.options.config_file)),
         dir_(std::filesystem::path(ctx.options.config_file).parent_path()),
         model_(kin::ChainModel::fromYamlFile((dir_ / params_.robot).string())),
-        data_(model_),
         compensator_(loadOrNone()),
         admittance_(params_.admittance),
         raw_(ctx.participant, "force/raw", params_.rate_hz),
@@ -32,8 +32,8 @@ class ForceSensingComponent : public Component {
         zero_(ctx.participant, "phri/force/zero_bias"),
         compensated_(ctx.participant, "force/compensated", params_.rate_hz),
         twist_(ctx.participant, "phri/force/twist", params_.rate_hz),
-        status_(ctx.participant, "phri/force/status") {
-    q_.setZero(model_.nq());
+        status_(ctx.participant, "phri/force/status"),
+        gate_(model_, params_) {
     out_.header().frame_id("arm_base");
     tw_.header().frame_id("arm_base");
   }
@@ -46,46 +46,45 @@ class ForceSensingComponent : public Component {
 
   Step step() override {
     const double dt = 1.0 / params_.rate_hz;
-    const auto stale_after = std::chrono::duration<double>(params_.stale_periods * dt);
-    readJoints(stale_after);
+    // Input handling in force::WrenchGate (unit-tested); here only the DDS side.
     Clock::time_point at;
-    bool fresh = raw_.latest(raw_msg_, &at) && Clock::now() - at < stale_after && have_q_;
-    force::Wrench w;
-    if (fresh) {
+    force::JointPositions js;
+    const bool have_js = joints_.latest(js_, &at);
+    if (have_js) js = {js_.position().data(), js_.position().size(), age(at)};
+    force::WrenchSample ws;
+    const bool have_w = raw_.latest(raw_msg_, &at);
+    if (have_w) {
       const auto& f = raw_msg_.wrench().force();
       const auto& t = raw_msg_.wrench().torque();
-      w << f.x(), f.y(), f.z(), t.x(), t.y(), t.z();
-      const auto seq = raw_.counters().samples.load();
-      const bool new_sample = seq != seen_;
-      seen_ = seq;
-      if (!w.allFinite()) {
-        if (new_sample) reject("force/raw.wrench", "non-finite value");
-        fresh = false;
-      } else if (saturatedSample(w)) {
-        if (new_sample) {
-          ++saturated_;
-          saturated_now_ = true;
-          if (saturated_ < 10 || saturated_ % 1000 == 0)
-            logger_->warn("force/raw.wrench saturated (at the measuring range): sample excluded ({} so far)", saturated_);
-        }
-        fresh = false;  // a clipped reading says nothing about the real force
-      } else {
-        saturated_now_ = false;
-        if (zero_remaining_ > 0 && new_sample) accumulateZero(w);
-      }
+      ws.wrench << f.x(), f.y(), f.z(), t.x(), t.y(), t.z();
+      ws.age_s = age(at);
+      ws.sequence = raw_.counters().samples.load();
     }
+    const std::uint32_t saturated_before = gate_.saturatedSamples();
+    const force::WrenchDecision& g = gate_.tick(have_w ? &ws : nullptr, have_js ? &js : nullptr);
+    if (g.rejected_field) reject(g.rejected_field, g.rejected_why);
+    const std::uint32_t saturated = gate_.saturatedSamples();
+    if (saturated != saturated_before && (saturated < 10 || saturated % 1000 == 0))
+      logger_->warn("force/raw.wrench saturated (at the measuring range): sample excluded ({} so far)", saturated);
+    if (g.zero_mean) {
+      compensator_.rezero(*g.zero_mean, gate_.rotation());
+      bias_time_ = Clock::now();
+      logger_->info("bias re-zeroed from {} samples", g.zero_samples);
+    }
+    const bool fresh = g.fresh;
+    const force::Wrench& w = ws.wrench;
     if (stale_ != !fresh) logger_->warn(fresh ? "force/raw fresh again" : "force/raw stale or unusable: admittance output zero");
     stale_ = !fresh;
     readZeroRequest();
     force::Wrench comp = force::Wrench::Zero();
     if (fresh) {
-      comp = compensator_.compensate(w, R_);
+      comp = compensator_.compensate(w, gate_.rotation());
       out_.wrench().force().x(comp[0]), out_.wrench().force().y(comp[1]), out_.wrench().force().z(comp[2]);
       out_.wrench().torque().x(comp[3]), out_.wrench().torque().y(comp[4]), out_.wrench().torque().z(comp[5]);
       setTimeNow(out_.header().stamp());
       compensated_.write(out_);
     }
-    const force::Twist& v = admittance_.step(comp, fresh && zero_remaining_ == 0, dt);
+    const force::Twist& v = admittance_.step(comp, fresh && !gate_.zeroing(), dt);
     if (params_.publish_twist && v.allFinite()) {
       tw_.twist().linear().x(v[0]), tw_.twist().linear().y(v[1]), tw_.twist().linear().z(v[2]);
       tw_.twist().angular().x(v[3]), tw_.twist().angular().y(v[4]), tw_.twist().angular().z(v[5]);
@@ -125,48 +124,23 @@ class ForceSensingComponent : public Component {
     return force::Compensator(std::move(c));
   }
 
-  bool saturatedSample(const force::Wrench& w) const {
-    for (int i = 0; i < 6; ++i)
-      if (std::abs(w[i]) >= (i < 3 ? params_.range_force_n : params_.range_torque_nm)) return true;
-    return false;
-  }
 
-  void readJoints(std::chrono::duration<double> stale_after) {
-    Clock::time_point at;
-    if (!joints_.latest(js_, &at) || Clock::now() - at > stale_after) {
-      have_q_ = false;
-      return;
-    }
-    const int n = model_.nq();
-    if (js_.position().size() != static_cast<std::size_t>(n)) return reject("joint_states.position", "wrong size");
-    for (int i = 0; i < n; ++i) q_[i] = js_.position()[static_cast<std::size_t>(i)];
-    if (!q_.allFinite()) return reject("joint_states.position", "non-finite value");
-    kin::forwardKinematics(model_, data_, q_);
-    R_ = kin::handRotation(model_, data_);
-    have_q_ = true;
-  }
+
+
 
   void readZeroRequest() {
     if (!zero_.latest(zero_msg_)) return;
     const auto seq = zero_.counters().samples.load();
     if (seq == zero_seen_) return;
     zero_seen_ = seq;
-    zero_remaining_ = std::max<std::uint32_t>(1, zero_msg_.samples());
-    zero_count_ = 0;
-    zero_sum_.setZero();
-    logger_->info("re-zeroing the bias over {} samples (keep the end effector free)", zero_remaining_);
+    const std::uint32_t n = std::max<std::uint32_t>(1, zero_msg_.samples());
+    gate_.requestZero(n);
+    logger_->info("re-zeroing the bias over {} samples (keep the end effector free)", n);
   }
 
-  void accumulateZero(const force::Wrench& w) {
-    zero_sum_ += w;
-    ++zero_count_;
-    if (--zero_remaining_ == 0) {
-      compensator_.rezero(zero_sum_ / zero_count_, R_);
-      bias_time_ = Clock::now();
-      logger_->info("bias re-zeroed from {} samples", zero_count_);
-    }
-  }
 
+
+  static double age(Clock::time_point at) { return std::chrono::duration<double>(Clock::now() - at).count(); }
   void reject(const std::string& field, const std::string& why) {
     if (rejected_.count()) logger_->warn("rejected input {}: {} ({} so far)", field, why, rejected_.total());
   }
@@ -176,11 +150,11 @@ class ForceSensingComponent : public Component {
               : compensator_.calibration().model == force::ModelKind::MassCom  ? phri::msg::COMPENSATION_MASS_COM
                                                                                 : phri::msg::COMPENSATION_NONE);
     st_.calibrated(calibrated_);
-    st_.saturated(saturated_now_);
+    st_.saturated(gate_.decision().saturated);
     st_.wrench_stale(stale_);
     st_.end_effector(params_.end_effector);
     st_.rejected_samples(rejected_.total());
-    st_.saturated_samples(saturated_);
+    st_.saturated_samples(gate_.saturatedSamples());
     st_.bias_age_s(std::chrono::duration<double>(Clock::now() - bias_time_).count());
     setTimeNow(st_.header().stamp());
     status_.write(st_);
@@ -190,7 +164,6 @@ class ForceSensingComponent : public Component {
   force::ForceProcessParams params_;
   std::filesystem::path dir_;
   kin::ChainModel model_;
-  kin::ChainData data_;
   bool calibrated_ = false;
   force::Compensator compensator_;
   force::Admittance admittance_;
@@ -205,13 +178,10 @@ class ForceSensingComponent : public Component {
   sensor_msgs::msg::JointState js_;
   phri::msg::ZeroBiasRequest zero_msg_;
   phri::msg::ForceSensingStatus st_;
-  kin::JointVector q_;
-  kin::Mat3 R_ = kin::Mat3::Identity();
-  bool have_q_ = false, stale_ = true, saturated_now_ = false;
-  std::uint64_t seen_ = 0, zero_seen_ = 0, ticks_ = 0;
+  force::WrenchGate gate_;
+  bool stale_ = true;
+  std::uint64_t zero_seen_ = 0, ticks_ = 0;
   RejectionCounter rejected_;
-  std::uint32_t saturated_ = 0, zero_remaining_ = 0, zero_count_ = 0;
-  force::Wrench zero_sum_ = force::Wrench::Zero();
   Clock::time_point bias_time_ = Clock::now();
 };
 }  // namespace

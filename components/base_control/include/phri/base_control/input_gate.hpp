@@ -1,0 +1,60 @@
+// phri-base-control's input handling as a plain class (no DDS): the joint state becomes the arm's
+// points for the VES, or a NaN hand (the VES then stops the platform) when it is missing, stale or
+// bad; the scan becomes Ranges in mm, not fresh when it is old or its geometry is unusable. Each
+// rejected sample names its field and why, once per sample.
+#pragma once
+
+#include "phri/base_control/process_params.hpp"
+#include "phri/base_control/ves.hpp"
+#include "phri/kinematics/kinematics.hpp"
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace phri::base {
+
+struct JointPositions {  // the newest joint_states sample
+  const double* position = nullptr;
+  std::size_t count = 0;
+  double age_s = 0;
+};
+
+struct ScanSample {  // the newest scan, as sensor_msgs/LaserScan has it (metres)
+  const float* ranges_m = nullptr;
+  std::size_t count = 0;
+  double angle_min_rad = 0, angle_increment_rad = 0;
+  double age_s = 0;
+  std::uint64_t sequence = 0;  // tells a new sample from the same one read again
+};
+
+struct Rejection {
+  const char* field = nullptr;  // nullptr: nothing rejected this tick
+  const char* why = nullptr;
+};
+
+class BaseInputGate {
+ public:
+  static constexpr std::size_t kMaxRanges = 4096;
+
+  BaseInputGate(const kin::ChainModel& model, const BaseProcessParams& params);
+
+  // nullptr: none received yet.
+  const ArmPoints& arm(const JointPositions* js);
+  const Ranges& scan(const ScanSample* s);
+  // What the last arm() or scan() call rejected.
+  const Rejection& rejection() const { return rejection_; }
+
+ private:
+  const kin::ChainModel& model_;
+  const BaseProcessParams& params_;
+  kin::ChainData data_;
+  kin::JointVector q_;
+  ArmPoints points_;
+  Ranges ranges_;
+  std::vector<float> ranges_mm_;
+  std::uint64_t rejected_sequence_ = ~std::uint64_t{0};
+  Rejection rejection_;
+};
+
+}  // namespace phri::base

@@ -1,0 +1,55 @@
+#include "phri/base_control/input_gate.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace phri::base {
+
+BaseInputGate::BaseInputGate(const kin::ChainModel& model, const BaseProcessParams& params)
+    : model_(model), params_(params), data_(model) {
+  q_.setZero(model_.nq());
+  ranges_mm_.reserve(kMaxRanges);  // no allocation in the loop
+  ranges_.mount = {params_.laser_mount_xy_yaw[0], params_.laser_mount_xy_yaw[1], params_.laser_mount_xy_yaw[2] * M_PI / 180};
+}
+
+const ArmPoints& BaseInputGate::arm(const JointPositions* js) {
+  rejection_ = {};
+  points_.hand.setConstant(std::numeric_limits<double>::quiet_NaN());  // the VES stops the platform
+  if (!js || js->age_s >= params_.joint_state_timeout_s) return points_;
+  if (js->count != static_cast<std::size_t>(model_.nq()) || js->position == nullptr) {
+    rejection_ = {"joint_states.position", "wrong size"};
+    return points_;
+  }
+  for (int i = 0; i < model_.nq(); ++i) q_[i] = js->position[i];
+  if (!q_.allFinite()) {
+    rejection_ = {"joint_states.position", "non-finite value"};
+    return points_;
+  }
+  kin::forwardKinematics(model_, data_, q_);
+  points_ = {kin::elbow(model_, data_), kin::wrist(model_, data_), kin::hand(model_, data_)};
+  return points_;
+}
+
+const Ranges& BaseInputGate::scan(const ScanSample* s) {
+  rejection_ = {};
+  ranges_.fresh = false;
+  if (!s) return ranges_;
+  const std::size_t n = std::min(s->count, kMaxRanges);
+  ranges_mm_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) ranges_mm_[i] = s->ranges_m[i] * 1000.0f;  // ROS metres; NaN and inf pass
+  ranges_.ranges_mm = ranges_mm_.data();
+  ranges_.count = static_cast<int>(n);
+  ranges_.angle_min_rad = s->angle_min_rad;
+  ranges_.angle_increment_rad = s->angle_increment_rad;
+  const bool sane = std::isfinite(s->angle_min_rad) && std::isfinite(s->angle_increment_rad) && s->angle_increment_rad > 0 &&
+                    n > 0 && s->count <= kMaxRanges;
+  if (!sane && s->sequence != rejected_sequence_) {
+    rejected_sequence_ = s->sequence;
+    rejection_ = {s->count > kMaxRanges ? "scan.ranges" : "scan.angle_increment",
+                  s->count > kMaxRanges ? "more than 4096 ranges" : "non-finite or non-positive scan geometry"};
+  }
+  ranges_.fresh = sane && s->age_s < params_.ves.scan_timeout_s;
+  return ranges_;
+}
+
+}  // namespace phri::base
