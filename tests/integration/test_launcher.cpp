@@ -4,6 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <csignal>
+#include <dirent.h>
+#include <fstream>
+#include <sstream>
+#include <thread>
 #include <sys/wait.h>
 
 namespace {
@@ -33,6 +38,56 @@ TEST(Launcher, RunsForTheDurationAndStopsCleanly) {
   EXPECT_NE(r.output.find("[joint_states_watch] {\"event\":\"first_sample\""), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("[launch] stopping: duration reached"), std::string::npos);
   EXPECT_NE(r.output.find("[launch] all components stopped cleanly"), std::string::npos);
+}
+
+// The processes whose parent is `parent`, and whether a pid is still a live process (a zombie is not).
+std::vector<pid_t> childrenOf(pid_t parent) {
+  std::vector<pid_t> out;
+  DIR* d = opendir("/proc");
+  while (dirent* e = d ? readdir(d) : nullptr) {
+    const pid_t pid = static_cast<pid_t>(std::atoi(e->d_name));
+    if (pid <= 0) continue;
+    std::ifstream f("/proc/" + std::to_string(pid) + "/stat");
+    std::string line;
+    if (!std::getline(f, line) || line.rfind(')') == std::string::npos) continue;
+    std::istringstream rest(line.substr(line.rfind(')') + 2));
+    char state = 0;
+    pid_t ppid = 0;
+    rest >> state >> ppid;
+    if (ppid == parent) out.push_back(pid);
+  }
+  if (d) closedir(d);
+  return out;
+}
+bool alive(pid_t pid) {
+  std::ifstream f("/proc/" + std::to_string(pid) + "/stat");
+  std::string line;
+  if (!std::getline(f, line) || line.rfind(')') == std::string::npos) return false;
+  return line[line.rfind(')') + 2] != 'Z';
+}
+
+// SIGKILL of the launcher (nothing it can catch): no component survives it unsupervised.
+TEST(Launcher, ComponentsDieWithASigkilledLauncher) {
+  ChildProcess p({PHRI_BIN, "launch", std::string(PHRI_SOURCE_DIR) + "/tests/integration/systems/pub_watch.yaml",
+                  "--duration", "60", "--domain", std::to_string(testDomain(5))});
+  std::string out;
+  bool seen = false;
+  while (auto line = p.readLine(std::chrono::seconds(20))) {
+    out += *line + "\n";
+    if (line->find("first_sample") != std::string::npos) {
+      seen = true;
+      break;
+    }
+  }
+  ASSERT_TRUE(seen) << out;
+  const std::vector<pid_t> kids = childrenOf(p.pid());
+  ASSERT_EQ(kids.size(), 2u) << out;
+  p.signal(SIGKILL);
+  ASSERT_TRUE(p.wait(std::chrono::seconds(5)));
+  std::this_thread::sleep_for(std::chrono::seconds(1));
+  for (pid_t k : kids) EXPECT_FALSE(alive(k)) << "component pid " << k << " outlived its launcher by 1 s";
+  for (pid_t k : kids)
+    if (alive(k)) kill(k, SIGKILL);  // never leave one behind
 }
 
 TEST(Launcher, StopsAllWhenOneFailsAndNamesIt) {

@@ -5,6 +5,7 @@
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -131,8 +132,13 @@ int runSystem(const SystemConfig& sys, const std::string& base_dir, const Launch
     }
     int fds[2];
     if (pipe(fds) != 0) { std::perror("pipe"); return 1; }
+    const pid_t launcher = getpid();
     pid_t pid = fork();
     if (pid == 0) {
+      // A component dies with its launcher (SIGKILLed included): SIGTERM, so it stops the way it
+      // always stops, its safe stop first. The check after it covers a launcher that died before.
+      prctl(PR_SET_PDEATHSIG, SIGTERM);
+      if (getppid() != launcher) _exit(1);
       dup2(fds[1], STDOUT_FILENO);
       dup2(fds[1], STDERR_FILENO);
       close(fds[0]);
