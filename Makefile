@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=RelWithDebInfo
 
-.PHONY: all deps build test demo bench clean
+.PHONY: all deps build test demo bench soak-base-stall clean
 
 all: build
 
@@ -28,6 +28,10 @@ bench: build
 	$(BUILD)/bin/bench_kinematics --benchmark_min_time=0.2
 	$(BUILD)/bin/bench_arm_control --benchmark_min_time=0.2
 	$(BUILD)/bin/bench_sim --benchmark_min_time=0.2
+
+# A soak outside `make test`: phri-base-control stalled 0.5 s mid-run, 20 live runs (16 s each).
+soak-base-stall: build
+	bash scripts/soak-base-stall.sh 20 $(BUILD)
 
 clean:
 	rm -rf $(BUILD)

@@ -7,5 +7,7 @@ target_compile_definitions(integration_tests PRIVATE
   PHRI_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
 phri_target_warnings(integration_tests)
 add_dependencies(integration_tests phri phri-arm-control phri-sim phri-base-control phri-force-sensing)
-# Timing-sensitive (deadlines on loopback): run one at a time, never beside another test.
-gtest_discover_tests(integration_tests PROPERTIES LABELS integration RUN_SERIAL TRUE DISCOVERY_TIMEOUT 30)
+# Timing-sensitive (deadlines on loopback): run one at a time, never beside another test. The
+# LiveSoak suite is not in ctest: `make soak-base-stall` runs it 20 times.
+gtest_discover_tests(integration_tests TEST_FILTER "-LiveSoak.*"
+                     PROPERTIES LABELS integration RUN_SERIAL TRUE DISCOVERY_TIMEOUT 30)

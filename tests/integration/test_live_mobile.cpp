@@ -10,7 +10,11 @@
 
 #include <gtest/gtest.h>
 
+#include <csignal>
+#include <dirent.h>
 #include <fstream>
+#include <iterator>
+#include <thread>
 #include <sys/wait.h>
 
 namespace {
@@ -58,5 +62,63 @@ TEST(LiveMobile, PassageOnTheLeftOverDds) {
   for (const char* file : {"/scenario.yaml", "/base_control.yaml", "/force_sensing.yaml", "/recording/ground_truth.csv",
                            "/recording/faults.csv", "/top_view.png", "/offline/metrics.json"})
     EXPECT_TRUE(std::ifstream(out + file).good()) << file;
+}
+}  // namespace
+
+namespace {
+using namespace phri::testing;
+
+// The pid of a process whose command line holds both `exe` and `tag` (0: none).
+pid_t findProcess(const std::string& exe, const std::string& tag) {
+  DIR* d = opendir("/proc");
+  pid_t found = 0;
+  while (dirent* e = d ? readdir(d) : nullptr) {
+    const pid_t pid = static_cast<pid_t>(std::atoi(e->d_name));
+    if (pid <= 0) continue;
+    std::ifstream f("/proc/" + std::to_string(pid) + "/cmdline");
+    std::string cmd((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+    if (cmd.find(exe) != std::string::npos && cmd.find(tag) != std::string::npos) found = pid;
+  }
+  if (d) closedir(d);
+  return found;
+}
+
+// phri-base-control stopped for 0.5 s mid-run (SIGSTOP, then SIGCONT): the simulated drives brake on
+// their command deadline (one platform fault), and the VES resumes from the platform's braking, not
+// from its last command: no wheel fault follows (before: 9-11 wheel-acceleration faults every run).
+// A soak (`make soak-base-stall`, 20 runs), not in ctest: 19 of 20 runs are clean so far; the
+// cause of the last wheel fault is still open (see docs/architecture.md).
+TEST(LiveSoak, BaseControlStalledHalfASecondResumesWithoutAWheelFault) {
+  const std::string out = testing::TempDir() + "phri_live_base_stall";
+  ChildProcess run({PHRI_BIN, "run", std::string(PHRI_SOURCE_DIR) + "/config/scenarios/live_passage_left.yaml", "--out",
+                    out, "--duration", "16", "--domain", std::to_string(testDomain(12))});
+  std::string log;
+  const auto start = std::chrono::steady_clock::now();
+  pid_t base = 0;
+  bool stopped = false;
+  while (auto line = run.readLine(std::chrono::seconds(120))) {
+    log += *line + "\n";
+    if (!base) base = findProcess("phri-base-control", out);
+    if (!stopped && base && std::chrono::steady_clock::now() - start > std::chrono::seconds(10)) {
+      kill(base, SIGSTOP);
+      std::this_thread::sleep_for(std::chrono::milliseconds(500));
+      kill(base, SIGCONT);
+      stopped = true;
+    }
+  }
+  auto st = run.wait(std::chrono::seconds(30));
+  ASSERT_TRUE(st && WIFEXITED(*st) && WEXITSTATUS(*st) == 0) << log;
+  ASSERT_TRUE(stopped) << log;
+  std::ifstream f(out + "/metrics.json");
+  const nlohmann::json m = nlohmann::json::parse(f);
+  const auto kinds = m["faults_by_kind"];
+  std::printf("faults by kind: %s\n", kinds.dump().c_str());
+  for (std::size_t i = 0, j; (j = log.find('\n', i)) != std::string::npos; i = j + 1)
+    if (log.compare(i, 14, "[base_control]") == 0) std::printf("%s\n", log.substr(i, j - i).c_str());
+  printHostStalls(m);
+  EXPECT_EQ(kinds.value("wheel_acceleration", 0), 0) << log;
+  EXPECT_EQ(kinds.value("wheel_velocity", 0), 0) << log;
+  EXPECT_EQ(kinds.value("platform_collision", 0), 0) << log;
+  EXPECT_NE(log.find("the drives braked; resuming from"), std::string::npos) << log;
 }
 }  // namespace

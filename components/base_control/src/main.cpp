@@ -29,6 +29,7 @@ class BaseControlComponent : public Component {
         ves_(params_.ves),
         joints_(ctx.participant, "joint_states"),
         scan_(ctx.participant, "scan", 10),
+        odom_(ctx.participant, "odom_pose"),
         cmd_(ctx.participant, "cmd_vel", params_.rate_hz),
         decoupling_(ctx.participant, "phri/base/decoupling_twist", params_.rate_hz),
         state_(ctx.participant, "phri/base/ves_state", params_.rate_hz) {
@@ -42,6 +43,7 @@ class BaseControlComponent : public Component {
   }
 
   Step step() override {
+    const auto step_start = Clock::now();
     const double dt = 1.0 / params_.rate_hz;
     // Input handling in base::BaseInputGate (unit-tested); here only the DDS side.
     Clock::time_point at;
@@ -57,15 +59,32 @@ class BaseControlComponent : public Component {
             age(at), scan_.counters().samples.load()};
     const base::Ranges& scan = gate_.scan(have_scan ? &ss : nullptr);
     if (gate_.rejection().field) reject(gate_.rejection().field, gate_.rejection().why);
+    if (odom_.latest(odom_msg_, &at)) {
+      const auto& p = odom_msg_.pose();
+      gate_.odometry({seconds(odom_msg_.header().stamp()), p.position().x(), p.position().y(), p.orientation().z(),
+                      p.orientation().w(), age(at), odom_.counters().samples.load()});
+    }
+    resumeAfterAGap(dt);
     if (!scan.fresh && !stale_) logger_->warn("scan stale or unusable: stopping the platform");
     stale_ = !scan.fresh;
-    const base::BaseCommand& c = ves_.step(arm, scan, dt);
+    // The VES limits its acceleration over the time since the last command it sent: a tick that the
+    // loop runs early (its first one after a stall lands anywhere on the period's grid) must not
+    // step a whole period's worth.
+    const double since = last_command_ == Clock::time_point{} ? dt : std::min(dt, age(last_command_));
+    const base::BaseCommand& c = ves_.step(arm, scan, since);
     if (!std::isfinite(c.vx_mm_s) || !std::isfinite(c.vy_mm_s) || !std::isfinite(c.wz_rad_s) || !c.decoupling.allFinite()) {
       logger_->critical("non-finite platform command suppressed");  // an invariant of the VES
       return Step::Continue;
     }
+    if (age(step_start) > 2 * dt) {
+      // Stalled inside this step: its command is stale and the drives braked meanwhile. Not sent;
+      // the next step resumes from the braking.
+      logger_->warn("stalled {:.0f} ms inside a step: its command is not sent", 1000 * age(step_start));
+      return Step::Continue;
+    }
     tw_.linear().x(c.vx_mm_s * 1e-3), tw_.linear().y(c.vy_mm_s * 1e-3), tw_.angular().z(c.wz_rad_s);
     cmd_.write(tw_);
+    last_command_ = Clock::now();
     dec_.twist().linear().x(c.decoupling[0]), dec_.twist().linear().y(c.decoupling[1]);
     dec_.twist().angular().z(c.decoupling[5]);
     setTimeNow(dec_.header().stamp());
@@ -83,6 +102,23 @@ class BaseControlComponent : public Component {
   }
 
  private:
+  // This process stalled past its command deadline (2 periods): the drives braked meanwhile, so the
+  // VES continues from the platform's measured velocity (odometry), or from rest without one, and
+  // ramps back within its acceleration limits (the arm controller's braking continuation, for the
+  // platform).
+  void resumeAfterAGap(double dt) {
+    if (last_command_ == Clock::time_point{}) return;
+    const double gap = age(last_command_);
+    if (gap <= 2 * dt) return;
+    base::PlatformVelocity v;
+    const bool measured = gate_.measuredVelocity(3 * dt, 3 * dt, v);
+    if (!measured) v = {};
+    ves_.resumeFrom(v.vx_mm_s, v.vy_mm_s, v.wz_rad_s);
+    if (++resumes_ < 10 || resumes_ % 1000 == 0)
+      logger_->warn("no command for {:.0f} ms: the drives braked; resuming from {} ({:.0f} mm/s, {:.2f} rad/s)",
+                    1000 * gap, measured ? "the measured velocity" : "rest (no fresh odometry)", v.vx_mm_s, v.wz_rad_s);
+  }
+  static double seconds(const builtin_interfaces::msg::Time& t) { return t.sec() + t.nanosec() * 1e-9; }
   static double age(Clock::time_point at) { return std::chrono::duration<double>(Clock::now() - at).count(); }
   void reject(const std::string& field, const std::string& why) {
     if (rejected_.count()) logger_->warn("rejected input {}: {} ({} so far)", field, why, rejected_.total());
@@ -109,11 +145,15 @@ class BaseControlComponent : public Component {
   base::VesController ves_;
   phri::dds::Reader<sensor_msgs::msg::JointStatePubSubType> joints_;
   phri::dds::Reader<sensor_msgs::msg::LaserScanPubSubType> scan_;
+  phri::dds::Reader<geometry_msgs::msg::PoseStampedPubSubType> odom_;
   phri::dds::Writer<geometry_msgs::msg::TwistPubSubType> cmd_;
   phri::dds::Writer<geometry_msgs::msg::TwistStampedPubSubType> decoupling_;
   phri::dds::Writer<phri::msg::VesStatePubSubType> state_;
   sensor_msgs::msg::JointState js_;
   sensor_msgs::msg::LaserScan scan_msg_;
+  geometry_msgs::msg::PoseStamped odom_msg_;
+  Clock::time_point last_command_{};
+  std::uint64_t resumes_ = 0;
   geometry_msgs::msg::Twist tw_;
   geometry_msgs::msg::TwistStamped dec_;
   phri::msg::VesState st_;

@@ -36,6 +36,12 @@ void VesController::reset() {
   cmd_ = {};
 }
 
+void VesController::resumeFrom(double vx_mm_s, double vy_mm_s, double wz_rad_s) {
+  cmd_.vx_mm_s = std::clamp(vx_mm_s, -p_.max_speed_mm_s, p_.max_speed_mm_s);
+  cmd_.vy_mm_s = p_.holonomic() ? std::clamp(vy_mm_s, -p_.max_speed_mm_s, p_.max_speed_mm_s) : 0.0;
+  cmd_.wz_rad_s = std::clamp(wz_rad_s, -p_.max_yaw_rate_rad_s, p_.max_yaw_rate_rad_s);
+}
+
 
 const BaseCommand& VesController::step(const ArmPoints& arm, const Ranges& scan, double dt) {
   const double L_SB = p_.shoulder_base_mm;

@@ -93,3 +93,54 @@ TEST_F(BaseGate, InfAndNanRangesPassAsREP117SaysButBadGeometryIsRejectedOncePerS
   EXPECT_STREQ(gate_->rejection().field, "scan.ranges");
 }
 }  // namespace
+
+namespace {
+using namespace phri;
+
+base::OdometrySample odom(double t, double x_m, double y_m, double yaw, std::uint64_t seq, double age = 0) {
+  return {t, x_m, y_m, std::sin(yaw / 2), std::cos(yaw / 2), age, seq};
+}
+
+TEST_F(BaseGate, ThePlatformsVelocityFromTheLastTwoOdometrySamplesInItsOwnFrame) {
+  base::PlatformVelocity v;
+  EXPECT_FALSE(gate_->measuredVelocity(0.1, 0.1, v));  // none yet
+  gate_->odometry(odom(1.00, 1.0, 2.0, M_PI / 2, 1));
+  EXPECT_FALSE(gate_->measuredVelocity(0.1, 0.1, v));  // one is not a velocity
+  gate_->odometry(odom(1.00, 1.0, 2.0, M_PI / 2, 1));  // the same sample read again
+  EXPECT_FALSE(gate_->measuredVelocity(0.1, 0.1, v));
+  // Heading +y in the world at 100 mm/s while turning at 0.5 rad/s.
+  gate_->odometry(odom(1.02, 1.0, 2.002, M_PI / 2 + 0.01, 2));
+  ASSERT_TRUE(gate_->measuredVelocity(0.1, 0.1, v));
+  EXPECT_NEAR(v.vx_mm_s, 100 * std::cos(0.01), 1e-6);
+  EXPECT_NEAR(v.vy_mm_s, -100 * std::sin(0.01), 1e-6);
+  EXPECT_NEAR(v.wz_rad_s, 0.5, 1e-9);
+  gate_->odometry(odom(1.02, 1.0, 2.002, M_PI / 2 + 0.01, 2, /*age*/ 0.2));
+  EXPECT_FALSE(gate_->measuredVelocity(0.1, 0.1, v));  // stale
+  gate_->odometry(odom(1.50, 1.0, 2.05, M_PI / 2 + 0.01, 3));
+  EXPECT_FALSE(gate_->measuredVelocity(0.1, 0.1, v));  // 0.48 s apart: an average over a stall
+}
+
+TEST(VesResume, TheNextCommandRampsFromTheMeasuredVelocityNotFromTheLastCommand) {
+  base::VesParams p;
+  base::VesController ves(p);
+  // The LWA with its wrist 60 mm further out than comfortable (L2 long): the platform moves forward.
+  base::ArmPoints arm{kin::Vec3(284, -594, -103), kin::Vec3(645, -409, -213), kin::Vec3(708, -184, -258)};
+  std::vector<float> free_space(682, std::numeric_limits<float>::infinity());
+  base::Ranges scan{free_space.data(), 682, -0.5 * 239.77 * M_PI / 180, 239.77 / 681 * M_PI / 180, {}, true};
+  const double dt = 0.02;
+  double before = 0;
+  for (int k = 0; k < 100; ++k) before = ves.step(arm, scan, dt).vx_mm_s;
+  ASSERT_GT(std::abs(before), 3 * p.max_acceleration_mm_s2 * dt);  // it is moving
+  ves.resumeFrom(0, 0, 0);  // the drives braked to rest meanwhile
+  const base::BaseCommand& c = ves.step(arm, scan, dt);
+  EXPECT_LE(std::abs(c.vx_mm_s), p.max_acceleration_mm_s2 * dt + 1e-9);
+  EXPECT_LE(std::abs(c.wz_rad_s), p.max_yaw_acceleration_rad_s2 * dt + 1e-9);
+  base::Ranges none;
+  ves.resumeFrom(1e9, 5, -1e9);  // clamped to the VES's own limits; no lateral speed on a differential drive
+  ves.resumeFrom(1e9, 5, -1e9);
+  const base::BaseCommand& d = ves.step(arm, none, dt);
+  EXPECT_LE(d.vx_mm_s, p.max_speed_mm_s);
+  EXPECT_EQ(d.vy_mm_s, 0.0);
+  EXPECT_GE(d.wz_rad_s, -p.max_yaw_rate_rad_s);
+}
+}  // namespace

@@ -28,6 +28,17 @@ struct ScanSample {  // the newest scan, as sensor_msgs/LaserScan has it (metres
   std::uint64_t sequence = 0;  // tells a new sample from the same one read again
 };
 
+struct OdometrySample {  // the newest odom_pose sample (ROS: metres, quaternion)
+  double stamp_s = 0;
+  double x_m = 0, y_m = 0, qz = 0, qw = 1;
+  double age_s = 0;
+  std::uint64_t sequence = 0;
+};
+
+struct PlatformVelocity {  // platform frame
+  double vx_mm_s = 0, vy_mm_s = 0, wz_rad_s = 0;
+};
+
 struct Rejection {
   const char* field = nullptr;  // nullptr: nothing rejected this tick
   const char* why = nullptr;
@@ -42,6 +53,11 @@ class BaseInputGate {
   // nullptr: none received yet.
   const ArmPoints& arm(const JointPositions* js);
   const Ranges& scan(const ScanSample* s);
+  // Odometry, each new sample kept; the platform's velocity from the last two, or none when they
+  // are missing, the newest is older than max_age_s, they lie more than max_span_s apart (a
+  // velocity averaged over a stall says nothing about now) or are not finite.
+  void odometry(const OdometrySample& s);
+  bool measuredVelocity(double max_age_s, double max_span_s, PlatformVelocity& out) const;
   // What the last arm() or scan() call rejected.
   const Rejection& rejection() const { return rejection_; }
 
@@ -54,6 +70,12 @@ class BaseInputGate {
   Ranges ranges_;
   std::vector<float> ranges_mm_;
   std::uint64_t rejected_sequence_ = ~std::uint64_t{0};
+  struct Pose {
+    double t = 0, x = 0, y = 0, yaw = 0, received_age = 0;
+    std::uint64_t sequence = 0;
+    bool valid = false;
+  };
+  Pose odom_[2];  // [0] the newest
   Rejection rejection_;
 };
 

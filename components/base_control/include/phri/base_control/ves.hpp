@@ -85,6 +85,10 @@ class VesController {
   const BaseCommand& step(const ArmPoints& arm, const Ranges& scan, double dt);
   const VesState& state() const { return state_; }
   void reset();
+  // After a disruption (this controller stalled past its command deadline) the drives have braked:
+  // the next step's acceleration limit counts from the platform's measured velocity (platform
+  // frame), not from the last command, so the platform ramps back instead of jumping.
+  void resumeFrom(double vx_mm_s, double vy_mm_s, double wz_rad_s);
 
  private:
   struct Spring {
