@@ -7,7 +7,9 @@
 
 namespace {
 std::string errorOfFile(const std::string& text) {
-  const std::string file = testing::TempDir() + "phri_bad_scenario.yaml";
+  // One file per test: ctest runs the cases of this binary in parallel processes.
+  const std::string file =
+      testing::TempDir() + "phri_bad_scenario_" + testing::UnitTest::GetInstance()->current_test_info()->name() + ".yaml";
   std::ofstream(file) << text;
   try {
     phri::scenario::loadScenario(file);
