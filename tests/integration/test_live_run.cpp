@@ -53,7 +53,10 @@ TEST(LiveRun, EllipseWithObstacleMatchesTheOfflineRun) {
   // 0.1-0.5 mm without a stall; a host stall brakes the drives and leaves up to about 1.2 mm.
   EXPECT_LE(m["hand_path_deviation_from_offline_mm"].get<double>(), 2.0);
   EXPECT_GT(m["min_obstacle_clearance_mm"].get<double>(), 0.0);
-  EXPECT_GT(m["samples"]["joint_states"].get<int>(), 3000);  // 31.4 s at 100 Hz
+  // 31.4 s at 100 Hz, less what the host's stalls took: a frozen VM runs no simulator tick, and the
+  // simulator skips the ticks it missed (measured: 37 stalls in one run left 2978 samples).
+  const double stalled_s = m["host_stalls"]["total_ms"].get<double>() / 1000;
+  EXPECT_GT(m["samples"]["joint_states"].get<int>(), 0.95 * 100 * (m["duration_s"].get<double>() - stalled_s));
   for (const char* file : {"/scenario.yaml", "/arm_control.yaml", "/recording/joint_states.csv",
                            "/recording/ground_truth.csv", "/recording/faults.csv", "/joint_velocities.png",
                            "/offline/metrics.json"})
