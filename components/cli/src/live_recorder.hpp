@@ -72,12 +72,9 @@ class LiveRecorder {
   const std::vector<phri::msg::GroundTruth>& truth() const { return truth_; }
   const std::vector<phri::msg::SimFault>& faults() const { return faults_; }
   std::mutex& mutex() { return mutex_; }  // for status() while running
-  double lastTime() const { return t_.load(); }
 
   // Writes the recordings and the joint-velocity figure; fills the metrics every live run has.
   void finish(const LivePlan& plan, const kin::ChainModel& model, const std::string& title, nlohmann::json& m);
-  std::size_t faultsDuringHostStalls() const { return faults_in_stalls_; }
-  std::uint64_t missesDuringHostStalls() const { return misses_in_stalls_; }
   std::uint64_t armCommandMisses() const { return arm_misses_->misses(); }
   void printStallSummary() const;
 

@@ -34,7 +34,6 @@ class ScenarioClock {
   double since(Clock::time_point now) const {
     return started_ ? std::chrono::duration<double>(now - start_).count() : 0.0;
   }
-  int requestedMode() const { return requested_mode_; }
 
  private:
   const int requested_mode_;
