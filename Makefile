@@ -17,8 +17,12 @@ build: deps $(BUILD)/Makefile
 	cmake --build $(BUILD) -j$(JOBS)
 
 # Unit and integration tests (ctest). Integration tests pick their own DDS domain ids.
+# Live tests may repeat a run once when a measured host stall spoiled it; every such retry is listed.
 test: build
-	cd $(BUILD) && ctest --output-on-failure -j2 --timeout 300
+	rm -f $(BUILD)/test-retries.log
+	cd $(BUILD) && ctest --output-on-failure -j2 --timeout 300; rc=$$?; \
+	  if [ -s test-retries.log ]; then echo "Retries after a measured host stall: $$(wc -l < test-retries.log)"; cat test-retries.log; \
+	  else echo "Retries after a measured host stall: 0"; fi; exit $$rc
 
 # The most complete end-to-end job that exists today (see docs/scenarios.md).
 demo: build

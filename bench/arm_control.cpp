@@ -46,6 +46,54 @@ void BM_ControlStep(benchmark::State& s) {
 }
 BENCHMARK(BM_ControlStep)->Arg(0)->Arg(10)->Arg(100);
 
+// The step as before the clearance stage (the baseline of issue 13): no clearance stage, behaviours
+// summed with equal caps, Eq 4.6's centring everywhere. Same inputs as BM_ControlStep.
+void BM_ControlStepWithoutClearanceStage(benchmark::State& s) {
+  ControllerParams p;
+  p.clearance.enabled = false;
+  p.obstacles.priority = false;
+  p.joint_limits.mid_range_weight = 1;
+  ArmController ctl(model(), p);
+  ArmInput in = makeInput(static_cast<int>(s.range(0)));
+  for (auto _ : s) {
+    const ArmCommand& cmd = ctl.step(in, 0.01);
+    benchmark::DoNotOptimize(cmd.qdot.data());
+  }
+}
+BENCHMARK(BM_ControlStepWithoutClearanceStage)->Arg(0)->Arg(10)->Arg(100);
+
+// The clearance stage at work: obstacles 40-150 mm from the forearm, coming at it at 100 mm/s, the
+// arm moving with them (each iteration continues the motion), so the stage solves every step.
+void BM_ControlStepClearanceSolving(benchmark::State& s) {
+  ArmController ctl(model(), ControllerParams{});
+  ArmInput in = makeInput(0);
+  kin::ChainData d(model());
+  kin::forwardKinematics(model(), d, in.q);
+  const Vec3 E = kin::elbow(model(), d), W = kin::wrist(model(), d);
+  const Vec3 mid = 0.5 * (E + W), side = (W - E).cross(Vec3::UnitZ()).normalized();
+  const int points = static_cast<int>(s.range(0));
+  in.obstacle_count = points;
+  const kin::JointVector q0 = in.q;
+  long solved = 0, steps = 0;
+  for (auto _ : s) {
+    if (steps % 100 == 0) {  // restart the approach
+      in.q = q0;
+      ctl.reset();
+      for (int j = 0; j < points; ++j)
+        in.obstacles[static_cast<std::size_t>(j)] = {mid + (110 + 40 * (j % 3) + 5 * j) * side + Vec3(0, 0, 10.0 * (j % 5)), 30};
+    }
+    const ArmCommand& cmd = ctl.step(in, 0.01);
+    solved += cmd.clearance == ClearanceOutcome::Nullspace || cmd.clearance == ClearanceOutcome::TaskYield ||
+              cmd.clearance == ClearanceOutcome::Unmet;
+    in.q += cmd.qdot * 0.01;
+    for (int j = 0; j < points; ++j) in.obstacles[static_cast<std::size_t>(j)].position_mm -= side;  // 100 mm/s
+    ++steps;
+    benchmark::DoNotOptimize(cmd.qdot.data());
+  }
+  s.counters["solving_fraction"] = steps ? static_cast<double>(solved) / static_cast<double>(steps) : 0.0;
+}
+BENCHMARK(BM_ControlStepClearanceSolving)->Arg(10)->Arg(100);
+
 // The same step with the portable obstacle kernel (what a CPU without AVX2 + FMA runs).
 void BM_ControlStepPortableKernel(benchmark::State& s) {
   ArmController ctl(model(), ControllerParams{});

@@ -12,3 +12,14 @@ add_test(NAME parameter_reference COMMAND bash ${PHRI_SOURCE_DIR}/tests/cli/test
 set_tests_properties(parameter_reference PROPERTIES LABELS unit)
 add_test(NAME run_folder_plots COMMAND bash ${PHRI_SOURCE_DIR}/tests/golden/plots_test.sh $<TARGET_FILE:phri> ${PHRI_SOURCE_DIR})
 set_tests_properties(run_folder_plots PROPERTIES LABELS unit)
+# The arm campaign (docs/scenarios.md, "Campaigns"): 1000 random seeds from the stated envelope, every
+# invariant held (about 5 s on 2 cores); and the same campaign without the clearance stage and the
+# obstacle priority must find contacts, so the campaign can fail.
+add_test(NAME arm_campaign_1000
+         COMMAND $<TARGET_FILE:phri> campaign arm --seeds 1000 --out ${CMAKE_BINARY_DIR}/runs/campaign_arm
+         WORKING_DIRECTORY ${PHRI_SOURCE_DIR})
+add_test(NAME arm_campaign_finds_contacts_without_the_clearance_stage
+         COMMAND bash ${PHRI_SOURCE_DIR}/tests/cli/test_campaign_can_fail.sh $<TARGET_FILE:phri>
+                 ${CMAKE_BINARY_DIR}/runs/campaign_arm_thesis
+         WORKING_DIRECTORY ${PHRI_SOURCE_DIR})
+set_tests_properties(arm_campaign_1000 arm_campaign_finds_contacts_without_the_clearance_stage PROPERTIES LABELS unit)

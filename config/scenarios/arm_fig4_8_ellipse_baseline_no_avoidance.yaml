@@ -18,5 +18,6 @@ obstacles:
 noise: {amplitude_mm: 20, seed: 48}
 controller:
   obstacles: {enabled: false}
+  clearance: {enabled: false}   # the hard constraint off too: this baseline shows the contact
 expect:
   min_obstacle_clearance_mm: {max: 0}   # the forearm hits the obstacle

@@ -13,7 +13,7 @@ duration_s: 60
 link_radius_mm: 40
 initial: {q_deg: [-20, -50, 0, -70, 0, -30, 0]}
 arm_obstacles:
-  - {name: low_shelf, position_mm: [800, -520, 800], radius_mm: 50, appear_s: 3, vanish_s: 12}
+  - {name: low_shelf, position_mm: [800, -560, 800], radius_mm: 50, appear_s: 3, vanish_s: 12}
 platform:
   start: {x_mm: 0, y_mm: 0, yaw_deg: 0}
   ground_obstacles:

@@ -6,7 +6,7 @@ robot: ../robots/aros.yaml
 dt_s: 0.01
 duration_s: 60
 link_radius_mm: 40
-controller: {obstacles: {enabled: false}}
+controller: {obstacles: {enabled: false}, clearance: {enabled: false}}
 initial: {q_deg: [-20, -50, 0, -70, 0, -30, 0]}
 arm_obstacles:
   - {name: low_shelf, position_mm: [800, -520, 800], radius_mm: 50, appear_s: 3, vanish_s: 12}

@@ -4,7 +4,7 @@ add_executable(integration_tests test_deadline_after_sigkill.cpp test_launcher.c
 target_link_libraries(integration_tests PRIVATE phri_core_config nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(integration_tests PRIVATE
   PHRI_SOURCE_DIR="${PHRI_SOURCE_DIR}" PHRI_BIN="$<TARGET_FILE:phri>"
-  PHRI_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+  PHRI_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}" PHRI_RETRY_LOG="${CMAKE_BINARY_DIR}/test-retries.log")
 phri_target_warnings(integration_tests)
 add_dependencies(integration_tests phri phri-arm-control phri-sim phri-base-control phri-force-sensing)
 # Timing-sensitive (deadlines on loopback): run one at a time, never beside another test. The

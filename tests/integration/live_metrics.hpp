@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
+#include <fstream>
 #include <string>
 
 namespace phri::testing {
@@ -23,6 +24,26 @@ inline void printHostStalls(const nlohmann::json& m) {
   std::printf("  host stalls %d (longest %.0f ms); with a stall: %d fault(s), misses %s\n",
               m["host_stalls"]["count"].get<int>(), m["host_stalls"]["longest_ms"].get<double>(),
               m["faults_during_host_stalls"].get<int>(), m["deadline_misses_during_host_stalls"].dump().c_str());
+}
+
+// The retry rule: a live run is repeated at most once, and only when the host measurably stalled
+// during it (a stall watch saw the whole process frozen for >= 10 ms, half the 20 ms deadlines):
+// a stall brakes the drives, and what follows (late joint states, a stale controller) is the
+// host's too but cannot be told apart sample by sample. A run with an unexplained fault and no
+// such stall fails at once. Every retry is printed and appended to the build tree's
+// test-retries.log, which `make test` prints at the end.
+inline bool spoiledByHostStall(const nlohmann::json& m) {
+  return m["host_stalls"]["count"].get<int>() > 0 && m["host_stalls"]["longest_ms"].get<double>() >= 10.0;
+}
+
+inline void recordRetry(const std::string& test, const std::string& why) {
+  std::printf("RETRY %s: %s\n", test.c_str(), why.c_str());
+  std::ofstream(PHRI_RETRY_LOG, std::ios::app) << test << ": " << why << "\n";
+}
+
+inline std::string hostStallSummary(const nlohmann::json& m) {
+  return std::to_string(m["host_stalls"]["count"].get<int>()) + " host stall(s), longest " +
+         std::to_string(static_cast<int>(m["host_stalls"]["longest_ms"].get<double>())) + " ms";
 }
 
 }  // namespace phri::testing

@@ -1,6 +1,7 @@
 // Process A publishes joint_states at 100 Hz (deadline 2 periods = 20 ms); process B subscribes and
 // sees the data; after A is killed with SIGKILL, B reports the deadline miss within 3 periods.
 // Repeated 20 times; prints the median and the max detection delay in periods.
+#include "live_metrics.hpp"
 #include "phri/core/host_stall.hpp"
 #include "process_util.hpp"
 
@@ -81,9 +82,9 @@ TEST(DeadlineAfterSigkill, NoMissWhilePublisherAlive) {
   std::vector<std::string> pub{PHRI_BIN, "topic", "pub", "joint_states", "--rate", "100"};
   for (const auto& a : ddsArgs(domain)) { watch.push_back(a); pub.push_back(a); }
   // A miss is allowed only where the host stalled (this process's stall watch saw a gap of at least
-  // half the 20 ms deadline); then the measurement is repeated, at most 3 times.
+  // half the 20 ms deadline); then the measurement is repeated once, counted (live_metrics.hpp).
   int misses = -1;
-  for (int attempt = 1; attempt <= 3 && misses != 0; ++attempt) {
+  for (int attempt = 1; attempt <= 2 && misses != 0; ++attempt) {
     phri::StallWatch host;
     ChildProcess a(pub);
     ChildProcess b(watch);
@@ -98,6 +99,10 @@ TEST(DeadlineAfterSigkill, NoMissWhilePublisherAlive) {
     EXPECT_GT(stopped->value("samples", 0), 50);
     if (misses != 0) {
       ASSERT_GE(stalls.longestSeconds(), 0.010) << "a deadline miss with no host stall to explain it";
+      if (attempt == 1)
+        recordRetry("DeadlineAfterSigkill.NoMissWhilePublisherAlive",
+                    std::to_string(stalls.count()) + " host stall(s), longest " +
+                        std::to_string(static_cast<int>(1000 * stalls.longestSeconds())) + " ms");
     }
   }
   EXPECT_EQ(misses, 0);

@@ -35,10 +35,10 @@ TEST(LiveMobile, PassageOnTheLeftOverDds) {
   const std::string out = testing::TempDir() + "phri_live_passage_left";
   std::string log;
   // As in LiveRun: a fault or a deadline miss the host's stalls explain is counted and printed but
-  // is the host's; one they do not explain (a process alone late on this 2-core VM) repeats the run,
-  // at most 5 times, every attempt printed, and the last must meet every criterion.
+  // is the host's; one they do not explain fails, unless a measured host stall spoiled the run:
+  // then it runs once more, counted (live_metrics.hpp).
   nlohmann::json m;
-  for (int attempt = 1; attempt <= 5; ++attempt) {
+  for (int attempt = 1; attempt <= 2; ++attempt) {
     m = liveRun(out, log);
     ASSERT_FALSE(m.is_null()) << log;
     const int arm = missesNotFromHostStalls(m, "phri/arm/joint_velocity_command");
@@ -50,7 +50,9 @@ TEST(LiveMobile, PassageOnTheLeftOverDds) {
                 m["max_platform_x_mm"].get<double>(), m["min_platform_clearance_mm"].get<double>(),
                 m["platform_path_deviation_from_offline_mm"].get<double>());
     printHostStalls(m);
-    if (arm == 0 && base == 0 && faultsNotFromHostStalls(m) == 0) break;
+    const bool clean = arm == 0 && base == 0 && faultsNotFromHostStalls(m) == 0;
+    if (clean || attempt == 2 || !spoiledByHostStall(m)) break;
+    recordRetry("LiveMobile.PassageOnTheLeftOverDds", hostStallSummary(m));
   }
   EXPECT_EQ(faultsNotFromHostStalls(m), 0) << log;
   EXPECT_EQ(m["platform_collisions"].get<int>(), 0);

@@ -33,11 +33,11 @@ TEST(LiveRun, EllipseWithObstacleMatchesTheOfflineRun) {
   // This machine is a shared 2-core VM without a real-time kernel: now and then the whole VM stalls
   // for tens of ms, a command misses its 20 ms deadline, the simulated drives brake (a recorded
   // fault) and the controller resumes. The run says which faults and misses came with such a host
-  // stall; those are printed and are the host's. One it does not explain (a process alone late)
-  // repeats the run, at most 5 times; every attempt is printed and the last must meet every criterion.
+  // stall; those are printed and are the host's. One it does not explain fails the test, unless
+  // the run was measurably spoiled by a host stall: then it is run once more (live_metrics.hpp).
   const std::string topic = "phri/arm/joint_velocity_command";
   nlohmann::json m;
-  for (int attempt = 1; attempt <= 5; ++attempt) {
+  for (int attempt = 1; attempt <= 2; ++attempt) {
     m = liveRun(out, log);
     ASSERT_FALSE(m.is_null()) << log;
     std::printf("attempt %d: faults %d, command deadline misses %d (not from host stalls: %d and %d), hand path "
@@ -46,7 +46,9 @@ TEST(LiveRun, EllipseWithObstacleMatchesTheOfflineRun) {
                 missesNotFromHostStalls(m, topic), m["hand_path_deviation_from_offline_mm"].get<double>(),
                 m["min_obstacle_clearance_mm"].get<double>());
     printHostStalls(m);
-    if (missesNotFromHostStalls(m, topic) == 0 && faultsNotFromHostStalls(m) == 0) break;
+    const bool clean = missesNotFromHostStalls(m, topic) == 0 && faultsNotFromHostStalls(m) == 0;
+    if (clean || attempt == 2 || !spoiledByHostStall(m)) break;
+    recordRetry("LiveRun.EllipseWithObstacleMatchesTheOfflineRun", hostStallSummary(m));
   }
   EXPECT_EQ(missesNotFromHostStalls(m, topic), 0) << log;
   EXPECT_EQ(faultsNotFromHostStalls(m), 0) << log;

@@ -75,7 +75,9 @@ ArmController::ArmController(const kin::ChainModel& model, const ControllerParam
       J_hand_lin_(3, model.nq()),
       J_shoulder_(3, model.nq()),
       G_(model.nq(), kQueue),
-      NG_(model.nq(), kQueue) {
+      NG_(model.nq(), kQueue),
+      qp_ws_(model.nq()),
+      J_part_(3, model.nq()) {
   if (!params_.damped_pseudo_inverse) pinv_.max_damping = 0;
   pinv_.report_sigma_min = false;  // the step reads only log(mu)
   log_length_scale_ = std::log(pinv_.length_scale_mm);
@@ -88,6 +90,14 @@ ArmController::ArmController(const kin::ChainModel& model, const ControllerParam
   for (auto& g : obstacle_grad_filtered_) g.setZero(n_);
   cmd_.qdot.setZero(n_);
   last_q_.setZero(n_);
+  qp_.G.setZero(NearestPointProblem::kMaxRows, n_);
+  qp_.h.setZero(NearestPointProblem::kMaxRows);
+  qp_null_.G.setZero(NearestPointProblem::kMaxRows, n_);
+  qp_null_.h.setZero(NearestPointProblem::kMaxRows);
+  qp_x_.setZero(n_);
+  qp_x0_.setZero(n_);
+  box_lo_.setZero();
+  box_hi_.setZero();
   G_.setZero();  // the projection reads all its columns
   gain_.setZero();
   inv_rate_.setZero();
@@ -122,6 +132,7 @@ void ArmController::advanceReference(double extra_s) {
 
 void ArmController::reset() {
   prev_qdot_.setZero(n_);
+  tracked_ = {};
   ref_valid_ = false;
   for (auto& g : obstacle_grad_filtered_) g.setZero(n_);
 }
@@ -182,6 +193,11 @@ const ArmCommand& ArmController::step(const ArmInput& in, double dt) {
   cmd_.clipped = false;
   cmd_.max_clip_rad_s = 0;
   cmd_.nearest_obstacle_mm = std::numeric_limits<double>::infinity();
+  cmd_.clearance = ClearanceOutcome::Inactive;
+  cmd_.clearance_rows = 0;
+  cmd_.min_link_gap_mm = std::numeric_limits<double>::infinity();
+  segment_gap_valid_ = false;
+  bool task_step = false;
   const bool q_ok = in.q.size() == n_ && (in.q.array().abs() <= 4 * M_PI).all() && dt > 0 && std::isfinite(dt);
   const bool bad = !q_ok || checkInput(in, n_, params_.task) != nullptr;
   qdot_.setZero(n_);
@@ -196,7 +212,8 @@ const ArmCommand& ArmController::step(const ArmInput& in, double dt) {
   if (!bad) {
     kin::forwardKinematics(model_, data_, in.q);
     kin::computeJacobian(model_, data_);
-    if (params_.obstacles.enabled) kin::computeKeyPointJacobians(model_, data_);  // only obstacles use them
+    if (params_.obstacles.enabled || params_.clearance.enabled)
+      kin::computeKeyPointJacobians(model_, data_);  // only obstacles use them
     const bool task_mode = in.mode == Mode::HandVelocity || in.mode == Mode::TargetTracking;
     if (in.mode == Mode::JointMove) {
       const auto& limits = model_.limits();
@@ -205,6 +222,7 @@ const ArmCommand& ArmController::step(const ArmInput& in, double dt) {
         qdot_[i] = std::clamp(params_.task.joint_move_gain_1_s * (in.joint_target[i] - in.q[i]), -vmax, vmax);
       }
     } else if (task_mode && in.task_fresh) {
+      task_step = true;
       Twist v, v_cmd;
       std::uint8_t mask = 0;
       desiredTwist(in, v_cmd, mask);
@@ -231,6 +249,7 @@ const ArmCommand& ArmController::step(const ArmInput& in, double dt) {
       }
       if (params_.obstacles.enabled) {
         obstacleGradients(in, dt);
+        if (params_.obstacles.priority) first_obstacle_ = behaviours_;
         for (const auto& g : obstacle_grad_filtered_)
           addScaledNullspace(g, params_.obstacles.k_o3_rad_s, params_.obstacles.k_o4, -1.0);
       }
@@ -255,6 +274,8 @@ const ArmCommand& ArmController::step(const ArmInput& in, double dt) {
     // A bad q: brake against the predicted one. A bad task field: brake (qdot_ = 0) against the measured q.
     hardStage(last_q_, dt);
     if (before != StepStatus::Ok && cmd_.status == StepStatus::Infeasible) cmd_.status = before;
+    if (!bad && params_.clearance.enabled && in.obstacle_count > 0) clearanceStage(in, task_step, dt);
+    else tracked_ = {};
   } else {
     cmd_.qdot = qdot_ + qdot_null_;
   }

@@ -82,6 +82,10 @@ PHRI_MULTIVERSION void ArmController::hardStage(const JointVector& q, double dt)
     if (v < lo) v = std::min(lo, acc_hi);
     changed = changed || std::abs(v - qdot_[i]) > 1e-12;
     cmd_.qdot[i] = v;
+    // The box the clearance stage may move within (where the bounds conflict, this command only).
+    const double box_lo = std::max({acc_lo, -vmax, lo}), box_hi = std::min({acc_hi, vmax, hi});
+    box_lo_[i] = box_lo <= box_hi ? box_lo : v;
+    box_hi_[i] = box_lo <= box_hi ? box_hi : v;
   }
   for (int i = 0; i < n_; ++i) max_clip = std::max(max_clip, std::abs(cmd_.qdot[i] - tmp_[i]));
   cmd_.max_clip_rad_s = max_clip;

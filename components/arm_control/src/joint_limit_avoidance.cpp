@@ -7,7 +7,7 @@ void jointLimitGradient(const JointLimitParams& jl, const JointVector& q, const 
   const auto n = q.size();
   auto d = d_ws.head(n);
   d = (q.array() - centre.head(n)) * inv_range.head(n);
-  grad.array() = d * (1.0 + ((d.abs() - jl.k_j1) * (1.0 / jl.k_j2)).exp());
+  grad.array() = d * (jl.mid_range_weight + ((d.abs() - jl.k_j1) * (1.0 / jl.k_j2)).exp());
 }
 
 }  // namespace phri::arm

@@ -30,7 +30,23 @@ PHRI_MULTIVERSION void ArmController::flushNullspace() {
   Eigen::Array<double, 1, kQueue> e = (-(m * inv_rate_).min(40.0)).exp();
   e = (e < 4.3e-18).select(0.0, e);  // e^-40: the speed is k_max
   const Eigen::Matrix<double, kQueue, 1> alpha = (gain_ * (1.0 - e) / (m + params_.epsilon)).matrix().transpose();
-  Eigen::Map<Eigen::Matrix<double, N, 1>>(qdot_null_.data(), n).noalias() += NG * alpha;
+  constexpr int kMax = N == Eigen::Dynamic ? kin::kMaxJoints : N;
+  Eigen::Map<Eigen::Matrix<double, N, 1>> out(qdot_null_.data(), n);
+  if (first_obstacle_ <= 0) {
+    out.noalias() += NG * alpha;
+    return;
+  }
+  // Obstacle avoidance has priority: a lower behaviour (joint limits, singularity) keeps only its
+  // part that does not oppose the obstacles' combined motion, so equal caps never cancel it.
+  const Eigen::Matrix<double, N, kQueue, 0, kMax, kQueue> C = NG * alpha.asDiagonal();
+  const Eigen::Matrix<double, N, 1, 0, kMax, 1> o = C.rightCols(kQueue - first_obstacle_).rowwise().sum();
+  const double oo = o.squaredNorm();
+  out += o;
+  for (int k = 0; k < first_obstacle_; ++k) {
+    const double along = C.col(k).dot(o);
+    if (along < 0 && oo > 0) out += C.col(k) - (along / oo) * o;
+    else out += C.col(k);
+  }
 }
 
 PHRI_MULTIVERSION void ArmController::flushNullspace() {
@@ -39,6 +55,7 @@ PHRI_MULTIVERSION void ArmController::flushNullspace() {
   if (n_ == 7) flushNullspace<7>();
   else flushNullspace<Eigen::Dynamic>();
   behaviours_ = 0;
+  first_obstacle_ = -1;
 }
 
 }  // namespace phri::arm

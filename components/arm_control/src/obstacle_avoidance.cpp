@@ -34,6 +34,8 @@ PHRI_MULTIVERSION void ArmController::obstacleGradients(const ArmInput& in, doub
     obstaclePulls(link, op, columns_, pulls, kernel_);
     for (std::size_t k = 0; k < kLinkParts; ++k)
       if (parts[k].on) nearest = std::min(nearest, pulls[k].nearest_gap_mm);
+    for (std::size_t k = 0; k < 3; ++k) segment_gap_[k] = pulls[k].nearest_gap_mm;  // S-E, E-W, W-H
+    segment_gap_valid_ = true;
   }
   cmd_.nearest_obstacle_mm = nearest;
   if (n_ == 7) projectObstaclePulls<7>(parts, pulls, dt);

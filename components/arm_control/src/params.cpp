@@ -29,12 +29,15 @@ void JointLimitParams::fields(A& r) {
   r.optional("k_j2", k_j2);
   r.optional("k_j3_rad_s", k_j3_rad_s);
   r.optional("k_j4", k_j4);
+  r.optional("mid_range_weight", mid_range_weight);
 }
 config::Issues JointLimitParams::validate() const {
   config::Issues is;
   positive(is, k_j2, "k_j2");
   positive(is, k_j3_rad_s, "k_j3_rad_s");
   positive(is, k_j4, "k_j4");
+  requireThat(is, mid_range_weight >= 0 && mid_range_weight <= 1, "mid_range_weight",
+              "expected a value in [0, 1], got " + formatNumber(mid_range_weight));
   return is;
 }
 
@@ -64,6 +67,7 @@ void ObstacleParams::fields(A& r) {
   r.optional("segment_wh", segment_wh);
   r.optional("point_e", point_e);
   r.optional("point_w", point_w);
+  r.optional("priority", priority);
 }
 config::Issues ObstacleParams::validate() const {
   config::Issues is;
@@ -72,6 +76,33 @@ config::Issues ObstacleParams::validate() const {
   positive(is, k_r2_mm, "k_r2_mm");
   positive(is, k_o3_rad_s, "k_o3_rad_s");
   positive(is, k_o4, "k_o4");
+  return is;
+}
+
+template <class A>
+void ClearanceParams::fields(A& r) {
+  r.optional("enabled", enabled);
+  r.optional("link_radius_mm", link_radius_mm);
+  r.optional("safety_margin_mm", safety_margin_mm);
+  r.optional("influence_mm", influence_mm);
+  r.optional("approach_speed_mm_s", approach_speed_mm_s);
+  r.optional("obstacles_per_segment", obstacles_per_segment);
+  r.optional("filter_time_s", filter_time_s);
+}
+config::Issues ClearanceParams::validate() const {
+  config::Issues is;
+  requireThat(is, link_radius_mm >= 0 && link_radius_mm <= 1000, "link_radius_mm",
+              "expected a value in [0, 1000], got " + formatNumber(link_radius_mm));
+  requireThat(is, safety_margin_mm >= 0 && safety_margin_mm <= 1000, "safety_margin_mm",
+              "expected a value in [0, 1000], got " + formatNumber(safety_margin_mm));
+  requireThat(is, influence_mm > safety_margin_mm && influence_mm <= 2000, "influence_mm",
+              "expected a value in (safety_margin_mm, 2000], got " + formatNumber(influence_mm));
+  requireThat(is, approach_speed_mm_s > 0 && approach_speed_mm_s <= 5000, "approach_speed_mm_s",
+              "expected a value in (0, 5000], got " + formatNumber(approach_speed_mm_s));
+  requireThat(is, obstacles_per_segment >= 1 && obstacles_per_segment <= 4, "obstacles_per_segment",
+              "expected a value in [1, 4], got " + std::to_string(obstacles_per_segment));
+  requireThat(is, filter_time_s >= 0 && filter_time_s <= 1, "filter_time_s",
+              "expected a value in [0, 1], got " + formatNumber(filter_time_s));
   return is;
 }
 
@@ -121,6 +152,7 @@ void ControllerParams::fields(A& r) {
   r.optional("singularity", singularity);
   r.optional("obstacles", obstacles);
   r.optional("obstacle_filter", obstacle_filter);
+  r.optional("clearance", clearance);
   r.optional("hard_limits", hard_limits);
   r.optional("task", task);
   r.optional("damped_pseudo_inverse", damped_pseudo_inverse);
@@ -136,6 +168,7 @@ PHRI_CONFIG_FIELDS(JointLimitParams)
 PHRI_CONFIG_FIELDS(SingularityParams)
 PHRI_CONFIG_FIELDS(ObstacleParams)
 PHRI_CONFIG_FIELDS(ObstacleFilterParams)
+PHRI_CONFIG_FIELDS(ClearanceParams)
 PHRI_CONFIG_FIELDS(HardLimitParams)
 PHRI_CONFIG_FIELDS(TaskParams)
 PHRI_CONFIG_FIELDS(ControllerParams)

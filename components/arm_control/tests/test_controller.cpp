@@ -345,15 +345,24 @@ TEST(ArmController, StepDoesNotAllocate) {
   in.axis_mask = kin::kAll6;
   in.hand_twist << 10, 20, -5, 0.05, 0, 0;
   in.obstacle_count = 10;
-  for (int j = 0; j < 10; ++j) in.obstacles[static_cast<std::size_t>(j)] = {Vec3(300 + 20 * j, -500, -200), 30};
+  kin::ChainData d(model);
+  kin::forwardKinematics(model, d, in.q);
+  const Vec3 elbow = kin::elbow(model, d);
+  for (int j = 0; j < 10; ++j)  // 150-330 mm above the elbow, coming down at 100 mm/s
+    in.obstacles[static_cast<std::size_t>(j)] = {elbow + Vec3(10 * j, 0, 150 + 20 * j), 30};
   ctl.step(in, 0.01);
   g_allocs = 0;
   g_count = true;
+  int corrected = 0;  // steps through the clearance stage's solver
   for (int k = 0; k < 100; ++k) {
     in.mode = k % 3 == 0 ? Mode::TargetTracking : Mode::HandVelocity;
-    in.q += ctl.step(in, 0.01).qdot * 0.01;
+    const ArmCommand& cmd = ctl.step(in, 0.01);
+    corrected += cmd.clearance == ClearanceOutcome::Nullspace || cmd.clearance == ClearanceOutcome::TaskYield;
+    in.q += cmd.qdot * 0.01;
+    for (int j = 0; j < 10; ++j) in.obstacles[static_cast<std::size_t>(j)].position_mm.z() -= 3.0;  // 300 mm/s: faster than the soft avoidance alone dodges
   }
   g_count = false;
   EXPECT_EQ(g_allocs.load(), 0);
+  EXPECT_GT(corrected, 0);
 }
 }  // namespace

@@ -23,6 +23,9 @@ void addCommands(CLI::App& app, int& rc);
 namespace phri::params_cli {
 void addCommands(CLI::App& app, int& rc);
 }
+namespace phri::campaign_cli {
+void addCommands(CLI::App& app, int& rc);
+}
 
 int main(int argc, char** argv) {
   CLI::App app{"phri: physical human-robot interaction control for mobile manipulators"};
@@ -47,6 +50,7 @@ int main(int argc, char** argv) {
   phri::run_cli::addCommands(app, rc);
   phri::calibrate_cli::addCommands(app, rc);
   phri::params_cli::addCommands(app, rc);
+  phri::campaign_cli::addCommands(app, rc);
 
   try {
     app.parse(argc, argv);

@@ -149,10 +149,16 @@ struct ArmMetrics {
   double max_v_ratio = 0, max_a_ratio = 0, peak_v = 0, max_err = 0, sum_err2 = 0, max_rot_err = 0;
   double min_clear = kInf, max_clip = 0, min_mu = kInf, max_excess = 0, final_target_distance = 0;
   long violations = 0, infeasible = 0, clip_steps = 0, err_samples = 0;
+  long clearance_steps = 0, yield_steps = 0, unmet_steps = 0, rejected_steps = 0;
+  std::optional<double> first_unmet_s, first_contact_s;
   bool any_obstacle = false;
 
   void addCommand(const kin::ChainModel& model, const ArmCommand& cmd, const JointVector& prev_qdot, double dt) {
     if (cmd.status == StepStatus::Infeasible) ++infeasible;
+    if (cmd.status == StepStatus::BadInput) ++rejected_steps;
+    clearance_steps += cmd.clearance == arm::ClearanceOutcome::Nullspace;
+    yield_steps += cmd.clearance == arm::ClearanceOutcome::TaskYield;
+    unmet_steps += cmd.clearance == arm::ClearanceOutcome::Unmet;
     if (cmd.clipped) ++clip_steps;
     max_clip = std::max(max_clip, cmd.max_clip_rad_s);
     min_mu = std::min(min_mu, cmd.manipulability);
@@ -192,6 +198,12 @@ struct ArmMetrics {
     m["max_orientation_error_rad"] = ang_mask ? std::optional<double>(max_rot_err) : std::nullopt;
     m["final_target_distance_mm"] = tracking ? std::optional<double>(final_target_distance) : std::nullopt;
     m["task_infeasible_steps"] = static_cast<double>(infeasible);
+    m["input_rejected_steps"] = static_cast<double>(rejected_steps);
+    m["clearance_nullspace_steps"] = static_cast<double>(clearance_steps);
+    m["task_yield_steps"] = static_cast<double>(yield_steps);
+    m["clearance_unmet_steps"] = static_cast<double>(unmet_steps);
+    m["first_clearance_unmet_s"] = first_unmet_s;  // null: never
+    m["first_contact_s"] = first_contact_s;
     m["peak_joint_velocity_deg_s"] = peak_v / kDeg;
     m["hard_stage_clip_steps"] = static_cast<double>(clip_steps);
     m["hard_stage_max_clip_deg_s"] = max_clip / kDeg;
@@ -210,7 +222,7 @@ class ArmTrace {
     for (int i = 0; i < n; ++i) f_ << ",q" << i + 1 << "_rad";
     for (int i = 0; i < n; ++i) f_ << ",qdot" << i + 1 << "_rad_s";
     f_ << ",hand_x_mm,hand_y_mm,hand_z_mm,ref_x_mm,ref_y_mm,ref_z_mm,tracking_error_mm,clearance_mm,"
-          "scale,nullspace_scale,nearest_seen_mm,status,obstacles_seen\n";
+          "scale,nullspace_scale,nearest_seen_mm,status,obstacles_seen,clearance_stage\n";
   }
   void row(double t, const JointVector& q, const JointVector& qdot, const Vec3& H, const Vec3& p_ref, double err,
            double clear, const ArmCommand& cmd, int seen) {
@@ -219,8 +231,11 @@ class ArmTrace {
     for (int i = 0; i < n_; ++i) f_ << "," << q[i];
     for (int i = 0; i < n_; ++i) f_ << "," << qdot[i];
     f_ << "," << H.x() << "," << H.y() << "," << H.z() << "," << p_ref.x() << "," << p_ref.y() << "," << p_ref.z()
-       << "," << err << "," << (std::isfinite(clear) ? clear : -1.0) << "," << cmd.scale << "," << cmd.nullspace_scale
-       << "," << cmd.nearest_obstacle_mm << "," << toString(cmd.status) << "," << seen << "\n";
+       << "," << err << ",";
+    if (std::isfinite(clear)) f_ << clear;  // empty: no obstacle (not a number that reads as a contact)
+    f_ << "," << cmd.scale << "," << cmd.nullspace_scale << ",";
+    if (std::isfinite(cmd.nearest_obstacle_mm)) f_ << cmd.nearest_obstacle_mm;
+    f_ << "," << toString(cmd.status) << "," << seen << "," << toString(cmd.clearance) << "\n";
     ts_.push_back(t);
     for (int i = 0; i < n_; ++i) {
       qs_[static_cast<std::size_t>(i)].push_back(q[i] / kDeg);
@@ -312,6 +327,8 @@ ScenarioResult runArmScenario(const Scenario& sc, const std::string& out_dir) {
   ScenarioResult res;
   res.hand_path.reserve(static_cast<std::size_t>(std::llround(sc.duration_s / sc.dt_s)) + 1);
   res.hand_path.push_back(kin::hand(model, truth));
+  res.joint_path.reserve(res.hand_path.capacity());
+  res.joint_path.push_back(q);
   ArmMetrics am;
   ArmTrace trace(out_dir, n);
   JointVector prev_qdot = JointVector::Zero(n);
@@ -364,8 +381,11 @@ ScenarioResult runArmScenario(const Scenario& sc, const std::string& out_dir) {
                                             H, obstacleAt(o, t1), sc.link_radius_mm, o.radius_mm));
     }
     am.min_clear = std::min(am.min_clear, clear);
+    if (cmd.clearance == arm::ClearanceOutcome::Unmet && !am.first_unmet_s) am.first_unmet_s = t;
+    if (clear <= 0 && !am.first_contact_s) am.first_contact_s = t1;
     trace.row(t1, q, qdot, H, p_ref, err, clear, cmd, in.obstacle_count);
     res.hand_path.push_back(H);
+    res.joint_path.push_back(q);
   }
 
   am.write(steps, in.mode == Mode::TargetTracking, ang_mask, res.metrics);

@@ -119,7 +119,9 @@ const std::set<std::string>& armMetricNames() {
       "final_target_distance_mm", "min_manipulability", "steps", "max_joint_position_excess_deg",
       "contact_force_min_n", "contact_force_max_n", "uncompensated_contact_force_min_n",
       "uncompensated_contact_force_max_n", "max_tilt_deg", "force_residual_max_n", "torque_residual_max_nm",
-      "min_pull_direction_cos", "min_pull_displacement_mm", "max_idle_hand_speed_mm_s"};
+      "min_pull_direction_cos", "min_pull_displacement_mm", "max_idle_hand_speed_mm_s", "input_rejected_steps",
+      "clearance_nullspace_steps", "task_yield_steps", "clearance_unmet_steps",
+      "first_clearance_unmet_s", "first_contact_s"};
   return names;
 }
 
@@ -240,6 +242,8 @@ config::Issues Scenario::validate() const {
   for (const auto& [k, b] : expect) {
     requireThat(is, names.count(k) == 1, "expect." + k, "unknown metric");
     requireThat(is, b.min || b.max, "expect." + k, "expected min or max");
+    requireThat(is, !(b.min && b.max && *b.min > *b.max), "expect." + k,
+                "expected min <= max, got min " + formatNumber(b.min.value_or(0)) + " > max " + formatNumber(b.max.value_or(0)));
   }
   return is;
 }

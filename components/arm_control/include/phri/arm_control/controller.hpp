@@ -6,6 +6,7 @@
 #pragma once
 
 #include "phri/arm_control/joint_limit_avoidance.hpp"
+#include "phri/arm_control/nearest_feasible_point.hpp"
 #include "phri/arm_control/params.hpp"
 #include "phri/kinematics/kinematics.hpp"
 
@@ -75,6 +76,13 @@ struct ArmInput {
 enum class StepStatus : std::uint8_t { Ok, Infeasible, Held, BadInput };
 const char* toString(StepStatus s);
 
+// What the clearance stage did (ClearanceParams): nothing within range, the command already kept
+// clearance, a nullspace correction kept it with the task whole, the task yielded (its components
+// that reduced clearance were changed), or not even that sufficed within the joint limits and the
+// arm moves away as fast as they allow.
+enum class ClearanceOutcome : std::uint8_t { Inactive, Met, Nullspace, TaskYield, Unmet };
+const char* toString(ClearanceOutcome c);
+
 struct ArmCommand {
   JointVector qdot;               // rad/s, within every limit
   StepStatus status = StepStatus::Held;
@@ -84,6 +92,9 @@ struct ArmCommand {
   double nearest_obstacle_mm = 0; // skeleton distance minus radius (inf without obstacles)
   double max_clip_rad_s = 0;      // largest change the hard stage made to the desired qdot
   bool clipped = false;           // the hard stage changed the command
+  ClearanceOutcome clearance = ClearanceOutcome::Inactive;
+  int clearance_rows = 0;         // segment-obstacle pairs constrained this step
+  double min_link_gap_mm = 0;     // smallest surface gap the clearance stage saw (inf: none in range)
 };
 
 // Behaviour bits for status reporting (same values as the IDL's BEHAVIOUR_*).
@@ -140,6 +151,9 @@ class ArmController {
   void projectObstaclePulls(const LinkJacobians (&parts)[kLinkParts], const std::array<PartPull, kLinkParts>& pulls,
                             double dt);
   void hardStage(const JointVector& q, double dt);
+  void clearanceStage(const ArmInput& in, bool task_mode, double dt);
+  int clearanceRows(const ArmInput& in, double dt);
+  NearestPointResult nullspaceCorrection(int rows);
   void trackingCorrection(const Twist& v, std::uint8_t mask, Mode mode, double dt, Twist& v_out);
 
   const kin::ChainModel& model_;
@@ -170,6 +184,21 @@ class ArmController {
   kin::JointMatrix G_, NG_;                        // queued behaviour gradients, projected at once
   Eigen::Array<double, 1, kQueue> gain_, inv_rate_;  // sign k_max and 1 / k_rate per queued behaviour
   int behaviours_ = 0;
+  int first_obstacle_ = -1;  // the queue's first obstacle column (-1: none queued)
+  // The clearance stage: the box the hard stage allows, the rows, the solver's workspace.
+  JointArray box_lo_, box_hi_;
+  std::array<double, 3> segment_gap_{};  // the soft stage's nearest skeleton gap per segment, this step
+  bool segment_gap_valid_ = false;
+  NearestPointProblem qp_, qp_null_;
+  NearestPointWorkspace qp_ws_;
+  JointVector qp_x_, qp_x0_;
+  kin::PointJacobian J_part_;
+  struct TrackedPoint {  // a constrained obstacle point, alpha-beta filtered (ClearanceParams::filter_time_s)
+    Vec3 position_mm = Vec3::Zero();
+    Vec3 velocity_mm_s = Vec3::Zero();
+    bool valid = false;
+  };
+  std::array<std::array<TrackedPoint, 4>, 3> tracked_{}, tracked_next_{};  // per segment
   JointVector last_q_;
   bool has_q_ = false;
   ArmCommand cmd_;

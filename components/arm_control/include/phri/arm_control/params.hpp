@@ -33,6 +33,10 @@ struct JointLimitParams {  // Eq 4.2-4.8, Table C.1
   double k_j1 = 0.4, k_j2 = 0.05;
   double k_j3_rad_s = 0.3;  // the largest nullspace speed it adds (errata: Eq 4.7 tends to K_j3)
   double k_j4 = 0.2;
+  // Weight of the plain centring term of Eq 4.6 (the "1 +"): 1 is the thesis, which centres every
+  // joint at the same speed cap even mid-range; 0 leaves only the term that grows near the limits,
+  // so mid-range joints are free for the task and obstacle avoidance.
+  double mid_range_weight = 0;
 };
 
 struct SingularityParams {  // Eq 4.3, 4.9-4.12
@@ -54,6 +58,31 @@ struct ObstacleParams {  // Eq 4.13-4.32
   double k_o3_rad_s = 0.3;   // scaling like Eq 4.7, per segment
   double k_o4 = 0.001;       // saturates early: the obstacle gradients are small (1/mm^2 scale)
   bool segment_se = true, segment_ew = true, segment_wh = true, point_e = true, point_w = true;
+  // Above joint-limit and singularity avoidance: their parts that oppose the obstacles' combined
+  // motion are removed. false: all behaviours summed with equal caps (the thesis).
+  bool priority = true;
+};
+
+// Clearance as a hard constraint (a velocity damper, after the task and the soft behaviours): for
+// each link segment and each of its nearest obstacles, the surface gap g may shrink at most at
+// approach_speed_mm_s (g - safety_margin_mm) / (influence_mm - safety_margin_mm); below the margin
+// the segment must move away. Met in the task's nullspace when it can be; otherwise the task
+// components that reduce clearance yield; otherwise the arm moves away as fast as its limits allow.
+struct ClearanceParams {
+  template <class A>
+  void fields(A& a);  // the one field list: read and write (config::Reader, config::Writer)
+  config::Issues validate() const;
+  bool enabled = true;
+  double link_radius_mm = 40;       // links as capsules around the S-E, E-W, W-H segments
+  double safety_margin_mm = 20;     // surface gap to keep (covers the filtered points. noise)
+  double influence_mm = 150;        // gaps above this are not constrained
+  double approach_speed_mm_s = 400; // how fast a gap may shrink at the influence distance
+  int obstacles_per_segment = 3;    // nearest obstacles constrained per segment, [1, 4]
+  // The constrained points are tracked (matched to the last step's points of the same segment within
+  // 60 mm) by an alpha-beta filter with alpha = dt / (filter_time_s + dt), beta = alpha^2 / (2 - alpha):
+  // seen with +-20 mm of noise, a raw point would ask the arm for jumps no acceleration limit allows,
+  // and the estimated approach speed of a moving obstacle tightens its row. 0: raw points, static.
+  double filter_time_s = 0.15;
 };
 
 struct ObstacleFilterParams {  // Eq 4.34-4.37
@@ -94,6 +123,7 @@ struct ControllerParams {
   SingularityParams singularity;
   ObstacleParams obstacles;
   ObstacleFilterParams obstacle_filter;
+  ClearanceParams clearance;
   HardLimitParams hard_limits;
   TaskParams task;
   bool damped_pseudo_inverse = true;  // false: the thesis's plain Moore-Penrose (baselines)

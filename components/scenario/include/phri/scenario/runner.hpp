@@ -24,6 +24,7 @@ struct ScenarioResult {
   // The paths a live run is compared with, in memory: the arm runner's hand (the initial position,
   // then after every step; arm base frame), the mobile runner's platform (as in its trace.csv).
   std::vector<Vec3> hand_path;
+  std::vector<JointVector> joint_path;  // the arm runner's joints, at the same instants as hand_path
   std::vector<Eigen::Vector2d> platform_path;
 };
 

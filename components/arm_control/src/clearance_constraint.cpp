@@ -1,0 +1,173 @@
+// Clearance as a hard constraint (ClearanceParams), after the hard stage: a velocity damper per
+// link segment and nearby obstacle,
+//   d/dt g >= -approach (g - margin) / (influence - margin),   g = |closest - o| - r_o - r_link,
+// with d/dt g = n^T J_p qdot (n: unit vector from the obstacle to the segment's closest point, J_p
+// that point's Jacobian, (1 - t) J_a + t J_b). Rows a qdot <= b with a = -n^T J_p. The command is
+// moved to the nearest point that meets every row within the hard stage's box: first in the
+// task's nullspace (the task whole), then in joint space (the task yields), else the rows alone
+// clipped to the box (the arm moves away as fast as its limits allow).
+#include "phri/arm_control/controller.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace phri::arm {
+
+const char* toString(ClearanceOutcome c) {
+  switch (c) {
+    case ClearanceOutcome::Inactive: return "inactive";
+    case ClearanceOutcome::Met: return "met";
+    case ClearanceOutcome::Nullspace: return "nullspace";
+    case ClearanceOutcome::TaskYield: return "task_yield";
+    case ClearanceOutcome::Unmet: return "unmet";
+  }
+  return "unknown";
+}
+
+namespace {
+struct Candidate {
+  double gap = std::numeric_limits<double>::infinity();
+  int index = -1;  // in the input's obstacles
+};
+
+// The point on segment a + t ab nearest to o: t, and the unit vector from o to it (d = 0: none).
+double closest(const Vec3& a, const Vec3& ab, double inv_l2, const Vec3& o, Vec3& n, double& d) {
+  const Vec3 ao = o - a;
+  const double t = std::clamp(ao.dot(ab) * inv_l2, 0.0, 1.0);
+  const Vec3 e = t * ab - ao;
+  d = e.norm();
+  n = d > 1e-6 ? Vec3(e / d) : Vec3::Zero();
+  return t;
+}
+}  // namespace
+
+int ArmController::clearanceRows(const ArmInput& in, double dt) {
+  const auto& cp = params_.clearance;
+  const Vec3& S = kin::shoulder(model_, data_);
+  const Vec3& E = kin::elbow(model_, data_);
+  const Vec3& W = kin::wrist(model_, data_);
+  const Vec3& H = kin::hand(model_, data_);
+  const Vec3 ends[4] = {S, E, W, H};
+  bool shoulder_jacobian = false;
+  int rows = 0;
+  const double inv_span = 1.0 / (cp.influence_mm - cp.safety_margin_mm);
+  const double alpha = cp.filter_time_s > 0 ? dt / (cp.filter_time_s + dt) : 1.0;
+  const double beta = cp.filter_time_s > 0 ? alpha * alpha / (2.0 - alpha) : 0.0;
+  for (auto& seg : tracked_next_) seg = {};
+  for (int k = 0; k < 3; ++k) {
+    // The soft stage's nearest skeleton gap rules a segment out cheaply (float kernel: 1 mm slack).
+    if (segment_gap_valid_ && segment_gap_[static_cast<std::size_t>(k)] - cp.link_radius_mm > cp.influence_mm + 1.0) continue;
+    const Vec3& a = ends[k];
+    const Vec3 ab = ends[k + 1] - a;
+    const double l2 = ab.squaredNorm();
+    const double inv_l2 = l2 > 1e-12 ? 1.0 / l2 : 0.0;
+    std::array<Candidate, 4> near{};
+    const int keep = cp.obstacles_per_segment;
+    for (int j = 0; j < in.obstacle_count; ++j) {
+      const auto& o = in.obstacles[static_cast<std::size_t>(j)];
+      const Vec3 ao = o.position_mm - a;
+      const double t = std::clamp(ao.dot(ab) * inv_l2, 0.0, 1.0);
+      const Vec3 e = t * ab - ao;  // obstacle -> closest point
+      const double d2 = e.squaredNorm();
+      if (d2 < 1e-12) continue;     // on the skeleton: no direction to move away in
+      const double d = std::sqrt(d2);
+      const double gap = d - o.radius_mm - cp.link_radius_mm;
+      if (!(gap < cp.influence_mm) || !(gap < near[static_cast<std::size_t>(keep - 1)].gap)) continue;
+      int at = keep - 1;
+      while (at > 0 && near[static_cast<std::size_t>(at - 1)].gap > gap) {
+        near[static_cast<std::size_t>(at)] = near[static_cast<std::size_t>(at - 1)];
+        --at;
+      }
+      near[static_cast<std::size_t>(at)] = {gap, j};
+    }
+    if (!std::isfinite(near[0].gap)) continue;
+    if (k == 0 && !shoulder_jacobian) {
+      kin::pointJacobian(model_, data_, model_.keyFrames().shoulder, S, J_shoulder_);
+      shoulder_jacobian = true;
+    }
+    const kin::PointJacobian& Ja = k == 0 ? J_shoulder_ : k == 1 ? data_.J_elbow : data_.J_wrist;
+    if (k == 2) J_hand_lin_ = data_.J.topRows<3>();
+    const kin::PointJacobian& Jb = k == 0 ? data_.J_elbow : k == 1 ? data_.J_wrist : J_hand_lin_;
+    auto& previous = tracked_[static_cast<std::size_t>(k)];
+    for (int c = 0; c < keep && std::isfinite(near[static_cast<std::size_t>(c)].gap); ++c) {
+      const auto& o = in.obstacles[static_cast<std::size_t>(near[static_cast<std::size_t>(c)].index)];
+      // Tracked: the nearest prediction of this segment's points last step (within 60 mm).
+      TrackedPoint tp{o.position_mm, Vec3::Zero(), true};
+      double best = 60.0 * 60.0;
+      for (const auto& prev : previous) {
+        if (!prev.valid) continue;
+        const Vec3 predicted = prev.position_mm + prev.velocity_mm_s * dt;
+        const double e2 = (predicted - o.position_mm).squaredNorm();
+        if (e2 >= best) continue;
+        best = e2;
+        const Vec3 residual = o.position_mm - predicted;
+        tp.position_mm = predicted + alpha * residual;
+        tp.velocity_mm_s = prev.velocity_mm_s + (beta / dt) * residual;
+      }
+      tracked_next_[static_cast<std::size_t>(k)][static_cast<std::size_t>(c)] = tp;
+      const Vec3& p = tp.position_mm;
+      Vec3 n;
+      double d = 0;
+      const double t = closest(a, ab, inv_l2, p, n, d);
+      if (d <= 1e-6) continue;
+      const double gap = d - o.radius_mm - cp.link_radius_mm;
+      J_part_ = (1.0 - t) * Ja + t * Jb;
+      qp_.G.row(rows) = -(n.transpose() * J_part_);
+      // d/dt g = n^T (J_p qdot - v_o): an obstacle coming closer tightens the row by its speed.
+      qp_.h[rows] = cp.approach_speed_mm_s * (gap - cp.safety_margin_mm) * inv_span - std::max(0.0, n.dot(tp.velocity_mm_s));
+      cmd_.min_link_gap_mm = std::min(cmd_.min_link_gap_mm, gap);
+      ++rows;
+    }
+  }
+  return rows;
+}
+
+NearestPointResult ArmController::nullspaceCorrection(int rows) {
+  // x = x0 + N z: rows G N z <= h - G x0, the nearest z (N is the task's nullspace projector).
+  qp_null_.rows = rows;
+  qp_null_.G.topRows(rows).noalias() = qp_.G.topRows(rows) * N_;
+  qp_null_.h.head(rows) = qp_.h.head(rows) - qp_.G.topRows(rows) * qp_x0_;
+  tmp_.setZero(n_);
+  const NearestPointResult r = nearestFeasiblePoint(qp_null_, tmp_, qp_x_, qp_ws_);
+  if (r == NearestPointResult::Solved) qp_x_ = qp_x0_ + N_ * qp_x_;
+  return r;
+}
+
+void ArmController::clearanceStage(const ArmInput& in, bool task_mode, double dt) {
+  const int rows = clearanceRows(in, dt);
+  tracked_ = tracked_next_;
+  cmd_.clearance_rows = rows;
+  if (rows == 0) return;
+  qp_x0_ = cmd_.qdot;
+  constexpr double kTol = 1e-9;
+  if (((qp_.G.topRows(rows) * qp_x0_).array() <= qp_.h.head(rows).array() + kTol).all()) {
+    cmd_.clearance = ClearanceOutcome::Met;
+    return;
+  }
+  // The hard stage's box as rows: x_i <= hi_i, -x_i <= -lo_i.
+  int m = rows;
+  for (int i = 0; i < n_; ++i) {
+    qp_.G.row(m).setZero(), qp_.G(m, i) = 1, qp_.h[m++] = box_hi_[i];
+    qp_.G.row(m).setZero(), qp_.G(m, i) = -1, qp_.h[m++] = -box_lo_[i];
+  }
+  if (task_mode && nullspaceCorrection(m) == NearestPointResult::Solved) {
+    cmd_.clearance = ClearanceOutcome::Nullspace;
+  } else {
+    qp_.rows = m;
+    if (nearestFeasiblePoint(qp_, qp_x0_, qp_x_, qp_ws_) == NearestPointResult::Solved) {
+      cmd_.clearance = task_mode ? ClearanceOutcome::TaskYield : ClearanceOutcome::Nullspace;
+    } else {
+      // Not within the limits: the rows alone, then the box (moving away as fast as allowed).
+      qp_.rows = rows;
+      nearestFeasiblePoint(qp_, qp_x0_, qp_x_, qp_ws_);
+      cmd_.clearance = ClearanceOutcome::Unmet;
+    }
+  }
+  for (int i = 0; i < n_; ++i) qp_x_[i] = std::clamp(qp_x_[i], box_lo_[i], box_hi_[i]);
+  if (!qp_x_.allFinite()) return;  // keep the hard stage's command
+  cmd_.max_clip_rad_s = std::max(cmd_.max_clip_rad_s, (qp_x_ - qp_x0_).cwiseAbs().maxCoeff());
+  cmd_.qdot = qp_x_;
+}
+
+}  // namespace phri::arm

@@ -1,0 +1,102 @@
+#include "phri/arm_control/nearest_feasible_point.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace phri::arm {
+
+const char* toString(NearestPointResult r) {
+  switch (r) {
+    case NearestPointResult::Solved: return "solved";
+    case NearestPointResult::Infeasible: return "infeasible";
+    case NearestPointResult::IterationLimit: return "iteration_limit";
+  }
+  return "unknown";
+}
+
+NearestPointWorkspace::NearestPointWorkspace(int n)
+    : u(n), r(n), rhs(n), M(n, n), z(n), llt(n) {}
+
+namespace {
+// r = M^-1 G_A g_p and z = g_p - G_A^T r for the active set (z: g_p's part in the active rows' nullspace).
+void directions(const NearestPointProblem& p, int row, NearestPointWorkspace& ws) {
+  const int k = ws.active_count;
+  const auto g = p.G.row(row).transpose();
+  ws.z = g;
+  if (k == 0) return;
+  ws.M.resize(k, k);
+  ws.rhs.resize(k);
+  for (int i = 0; i < k; ++i) {
+    const auto gi = p.G.row(ws.active[static_cast<std::size_t>(i)]);
+    ws.rhs[i] = gi.dot(g.transpose());
+    for (int j = 0; j <= i; ++j) ws.M(i, j) = ws.M(j, i) = gi.dot(p.G.row(ws.active[static_cast<std::size_t>(j)]));
+  }
+  ws.llt.compute(ws.M);
+  ws.r.resize(k);
+  ws.r = ws.llt.solve(ws.rhs);
+  for (int i = 0; i < k; ++i) ws.z -= ws.r[i] * p.G.row(ws.active[static_cast<std::size_t>(i)]).transpose();
+}
+
+void drop(NearestPointWorkspace& ws, int at) {
+  for (int i = at; i + 1 < ws.active_count; ++i) {
+    ws.active[static_cast<std::size_t>(i)] = ws.active[static_cast<std::size_t>(i + 1)];
+    ws.u[i] = ws.u[i + 1];
+  }
+  --ws.active_count;
+}
+}  // namespace
+
+NearestPointResult nearestFeasiblePoint(const NearestPointProblem& p, const kin::JointVector& x0, kin::JointVector& x,
+                                        NearestPointWorkspace& ws, double tol) {
+  const int n = static_cast<int>(x0.size());
+  x = x0;
+  ws.active_count = 0;
+  ws.u.resize(n);
+  const int max_iterations = 4 * (p.rows + n) + 8;
+  for (int it = 0; it < max_iterations;) {
+    // The most violated row not active (active rows hold with equality).
+    int row = -1;
+    double worst = tol;
+    for (int i = 0; i < p.rows; ++i) {
+      const double s = p.G.row(i).dot(x.transpose()) - p.h[i];
+      if (s > worst) {
+        bool is_active = false;
+        for (int a = 0; a < ws.active_count; ++a) is_active |= ws.active[static_cast<std::size_t>(a)] == i;
+        if (!is_active) worst = s, row = i;
+      }
+    }
+    if (row < 0) return NearestPointResult::Solved;
+    double u_p = 0;
+    for (;; ++it) {
+      if (it >= max_iterations) return NearestPointResult::IterationLimit;
+      directions(p, row, ws);
+      const double s = p.G.row(row).dot(x.transpose()) - p.h[row];
+      const double zz = ws.z.squaredNorm();
+      const double g2 = p.G.row(row).squaredNorm();
+      // Partial step: the first active multiplier that reaches zero.
+      double t_partial = std::numeric_limits<double>::infinity();
+      int blocking = -1;
+      for (int a = 0; a < ws.active_count; ++a)
+        if (ws.r[a] > 1e-12 && ws.u[a] / ws.r[a] < t_partial) t_partial = ws.u[a] / ws.r[a], blocking = a;
+      const bool dependent = zz <= 1e-12 * std::max(g2, 1e-300);
+      const double t_full = dependent ? std::numeric_limits<double>::infinity() : s / zz;
+      if (dependent && blocking < 0) return NearestPointResult::Infeasible;
+      const double t = std::min(t_partial, t_full);
+      if (!dependent) x -= t * ws.z;
+      for (int a = 0; a < ws.active_count; ++a) ws.u[a] -= t * ws.r[a];
+      u_p += t;
+      if (t_full <= t_partial) {  // the row is met: it joins the active set
+        if (ws.active_count >= n) return NearestPointResult::Infeasible;  // cannot happen for independent rows
+        ws.active[static_cast<std::size_t>(ws.active_count)] = row;
+        ws.u[ws.active_count] = u_p;
+        ++ws.active_count;
+        ++it;
+        break;
+      }
+      drop(ws, blocking);
+    }
+  }
+  return NearestPointResult::IterationLimit;
+}
+
+}  // namespace phri::arm

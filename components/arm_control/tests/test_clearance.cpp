@@ -1,0 +1,129 @@
+// The clearance stage: its solver against the optimality conditions, and the arm keeping its
+// clearance from obstacles driven head-on at it, on random postures.
+#include "phri/arm_control/controller.hpp"
+#include "phri/arm_control/nearest_feasible_point.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+namespace {
+using namespace phri;
+using namespace phri::arm;
+
+TEST(NearestFeasiblePoint, MeetsTheOptimalityConditionsOnRandomPolyhedra) {
+  std::mt19937 rng(11);
+  std::normal_distribution<double> g(0, 1);
+  std::uniform_real_distribution<double> u(0, 1);
+  int active_cases = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    const int n = 1 + trial % 7, m = 1 + static_cast<int>(u(rng) * 30);
+    NearestPointProblem p;
+    p.G.setZero(m, n);
+    p.h.setZero(m);
+    p.rows = m;
+    kin::JointVector inside(n), x0(n), x(n);
+    for (int i = 0; i < n; ++i) inside[i] = g(rng), x0[i] = 3 * g(rng);
+    for (int r = 0; r < m; ++r) {
+      for (int i = 0; i < n; ++i) p.G(r, i) = g(rng);
+      p.h[r] = p.G.row(r).dot(inside.transpose()) + 0.5 * u(rng);  // inside is feasible
+    }
+    NearestPointWorkspace ws(n);
+    ASSERT_EQ(nearestFeasiblePoint(p, x0, x, ws), NearestPointResult::Solved) << "trial " << trial;
+    for (int r = 0; r < m; ++r) EXPECT_LE(p.G.row(r).dot(x.transpose()), p.h[r] + 1e-7) << "trial " << trial;
+    // KKT: x0 - x = sum over the active rows of u_a g_a with u_a >= 0, each active row tight.
+    kin::JointVector residual = x0 - x;
+    for (int a = 0; a < ws.active_count; ++a) {
+      const int r = ws.active[static_cast<std::size_t>(a)];
+      EXPECT_GE(ws.u[a], -1e-9);
+      EXPECT_NEAR(p.G.row(r).dot(x.transpose()), p.h[r], 1e-7);
+      residual -= ws.u[a] * p.G.row(r).transpose();
+    }
+    EXPECT_LT(residual.norm(), 1e-7 * (1 + x0.norm())) << "trial " << trial;
+    // And no feasible point on the segment toward the known interior point is nearer.
+    for (double s = 0.1; s < 1; s += 0.2) EXPECT_GE((x + s * (inside - x) - x0).norm(), (x - x0).norm() - 1e-9);
+    active_cases += ws.active_count > 0;
+  }
+  EXPECT_GT(active_cases, 1000);
+}
+
+TEST(NearestFeasiblePoint, ReportsAnEmptyPolyhedron) {
+  NearestPointProblem p;
+  p.G.setZero(2, 1);
+  p.h.setZero(2);
+  p.rows = 2;
+  p.G(0, 0) = 1, p.h[0] = -1;  // x <= -1
+  p.G(1, 0) = -1, p.h[1] = -1;  // x >= 1
+  kin::JointVector x0 = kin::JointVector::Zero(1), x(1);
+  NearestPointWorkspace ws(1);
+  EXPECT_EQ(nearestFeasiblePoint(p, x0, x, ws), NearestPointResult::Infeasible);
+}
+
+kin::ChainModel lwa() {
+  return kin::ChainModel::fromYamlFile(std::string(PHRI_SOURCE_DIR) + "/config/robots/aros.yaml");
+}
+
+double segmentDistance(const Vec3& a, const Vec3& b, const Vec3& p) {
+  const Vec3 ab = b - a;
+  const double t = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+  return (p - (a + t * ab)).norm();
+}
+
+double surfaceGap(const kin::ChainModel& model, kin::ChainData& d, const kin::JointVector& q, const Vec3& o, double r_o,
+                  double r_link) {
+  kin::forwardKinematics(model, d, q);
+  const Vec3 S = kin::shoulder(model, d), E = kin::elbow(model, d), W = kin::wrist(model, d), H = kin::hand(model, d);
+  return std::min({segmentDistance(S, E, o), segmentDistance(E, W, o), segmentDistance(W, H, o)}) - r_o - r_link;
+}
+
+// An obstacle appears 40-150 mm from the forearm or upper arm and moves straight at it at up to
+// 100 mm/s while the hand holds still (every task component controlled) for 3 s: the stage keeps
+// the surface gap (exact positions) above zero, and says when it had to make the task yield.
+TEST(ArmController, ClearanceHoldsAgainstObstaclesDrivenHeadOn) {
+  const auto model = lwa();
+  kin::ChainData d(model);
+  std::mt19937 rng(21);
+  std::uniform_real_distribution<double> u(0, 1);
+  int cases = 0, yielded = 0;
+  double worst = 1e9;
+  for (int trial = 0; trial < 60; ++trial) {
+    ControllerParams p;
+    ArmController ctl(model, p);
+    ArmInput in;
+    kin::JointVector q(7);
+    q << -0.3, -0.7, 0.1, -1.6, -1.2 + 0.8 * u(rng), -1.0, 0.4;
+    q[3] += 0.6 * (u(rng) - 0.5);
+    in.mode = Mode::HandVelocity;
+    in.axis_mask = trial % 2 ? kin::kAll6 : kin::kLinear;
+    kin::forwardKinematics(model, d, q);
+    const bool forearm = trial % 3 != 0;
+    const Vec3 a = forearm ? kin::elbow(model, d) : kin::shoulder(model, d);
+    const Vec3 b = forearm ? kin::wrist(model, d) : kin::elbow(model, d);
+    const Vec3 axis = (b - a).normalized();
+    Vec3 side = axis.cross(Vec3(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5)).normalized();
+    const double r_o = 30, gap0 = 40 + 110 * u(rng), speed = 100 * u(rng);
+    const Vec3 c = a + (0.3 + 0.4 * u(rng)) * (b - a);
+    Vec3 o = c + (gap0 + r_o + p.clearance.link_radius_mm) * side;
+    in.obstacle_count = 1;
+    double min_gap = 1e9;
+    int yield_steps = 0;
+    for (int step = 0; step < 300; ++step) {
+      in.q = q;
+      in.obstacles[0] = {o, r_o};
+      const ArmCommand& cmd = ctl.step(in, 0.01);
+      yield_steps += cmd.clearance == ClearanceOutcome::TaskYield || cmd.clearance == ClearanceOutcome::Unmet;
+      q += cmd.qdot * 0.01;
+      o -= speed * 0.01 * side;
+      min_gap = std::min(min_gap, surfaceGap(model, d, q, o, r_o, p.clearance.link_radius_mm));
+    }
+    ++cases;
+    yielded += yield_steps > 0;
+    worst = std::min(worst, min_gap);
+    EXPECT_GT(min_gap, 0.0) << "trial " << trial << " gap0 " << gap0 << " speed " << speed;
+  }
+  EXPECT_EQ(cases, 60);
+  EXPECT_GT(yielded, 0);  // some obstacles can only be dodged by giving up the hand's pose
+  std::printf("worst surface gap %.1f mm, %d of %d cases yielded the task\n", worst, yielded, cases);
+}
+
+}  // namespace

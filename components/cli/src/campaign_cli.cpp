@@ -1,0 +1,109 @@
+// phri campaign arm --seeds N --out DIR: randomized scenarios from the stated envelope (campaign.hpp,
+// docs/scenarios.md), run offline in parallel; a table, cases.csv, and every failing seed as a
+// scenario file under DIR/failing/. Exit 1 when any invariant does not hold.
+#include "exit_codes.hpp"
+#include "phri/scenario/campaign.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <sstream>
+#include <thread>
+
+namespace phri::campaign_cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+struct Row {
+  int cases = 0, violations = 0, unavoidable = 0, yielded = 0, contacts_free = 0;
+  double min_clearance = 1e9;
+};
+
+std::string table(const std::vector<scenario::CampaignCase>& cases) {
+  std::map<std::string, Row> rows;
+  for (const auto& c : cases) {
+    for (const std::string& key : {c.robot + " | " + c.task, std::string("all | all")}) {
+      Row& r = rows[key];
+      ++r.cases;
+      r.violations += !c.violations.empty();
+      r.unavoidable += c.unavoidable;
+      r.yielded += c.metrics.values.at("task_yield_steps").value_or(0) > 0;
+      if (const auto cl = c.metrics.values.at("min_obstacle_clearance_mm")) r.min_clearance = std::min(r.min_clearance, *cl);
+    }
+  }
+  std::ostringstream o;
+  o << "| robot | task | seeds | invariant violations | contacts reported unavoidable | task yielded | min clearance mm |\n"
+       "|---|---|---|---|---|---|---|\n";
+  for (const auto& [key, r] : rows)
+    o << "| " << key << " | " << r.cases << " | " << r.violations << " | " << r.unavoidable << " | " << r.yielded
+      << " | " << std::fixed << std::setprecision(1) << r.min_clearance << " |\n";
+  return o.str();
+}
+}  // namespace
+
+void addCommands(CLI::App& app, int& rc) {
+  auto* campaign = app.add_subcommand("campaign", "randomized scenario campaigns (see docs/scenarios.md)");
+  campaign->require_subcommand(1);
+  static int seeds = 100, jobs = 0;
+  static unsigned first = 1;
+  static std::string out;
+  static bool thesis_controller = false;
+  static std::vector<std::string> robots{"config/robots/aros.yaml", "config/robots/srs7_iiwa_like.yaml"};
+  auto* arm = campaign->add_subcommand("arm", "obstacles appearing near the arm's links, static or moving at it");
+  arm->add_option("--seeds", seeds, "how many seeds")->check(CLI::Range(1, 1000000));
+  arm->add_option("--first", first, "the first seed");
+  arm->add_option("--out", out, "folder for the table, cases.csv and the failing seeds")->required();
+  arm->add_option("--jobs", jobs, "parallel runs (0: one per core)")->check(CLI::Range(0, 256));
+  arm->add_option("--robot", robots, "robot files, used in turn")->check(CLI::ExistingFile);
+  arm->add_flag("--thesis-arbitration", thesis_controller,
+                "the controller without the clearance stage, obstacle priority and mid-range-free centring "
+                "(as before them): what the campaign finds without them");
+  arm->callback([&rc] {
+    rc = cli::guarded("phri campaign", [] {
+      scenario::ArmEnvelope env;
+      env.robots.clear();
+      if (thesis_controller) {
+        env.controller.clearance.enabled = false;
+        env.controller.obstacles.priority = false;
+        env.controller.joint_limits.mid_range_weight = 1;
+      }
+      for (const auto& r : robots) env.robots.push_back(fs::canonical(r).string());
+      const int threads = jobs > 0 ? jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+      const auto cases = scenario::runArmCampaign(env, first, seeds, threads);
+      fs::create_directories(fs::path(out) / "failing");
+      std::ofstream csv(fs::path(out) / "cases.csv");
+      csv << "seed,robot,task,obstacles,moving,noisy,parts,min_clearance_mm,task_yield_steps,clearance_nullspace_steps,"
+             "clearance_unmet_steps,max_joint_velocity_ratio,max_joint_acceleration_ratio,violations\n";
+      int failing = 0;
+      for (const auto& c : cases) {
+        const auto v = [&](const char* k) {
+          const auto x = c.metrics.values.at(k);
+          return x ? std::to_string(*x) : std::string();
+        };
+        std::string why;
+        for (const auto& s : c.violations) why += (why.empty() ? "" : "; ") + s;
+        csv << c.seed << "," << c.robot << "," << c.task << "," << c.obstacles << "," << c.moving << "," << c.noisy << ","
+            << c.parts << "," << v("min_obstacle_clearance_mm") << "," << v("task_yield_steps") << ","
+            << v("clearance_nullspace_steps") << "," << v("clearance_unmet_steps") << "," << v("max_joint_velocity_ratio")
+            << "," << v("max_joint_acceleration_ratio") << ",\"" << why << "\"\n";
+        if (c.violations.empty()) continue;
+        ++failing;
+        std::ofstream(fs::path(out) / "failing" / ("arm_seed_" + std::to_string(c.seed) + ".yaml"))
+            << config::toYaml(scenario::armCampaignScenario(env, c.seed));
+        std::cout << "seed " << c.seed << ": " << why << "\n";
+      }
+      const std::string t = table(cases);
+      std::ofstream(fs::path(out) / "summary.md") << t;
+      std::cout << t << "failing seeds: " << failing << " of " << cases.size() << " (scenarios in "
+                << (fs::path(out) / "failing").string() << ")\n";
+      return failing == 0 ? cli::kExitOk : cli::kExitFailure;
+    });
+  });
+}
+
+}  // namespace phri::campaign_cli

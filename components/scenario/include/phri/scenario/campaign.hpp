@@ -1,0 +1,46 @@
+// Randomized scenario campaigns: scenarios drawn from a stated envelope, run offline in parallel,
+// each checked against the safety invariants; the failing seeds come back as scenario files.
+//   phri campaign arm --seeds 1000 --out DIR
+// The envelope is in docs/scenarios.md ("Campaigns"); changing it here changes what is proven.
+#pragma once
+
+#include "phri/scenario/runner.hpp"
+
+#include <string>
+#include <vector>
+
+namespace phri::scenario {
+
+// The arm envelope: what a seed may draw.
+struct ArmEnvelope {
+  std::vector<std::string> robots;    // robot files (absolute), one per seed in turn
+  int max_obstacles = 3;              // 1..max at once
+  double min_gap_mm = 40, max_gap_mm = 150;  // surface gap to the chosen link part when it appears
+  double max_speed_mm_s = 100;        // moving obstacles: 20..max toward the part, within 45 deg of head-on
+  double min_move_s = 0.5, max_move_s = 2.0;  // how long a moving one moves before it vanishes
+  double min_static_s = 2.0, max_static_s = 5.0;
+  double min_radius_mm = 20, max_radius_mm = 50;
+  double noise_mm = 20;               // half the seeds see the obstacles with +-noise_mm
+  double duration_s = 10;
+  arm::ControllerParams controller;   // every seed's controller
+};
+
+struct CampaignCase {
+  unsigned seed = 0;
+  std::string robot, task, parts;  // what was drawn (for the table)
+  int obstacles = 0;
+  bool moving = false, noisy = false;
+  Metrics metrics;
+  std::vector<std::string> violations;  // invariants not held
+  bool unavoidable = false;             // a contact the controller reported (clearance unmet) before it came
+};
+
+// One seed's scenario, deterministic. The obstacles are placed against the arm's path without them.
+Scenario armCampaignScenario(const ArmEnvelope& envelope, unsigned seed);
+// The invariants of an arm run: every limit held, no input rejected, no contact unless the
+// clearance stage reported it could not keep clearance (then `unavoidable`).
+CampaignCase checkArmCase(const Scenario& scenario, const ScenarioResult& result, unsigned seed);
+// Seeds first..first+count-1 on `jobs` threads; the cases in seed order.
+std::vector<CampaignCase> runArmCampaign(const ArmEnvelope& envelope, unsigned first, int count, int jobs);
+
+}  // namespace phri::scenario
