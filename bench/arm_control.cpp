@@ -39,10 +39,17 @@ ArmInput makeInput(int points) {
 void BM_ControlStep(benchmark::State& s) {
   ArmController ctl(model(), ControllerParams{});
   ArmInput in = makeInput(static_cast<int>(s.range(0)));
+  long rows = 0, solving = 0, steps = 0;
   for (auto _ : s) {
     const ArmCommand& cmd = ctl.step(in, 0.01);
+    rows += cmd.clearance_rows;
+    solving += cmd.clearance == ClearanceOutcome::Nullspace || cmd.clearance == ClearanceOutcome::TaskYield ||
+               cmd.clearance == ClearanceOutcome::Unmet;
+    ++steps;
     benchmark::DoNotOptimize(cmd.qdot.data());
   }
+  s.counters["clearance_rows"] = steps ? static_cast<double>(rows) / static_cast<double>(steps) : 0.0;
+  s.counters["solving_fraction"] = steps ? static_cast<double>(solving) / static_cast<double>(steps) : 0.0;
 }
 BENCHMARK(BM_ControlStep)->Arg(0)->Arg(10)->Arg(100);
 

@@ -26,10 +26,6 @@ const char* toString(ClearanceOutcome c) {
 }
 
 namespace {
-struct Candidate {
-  double gap = std::numeric_limits<double>::infinity();
-  int index = -1;  // in the input's obstacles
-};
 
 // The point on segment a + t ab nearest to o: t, and the unit vector from o to it (d = 0: none).
 double closest(const Vec3& a, const Vec3& ab, double inv_l2, const Vec3& o, Vec3& n, double& d) {
@@ -41,6 +37,43 @@ double closest(const Vec3& a, const Vec3& ab, double inv_l2, const Vec3& o, Vec3
   return t;
 }
 }  // namespace
+
+void ArmController::nearestToSegment(const ArmInput& in, const Vec3& a, const Vec3& ab, double inv_l2, bool packed,
+                                     std::array<ClearanceCandidate, 4>& near) {
+  const auto& cp = params_.clearance;
+  const int keep = cp.obstacles_per_segment;
+  if (packed) {
+    // The gaps of all points at once on the soft stage's float columns (padded packets; the
+    // padding is far away), then a scalar pass over the real ones.
+    using Col = Eigen::Map<const Eigen::Array<float, Eigen::Dynamic, 1>, Eigen::Aligned64>;
+    const int P = columns_.padded;
+    const Col X(columns_.x_mm.data(), P), Y(columns_.y_mm.data(), P), Z(columns_.z_mm.data(), P), R(columns_.radius_mm.data(), P);
+    const float ax = static_cast<float>(a.x()), ay = static_cast<float>(a.y()), az = static_cast<float>(a.z());
+    const float bx = static_cast<float>(ab.x()), by = static_cast<float>(ab.y()), bz = static_cast<float>(ab.z());
+    const float il2 = static_cast<float>(inv_l2), link = static_cast<float>(cp.link_radius_mm);
+    seg_t_.head(P) = (((X - ax) * bx + (Y - ay) * by + (Z - az) * bz) * il2).max(0.0f).min(1.0f);
+    seg_gap_.head(P) = ((seg_t_.head(P) * bx - (X - ax)).square() + (seg_t_.head(P) * by - (Y - ay)).square() +
+                        (seg_t_.head(P) * bz - (Z - az)).square()).sqrt() - R - link;
+  } else {
+    for (int j = 0; j < in.obstacle_count; ++j) {
+      const auto& o = in.obstacles[static_cast<std::size_t>(j)];
+      const Vec3 ao = o.position_mm - a;
+      const double t = std::clamp(ao.dot(ab) * inv_l2, 0.0, 1.0);
+      seg_gap_[j] = static_cast<float>((t * ab - ao).norm() - o.radius_mm - cp.link_radius_mm);
+    }
+  }
+  const float influence = static_cast<float>(cp.influence_mm);
+  for (int j = 0; j < in.obstacle_count; ++j) {
+    const double gap = seg_gap_[j];
+    if (!(seg_gap_[j] < influence) || !(gap < near[static_cast<std::size_t>(keep - 1)].gap)) continue;
+    int at = keep - 1;
+    while (at > 0 && near[static_cast<std::size_t>(at - 1)].gap > gap) {
+      near[static_cast<std::size_t>(at)] = near[static_cast<std::size_t>(at - 1)];
+      --at;
+    }
+    near[static_cast<std::size_t>(at)] = {gap, j};
+  }
+}
 
 int ArmController::clearanceRows(const ArmInput& in, double dt) {
   const auto& cp = params_.clearance;
@@ -62,25 +95,8 @@ int ArmController::clearanceRows(const ArmInput& in, double dt) {
     const Vec3 ab = ends[k + 1] - a;
     const double l2 = ab.squaredNorm();
     const double inv_l2 = l2 > 1e-12 ? 1.0 / l2 : 0.0;
-    std::array<Candidate, 4> near{};
-    const int keep = cp.obstacles_per_segment;
-    for (int j = 0; j < in.obstacle_count; ++j) {
-      const auto& o = in.obstacles[static_cast<std::size_t>(j)];
-      const Vec3 ao = o.position_mm - a;
-      const double t = std::clamp(ao.dot(ab) * inv_l2, 0.0, 1.0);
-      const Vec3 e = t * ab - ao;  // obstacle -> closest point
-      const double d2 = e.squaredNorm();
-      if (d2 < 1e-12) continue;     // on the skeleton: no direction to move away in
-      const double d = std::sqrt(d2);
-      const double gap = d - o.radius_mm - cp.link_radius_mm;
-      if (!(gap < cp.influence_mm) || !(gap < near[static_cast<std::size_t>(keep - 1)].gap)) continue;
-      int at = keep - 1;
-      while (at > 0 && near[static_cast<std::size_t>(at - 1)].gap > gap) {
-        near[static_cast<std::size_t>(at)] = near[static_cast<std::size_t>(at - 1)];
-        --at;
-      }
-      near[static_cast<std::size_t>(at)] = {gap, j};
-    }
+    std::array<ClearanceCandidate, 4> near{};
+    nearestToSegment(in, a, ab, inv_l2, segment_gap_valid_, near);
     if (!std::isfinite(near[0].gap)) continue;
     if (k == 0 && !shoulder_jacobian) {
       kin::pointJacobian(model_, data_, model_.keyFrames().shoulder, S, J_shoulder_);
@@ -90,6 +106,7 @@ int ArmController::clearanceRows(const ArmInput& in, double dt) {
     if (k == 2) J_hand_lin_ = data_.J.topRows<3>();
     const kin::PointJacobian& Jb = k == 0 ? data_.J_elbow : k == 1 ? data_.J_wrist : J_hand_lin_;
     auto& previous = tracked_[static_cast<std::size_t>(k)];
+    const int keep = cp.obstacles_per_segment;
     for (int c = 0; c < keep && std::isfinite(near[static_cast<std::size_t>(c)].gap); ++c) {
       const auto& o = in.obstacles[static_cast<std::size_t>(near[static_cast<std::size_t>(c)].index)];
       // Tracked: the nearest prediction of this segment's points last step (within 60 mm).
@@ -126,7 +143,7 @@ int ArmController::clearanceRows(const ArmInput& in, double dt) {
 NearestPointResult ArmController::nullspaceCorrection(int rows) {
   // x = x0 + N z: rows G N z <= h - G x0, the nearest z (N is the task's nullspace projector).
   qp_null_.rows = rows;
-  qp_null_.G.topRows(rows).noalias() = qp_.G.topRows(rows) * N_;
+  qp_null_.G.topRows(rows).noalias() = qp_.G.topRows(rows).lazyProduct(N_);  // small: no GEMM blocking
   qp_null_.h.head(rows) = qp_.h.head(rows) - qp_.G.topRows(rows) * qp_x0_;
   tmp_.setZero(n_);
   const NearestPointResult r = nearestFeasiblePoint(qp_null_, tmp_, qp_x_, qp_ws_);

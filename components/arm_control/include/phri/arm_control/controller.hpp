@@ -12,6 +12,7 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <string>
 
 namespace phri::arm {
@@ -151,6 +152,12 @@ class ArmController {
   void projectObstaclePulls(const LinkJacobians (&parts)[kLinkParts], const std::array<PartPull, kLinkParts>& pulls,
                             double dt);
   void hardStage(const JointVector& q, double dt);
+  struct ClearanceCandidate {
+    double gap = std::numeric_limits<double>::infinity();
+    int index = -1;  // in the input's obstacles
+  };
+  void nearestToSegment(const ArmInput& in, const Vec3& a, const Vec3& ab, double inv_l2, bool packed,
+                        std::array<ClearanceCandidate, 4>& near);
   void clearanceStage(const ArmInput& in, bool task_mode, double dt);
   int clearanceRows(const ArmInput& in, double dt);
   NearestPointResult nullspaceCorrection(int rows);
@@ -187,6 +194,7 @@ class ArmController {
   int first_obstacle_ = -1;  // the queue's first obstacle column (-1: none queued)
   // The clearance stage: the box the hard stage allows, the rows, the solver's workspace.
   JointArray box_lo_, box_hi_;
+  alignas(64) Eigen::Array<float, kMaxObstacles, 1> seg_t_, seg_gap_;  // per point, one segment at a time
   std::array<double, 3> segment_gap_{};  // the soft stage's nearest skeleton gap per segment, this step
   bool segment_gap_valid_ = false;
   NearestPointProblem qp_, qp_null_;
