@@ -28,10 +28,10 @@ std::uint32_t activeBehaviours(const ControllerParams& p) {
 }
 
 namespace {
-// A twist is absurd past the task's speed bounds (squared: no sqrt per message); NaN fails too.
+// A twist is absurd past the physical bounds (squared: no sqrt per message); NaN fails too.
 bool twistOk(const Twist& v, const TaskParams& task) {
-  return v.head<3>().squaredNorm() <= task.hand_max_speed_mm_s * task.hand_max_speed_mm_s &&
-         v.tail<3>().squaredNorm() <= task.hand_max_rate_rad_s * task.hand_max_rate_rad_s;
+  return v.head<3>().squaredNorm() <= task.absurd_speed_mm_s * task.absurd_speed_mm_s &&
+         v.tail<3>().squaredNorm() <= task.absurd_rate_rad_s * task.absurd_rate_rad_s;
 }
 }  // namespace
 
@@ -151,6 +151,10 @@ void ArmController::desiredTwist(const ArmInput& in, Twist& v, std::uint8_t& mas
     mask = in.axis_mask;
   }
   v += in.force_twist - in.decoupling_twist;
+  // Saturated, direction kept (TaskParams): beyond what the arm follows, the hand lags.
+  const double lin = v.head<3>().norm(), ang = v.tail<3>().norm();
+  if (lin > params_.task.hand_max_speed_mm_s) v.head<3>() *= params_.task.hand_max_speed_mm_s / lin;
+  if (ang > params_.task.hand_max_rate_rad_s) v.tail<3>() *= params_.task.hand_max_rate_rad_s / ang;
 }
 
 

@@ -219,8 +219,8 @@ class ArmControlComponent : public Component {
     const auto seq = hand_twist_.counters().samples.load();
     if (seq != twist_seen_) {
       twist_seen_ = seq;
-      if (!v.allFinite() || v.head<3>().norm() > params_.controller.task.hand_max_speed_mm_s ||
-          v.tail<3>().norm() > params_.controller.task.hand_max_rate_rad_s || !std::isfinite(timeout) ||
+      if (!v.allFinite() || v.head<3>().norm() > params_.controller.task.absurd_speed_mm_s ||
+          v.tail<3>().norm() > params_.controller.task.absurd_rate_rad_s || !std::isfinite(timeout) ||
           twist_msg_.axis_mask() > 0x3F) {
         reject("phri/arm/hand_twist", "non-finite or absurd value (last good command holds)");
       } else {
@@ -243,8 +243,8 @@ class ArmControlComponent : public Component {
     const auto& a = tw_msg_.twist().angular();
     arm::Twist v;
     v << l.x(), l.y(), l.z(), a.x(), a.y(), a.z();
-    if (!v.allFinite() || v.head<3>().norm() > params_.controller.task.hand_max_speed_mm_s ||
-        v.tail<3>().norm() > params_.controller.task.hand_max_rate_rad_s) {
+    if (!v.allFinite() || v.head<3>().norm() > params_.controller.task.absurd_speed_mm_s ||
+        v.tail<3>().norm() > params_.controller.task.absurd_rate_rad_s) {
       reject(topic, "non-finite or absurd twist (ignored)");
       out.setZero();
       return;

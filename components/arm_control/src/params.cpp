@@ -132,6 +132,8 @@ void TaskParams::fields(A& r) {
   r.optional("tracking_gain_1_s", tracking_gain_1_s);
   r.optional("hand_max_speed_mm_s", hand_max_speed_mm_s);
   r.optional("hand_max_rate_rad_s", hand_max_rate_rad_s);
+  r.optional("absurd_speed_mm_s", absurd_speed_mm_s);
+  r.optional("absurd_rate_rad_s", absurd_rate_rad_s);
 }
 config::Issues TaskParams::validate() const {
   config::Issues is;
@@ -143,6 +145,12 @@ config::Issues TaskParams::validate() const {
   requireThat(is, tracking_gain_1_s >= 0, "tracking_gain_1_s", "expected >= 0, got " + formatNumber(tracking_gain_1_s));
   positive(is, hand_max_speed_mm_s, "hand_max_speed_mm_s");
   positive(is, hand_max_rate_rad_s, "hand_max_rate_rad_s");
+  requireThat(is, absurd_speed_mm_s > hand_max_speed_mm_s, "absurd_speed_mm_s",
+              "expected more than hand_max_speed_mm_s (" + formatNumber(hand_max_speed_mm_s) + "), got " +
+                  formatNumber(absurd_speed_mm_s));
+  requireThat(is, absurd_rate_rad_s > hand_max_rate_rad_s, "absurd_rate_rad_s",
+              "expected more than hand_max_rate_rad_s (" + formatNumber(hand_max_rate_rad_s) + "), got " +
+                  formatNumber(absurd_rate_rad_s));
   return is;
 }
 

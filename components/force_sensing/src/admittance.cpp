@@ -35,12 +35,24 @@ const Twist& Admittance::step(const Wrench& w, bool fresh, double dt) {
       target[i] = std::clamp(p_.force_gain_mm_s_per_n * (w[i] - p_.force_setpoint_n), -p_.force_max_speed_mm_s,
                              p_.force_max_speed_mm_s);
     } else if (i < 3) {
-      target[i] = std::clamp(p_.gain_mm_s_per_n * deadband(w[i], p_.deadband_n), -p_.max_speed_mm_s, p_.max_speed_mm_s);
+      target[i] = p_.gain_mm_s_per_n * deadband(w[i], p_.deadband_n);
     } else {
-      target[i] =
-          std::clamp(p_.gain_rad_s_per_nm * deadband(w[i], p_.deadband_nm), -p_.max_rate_rad_s, p_.max_rate_rad_s);
+      target[i] = p_.gain_rad_s_per_nm * deadband(w[i], p_.deadband_nm);
     }
   }
+  // Saturation of the free axes by norm, not per axis (per axis, a diagonal pull reached sqrt(3)
+  // times the limit): the direction of the person's pull is kept.
+  const auto saturate = [&](int from, double max) {
+    double n2 = 0;
+    for (int i = from; i < from + 3; ++i)
+      if ((mask_ & (1u << i)) && i != force_axis_) n2 += target[i] * target[i];
+    if (n2 <= max * max) return;
+    const double k = max / std::sqrt(n2);
+    for (int i = from; i < from + 3; ++i)
+      if (i != force_axis_) target[i] *= k;
+  };
+  saturate(0, p_.max_speed_mm_s);
+  saturate(3, p_.max_rate_rad_s);
   // Virtual mass: first-order lag toward the damper's velocity (exact discretisation).
   const double a = p_.time_constant_s > 0 ? 1.0 - std::exp(-dt / p_.time_constant_s) : 1.0;
   v_ += a * (target - v_);

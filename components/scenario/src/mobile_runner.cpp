@@ -194,7 +194,20 @@ struct MobileMetrics {
   kin::JointVector prev_qdot;
   sim::Pose2 last_pose;
 
-  MobileMetrics(const MobileSimulation& s) : prev_qdot(kin::JointVector::Zero(s.model.nq())), last_pose(s.base.pose()) {}
+  std::optional<double> person_stops_s;  // when the person reaches the path's end
+  double travel_after_stop = 0;
+  long rejected = 0, yields = 0;
+
+  MobileMetrics(const MobileSimulation& s, const PlatformSpec& ps)
+      : prev_qdot(kin::JointVector::Zero(s.model.nq())), last_pose(s.base.pose()) {
+    if (ps.human && ps.human->speed_mm_s > 0 && !ps.human->path_mm.empty()) {
+      double length = 0;
+      for (std::size_t i = 1; i < ps.human->path_mm.size(); ++i)
+        length += std::hypot(ps.human->path_mm[i][0] - ps.human->path_mm[i - 1][0],
+                             ps.human->path_mm[i][1] - ps.human->path_mm[i - 1][1]);
+      person_stops_s = ps.human->start_s + length / ps.human->speed_mm_s;
+    }
+  }
 
   void add(int k, double dt, MobileSimulation& s, const PlatformSpec& ps) {
     // The platform's disturbance: the hand's world velocity against what the task asked for.
@@ -206,6 +219,8 @@ struct MobileMetrics {
     if (s.min_clearance_mm) min_clear = std::min(min_clear, *s.min_clearance_mm);
     const arm::ArmCommand& cmd = *s.cmd;
     if (cmd.status == arm::StepStatus::Infeasible) ++infeasible;
+    rejected += cmd.status == arm::StepStatus::BadInput;
+    yields += cmd.clearance == arm::ClearanceOutcome::TaskYield;
     const int n = s.model.nq();
     for (int i = 0; i < n; ++i) {
       const auto& l = s.model.limits()[static_cast<std::size_t>(i)];
@@ -222,7 +237,9 @@ struct MobileMetrics {
       else ++platform_faults;
     }
     min_base_clear = std::min(min_base_clear, s.base.clearance());
-    travel += std::hypot(s.base.pose().x_mm - last_pose.x_mm, s.base.pose().y_mm - last_pose.y_mm);
+    const double moved = std::hypot(s.base.pose().x_mm - last_pose.x_mm, s.base.pose().y_mm - last_pose.y_mm);
+    travel += moved;
+    if (person_stops_s && k * dt >= *person_stops_s) travel_after_stop += moved;
     last_pose = s.base.pose();
     const base::VesState& vst = s.ves();
     if (vst.phi1 < ps.ves.phi1.min || vst.phi1 > ps.ves.phi1.max || vst.l2 < ps.ves.l2.min || vst.l2 > ps.ves.l2.max)
@@ -253,6 +270,9 @@ struct MobileMetrics {
     m["advice_move_left_steps"] = static_cast<double>(left_steps);
     m["max_hand_lag_mm"] = max_lag;
     m["platform_travel_mm"] = travel;
+    m["platform_travel_after_person_stopped_mm"] = person_stops_s ? std::optional<double>(travel_after_stop) : std::nullopt;
+    m["input_rejected_steps"] = static_cast<double>(rejected);
+    m["task_yield_steps"] = static_cast<double>(yields);
     m["min_phi1_deg"] = min_phi1 / kDeg, m["max_phi1_deg"] = max_phi1 / kDeg;
     m["min_l2_mm"] = min_l2, m["max_l2_mm"] = max_l2;
     m["final_phi1_deg"] = final_state.phi1 / kDeg, m["final_l2_mm"] = final_state.l2;
@@ -304,7 +324,7 @@ struct MobileRecording {
 ScenarioResult runMobileScenario(const Scenario& sc, const std::string& out_dir) {
   const PlatformSpec& ps = *sc.platform;
   MobileSimulation sim(sc);
-  MobileMetrics metrics(sim);
+  MobileMetrics metrics(sim, ps);
   MobileRecording rec(ps, sim.model.nq(), out_dir);
   const int steps = static_cast<int>(std::lround(sc.duration_s / sc.dt_s));
   for (int k = 0; k <= steps; ++k) {

@@ -254,7 +254,8 @@ const std::set<std::string>& mobileMetricNames() {
       "min_obstacle_clearance_mm", "task_infeasible_steps", "platform_collisions", "min_platform_clearance_mm",
       "ves_limit_violations", "hand_disturbance_rms_mm_s", "platform_faults", "advice_move_right_steps",
       "advice_move_left_steps", "max_hand_lag_mm", "platform_travel_mm", "min_phi1_deg", "max_phi1_deg", "min_l2_mm",
-      "max_l2_mm", "final_phi1_deg", "final_l2_mm", "max_platform_x_mm", "min_platform_x_mm", "max_platform_y_mm", "min_platform_y_mm"};
+      "max_l2_mm", "final_phi1_deg", "final_l2_mm", "max_platform_x_mm", "min_platform_x_mm", "max_platform_y_mm", "min_platform_y_mm",
+      "platform_travel_after_person_stopped_mm", "input_rejected_steps", "task_yield_steps"};
   return names;
 }
 

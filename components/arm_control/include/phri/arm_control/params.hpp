@@ -111,8 +111,14 @@ struct TaskParams {
   // Closed-loop correction toward the integral of the commanded twist (CLIK): recovers the drift of
   // explicit integration and of steps where the hard stage had to scale the task. 0 = the thesis's open loop.
   double tracking_gain_1_s = 5.0;
-  double hand_max_speed_mm_s = 500;        // incoming twists above this are rejected as absurd
+  // The hand twist the controller follows (task + force - platform share) is saturated to these
+  // norms, direction kept: a person walking faster than the arm can follow makes the hand lag,
+  // never freezes it.
+  double hand_max_speed_mm_s = 500;
   double hand_max_rate_rad_s = 3;
+  // Incoming twists beyond these are physically impossible and rejected (the arm brakes).
+  double absurd_speed_mm_s = 5000;
+  double absurd_rate_rad_s = 30;
 };
 
 struct ControllerParams {
