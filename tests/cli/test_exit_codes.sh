@@ -24,5 +24,15 @@ cp "$src/config/scenarios/arm_fig4_4_both.yaml" "$tmp/e.yaml"
 sed -i "s#^robot: .*#robot: $src/config/robots/aros.yaml#; /^expect:/,\$d" "$tmp/e.yaml"
 printf 'expect:\n  steps: {max: 1}\n' >> "$tmp/e.yaml"
 expect expectation-not-met 1 'FAILED steps: expected <= 1' "$phri" scenario run "$tmp/e.yaml" --out "$tmp/run2" --check
+printf 'name: u\nrobot: %s\nduration_s: 1\ninitial:\n  hand: {position_mm: [5000, -400, -400], rpy_deg: [180, 0, 0], psi_deg: 0}\ntask: {mode: hold}\n' "$robot" > "$tmp/u.yaml"
+expect unreachable-initial-hand 2 "u.yaml:5: initial.hand: pose unreachable: shoulder-wrist distance outside [|D3-D5|, D3+D5]" \
+  "$phri" scenario run "$tmp/u.yaml" --out "$tmp/run3"
+printf 'name: u\nrobot: %s\nduration_s: 1\ninitial:\n  q_deg: [0, -10, 100, -90, -60, 170, 40]\ntask: {mode: hold}\n' "$robot" > "$tmp/j.yaml"
+expect initial-joint-outside-limits 2 "j.yaml:5: initial configuration: joint 6 at 170 deg is outside its limits" \
+  "$phri" scenario run "$tmp/j.yaml" --out "$tmp/run4"
+cp "$src/config/scenarios/arm_fig4_4_both.yaml" "$tmp/b.yaml"
+sed -i "s#^robot: .*#robot: $src/config/robots/aros.yaml#; /^expect:/,\$d" "$tmp/b.yaml"
+printf 'expect:\n  steps: {min: 5, max: 1}\n' >> "$tmp/b.yaml"
+expect expect-min-above-max 2 "expect.steps: expected min <= max, got min 5 > max 1" "$phri" scenario run "$tmp/b.yaml" --out "$tmp/run5"
 expect help-states-codes 0 'Exit codes: 0 success; 1 run-time failure' "$phri" --help
 exit $fail

@@ -398,7 +398,7 @@ ScenarioResult runArmScenario(const Scenario& sc, const std::string& out_dir) {
   if (!sc.baseline)
     checkArmSafety(am.max_v_ratio, am.max_a_ratio, am.violations, am.clearance(), res.failures);
   if (!out_dir.empty()) {
-    writeMetrics(out_dir, metricsDocument(sc, res, false));
+    writeMetrics(out_dir, metricsDocument(sc, res));
     trace.plots(out_dir, model, sc.name);
     renderFigures(out_dir);
   }

@@ -125,6 +125,7 @@ class MobileSimulation {
       min_clearance_mm = std::min(min_clearance_mm.value_or(c), c);
     }
     in.obstacle_count = na;
+    armGroundClearance(pose, {M_ * kin::shoulder(model, data_), pts.elbow, pts.wrist, hand0}, prims);
     cmd = &ctl_.step(in, dt_);
     cmd_world_v_ = pose.vectorToWorld(v_task.head<3>());
     q += cmd->qdot * dt_;
@@ -134,6 +135,19 @@ class MobileSimulation {
   }
 
   const base::VesState& ves() const { return ves_.state(); }
+
+  // The arm's link capsules against the ground obstacles (the schema gives them no height: full-height
+  // prisms, as walls and cupboards are), each link sampled at 9 points; into arm_ground_clearance_mm.
+  void armGroundClearance(const sim::Pose2& at, const std::array<Vec3, 4>& joints0, const sim::Primitives& world) {
+    double c = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < 3; ++k)
+      for (int j = 0; j <= 8; ++j) {
+        const Vec3 p = toWorld(at, joints0[static_cast<std::size_t>(k)] +
+                                         (j / 8.0) * (joints0[static_cast<std::size_t>(k) + 1] - joints0[static_cast<std::size_t>(k)]));
+        c = std::min(c, sim::signedDistance(world, sim::Vec2(p.x(), p.y())) - sc_.link_radius_mm);
+      }
+    arm_ground_clearance_mm = c;
+  }
 
  private:
   // Frame {0} in the world: on the platform's axis at arm_base_height, turned with the platform.
@@ -177,6 +191,7 @@ class MobileSimulation {
   sim::Pose2 pose;  // at the step's start
   Vec3 hand_world = Vec3::Zero(), hand_v = Vec3::Zero(), asked_world_v = Vec3::Zero(), human = Vec3::Zero();
   std::optional<double> lag_mm, min_clearance_mm;
+  double arm_ground_clearance_mm = std::numeric_limits<double>::infinity();
   base::BaseCommand bc;
   const arm::ArmCommand* cmd = nullptr;
 };
@@ -196,6 +211,7 @@ struct MobileMetrics {
 
   std::optional<double> person_stops_s;  // when the person reaches the path's end
   double travel_after_stop = 0;
+  double min_ground_clear = std::numeric_limits<double>::infinity();
   long rejected = 0, yields = 0;
 
   MobileMetrics(const MobileSimulation& s, const PlatformSpec& ps)
@@ -217,6 +233,7 @@ struct MobileMetrics {
     }
     if (s.lag_mm) max_lag = std::max(max_lag, *s.lag_mm);
     if (s.min_clearance_mm) min_clear = std::min(min_clear, *s.min_clearance_mm);
+    min_ground_clear = std::min(min_ground_clear, s.arm_ground_clearance_mm);
     const arm::ArmCommand& cmd = *s.cmd;
     if (cmd.status == arm::StepStatus::Infeasible) ++infeasible;
     rejected += cmd.status == arm::StepStatus::BadInput;
@@ -272,6 +289,7 @@ struct MobileMetrics {
     m["platform_travel_mm"] = travel;
     m["platform_travel_after_person_stopped_mm"] = person_stops_s ? std::optional<double>(travel_after_stop) : std::nullopt;
     m["input_rejected_steps"] = static_cast<double>(rejected);
+    m["min_arm_ground_clearance_mm"] = std::isfinite(min_ground_clear) ? std::optional<double>(min_ground_clear) : std::nullopt;
     m["task_yield_steps"] = static_cast<double>(yields);
     m["min_phi1_deg"] = min_phi1 / kDeg, m["max_phi1_deg"] = max_phi1 / kDeg;
     m["min_l2_mm"] = min_l2, m["max_l2_mm"] = max_l2;
@@ -296,7 +314,9 @@ struct MobileRecording {
     fs::create_directories(out_dir);
     trace.open(fs::path(out_dir) / "trace.csv");
     trace << "t_s,platform_x_mm,platform_y_mm,platform_yaw_rad,hand_x_mm,hand_y_mm,hand_z_mm,human_x_mm,human_y_mm,"
-             "phi1_rad,l2_mm,phi3_rad,m1,f2,advice,v_mm_s,w_rad_s,clearance_mm,stopped\n";
+             "phi1_rad,l2_mm,phi3_rad,m1,f2,advice,v_mm_s,w_rad_s,clearance_mm,stopped";
+    for (std::size_t i = 0; i < qs.size(); ++i) trace << ",q" << i + 1 << "_rad";
+    trace << ",arm_status,clearance_stage\n";
   }
 
   void add(int k, double t, const MobileSimulation& s) {
@@ -311,7 +331,11 @@ struct MobileRecording {
       trace << t << "," << pose.x_mm << "," << pose.y_mm << "," << pose.yaw_rad << "," << s.hand_world.x() << ","
             << s.hand_world.y() << "," << s.hand_world.z() << "," << s.human.x() << "," << s.human.y() << "," << vst.phi1 << ","
             << vst.l2 << "," << vst.phi3 << "," << vst.m1 << "," << vst.f2 << "," << toString(vst.advice) << ","
-            << s.base.twist().vx_mm_s << "," << s.base.twist().wz_rad_s << "," << s.base.clearance() << "," << s.bc.stopped << "\n";
+            << s.base.twist().vx_mm_s << "," << s.base.twist().wz_rad_s << "," << s.base.clearance() << "," << s.bc.stopped;
+    if (trace.is_open()) {
+      for (int i = 0; i < s.model.nq(); ++i) trace << "," << s.q[i];
+      trace << "," << arm::toString(s.cmd->status) << "," << arm::toString(s.cmd->clearance) << "\n";
+    }
     ts.push_back(t);
     for (int i = 0; i < s.model.nq(); ++i) {
       qs[static_cast<std::size_t>(i)].push_back(s.q[i] / kDeg);
@@ -345,7 +369,7 @@ ScenarioResult runMobileScenario(const Scenario& sc, const std::string& out_dir)
       res.failures.push_back("platform_faults: expected 0 (not a baseline), got " + std::to_string(metrics.platform_faults));
   }
   if (!out_dir.empty()) {
-    writeMetrics(out_dir, metricsDocument(sc, res, true));
+    writeMetrics(out_dir, metricsDocument(sc, res));
     writeMobilePlots(out_dir, sc.name, sim.model, rec.view, rec.ts, rec.qs, rec.vs);
   }
   return res;

@@ -10,13 +10,13 @@ nlohmann::json metricsJson(const Metrics& metrics) {
   return m;
 }
 
-nlohmann::json metricsDocument(const Scenario& sc, const ScenarioResult& res, bool nested) {
+nlohmann::json metricsDocument(const Scenario& sc, const ScenarioResult& res) {
+  // One flat layout for both runners: the metrics beside scenario, runner and baseline.
   nlohmann::json j;
   j["scenario"] = sc.name;
-  if (nested) j["runner"] = "offline-mobile";
-  else j["baseline"] = sc.baseline;
-  if (nested) j["metrics"] = metricsJson(res.metrics);
-  else j.update(metricsJson(res.metrics));
+  j["runner"] = sc.mobile() ? "offline-mobile" : "offline-arm";
+  j["baseline"] = sc.baseline;
+  j.update(metricsJson(res.metrics));
   j["expectations_failed"] = res.failures;
   return j;
 }

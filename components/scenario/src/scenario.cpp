@@ -255,13 +255,29 @@ const std::set<std::string>& mobileMetricNames() {
       "ves_limit_violations", "hand_disturbance_rms_mm_s", "platform_faults", "advice_move_right_steps",
       "advice_move_left_steps", "max_hand_lag_mm", "platform_travel_mm", "min_phi1_deg", "max_phi1_deg", "min_l2_mm",
       "max_l2_mm", "final_phi1_deg", "final_l2_mm", "max_platform_x_mm", "min_platform_x_mm", "max_platform_y_mm", "min_platform_y_mm",
-      "platform_travel_after_person_stopped_mm", "input_rejected_steps", "task_yield_steps"};
+      "platform_travel_after_person_stopped_mm", "input_rejected_steps", "task_yield_steps",
+      "min_arm_ground_clearance_mm"};
   return names;
 }
 
 Scenario loadScenario(const std::string& file) {
   Scenario s = config::loadFile<Scenario>(file);
   s.file = file;
+  // The initial pose is checked at load, with the line of its key: an unreachable hand pose or a
+  // joint outside its limits is a configuration error, not a run-time one.
+  const kin::ChainModel model = scenarioRobot(s);
+  try {
+    initialConfiguration(s, model);
+  } catch (const config::Error& e) {
+    const YAML::Node root = config::parseFile(file);
+    const YAML::Node initial = root["initial"];
+    const YAML::Node key = initial && initial["hand"] ? initial["hand"] : initial ? initial["q_deg"] : YAML::Node();
+    if (!key || !key.IsDefined()) throw;
+    std::string what = e.what();
+    const std::string prefix = file + ": ";
+    if (what.rfind(prefix, 0) == 0) what = what.substr(prefix.size());
+    throw config::Error(file + ":" + std::to_string(key.Mark().line + 1) + ": " + what);
+  }
   return s;
 }
 

@@ -14,9 +14,9 @@ namespace phri::scenario {
 
 // The metrics as a JSON object (a metric without a value is null).
 nlohmann::json metricsJson(const Metrics& metrics);
-// {"scenario", "baseline", metrics..., "expectations_failed"}; nested: the mobile runner's layout
-// {"scenario", "runner", "metrics": {...}, "expectations_failed"}.
-nlohmann::json metricsDocument(const Scenario& sc, const ScenarioResult& res, bool nested);
+// {"scenario", "runner" (offline-arm | offline-mobile), "baseline", metrics..., "expectations_failed"}:
+// one flat layout for both runners.
+nlohmann::json metricsDocument(const Scenario& sc, const ScenarioResult& res);
 void writeMetrics(const std::filesystem::path& dir, const nlohmann::json& doc);
 
 }  // namespace phri::scenario
