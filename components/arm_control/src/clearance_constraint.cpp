@@ -151,9 +151,27 @@ NearestPointResult ArmController::nullspaceCorrection(int rows) {
   return r;
 }
 
+int ArmController::reachRow(int row) {
+  // d L2 / dt = u^T (J_W - J_S) qdot <= gain (L2_max - L2), u the unit vector from S to W.
+  const auto& rp = params_.reach;
+  const Vec3 sw = kin::wrist(model_, data_) - kin::shoulder(model_, data_);
+  const double l2 = sw.norm();
+  if (l2 < reach_max_mm_ - rp.influence_mm || l2 < 1e-6) return row;
+  kin::pointJacobian(model_, data_, model_.keyFrames().shoulder, kin::shoulder(model_, data_), J_shoulder_);
+  J_part_ = data_.J_wrist - J_shoulder_;
+  qp_.G.row(row) = (sw / l2).transpose() * J_part_;
+  qp_.h[row] = rp.gain_1_s * (reach_max_mm_ - l2);
+  cmd_.reach_limited = true;
+  return row + 1;
+}
+
 void ArmController::clearanceStage(const ArmInput& in, bool task_mode, double dt) {
-  const int rows = clearanceRows(in, dt);
-  tracked_ = tracked_next_;
+  const bool obstacles = params_.clearance.enabled && in.obstacle_count > 0;
+  int rows = obstacles ? clearanceRows(in, dt) : 0;
+  if (obstacles) tracked_ = tracked_next_;
+  else tracked_ = {};
+  cmd_.obstacle_rows = rows;
+  if (params_.reach.enabled) rows = reachRow(rows);
   cmd_.clearance_rows = rows;
   if (rows == 0) return;
   qp_x0_ = cmd_.qdot;

@@ -98,6 +98,12 @@ ArmController::ArmController(const kin::ChainModel& model, const ControllerParam
   qp_x0_.setZero(n_);
   box_lo_.setZero();
   box_hi_.setZero();
+  {  // the full stretch |SE| + |EW|: link lengths, the same in every configuration
+    kin::ChainData d(model);
+    kin::forwardKinematics(model, d, kin::JointVector::Zero(n_));
+    reach_max_mm_ = params_.reach.max_fraction *
+                    ((kin::elbow(model, d) - kin::shoulder(model, d)).norm() + (kin::wrist(model, d) - kin::elbow(model, d)).norm());
+  }
   G_.setZero();  // the projection reads all its columns
   gain_.setZero();
   inv_rate_.setZero();
@@ -199,6 +205,8 @@ const ArmCommand& ArmController::step(const ArmInput& in, double dt) {
   cmd_.nearest_obstacle_mm = std::numeric_limits<double>::infinity();
   cmd_.clearance = ClearanceOutcome::Inactive;
   cmd_.clearance_rows = 0;
+  cmd_.reach_limited = false;
+  cmd_.obstacle_rows = 0;
   cmd_.min_link_gap_mm = std::numeric_limits<double>::infinity();
   segment_gap_valid_ = false;
   bool task_step = false;
@@ -216,8 +224,8 @@ const ArmCommand& ArmController::step(const ArmInput& in, double dt) {
   if (!bad) {
     kin::forwardKinematics(model_, data_, in.q);
     kin::computeJacobian(model_, data_);
-    if (params_.obstacles.enabled || params_.clearance.enabled)
-      kin::computeKeyPointJacobians(model_, data_);  // only obstacles use them
+    if (params_.obstacles.enabled || params_.clearance.enabled || params_.reach.enabled)
+      kin::computeKeyPointJacobians(model_, data_);  // obstacles and reach use them
     const bool task_mode = in.mode == Mode::HandVelocity || in.mode == Mode::TargetTracking;
     if (in.mode == Mode::JointMove) {
       const auto& limits = model_.limits();
@@ -278,7 +286,8 @@ const ArmCommand& ArmController::step(const ArmInput& in, double dt) {
     // A bad q: brake against the predicted one. A bad task field: brake (qdot_ = 0) against the measured q.
     hardStage(last_q_, dt);
     if (before != StepStatus::Ok && cmd_.status == StepStatus::Infeasible) cmd_.status = before;
-    if (!bad && params_.clearance.enabled && in.obstacle_count > 0) clearanceStage(in, task_step, dt);
+    if (!bad && ((params_.clearance.enabled && in.obstacle_count > 0) || params_.reach.enabled))
+      clearanceStage(in, task_step, dt);
     else tracked_ = {};
   } else {
     cmd_.qdot = qdot_ + qdot_null_;

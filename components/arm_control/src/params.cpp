@@ -107,6 +107,23 @@ config::Issues ClearanceParams::validate() const {
 }
 
 template <class A>
+void ReachParams::fields(A& r) {
+  r.optional("enabled", enabled);
+  r.optional("max_fraction", max_fraction);
+  r.optional("influence_mm", influence_mm);
+  r.optional("gain_1_s", gain_1_s);
+}
+config::Issues ReachParams::validate() const {
+  config::Issues is;
+  requireThat(is, max_fraction > 0.5 && max_fraction < 1, "max_fraction",
+              "expected a value in (0.5, 1), got " + formatNumber(max_fraction));
+  requireThat(is, influence_mm > 0 && influence_mm <= 500, "influence_mm",
+              "expected a value in (0, 500], got " + formatNumber(influence_mm));
+  requireThat(is, gain_1_s > 0 && gain_1_s <= 100, "gain_1_s", "expected a value in (0, 100], got " + formatNumber(gain_1_s));
+  return is;
+}
+
+template <class A>
 void ObstacleFilterParams::fields(A& r) {
   r.optional("enabled", enabled);
   r.optional("k_f1_s", k_f1_s);
@@ -161,6 +178,7 @@ void ControllerParams::fields(A& r) {
   r.optional("obstacles", obstacles);
   r.optional("obstacle_filter", obstacle_filter);
   r.optional("clearance", clearance);
+  r.optional("reach", reach);
   r.optional("hard_limits", hard_limits);
   r.optional("task", task);
   r.optional("damped_pseudo_inverse", damped_pseudo_inverse);
@@ -177,6 +195,7 @@ PHRI_CONFIG_FIELDS(SingularityParams)
 PHRI_CONFIG_FIELDS(ObstacleParams)
 PHRI_CONFIG_FIELDS(ObstacleFilterParams)
 PHRI_CONFIG_FIELDS(ClearanceParams)
+PHRI_CONFIG_FIELDS(ReachParams)
 PHRI_CONFIG_FIELDS(HardLimitParams)
 PHRI_CONFIG_FIELDS(TaskParams)
 PHRI_CONFIG_FIELDS(ControllerParams)

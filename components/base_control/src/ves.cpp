@@ -50,10 +50,18 @@ const BaseCommand& VesController::step(const ArmPoints& arm, const Ranges& scan,
   state_.scan_stale = !scan.fresh;
   if (scan.fresh) beams_.update(scan);  // once per step, for the repulsion and the hard stage
   double vx = 0, vy = 0, wz = 0;
+  state_.held_for_arm = arm_ok && !arm.following;
+  state_.not_led = arm_ok && !arm.led;
   if (!arm_ok || !scan.fresh || !(dt > 0)) {
     // Controlled stop: decelerate within the platform's limits, forget the VES velocities.
     s1_ = s2_ = s3_ = {};
     cmd_.stopped = true;
+  } else if (state_.held_for_arm || state_.not_led) {
+    // The arm cannot hold the hand, or nobody leads it: decelerate to rest (the springs start again
+    // from rest); never drive from an arm that does not follow, nor on after the person stops.
+    s1_ = s2_ = s3_ = {};
+    cmd_.stopped = false;
+    state_.phi1 = phi1, state_.l2 = l2, state_.phi3 = phi3;
   } else {
     cmd_.stopped = false;
     const Repulsion rep = repulsion(p_.ds, L_SB, scan, &beams_);

@@ -64,6 +64,7 @@ void VesParams::fields(A& r) {
   r.optional("max_yaw_acceleration_rad_s2", max_yaw_acceleration_rad_s2);
   r.optional("scan_timeout_s", scan_timeout_s);
   r.optional("guard_margin_mm", guard_margin_mm);
+  r.optional("stop_when_not_led", stop_when_not_led);
   r.optional("max_reverse_mm_s", max_reverse_mm_s);
 }
 config::Issues VesParams::validate() const {

@@ -172,7 +172,7 @@ TEST(VesConfig, ErrorsNameFileLineAndKey) {
     EXPECT_STREQ(e.what(),
                  "ves.yaml:1: platfrom: unknown key (expected one of: ds, f2_high, guard_margin_mm, l2, "
                  "max_acceleration_mm_s2, max_reverse_mm_s, max_speed_mm_s, max_yaw_acceleration_rad_s2, "
-                 "max_yaw_rate_rad_s, phi1, phi3, platform, scan_timeout_s, shoulder_base_mm)");
+                 "max_yaw_rate_rad_s, phi1, phi3, platform, scan_timeout_s, shoulder_base_mm, stop_when_not_led)");
   }
 }
 }  // namespace

@@ -56,7 +56,7 @@ void writeArmControlConfig(const scenario::Scenario& sc, const LivePlan& plan) {
   arm::ArmProcessParams p;
   p.robot = plan.robot;
   p.rate_hz = sc.sim.controller_rate_hz;
-  p.controller = sc.controller;
+  p.controller = scenario::controllerParams(sc, scenario::scenarioRobot(sc));  // as offline (reach on a platform)
   writeFileAtomically((plan.out / "arm_control.yaml").string(), config::toYaml(p));
 }
 

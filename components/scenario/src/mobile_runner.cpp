@@ -50,7 +50,7 @@ class MobileSimulation {
         ps_(*sc.platform),
         model(scenarioRobot(sc)),
         q(initialConfiguration(sc, model)),
-        ctl_(model, sc.controller),
+        ctl_(model, controllerParams(sc, model)),
         ves_(ps_.ves),
         world_(ps_.ground_obstacles),
         base(ps_.base, {ps_.start.x_mm, ps_.start.y_mm, ps_.start.yaw_deg * kDeg}, ps_.seed),
@@ -86,8 +86,10 @@ class MobileSimulation {
     if (ps_.human) {
       Vec3 vh;
       human = ps_.human->handFrom(grip_, t, &vh);
-      lag_mm = (human - hand_world).norm();
-      pull = ps_.human->pull(human, vh, hand_world, hand_v);
+      const bool held = !released;
+      pull = ps_.human->pull(human, vh, hand_world, hand_v, released);
+      if (held && released) released_s = t;
+      if (!released) lag_mm = (human - hand_world).norm();  // while the person holds the hand
     }
     force::Wrench w = force::Wrench::Zero();
     w.head<3>() = pose.vectorToBase(pull);
@@ -98,6 +100,15 @@ class MobileSimulation {
       scan_time_ = t;
     }
     base::ArmPoints pts{M_ * kin::elbow(model, data_), M_ * kin::wrist(model, data_), hand0};
+    // The arm's last step: did it follow its task (offline the VES sees the previous command, as
+    // phri-base-control sees the arm's last status)?
+    // A yield to an obstacle means the platform carries the arm at it; a yield to the arm's reach
+    // alone is the person leading faster than the arm reaches, and the platform must catch up.
+    const bool obstacle_yield = cmd && cmd->obstacle_rows > 0 &&
+                                (cmd->clearance == arm::ClearanceOutcome::TaskYield || cmd->clearance == arm::ClearanceOutcome::Unmet);
+    pts.following = !cmd || !(obstacle_yield || cmd->status == arm::StepStatus::BadInput);
+    // Led while the person holds the hand (the simulated person knows; a robot needs a grip sensor).
+    pts.led = !ps_.ves.stop_when_not_led || (ps_.human && !released);
     if (k % control_every_ == 0) {
       base::Ranges scan{ranges_.data(), static_cast<int>(ranges_.size()), ps_.laser.angleMin(), ps_.laser.angleIncrement(),
                         {ps_.laser.mount_xy_yaw[0], ps_.laser.mount_xy_yaw[1], ps_.laser.mount_xy_yaw[2] * kDeg},
@@ -191,6 +202,8 @@ class MobileSimulation {
   sim::Pose2 pose;  // at the step's start
   Vec3 hand_world = Vec3::Zero(), hand_v = Vec3::Zero(), asked_world_v = Vec3::Zero(), human = Vec3::Zero();
   std::optional<double> lag_mm, min_clearance_mm;
+  bool released = false;             // the person let go of the hand (HumanSpec::release_distance_mm)
+  std::optional<double> released_s;
   double arm_ground_clearance_mm = std::numeric_limits<double>::infinity();
   base::BaseCommand bc;
   const arm::ArmCommand* cmd = nullptr;
@@ -211,18 +224,14 @@ struct MobileMetrics {
 
   std::optional<double> person_stops_s;  // when the person reaches the path's end
   double travel_after_stop = 0;
+  std::optional<double> released_s;
+  long held_for_arm = 0;
   double min_ground_clear = std::numeric_limits<double>::infinity();
   long rejected = 0, yields = 0;
 
   MobileMetrics(const MobileSimulation& s, const PlatformSpec& ps)
       : prev_qdot(kin::JointVector::Zero(s.model.nq())), last_pose(s.base.pose()) {
-    if (ps.human && ps.human->speed_mm_s > 0 && !ps.human->path_mm.empty()) {
-      double length = 0;
-      for (std::size_t i = 1; i < ps.human->path_mm.size(); ++i)
-        length += std::hypot(ps.human->path_mm[i][0] - ps.human->path_mm[i - 1][0],
-                             ps.human->path_mm[i][1] - ps.human->path_mm[i - 1][1]);
-      person_stops_s = ps.human->start_s + length / ps.human->speed_mm_s;
-    }
+    if (ps.human) person_stops_s = ps.human->stopsAt();
   }
 
   void add(int k, double dt, MobileSimulation& s, const PlatformSpec& ps) {
@@ -256,7 +265,10 @@ struct MobileMetrics {
     min_base_clear = std::min(min_base_clear, s.base.clearance());
     const double moved = std::hypot(s.base.pose().x_mm - last_pose.x_mm, s.base.pose().y_mm - last_pose.y_mm);
     travel += moved;
-    if (person_stops_s && k * dt >= *person_stops_s) travel_after_stop += moved;
+    // After the person stopped or let go, the robot has no one to follow.
+    if ((person_stops_s && k * dt >= *person_stops_s) || s.released) travel_after_stop += moved;
+    released_s = s.released_s;
+    held_for_arm += s.ves().held_for_arm;
     last_pose = s.base.pose();
     const base::VesState& vst = s.ves();
     if (vst.phi1 < ps.ves.phi1.min || vst.phi1 > ps.ves.phi1.max || vst.l2 < ps.ves.l2.min || vst.l2 > ps.ves.l2.max)
@@ -288,6 +300,8 @@ struct MobileMetrics {
     m["max_hand_lag_mm"] = max_lag;
     m["platform_travel_mm"] = travel;
     m["platform_travel_after_person_stopped_mm"] = person_stops_s ? std::optional<double>(travel_after_stop) : std::nullopt;
+    m["person_let_go_s"] = released_s;
+    m["platform_held_for_arm_steps"] = static_cast<double>(held_for_arm);
     m["input_rejected_steps"] = static_cast<double>(rejected);
     m["min_arm_ground_clearance_mm"] = std::isfinite(min_ground_clear) ? std::optional<double>(min_ground_clear) : std::nullopt;
     m["task_yield_steps"] = static_cast<double>(yields);

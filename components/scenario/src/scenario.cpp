@@ -256,7 +256,7 @@ const std::set<std::string>& mobileMetricNames() {
       "advice_move_left_steps", "max_hand_lag_mm", "platform_travel_mm", "min_phi1_deg", "max_phi1_deg", "min_l2_mm",
       "max_l2_mm", "final_phi1_deg", "final_l2_mm", "max_platform_x_mm", "min_platform_x_mm", "max_platform_y_mm", "min_platform_y_mm",
       "platform_travel_after_person_stopped_mm", "input_rejected_steps", "task_yield_steps",
-      "min_arm_ground_clearance_mm"};
+      "min_arm_ground_clearance_mm", "person_let_go_s", "platform_held_for_arm_steps"};
   return names;
 }
 
@@ -335,6 +335,17 @@ double linkClearance(const Vec3& S, const Vec3& E, const Vec3& W, const Vec3& H,
 
 kin::ChainModel scenarioRobot(const Scenario& sc) {
   return kin::ChainModel::fromYamlFile((fs::path(sc.file).parent_path() / sc.robot).string());
+}
+
+arm::ControllerParams controllerParams(const Scenario& sc, const kin::ChainModel& model) {
+  arm::ControllerParams p = sc.controller;
+  if (!sc.mobile()) return p;
+  kin::ChainData d(model);
+  kin::forwardKinematics(model, d, JointVector::Zero(model.nq()));
+  const double stretch = (kin::elbow(model, d) - kin::shoulder(model, d)).norm() + (kin::wrist(model, d) - kin::elbow(model, d)).norm();
+  p.reach.enabled = true;
+  p.reach.max_fraction = std::clamp((sc.platform->ves.l2.max - 4.0) / stretch, 0.51, 0.99);
+  return p;
 }
 
 kin::JointVector initialConfiguration(const Scenario& sc, const kin::ChainModel& model) {

@@ -96,6 +96,14 @@ void HumanSpec::fields(A& r) {
   r.optional("stiffness_n_mm", stiffness_n_mm);
   r.optional("damping_n_s_mm", damping_n_s_mm);
   r.optional("max_force_n", max_force_n);
+  r.optional("release_distance_mm", release_distance_mm);
+}
+
+double HumanSpec::stopsAt() const {
+  double length = 0;
+  for (std::size_t i = 1; i < path_mm.size(); ++i)
+    length += std::hypot(path_mm[i][0] - path_mm[i - 1][0], path_mm[i][1] - path_mm[i - 1][1]);
+  return start_s + (speed_mm_s > 0 ? length / speed_mm_s : 0.0);
 }
 
 config::Issues HumanSpec::validate() const {
@@ -106,6 +114,7 @@ config::Issues HumanSpec::validate() const {
   requireThat(is, speed_mm_s >= 0, "speed_mm_s", "expected >= 0, got " + formatNumber(speed_mm_s));
   requireThat(is, stiffness_n_mm >= 0 && damping_n_s_mm >= 0, "stiffness_n_mm", "expected >= 0");
   requireThat(is, max_force_n > 0, "max_force_n", "expected > 0, got " + formatNumber(max_force_n));
+  requireThat(is, release_distance_mm > 0, "release_distance_mm", "expected > 0, got " + formatNumber(release_distance_mm));
   return is;
 }
 

@@ -198,7 +198,7 @@ class PlatformStage : public Stage {
     last_hand_ = hand, last_hand_t_ = t_, last_hand_valid_ = true;
     sim::Wrench ext = sim::Wrench::Zero();
     if (sc_.platform->human && started_) {
-      ext.head<3>() = base_.pose().vectorToBase(sc_.platform->human->pull(target, vh, hand, hand_v));
+      ext.head<3>() = base_.pose().vectorToBase(sc_.platform->human->pull(target, vh, hand, hand_v, released_));
     }
     const sim::Wrench w = ft_.read(kin::handRotation(model_, data_), ext, 1.0 / sc_.platform->ft_sensor.rate_hz);
     wr_.wrench().force().x(w[0]), wr_.wrench().force().y(w[1]), wr_.wrench().force().z(w[2]);
@@ -220,6 +220,7 @@ class PlatformStage : public Stage {
   kin::Vec3 grip_ = kin::Vec3::Zero(), last_hand_ = kin::Vec3::Zero();
   double last_hand_t_ = 0;
   bool last_hand_valid_ = false, started_ = false;
+  bool released_ = false;  // the simulated person let go of the hand (HumanSpec::release_distance_mm)
   phri::dds::Writer<sensor_msgs::msg::LaserScanPubSubType> scan_;
   phri::dds::Writer<geometry_msgs::msg::PoseStampedPubSubType> odom_;
   phri::dds::Writer<geometry_msgs::msg::WrenchStampedPubSubType> wrench_;

@@ -94,7 +94,9 @@ struct ArmCommand {
   double max_clip_rad_s = 0;      // largest change the hard stage made to the desired qdot
   bool clipped = false;           // the hard stage changed the command
   ClearanceOutcome clearance = ClearanceOutcome::Inactive;
-  int clearance_rows = 0;         // segment-obstacle pairs constrained this step
+  int clearance_rows = 0;         // segment-obstacle pairs constrained this step (and the reach row)
+  bool reach_limited = false;     // the reach row was active (the arm near its stretch limit)
+  int obstacle_rows = 0;          // of clearance_rows, those for obstacles
   double min_link_gap_mm = 0;     // smallest surface gap the clearance stage saw (inf: none in range)
 };
 
@@ -160,6 +162,7 @@ class ArmController {
                         std::array<ClearanceCandidate, 4>& near);
   void clearanceStage(const ArmInput& in, bool task_mode, double dt);
   int clearanceRows(const ArmInput& in, double dt);
+  int reachRow(int row);
   NearestPointResult nullspaceCorrection(int rows);
   void trackingCorrection(const Twist& v, std::uint8_t mask, Mode mode, double dt, Twist& v_out);
 
@@ -198,6 +201,7 @@ class ArmController {
   std::array<double, 3> segment_gap_{};  // the soft stage's nearest skeleton gap per segment, this step
   bool segment_gap_valid_ = false;
   NearestPointProblem qp_, qp_null_;
+  double reach_max_mm_ = 0;  // ReachParams: max_fraction of the full stretch
   NearestPointWorkspace qp_ws_;
   JointVector qp_x_, qp_x0_;
   kin::PointJacobian J_part_;

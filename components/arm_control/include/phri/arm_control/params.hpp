@@ -85,6 +85,22 @@ struct ClearanceParams {
   double filter_time_s = 0.15;
 };
 
+// The arm's reach as a hard constraint in the same stage: the shoulder-wrist distance L2 may grow at
+// most at gain_1_s (L2_max - L2) within influence_mm of L2_max = max_fraction (|SE| + |EW|). A
+// stretched arm is singular: the damped pseudo-inverse can then move the hand neither out nor back
+// in, and a platform driving toward the hand drags it along. Near the limit the hand lags instead.
+// Off by default (a fixed arm may use its whole workspace); a mobile scenario turns it on at the
+// VES's L2 max (the mobile runner and phri run do), as should an arm on a platform.
+struct ReachParams {
+  template <class A>
+  void fields(A& a);  // the one field list: read and write (config::Reader, config::Writer)
+  config::Issues validate() const;
+  bool enabled = false;
+  double max_fraction = 0.91;  // of the full stretch (LWA: 765 mm -> 696 mm)
+  double influence_mm = 60;
+  double gain_1_s = 5;
+};
+
 struct ObstacleFilterParams {  // Eq 4.34-4.37
   template <class A>
   void fields(A& a);  // the one field list: read and write (config::Reader, config::Writer)
@@ -130,6 +146,7 @@ struct ControllerParams {
   ObstacleParams obstacles;
   ObstacleFilterParams obstacle_filter;
   ClearanceParams clearance;
+  ReachParams reach;
   HardLimitParams hard_limits;
   TaskParams task;
   bool damped_pseudo_inverse = true;  // false: the thesis's plain Moore-Penrose (baselines)

@@ -23,6 +23,13 @@ enum : std::uint32_t { kPhi1Low = 0x1, kPhi1High = 0x2, kL2Low = 0x4, kL2High = 
 
 struct ArmPoints {  // in frame {0}
   Vec3 elbow = Vec3::Zero(), wrist = Vec3::Zero(), hand = Vec3::Zero();
+  // Whether the arm follows its hand task (false: it had to yield it, to its reach or an obstacle,
+  // or it rejected its input). The VES springs assume the hand holds its place in the world while
+  // the platform moves; an arm that cannot hold it is dragged along, and the springs would drive on.
+  bool following = true;
+  // Whether someone holds the hand. A platform nobody holds stops: it does not drive on to relax
+  // its springs after the person lets go (VesParams::stop_when_not_led).
+  bool led = true;
 };
 
 struct Ranges {  // one scan, REP 117 values allowed (+-inf, NaN)
@@ -44,6 +51,8 @@ struct VesState {
   int invalid_ranges = 0;  // NaN or non-positive readings in the last scan (ignored)
   double free_ahead_mm = 0;  // corridor distance the guard allowed for
   bool guard_limited = false;  // the hard stage cut the VES's speed this step
+  bool held_for_arm = false;   // the arm did not follow: the platform decelerates to rest
+  bool not_led = false;        // nobody leads the hand: the platform decelerates to rest
 };
 
 struct BaseCommand {

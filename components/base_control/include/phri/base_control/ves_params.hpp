@@ -59,6 +59,9 @@ struct VesParams {
   // it can brake from before the footprint (plus the margin) meets a laser point in its corridor.
   double guard_margin_mm = 60;
   double max_reverse_mm_s = 100;  // the laser does not see behind
+  // Stop when nobody holds the hand (ArmPoints::led): the platform does not drive on after the
+  // person lets go. false: the VES also restores the arm's posture with nobody holding it.
+  bool stop_when_not_led = true;
   template <class A>
   void fields(A& a);  // the one field list: read and write (config::Reader, config::Writer)
   config::Issues validate() const;

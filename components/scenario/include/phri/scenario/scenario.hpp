@@ -227,6 +227,9 @@ const std::set<std::string>& mobileMetricNames();
 // The time line of a scenario, pure functions of it.
 kin::ChainModel scenarioRobot(const Scenario& scenario);
 kin::JointVector initialConfiguration(const Scenario& scenario, const kin::ChainModel& model);
+// The arm controller's parameters as the scenario runs them: on a platform the arm's reach is a hard
+// limit 4 mm inside the VES's L2 max (ReachParams), so the arm never stretches singular.
+arm::ControllerParams controllerParams(const Scenario& scenario, const kin::ChainModel& model);
 std::uint8_t maskOf(const std::vector<TaskAxis>& axes);
 Twist twistAt(const TwistProfile& profile, double t);
 Vec3 targetAt(const TargetPath& path, double t);

@@ -57,6 +57,9 @@ struct HumanSpec {
   double hand_height_mm = 900;                // above the floor
   double stiffness_n_mm = 0.05, damping_n_s_mm = 0.01;  // the arm's pull: spring-damper
   double max_force_n = 40;
+  // A person cannot hold a hand farther than this from their own: past it they let go (the pull is
+  // zero from then on). A robot that cannot keep up loses the person's hand, it is not dragged on.
+  double release_distance_mm = 400;
   template <class A>
   void fields(A& a);  // the one field list: read, write and list (config::Reader, Writer, Lister)
   config::Issues validate() const;
@@ -71,6 +74,15 @@ struct HumanSpec {
   // to max_force_n. The offline runner and the simulator both use it.
   Eigen::Vector3d pull(const Eigen::Vector3d& human_hand, const Eigen::Vector3d& human_velocity,
                        const Eigen::Vector3d& robot_hand, const Eigen::Vector3d& robot_velocity) const;
+  // The same while the person holds on; `released` latches when the hands are farther apart than
+  // release_distance_mm, and the pull is zero from then on.
+  Eigen::Vector3d pull(const Eigen::Vector3d& human_hand, const Eigen::Vector3d& human_velocity,
+                       const Eigen::Vector3d& robot_hand, const Eigen::Vector3d& robot_velocity, bool& released) const {
+    released = released || (human_hand - robot_hand).norm() > release_distance_mm;
+    return released ? Eigen::Vector3d::Zero() : pull(human_hand, human_velocity, robot_hand, robot_velocity);
+  }
+  // When the person reaches the end of the path (start_s + its length / speed).
+  double stopsAt() const;
 };
 
 }  // namespace phri::sim
