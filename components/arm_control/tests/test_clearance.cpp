@@ -126,4 +126,37 @@ TEST(ArmController, ClearanceHoldsAgainstObstaclesDrivenHeadOn) {
   std::printf("worst surface gap %.1f mm, %d of %d cases yielded the task\n", worst, yielded, cases);
 }
 
+// The reach row: the hand pulled straight out from the shoulder at 100 mm/s for 5 s never stretches
+// the arm beyond its limit; the task yields instead, and the step says so.
+TEST(ArmController, ReachRowKeepsTheArmShortOfItsStretch) {
+  const auto model = lwa();
+  kin::ChainData d(model);
+  ControllerParams p;
+  p.reach.enabled = true;
+  ArmController ctl(model, p);
+  kin::JointVector q(7);
+  q << -0.35, -0.87, 0, -1.22, 0, -0.52, 0;  // the mobile scenarios' start
+  kin::forwardKinematics(model, d, q);
+  const double stretch = (kin::elbow(model, d) - kin::shoulder(model, d)).norm() + (kin::wrist(model, d) - kin::elbow(model, d)).norm();
+  const double l2_max = p.reach.max_fraction * stretch;
+  const Vec3 out = (kin::hand(model, d) - kin::shoulder(model, d)).normalized();
+  ArmInput in;
+  in.mode = Mode::HandVelocity;
+  in.axis_mask = kin::kLinear;
+  in.hand_twist.head<3>() = 100 * out;
+  double max_l2 = 0;
+  int limited = 0;
+  for (int step = 0; step < 500; ++step) {
+    in.q = q;
+    const ArmCommand& cmd = ctl.step(in, 0.01);
+    limited += cmd.reach_limited && cmd.clearance == ClearanceOutcome::TaskYield;
+    q += cmd.qdot * 0.01;
+    kin::forwardKinematics(model, d, q);
+    max_l2 = std::max(max_l2, (kin::wrist(model, d) - kin::shoulder(model, d)).norm());
+  }
+  EXPECT_LE(max_l2, l2_max + 0.5);
+  EXPECT_GT(max_l2, l2_max - 5.0);  // it does go to the limit
+  EXPECT_GT(limited, 100);
+}
+
 }  // namespace

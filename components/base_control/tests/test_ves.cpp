@@ -135,6 +135,36 @@ TEST(VesSafety, AStaleScanStopsThePlatformWithinItsDeceleration) {
   EXPECT_TRUE(ves.step(bad, empty.view(), 0.02).stopped);
 }
 
+// An arm that does not follow (it yielded to an obstacle) and a hand nobody holds each bring the
+// platform to rest within its deceleration, and the VES drives again once the arm follows.
+TEST(VesSafety, AnArmThatDoesNotFollowOrAHandNobodyHoldsStopsThePlatform) {
+  for (const bool not_following : {true, false}) {
+    VesParams p;
+    VesController ves(p);
+    Scan empty;
+    ArmPoints a = comfortable();
+    a.wrist = a.wrist + Vec3(60, 0, 0);
+    double v = 0;
+    for (int k = 0; k < 100; ++k) v = ves.step(a, empty.view(), 0.02).vx_mm_s;
+    ASSERT_GT(v, 50);
+    ArmPoints b = a;
+    (not_following ? b.following : b.led) = false;
+    int steps = 0;
+    while (v > 0 && steps < 1000) {
+      const BaseCommand& c = ves.step(b, empty.view(), 0.02);
+      EXPECT_GE(c.vx_mm_s, v - p.max_acceleration_mm_s2 * 0.02 - 1e-9);
+      EXPECT_FALSE(c.stopped);  // not a fault stop: the VES holds, nothing is wrong with its inputs
+      v = c.vx_mm_s;
+      ++steps;
+    }
+    EXPECT_EQ(v, 0.0);
+    EXPECT_EQ(ves.state().held_for_arm, not_following);
+    EXPECT_EQ(ves.state().not_led, !not_following);
+    for (int k = 0; k < 50; ++k) v = ves.step(a, empty.view(), 0.02).vx_mm_s;
+    EXPECT_GT(v, 10);
+  }
+}
+
 TEST(VesSafety, TheHardStageBoundsTheSpeedByTheBrakingDistanceAhead) {
   VesParams p;
   p.ds.kappa = 0, p.ds.beta1 = 0;  // no repulsion: only the hard stage stands in the way
