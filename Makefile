@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=RelWithDebInfo
 
-.PHONY: all deps build test demo bench soak-base-stall clean
+.PHONY: all deps build test demo bench soak-base-stall campaigns clean
 
 all: build
 
@@ -36,6 +36,11 @@ bench: build
 # A soak outside `make test`: phri-base-control stalled 0.5 s mid-run, 20 live runs (16 s each).
 soak-base-stall: build
 	bash scripts/soak-base-stall.sh 20 $(BUILD)
+
+# The randomized campaigns of docs/scenarios.md: 1000 arm seeds (also in make test) and 500 mobile seeds.
+campaigns: build
+	$(BUILD)/bin/phri campaign arm --seeds 1000 --out $(BUILD)/runs/campaign_arm
+	$(BUILD)/bin/phri campaign mobile --seeds 500 --out $(BUILD)/runs/campaign_mobile
 
 clean:
 	rm -rf $(BUILD)

@@ -23,3 +23,8 @@ add_test(NAME arm_campaign_finds_contacts_without_the_clearance_stage
                  ${CMAKE_BINARY_DIR}/runs/campaign_arm_thesis
          WORKING_DIRECTORY ${PHRI_SOURCE_DIR})
 set_tests_properties(arm_campaign_1000 arm_campaign_finds_contacts_without_the_clearance_stage PROPERTIES LABELS unit)
+add_test(NAME mobile_campaign_smoke
+         COMMAND bash ${PHRI_SOURCE_DIR}/tests/cli/test_campaign_mobile_smoke.sh $<TARGET_FILE:phri>
+                 ${CMAKE_BINARY_DIR}/runs/campaign_mobile_smoke
+         WORKING_DIRECTORY ${PHRI_SOURCE_DIR})
+set_tests_properties(mobile_campaign_smoke PROPERTIES LABELS unit)

@@ -11,6 +11,7 @@
 #include <iomanip>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -19,6 +20,8 @@ namespace phri::campaign_cli {
 namespace fs = std::filesystem;
 
 namespace {
+std::string out;  // the campaign's folder (--out)
+
 struct Row {
   int cases = 0, violations = 0, unavoidable = 0, yielded = 0, contacts_free = 0;
   double min_clearance = 1e9;
@@ -32,8 +35,12 @@ std::string table(const std::vector<scenario::CampaignCase>& cases) {
       ++r.cases;
       r.violations += !c.violations.empty();
       r.unavoidable += c.unavoidable;
-      r.yielded += c.metrics.values.at("task_yield_steps").value_or(0) > 0;
-      if (const auto cl = c.metrics.values.at("min_obstacle_clearance_mm")) r.min_clearance = std::min(r.min_clearance, *cl);
+      const auto get = [&](const char* k) {
+        const auto it = c.metrics.values.find(k);
+        return it == c.metrics.values.end() ? std::optional<double>() : it->second;
+      };
+      r.yielded += get("task_yield_steps").value_or(0) > 0;
+      if (const auto cl = get("min_obstacle_clearance_mm")) r.min_clearance = std::min(r.min_clearance, *cl);
     }
   }
   std::ostringstream o;
@@ -44,6 +51,38 @@ std::string table(const std::vector<scenario::CampaignCase>& cases) {
       << " | " << std::fixed << std::setprecision(1) << r.min_clearance << " |\n";
   return o.str();
 }
+// cases.csv, summary.md, the failing seeds as scenario files; prints the table. Returns the failures.
+template <class Make>
+int writeResults(const std::vector<scenario::CampaignCase>& cases, const std::string& kind, const Make& make) {
+  fs::create_directories(fs::path(out) / "failing");
+  std::ofstream csv(fs::path(out) / "cases.csv");
+  csv << "seed,robot,task,obstacles,moving,noisy,parts,min_clearance_mm,task_yield_steps,clearance_nullspace_steps,"
+         "clearance_unmet_steps,max_joint_velocity_ratio,max_joint_acceleration_ratio,platform_travel_after_person_stopped_mm,"
+         "violations\n";
+  int failing = 0;
+  for (const auto& c : cases) {
+    const auto v = [&](const char* k) {
+      const auto it = c.metrics.values.find(k);
+      return it != c.metrics.values.end() && it->second ? std::to_string(*it->second) : std::string();
+    };
+    std::string why;
+    for (const auto& s : c.violations) why += (why.empty() ? "" : "; ") + s;
+    csv << c.seed << "," << c.robot << "," << c.task << "," << c.obstacles << "," << c.moving << "," << c.noisy << ","
+        << c.parts << "," << v("min_obstacle_clearance_mm") << "," << v("task_yield_steps") << ","
+        << v("clearance_nullspace_steps") << "," << v("clearance_unmet_steps") << "," << v("max_joint_velocity_ratio")
+        << "," << v("max_joint_acceleration_ratio") << "," << v("platform_travel_after_person_stopped_mm") << ",\"" << why
+        << "\"\n";
+    if (c.violations.empty()) continue;
+    ++failing;
+    std::ofstream(fs::path(out) / "failing" / (kind + "_seed_" + std::to_string(c.seed) + ".yaml")) << config::toYaml(make(c.seed));
+    std::cout << "seed " << c.seed << ": " << why << "\n";
+  }
+  const std::string t = table(cases);
+  std::ofstream(fs::path(out) / "summary.md") << t;
+  std::cout << t << "failing seeds: " << failing << " of " << cases.size() << " (scenarios in "
+            << (fs::path(out) / "failing").string() << ")\n";
+  return failing;
+}
 }  // namespace
 
 void addCommands(CLI::App& app, int& rc) {
@@ -51,7 +90,6 @@ void addCommands(CLI::App& app, int& rc) {
   campaign->require_subcommand(1);
   static int seeds = 100, jobs = 0;
   static unsigned first = 1;
-  static std::string out;
   static bool thesis_controller = false;
   static std::vector<std::string> robots{"config/robots/aros.yaml", "config/robots/srs7_iiwa_like.yaml"};
   auto* arm = campaign->add_subcommand("arm", "obstacles appearing near the arm's links, static or moving at it");
@@ -63,6 +101,22 @@ void addCommands(CLI::App& app, int& rc) {
   arm->add_flag("--thesis-arbitration", thesis_controller,
                 "the controller without the clearance stage, obstacle priority and mid-range-free centring "
                 "(as before them): what the campaign finds without them");
+  auto* mobile = campaign->add_subcommand("mobile", "a person leading the robot on random paths, walls, pedestrians");
+  mobile->add_option("--seeds", seeds, "how many seeds")->check(CLI::Range(1, 1000000));
+  mobile->add_option("--first", first, "the first seed");
+  mobile->add_option("--out", out, "folder for the table, cases.csv and the failing seeds")->required();
+  mobile->add_option("--jobs", jobs, "parallel runs (0: one per core)")->check(CLI::Range(0, 256));
+  mobile->callback([&rc] {
+    rc = cli::guarded("phri campaign", [] {
+      scenario::MobileEnvelope env;
+      env.lwa = fs::canonical("config/robots/aros.yaml").string();
+      env.chain11 = fs::canonical("config/robots/aros11.yaml").string();
+      const int threads = jobs > 0 ? jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+      const auto cases = scenario::runMobileCampaign(env, first, seeds, threads);
+      const int failing = writeResults(cases, "mobile", [&](unsigned seed) { return scenario::mobileCampaignScenario(env, seed); });
+      return failing == 0 ? cli::kExitOk : cli::kExitFailure;
+    });
+  });
   arm->callback([&rc] {
     rc = cli::guarded("phri campaign", [] {
       scenario::ArmEnvelope env;
@@ -75,32 +129,7 @@ void addCommands(CLI::App& app, int& rc) {
       for (const auto& r : robots) env.robots.push_back(fs::canonical(r).string());
       const int threads = jobs > 0 ? jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
       const auto cases = scenario::runArmCampaign(env, first, seeds, threads);
-      fs::create_directories(fs::path(out) / "failing");
-      std::ofstream csv(fs::path(out) / "cases.csv");
-      csv << "seed,robot,task,obstacles,moving,noisy,parts,min_clearance_mm,task_yield_steps,clearance_nullspace_steps,"
-             "clearance_unmet_steps,max_joint_velocity_ratio,max_joint_acceleration_ratio,violations\n";
-      int failing = 0;
-      for (const auto& c : cases) {
-        const auto v = [&](const char* k) {
-          const auto x = c.metrics.values.at(k);
-          return x ? std::to_string(*x) : std::string();
-        };
-        std::string why;
-        for (const auto& s : c.violations) why += (why.empty() ? "" : "; ") + s;
-        csv << c.seed << "," << c.robot << "," << c.task << "," << c.obstacles << "," << c.moving << "," << c.noisy << ","
-            << c.parts << "," << v("min_obstacle_clearance_mm") << "," << v("task_yield_steps") << ","
-            << v("clearance_nullspace_steps") << "," << v("clearance_unmet_steps") << "," << v("max_joint_velocity_ratio")
-            << "," << v("max_joint_acceleration_ratio") << ",\"" << why << "\"\n";
-        if (c.violations.empty()) continue;
-        ++failing;
-        std::ofstream(fs::path(out) / "failing" / ("arm_seed_" + std::to_string(c.seed) + ".yaml"))
-            << config::toYaml(scenario::armCampaignScenario(env, c.seed));
-        std::cout << "seed " << c.seed << ": " << why << "\n";
-      }
-      const std::string t = table(cases);
-      std::ofstream(fs::path(out) / "summary.md") << t;
-      std::cout << t << "failing seeds: " << failing << " of " << cases.size() << " (scenarios in "
-                << (fs::path(out) / "failing").string() << ")\n";
+      const int failing = writeResults(cases, "arm", [&](unsigned seed) { return scenario::armCampaignScenario(env, seed); });
       return failing == 0 ? cli::kExitOk : cli::kExitFailure;
     });
   });

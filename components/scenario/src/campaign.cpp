@@ -169,20 +169,134 @@ CampaignCase checkArmCase(const Scenario& sc, const ScenarioResult& res, unsigne
   return c;
 }
 
-std::vector<CampaignCase> runArmCampaign(const ArmEnvelope& env, unsigned first, int count, int jobs) {
+namespace {
+template <class Run>
+std::vector<CampaignCase> inParallel(unsigned first, int count, int jobs, const Run& run) {
   std::vector<CampaignCase> cases(static_cast<std::size_t>(std::max(count, 0)));
   std::atomic<int> next{0};
   const auto work = [&] {
-    for (int i = next++; i < count; i = next++) {
-      const unsigned seed = first + static_cast<unsigned>(i);
-      const Scenario sc = armCampaignScenario(env, seed);
-      cases[static_cast<std::size_t>(i)] = checkArmCase(sc, runArmScenario(sc, ""), seed);
-    }
+    for (int i = next++; i < count; i = next++) cases[static_cast<std::size_t>(i)] = run(first + static_cast<unsigned>(i));
   };
   std::vector<std::thread> pool;
   for (int j = 0; j < std::max(1, jobs); ++j) pool.emplace_back(work);
   for (auto& t : pool) t.join();
   return cases;
+}
+}  // namespace
+
+std::vector<CampaignCase> runArmCampaign(const ArmEnvelope& env, unsigned first, int count, int jobs) {
+  return inParallel(first, count, jobs, [&](unsigned seed) {
+    const Scenario sc = armCampaignScenario(env, seed);
+    return checkArmCase(sc, runArmScenario(sc, ""), seed);
+  });
+}
+
+Scenario mobileCampaignScenario(const MobileEnvelope& env, unsigned seed) {
+  Draw d{std::mt19937(seed)};
+  Scenario sc;
+  sc.name = "campaign_mobile_" + std::to_string(seed);
+  const bool chain11 = seed % 3 == 2;
+  const bool holonomic = !chain11 && seed % 3 == 1;
+  sc.robot = chain11 ? env.chain11 : env.lwa;
+  sc.file = sc.robot;
+  sc.initial.q_deg = chain11 ? std::vector<double>{0, 0, -20, -50, 0, 0, -70, 0, 0, -30, 0}
+                             : std::vector<double>{-20, -50, 0, -70, 0, -30, 0};
+  PlatformSpec ps;
+  if (chain11) ps.arm_mount_rpy_deg = {90, 0, 0};
+  if (holonomic) {
+    ps.base.kind = sim::DriveKind::Holonomic;
+    ps.ves.platform = base::PlatformKind::Holonomic;
+    ps.hand_axes = {TaskAxis::Vx, TaskAxis::Vy, TaskAxis::Vz, TaskAxis::Wx, TaskAxis::Wy, TaskAxis::Wz};
+  }
+  ps.admittance.gain_mm_s_per_n = 15, ps.admittance.max_speed_mm_s = 400, ps.admittance.time_constant_s = 0.1;
+  sim::HumanSpec h;
+  h.stiffness_n_mm = 0.3, h.damping_n_s_mm = 0.02, h.start_s = 1;
+  h.speed_mm_s = d.uniform(env.min_speed_mm_s, env.max_speed_mm_s);
+  // The path: segments with turns of up to max_turn_deg (180: back the way it came).
+  double heading = 0, length = 0;
+  std::array<double, 2> at{0, 0};
+  h.path_mm = {at};
+  const int segments = env.min_segments + d.index(env.max_segments - env.min_segments + 1);
+  for (int k = 0; k < segments; ++k) {
+    if (k > 0) heading += d.uniform(-env.max_turn_deg, env.max_turn_deg) * kDeg;
+    const double l = d.uniform(env.min_segment_mm, env.max_segment_mm);
+    at = {at[0] + l * std::cos(heading), at[1] + l * std::sin(heading)};
+    h.path_mm.push_back(at);
+    length += l;
+  }
+  std::string features = std::to_string(segments) + "seg";
+  // A wall across the first segment at a random angle, with a gap where the path crosses it.
+  if (d.uniform(0, 1) < env.wall_probability) {
+    const Vec3 p0(h.path_mm[0][0], h.path_mm[0][1], 0), p1(h.path_mm[1][0], h.path_mm[1][1], 0);
+    const double s = d.uniform(0.5, 0.8);
+    const Vec3 c = p0 + s * (p1 - p0) + Vec3(450, -150, 0);  // the platform's centre passes about here
+    const double dir = std::atan2(p1.y() - p0.y(), p1.x() - p0.x()) + (90 + d.uniform(-60, 60)) * kDeg;
+    const Vec3 u(std::cos(dir), std::sin(dir), 0);
+    const double half = 0.5 * d.uniform(env.min_gap_mm, env.max_gap_mm);
+    for (const double side : {1.0, -1.0}) {
+      sim::GroundObstacleSpec w;
+      w.name = side > 0 ? "wall_a" : "wall_b";
+      w.shape = sim::GroundShape::Wall;
+      const Vec3 a = c + side * half * u, b = c + side * (half + 2500) * u;
+      w.from_mm = {a.x(), a.y()}, w.to_mm = {b.x(), b.y()};
+      w.thickness_mm = 100;
+      ps.ground_obstacles.push_back(w);
+    }
+    features += "+wall";
+  }
+  // A pedestrian crossing the path ahead of the robot.
+  if (d.uniform(0, 1) < env.pedestrian_probability) {
+    const double t_cross = h.start_s + d.uniform(0.3, 0.8) * length / h.speed_mm_s;
+    const Eigen::Vector3d p = h.handAt(t_cross);  // where the person is then: the robot follows behind
+    sim::GroundObstacleSpec ped;
+    ped.name = "pedestrian";
+    ped.shape = sim::GroundShape::Circle;
+    ped.radius_mm = 250;
+    const double side = d.uniform(0, 1) < 0.5 ? 1.0 : -1.0, v = d.uniform(300, 800);
+    ped.center_mm = {p.x(), p.y() - side * 2000.0};
+    ped.velocity_mm_s = {0, side * v};
+    ped.appear_s = std::max(0.0, t_cross - 2000.0 / v);
+    ped.vanish_s = t_cross + 800.0 / v;  // gone before the robot, following behind, gets there
+    ps.ground_obstacles.push_back(ped);
+    features += "+pedestrian";
+  }
+  ps.human = h;
+  sc.platform = ps;
+  sc.duration_s = h.stopsAt() + env.settle_s;
+  sc.description = "mobile campaign seed " + std::to_string(seed) + ": " + features;
+  return sc;
+}
+
+CampaignCase checkMobileCase(const MobileEnvelope& env, const Scenario& sc, const ScenarioResult& res, unsigned seed) {
+  CampaignCase c;
+  c.seed = seed;
+  c.robot = sc.robot.substr(sc.robot.find_last_of('/') + 1);
+  c.task = sc.platform->base.kind == sim::DriveKind::Holonomic ? "holonomic" : "differential";
+  c.parts = sc.description.substr(sc.description.find(": ") + 2);
+  c.obstacles = static_cast<int>(sc.platform->ground_obstacles.size());
+  c.metrics = res.metrics;
+  const auto value = [&](const char* k) { return res.metrics.values.at(k).value_or(0.0); };
+  const auto count = [&](const char* k, const char* what) {
+    if (value(k) > 0) c.violations.push_back(std::to_string(static_cast<long>(value(k))) + " " + what);
+  };
+  count("platform_collisions", "platform collision(s)");
+  count("platform_faults", "platform fault(s)");
+  count("joint_position_violations", "steps past a joint limit");
+  count("input_rejected_steps", "steps with the arm's input rejected");
+  count("ves_limit_steps_without_advice", "steps with phi1 or L2 past its limit and no advice to the person");
+  if (value("max_joint_velocity_ratio") > 1 + 1e-9) c.violations.push_back("joint velocity past its limit");
+  if (value("max_joint_acceleration_ratio") > 1 + 1e-9) c.violations.push_back("joint acceleration past its limit");
+  if (value("platform_travel_after_person_stopped_mm") > env.max_travel_after_stop_mm)
+    c.violations.push_back("platform travelled " + std::to_string(value("platform_travel_after_person_stopped_mm")) +
+                           " mm after the person stopped or let go");
+  return c;
+}
+
+std::vector<CampaignCase> runMobileCampaign(const MobileEnvelope& env, unsigned first, int count, int jobs) {
+  return inParallel(first, count, jobs, [&](unsigned seed) {
+    const Scenario sc = mobileCampaignScenario(env, seed);
+    return checkMobileCase(env, sc, runMobileScenario(sc, ""), seed);
+  });
 }
 
 }  // namespace phri::scenario

@@ -225,7 +225,7 @@ struct MobileMetrics {
   std::optional<double> person_stops_s;  // when the person reaches the path's end
   double travel_after_stop = 0;
   std::optional<double> released_s;
-  long held_for_arm = 0;
+  long held_for_arm = 0, limits_without_advice = 0;
   double min_ground_clear = std::numeric_limits<double>::infinity();
   long rejected = 0, yields = 0;
 
@@ -271,8 +271,10 @@ struct MobileMetrics {
     held_for_arm += s.ves().held_for_arm;
     last_pose = s.base.pose();
     const base::VesState& vst = s.ves();
-    if (vst.phi1 < ps.ves.phi1.min || vst.phi1 > ps.ves.phi1.max || vst.l2 < ps.ves.l2.min || vst.l2 > ps.ves.l2.max)
+    if (vst.phi1 < ps.ves.phi1.min || vst.phi1 > ps.ves.phi1.max || vst.l2 < ps.ves.l2.min || vst.l2 > ps.ves.l2.max) {
       ++ves_violations;
+      limits_without_advice += vst.advice == Advice::None;
+    }
     if (k > 0) {
       min_phi1 = std::min(min_phi1, vst.phi1), max_phi1 = std::max(max_phi1, vst.phi1);
       min_l2 = std::min(min_l2, vst.l2), max_l2 = std::max(max_l2, vst.l2);
@@ -302,6 +304,7 @@ struct MobileMetrics {
     m["platform_travel_after_person_stopped_mm"] = person_stops_s ? std::optional<double>(travel_after_stop) : std::nullopt;
     m["person_let_go_s"] = released_s;
     m["platform_held_for_arm_steps"] = static_cast<double>(held_for_arm);
+    m["ves_limit_steps_without_advice"] = static_cast<double>(limits_without_advice);
     m["input_rejected_steps"] = static_cast<double>(rejected);
     m["min_arm_ground_clearance_mm"] = std::isfinite(min_ground_clear) ? std::optional<double>(min_ground_clear) : std::nullopt;
     m["task_yield_steps"] = static_cast<double>(yields);

@@ -256,7 +256,8 @@ const std::set<std::string>& mobileMetricNames() {
       "advice_move_left_steps", "max_hand_lag_mm", "platform_travel_mm", "min_phi1_deg", "max_phi1_deg", "min_l2_mm",
       "max_l2_mm", "final_phi1_deg", "final_l2_mm", "max_platform_x_mm", "min_platform_x_mm", "max_platform_y_mm", "min_platform_y_mm",
       "platform_travel_after_person_stopped_mm", "input_rejected_steps", "task_yield_steps",
-      "min_arm_ground_clearance_mm", "person_let_go_s", "platform_held_for_arm_steps"};
+      "min_arm_ground_clearance_mm", "person_let_go_s", "platform_held_for_arm_steps",
+      "ves_limit_steps_without_advice"};
   return names;
 }
 

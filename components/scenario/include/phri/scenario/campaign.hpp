@@ -35,6 +35,19 @@ struct CampaignCase {
   bool unavoidable = false;             // a contact the controller reported (clearance unmet) before it came
 };
 
+// The mobile envelope: a person leading the robot along a random path.
+struct MobileEnvelope {
+  std::string lwa, chain11;          // robot files (absolute): the LWA and the 11-DOF chain
+  double min_speed_mm_s = 100, max_speed_mm_s = 1000;
+  int min_segments = 1, max_segments = 4;
+  double min_segment_mm = 600, max_segment_mm = 2500;
+  double max_turn_deg = 180;         // between segments (180: the person turns back)
+  double min_gap_mm = 1200, max_gap_mm = 1800;  // a wall across the path with a gap where it passes
+  double wall_probability = 0.5, pedestrian_probability = 0.5;
+  double settle_s = 8;               // the run goes on this long after the person stops
+  double max_travel_after_stop_mm = 250;  // the invariant: braking, plus the VES restoring the pose
+};
+
 // One seed's scenario, deterministic. The obstacles are placed against the arm's path without them.
 Scenario armCampaignScenario(const ArmEnvelope& envelope, unsigned seed);
 // The invariants of an arm run: every limit held, no input rejected, no contact unless the
@@ -42,5 +55,13 @@ Scenario armCampaignScenario(const ArmEnvelope& envelope, unsigned seed);
 CampaignCase checkArmCase(const Scenario& scenario, const ScenarioResult& result, unsigned seed);
 // Seeds first..first+count-1 on `jobs` threads; the cases in seed order.
 std::vector<CampaignCase> runArmCampaign(const ArmEnvelope& envelope, unsigned first, int count, int jobs);
+
+Scenario mobileCampaignScenario(const MobileEnvelope& envelope, unsigned seed);
+// No collision, no platform fault, every joint limit held, no input rejected, no step with phi1
+// or L2 past the VES's limits without advice to the person, and the platform travelling at most max_travel_after_stop_mm after the person
+// stops or lets go.
+CampaignCase checkMobileCase(const MobileEnvelope& envelope, const Scenario& scenario, const ScenarioResult& result,
+                             unsigned seed);
+std::vector<CampaignCase> runMobileCampaign(const MobileEnvelope& envelope, unsigned first, int count, int jobs);
 
 }  // namespace phri::scenario
