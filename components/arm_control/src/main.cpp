@@ -289,8 +289,15 @@ class ArmControlComponent : public Component {
   void publishStatus(bool stale) {
     // 10 Hz whatever the loop rate, and at once after a mode change (the simulator starts its
     // scenario clock when the controller reports the requested mode).
+    // Did every step since the last status follow its task? (A yield to an obstacle or a rejected
+    // input tells phri-base-control to hold the platform.)
+    not_following_ |= stale || last_cmd_.status == arm::StepStatus::BadInput ||
+                      (last_cmd_.obstacle_rows > 0 && (last_cmd_.clearance == arm::ClearanceOutcome::TaskYield ||
+                                                       last_cmd_.clearance == arm::ClearanceOutcome::Unmet));
     if (++status_tick_ % status_every_ != 0 && !mode_changed_) return;
     mode_changed_ = false;
+    status_msg_.following_task(!not_following_);
+    not_following_ = false;
     status_msg_.mode(static_cast<phri::msg::ArmMode>(static_cast<int>(input_.mode)));
     status_msg_.active_behaviours(arm::activeBehaviours(params_.controller));
     status_msg_.nearest_obstacle_mm(std::isfinite(last_cmd_.nearest_obstacle_mm) ? last_cmd_.nearest_obstacle_mm : -1.0);
@@ -305,6 +312,7 @@ class ArmControlComponent : public Component {
     status_.write(status_msg_);
   }
 
+  bool not_following_ = false;
   Logger logger_;
   arm::ArmProcessParams params_;
   kin::ChainModel model_;

@@ -30,6 +30,11 @@ const ArmPoints& BaseInputGate::arm(const JointPositions* js) {
   return points_;
 }
 
+const ArmPoints& BaseInputGate::armStatus(const ArmStatusSample* s) {
+  points_.following = s && s->age_s <= params_.arm_status_timeout_s && s->following;
+  return points_;
+}
+
 const Ranges& BaseInputGate::scan(const ScanSample* s) {
   rejection_ = {};
   ranges_.fresh = false;

@@ -9,6 +9,7 @@
 #include "phri/core/rejections.hpp"
 #include "phri/kinematics/kinematics.hpp"
 
+#include <phri_msgs/armPubSubTypes.h>
 #include <phri_msgs/basePubSubTypes.h>
 #include <phri_msgs/commonPubSubTypes.h>
 
@@ -30,6 +31,7 @@ class BaseControlComponent : public Component {
         joints_(ctx.participant, "joint_states"),
         scan_(ctx.participant, "scan", 10),
         odom_(ctx.participant, "odom_pose"),
+        arm_status_(ctx.participant, "phri/arm/status"),
         cmd_(ctx.participant, "cmd_vel", params_.rate_hz),
         decoupling_(ctx.participant, "phri/base/decoupling_twist", params_.rate_hz),
         state_(ctx.participant, "phri/base/ves_state", params_.rate_hz) {
@@ -50,8 +52,15 @@ class BaseControlComponent : public Component {
     base::JointPositions js;
     const bool have_js = joints_.latest(js_, &at);
     if (have_js) js = {js_.position().data(), js_.position().size(), age(at)};
-    const base::ArmPoints& arm = gate_.arm(have_js ? &js : nullptr);
+    gate_.arm(have_js ? &js : nullptr);
     if (gate_.rejection().field) reject(gate_.rejection().field, gate_.rejection().why);
+    base::ArmStatusSample as;
+    const bool have_status = arm_status_.latest(arm_status_msg_, &at);
+    if (have_status) as = {arm_status_msg_.following_task(), age(at)};
+    const base::ArmPoints& arm = gate_.armStatus(have_status ? &as : nullptr);
+    if (!arm.following && !holding_) logger_->warn("the arm controller's status is {}: holding the platform",
+                                                    have_status ? (as.following ? "old" : "not following its task") : "missing");
+    holding_ = !arm.following;
     base::ScanSample ss;
     const bool have_scan = scan_.latest(scan_msg_, &at);
     if (have_scan)
@@ -146,6 +155,9 @@ class BaseControlComponent : public Component {
   phri::dds::Reader<sensor_msgs::msg::JointStatePubSubType> joints_;
   phri::dds::Reader<sensor_msgs::msg::LaserScanPubSubType> scan_;
   phri::dds::Reader<geometry_msgs::msg::PoseStampedPubSubType> odom_;
+  phri::dds::Reader<phri::msg::ArmStatusPubSubType> arm_status_;
+  phri::msg::ArmStatus arm_status_msg_;
+  bool holding_ = false;
   phri::dds::Writer<geometry_msgs::msg::TwistPubSubType> cmd_;
   phri::dds::Writer<geometry_msgs::msg::TwistStampedPubSubType> decoupling_;
   phri::dds::Writer<phri::msg::VesStatePubSubType> state_;

@@ -144,3 +144,19 @@ TEST(VesResume, TheNextCommandRampsFromTheMeasuredVelocityNotFromTheLastCommand)
   EXPECT_GE(d.wz_rad_s, -p.max_yaw_rate_rad_s);
 }
 }  // namespace
+
+namespace {
+// The platform never moves without a live arm controller that follows its task: no status, an old
+// one, or one saying it yielded, each mark the points as not following (the VES then holds).
+TEST_F(BaseGate, TheArmsStatusMissingOldOrNotFollowingHoldsThePlatform) {
+  EXPECT_FALSE(gate_->armStatus(nullptr).following);
+  base::ArmStatusSample s{true, 0.05};
+  EXPECT_TRUE(gate_->armStatus(&s).following);
+  s.age_s = params_.arm_status_timeout_s + 0.01;
+  EXPECT_FALSE(gate_->armStatus(&s).following);
+  s = {false, 0.05};
+  EXPECT_FALSE(gate_->armStatus(&s).following);
+  s = {true, params_.arm_status_timeout_s};
+  EXPECT_TRUE(gate_->armStatus(&s).following);
+}
+}  // namespace

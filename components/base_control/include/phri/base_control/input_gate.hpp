@@ -35,6 +35,11 @@ struct OdometrySample {  // the newest odom_pose sample (ROS: metres, quaternion
   std::uint64_t sequence = 0;
 };
 
+struct ArmStatusSample {  // the newest phri/arm/status
+  bool following = true;  // the arm followed its task (no yield to an obstacle, no rejected input)
+  double age_s = 0;
+};
+
 struct PlatformVelocity {  // platform frame
   double vx_mm_s = 0, vy_mm_s = 0, wz_rad_s = 0;
 };
@@ -52,6 +57,9 @@ class BaseInputGate {
 
   // nullptr: none received yet.
   const ArmPoints& arm(const JointPositions* js);
+  // Then the arm controller's status: the points say the arm does not follow when the status is
+  // missing, older than arm_status_timeout_s, or says so.
+  const ArmPoints& armStatus(const ArmStatusSample* s);
   const Ranges& scan(const ScanSample* s);
   // Odometry, each new sample kept; the platform's velocity from the last two, or none when they
   // are missing, the newest is older than max_age_s, they lie more than max_span_s apart (a

@@ -13,6 +13,10 @@ struct BaseProcessParams {
   double rate_hz = 50;
   std::array<double, 3> laser_mount_xy_yaw{};  // mm, mm, deg on the platform
   double joint_state_timeout_s = 0.05;
+  // The arm controller's status (phri/arm/status, 10 Hz) older than this, or one saying the arm does
+  // not follow its task: the platform decelerates to rest (it never moves without a live arm
+  // controller that holds the hand).
+  double arm_status_timeout_s = 0.3;
   base::VesParams ves;
   template <class A>
   void fields(A& r) {
@@ -20,6 +24,7 @@ struct BaseProcessParams {
     r.optional("rate_hz", rate_hz);
     r.optional("laser_mount_xy_yaw", laser_mount_xy_yaw);
     r.optional("joint_state_timeout_s", joint_state_timeout_s);
+    r.optional("arm_status_timeout_s", arm_status_timeout_s);
     r.optional("ves", ves);
   }
   config::Issues validate() const {
@@ -27,6 +32,8 @@ struct BaseProcessParams {
     config::requireThat(is, rate_hz > 0 && rate_hz <= 1000, "rate_hz",
                         "expected a value in (0, 1000], got " + config::formatNumber(rate_hz));
     config::requireThat(is, joint_state_timeout_s > 0, "joint_state_timeout_s", "expected > 0");
+    config::requireThat(is, arm_status_timeout_s > 0 && arm_status_timeout_s <= 5, "arm_status_timeout_s",
+                        "expected a value in (0, 5], got " + config::formatNumber(arm_status_timeout_s));
     return is;
   }
 };
