@@ -46,9 +46,13 @@ std::string table(const std::vector<scenario::CampaignCase>& cases) {
   std::ostringstream o;
   o << "| robot | task | seeds | invariant violations | contacts reported unavoidable | task yielded | min clearance mm |\n"
        "|---|---|---|---|---|---|---|\n";
-  for (const auto& [key, r] : rows)
+  for (const auto& [key, r] : rows) {
     o << "| " << key << " | " << r.cases << " | " << r.violations << " | " << r.unavoidable << " | " << r.yielded
-      << " | " << std::fixed << std::setprecision(1) << r.min_clearance << " |\n";
+      << " | ";
+    if (r.min_clearance < 1e9) o << std::fixed << std::setprecision(1) << r.min_clearance;
+    else o << "–";  // no arm obstacle in these seeds
+    o << " |\n";
+  }
   return o.str();
 }
 // cases.csv, summary.md, the failing seeds as scenario files; prints the table. Returns the failures.
