@@ -141,6 +141,7 @@ class BaseControlComponent : public Component {
     st_.near_limits(s.near_limits);
     st_.advice(s.advice == base::Advice::MoveRight  ? phri::msg::VES_ADVICE_MOVE_RIGHT
                : s.advice == base::Advice::MoveLeft ? phri::msg::VES_ADVICE_MOVE_LEFT
+               : s.advice == base::Advice::SlowDown ? phri::msg::VES_ADVICE_SLOW_DOWN
                                                     : phri::msg::VES_ADVICE_NONE);
     st_.scan_stale(s.scan_stale);
     setTimeNow(st_.header().stamp());

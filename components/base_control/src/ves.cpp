@@ -17,6 +17,7 @@ const char* toString(Advice a) {
     case Advice::None: return "none";
     case Advice::MoveRight: return "move_right";
     case Advice::MoveLeft: return "move_left";
+    case Advice::SlowDown: return "slow_down";
   }
   return "?";
 }
@@ -113,8 +114,10 @@ const BaseCommand& VesController::step(const ArmPoints& arm, const Ranges& scan,
   }
   state_.near_limits = near;
   const bool strong = state_.f2 > p_.f2_high;
+  const bool past = arm_ok && (phi1 < p_.phi1.min || phi1 > p_.phi1.max || l2 < p_.l2.min || l2 > p_.l2.max);
   state_.advice = (near & kPhi1Low) && (near & kL2High) && strong   ? Advice::MoveRight
                   : (near & kPhi1High) && (near & kL2High) && strong ? Advice::MoveLeft
+                  : past                                             ? Advice::SlowDown
                                                                      : Advice::None;
   return cmd_;
 }

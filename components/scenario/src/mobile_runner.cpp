@@ -213,7 +213,7 @@ class MobileSimulation {
 struct MobileMetrics {
   double max_v = 0, max_a = 0, min_clear = std::numeric_limits<double>::infinity();
   double min_base_clear = std::numeric_limits<double>::infinity();
-  long violations = 0, infeasible = 0, ves_violations = 0, right_steps = 0, left_steps = 0;
+  long violations = 0, infeasible = 0, ves_violations = 0, right_steps = 0, left_steps = 0, slow_steps = 0;
   double dist_sq = 0, max_lag = 0, travel = 0;
   long dist_n = 0;
   double min_phi1 = 1e9, max_phi1 = -1e9, min_l2 = 1e9, max_l2 = -1e9;
@@ -283,6 +283,7 @@ struct MobileMetrics {
     miny = std::min(miny, s.pose.y_mm), maxy = std::max(maxy, s.pose.y_mm);
     right_steps += vst.advice == Advice::MoveRight;
     left_steps += vst.advice == Advice::MoveLeft;
+    slow_steps += vst.advice == Advice::SlowDown;
   }
 
   void write(const Scenario& sc, const base::VesState& final_state, Metrics& metrics) const {
@@ -299,6 +300,7 @@ struct MobileMetrics {
     m["platform_faults"] = static_cast<double>(platform_faults);
     m["advice_move_right_steps"] = static_cast<double>(right_steps);
     m["advice_move_left_steps"] = static_cast<double>(left_steps);
+    m["advice_slow_down_steps"] = static_cast<double>(slow_steps);
     m["max_hand_lag_mm"] = max_lag;
     m["platform_travel_mm"] = travel;
     m["platform_travel_after_person_stopped_mm"] = person_stops_s ? std::optional<double>(travel_after_stop) : std::nullopt;

@@ -15,7 +15,10 @@ namespace phri::base {
 
 using kin::Vec3;
 
-enum class Advice { None, MoveRight, MoveLeft };
+// What the person is told (the supervisor speaks it): Eq 6.27-6.28's move right / left, and slow
+// down whenever phi1 or L2 is past its limit otherwise (the robot cannot follow: a person who
+// turns or walks faster than the platform must hear it, not find out).
+enum class Advice { None, MoveRight, MoveLeft, SlowDown };
 const char* toString(Advice a);
 
 // Bits of VesState::near_limits (as in base.idl).
