@@ -82,7 +82,6 @@ int ArmController::clearanceRows(const ArmInput& in, double dt) {
   const Vec3& W = kin::wrist(model_, data_);
   const Vec3& H = kin::hand(model_, data_);
   const Vec3 ends[4] = {S, E, W, H};
-  bool shoulder_jacobian = false;
   int rows = 0;
   const double inv_span = 1.0 / (cp.influence_mm - cp.safety_margin_mm);
   const double alpha = cp.filter_time_s > 0 ? dt / (cp.filter_time_s + dt) : 1.0;
@@ -98,11 +97,7 @@ int ArmController::clearanceRows(const ArmInput& in, double dt) {
     std::array<ClearanceCandidate, 4> near{};
     nearestToSegment(in, a, ab, inv_l2, segment_gap_valid_, near);
     if (!std::isfinite(near[0].gap)) continue;
-    if (k == 0 && !shoulder_jacobian) {
-      kin::pointJacobian(model_, data_, model_.keyFrames().shoulder, S, J_shoulder_);
-      shoulder_jacobian = true;
-    }
-    const kin::PointJacobian& Ja = k == 0 ? J_shoulder_ : k == 1 ? data_.J_elbow : data_.J_wrist;
+    const kin::PointJacobian& Ja = k == 0 ? shoulderJacobian() : k == 1 ? data_.J_elbow : data_.J_wrist;
     if (k == 2) J_hand_lin_ = data_.J.topRows<3>();
     const kin::PointJacobian& Jb = k == 0 ? data_.J_elbow : k == 1 ? data_.J_wrist : J_hand_lin_;
     auto& previous = tracked_[static_cast<std::size_t>(k)];
@@ -157,8 +152,7 @@ int ArmController::reachRow(int row) {
   const Vec3 sw = kin::wrist(model_, data_) - kin::shoulder(model_, data_);
   const double l2 = sw.norm();
   if (l2 < reach_max_mm_ - rp.influence_mm || l2 < 1e-6) return row;
-  kin::pointJacobian(model_, data_, model_.keyFrames().shoulder, kin::shoulder(model_, data_), J_shoulder_);
-  J_part_ = data_.J_wrist - J_shoulder_;
+  J_part_ = data_.J_wrist - shoulderJacobian();
   qp_.G.row(row) = (sw / l2).transpose() * J_part_;
   qp_.h[row] = rp.gain_1_s * (reach_max_mm_ - l2);
   cmd_.reach_limited = true;

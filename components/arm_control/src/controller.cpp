@@ -98,12 +98,7 @@ ArmController::ArmController(const kin::ChainModel& model, const ControllerParam
   qp_x0_.setZero(n_);
   box_lo_.setZero();
   box_hi_.setZero();
-  {  // the full stretch |SE| + |EW|: link lengths, the same in every configuration
-    kin::ChainData d(model);
-    kin::forwardKinematics(model, d, kin::JointVector::Zero(n_));
-    reach_max_mm_ = params_.reach.max_fraction *
-                    ((kin::elbow(model, d) - kin::shoulder(model, d)).norm() + (kin::wrist(model, d) - kin::elbow(model, d)).norm());
-  }
+  reach_max_mm_ = params_.reach.max_fraction * kin::fullStretchMm(model);
   G_.setZero();  // the projection reads all its columns
   gain_.setZero();
   inv_rate_.setZero();
@@ -209,6 +204,7 @@ const ArmCommand& ArmController::step(const ArmInput& in, double dt) {
   cmd_.obstacle_rows = 0;
   cmd_.min_link_gap_mm = std::numeric_limits<double>::infinity();
   segment_gap_valid_ = false;
+  shoulder_jacobian_ = false;
   bool task_step = false;
   const bool q_ok = in.q.size() == n_ && (in.q.array().abs() <= 4 * M_PI).all() && dt > 0 && std::isfinite(dt);
   const bool bad = !q_ok || checkInput(in, n_, params_.task) != nullptr;

@@ -291,9 +291,7 @@ class ArmControlComponent : public Component {
     // scenario clock when the controller reports the requested mode).
     // Did every step since the last status follow its task? (A yield to an obstacle or a rejected
     // input tells phri-base-control to hold the platform.)
-    not_following_ |= stale || last_cmd_.status == arm::StepStatus::BadInput ||
-                      (last_cmd_.obstacle_rows > 0 && (last_cmd_.clearance == arm::ClearanceOutcome::TaskYield ||
-                                                       last_cmd_.clearance == arm::ClearanceOutcome::Unmet));
+    not_following_ |= stale || !arm::followedTask(last_cmd_);
     if (++status_tick_ % status_every_ != 0 && !mode_changed_) return;
     mode_changed_ = false;
     status_msg_.following_task(!not_following_);

@@ -16,9 +16,8 @@ PHRI_MULTIVERSION void ArmController::obstacleGradients(const ArmInput& in, doub
   const Vec3& E = kin::elbow(model_, data_);
   const Vec3& W = kin::wrist(model_, data_);
   const Vec3& H = kin::hand(model_, data_);
-  kin::pointJacobian(model_, data_, model_.keyFrames().shoulder, S, J_shoulder_);  // fixed for the LWA, not in general
   J_hand_lin_ = data_.J.topRows<3>();
-  const LinkJacobians parts[kLinkParts] = {{&J_shoulder_, &data_.J_elbow, op.segment_se},
+  const LinkJacobians parts[kLinkParts] = {{&shoulderJacobian(), &data_.J_elbow, op.segment_se},
                                             {&data_.J_elbow, &data_.J_wrist, op.segment_ew},
                                             {&data_.J_wrist, &J_hand_lin_, op.segment_wh},
                                             {&data_.J_elbow, &data_.J_elbow, op.point_e},
@@ -40,6 +39,14 @@ PHRI_MULTIVERSION void ArmController::obstacleGradients(const ArmInput& in, doub
   cmd_.nearest_obstacle_mm = nearest;
   if (n_ == 7) projectObstaclePulls<7>(parts, pulls, dt);
   else projectObstaclePulls<Eigen::Dynamic>(parts, pulls, dt);
+}
+
+const kin::PointJacobian& ArmController::shoulderJacobian() {
+  // Fixed for the LWA (frame 1 on the base's axis), not in general.
+  if (!shoulder_jacobian_)
+    kin::pointJacobian(model_, data_, model_.keyFrames().shoulder, kin::shoulder(model_, data_), J_shoulder_);
+  shoulder_jacobian_ = true;
+  return J_shoulder_;
 }
 
 template <int N>

@@ -110,14 +110,24 @@ TEST(VesSpring, DecouplingTwistIsThePlatformMotionAtTheHand) {
   EXPECT_EQ(c.decoupling[5], c.wz_rad_s);
 }
 
+// The wrist 60 mm ahead of its rest (L2 stretched): 2 s of VES steps drive the platform forward.
+ArmPoints stretchedAhead() {
+  ArmPoints a = comfortable();
+  a.wrist = a.wrist + Vec3(60, 0, 0);
+  return a;
+}
+double driveForward(VesController& ves, const ArmPoints& a, const Scan& scan) {
+  double v = 0;
+  for (int k = 0; k < 100; ++k) v = ves.step(a, scan.view(), 0.02).vx_mm_s;
+  return v;
+}
+
 TEST(VesSafety, AStaleScanStopsThePlatformWithinItsDeceleration) {
   VesParams p;
   VesController ves(p);
   Scan empty;
-  ArmPoints a = comfortable();
-  a.wrist = a.wrist + Vec3(60, 0, 0);
-  double v = 0;
-  for (int k = 0; k < 100; ++k) v = ves.step(a, empty.view(), 0.02).vx_mm_s;
+  const ArmPoints a = stretchedAhead();
+  double v = driveForward(ves, a, empty);
   ASSERT_GT(v, 50);
   int steps = 0;
   while (v > 0 && steps < 1000) {
@@ -142,10 +152,8 @@ TEST(VesSafety, AnArmThatDoesNotFollowOrAHandNobodyHoldsStopsThePlatform) {
     VesParams p;
     VesController ves(p);
     Scan empty;
-    ArmPoints a = comfortable();
-    a.wrist = a.wrist + Vec3(60, 0, 0);
-    double v = 0;
-    for (int k = 0; k < 100; ++k) v = ves.step(a, empty.view(), 0.02).vx_mm_s;
+    const ArmPoints a = stretchedAhead();
+    double v = driveForward(ves, a, empty);
     ASSERT_GT(v, 50);
     ArmPoints b = a;
     (not_following ? b.following : b.led) = false;

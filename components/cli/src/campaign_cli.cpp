@@ -83,6 +83,9 @@ int writeResults(const std::vector<scenario::CampaignCase>& cases, const std::st
   }
   const std::string t = table(cases);
   std::ofstream(fs::path(out) / "summary.md") << t;
+  int unplaced = 0;
+  for (const auto& c : cases) unplaced += c.unplaced_obstacles;
+  if (unplaced > 0) std::cout << "obstacles drawn but not placed (no spot clear of the other links): " << unplaced << "\n";
   std::cout << t << "failing seeds: " << failing << " of " << cases.size() << " (scenarios in "
             << (fs::path(out) / "failing").string() << ")\n";
   return failing;

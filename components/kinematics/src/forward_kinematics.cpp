@@ -73,4 +73,10 @@ void selectRows(const Jacobian& J, std::uint8_t mask, TaskJacobian& out) {
     if (mask & (1u << i)) out.row(r++) = J.row(i);
 }
 
+double fullStretchMm(const ChainModel& model) {
+  ChainData d(model);
+  forwardKinematics(model, d, JointVector::Zero(model.nq()));
+  return (elbow(model, d) - shoulder(model, d)).norm() + (wrist(model, d) - elbow(model, d)).norm();
+}
+
 }  // namespace phri::kin

@@ -56,11 +56,12 @@ void drawTask(Draw& d, int kind, const Vec3& hand0, Scenario& sc) {
 }
 
 // One obstacle near a link part at t_appear on the arm's path (the run with the obstacles that
-// appear before it); false when no placement was found clear of the other links.
+// appear before it), by rejection sampling: up to 50 draws of part, point, direction and gap until
+// one is clear of the other links; false when none was (the caller counts it).
 bool drawObstacle(Draw& d, const ArmEnvelope& env, const kin::ChainModel& model, const ScenarioResult& nominal,
                   const Scenario& sc, int number, double t_appear, Obstacle& o) {
   kin::ChainData data(model);
-  for (int attempt = 0; attempt < 50; ++attempt) {
+  for (int draw = 0; draw < 50; ++draw) {
     const auto k = static_cast<std::size_t>(std::llround(t_appear / sc.dt_s));
     kin::forwardKinematics(model, data, nominal.joint_path[std::min(k, nominal.joint_path.size() - 1)]);
     const Vec3 pts[4] = {kin::shoulder(model, data), kin::elbow(model, data), kin::wrist(model, data),
@@ -96,7 +97,7 @@ bool drawObstacle(Draw& d, const ArmEnvelope& env, const kin::ChainModel& model,
 }
 }  // namespace
 
-Scenario armCampaignScenario(const ArmEnvelope& env, unsigned seed) {
+Scenario armCampaignScenario(const ArmEnvelope& env, unsigned seed, int* unplaced) {
   Draw d{std::mt19937(seed)};
   Scenario sc;
   sc.name = "campaign_arm_" + std::to_string(seed);
@@ -130,6 +131,7 @@ Scenario armCampaignScenario(const ArmEnvelope& env, unsigned seed) {
     const ScenarioResult path = runArmScenario(sc, "");
     Obstacle o;
     if (drawObstacle(d, env, model, path, sc, j + 1, appear[static_cast<std::size_t>(j)], o)) sc.obstacles.push_back(o);
+    else if (unplaced) ++*unplaced;
   }
   return sc;
 }
@@ -186,8 +188,11 @@ std::vector<CampaignCase> inParallel(unsigned first, int count, int jobs, const 
 
 std::vector<CampaignCase> runArmCampaign(const ArmEnvelope& env, unsigned first, int count, int jobs) {
   return inParallel(first, count, jobs, [&](unsigned seed) {
-    const Scenario sc = armCampaignScenario(env, seed);
-    return checkArmCase(sc, runArmScenario(sc, ""), seed);
+    int unplaced = 0;
+    const Scenario sc = armCampaignScenario(env, seed, &unplaced);
+    CampaignCase c = checkArmCase(sc, runArmScenario(sc, ""), seed);
+    c.unplaced_obstacles = unplaced;
+    return c;
   });
 }
 

@@ -102,11 +102,7 @@ class MobileSimulation {
     base::ArmPoints pts{M_ * kin::elbow(model, data_), M_ * kin::wrist(model, data_), hand0};
     // The arm's last step: did it follow its task (offline the VES sees the previous command, as
     // phri-base-control sees the arm's last status)?
-    // A yield to an obstacle means the platform carries the arm at it; a yield to the arm's reach
-    // alone is the person leading faster than the arm reaches, and the platform must catch up.
-    const bool obstacle_yield = cmd && cmd->obstacle_rows > 0 &&
-                                (cmd->clearance == arm::ClearanceOutcome::TaskYield || cmd->clearance == arm::ClearanceOutcome::Unmet);
-    pts.following = !cmd || !(obstacle_yield || cmd->status == arm::StepStatus::BadInput);
+    pts.following = !cmd || arm::followedTask(*cmd);
     // Led while the person holds the hand (the simulated person knows; a robot needs a grip sensor).
     pts.led = !ps_.ves.stop_when_not_led || (ps_.human && !released);
     if (k % control_every_ == 0) {

@@ -341,11 +341,8 @@ kin::ChainModel scenarioRobot(const Scenario& sc) {
 arm::ControllerParams controllerParams(const Scenario& sc, const kin::ChainModel& model) {
   arm::ControllerParams p = sc.controller;
   if (!sc.mobile()) return p;
-  kin::ChainData d(model);
-  kin::forwardKinematics(model, d, JointVector::Zero(model.nq()));
-  const double stretch = (kin::elbow(model, d) - kin::shoulder(model, d)).norm() + (kin::wrist(model, d) - kin::elbow(model, d)).norm();
   p.reach.enabled = true;
-  p.reach.max_fraction = std::clamp((sc.platform->ves.l2.max - 4.0) / stretch, 0.51, 0.99);
+  p.reach.max_fraction = std::clamp((sc.platform->ves.l2.max - 4.0) / kin::fullStretchMm(model), 0.51, 0.99);
   return p;
 }
 

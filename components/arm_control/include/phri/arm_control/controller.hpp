@@ -100,6 +100,15 @@ struct ArmCommand {
   double min_link_gap_mm = 0;     // smallest surface gap the clearance stage saw (inf: none in range)
 };
 
+// Whether a step followed its task: false when it yielded the task to an obstacle (not to the arm's
+// reach alone: that is a person leading faster than the arm reaches) or rejected its input. A
+// platform must not drive on from an arm that does not follow (phri-base-control, the mobile runner).
+inline bool followedTask(const ArmCommand& c) {
+  const bool obstacle_yield =
+      c.obstacle_rows > 0 && (c.clearance == ClearanceOutcome::TaskYield || c.clearance == ClearanceOutcome::Unmet);
+  return !obstacle_yield && c.status != StepStatus::BadInput;
+}
+
 // Behaviour bits for status reporting (same values as the IDL's BEHAVIOUR_*).
 std::uint32_t activeBehaviours(const ControllerParams& p);
 
@@ -177,6 +186,8 @@ class ArmController {
   kin::PseudoInverse J_pinv_;
   kin::JointMatrix N_;
   kin::PointJacobian J_hand_lin_, J_shoulder_;
+  bool shoulder_jacobian_ = false;  // J_shoulder_ is this step's (computed once, by whoever needs it first)
+  const kin::PointJacobian& shoulderJacobian();
   JointVector qdot_, qdot_null_, prev_qdot_, grad_, tmp_;
   // The pose the commanded twist integrates to (reset on a mode or mask change, or a stale task).
   Vec3 ref_position_ = Vec3::Zero();

@@ -29,6 +29,10 @@ void pointJacobian(const ChainModel& model, const ChainData& data, int frame, co
 // Rows of J selected by `mask`, in order.
 void selectRows(const Jacobian& J, std::uint8_t mask, TaskJacobian& out);
 
+// The largest shoulder-wrist distance, |SE| + |EW| (the link lengths; constant in every
+// configuration). Allocates a workspace: call at set-up.
+double fullStretchMm(const ChainModel& model);
+
 inline const Vec3& shoulder(const ChainModel& m, const ChainData& d) { return d.p[static_cast<std::size_t>(m.keyFrames().shoulder)]; }
 inline const Vec3& elbow(const ChainModel& m, const ChainData& d) { return d.p[static_cast<std::size_t>(m.keyFrames().elbow)]; }
 inline const Vec3& wrist(const ChainModel& m, const ChainData& d) { return d.p[static_cast<std::size_t>(m.keyFrames().wrist)]; }

@@ -33,6 +33,7 @@ struct CampaignCase {
   Metrics metrics;
   std::vector<std::string> violations;  // invariants not held
   bool unavoidable = false;             // a contact the controller reported (clearance unmet) before it came
+  int unplaced_obstacles = 0;           // drawn but dropped: no placement clear of the other links
 };
 
 // The mobile envelope: a person leading the robot along a random path.
@@ -49,7 +50,8 @@ struct MobileEnvelope {
 };
 
 // One seed's scenario, deterministic. The obstacles are placed against the arm's path without them.
-Scenario armCampaignScenario(const ArmEnvelope& envelope, unsigned seed);
+// `unplaced` (if given) counts the drawn obstacles that found no placement clear of the other links.
+Scenario armCampaignScenario(const ArmEnvelope& envelope, unsigned seed, int* unplaced = nullptr);
 // The invariants of an arm run: every limit held, no input rejected, no contact unless the
 // clearance stage reported it could not keep clearance (then `unavoidable`).
 CampaignCase checkArmCase(const Scenario& scenario, const ScenarioResult& result, unsigned seed);
