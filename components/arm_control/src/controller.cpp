@@ -158,12 +158,6 @@ void ArmController::desiredTwist(const ArmInput& in, Twist& v, std::uint8_t& mas
   if (ang > params_.task.hand_max_rate_rad_s) v.tail<3>() *= params_.task.hand_max_rate_rad_s / ang;
 }
 
-
-
-
-
-
-
 PHRI_MULTIVERSION void ArmController::trackingCorrection(const Twist& v, std::uint8_t mask, Mode mode, double dt, Twist& v_out) {
   const Vec3& p = kin::hand(model_, data_);
   const kin::Mat3& R = kin::handRotation(model_, data_);
@@ -287,6 +281,11 @@ const ArmCommand& ArmController::step(const ArmInput& in, double dt) {
     else tracked_ = {};
   } else {
     cmd_.qdot = qdot_ + qdot_null_;
+  }
+  cmd_.platform_scale = 1;
+  if (in.mode == Mode::HandVelocity && cmd_.scale < 1) {
+    const Vec3 d = in.decoupling_twist.head<3>(), h = (in.hand_twist + in.force_twist).head<3>();
+    if (!cmd_.reach_limited && d.dot(d - h) > 0) cmd_.platform_scale = cmd_.scale;
   }
   prev_qdot_ = cmd_.qdot;
   return cmd_;

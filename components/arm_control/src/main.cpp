@@ -292,6 +292,7 @@ class ArmControlComponent : public Component {
     // Did every step since the last status follow its task? (A yield to an obstacle or a rejected
     // input tells phri-base-control to hold the platform.)
     not_following_ |= stale || !arm::followedTask(last_cmd_);
+    min_platform_scale_ = std::min(min_platform_scale_, last_cmd_.platform_scale);
     if (++status_tick_ % status_every_ != 0 && !mode_changed_) return;
     mode_changed_ = false;
     status_msg_.following_task(!not_following_);
@@ -302,6 +303,8 @@ class ArmControlComponent : public Component {
     status_msg_.manipulability(last_cmd_.manipulability);
     status_msg_.task_feasible(last_cmd_.status != arm::StepStatus::Infeasible);
     status_msg_.command_scale(last_cmd_.scale);
+    status_msg_.platform_scale(min_platform_scale_);  // the least since the last status: phri-base-control slows by it
+    min_platform_scale_ = 1;
     status_msg_.joint_state_stale(stale);
     status_msg_.rejected_inputs(rejected_.total());
     status_msg_.truncated_obstacles(truncated_);
@@ -311,6 +314,7 @@ class ArmControlComponent : public Component {
   }
 
   bool not_following_ = false;
+  double min_platform_scale_ = 1;
   Logger logger_;
   arm::ArmProcessParams params_;
   kin::ChainModel model_;

@@ -1,5 +1,6 @@
 #include "phri/base_control/input_gate.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -32,6 +33,7 @@ const ArmPoints& BaseInputGate::arm(const JointPositions* js) {
 
 const ArmPoints& BaseInputGate::armStatus(const ArmStatusSample* s) {
   points_.following = s && s->age_s <= params_.arm_status_timeout_s && s->following;
+  points_.platform_scale = points_.following && std::isfinite(s->platform_scale) ? std::clamp(s->platform_scale, 0.0, 1.0) : 0.0;
   return points_;
 }
 
@@ -54,6 +56,7 @@ const Ranges& BaseInputGate::scan(const ScanSample* s) {
                   s->count > kMaxRanges ? "more than 4096 ranges" : "non-finite or non-positive scan geometry"};
   }
   ranges_.fresh = sane && s->age_s < params_.ves.scan_timeout_s;
+  ranges_.sequence = s->sequence, ranges_.age_s = s->age_s;
   return ranges_;
 }
 

@@ -56,7 +56,7 @@ class BaseControlComponent : public Component {
     if (gate_.rejection().field) reject(gate_.rejection().field, gate_.rejection().why);
     base::ArmStatusSample as;
     const bool have_status = arm_status_.latest(arm_status_msg_, &at);
-    if (have_status) as = {arm_status_msg_.following_task(), age(at)};
+    if (have_status) as = {arm_status_msg_.following_task(), arm_status_msg_.platform_scale(), age(at)};
     const base::ArmPoints& arm = gate_.armStatus(have_status ? &as : nullptr);
     if (!arm.following && !holding_) logger_->warn("the arm controller's status is {}: holding the platform",
                                                     have_status ? (as.following ? "old" : "not following its task") : "missing");

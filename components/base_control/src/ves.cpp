@@ -22,19 +22,15 @@ const char* toString(Advice a) {
   return "?";
 }
 
-
-
-
-
-
-
-
-
-VesController::VesController(const VesParams& p) : p_(p) {}
+VesController::VesController(const VesParams& p) : p_(p), memory_(p.memory) {}
 
 void VesController::reset() {
   s1_ = s2_ = s3_ = {};
   cmd_ = {};
+  follow_ = 1;
+  motion_.reset();
+  memory_.reset();
+  last_scan_ = 0;
 }
 
 void VesController::resumeFrom(double vx_mm_s, double vy_mm_s, double wz_rad_s) {
@@ -43,13 +39,21 @@ void VesController::resumeFrom(double vx_mm_s, double vy_mm_s, double wz_rad_s) 
   cmd_.wz_rad_s = std::clamp(wz_rad_s, -p_.max_yaw_rate_rad_s, p_.max_yaw_rate_rad_s);
 }
 
-
 const BaseCommand& VesController::step(const ArmPoints& arm, const Ranges& scan, double dt) {
   const double L_SB = p_.shoulder_base_mm;
   const double phi1 = phi1Of(arm, L_SB), l2 = l2Of(arm, L_SB), phi3 = phi3Of(arm);
   const bool arm_ok = std::isfinite(phi1) && std::isfinite(l2) && std::isfinite(phi3) && arm.hand.allFinite();
   state_.scan_stale = !scan.fresh;
   if (scan.fresh) beams_.update(scan);  // once per step, for the repulsion and the hard stage
+  // The platform's motion since the last step (its last command), then each new scan once.
+  if (dt > 0) odo_.move(cmd_.vx_mm_s, cmd_.vy_mm_s, cmd_.wz_rad_s, dt), clock_s_ += dt;
+  if (scan.fresh && scan.sequence != last_scan_) {
+    last_scan_ = scan.sequence;
+    if (p_.moving.enabled) motion_.update(scan, &beams_, p_.moving, clock_s_ - scan.age_s, odo_);
+    state_.moving_points = static_cast<int>(motion_.moving().size());
+    if (state_.moving_points > 0) moving_seen_s_ = clock_s_;
+    if (p_.memory.enabled) memory_.add(scan, &beams_, clock_s_ - scan.age_s, odo_);
+  }
   double vx = 0, vy = 0, wz = 0;
   state_.held_for_arm = arm_ok && !arm.following;
   state_.not_led = arm_ok && !arm.led;
@@ -88,9 +92,26 @@ const BaseCommand& VesController::step(const ArmPoints& arm, const Ranges& scan,
       vx = -state_.l2_rate * arm.wrist.x() / l2;  // Eq 6.20
     }
   }
+  // An arm that achieves only part of its task is dragged by the platform (its joints cannot cancel
+  // the platform's share): slow down by as much, and speed up again only gradually.
+  const double scale = std::isfinite(arm.platform_scale) ? std::clamp(arm.platform_scale, 0.0, 1.0) : 0.0;
+  follow_ = dt > 0 ? std::min(scale, follow_ + p_.follow_recovery_1_s * dt) : follow_;
+  state_.follow_scale = follow_;
+  vx *= follow_, vy *= follow_, wz *= follow_;
+  // Something moved near the platform lately: it may have walked into the blind zone behind the
+  // laser unseen, so no backing up.
+  const bool no_reverse = vx < 0 && clock_s_ - moving_seen_s_ < p_.moving.no_reverse_s;
+  if (no_reverse) vx = 0, vy = p_.holonomic() ? 0.0 : vy;
   // The hard stage: speed along the motion within the braking distance to the corridor's nearest
-  // point (held for one period, then braking at the platform's deceleration).
-  state_.guard_limited = scan.fresh && platformGuard(p_, scan, &beams_, dt, vx, vy, state_.free_ahead_mm);
+  // point (held for one period, then braking at the platform's deceleration): the scan's points,
+  // moving ones as far as they could reach, and what it saw where it cannot see now (a corridor
+  // sideways or back reaches into the blind zone).
+  const bool moves = std::abs(vx) + std::abs(vy) > 0;
+  if (p_.memory.enabled && moves) memory_.unseen(scan, clock_s_, odo_);
+  state_.guard_limited = no_reverse;
+  state_.guard_limited |= scan.fresh && platformGuard(p_, scan, &beams_, dt, vx, vy, state_.free_ahead_mm,
+                                                     p_.moving.enabled ? &motion_.moving() : nullptr,
+                                                     p_.memory.enabled && moves ? &memory_.unseen() : nullptr);
   // The platform's limits: speed, then acceleration from the last command.
   const auto limit = [dt](double target, double last, double vmax, double amax) {
     const double v = std::clamp(target, -vmax, vmax);

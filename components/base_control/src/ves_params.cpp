@@ -64,7 +64,10 @@ void VesParams::fields(A& r) {
   r.optional("max_yaw_acceleration_rad_s2", max_yaw_acceleration_rad_s2);
   r.optional("scan_timeout_s", scan_timeout_s);
   r.optional("guard_margin_mm", guard_margin_mm);
+  r.optional("moving", moving);
+  r.optional("memory", memory);
   r.optional("stop_when_not_led", stop_when_not_led);
+  r.optional("follow_recovery_1_s", follow_recovery_1_s);
   r.optional("max_reverse_mm_s", max_reverse_mm_s);
 }
 config::Issues VesParams::validate() const {
@@ -77,12 +80,62 @@ config::Issues VesParams::validate() const {
                       max_yaw_acceleration_rad_s2 > 0, "max_speed_mm_s", "expected platform limits > 0");
   requireThat(is, scan_timeout_s > 0, "scan_timeout_s", "expected > 0, got " + formatNumber(scan_timeout_s));
   requireThat(is, guard_margin_mm >= 0, "guard_margin_mm", "expected >= 0, got " + formatNumber(guard_margin_mm));
+  for (auto i : moving.validate()) is.push_back({"moving." + i.key, i.message});
+  for (auto i : memory.validate()) is.push_back({"memory." + i.key, i.message});
+  requireThat(is, follow_recovery_1_s > 0, "follow_recovery_1_s", "expected > 0, got " + formatNumber(follow_recovery_1_s));
   requireThat(is, max_reverse_mm_s >= 0, "max_reverse_mm_s", "expected >= 0, got " + formatNumber(max_reverse_mm_s));
+  return is;
+}
+
+template <class A>
+void ScanMotionParams::fields(A& r) {
+  r.optional("enabled", enabled);
+  r.optional("baseline_s", baseline_s);
+  r.optional("static_mm", static_mm);
+  r.optional("max_speed_mm_s", max_speed_mm_s);
+  r.optional("search_beams", search_beams);
+  r.optional("segment_mm", segment_mm);
+  r.optional("range_mm", range_mm);
+  r.optional("no_reverse_s", no_reverse_s);
+  r.optional("assumed_speed_mm_s", assumed_speed_mm_s);
+}
+
+config::Issues ScanMotionParams::validate() const {
+  config::Issues is;
+  requireThat(is, baseline_s > 0 && baseline_s <= 1, "baseline_s", "expected in (0, 1], got " + formatNumber(baseline_s));
+  requireThat(is, static_mm > 0, "static_mm", "expected > 0, got " + formatNumber(static_mm));
+  requireThat(is, max_speed_mm_s * baseline_s > static_mm, "max_speed_mm_s",
+              "expected max_speed_mm_s * baseline_s > static_mm (" + formatNumber(static_mm) + "), got " +
+                  formatNumber(max_speed_mm_s * baseline_s));
+  requireThat(is, search_beams >= 1 && search_beams <= 100, "search_beams", "expected in [1, 100], got " + std::to_string(search_beams));
+  requireThat(is, range_mm > 0, "range_mm", "expected > 0, got " + formatNumber(range_mm));
+  requireThat(is, segment_mm >= 0, "segment_mm", "expected >= 0, got " + formatNumber(segment_mm));
+  requireThat(is, assumed_speed_mm_s >= 0, "assumed_speed_mm_s", "expected >= 0, got " + formatNumber(assumed_speed_mm_s));
+  requireThat(is, no_reverse_s >= 0, "no_reverse_s", "expected >= 0, got " + formatNumber(no_reverse_s));
+  return is;
+}
+
+template <class A>
+void ScanMemoryParams::fields(A& r) {
+  r.optional("enabled", enabled);
+  r.optional("range_mm", range_mm);
+  r.optional("keep_s", keep_s);
+  r.optional("cell_mm", cell_mm);
+}
+
+config::Issues ScanMemoryParams::validate() const {
+  config::Issues is;
+  requireThat(is, range_mm > 0, "range_mm", "expected > 0, got " + formatNumber(range_mm));
+  requireThat(is, keep_s > 0, "keep_s", "expected > 0, got " + formatNumber(keep_s));
+  requireThat(is, cell_mm >= 10 && cell_mm <= range_mm / 2, "cell_mm",
+              "expected in [10, range_mm / 2], got " + formatNumber(cell_mm));
   return is;
 }
 
 PHRI_CONFIG_FIELDS(SpringParams)
 PHRI_CONFIG_FIELDS(DsParams)
+PHRI_CONFIG_FIELDS(ScanMotionParams)
+PHRI_CONFIG_FIELDS(ScanMemoryParams)
 PHRI_CONFIG_FIELDS(VesParams)
 
 }  // namespace phri::base

@@ -1,4 +1,4 @@
-add_executable(base_control_tests test_ves.cpp test_input_gate.cpp)
+add_executable(base_control_tests test_ves.cpp test_input_gate.cpp test_scan_motion.cpp)
 target_link_libraries(base_control_tests PRIVATE phri_base_control GTest::gtest_main)
 target_compile_definitions(base_control_tests PRIVATE PHRI_SOURCE_DIR="${PHRI_SOURCE_DIR}")
 phri_target_warnings(base_control_tests)

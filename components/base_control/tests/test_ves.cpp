@@ -208,9 +208,22 @@ TEST(VesConfig, ErrorsNameFileLineAndKey) {
     FAIL();
   } catch (const config::Error& e) {
     EXPECT_STREQ(e.what(),
-                 "ves.yaml:1: platfrom: unknown key (expected one of: ds, f2_high, guard_margin_mm, l2, "
-                 "max_acceleration_mm_s2, max_reverse_mm_s, max_speed_mm_s, max_yaw_acceleration_rad_s2, "
-                 "max_yaw_rate_rad_s, phi1, phi3, platform, scan_timeout_s, shoulder_base_mm, stop_when_not_led)");
+                 "ves.yaml:1: platfrom: unknown key (expected one of: ds, f2_high, follow_recovery_1_s, guard_margin_mm, "
+                 "l2, max_acceleration_mm_s2, max_reverse_mm_s, max_speed_mm_s, max_yaw_acceleration_rad_s2, "
+                 "max_yaw_rate_rad_s, memory, moving, phi1, phi3, platform, scan_timeout_s, shoulder_base_mm, "
+                 "stop_when_not_led)");
+  }
+  try {
+    config::loadNode<VesParams>(config::parseString("moving:\n  baseline_s: 0.01\n", "ves.yaml"), "ves.yaml");
+    FAIL();
+  } catch (const config::Error& e) {
+    EXPECT_STREQ(e.what(), "ves.yaml:1: moving.max_speed_mm_s: expected max_speed_mm_s * baseline_s > static_mm (50), got 25");
+  }
+  try {
+    config::loadNode<VesParams>(config::parseString("memory: {cell_mm: 5}\n", "ves.yaml"), "ves.yaml");
+    FAIL();
+  } catch (const config::Error& e) {
+    EXPECT_STREQ(e.what(), "ves.yaml:1: memory.cell_mm: expected in [10, range_mm / 2], got 5");
   }
 }
 }  // namespace

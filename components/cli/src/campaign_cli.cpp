@@ -62,7 +62,7 @@ int writeResults(const std::vector<scenario::CampaignCase>& cases, const std::st
   std::ofstream csv(fs::path(out) / "cases.csv");
   csv << "seed,robot,task,obstacles,moving,noisy,parts,min_clearance_mm,task_yield_steps,clearance_nullspace_steps,"
          "clearance_unmet_steps,max_joint_velocity_ratio,max_joint_acceleration_ratio,platform_travel_after_person_stopped_mm,"
-         "violations\n";
+         "platform_collisions_struck,final_platform_speed_mm_s,violations\n";
   int failing = 0;
   for (const auto& c : cases) {
     const auto v = [&](const char* k) {
@@ -74,7 +74,8 @@ int writeResults(const std::vector<scenario::CampaignCase>& cases, const std::st
     csv << c.seed << "," << c.robot << "," << c.task << "," << c.obstacles << "," << c.moving << "," << c.noisy << ","
         << c.parts << "," << v("min_obstacle_clearance_mm") << "," << v("task_yield_steps") << ","
         << v("clearance_nullspace_steps") << "," << v("clearance_unmet_steps") << "," << v("max_joint_velocity_ratio")
-        << "," << v("max_joint_acceleration_ratio") << "," << v("platform_travel_after_person_stopped_mm") << ",\"" << why
+        << "," << v("max_joint_acceleration_ratio") << "," << v("platform_travel_after_person_stopped_mm") << ","
+        << v("platform_collisions_struck") << "," << v("final_platform_speed_mm_s") << ",\"" << why
         << "\"\n";
     if (c.violations.empty()) continue;
     ++failing;

@@ -284,16 +284,27 @@ CampaignCase checkMobileCase(const MobileEnvelope& env, const Scenario& sc, cons
   const auto count = [&](const char* k, const char* what) {
     if (value(k) > 0) c.violations.push_back(std::to_string(static_cast<long>(value(k))) + " " + what);
   };
-  count("platform_collisions", "platform collision(s)");
+  // Passive safety: the platform never drives into an obstacle. A pedestrian walking into a
+  // platform that stands or gives way is counted (platform_collisions_struck), not a violation.
+  count("platform_collisions_driving", "platform collision(s) driving toward the obstacle");
   count("platform_faults", "platform fault(s)");
   count("joint_position_violations", "steps past a joint limit");
   count("input_rejected_steps", "steps with the arm's input rejected");
   count("ves_limit_steps_without_advice", "steps with phi1 or L2 past its limit and no advice to the person");
   if (value("max_joint_velocity_ratio") > 1 + 1e-9) c.violations.push_back("joint velocity past its limit");
   if (value("max_joint_acceleration_ratio") > 1 + 1e-9) c.violations.push_back("joint acceleration past its limit");
-  if (value("platform_travel_after_person_stopped_mm") > env.max_travel_after_stop_mm)
-    c.violations.push_back("platform travelled " + std::to_string(value("platform_travel_after_person_stopped_mm")) +
-                           " mm after the person stopped or let go");
+  // After the person stops: braking from the speed then, plus closing the gap to the rest pose
+  // around the person's hand along an arc (a differential platform cannot go sideways: pi/2 of the
+  // chord at most), plus the tolerance; and at rest at the end.
+  const double v = value("platform_speed_at_person_stop_mm_s");
+  const double allowed = v * v / (2 * sc.platform->ves.max_acceleration_mm_s2) +
+                         M_PI / 2 * value("platform_rest_gap_at_person_stop_mm") + env.travel_tolerance_mm;
+  const double travel = value("platform_travel_after_person_stopped_mm");
+  if (travel > allowed)
+    c.violations.push_back("platform travelled " + std::to_string(std::lround(travel)) + " mm after the person stopped or let go (allowed " +
+                           std::to_string(std::lround(allowed)) + ")");
+  if (value("final_platform_speed_mm_s") > env.max_final_speed_mm_s)
+    c.violations.push_back("platform still moving at the end (" + std::to_string(std::lround(value("final_platform_speed_mm_s"))) + " mm/s)");
   return c;
 }
 

@@ -98,17 +98,19 @@ class MobileSimulation {
     if (k % scan_every_ == 0) {
       laser_.scan(prims, pose, ranges_);
       scan_time_ = t;
+      ++scan_count_;
     }
     base::ArmPoints pts{M_ * kin::elbow(model, data_), M_ * kin::wrist(model, data_), hand0};
     // The arm's last step: did it follow its task (offline the VES sees the previous command, as
     // phri-base-control sees the arm's last status)?
     pts.following = !cmd || arm::followedTask(*cmd);
+    pts.platform_scale = cmd ? cmd->platform_scale : 1.0;
     // Led while the person holds the hand (the simulated person knows; a robot needs a grip sensor).
     pts.led = !ps_.ves.stop_when_not_led || (ps_.human && !released);
     if (k % control_every_ == 0) {
       base::Ranges scan{ranges_.data(), static_cast<int>(ranges_.size()), ps_.laser.angleMin(), ps_.laser.angleIncrement(),
                         {ps_.laser.mount_xy_yaw[0], ps_.laser.mount_xy_yaw[1], ps_.laser.mount_xy_yaw[2] * kDeg},
-                        t - scan_time_ <= ps_.ves.scan_timeout_s};
+                        t - scan_time_ <= ps_.ves.scan_timeout_s, scan_count_, t - scan_time_};
       bc = ves_.step(pts, scan, control_every_ * dt_);
       base.command({bc.vx_mm_s, bc.vy_mm_s, bc.wz_rad_s}, t);
     }
@@ -190,6 +192,7 @@ class MobileSimulation {
   const int control_every_, scan_every_;
   const kin::Mat3 M_;
   double scan_time_ = -1e9;
+  std::uint64_t scan_count_ = 0;
   Vec3 grip_ = Vec3::Zero(), cmd_world_v_ = Vec3::Zero();
 
  public:
@@ -220,10 +223,28 @@ struct MobileMetrics {
 
   std::optional<double> person_stops_s;  // when the person reaches the path's end
   double travel_after_stop = 0;
+  // At the moment the person stops (or lets go): the platform's speed, and how far it still is from
+  // the circle of rest poses around the person's hand (its distance to the hand at the start, where
+  // the arm rests): the VES may still close that gap (Fig 6.7), nothing more.
+  bool stop_seen = false;
+  double rest_radius_mm = 0, speed_at_stop = 0, owed_at_stop = 0, final_speed = 0;
   std::optional<double> released_s;
   long held_for_arm = 0, limits_without_advice = 0;
   double min_ground_clear = std::numeric_limits<double>::infinity();
   long rejected = 0, yields = 0;
+  // Contacts the platform drove into (closing faster than kDrivenContactMm_s when it began) and
+  // contacts a moving obstacle made with a platform that stood or gave way.
+  static constexpr double kDrivenContactMm_s = 20;
+  bool in_contact = false;
+  double contact_approach = 0, max_contact_approach = 0;
+  long driven_contacts = 0, struck_contacts = 0;
+
+  void endContact() {
+    if (!in_contact) return;
+    in_contact = false;
+    max_contact_approach = std::max(max_contact_approach, contact_approach);
+    ++(contact_approach > kDrivenContactMm_s ? driven_contacts : struck_contacts);
+  }
 
   MobileMetrics(const MobileSimulation& s, const PlatformSpec& ps)
       : prev_qdot(kin::JointVector::Zero(s.model.nq())), last_pose(s.base.pose()) {
@@ -259,10 +280,28 @@ struct MobileMetrics {
       else ++platform_faults;
     }
     min_base_clear = std::min(min_base_clear, s.base.clearance());
+    // Each contact at its first step: did the platform close on the obstacle? (Later steps of a
+    // contact say nothing: a simulated pedestrian walks on through the footprint.)
+    if (s.base.clearance() < 0) {
+      if (!in_contact) contact_approach = s.base.contactApproach();
+      in_contact = true;
+    } else {
+      endContact();
+    }
     const double moved = std::hypot(s.base.pose().x_mm - last_pose.x_mm, s.base.pose().y_mm - last_pose.y_mm);
     travel += moved;
     // After the person stopped or let go, the robot has no one to follow.
-    if ((person_stops_s && k * dt >= *person_stops_s) || s.released) travel_after_stop += moved;
+    const double speed = std::hypot(s.base.twist().vx_mm_s, s.base.twist().vy_mm_s);
+    const double to_hand = std::hypot(s.pose.x_mm - s.human.x(), s.pose.y_mm - s.human.y());
+    if (k == 0) rest_radius_mm = to_hand;
+    const bool stopped = (person_stops_s && k * dt >= *person_stops_s) || s.released;
+    if (stopped && !stop_seen) {
+      stop_seen = true;
+      speed_at_stop = speed;
+      owed_at_stop = s.released ? 0.0 : std::abs(to_hand - rest_radius_mm);
+    }
+    if (stopped) travel_after_stop += moved;
+    final_speed = speed;
     released_s = s.released_s;
     held_for_arm += s.ves().held_for_arm;
     last_pose = s.base.pose();
@@ -290,6 +329,9 @@ struct MobileMetrics {
     m["min_obstacle_clearance_mm"] = sc.arm_obstacles.empty() ? std::nullopt : std::optional<double>(min_clear);
     m["task_infeasible_steps"] = static_cast<double>(infeasible);
     m["platform_collisions"] = static_cast<double>(collisions);
+    m["platform_collisions_driving"] = static_cast<double>(driven_contacts);
+    m["platform_collisions_struck"] = static_cast<double>(struck_contacts);
+    m["max_collision_approach_mm_s"] = driven_contacts + struck_contacts ? std::optional<double>(max_contact_approach) : std::nullopt;
     m["min_platform_clearance_mm"] = std::isfinite(min_base_clear) ? std::optional<double>(min_base_clear) : std::nullopt;
     m["ves_limit_violations"] = static_cast<double>(ves_violations);
     m["hand_disturbance_rms_mm_s"] = dist_n ? std::sqrt(dist_sq / dist_n) : 0.0;
@@ -300,6 +342,9 @@ struct MobileMetrics {
     m["max_hand_lag_mm"] = max_lag;
     m["platform_travel_mm"] = travel;
     m["platform_travel_after_person_stopped_mm"] = person_stops_s ? std::optional<double>(travel_after_stop) : std::nullopt;
+    m["platform_speed_at_person_stop_mm_s"] = stop_seen ? std::optional<double>(speed_at_stop) : std::nullopt;
+    m["platform_rest_gap_at_person_stop_mm"] = stop_seen ? std::optional<double>(owed_at_stop) : std::nullopt;
+    m["final_platform_speed_mm_s"] = final_speed;
     m["person_let_go_s"] = released_s;
     m["platform_held_for_arm_steps"] = static_cast<double>(held_for_arm);
     m["ves_limit_steps_without_advice"] = static_cast<double>(limits_without_advice);
@@ -373,6 +418,7 @@ ScenarioResult runMobileScenario(const Scenario& sc, const std::string& out_dir)
   }
   ScenarioResult res;
   res.platform_path = std::move(rec.platform_path);
+  metrics.endContact();  // a contact still on at the end
   metrics.write(sc, sim.ves(), res.metrics);
   checkExpectations(res.metrics, sc.expect, res.failures);
   if (!sc.baseline) {

@@ -257,7 +257,9 @@ const std::set<std::string>& mobileMetricNames() {
       "max_l2_mm", "final_phi1_deg", "final_l2_mm", "max_platform_x_mm", "min_platform_x_mm", "max_platform_y_mm", "min_platform_y_mm",
       "platform_travel_after_person_stopped_mm", "input_rejected_steps", "task_yield_steps",
       "min_arm_ground_clearance_mm", "person_let_go_s", "platform_held_for_arm_steps",
-      "ves_limit_steps_without_advice"};
+      "ves_limit_steps_without_advice", "platform_collisions_driving", "platform_collisions_struck",
+      "max_collision_approach_mm_s", "platform_speed_at_person_stop_mm_s", "platform_rest_gap_at_person_stop_mm",
+      "final_platform_speed_mm_s"};
   return names;
 }
 

@@ -1,6 +1,7 @@
 #include "phri/sim/base_sim.hpp"
 
 #include <cmath>
+#include <cstdio>
 
 namespace phri::sim {
 
@@ -138,8 +139,22 @@ void BaseSim::step(double dt, double t, const Primitives& world) {
   int id = -1;
   clearance_ = signedDistance(world, pose_.position(), &id) - p_.footprint_radius_mm;
   const bool hit = clearance_ < 0;
-  if (hit && !in_collision_)
-    fault(FaultKind::PlatformCollision, id, clearance_, 0, t, "platform footprint touches ground obstacle " + std::to_string(id));
+  contact_approach_mm_s_ = 0;
+  if (hit) {
+    // The obstacle's outward normal at the platform's centre (central differences, 1 mm).
+    const Vec2 at = pose_.position();
+    const Vec2 n(signedDistance(world, at + Vec2(1, 0)) - signedDistance(world, at - Vec2(1, 0)),
+                 signedDistance(world, at + Vec2(0, 1)) - signedDistance(world, at - Vec2(0, 1)));
+    const double c = std::cos(pose_.yaw_rad), s = std::sin(pose_.yaw_rad);
+    const Vec2 v_world(c * v_.vx_mm_s - s * v_.vy_mm_s, s * v_.vx_mm_s + c * v_.vy_mm_s);
+    if (n.norm() > 1e-9) contact_approach_mm_s_ = -v_world.dot(n.normalized());
+  }
+  if (hit && !in_collision_) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, " (the platform moving toward it at %.0f mm/s)", contact_approach_mm_s_);
+    fault(FaultKind::PlatformCollision, id, clearance_, 0, t,
+          "platform footprint touches ground obstacle " + std::to_string(id) + buf);
+  }
   in_collision_ = hit;
 }
 

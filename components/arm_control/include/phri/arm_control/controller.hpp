@@ -88,6 +88,10 @@ struct ArmCommand {
   JointVector qdot;               // rad/s, within every limit
   StepStatus status = StepStatus::Held;
   double scale = 1;               // direction-preserving scale applied to the task (1: met)
+  // The share of the platform's motion it may keep (1: all): `scale` where the platform's motion is
+  // what the arm could not cancel (the decoupling twist is faster than the hand's commanded velocity
+  // and not along it: the platform drags the hand), 1 where the arm lags a hand that leads.
+  double platform_scale = 1;
   double nullspace_scale = 1;     // fraction of the avoidance behaviours kept within the limits
   double manipulability = 0;
   double nearest_obstacle_mm = 0; // skeleton distance minus radius (inf without obstacles)

@@ -37,6 +37,7 @@ struct OdometrySample {  // the newest odom_pose sample (ROS: metres, quaternion
 
 struct ArmStatusSample {  // the newest phri/arm/status
   bool following = true;  // the arm followed its task (no yield to an obstacle, no rejected input)
+  double platform_scale = 1;  // the least share of the platform's motion the arm could cancel since its last status
   double age_s = 0;
 };
 

@@ -4,6 +4,9 @@
 // side); the platform turns about z through its origin. Units: mm, rad, s.
 #pragma once
 
+#include "phri/base_control/scan.hpp"
+#include "phri/base_control/scan_memory.hpp"
+#include "phri/base_control/scan_motion.hpp"
 #include "phri/base_control/ves_params.hpp"
 #include "phri/core/config.hpp"
 #include "phri/kinematics/model.hpp"
@@ -30,17 +33,13 @@ struct ArmPoints {  // in frame {0}
   // or it rejected its input). The VES springs assume the hand holds its place in the world while
   // the platform moves; an arm that cannot hold it is dragged along, and the springs would drive on.
   bool following = true;
+  // How much of the platform's motion the arm could cancel in its last steps, 0..1
+  // (ArmCommand::platform_scale, phri/arm/status platform_scale): below 1 the platform drags the
+  // hand off its commanded velocity, and the VES slows down by as much.
+  double platform_scale = 1;
   // Whether someone holds the hand. A platform nobody holds stops: it does not drive on to relax
   // its springs after the person lets go (VesParams::stop_when_not_led).
   bool led = true;
-};
-
-struct Ranges {  // one scan, REP 117 values allowed (+-inf, NaN)
-  const float* ranges_mm = nullptr;
-  int count = 0;
-  double angle_min_rad = 0, angle_increment_rad = 0;
-  std::array<double, 3> mount{};  // laser on the platform: x_mm, y_mm, yaw_rad
-  bool fresh = false;
 };
 
 struct VesState {
@@ -54,8 +53,10 @@ struct VesState {
   int invalid_ranges = 0;  // NaN or non-positive readings in the last scan (ignored)
   double free_ahead_mm = 0;  // corridor distance the guard allowed for
   bool guard_limited = false;  // the hard stage cut the VES's speed this step
+  int moving_points = 0;       // laser points moving in the last scan (ScanMotion)
   bool held_for_arm = false;   // the arm did not follow: the platform decelerates to rest
   bool not_led = false;        // nobody leads the hand: the platform decelerates to rest
+  double follow_scale = 1;     // the VES's speeds were multiplied by this (ArmPoints::platform_scale, filtered)
 };
 
 struct BaseCommand {
@@ -68,15 +69,6 @@ struct BaseCommand {
 double phi1Of(const ArmPoints& p, double shoulder_base_mm);
 double l2Of(const ArmPoints& p, double shoulder_base_mm);
 double phi3Of(const ArmPoints& p);
-
-// Beam directions of a scan in the platform frame, computed once per scan geometry (a laser's
-// angles never change): the step then costs no trigonometry per beam.
-struct BeamTable {
-  std::vector<double> cos, sin;
-  int count = -1;
-  double angle_min = 0, increment = 0, yaw = 0;
-  const BeamTable& update(const Ranges& scan);  // allocates only when the geometry changes
-};
 
 // Repulsion of one scan: M1, F2 (Eq 6.22-6.26) and the lateral force of Eq 6.29, from the virtual
 // sensors (each the nearest valid reading of its sector, seen from the platform centre).
@@ -111,7 +103,14 @@ class VesController {
   VesState state_;
   BaseCommand cmd_;
   Spring s1_, s2_, s3_;
+  double follow_ = 1;  // drops with the arm's task scale at once, recovers at VesParams::follow_recovery_1_s
   BeamTable beams_;
+  ScanMotion motion_;
+  ScanMemory memory_;
+  DeadReckoning odo_;
+  double clock_s_ = 0;            // the sum of the steps' dt
+  double moving_seen_s_ = -1e9;   // when moving points were last seen
+  std::uint64_t last_scan_ = 0;   // the sequence of the last scan given to motion_
 };
 
 }  // namespace phri::base

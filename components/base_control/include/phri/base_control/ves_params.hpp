@@ -34,6 +34,33 @@ struct DsParams {  // Eq 6.22-6.26 (mm; Table C.1's cm values times 10)
   config::Issues validate() const;
 };
 
+// Moving obstacles from scan to scan (ScanMotion) for the platform guard.
+struct ScanMotionParams {
+  bool enabled = true;
+  double baseline_s = 0.2;        // compare with a scan at least this old (10 Hz: two back)
+  double static_mm = 50;          // nearest older point within this: static (noise 10 mm, both scans)
+  double max_speed_mm_s = 2500;   // farther than this allows: a new or uncovered surface, not motion
+  int search_beams = 12;          // +- beams searched around where the older scan saw the point
+  double segment_mm = 200;        // older neighbours closer than this outline a surface between them
+  double range_mm = 2500;         // points beyond: ignored (a surface there is sampled too sparsely to tell)
+  double no_reverse_s = 3;        // after moving points were seen: no backing into the blind zone
+  double assumed_speed_mm_s = 800;  // a moving point may go this fast in any direction (a brisk walk)
+  template <class A>
+  void fields(A& a);
+  config::Issues validate() const;
+};
+
+// Points the laser saw, remembered for where it cannot see now (ScanMemory) for the platform guard.
+struct ScanMemoryParams {
+  bool enabled = true;
+  double range_mm = 1500;   // cells nearer than this to the platform count
+  double keep_s = 30;       // for this long after they were last seen
+  double cell_mm = 50;      // the grid's resolution
+  template <class A>
+  void fields(A& a);
+  config::Issues validate() const;
+};
+
 enum class PlatformKind { Differential, Holonomic };
 constexpr auto enumNames(PlatformKind) {
   return std::array{config::EnumName<PlatformKind>{"differential", PlatformKind::Differential},
@@ -58,10 +85,15 @@ struct VesParams {
   // The hard stage: whatever the VES asks, the platform's speed along its motion stays within what
   // it can brake from before the footprint (plus the margin) meets a laser point in its corridor.
   double guard_margin_mm = 60;
+  ScanMotionParams moving;        // the guard brakes for where moving points will be
+  ScanMemoryParams memory;        // and for what it saw where the laser cannot see now (behind)
   double max_reverse_mm_s = 100;  // the laser does not see behind
   // Stop when nobody holds the hand (ArmPoints::led): the platform does not drive on after the
   // person lets go. false: the VES also restores the arm's posture with nobody holding it.
   bool stop_when_not_led = true;
+  // How fast the VES's speeds come back after the arm's task scale dropped (ArmPoints::task_scale):
+  // 1/s of the full speed per second.
+  double follow_recovery_1_s = 2;
   template <class A>
   void fields(A& a);  // the one field list: read and write (config::Reader, config::Writer)
   config::Issues validate() const;

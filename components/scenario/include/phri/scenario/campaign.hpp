@@ -46,7 +46,10 @@ struct MobileEnvelope {
   double min_gap_mm = 1200, max_gap_mm = 1800;  // a wall across the path with a gap where it passes
   double wall_probability = 0.5, pedestrian_probability = 0.5;
   double settle_s = 8;               // the run goes on this long after the person stops
-  double max_travel_after_stop_mm = 250;  // the invariant: braking, plus the VES restoring the pose
+  // After the person stops: at most braking + pi/2 x the gap to the rest poses + this; at the end
+  // at rest (below max_final_speed_mm_s).
+  double travel_tolerance_mm = 100;
+  double max_final_speed_mm_s = 5;
 };
 
 // One seed's scenario, deterministic. The obstacles are placed against the arm's path without them.
@@ -59,9 +62,10 @@ CampaignCase checkArmCase(const Scenario& scenario, const ScenarioResult& result
 std::vector<CampaignCase> runArmCampaign(const ArmEnvelope& envelope, unsigned first, int count, int jobs);
 
 Scenario mobileCampaignScenario(const MobileEnvelope& envelope, unsigned seed);
-// No collision, no platform fault, every joint limit held, no input rejected, no step with phi1
-// or L2 past the VES's limits without advice to the person, and the platform travelling at most max_travel_after_stop_mm after the person
-// stops or lets go.
+// No collision the platform drove into, no platform fault, every joint limit held, no input
+// rejected, no step with phi1 or L2 past the VES's limits without advice to the person, after the
+// person stops no more travel than braking and closing the gap to the rest pose (MobileEnvelope),
+// and the platform at rest at the end.
 CampaignCase checkMobileCase(const MobileEnvelope& envelope, const Scenario& scenario, const ScenarioResult& result,
                              unsigned seed);
 std::vector<CampaignCase> runMobileCampaign(const MobileEnvelope& envelope, unsigned first, int count, int jobs);

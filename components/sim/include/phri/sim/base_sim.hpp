@@ -53,6 +53,10 @@ class BaseSim {
   const Pose2& odometry() const { return odom_; }  // what the wheels say
   const PlatformTwist& twist() const { return v_; }
   double clearance() const { return clearance_; }  // footprint to the nearest obstacle, mm
+  // While in contact: the platform's own speed toward the obstacle it touches (mm/s; <= 0 when it
+  // stands or moves away). Tells a platform that drives into an obstacle from one that a moving
+  // obstacle walks into (passive safety: at contact the platform does not close the gap).
+  double contactApproach() const { return contact_approach_mm_s_; }
   bool braking() const { return braking_; }
   double lastCommandTime() const { return last_cmd_t_; }
   std::vector<Fault> takeFaults();
@@ -70,7 +74,7 @@ class BaseSim {
   PlatformTwist v_;
   Eigen::Vector3d actuators_ = Eigen::Vector3d::Zero(), setpoint_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d speed_limit_, accel_limit_;
-  double last_cmd_t_ = 0, clearance_ = std::numeric_limits<double>::infinity();
+  double last_cmd_t_ = 0, clearance_ = std::numeric_limits<double>::infinity(), contact_approach_mm_s_ = 0;
   bool commanded_ = false, braking_ = false, in_collision_ = false;
   std::mt19937 rng_;
   std::normal_distribution<double> slip_{0.0, 1.0};

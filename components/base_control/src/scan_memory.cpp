@@ -1,0 +1,83 @@
+#include "phri/base_control/scan_memory.hpp"
+
+#include "beam_point.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace phri::base {
+using detail::beamPoint;
+
+namespace {
+constexpr float kNever = -std::numeric_limits<float>::infinity();
+}
+
+ScanMemory::ScanMemory(const ScanMemoryParams& p)
+    : p_(p), side_(static_cast<int>(std::clamp(std::ceil(4 * p.range_mm / p.cell_mm), 8.0, 1024.0))) {  // validate() bounds it
+  seen_.assign(static_cast<std::size_t>(side_ * side_), kNever);
+  scratch_.assign(seen_.size(), kNever);
+  unseen_.reserve(seen_.size());
+  recentre(0, 0);
+}
+
+void ScanMemory::reset() {
+  std::fill(seen_.begin(), seen_.end(), kNever);
+  unseen_.clear();
+  recentre(0, 0);
+}
+
+void ScanMemory::recentre(double x, double y) {
+  // Whole cells, so the marks keep their places; what falls off the grid is forgotten.
+  const double half = 0.5 * side_ * p_.cell_mm;
+  const int sx = static_cast<int>(std::floor((x - half - origin_x_) / p_.cell_mm));
+  const int sy = static_cast<int>(std::floor((y - half - origin_y_) / p_.cell_mm));
+  std::fill(scratch_.begin(), scratch_.end(), kNever);
+  for (int iy = 0; iy < side_; ++iy)
+    for (int ix = 0; ix < side_; ++ix) {
+      const int ox = ix + sx, oy = iy + sy;
+      if (ox >= 0 && oy >= 0 && ox < side_ && oy < side_)
+        scratch_[static_cast<std::size_t>(iy * side_ + ix)] = seen_[static_cast<std::size_t>(oy * side_ + ox)];
+    }
+  seen_.swap(scratch_);
+  origin_x_ += sx * p_.cell_mm, origin_y_ += sy * p_.cell_mm;
+}
+
+void ScanMemory::add(const Ranges& scan, const BeamTable* beams, double stamp_s, const DeadReckoning& pose) {
+  // Keep the platform in the grid's middle half: everything within range_mm stays on it.
+  const double half = 0.5 * side_ * p_.cell_mm, cx = origin_x_ + half, cy = origin_y_ + half;
+  if (std::abs(pose.x_mm - cx) > 0.5 * half || std::abs(pose.y_mm - cy) > 0.5 * half) recentre(pose.x_mm, pose.y_mm);
+  const double c = std::cos(pose.yaw_rad), s = std::sin(pose.yaw_rad), r2 = p_.range_mm * p_.range_mm;
+  for (int b = 0; b < scan.count; ++b) {
+    double x, y;
+    if (!beamPoint(scan, beams, b, x, y) || x * x + y * y > r2) continue;
+    const int ix = static_cast<int>(std::floor((pose.x_mm + c * x - s * y - origin_x_) / p_.cell_mm));
+    const int iy = static_cast<int>(std::floor((pose.y_mm + s * x + c * y - origin_y_) / p_.cell_mm));
+    if (ix >= 0 && iy >= 0 && ix < side_ && iy < side_) cell(ix, iy) = static_cast<float>(stamp_s);
+  }
+}
+
+void ScanMemory::unseen(const Ranges& scan, double now_s, const DeadReckoning& pose) {
+  unseen_.clear();
+  const double c = std::cos(pose.yaw_rad), s = std::sin(pose.yaw_rad), r2 = p_.range_mm * p_.range_mm;
+  const double lo = scan.angle_min_rad, hi = scan.angle_min_rad + scan.angle_increment_rad * std::max(0, scan.count - 1);
+  const bool field = scan.fresh && scan.count > 0 && std::isfinite(lo + hi);
+  const int reach = static_cast<int>(std::ceil(p_.range_mm / p_.cell_mm)) + 1;
+  const int px = static_cast<int>(std::floor((pose.x_mm - origin_x_) / p_.cell_mm));
+  const int py = static_cast<int>(std::floor((pose.y_mm - origin_y_) / p_.cell_mm));
+  for (int iy = std::max(0, py - reach); iy <= std::min(side_ - 1, py + reach); ++iy)
+    for (int ix = std::max(0, px - reach); ix <= std::min(side_ - 1, px + reach); ++ix) {
+      const float t = cell(ix, iy);
+      if (!(now_s - t <= p_.keep_s)) continue;
+      const double rx = origin_x_ + (ix + 0.5) * p_.cell_mm - pose.x_mm, ry = origin_y_ + (iy + 0.5) * p_.cell_mm - pose.y_mm;
+      const double x = c * rx + s * ry, y = -s * rx + c * ry;
+      if (x * x + y * y > r2) continue;
+      if (field) {
+        const double bearing = std::remainder(std::atan2(y - scan.mount[1], x - scan.mount[0]) - scan.mount[2], 2 * M_PI);
+        if (bearing >= lo && bearing <= hi) continue;  // in view: the scan itself says
+      }
+      unseen_.push_back({x, y, 0, 0});
+    }
+}
+
+}  // namespace phri::base
