@@ -86,7 +86,10 @@ int writeResults(const std::vector<scenario::CampaignCase>& cases, const std::st
   std::ofstream(fs::path(out) / "summary.md") << t;
   int unplaced = 0;
   for (const auto& c : cases) unplaced += c.unplaced_obstacles;
-  if (unplaced > 0) std::cout << "obstacles drawn but not placed (no spot clear of the other links): " << unplaced << "\n";
+  if (unplaced > 0)
+    std::cout << "obstacles drawn but not placed (arm: no spot clear of the other links; mobile: no appearance "
+                 "min_pedestrian_gap_mm from the platform): "
+              << unplaced << "\n";
   std::cout << t << "failing seeds: " << failing << " of " << cases.size() << " (scenarios in "
             << (fs::path(out) / "failing").string() << ")\n";
   return failing;

@@ -196,7 +196,7 @@ std::vector<CampaignCase> runArmCampaign(const ArmEnvelope& env, unsigned first,
   });
 }
 
-Scenario mobileCampaignScenario(const MobileEnvelope& env, unsigned seed) {
+Scenario mobileCampaignScenario(const MobileEnvelope& env, unsigned seed, int* unplaced) {
   Draw d{std::mt19937(seed)};
   Scenario sc;
   sc.name = "campaign_mobile_" + std::to_string(seed);
@@ -269,6 +269,8 @@ Scenario mobileCampaignScenario(const MobileEnvelope& env, unsigned seed) {
   sc.platform = ps;
   sc.duration_s = h.stopsAt() + env.settle_s;
   sc.description = "mobile campaign seed " + std::to_string(seed) + ": " + features;
+  const bool placed = placePedestrian(env, sc);
+  if (unplaced) *unplaced = placed ? 0 : 1;
   return sc;
 }
 
@@ -308,10 +310,49 @@ CampaignCase checkMobileCase(const MobileEnvelope& env, const Scenario& sc, cons
   return c;
 }
 
+bool placePedestrian(const MobileEnvelope& env, Scenario& sc) {
+  auto& obstacles = sc.platform->ground_obstacles;
+  const auto ped = std::find_if(obstacles.begin(), obstacles.end(), [](const auto& o) { return o.name == "pedestrian"; });
+  if (ped == obstacles.end()) return true;
+  // The platform's path without the pedestrian (every 5th step, ScenarioResult::platform_path).
+  Scenario dry = sc;
+  auto& dry_obstacles = dry.platform->ground_obstacles;
+  dry_obstacles.erase(dry_obstacles.begin() + (ped - obstacles.begin()));
+  const ScenarioResult run = runMobileScenario(dry, "");
+  const auto& path = run.platform_path;
+  const auto index = [&](double t) {
+    return static_cast<std::size_t>(std::clamp(std::lround(t / (5 * sc.dt_s)), 0L, static_cast<long>(path.size()) - 1));
+  };
+  // Walk its appearance back along its own line (the crossing stays the same) until it appears
+  // clear of the platform by the gap, where the laser looks (its field: a pedestrian that walks
+  // up behind a platform is one no laser of this kind could see).
+  const Eigen::Vector2d v(ped->velocity_mm_s[0], ped->velocity_mm_s[1]);
+  const double r = ped->radius_mm + sc.platform->base.footprint_radius_mm;
+  const double half_fov = (0.5 * sc.platform->laser.fov_deg - env.pedestrian_view_margin_deg) * kDeg;
+  for (;;) {
+    const Eigen::Vector2d c(ped->center_mm[0], ped->center_mm[1]);
+    const std::size_t i = index(ped->appear_s);
+    const Eigen::Vector2d rel = c - path[i];
+    const double bearing = std::remainder(std::atan2(rel.y(), rel.x()) - run.platform_yaw_rad[i], 2 * M_PI);
+    if (rel.norm() - r >= env.min_pedestrian_gap_mm && std::abs(bearing) < half_fov) return true;
+    if (ped->appear_s <= 0) {
+      obstacles.erase(ped);  // dropped, as the arm campaign drops an obstacle it cannot place
+      sc.description += " (pedestrian dropped)";
+      return false;
+    }
+    const double back = std::min(0.1, ped->appear_s);
+    ped->appear_s -= back;
+    ped->center_mm = {c.x() - back * v.x(), c.y() - back * v.y()};
+  }
+}
+
 std::vector<CampaignCase> runMobileCampaign(const MobileEnvelope& env, unsigned first, int count, int jobs) {
   return inParallel(first, count, jobs, [&](unsigned seed) {
-    const Scenario sc = mobileCampaignScenario(env, seed);
-    return checkMobileCase(env, sc, runMobileScenario(sc, ""), seed);
+    int unplaced = 0;
+    const Scenario sc = mobileCampaignScenario(env, seed, &unplaced);
+    CampaignCase c = checkMobileCase(env, sc, runMobileScenario(sc, ""), seed);
+    c.unplaced_obstacles = unplaced;
+    return c;
   });
 }
 

@@ -364,6 +364,7 @@ struct MobileRecording {
   std::vector<double> ts;
   std::vector<std::vector<double>> qs, vs;
   std::vector<Eigen::Vector2d> platform_path;
+  std::vector<double> platform_yaw;
   TopView view;
 
   MobileRecording(const PlatformSpec& ps, int n, const std::string& out_dir)
@@ -386,6 +387,7 @@ struct MobileRecording {
     view.human.emplace_back(s.human.x(), s.human.y());
     if (k % 5 != 0) return;
     platform_path.emplace_back(pose.x_mm, pose.y_mm);
+    platform_yaw.push_back(pose.yaw_rad);
     const base::VesState& vst = s.ves();
     if (trace.is_open())
       trace << t << "," << pose.x_mm << "," << pose.y_mm << "," << pose.yaw_rad << "," << s.hand_world.x() << ","
@@ -418,6 +420,7 @@ ScenarioResult runMobileScenario(const Scenario& sc, const std::string& out_dir)
   }
   ScenarioResult res;
   res.platform_path = std::move(rec.platform_path);
+  res.platform_yaw_rad = std::move(rec.platform_yaw);
   metrics.endContact();  // a contact still on at the end
   metrics.write(sc, sim.ves(), res.metrics);
   checkExpectations(res.metrics, sc.expect, res.failures);

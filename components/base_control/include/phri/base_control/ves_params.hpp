@@ -43,7 +43,7 @@ struct ScanMotionParams {
   int search_beams = 12;          // +- beams searched around where the older scan saw the point
   double segment_mm = 200;        // older neighbours closer than this outline a surface between them
   double range_mm = 2500;         // points beyond: ignored (a surface there is sampled too sparsely to tell)
-  double no_reverse_s = 3;        // after moving points were seen: no backing into the blind zone
+  double no_reverse_s = 5;        // after moving points were seen: no backing into the blind zone
   double assumed_speed_mm_s = 800;  // a moving point may go this fast in any direction (a brisk walk)
   template <class A>
   void fields(A& a);

@@ -45,6 +45,11 @@ struct MobileEnvelope {
   double max_turn_deg = 180;         // between segments (180: the person turns back)
   double min_gap_mm = 1200, max_gap_mm = 1800;  // a wall across the path with a gap where it passes
   double wall_probability = 0.5, pedestrian_probability = 0.5;
+  // A pedestrian appears at least this far from the platform (its path run first without it) and in
+  // the laser's field: the laser sees it come. Closer or behind, nothing could avoid it; where no
+  // earlier appearance on its line qualifies, it is dropped and counted (unplaced).
+  double min_pedestrian_gap_mm = 1000;
+  double pedestrian_view_margin_deg = 20;  // inside the laser's field by this much
   double settle_s = 8;               // the run goes on this long after the person stops
   // After the person stops: at most braking + pi/2 x the gap to the rest poses + this; at the end
   // at rest (below max_final_speed_mm_s).
@@ -61,7 +66,13 @@ CampaignCase checkArmCase(const Scenario& scenario, const ScenarioResult& result
 // Seeds first..first+count-1 on `jobs` threads; the cases in seed order.
 std::vector<CampaignCase> runArmCampaign(const ArmEnvelope& envelope, unsigned first, int count, int jobs);
 
-Scenario mobileCampaignScenario(const MobileEnvelope& envelope, unsigned seed);
+// One seed's scenario, deterministic, its pedestrian placed (placePedestrian; `unplaced` is 1 where
+// it was dropped).
+Scenario mobileCampaignScenario(const MobileEnvelope& envelope, unsigned seed, int* unplaced = nullptr);
+// Moves the pedestrian's appearance (if any) back along its line until it appears at least
+// min_pedestrian_gap_mm from the platform's path without it and in the laser's field; where not
+// even t = 0 does, drops it and returns false.
+bool placePedestrian(const MobileEnvelope& envelope, Scenario& scenario);
 // No collision the platform drove into, no platform fault, every joint limit held, no input
 // rejected, no step with phi1 or L2 past the VES's limits without advice to the person, after the
 // person stops no more travel than braking and closing the gap to the rest pose (MobileEnvelope),

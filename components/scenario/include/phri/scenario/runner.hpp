@@ -26,6 +26,7 @@ struct ScenarioResult {
   std::vector<Vec3> hand_path;
   std::vector<JointVector> joint_path;  // the arm runner's joints, at the same instants as hand_path
   std::vector<Eigen::Vector2d> platform_path;
+  std::vector<double> platform_yaw_rad;  // with platform_path
 };
 
 // The `expect:` bounds against the metrics: one failure line per bound not met.
