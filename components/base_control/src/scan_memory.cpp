@@ -18,12 +18,14 @@ ScanMemory::ScanMemory(const ScanMemoryParams& p)
   seen_.assign(static_cast<std::size_t>(side_ * side_), kNever);
   scratch_.assign(seen_.size(), kNever);
   unseen_.reserve(seen_.size());
+  unseen_odo_.reserve(seen_.size());
   recentre(0, 0);
 }
 
 void ScanMemory::reset() {
   std::fill(seen_.begin(), seen_.end(), kNever);
   unseen_.clear();
+  unseen_odo_.clear();
   recentre(0, 0);
 }
 
@@ -59,9 +61,18 @@ void ScanMemory::add(const Ranges& scan, const BeamTable* beams, double stamp_s,
 
 void ScanMemory::unseen(const Ranges& scan, double now_s, const DeadReckoning& pose) {
   unseen_.clear();
+  unseen_odo_.clear();
   const double c = std::cos(pose.yaw_rad), s = std::sin(pose.yaw_rad), r2 = p_.range_mm * p_.range_mm;
   const double lo = scan.angle_min_rad, hi = scan.angle_min_rad + scan.angle_increment_rad * std::max(0, scan.count - 1);
   const bool field = scan.fresh && scan.count > 0 && std::isfinite(lo + hi);
+  // The field's edges as unit vectors (platform frame): a side test per cell, no atan2.
+  const double a_lo = lo + scan.mount[2], a_hi = hi + scan.mount[2];
+  const double lx = std::cos(a_lo), ly = std::sin(a_lo), hx = std::cos(a_hi), hy = std::sin(a_hi);
+  const bool wide = hi - lo > M_PI;  // then the blind part is the narrow wedge from hi round to lo
+  const auto inView = [&](double x, double y) {
+    const double ccw_of_lo = lx * y - ly * x, cw_of_hi = x * hy - y * hx;  // cross(lo, p), cross(p, hi)
+    return wide ? !(ccw_of_lo < 0 && cw_of_hi < 0) : (ccw_of_lo >= 0 && cw_of_hi >= 0);
+  };
   const int reach = static_cast<int>(std::ceil(p_.range_mm / p_.cell_mm)) + 1;
   const int px = static_cast<int>(std::floor((pose.x_mm - origin_x_) / p_.cell_mm));
   const int py = static_cast<int>(std::floor((pose.y_mm - origin_y_) / p_.cell_mm));
@@ -72,12 +83,19 @@ void ScanMemory::unseen(const Ranges& scan, double now_s, const DeadReckoning& p
       const double rx = origin_x_ + (ix + 0.5) * p_.cell_mm - pose.x_mm, ry = origin_y_ + (iy + 0.5) * p_.cell_mm - pose.y_mm;
       const double x = c * rx + s * ry, y = -s * rx + c * ry;
       if (x * x + y * y > r2) continue;
-      if (field) {
-        const double bearing = std::remainder(std::atan2(y - scan.mount[1], x - scan.mount[0]) - scan.mount[2], 2 * M_PI);
-        if (bearing >= lo && bearing <= hi) continue;  // in view: the scan itself says
-      }
+      if (field && inView(x - scan.mount[0], y - scan.mount[1])) continue;  // in view: the scan itself says
       unseen_.push_back({x, y, 0, 0});
+      unseen_odo_.push_back({origin_x_ + (ix + 0.5) * p_.cell_mm, origin_y_ + (iy + 0.5) * p_.cell_mm, 0, 0});
     }
+}
+
+const std::vector<MovingPoint>& ScanMemory::unseenAt(const DeadReckoning& pose) {
+  const double c = std::cos(pose.yaw_rad), s = std::sin(pose.yaw_rad);
+  for (std::size_t i = 0; i < unseen_odo_.size(); ++i) {
+    const double rx = unseen_odo_[i].x_mm - pose.x_mm, ry = unseen_odo_[i].y_mm - pose.y_mm;
+    unseen_[i] = {c * rx + s * ry, -s * rx + c * ry, 0, 0};
+  }
+  return unseen_;
 }
 
 }  // namespace phri::base

@@ -52,7 +52,10 @@ const BaseCommand& VesController::step(const ArmPoints& arm, const Ranges& scan,
     if (p_.moving.enabled) motion_.update(scan, &beams_, p_.moving, clock_s_ - scan.age_s, odo_);
     state_.moving_points = static_cast<int>(motion_.moving().size());
     if (state_.moving_points > 0) moving_seen_s_ = clock_s_;
-    if (p_.memory.enabled) memory_.add(scan, &beams_, clock_s_ - scan.age_s, odo_);
+    if (p_.memory.enabled) {
+      memory_.add(scan, &beams_, clock_s_ - scan.age_s, odo_);
+      memory_.unseen(scan, clock_s_, odo_);
+    }
   }
   double vx = 0, vy = 0, wz = 0;
   state_.held_for_arm = arm_ok && !arm.following;
@@ -107,11 +110,10 @@ const BaseCommand& VesController::step(const ArmPoints& arm, const Ranges& scan,
   // moving ones as far as they could reach, and what it saw where it cannot see now (a corridor
   // sideways or back reaches into the blind zone).
   const bool moves = std::abs(vx) + std::abs(vy) > 0;
-  if (p_.memory.enabled && moves) memory_.unseen(scan, clock_s_, odo_);
   state_.guard_limited = no_reverse;
   state_.guard_limited |= scan.fresh && platformGuard(p_, scan, &beams_, dt, vx, vy, state_.free_ahead_mm,
                                                      p_.moving.enabled ? &motion_.moving() : nullptr,
-                                                     p_.memory.enabled && moves ? &memory_.unseen() : nullptr);
+                                                     p_.memory.enabled && moves ? &memory_.unseenAt(odo_) : nullptr);
   // The platform's limits: speed, then acceleration from the last command.
   const auto limit = [dt](double target, double last, double vmax, double amax) {
     const double v = std::clamp(target, -vmax, vmax);

@@ -19,8 +19,10 @@ class ScanMemory {
   // A new scan taken at stamp_s with the platform at `pose`: its points mark their cells.
   void add(const Ranges& scan, const BeamTable* beams, double stamp_s, const DeadReckoning& pose);
   // Refreshes unseen(): the centres of the cells marked within keep_s, within range_mm, outside
-  // `scan`'s field of view, in the platform frame now (velocities zero).
+  // `scan`'s field of view (velocities zero). Once per scan: the grid search is the costly part.
   void unseen(const Ranges& scan, double now_s, const DeadReckoning& pose);
+  // The same points in the platform frame at `pose` (every step: the platform moved since).
+  const std::vector<MovingPoint>& unseenAt(const DeadReckoning& pose);
   const std::vector<MovingPoint>& unseen() const { return unseen_; }
   void reset();
 
@@ -34,6 +36,7 @@ class ScanMemory {
   std::vector<float> seen_;   // per cell: when last marked (s), -inf never
   std::vector<float> scratch_;
   std::vector<MovingPoint> unseen_;
+  std::vector<MovingPoint> unseen_odo_;  // unseen_ in the odometry frame
 };
 
 }  // namespace phri::base
