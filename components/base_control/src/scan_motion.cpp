@@ -34,23 +34,23 @@ void DeadReckoning::move(double vx, double vy, double wz, double dt) {
 void ScanMotion::update(const Ranges& scan, const BeamTable* beams, const ScanMotionParams& p, double stamp_s,
                         const DeadReckoning& pose) {
   moving_.clear();
-  const double x_ = pose.x_mm, y_ = pose.y_mm, yaw_ = pose.yaw_rad;
+  const double at_x = pose.x_mm, at_y = pose.y_mm;  // the platform in the odometry frame
   const int n = std::min<int>(scan.count, static_cast<int>(kMaxBeams));
   if (n <= 0) return;
   // Store the new scan in the odometry frame.
   const int slot = (newest_ + 1) % kSlots;
   Scan& now = ring_[static_cast<std::size_t>(slot)];
-  const double c = std::cos(yaw_), s = std::sin(yaw_);
+  const double c = std::cos(pose.yaw_rad), s = std::sin(pose.yaw_rad);
   now.x.resize(static_cast<std::size_t>(n)), now.y.resize(static_cast<std::size_t>(n));
   for (int b = 0; b < n; ++b) {
     double px, py;
     const bool ok = beamPoint(scan, beams, b, px, py) && std::hypot(px, py) <= p.range_mm;
-    now.x[static_cast<std::size_t>(b)] = ok ? x_ + c * px - s * py : std::numeric_limits<double>::quiet_NaN();
-    now.y[static_cast<std::size_t>(b)] = ok ? y_ + s * px + c * py : std::numeric_limits<double>::quiet_NaN();
+    now.x[static_cast<std::size_t>(b)] = ok ? at_x + c * px - s * py : std::numeric_limits<double>::quiet_NaN();
+    now.y[static_cast<std::size_t>(b)] = ok ? at_y + s * px + c * py : std::numeric_limits<double>::quiet_NaN();
   }
-  now.laser_x = x_ + c * scan.mount[0] - s * scan.mount[1];
-  now.laser_y = y_ + s * scan.mount[0] + c * scan.mount[1];
-  now.laser_yaw = yaw_ + scan.mount[2];
+  now.laser_x = at_x + c * scan.mount[0] - s * scan.mount[1];
+  now.laser_y = at_y + s * scan.mount[0] + c * scan.mount[1];
+  now.laser_yaw = pose.yaw_rad + scan.mount[2];
   now.angle_min = scan.angle_min_rad, now.increment = scan.angle_increment_rad, now.stamp_s = stamp_s;
   now.valid = true;
   newest_ = slot;
@@ -103,7 +103,7 @@ void ScanMotion::update(const Ranges& scan, const BeamTable* beams, const ScanMo
     }
     if (!(best2 > noise2) || best2 > far2) continue;  // static, or nothing it could have come from
     // Back into the platform frame, now.
-    const double ux = (qx - bx) / dt, uy = (qy - by) / dt, rx = qx - x_, ry = qy - y_;
+    const double ux = (qx - bx) / dt, uy = (qy - by) / dt, rx = qx - at_x, ry = qy - at_y;
     moving_.push_back({c * rx + s * ry, -s * rx + c * ry, c * ux + s * uy, -s * ux + c * uy});
   }
 }
