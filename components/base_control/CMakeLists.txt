@@ -6,7 +6,7 @@ target_include_directories(phri_base_control_params PUBLIC include)
 target_link_libraries(phri_base_control_params PUBLIC phri_core_config)
 phri_target_warnings(phri_base_control_params)
 
-add_library(phri_base_control STATIC src/ves.cpp src/ves_springs.cpp src/ds_repulsion.cpp src/platform_guard.cpp src/scan_motion.cpp src/scan_memory.cpp
+add_library(phri_base_control STATIC src/ves.cpp src/ves_springs.cpp src/ds_repulsion.cpp src/platform_guard.cpp src/scan.cpp src/scan_motion.cpp src/scan_memory.cpp
             src/decoupling_twist.cpp src/input_gate.cpp)
 target_include_directories(phri_base_control PUBLIC include)
 target_link_libraries(phri_base_control PUBLIC phri_base_control_params phri_kinematics phri_core_config)
