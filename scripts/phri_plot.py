@@ -76,6 +76,27 @@ def series(spec, png):
     plt.close(fig)
 
 
+def latency(spec, png):
+    # One panel per group (e.g. topics, loops, the chain): the share of samples at or above each
+    # latency (a complementary CDF on log axes shows the tail: p99 at 1e-2, p99.9 at 1e-3).
+    groups = spec["groups"]
+    fig, axes = plt.subplots(1, len(groups), figsize=(5 * len(groups), 3.8), squeeze=False)
+    for ax, g in zip(axes[0], groups):
+        for c in g["curves"]:
+            ax.step(c["us"], c["share_at_or_above"], where="post", lw=1.2, label=c["label"])
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xlabel("latency [us]")
+        ax.set_ylabel("share of samples >= latency")
+        ax.set_title(g["title"], fontsize=10)
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend(loc="best", fontsize=7)
+    fig.suptitle(spec["title"])
+    fig.tight_layout()
+    fig.savefig(png)
+    plt.close(fig)
+
+
 def top_view(spec, png):
     m = 1e-3  # mm -> m
     fig, ax = plt.subplots(figsize=(9, 7))
@@ -138,7 +159,7 @@ def top_view(spec, png):
     plt.close(fig)
 
 
-KINDS = {"joints": joints, "series": series, "top_view": top_view}
+KINDS = {"joints": joints, "series": series, "top_view": top_view, "latency": latency}
 
 
 def render(spec_file):

@@ -59,9 +59,26 @@ TEST(LiveRun, EllipseWithObstacleMatchesTheOfflineRun) {
   // simulator skips the ticks it missed (measured: 37 stalls in one run left 2978 samples).
   const double stalled_s = m["host_stalls"]["total_ms"].get<double>() / 1000;
   EXPECT_GT(m["samples"]["joint_states"].get<int>(), 0.95 * 100 * (m["duration_s"].get<double>() - stalled_s));
+  // Where the time went: every component's loop and CPU, the simulator's sensor -> command chain
+  // (one latency per command computed from a joint state, between the 100 Hz periods' bounds).
+  const auto& timing = m["timing"];
+  printf("  chain p50 %.0f us, p99 %.0f us; CPU of all components %.3f s per s\n",
+         timing["chain"]["joint_states->phri/arm/joint_velocity_command"]["p50_us"].get<double>(),
+         timing["chain"]["joint_states->phri/arm/joint_velocity_command"]["p99_us"].get<double>(),
+         timing["cpu_per_s_total"].get<double>());
+  for (const char* c : {"sim", "arm-control"}) {
+    ASSERT_TRUE(timing["components"].contains(c)) << timing.dump();
+    EXPECT_GT(timing["components"][c]["cpu_s"].get<double>(), 0.0) << c;
+    EXPECT_GT(timing["components"][c]["lateness"]["count"].get<double>(), 0.0) << c;
+  }
+  const auto& chain = timing["chain"]["joint_states->phri/arm/joint_velocity_command"];
+  EXPECT_GT(chain["count"].get<double>(), 0.9 * m["samples"][topic].get<double>());
+  EXPECT_GT(chain["p50_us"].get<double>(), 10.0);
+  EXPECT_LT(chain["p50_us"].get<double>(), 20000.0);  // two periods
+  EXPECT_GT(timing["components"]["arm-control"]["topics"]["joint_states"]["count"].get<double>(), 0.0);
   for (const char* file : {"/scenario.yaml", "/arm_control.yaml", "/recording/joint_states.csv",
                            "/recording/ground_truth.csv", "/recording/faults.csv", "/joint_velocities.png",
-                           "/offline/metrics.json"})
+                           "/offline/metrics.json", "/recording/latency.csv", "/latency.png"})
     EXPECT_TRUE(std::ifstream(out + file).good()) << file;
 }
 }  // namespace

@@ -63,7 +63,7 @@ class ArmControlComponent : public Component {
     // predicted forward with the last command, so a late sample neither gaps the command stream nor
     // lets the limits be judged on an old position.
     arm::JointSample sample;
-    const bool have = joint_state_.latest(js_, &js_time_);
+    const bool have = joint_state_.latest(js_, &js_time_, &js_written_ns_);
     if (have) {
       sample.position = js_.position().data(), sample.position_count = js_.position().size();
       sample.velocity = js_.velocity().data(), sample.velocity_count = js_.velocity().size();
@@ -130,6 +130,7 @@ class ArmControlComponent : public Component {
   void safeStop() noexcept override {
     // Decelerate to rest within the acceleration limits, then a zero command.
     try {
+      setTimeNs(cmd_msg_.joint_state_written(), 0);  // computed from no sample
       if (!gate_.stale() && controller_.previousCommand().size() == model_.nq()) {
         input_.mode = arm::Mode::Hold;
         const double dt = 1.0 / params_.rate_hz;
@@ -154,6 +155,7 @@ class ArmControlComponent : public Component {
     for (int i = 0; i < model_.nq(); ++i) cmd_msg_.velocity_rad_s()[static_cast<std::size_t>(i)] = qdot[i];
     cmd_msg_.sequence_number(++sequence_);
     setTimeNow(cmd_msg_.header().stamp());
+    setTimeNs(cmd_msg_.joint_state_written(), js_written_ns_);
     command_.write(cmd_msg_);
     recent_cmds_[sent_count_++ % kRecentCommands] = qdot;
     last_step_time_ = Clock::now();
@@ -333,6 +335,7 @@ class ArmControlComponent : public Component {
   arm::ArmCommand last_cmd_;  // the controller's last (for the status)
   sensor_msgs::msg::JointState js_;
   Clock::time_point js_time_;
+  std::int64_t js_written_ns_ = 0;
   phri::msg::HandTwistCommand twist_msg_;
   phri::msg::ArmModeRequest mode_msg_;
   phri::msg::ObstacleArray obs_msg_;

@@ -106,6 +106,7 @@ LiveRecorder::LiveRecorder(const LivePlan& plan, const scenario::Scenario& sc)
                                                                         std::lock_guard<std::mutex> lock(mutex_);
                                                                         faults_.push_back(m);
                                                                       });
+  health_ = std::make_unique<HealthLedger>(participant_);
 }
 
 LiveRecorder::~LiveRecorder() { stall_watch_.stop(); }
@@ -206,8 +207,14 @@ void LiveRecorder::finish(const LivePlan& plan, const kin::ChainModel& model, co
   }
   m["host_stalls"] = stallsJson(stalls_);
   m["max_joint_velocity_ratio"] = max_v;
+  TimingReport timing = timingReport(health_->snapshot(), participant_, plan.duration_s, plan.out);
+  m["timing"] = std::move(timing.json);
+  timing_table_ = std::move(timing.table);
 }
 
-void LiveRecorder::printStallSummary() const { run_cli::printStallSummary(stalls_, faults_in_stalls_, misses_in_stalls_); }
+void LiveRecorder::printStallSummary() const {
+  run_cli::printStallSummary(stalls_, faults_in_stalls_, misses_in_stalls_);
+  std::fputs(timing_table_.c_str(), stdout);
+}
 
 }  // namespace phri::run_cli

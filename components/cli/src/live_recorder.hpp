@@ -10,6 +10,7 @@
 
 #include "launch.hpp"
 #include "stall_ledger.hpp"
+#include "timing_report.hpp"
 
 #include "phri/core/dds.hpp"
 #include "phri/core/log.hpp"
@@ -76,6 +77,7 @@ class LiveRecorder {
   // Writes the recordings and the joint-velocity figure; fills the metrics every live run has.
   void finish(const LivePlan& plan, const kin::ChainModel& model, const std::string& title, nlohmann::json& m);
   std::uint64_t armCommandMisses() const { return arm_misses_->misses(); }
+  // The host stalls and the timing table (after finish()).
   void printStallSummary() const;
 
  private:
@@ -99,6 +101,8 @@ class LiveRecorder {
   std::unique_ptr<MissLedger> js_misses_;
   std::unique_ptr<dds::Reader<phri::msg::GroundTruthPubSubType>> gt_;
   std::unique_ptr<dds::Reader<phri::msg::SimFaultPubSubType>> fr_;
+  std::unique_ptr<HealthLedger> health_;
+  std::string timing_table_;
   StallLog stalls_;
   std::size_t faults_in_stalls_ = 0;
   std::uint64_t misses_in_stalls_ = 0;

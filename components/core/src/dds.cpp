@@ -2,6 +2,7 @@
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 
+#include <algorithm>
 #include <cstdlib>
 
 namespace phri::dds {
@@ -63,6 +64,17 @@ Participant::~Participant() {
     participant_->delete_contained_entities();
     fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
   }
+}
+
+void Participant::addLatency(std::string name, const LatencyHistogram* h) {
+  std::lock_guard<std::mutex> lock(latency_mutex_);
+  latencies_.emplace_back(std::move(name), h);
+}
+
+void Participant::removeLatency(const LatencyHistogram* h) {
+  std::lock_guard<std::mutex> lock(latency_mutex_);
+  latencies_.erase(std::remove_if(latencies_.begin(), latencies_.end(), [h](const auto& e) { return e.second == h; }),
+                   latencies_.end());
 }
 
 fdds::Topic* Participant::topic(const TopicSpec& spec, fdds::TypeSupport type) {

@@ -14,6 +14,7 @@
 #include <cstring>
 #include <sched.h>
 #include <sys/mman.h>
+#include <ctime>
 #include <iostream>
 
 namespace phri {
@@ -22,6 +23,27 @@ std::atomic<bool> g_stop{false};
 // The middleware's threads run this many SCHED_FIFO levels above the process's loop.
 constexpr int kMiddlewarePriorityAbove = 10;
 extern "C" void onStopSignal(int) { g_stop.store(true); }
+
+double processCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + ts.tv_nsec * 1e-9;
+}
+
+// One histogram into its (sparse) message, in place: after the first health message the sequences
+// have their capacity and refilling them does not allocate.
+void fillLatency(phri::msg::LatencyStats& out, const std::string& name, const LatencyHistogram& h) {
+  if (out.name().to_string() != name) out.name(name);
+  out.bucket().clear(), out.bucket_count().clear();
+  std::uint64_t total = 0;
+  for (int k = 0; k < LatencyHistogram::kBuckets; ++k)
+    if (const auto c = h.bucket(k)) {
+      out.bucket().push_back(static_cast<std::uint8_t>(k));
+      out.bucket_count().push_back(c);
+      total += c;
+    }
+  out.count(total), out.max_us(h.maxUs()), out.sum_us(h.sumUs());
+}
 
 }  // namespace
 
@@ -94,6 +116,12 @@ int runComponent(int argc, char** argv, const std::string& name, const Component
   dds::Writer<phri::msg::ComponentHealthPubSubType> health(*participant, "phri/health");
   phri::msg::ComponentHealth h;
   h.component_name(name);
+  // The loop's own timing beside its readers' latencies: how late each tick woke after its deadline
+  // and how long its step took.
+  LatencyHistogram lateness, step_time;
+  participant->addLatency("loop/lateness", &lateness);
+  participant->addLatency("loop/step", &step_time);
+  const auto started = std::chrono::steady_clock::now();
   auto publishHealth = [&](phri::msg::LifecycleState state, std::uint64_t overruns, const std::string& msg) {
     setTimeNow(h.stamp());
     h.state(state);
@@ -101,6 +129,15 @@ int runComponent(int argc, char** argv, const std::string& name, const Component
     h.rejected_inputs(component->rejectedInputs());
     h.deadline_misses(component->deadlineMisses());
     h.message(msg.substr(0, 255));
+    h.uptime_s(std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
+    h.cpu_s(processCpuSeconds());
+    std::size_t i = 0;
+    participant->forEachLatency([&](const std::string& n, const LatencyHistogram& hist) {
+      if (i >= 32) return;  // the IDL's bound
+      if (h.latency().size() <= i) h.latency().emplace_back();
+      fillLatency(h.latency()[i++], n, hist);
+    });
+    h.latency().resize(i);
     health.write(h);
   };
 
@@ -124,7 +161,11 @@ int runComponent(int argc, char** argv, const std::string& name, const Component
     publishHealth(phri::msg::LIFECYCLE_ACTIVE, 0, "");
     while (!stopRequested()) {
       loop.waitNext();
-      if (component->step() == Step::Finished) break;
+      const auto woke = std::chrono::steady_clock::now();
+      lateness.record(std::chrono::duration<double, std::micro>(woke - loop.lastDeadline()).count());
+      const Step st = component->step();
+      step_time.record(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - woke).count());
+      if (st == Step::Finished) break;
       if (loop.ticks() % health_every == 0) publishHealth(phri::msg::LIFECYCLE_ACTIVE, loop.overruns(), "");
     }
   } catch (const std::exception& e) {
@@ -138,6 +179,8 @@ int runComponent(int argc, char** argv, const std::string& name, const Component
     publishHealth(phri::msg::LIFECYCLE_STOPPED, loop.overruns(), "");
     logger->info("stopped ({} ticks, {} overruns)", loop.ticks(), loop.overruns());
   }
+  participant->removeLatency(&lateness);
+  participant->removeLatency(&step_time);
   return rc;
 }
 

@@ -55,6 +55,30 @@ void plotSeries(const std::string& png, const std::string& title, const std::str
   writeSpec(png, s);
 }
 
+void plotLatency(const std::string& png, const std::string& title, const std::vector<LatencyPanel>& panels) {
+  if (!plotsEnabled()) return;
+  json s{{"kind", "latency"}, {"title", title}, {"groups", json::array()}};
+  for (const auto& p : panels) {
+    json g{{"title", p.title}, {"curves", json::array()}};
+    for (const auto& c : p.curves) {
+      double total = 0;
+      for (double n : c.count) total += n;
+      if (total <= 0) continue;
+      std::vector<double> us, share;
+      double above = total;  // samples in this bucket or later
+      for (std::size_t k = 0; k < c.count.size(); ++k) {
+        if (c.count[k] <= 0) continue;
+        us.push_back(c.upper_us[k]);
+        share.push_back(above / total);
+        above -= c.count[k];
+      }
+      g["curves"].push_back({{"label", c.label}, {"us", numbers(us)}, {"share_at_or_above", numbers(share)}});
+    }
+    s["groups"].push_back(g);
+  }
+  writeSpec(png, s);
+}
+
 void plotTopView(const std::string& png, const std::string& title, const TopView& v) {
   if (!plotsEnabled()) return;
   json s{{"kind", "top_view"}, {"title", title}, {"footprint_radius_mm", v.footprint_radius_mm}};

@@ -9,6 +9,7 @@ namespace phri::sim_process {
 
 ArmPlayer::ArmPlayer(ProcessContext& ctx, const scenario::Scenario& sc, const kin::ChainModel& model, arm::Mode requested)
     : logger_(ctx.logger),
+      participant_(ctx.participant),
       model_(model),
       arm_(model_, scenario::initialConfiguration(sc, model_),
            // The DDS deadline (2 periods) triggers braking; the sim's own clock is the fallback at 4.
@@ -22,12 +23,15 @@ ArmPlayer::ArmPlayer(ProcessContext& ctx, const scenario::Scenario& sc, const ki
       status_(ctx.participant, "phri/arm/status", 0,
               [this](const phri::msg::ArmStatus& m) { clock_.onControllerMode(static_cast<int>(m.mode())); }) {
   commands_.onDeadlineMissed([this](std::uint64_t) { deadline_missed_ = true; });
+  participant_.addLatency(kChainName, &chain_);
   const auto n = static_cast<std::size_t>(model_.nq());
   js_.name(model_.jointNames());
   js_.position().assign(n, 0.0);
   js_.velocity().assign(n, 0.0);
   js_.header().frame_id("arm_base");
 }
+
+ArmPlayer::~ArmPlayer() { participant_.removeLatency(&chain_); }
 
 void ArmPlayer::activate(const phri::msg::ArmModeRequest& request) {
   stall_watch_ = std::make_unique<StallWatch>();
@@ -36,6 +40,8 @@ void ArmPlayer::activate(const phri::msg::ArmModeRequest& request) {
 }
 
 void ArmPlayer::onCommand(const phri::msg::JointVelocityCommand& m) {
+  if (const std::int64_t written = timeNs(m.joint_state_written()); written > 0)
+    chain_.record(static_cast<double>(dds::wallNs() - written) * 1e-3);
   std::lock_guard<std::mutex> lock(mutex_);
   pending_cmd_.resize(static_cast<Eigen::Index>(std::min<std::size_t>(m.velocity_rad_s().size(), kin::kMaxJoints)));
   for (Eigen::Index i = 0; i < pending_cmd_.size(); ++i) pending_cmd_[i] = m.velocity_rad_s()[static_cast<std::size_t>(i)];

@@ -33,6 +33,13 @@ class ArmPlayer {
   using Clock = std::chrono::steady_clock;
 
   ArmPlayer(ProcessContext& ctx, const scenario::Scenario& sc, const kin::ChainModel& model, arm::Mode requested);
+  ~ArmPlayer();
+  ArmPlayer(const ArmPlayer&) = delete;
+  ArmPlayer& operator=(const ArmPlayer&) = delete;
+
+  // The sensor -> command chain's name in the health message's latencies: from a joint_states
+  // sample's write here to the arrival here of the command computed from it.
+  static constexpr const char* kChainName = "chain/joint_states->phri/arm/joint_velocity_command";
 
   // Active: the stall watch starts (at the loop's priority) and the mode request goes out
   // (transient-local: the controller gets it whenever it joins).
@@ -56,6 +63,8 @@ class ArmPlayer {
   void onCommand(const phri::msg::JointVelocityCommand& m);
 
   Logger logger_;
+  dds::Participant& participant_;
+  LatencyHistogram chain_;
   const kin::ChainModel& model_;
   sim::ArmSim arm_;
   std::unique_ptr<StallWatch> stall_watch_;

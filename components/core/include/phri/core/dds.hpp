@@ -3,6 +3,7 @@
 // events are logged and counted. Only process adapters include this header, never algorithm code.
 #pragma once
 
+#include "phri/core/latency_histogram.hpp"
 #include "phri/core/log.hpp"
 #include "phri/core/topics.hpp"
 
@@ -24,6 +25,8 @@
 #include <mutex>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace phri::dds {
 
@@ -46,7 +49,14 @@ struct EventCounters {
   std::atomic<std::uint64_t> incompatible_qos{0};
   std::atomic<std::uint64_t> samples_lost{0};
   std::atomic<int> matched{0};
+  LatencyHistogram latency;  // readers: a sample's source time (the writer's write) -> its take here
 };
+
+// Wall-clock nanoseconds, the clock of a sample's DDS source time stamp.
+inline std::int64_t wallNs() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
 
 class Participant {
  public:
@@ -61,6 +71,16 @@ class Participant {
   const Logger& logger() const { return logger_; }
   int domainId() const { return domain_id_; }
 
+  // The latency histograms this participant's readers (and its component) keep, by name, for the
+  // health message. The histogram must outlive its registration.
+  void addLatency(std::string name, const LatencyHistogram* h);
+  void removeLatency(const LatencyHistogram* h);
+  template <class F>
+  void forEachLatency(F&& f) const {
+    std::lock_guard<std::mutex> lock(latency_mutex_);
+    for (const auto& [name, h] : latencies_) f(name, *h);
+  }
+
  private:
   Logger logger_;
   int domain_id_ = 0;
@@ -68,6 +88,8 @@ class Participant {
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
   std::mutex mutex_;
+  mutable std::mutex latency_mutex_;
+  std::vector<std::pair<std::string, const LatencyHistogram*>> latencies_;
 };
 
 eprosima::fastdds::dds::DataWriterQos writerQos(const ResolvedQos& q,
@@ -187,8 +209,11 @@ class Reader {
     reader_ = sub->create_datareader(topic, readerQos(resolveQos(spec_, rate_hz), sub->get_default_datareader_qos()),
                                      &events_, eprosima::fastdds::dds::StatusMask::all());
     if (!reader_) throw std::runtime_error("topic '" + std::string(topic_name) + "': cannot create reader");
+    participant_ = &participant;
+    participant.addLatency(std::string(topic_name), &counters_.latency);
   }
   ~Reader() {
+    participant_->removeLatency(&counters_.latency);
     if (reader_) {
       reader_->set_listener(nullptr);
       subscriber_->delete_datareader(reader_);
@@ -197,12 +222,14 @@ class Reader {
   Reader(const Reader&) = delete;
   Reader& operator=(const Reader&) = delete;
 
-  // Copies the newest sample into `out`; false if none has arrived yet.
-  bool latest(Msg& out, Clock::time_point* received_at = nullptr) const {
+  // Copies the newest sample into `out`; false if none has arrived yet. `written_ns`: its DDS
+  // source time (wall-clock ns, when its writer wrote it).
+  bool latest(Msg& out, Clock::time_point* received_at = nullptr, std::int64_t* written_ns = nullptr) const {
     std::lock_guard<std::mutex> lock(mutex_);
     if (!has_sample_) return false;
     out = latest_;
     if (received_at) *received_at = received_at_;
+    if (written_ns) *written_ns = written_ns_;
     return true;
   }
   // Age of the newest sample, or a very large duration if none has arrived.
@@ -219,11 +246,14 @@ class Reader {
     eprosima::fastdds::dds::SampleInfo info;
     while (reader->take_next_sample(&scratch_, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
+      const std::int64_t written = info.source_timestamp.to_ns();
+      counters_.latency.record(static_cast<double>(wallNs() - written) * 1e-3);
       counters_.samples.fetch_add(1, std::memory_order_relaxed);
       if (on_sample_) on_sample_(scratch_);
       std::lock_guard<std::mutex> lock(mutex_);
       std::swap(latest_, scratch_);
       received_at_ = Clock::now();
+      written_ns_ = written;
       has_sample_ = true;
     }
   }
@@ -232,12 +262,14 @@ class Reader {
   std::function<void(const Msg&)> on_sample_;
   EventCounters counters_;
   detail::ReaderEvents events_;
+  Participant* participant_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
   Msg scratch_{};
   mutable std::mutex mutex_;
   Msg latest_{};
   Clock::time_point received_at_{};
+  std::int64_t written_ns_ = 0;
   bool has_sample_ = false;
 };
 

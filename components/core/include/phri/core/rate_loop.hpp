@@ -32,6 +32,8 @@ class FixedRateLoop {
 
   Clock::duration period() const { return period_; }
   Clock::time_point nextDeadline() const { return next_; }
+  // The deadline the last waitNext() waited for (its lateness is now - lastDeadline()).
+  Clock::time_point lastDeadline() const { return next_ - period_; }
   double periodSeconds() const { return std::chrono::duration<double>(period_).count(); }
   std::uint64_t overruns() const { return overruns_; }
   std::uint64_t ticks() const { return ticks_; }

@@ -22,6 +22,19 @@ void plotSeries(const std::string& png, const std::string& title, const std::str
                 const std::vector<double>& t, const std::vector<std::vector<double>>& series,
                 const std::vector<std::string>& labels, double band_lo, double band_hi);
 
+// Latency distributions: panels of curves, each the share of samples at or above a latency (log
+// axes), from histograms given as bucket upper edges (us) and counts.
+struct LatencyCurve {
+  std::string label;
+  std::vector<double> upper_us;
+  std::vector<double> count;
+};
+struct LatencyPanel {
+  std::string title;
+  std::vector<LatencyCurve> curves;
+};
+void plotLatency(const std::string& png, const std::string& title, const std::vector<LatencyPanel>& panels);
+
 // Top view (Fig 6.19): obstacles, platform path and footprints, hand and human paths.
 struct TopView {
   std::vector<sim::Pose2> platform;
