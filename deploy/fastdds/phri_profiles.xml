@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- Fast DDS 2.9 profiles for phri. Select with --profiles FILE --profile NAME, or set
+<!-- Fast DDS 2.9 profiles for phri. Select with the flags "profiles FILE" and "profile NAME" of each process, or set
      FASTRTPS_DEFAULT_PROFILES_FILE. See docs/deployment.md. -->
 <dds>
   <profiles xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
@@ -13,6 +13,12 @@
         <interfaceWhiteList>
           <address>127.0.0.1</address>
         </interfaceWhiteList>
+      </transport_descriptor>
+      <!-- Shared memory between the processes of one host (segments of 2 MB per participant). -->
+      <transport_descriptor>
+        <transport_id>phri_shm</transport_id>
+        <type>SHM</type>
+        <segment_size>2097152</segment_size>
       </transport_descriptor>
     </transport_descriptors>
 
@@ -55,6 +61,35 @@
             </udpv4>
           </locator>
         </defaultUnicastLocatorList>
+      </rtps>
+    </participant>
+
+    <!-- One host, data over shared memory: discovery as phri_loopback (unicast on 127.0.0.1), user
+         data through shared-memory segments (no socket send per reader). -->
+    <participant profile_name="phri_local_shm">
+      <rtps>
+        <name>phri_local_shm</name>
+        <userTransports>
+          <transport_id>phri_shm</transport_id>
+          <transport_id>phri_udp_loopback</transport_id>
+        </userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <builtin>
+          <initialPeersList>
+            <locator>
+              <udpv4>
+                <address>127.0.0.1</address>
+              </udpv4>
+            </locator>
+          </initialPeersList>
+          <metatrafficUnicastLocatorList>
+            <locator>
+              <udpv4>
+                <address>127.0.0.1</address>
+              </udpv4>
+            </locator>
+          </metatrafficUnicastLocatorList>
+        </builtin>
       </rtps>
     </participant>
   </profiles>

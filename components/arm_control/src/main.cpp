@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <array>
 #include <atomic>
+#include <condition_variable>
 #include <filesystem>
 #include <memory>
 
@@ -32,7 +33,7 @@ class ArmControlComponent : public Component {
             (std::filesystem::path(ctx.options.config_file).parent_path() / params_.robot).string())),
         controller_(model_, params_.controller),
         gate_(model_, 1.0 / params_.rate_hz),
-        joint_state_(ctx.participant, "joint_states", params_.rate_hz),
+        joint_state_(ctx.participant, "joint_states", params_.rate_hz, {}, [this] { onJointState(); }),
         hand_twist_(ctx.participant, "phri/arm/hand_twist"),
         mode_(ctx.participant, "phri/arm/mode"),
         obstacles_(ctx.participant, "phri/perception/arm_obstacles"),
@@ -49,6 +50,23 @@ class ArmControlComponent : public Component {
   }
 
   double rateHz() const override { return params_.rate_hz; }
+  bool eventDriven() const override { return params_.trigger == arm::StepTrigger::JointState; }
+  // A step per joint state, at most one per half period (a faster sensor is decimated).
+  std::optional<Clock::time_point> waitForInput(Clock::time_point until) override {
+    std::unique_lock<std::mutex> lock(wake_mutex_);
+    const auto not_before = last_wake_ + std::chrono::duration_cast<Clock::duration>(
+                                             std::chrono::duration<double>(0.5 / params_.rate_hz));
+    for (;;) {
+      if (!wake_.wait_until(lock, until, [this] { return js_arrivals_ != js_seen_; })) {
+        last_wake_ = Clock::now();
+        return std::nullopt;
+      }
+      js_seen_ = js_arrivals_;
+      if (js_arrived_ >= not_before) break;
+    }
+    last_wake_ = Clock::now();
+    return js_arrived_;
+  }
   std::uint32_t rejectedInputs() const override { return rejected_.total(); }
   std::uint32_t deadlineMisses() const override {
     return static_cast<std::uint32_t>(joint_state_.counters().deadline_missed.load());
@@ -161,6 +179,15 @@ class ArmControlComponent : public Component {
     last_step_time_ = Clock::now();
     last_step_start_ = step_start;
     commanded_last_tick_ = true;
+  }
+
+  void onJointState() {
+    {
+      std::lock_guard<std::mutex> lock(wake_mutex_);
+      ++js_arrivals_;
+      js_arrived_ = Clock::now();
+    }
+    wake_.notify_one();
   }
 
   const kin::JointVector& lastSent() const { return recent_cmds_[(sent_count_ - 1) % kRecentCommands]; }
@@ -322,6 +349,11 @@ class ArmControlComponent : public Component {
   kin::ChainModel model_;
   arm::ArmController controller_;
   arm::JointStateGate gate_;
+  // The event-driven loop's wake-up by the joint_states listener (before the reader: it calls it).
+  std::mutex wake_mutex_;
+  std::condition_variable wake_;
+  std::uint64_t js_arrivals_ = 0, js_seen_ = 0;
+  Clock::time_point js_arrived_{}, last_wake_{};
   phri::dds::Reader<sensor_msgs::msg::JointStatePubSubType> joint_state_;
   phri::dds::Reader<phri::msg::HandTwistCommandPubSubType> hand_twist_;
   phri::dds::Reader<phri::msg::ArmModeRequestPubSubType> mode_;

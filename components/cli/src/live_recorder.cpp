@@ -56,6 +56,7 @@ void writeArmControlConfig(const scenario::Scenario& sc, const LivePlan& plan) {
   arm::ArmProcessParams p;
   p.robot = plan.robot;
   p.rate_hz = sc.sim.controller_rate_hz;
+  p.trigger = plan.arm_trigger;
   p.controller = scenario::controllerParams(sc, scenario::scenarioRobot(sc));  // as offline (reach on a platform)
   writeFileAtomically((plan.out / "arm_control.yaml").string(), config::toYaml(p));
 }
@@ -186,6 +187,7 @@ void LiveRecorder::finish(const LivePlan& plan, const kin::ChainModel& model, co
   }
   const char* arm_topic = "phri/arm/joint_velocity_command";
   m["duration_s"] = plan.duration_s;
+  m["arm_trigger"] = plan.arm_trigger == arm::StepTrigger::JointState ? "joint_state" : "timer";
   m["faults"] = faults_.size();
   m["faults_by_kind"] = by_kind;
   m["faults_during_host_stalls"] = faults_in_stalls_;

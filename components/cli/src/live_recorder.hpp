@@ -12,6 +12,7 @@
 #include "stall_ledger.hpp"
 #include "timing_report.hpp"
 
+#include "phri/arm_control/process_params.hpp"
 #include "phri/core/dds.hpp"
 #include "phri/core/log.hpp"
 #include "phri/kinematics/model.hpp"
@@ -46,6 +47,7 @@ struct LivePlan {
   std::filesystem::path out;
   std::string robot;  // absolute
   double duration_s = 0;
+  arm::StepTrigger arm_trigger = arm::StepTrigger::Timer;
   launch::SystemConfig system;
   launch::LaunchOptions launch;
 };

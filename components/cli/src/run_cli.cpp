@@ -82,14 +82,16 @@ struct Args {
   double duration = 0;
   int domain = -1;
   std::string log_level = "warn";
+  arm::StepTrigger arm_trigger = arm::StepTrigger::Timer;
 };
 
 int run(const Args& a) {
   const scenario::Scenario sc = scenario::loadScenario(a.file);
   LivePlan plan = planLiveRun(sc, a.out, a.duration, a.domain, a.log_level);
+  plan.arm_trigger = a.arm_trigger;
   if (sc.mobile()) return runMobile(sc, plan);
   writeArmControlConfig(sc, plan);
-  plan.system.components = {liveComponent(plan, "sim", "phri-sim", "scenario.yaml", 70, /*ends_run*/ true),
+  plan.system.components = {liveComponent(plan, "sim", "phri-sim", "scenario.yaml", 84, /*ends_run*/ true),
                             liveComponent(plan, "arm_control", "phri-arm-control", "arm_control.yaml", 80)};
   LiveRecorder rec(plan, sc);
   const int rc = rec.run(plan, {});
@@ -126,6 +128,10 @@ void addCommands(CLI::App& app, int& rc) {
   r->add_option("--duration", args.duration, "seconds of scenario time (default: the scenario's)");
   r->add_option("--domain", args.domain, "DDS domain id (default: a fresh one)");
   r->add_option("--log-level", args.log_level, "log level of the components");
+  r->add_option("--arm-trigger", args.arm_trigger,
+                "what starts an arm control step: timer (its own clock) or joint_state (each sample's arrival)")
+      ->transform(CLI::CheckedTransformer(std::map<std::string, arm::StepTrigger>{
+          {"timer", arm::StepTrigger::Timer}, {"joint_state", arm::StepTrigger::JointState}}));
   r->callback([&rc] {
     rc = cli::guarded("phri run", [] { return run(args); });
   });

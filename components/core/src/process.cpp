@@ -154,19 +154,32 @@ int runComponent(int argc, char** argv, const std::string& name, const Component
   }
   int rc = 0;
   FixedRateLoop loop(component->rateHz());
+  std::uint64_t ticks = 0;
   const auto health_every = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(component->rateHz()));
   try {
     component->activate();
     logger->info("active");
     publishHealth(phri::msg::LIFECYCLE_ACTIVE, 0, "");
+    // Lateness: of the wake-up after the period's deadline (timer), or after the input's arrival
+    // (event-driven; after `until` when none came).
+    const bool event_driven = component->eventDriven();
+    const auto wait_at_most = std::chrono::duration_cast<std::chrono::steady_clock::duration>(1.5 * loop.period());
+    auto last_wake = std::chrono::steady_clock::now();
     while (!stopRequested()) {
-      loop.waitNext();
-      const auto woke = std::chrono::steady_clock::now();
-      lateness.record(std::chrono::duration<double, std::micro>(woke - loop.lastDeadline()).count());
+      std::chrono::steady_clock::time_point due;
+      if (event_driven) {
+        const auto until = last_wake + wait_at_most;
+        due = component->waitForInput(until).value_or(until);
+      } else {
+        loop.waitNext();
+        due = loop.lastDeadline();
+      }
+      const auto woke = last_wake = std::chrono::steady_clock::now();
+      lateness.record(std::chrono::duration<double, std::micro>(woke - due).count());
       const Step st = component->step();
       step_time.record(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - woke).count());
       if (st == Step::Finished) break;
-      if (loop.ticks() % health_every == 0) publishHealth(phri::msg::LIFECYCLE_ACTIVE, loop.overruns(), "");
+      if (++ticks % health_every == 0) publishHealth(phri::msg::LIFECYCLE_ACTIVE, loop.overruns(), "");
     }
   } catch (const std::exception& e) {
     component->safeStop();
@@ -177,7 +190,7 @@ int runComponent(int argc, char** argv, const std::string& name, const Component
   if (rc == 0) {
     component->safeStop();
     publishHealth(phri::msg::LIFECYCLE_STOPPED, loop.overruns(), "");
-    logger->info("stopped ({} ticks, {} overruns)", loop.ticks(), loop.overruns());
+    logger->info("stopped ({} ticks, {} overruns)", ticks, loop.overruns());
   }
   participant->removeLatency(&lateness);
   participant->removeLatency(&step_time);

@@ -42,10 +42,10 @@ class ArmStage : public Stage {
   }
 
   void step(const ArmPlayer& arm, double /*dt*/, long tick) override {
-    if (tick % js_every_ == 0) publishTruth(arm);
-    if (tick % twist_every_ == 0) publishTask(arm);
-    if (tick % obs_every_ == 0) publishObstacles(arm);
-    if (sc_.sim.ft_sensor && tick % ft_every_ == 0) publishWrench(arm);
+    if (due(tick, js_every_, kPhaseTruth)) publishTruth(arm);
+    if (due(tick, twist_every_, kPhaseTask)) publishTask(arm);
+    if (due(tick, obs_every_, kPhaseObstacles)) publishObstacles(arm);
+    if (sc_.sim.ft_sensor && due(tick, ft_every_, kPhaseWrench)) publishWrench(arm);
   }
 
  private:

@@ -75,12 +75,12 @@ class PlatformStage : public Stage {
     world_.primitivesAt(t_, prims_);
     if (started_) base_.step(dt, t_, prims_);
     kin::forwardKinematics(model_, data_, arm.arm().q());
-    if (tick % js_every_ == 0) publishTruth();
-    if (tick % task_every_ == 0) publishOdomAndTask();
-    if (tick % obs_every_ == 0) publishArmObstacles();
-    if (tick % obs_every_ == 0 && !sc_.platform->objects.empty()) publishObject();
-    if (tick % scan_every_ == 0) publishScan();
-    if (tick % ft_every_ == 0) publishWrench();
+    if (due(tick, js_every_, kPhaseTruth)) publishTruth();
+    if (due(tick, task_every_, kPhaseTask)) publishOdomAndTask();
+    if (due(tick, obs_every_, kPhaseObstacles)) publishArmObstacles();
+    if (due(tick, obs_every_, kPhaseObject) && !sc_.platform->objects.empty()) publishObject();
+    if (due(tick, scan_every_, kPhaseScan)) publishScan();
+    if (due(tick, ft_every_, kPhaseWrench)) publishWrench();
   }
 
   std::vector<sim::Fault> takeFaults() override { return base_.takeFaults(); }

@@ -9,6 +9,15 @@
 
 namespace phri::sim_process {
 
+// Whether a stream published every `every` ticks is due on this tick. Each stream has its own
+// phase: publishing all of them on one tick (joint_states, ground truth, wrench, odometry and the
+// laser's ray casting every 10th tick) made that tick take up to 2.5 ms of the 1 ms period and the
+// loop overran 45 times a second. joint_states and the ground truth keep phase 0 (the recorder
+// pairs them by time).
+inline bool due(long tick, long every, long phase) { return tick % every == phase % every; }
+enum StreamPhase : long { kPhaseTruth = 0, kPhaseWrench = 1, kPhaseTask = 2, kPhaseScan = 3, kPhaseObstacles = 7,
+                          kPhaseObject = 8 };
+
 // What a scenario adds to the arm: its task source, its obstacles, its other models and their
 // topics. Stepped once per loop tick after the arm moved.
 class Stage {

@@ -8,9 +8,19 @@
 
 namespace phri::arm {
 
+// What starts a control step: the loop's own timer at rate_hz, or each joint_states sample as it
+// arrives (at most rate_hz; 1.5 periods without one and the step runs anyway, to notice a stale
+// stream). The timer adds up to a period of latency and beats against the sensor's clock.
+enum class StepTrigger { Timer, JointState };
+constexpr auto enumNames(StepTrigger) {
+  return std::array{config::EnumName<StepTrigger>{"timer", StepTrigger::Timer},
+                    config::EnumName<StepTrigger>{"joint_state", StepTrigger::JointState}};
+}
+
 struct ArmProcessParams {
   std::string robot;  // relative to the config file
   double rate_hz = 100;
+  StepTrigger trigger = StepTrigger::Timer;
   double default_task_timeout_s = 0.5;  // when a HandTwistCommand says 0
   int max_obstacles = 64;
   arm::ControllerParams controller;
@@ -18,6 +28,7 @@ struct ArmProcessParams {
   void fields(A& r) {
     r.required("robot", robot);
     r.optional("rate_hz", rate_hz);
+    r.optional("trigger", trigger);
     r.optional("default_task_timeout_s", default_task_timeout_s);
     r.optional("max_obstacles", max_obstacles);
     r.optional("controller", controller);

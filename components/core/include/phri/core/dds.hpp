@@ -195,11 +195,13 @@ class Reader {
   using Msg = typename PubSubT::type;
   using Clock = std::chrono::steady_clock;
 
-  // `on_sample` (optional) runs on the listener thread for every valid sample.
+  // `on_sample` (optional) runs on the listener thread for every valid sample; `on_stored` after
+  // the sample became the newest one that latest() returns (to wake a loop that waits for it).
   Reader(Participant& participant, std::string_view topic_name, double rate_hz = 0,
-         std::function<void(const Msg&)> on_sample = {})
+         std::function<void(const Msg&)> on_sample = {}, std::function<void()> on_stored = {})
       : spec_(topicSpec(topic_name)),
         on_sample_(std::move(on_sample)),
+        on_stored_(std::move(on_stored)),
         events_(std::string(topic_name), participant.logger(), counters_, [this](eprosima::fastdds::dds::DataReader* r) { drain(r); }) {
     eprosima::fastdds::dds::TypeSupport type(new PubSubT());
     checkTopicType(spec_, type.get_type_name());
@@ -250,16 +252,20 @@ class Reader {
       counters_.latency.record(static_cast<double>(wallNs() - written) * 1e-3);
       counters_.samples.fetch_add(1, std::memory_order_relaxed);
       if (on_sample_) on_sample_(scratch_);
-      std::lock_guard<std::mutex> lock(mutex_);
-      std::swap(latest_, scratch_);
-      received_at_ = Clock::now();
-      written_ns_ = written;
-      has_sample_ = true;
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        std::swap(latest_, scratch_);
+        received_at_ = Clock::now();
+        written_ns_ = written;
+        has_sample_ = true;
+      }
+      if (on_stored_) on_stored_();
     }
   }
 
   const TopicSpec& spec_;
   std::function<void(const Msg&)> on_sample_;
+  std::function<void()> on_stored_;
   EventCounters counters_;
   detail::ReaderEvents events_;
   Participant* participant_ = nullptr;

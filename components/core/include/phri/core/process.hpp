@@ -7,9 +7,12 @@
 #include "phri/core/dds.hpp"
 #include "phri/core/log.hpp"
 
+#include <chrono>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
+#include <thread>
 
 namespace phri {
 
@@ -31,6 +34,14 @@ class Component {
   virtual double rateHz() const = 0;
   virtual void activate() {}
   virtual Step step() = 0;           // one tick of the fixed-rate loop
+  // An event-driven component's loop does not sleep to its next period: it waits here for its input
+  // and steps when it arrives. Returns the input's arrival, or nothing at `until` (1.5 periods
+  // after the last step): the loop then steps anyway, so a silent input is noticed as stale.
+  virtual bool eventDriven() const { return false; }
+  virtual std::optional<std::chrono::steady_clock::time_point> waitForInput(std::chrono::steady_clock::time_point until) {
+    std::this_thread::sleep_until(until);
+    return std::nullopt;
+  }
   virtual void safeStop() noexcept {}  // send the final stop; must not throw
   virtual std::uint32_t rejectedInputs() const { return 0; }
   virtual std::uint32_t deadlineMisses() const { return 0; }
