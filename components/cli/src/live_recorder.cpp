@@ -135,6 +135,7 @@ int LiveRecorder::run(const LivePlan& plan, std::function<std::string()> status)
       std::fflush(stdout);
     }
   });
+  start_wall_s_ = static_cast<double>(dds::wallNs()) * 1e-9;
   const int rc = launch::runSystem(plan.system, fs::absolute(plan.out).string(), plan.launch);
   done = true;
   progress.join();
@@ -209,7 +210,7 @@ void LiveRecorder::finish(const LivePlan& plan, const kin::ChainModel& model, co
   }
   m["host_stalls"] = stallsJson(stalls_);
   m["max_joint_velocity_ratio"] = max_v;
-  TimingReport timing = timingReport(health_->snapshot(), participant_, plan.duration_s, plan.out);
+  TimingReport timing = timingReport(health_->snapshot(), participant_, plan.duration_s, start_wall_s_, plan.out);
   m["timing"] = std::move(timing.json);
   timing_table_ = std::move(timing.table);
 }

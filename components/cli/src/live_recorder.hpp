@@ -105,6 +105,7 @@ class LiveRecorder {
   std::unique_ptr<dds::Reader<phri::msg::SimFaultPubSubType>> fr_;
   std::unique_ptr<HealthLedger> health_;
   std::string timing_table_;
+  double start_wall_s_ = 0;  // when the launch began (wall clock)
   StallLog stalls_;
   std::size_t faults_in_stalls_ = 0;
   std::uint64_t misses_in_stalls_ = 0;

@@ -91,7 +91,7 @@ int run(const Args& a) {
   plan.arm_trigger = a.arm_trigger;
   if (sc.mobile()) return runMobile(sc, plan);
   writeArmControlConfig(sc, plan);
-  plan.system.components = {liveComponent(plan, "sim", "phri-sim", "scenario.yaml", 84, /*ends_run*/ true),
+  plan.system.components = {liveComponent(plan, "sim", "phri-sim", "scenario.yaml", 91, /*ends_run*/ true),
                             liveComponent(plan, "arm_control", "phri-arm-control", "arm_control.yaml", 80)};
   LiveRecorder rec(plan, sc);
   const int rc = rec.run(plan, {});

@@ -129,7 +129,7 @@ double platformPathDeviation(const std::vector<TruthSample>& live, const std::ve
 
 int runMobile(const scenario::Scenario& sc, LivePlan& plan) {
   writeComponentConfigs(sc, plan);
-  plan.system.components = {liveComponent(plan, "sim", "phri-sim", "scenario.yaml", 84, /*ends_run*/ true),
+  plan.system.components = {liveComponent(plan, "sim", "phri-sim", "scenario.yaml", 91, /*ends_run*/ true),
                             liveComponent(plan, "arm_control", "phri-arm-control", "arm_control.yaml", 80),
                             liveComponent(plan, "base_control", "phri-base-control", "base_control.yaml", 75),
                             liveComponent(plan, "force_sensing", "phri-force-sensing", "force_sensing.yaml", 78)};

@@ -28,12 +28,14 @@ LatencySummary summaryOf(const phri::msg::LatencyStats& s) {
     if (s.bucket()[i] < LatencyHistogram::kBuckets) out.buckets[s.bucket()[i]] += s.bucket_count()[i];
   for (auto c : out.buckets) out.count += c;
   out.max_us = s.max_us();
+  out.max_at_s = s.max_at_s();
   out.sum_us = s.sum_us();
   return out;
 }
 
-json summaryJson(const LatencySummary& s) {
+json summaryJson(const LatencySummary& s, double run_start_wall_s) {
   return {{"count", s.count},
+          {"max_at_run_s", s.max_at_s > 0 ? s.max_at_s - run_start_wall_s : 0.0},
           {"p50_us", s.percentileUs(0.5)},
           {"p99_us", s.percentileUs(0.99)},
           {"p999_us", s.percentileUs(0.999)},
@@ -70,7 +72,7 @@ void writeCsv(const std::filesystem::path& file, const std::vector<Row>& rows) {
 }  // namespace
 
 TimingReport timingReport(const std::map<std::string, phri::msg::ComponentHealth>& health, const dds::Participant& recorder,
-                          double run_s, const std::filesystem::path& out) {
+                          double run_s, double run_start_wall_s, const std::filesystem::path& out) {
   std::vector<Row> rows;
   json comps = json::object(), chain = json::object();
   double cpu_total = 0, cpu_per_s_total = 0;
@@ -88,11 +90,11 @@ TimingReport timingReport(const std::map<std::string, phri::msg::ComponentHealth
       Row r{name, l.name().to_string(), summaryOf(l)};
       const std::string& n = r.name;
       if (n.rfind("loop/", 0) == 0)
-        c[n.substr(5)] = summaryJson(r.s);
+        c[n.substr(5)] = summaryJson(r.s, run_start_wall_s);
       else if (n.rfind("chain/", 0) == 0)
-        chain[n.substr(6)] = summaryJson(r.s);
+        chain[n.substr(6)] = summaryJson(r.s, run_start_wall_s);
       else
-        topics[n] = summaryJson(r.s);
+        topics[n] = summaryJson(r.s, run_start_wall_s);
       rows.push_back(std::move(r));
     }
     c["topics"] = topics;
@@ -101,7 +103,7 @@ TimingReport timingReport(const std::map<std::string, phri::msg::ComponentHealth
   json run_topics = json::object();
   recorder.forEachLatency([&](const std::string& n, const LatencyHistogram& hist) {
     Row r{"run", n, LatencySummary::of(hist)};
-    run_topics[n] = summaryJson(r.s);
+    run_topics[n] = summaryJson(r.s, run_start_wall_s);
     rows.push_back(std::move(r));
   });
 
@@ -117,14 +119,15 @@ TimingReport timingReport(const std::map<std::string, phri::msg::ComponentHealth
 
   std::ostringstream t;
   char line[256];
-  std::snprintf(line, sizeof line, "[run] timing        %-52s %8s %9s %9s %9s %9s\n", "stream", "samples", "p50 us",
-                "p99 us", "p99.9 us", "max us");
+  std::snprintf(line, sizeof line, "[run] timing        %-52s %8s %9s %9s %9s %9s %8s\n", "stream", "samples", "p50 us",
+                "p99 us", "p99.9 us", "max us", "max at s");
   t << line;
   for (const auto& r : rows) {
     if (r.s.count == 0) continue;
-    std::snprintf(line, sizeof line, "[run]   %-14s %-52s %8llu %9.0f %9.0f %9.0f %9.0f\n", r.component.c_str(),
+    std::snprintf(line, sizeof line, "[run]   %-14s %-52s %8llu %9.0f %9.0f %9.0f %9.0f %8.2f\n", r.component.c_str(),
                   r.name.c_str(), static_cast<unsigned long long>(r.s.count), r.s.percentileUs(0.5),
-                  r.s.percentileUs(0.99), r.s.percentileUs(0.999), r.s.max_us);
+                  r.s.percentileUs(0.99), r.s.percentileUs(0.999), r.s.max_us,
+                  r.s.max_at_s > 0 ? r.s.max_at_s - run_start_wall_s : 0.0);
     t << line;
   }
   for (const auto& [name, h] : health) {

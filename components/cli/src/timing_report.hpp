@@ -33,16 +33,17 @@ class HealthLedger {
 };
 
 LatencySummary summaryOf(const phri::msg::LatencyStats& s);
-// {count, p50_us, p99_us, p999_us, max_us, mean_us}
-nlohmann::json summaryJson(const LatencySummary& s);
+// {count, max_at_run_s, p50_us, p99_us, p999_us, max_us, mean_us}; max_at_run_s: when the maximum
+// happened, in s since the run started (the launch).
+nlohmann::json summaryJson(const LatencySummary& s, double run_start_wall_s);
 
 struct TimingReport {
   nlohmann::json json;  // metrics.json's "timing"
   std::string table;    // printed at the end of phri run
 };
 // `recorder`: the recorder's own participant (its readers' latencies, named "run" in the report).
-// Writes recording/latency.csv and the latency figure into `out`.
+// Writes recording/latency.csv and the latency figure into `out`. run_start_wall_s: the launch's wall clock.
 TimingReport timingReport(const std::map<std::string, phri::msg::ComponentHealth>& health, const dds::Participant& recorder,
-                          double run_s, const std::filesystem::path& out);
+                          double run_s, double run_start_wall_s, const std::filesystem::path& out);
 
 }  // namespace phri::run_cli

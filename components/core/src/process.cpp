@@ -42,7 +42,7 @@ void fillLatency(phri::msg::LatencyStats& out, const std::string& name, const La
       out.bucket_count().push_back(c);
       total += c;
     }
-  out.count(total), out.max_us(h.maxUs()), out.sum_us(h.sumUs());
+  out.count(total), out.max_us(h.maxUs()), out.max_at_s(h.maxAtSeconds()), out.sum_us(h.sumUs());
 }
 
 }  // namespace

@@ -25,10 +25,6 @@ class ArmStage : public Stage {
         truth_(ctx.participant, "sim/ground_truth", sc.sim.joint_state_rate_hz),
         ft_(sc.sim.ft_sensor.value_or(sim::FtSensorParams{}), sc.noise.seed + 3),
         wrench_(ctx.participant, "force/raw", sc.sim.ft_sensor ? sc.sim.ft_sensor->rate_hz : 0.0) {
-    js_every_ = every(sc.sim.joint_state_rate_hz);
-    obs_every_ = every(sc.sim.obstacle_rate_hz);
-    twist_every_ = every(sc.sim.task_rate_hz);
-    if (sc.sim.ft_sensor) ft_every_ = every(sc.sim.ft_sensor->rate_hz);
   }
 
   arm::Mode requestedMode() const override { return sc_.task.mode; }
@@ -42,10 +38,10 @@ class ArmStage : public Stage {
   }
 
   void step(const ArmPlayer& arm, double /*dt*/, long tick) override {
-    if (due(tick, js_every_, kPhaseTruth)) publishTruth(arm);
-    if (due(tick, twist_every_, kPhaseTask)) publishTask(arm);
-    if (due(tick, obs_every_, kPhaseObstacles)) publishObstacles(arm);
-    if (sc_.sim.ft_sensor && due(tick, ft_every_, kPhaseWrench)) publishWrench(arm);
+    if (truth_due_(tick)) publishTruth(arm);
+    if (task_due_(tick)) publishTask(arm);
+    if (obstacles_due_(tick)) publishObstacles(arm);
+    if (wrench_due_(tick) && sc_.sim.ft_sensor) publishWrench(arm);
   }
 
  private:
@@ -128,7 +124,9 @@ class ArmStage : public Stage {
   phri::msg::HandTwistCommand tw_;
   phri::msg::GroundTruth gt_;
   geometry_msgs::msg::WrenchStamped wr_;
-  long js_every_ = 10, obs_every_ = 33, twist_every_ = 20, ft_every_ = 10;
+  Divider truth_due_{every(sc_.sim.joint_state_rate_hz), kPhaseTruth}, task_due_{every(sc_.sim.task_rate_hz), kPhaseTask},
+      obstacles_due_{every(sc_.sim.obstacle_rate_hz), kPhaseObstacles},
+      wrench_due_{sc_.sim.ft_sensor ? every(sc_.sim.ft_sensor->rate_hz) : 1, kPhaseWrench};
 };
 
 }  // namespace

@@ -21,7 +21,7 @@ class ScenarioPlayer : public Component {
         model_(scenario::scenarioRobot(sc_)),
         stage_(sc_.mobile() ? makePlatformStage(ctx, sc_, model_) : makeArmStage(ctx, sc_, model_)),
         arm_(ctx, sc_, model_, stage_->requestedMode()),
-        js_every_(std::max(1L, std::lround(sc_.sim.rate_hz / sc_.sim.joint_state_rate_hz))) {
+        js_due_(std::max(1L, std::lround(sc_.sim.rate_hz / sc_.sim.joint_state_rate_hz)), 0) {
     logger_->info("scenario '{}': {} s, waiting for the controller in mode {}", sc_.name, sc_.duration_s,
                   arm::toString(stage_->requestedMode()));
   }
@@ -32,9 +32,12 @@ class ScenarioPlayer : public Component {
   void activate() override { arm_.activate(stage_->modeRequest()); }
 
   Step step() override {
-    const double dt = arm_.advance(ArmPlayer::Clock::now());
-    ++tick_;
-    if (tick_ % js_every_ == 0) arm_.publishJointState();
+    const auto now = ArmPlayer::Clock::now();
+    const double dt = arm_.advance(now);
+    // The tick on the loop's time grid (overrun ticks counted), for the publication dividers.
+    if (tick_ == 0) first_tick_ = now;
+    tick_ = 1 + static_cast<long>(std::chrono::duration<double>(now - first_tick_).count() * sc_.sim.rate_hz);
+    if (js_due_(tick_)) arm_.publishJointState();
     stage_->step(arm_, dt, tick_);
     arm_.publishFaults(stage_->takeFaults());
     if (arm_.started() && arm_.t() >= sc_.duration_s) {
@@ -59,8 +62,9 @@ class ScenarioPlayer : public Component {
   kin::ChainModel model_;
   std::unique_ptr<Stage> stage_;
   ArmPlayer arm_;
-  long js_every_;
+  Divider js_due_;
   long tick_ = 0;
+  ArmPlayer::Clock::time_point first_tick_{};
 };
 
 }  // namespace

@@ -75,12 +75,12 @@ class PlatformStage : public Stage {
     world_.primitivesAt(t_, prims_);
     if (started_) base_.step(dt, t_, prims_);
     kin::forwardKinematics(model_, data_, arm.arm().q());
-    if (due(tick, js_every_, kPhaseTruth)) publishTruth();
-    if (due(tick, task_every_, kPhaseTask)) publishOdomAndTask();
-    if (due(tick, obs_every_, kPhaseObstacles)) publishArmObstacles();
-    if (due(tick, obs_every_, kPhaseObject) && !sc_.platform->objects.empty()) publishObject();
-    if (due(tick, scan_every_, kPhaseScan)) publishScan();
-    if (due(tick, ft_every_, kPhaseWrench)) publishWrench();
+    if (truth_due_(tick)) publishTruth();
+    if (task_due_(tick)) publishOdomAndTask();
+    if (obstacles_due_(tick)) publishArmObstacles();
+    if (object_due_(tick) && !sc_.platform->objects.empty()) publishObject();
+    if (scan_due_(tick)) publishScan();
+    if (wrench_due_(tick)) publishWrench();
   }
 
   std::vector<sim::Fault> takeFaults() override { return base_.takeFaults(); }
@@ -242,9 +242,10 @@ class PlatformStage : public Stage {
   phri::msg::TrackedObject obj_;
   double t_ = 0;
   // Publication dividers of the loop, from the scenario's rates.
-  long js_every_ = every(sc_.sim.joint_state_rate_hz), task_every_ = every(sc_.sim.task_rate_hz),
-       obs_every_ = every(sc_.sim.obstacle_rate_hz), scan_every_ = every(sc_.platform->laser.rate_hz),
-       ft_every_ = every(sc_.platform->ft_sensor.rate_hz);
+  Divider truth_due_{every(sc_.sim.joint_state_rate_hz), kPhaseTruth}, task_due_{every(sc_.sim.task_rate_hz), kPhaseTask},
+      obstacles_due_{every(sc_.sim.obstacle_rate_hz), kPhaseObstacles},
+      object_due_{every(sc_.sim.obstacle_rate_hz), kPhaseObject}, scan_due_{every(sc_.platform->laser.rate_hz), kPhaseScan},
+      wrench_due_{every(sc_.platform->ft_sensor.rate_hz), kPhaseWrench};
 };
 }  // namespace
 

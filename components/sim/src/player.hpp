@@ -9,12 +9,30 @@
 
 namespace phri::sim_process {
 
-// Whether a stream published every `every` ticks is due on this tick. Each stream has its own
-// phase: publishing all of them on one tick (joint_states, ground truth, wrench, odometry and the
-// laser's ray casting every 10th tick) made that tick take up to 2.5 ms of the 1 ms period and the
-// loop overran 45 times a second. joint_states and the ground truth keep phase 0 (the recorder
-// pairs them by time).
-inline bool due(long tick, long every, long phase) { return tick % every == phase % every; }
+// A stream published every `every` ticks of the loop's time grid, at its own phase. `tick` counts
+// the grid's periods since the loop started, the ones it overran included, so an overrun does not
+// delay a stream: the next tick publishes it (counting executed ticks instead stretched the 100 Hz
+// joint_states to 11-14 ms whenever the loop overran). Each stream has its own phase: all of them on
+// one tick (joint_states, ground truth, wrench, odometry and the laser's ray casting every 10th)
+// made that tick take up to 2.5 ms of the 1 ms period. joint_states and the ground truth keep phase
+// 0 (the recorder pairs them by time).
+class Divider {
+ public:
+  Divider(long every, long phase) : every_(std::max(1L, every)), phase_(phase % every_), last_(slot(0)) {}
+  bool operator()(long tick) {
+    const long s = slot(tick);
+    if (s == last_) return false;
+    last_ = s;
+    return true;
+  }
+
+ private:
+  long slot(long tick) const {
+    const long d = tick - phase_;
+    return d >= 0 ? d / every_ : -((-d + every_ - 1) / every_);
+  }
+  long every_, phase_, last_;
+};
 enum StreamPhase : long { kPhaseTruth = 0, kPhaseWrench = 1, kPhaseTask = 2, kPhaseScan = 3, kPhaseObstacles = 7,
                           kPhaseObject = 8 };
 

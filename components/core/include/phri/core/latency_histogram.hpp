@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <array>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -31,13 +32,21 @@ class LatencyHistogram {
     const auto ns = static_cast<std::uint64_t>(std::max(0.0, us) * 1e3);
     sum_ns_.fetch_add(ns, std::memory_order_relaxed);
     std::uint64_t m = max_ns_.load(std::memory_order_relaxed);
-    while (ns > m && !max_ns_.compare_exchange_weak(m, ns, std::memory_order_relaxed)) {
+    while (ns > m) {
+      if (max_ns_.compare_exchange_weak(m, ns, std::memory_order_relaxed)) {
+        // When the worst one happened (wall clock), to line it up with the run's other events.
+        max_at_ns_.store(std::chrono::duration_cast<std::chrono::nanoseconds>(
+                             std::chrono::system_clock::now().time_since_epoch()).count(),
+                         std::memory_order_relaxed);
+        break;
+      }
     }
   }
 
   std::uint64_t count() const { return count_.load(std::memory_order_relaxed); }
   double maxUs() const { return max_ns_.load(std::memory_order_relaxed) * 1e-3; }
   double sumUs() const { return sum_ns_.load(std::memory_order_relaxed) * 1e-3; }
+  double maxAtSeconds() const { return max_at_ns_.load(std::memory_order_relaxed) * 1e-9; }  // wall clock; 0: none
   std::uint64_t bucket(int k) const { return buckets_[static_cast<std::size_t>(k)].load(std::memory_order_relaxed); }
 
  private:
@@ -45,6 +54,7 @@ class LatencyHistogram {
   std::atomic<std::uint64_t> count_{0};
   std::atomic<std::uint64_t> sum_ns_{0};
   std::atomic<std::uint64_t> max_ns_{0};
+  std::atomic<std::int64_t> max_at_ns_{0};
 };
 
 // A histogram as counts (from a LatencyHistogram, or as it came over the wire): percentiles are the
@@ -53,6 +63,7 @@ struct LatencySummary {
   std::uint64_t count = 0;
   double max_us = 0;
   double sum_us = 0;
+  double max_at_s = 0;  // wall clock (s since the epoch) of the maximum; 0: unknown
   std::vector<std::uint64_t> buckets;  // LatencyHistogram::kBuckets entries, or empty when count is 0
 
   static LatencySummary of(const LatencyHistogram& h) {
@@ -62,6 +73,7 @@ struct LatencySummary {
     for (auto b : s.buckets) s.count += b;  // the buckets' own total: consistent with the percentiles
     s.max_us = h.maxUs();
     s.sum_us = h.sumUs();
+    s.max_at_s = h.maxAtSeconds();
     return s;
   }
   // q in [0, 1]; 0 when empty.
@@ -84,7 +96,7 @@ struct LatencySummary {
     for (std::size_t k = 0; k < std::min(buckets.size(), o.buckets.size()); ++k) buckets[k] += o.buckets[k];
     count += o.count;
     sum_us += o.sum_us;
-    max_us = std::max(max_us, o.max_us);
+    if (o.max_us > max_us) max_us = o.max_us, max_at_s = o.max_at_s;
   }
 };
 
