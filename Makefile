@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=RelWithDebInfo
 
-.PHONY: all deps build test demo bench soak-base-stall campaigns clean
+.PHONY: soak-live all deps build test demo bench soak-base-stall campaigns clean
 
 all: build
 
@@ -32,10 +32,17 @@ bench: build
 	$(BUILD)/bin/bench_kinematics --benchmark_min_time=0.2
 	$(BUILD)/bin/bench_arm_control --benchmark_min_time=0.2
 	$(BUILD)/bin/bench_sim --benchmark_min_time=0.2
+	$(BUILD)/bin/bench_base_control --benchmark_min_time=0.2
+	$(BUILD)/bin/bench_dds
 
 # A soak outside `make test`: phri-base-control stalled 0.5 s mid-run, 20 live runs (16 s each).
 soak-base-stall: build
 	bash scripts/soak-base-stall.sh 20 $(BUILD)
+
+# Live soaks of the demo (docs/live-timing.md): 20 runs of 60 s with each step trigger.
+soak-live: build
+	OUT=$(BUILD)/runs/soak_timer bash scripts/soak-live.sh config/scenarios/demo.yaml 20 60
+	OUT=$(BUILD)/runs/soak_event bash scripts/soak-live.sh config/scenarios/demo.yaml 20 60 -- --arm-trigger joint_state
 
 # The randomized campaigns of docs/scenarios.md: 1000 arm seeds (also in make test) and 500 mobile seeds.
 campaigns: build
