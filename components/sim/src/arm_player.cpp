@@ -48,6 +48,14 @@ void ArmPlayer::onCommand(const phri::msg::JointVelocityCommand& m) {
   if (m.velocity_rad_s().size() > static_cast<std::size_t>(kin::kMaxJoints)) pending_cmd_.setConstant(NAN);
   pending_ = true;
   pending_at_ = Clock::now();
+  // A gap in the sequence numbers: commands the controller sent that never arrived (best effort).
+  // Told apart from a controller that sent nothing, they explain a deadline miss differently.
+  const std::uint64_t seq = m.sequence_number();
+  if (last_sequence_ > 0 && seq > last_sequence_ + 1) {
+    lost_commands_ += seq - last_sequence_ - 1;
+    logger_->warn("commands #{} to #{} never arrived ({} lost so far)", last_sequence_ + 1, seq - 1, lost_commands_);
+  }
+  last_sequence_ = seq;
 }
 
 double ArmPlayer::advance(Clock::time_point now) {

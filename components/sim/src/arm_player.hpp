@@ -84,6 +84,7 @@ class ArmPlayer {
   Clock::time_point last_tick_ = Clock::now();
   bool rest_reported_ = false;
   std::uint32_t bad_commands_ = 0;
+  std::uint64_t last_sequence_ = 0, lost_commands_ = 0;  // on the listener thread
 };
 
 }  // namespace phri::sim_process
