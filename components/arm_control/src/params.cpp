@@ -33,6 +33,8 @@ void JointLimitParams::fields(A& r) {
 }
 config::Issues JointLimitParams::validate() const {
   config::Issues is;
+  // A negative gain drives the joints into their limits (-0.4 took Fig 4.8's clearance to -64 mm).
+  requireThat(is, k_j1 >= 0, "k_j1", "expected >= 0, got " + formatNumber(k_j1));
   positive(is, k_j2, "k_j2");
   positive(is, k_j3_rad_s, "k_j3_rad_s");
   positive(is, k_j4, "k_j4");

@@ -47,7 +47,8 @@ config::Issues SystemConfig::validate() const {
   config::Issues is;
   config::requireThat(is, domain_id >= -1 && domain_id <= 232, "domain_id",
                       "expected -1 (fresh) or a domain id in [0, 232], got " + std::to_string(domain_id));
-  config::requireThat(is, stop_timeout_s > 0, "stop_timeout_s", "must be positive");
+  config::requireThat(is, stop_timeout_s > 0 && stop_timeout_s <= 60, "stop_timeout_s",
+                      "expected a value in (0, 60], got " + config::formatNumber(stop_timeout_s));
   config::requireThat(is, !components.empty(), "components", "expected at least 1 component, got 0");
   std::set<std::string> names;
   for (std::size_t i = 0; i < components.size(); ++i)

@@ -1,6 +1,8 @@
 #include "phri/core/config.hpp"
 
 #include <charconv>
+#include <filesystem>
+#include <map>
 
 #include <sstream>
 
@@ -26,6 +28,15 @@ std::string formatNumber(double v) {
 Reader::Reader(YAML::Node node, std::shared_ptr<detail::Marks> marks, std::string path)
     : node_(std::move(node)), marks_(std::move(marks)), path_(std::move(path)) {
   if (marks_->line_of_key.count(path_) == 0) marks_->line_of_key[path_] = node_.Mark().line + 1;
+  // YAML forbids a key twice in one mapping; yaml-cpp keeps both and lookups took the first.
+  std::map<std::string, int> first_line;
+  for (auto it = node_.begin(); it != node_.end(); ++it) {
+    const std::string key = it->first.IsScalar() ? it->first.Scalar() : std::string();
+    const auto [at, fresh] = first_line.emplace(key, it->first.Mark().line + 1);
+    if (!fresh)
+      failAt(it->first, path_.empty() ? key : path_ + "." + key,
+             "duplicate key (first at line " + std::to_string(at->second) + ")");
+  }
 }
 
 YAML::Node Reader::lookup(const std::string& key) {
@@ -98,6 +109,13 @@ void Reader::raise(const Issues& issues, const detail::Marks& marks, const std::
 }
 
 YAML::Node parseFile(const std::string& file) {
+  // Bounded before parsing: a config is kilobytes, and yaml-cpp builds the whole tree first (a
+  // 50 MB list under an unknown key took a minute and 6 GB before its error).
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec)) throw Error(file + ": is a directory, expected a YAML file");
+  const auto size = std::filesystem::file_size(file, ec);
+  if (!ec && size > kMaxFileBytes)
+    throw Error(file + ": expected at most " + std::to_string(kMaxFileBytes) + " bytes, got " + std::to_string(size));
   try {
     return YAML::LoadFile(file);
   } catch (const YAML::BadFile&) {

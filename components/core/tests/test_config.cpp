@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 
 namespace {
@@ -142,6 +143,52 @@ TEST(Config, FileNameInMessages) {
     FAIL();
   } catch (const Error& e) {
     EXPECT_EQ(std::string(e.what()), path + ":3: loop.rate_hz: expected a number, got 'x'");
+  }
+}
+// Issue 14: what the docs call invalid is refused, with file, line and key.
+TEST(Config, DuplicateKey) {
+  EXPECT_EQ(errorOf("name: arm\nloop: {rate_hz: 5}\nname: other\n"), "test.yaml:3: name: duplicate key (first at line 1)");
+}
+
+TEST(Config, IntegerNeverWraps) {
+  EXPECT_EQ(errorOf("name: arm\nloop:\n  rate_hz: 5\n  history: 4294967297\n"),
+            "test.yaml:4: loop.history: expected an integer in [-2147483648, 2147483647], got 4294967297");
+  EXPECT_EQ(errorOf("name: arm\nloop:\n  rate_hz: 5\n  history: 99999999999999999999\n"),
+            "test.yaml:4: loop.history: expected an integer, got '99999999999999999999'");
+}
+
+TEST(Config, DecimalOnly) {
+  EXPECT_EQ(errorOf("name: arm\nloop:\n  rate_hz: 0x1F\n"), "test.yaml:3: loop.rate_hz: expected a decimal number, got '0x1F'");
+  EXPECT_EQ(errorOf("name: arm\nloop:\n  rate_hz: 5\n  history: 0x1F\n"),
+            "test.yaml:4: loop.history: expected an integer, got '0x1F'");
+  EXPECT_EQ(errorOf("name: arm\nloop:\n  rate_hz: 1e3\n"), "no error");  // exponents are decimal
+}
+
+TEST(Config, EmptyDocumentIsLineOne) {
+  EXPECT_EQ(errorOf(""), "test.yaml:1: expected a mapping at the top level, got nothing (an empty document)");
+}
+
+TEST(Config, DirectoryAndOversizedFileRefusedBeforeParsing) {
+  const std::string dir = testing::TempDir() + "phri_config_dir";
+  std::filesystem::create_directories(dir);
+  try {
+    phri::config::loadFile<Root>(dir);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()), dir + ": is a directory, expected a YAML file");
+  }
+  const std::string big = testing::TempDir() + "phri_config_big.yaml";
+  {
+    std::ofstream f(big);
+    f << "name: arm\nloop: {rate_hz: 5}\njunk:\n";
+    for (int i = 0; i < 200000; ++i) f << "  - 123456\n";
+  }
+  const auto size = std::filesystem::file_size(big);
+  try {
+    phri::config::loadFile<Root>(big);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()), big + ": expected at most 1048576 bytes, got " + std::to_string(size));
   }
 }
 }  // namespace

@@ -235,7 +235,9 @@ config::Issues Scenario::validate() const {
   const double max_dt = mobile() ? 0.05 : 0.1;
   requireThat(is, dt_s > 0 && dt_s <= max_dt, "dt_s",
               "expected a value in (0, " + formatNumber(max_dt) + "], got " + formatNumber(dt_s));
-  requireThat(is, duration_s > 0, "duration_s", "expected > 0, got " + formatNumber(duration_s));
+  // An hour at most: a run that the simulator would otherwise play until killed (1e9 s).
+  requireThat(is, duration_s > 0 && duration_s <= 3600, "duration_s",
+              "expected a value in (0, 3600], got " + formatNumber(duration_s));
   if (!mobile())
     requireThat(is, link_radius_mm >= 0, "link_radius_mm", "expected >= 0, got " + formatNumber(link_radius_mm));
   const auto& names = mobile() ? mobileMetricNames() : armMetricNames();

@@ -70,3 +70,25 @@ TEST(ScenarioFile, MobileDtRange) {
   EXPECT_EQ(errorOfFile(std::string(kHead) + "dt_s: 0.08\nplatform: {}\n"), "5: dt_s: expected a value in (0, 0.05], got 0.08");
 }
 }  // namespace
+
+// Issue 14's config cases, each with its exact message.
+namespace {
+TEST(ScenarioFile, DurationBounded) {
+  EXPECT_EQ(errorOfFile("name: bad\nrobot: robots/aros.yaml\nduration_s: 1e9\ninitial: {q_deg: [0, 0, 0, -60, 0, 0, 0]}\n"
+                        "task: {mode: hand_velocity, axes: [vx]}\n"),
+            "3: duration_s: expected a value in (0, 3600], got 1e+09");
+}
+
+TEST(ScenarioFile, NegativeJointLimitGainRefused) {
+  EXPECT_EQ(errorOf("controller: {joint_limits: {k_j1: -0.4}}\n"),
+            "6: controller.joint_limits.k_j1: expected >= 0, got -0.4");
+}
+
+TEST(ScenarioFile, DuplicateKeyRefused) {
+  EXPECT_EQ(errorOf("noise: {amplitude_mm: 1, seed: 3, seed: 4}\n"), "6: noise.seed: duplicate key (first at line 6)");
+}
+
+TEST(ScenarioFile, HexadecimalNumberRefused) {
+  EXPECT_EQ(errorOf("link_radius_mm: 0x1F\n"), "6: link_radius_mm: expected a decimal number, got '0x1F'");
+}
+}  // namespace

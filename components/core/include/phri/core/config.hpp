@@ -12,6 +12,7 @@
 #include <optional>
 #include <set>
 #include <stdexcept>
+#include <limits>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -161,11 +162,17 @@ class Reader {
       std::string s = scalar(node, full_key, "an integer");
       long long v = 0;
       std::size_t used = 0;
-      try { v = std::stoll(s, &used); } catch (...) { used = 0; }
+      try { v = std::stoll(s, &used, 10); } catch (...) { used = 0; }
       if (used != s.size() || s.empty()) failAt(node, full_key, "expected an integer, got '" + s + "'");
       if constexpr (std::is_unsigned_v<T>) {
         if (v < 0) failAt(node, full_key, "expected a non-negative integer, got " + s);
       }
+      // Never wrapped into range (4294967297 as a 32-bit integer was 1).
+      using L = std::numeric_limits<T>;
+      if ((v < 0 && v < static_cast<long long>(L::min())) ||
+          (v > 0 && static_cast<unsigned long long>(v) > static_cast<unsigned long long>(L::max())))
+        failAt(node, full_key, "expected an integer in [" + std::to_string(L::min()) + ", " + std::to_string(L::max()) +
+                                   "], got " + s);
       out = static_cast<T>(v);
     } else if constexpr (std::is_floating_point_v<T>) {
       std::string s = scalar(node, full_key, "a number");
@@ -174,6 +181,11 @@ class Reader {
       try { v = std::stod(s, &used); } catch (...) { used = 0; }
       if (used != s.size() || s.empty()) failAt(node, full_key, "expected a number, got '" + s + "'");
       if (!std::isfinite(v)) failAt(node, full_key, "expected a finite number, got " + s);
+      // std::stod also reads hexadecimal ("0x1F" was 31): config numbers are decimal.
+      if (s.find_first_not_of("0123456789+-.eE") != std::string::npos)
+        failAt(node, full_key, "expected a decimal number, got '" + s + "'");
+      if (std::abs(v) > static_cast<double>(std::numeric_limits<T>::max()))
+        failAt(node, full_key, "expected a finite number, got " + s);
       out = static_cast<T>(v);
     } else if constexpr (std::is_same_v<T, std::string>) {
       out = scalar(node, full_key, "a string");
@@ -421,6 +433,8 @@ std::string toYaml(const T& value) {
   return dumpYaml(Writer::emit(value));
 }
 
+// The largest config, robot or scenario file read (1 MiB).
+inline constexpr std::uintmax_t kMaxFileBytes = 1u << 20;
 YAML::Node parseFile(const std::string& file);
 YAML::Node parseString(const std::string& text, const std::string& name);
 
@@ -430,9 +444,10 @@ template <class T>
 T loadNode(const YAML::Node& root, const std::string& name) {
   auto marks = std::make_shared<detail::Marks>();
   marks->file = name;
-  if (!root.IsMap())
-    throw Error(name + ":" + std::to_string(root.Mark().line + 1) +
-                ": expected a mapping at the top level, got " + detail::describe(root));
+  if (!root.IsMap())  // an empty document has no mark (line 0): it is line 1
+    throw Error(name + ":" + std::to_string(std::max(1, root.Mark().line + 1)) +
+                ": expected a mapping at the top level, got " +
+                (root.IsNull() ? std::string("nothing (an empty document)") : detail::describe(root)));
   T out{};
   Reader reader(root, marks, "");
   if constexpr (HasFields<T>::value) out.fields(reader);
