@@ -1,5 +1,7 @@
 #include "phri/sim/arm_sim.hpp"
 
+#include <algorithm>
+
 #include <cmath>
 
 namespace phri::sim {
@@ -42,16 +44,26 @@ bool ArmSim::command(const JointVector& qdot, double t) {
   // The drive gets a new setpoint each controller period: the step it asks for, over the time since
   // the last one (two commands that the network delivers together are two periods' steps).
   const double period = commanded_ ? std::max(params_.command_period_s, t - last_cmd_t_) : params_.command_period_s;
+  // What real drives do with an impossible command: the fault is recorded, and the drive moves
+  // within its limits anyway: a velocity beyond its maximum is clamped to it, a step beyond its
+  // acceleration is ramped at the limit (a 5 rad/s command no longer turned joint 1 by 940 deg).
+  JointVector applied = qdot;
+  bool over_acceleration = false;
   for (int i = 0; i < n; ++i) {
     const auto& l = model_.limits()[static_cast<std::size_t>(i)];
-    if (std::abs(qdot[i]) > l.max_velocity_rad_s * slack)
+    if (std::abs(qdot[i]) > l.max_velocity_rad_s * slack) {
       fault(FaultKind::JointVelocity, i, qdot[i], l.max_velocity_rad_s, t);
-    const double accel = std::abs(qdot[i] - v_[i]) / period;
-    if (!ramping_ && accel > l.max_acceleration_rad_s2 * slack)
+      applied[i] = std::copysign(l.max_velocity_rad_s, qdot[i]);
+    }
+    const double accel = std::abs(applied[i] - v_[i]) / period;  // the step the drive can be asked for
+    if (!ramping_ && accel > l.max_acceleration_rad_s2 * slack) {
       fault(FaultKind::JointAcceleration, i, accel, l.max_acceleration_rad_s2, t);
+      over_acceleration = true;
+    }
   }
-  if (!ramping_) v_ = qdot;
-  last_cmd_ = qdot;
+  ramping_ = ramping_ || over_acceleration;
+  if (!ramping_) v_ = applied;
+  last_cmd_ = applied;
   last_cmd_t_ = t;
   commanded_ = true;
   braking_ = false;
@@ -83,13 +95,21 @@ void ArmSim::step(double dt, double t) {
     }
     if (ramping_ && caught_up) ramping_ = false;
   }
-  q_ += v_ * dt;
   for (int i = 0; i < n; ++i) {
     const auto& l = model_.limits()[static_cast<std::size_t>(i)];
-    const bool out = q_[i] > l.max_rad + params_.tolerance || q_[i] < l.min_rad - params_.tolerance;
+    double next = q_[i] + v_[i] * dt;
+    const double hi = l.max_rad + params_.tolerance, lo = l.min_rad - params_.tolerance;
+    // Out while it would pass a limit, or sits at one still commanded outward (one excursion).
+    const bool out = next > hi || next < lo || (q_[i] >= hi && last_cmd_[i] > 0) || (q_[i] <= lo && last_cmd_[i] < 0);
     if (out && !position_fault_active_[static_cast<std::size_t>(i)])  // once per excursion
-      fault(FaultKind::JointPosition, i, q_[i], q_[i] > l.max_rad ? l.max_rad : l.min_rad, t);
+      fault(FaultKind::JointPosition, i, next, next > l.max_rad ? l.max_rad : l.min_rad, t);
     position_fault_active_[static_cast<std::size_t>(i)] = out;
+    // The module stops at its limit: no motion past it, whatever it is commanded.
+    if (out) {
+      next = std::clamp(next, lo, hi);
+      v_[i] = 0;
+    }
+    q_[i] = next;
   }
 }
 

@@ -34,6 +34,17 @@ TEST(ArmSim, RecordsVelocityAndAccelerationExcess) {
   EXPECT_EQ(faults[0].kind, FaultKind::JointVelocity);
   EXPECT_EQ(faults[0].joint, 1);
   EXPECT_EQ(faults[1].kind, FaultKind::JointAcceleration);
+  // The drive moves within its limits anyway: it ramps at its acceleration limit up to its maximum
+  // velocity, never to the 2 rad/s asked for.
+  const auto& l = m.limits()[1];
+  arm.step(0.001, 0.001);
+  EXPECT_NEAR(arm.qdot()[1], l.max_acceleration_rad_s2 * 0.001, 1e-12);
+  for (int k = 2; k <= 1000; ++k) {
+    if (k % 10 == 0) arm.command(v, k * 0.001);  // still asking for 2 rad/s at 100 Hz
+    arm.step(0.001, k * 0.001);
+  }
+  EXPECT_DOUBLE_EQ(arm.qdot()[1], l.max_velocity_rad_s);
+  for (const auto& f : arm.takeFaults()) EXPECT_EQ(f.kind, FaultKind::JointVelocity);  // the ramp itself is no fault
 }
 
 TEST(ArmSim, BrakesAtTheAccelerationLimitWhenCommandsStop) {
@@ -128,6 +139,16 @@ TEST(ArmSim, PositionExcessOncePerExcursionAndBadCommandsRefused) {
   ASSERT_EQ(faults.size(), 2u);
   EXPECT_EQ(faults[0].kind, FaultKind::BadCommand);
   EXPECT_EQ(faults[1].detail, "expected 7 velocities, got 5");
-  EXPECT_EQ(arm.qdot()[5], 0.02);  // the last good setpoint holds
+  // The module stopped at its limit though still commanded outward.
+  EXPECT_EQ(arm.qdot()[5], 0.0);
+  EXPECT_LE(arm.q()[5], m.limits()[5].max_rad + 1e-6);
+  // Commanded back inside, it moves again (the last good setpoint held meanwhile).
+  v[5] = -0.02;
+  for (int k = 201; k <= 300; ++k) {
+    if (k % 10 == 1) arm.command(v, (k - 1) * 0.001);
+    arm.step(0.001, k * 0.001);
+  }
+  EXPECT_EQ(arm.qdot()[5], -0.02);
+  EXPECT_LT(arm.q()[5], m.limits()[5].max_rad);
 }
 }  // namespace
