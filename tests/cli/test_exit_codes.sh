@@ -34,5 +34,10 @@ cp "$src/config/scenarios/arm_fig4_4_both.yaml" "$tmp/b.yaml"
 sed -i "s#^robot: .*#robot: $src/config/robots/aros.yaml#; /^expect:/,\$d" "$tmp/b.yaml"
 printf 'expect:\n  steps: {min: 5, max: 1}\n' >> "$tmp/b.yaml"
 expect expect-min-above-max 2 "expect.steps: expected min <= max, got min 5 > max 1" "$phri" scenario run "$tmp/b.yaml" --out "$tmp/run5"
+expect duration-nan 2 "--duration: expected seconds in [0, 3600], got 'nan'" "$phri" run "$src/config/scenarios/demo.yaml" --duration nan
+expect duration-negative 2 "--duration: expected seconds in [0, 3600], got '-1'" "$phri" run "$src/config/scenarios/demo.yaml" --duration -1
+expect domain-out-of-range 2 "--domain: Value 500 not in range -1 to 232" "$phri" run "$src/config/scenarios/demo.yaml" --domain 500
+expect ik-beyond-limits 1 "ik: joint 2 at -118.4 deg is beyond its limits [-105.0, 91.0] deg" \
+  "$phri" kinematics ik --robot "$robot" --position 0,0,0 --rpy 0,0,0 --psi 0 --deg
 expect help-states-codes 0 'Exit codes: 0 success; 1 run-time failure' "$phri" --help
 exit $fail

@@ -217,7 +217,7 @@ void addCommands(CLI::App& app, int& rc) {
   f->add_option("--max-force-residual", a.max_force_residual_n, "refuse above this (N)");
   f->add_option("--max-torque-residual", a.max_torque_residual_nm, "refuse above this (N.m)");
   f->add_option("--max-condition", a.max_condition, "refuse above this regression conditioning");
-  f->add_option("--domain", a.domain, "DDS domain id");
+  f->add_option("--domain", a.domain, "DDS domain id")->check(cli::domainId());
   f->add_option("--log-level", a.log_level, "log level");
   f->callback([&rc] {
     rc = cli::guarded("phri calibrate", [] { return run(a); });

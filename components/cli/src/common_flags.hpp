@@ -1,5 +1,7 @@
 #pragma once
 
+#include "list_option.hpp"
+
 #include "phri/core/dds.hpp"
 
 #include <CLI/CLI.hpp>
@@ -15,7 +17,7 @@ struct DdsFlags {
   std::string profile = "phri";
   std::string log_level = "warn";
   void add(CLI::App* app) {
-    app->add_option("--domain", domain, "DDS domain id (default: PHRI_DOMAIN_ID, else 0)");
+    app->add_option("--domain", domain, "DDS domain id (default: PHRI_DOMAIN_ID, else 0)")->check(domainId());
     app->add_option("--profiles", profiles, "Fast DDS XML profiles file");
     app->add_option("--profile", profile, "participant profile (default phri)");
     app->add_option("--log-level", log_level, "log level");

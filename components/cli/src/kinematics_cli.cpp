@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <cstdio>
 #include <iostream>
 #include <sstream>
 
@@ -81,6 +82,16 @@ int run(const std::string& cmd, const Args& a) {
                                            kin::rotationFromRpy(rpy[0] * f, rpy[1] * f, rpy[2] * f), a.psi * f,
                                            {static_cast<int>(b[0]), static_cast<int>(b[1]), static_cast<int>(b[2])}, q);
     if (st != kin::IkStatus::Ok) throw std::runtime_error(std::string("ik: ") + kin::toString(st));
+    // A closed-form solution past a joint limit is no configuration the robot can take.
+    for (int i = 0; i < q.size(); ++i) {
+      const auto& l = model.limits()[static_cast<std::size_t>(i)];
+      if (q[i] < l.min_rad || q[i] > l.max_rad) {
+        char msg[160];
+        std::snprintf(msg, sizeof msg, "ik: joint %d at %.1f deg is beyond its limits [%.1f, %.1f] deg (another psi or branch may fit)",
+                      i + 1, q[i] / kDeg, l.min_rad / kDeg, l.max_rad / kDeg);
+        throw std::runtime_error(msg);
+      }
+    }
     json qs = json::array();
     for (int i = 0; i < q.size(); ++i) qs.push_back(outAngle(a, q[i]));
     out["q"] = qs;

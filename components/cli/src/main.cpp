@@ -1,6 +1,7 @@
 // phri: the front-end command line. Each area adds its subcommands here.
 #include "exit_codes.hpp"
 #include "launch.hpp"
+#include "list_option.hpp"
 #include "topic.hpp"
 
 #include <CLI/CLI.hpp>
@@ -36,8 +37,10 @@ int main(int argc, char** argv) {
   phri::launch::LaunchOptions launch;
   auto* l = app.add_subcommand("launch", "start a system's component processes (SYSTEM.yaml)");
   l->add_option("system", launch.system_file, "system file")->required()->check(CLI::ExistingFile);
-  l->add_option("--duration", launch.duration_s, "stop everything after S seconds (0: run until Ctrl-C)");
-  l->add_option("--domain", launch.domain_id, "DDS domain id (default: the file's, else a fresh one)");
+  l->add_option("--duration", launch.duration_s, "stop everything after S seconds (0: run until Ctrl-C)")
+      ->check(phri::cli::seconds(7 * 24 * 3600));
+  l->add_option("--domain", launch.domain_id, "DDS domain id (default: the file's, else a fresh one)")
+      ->check(phri::cli::domainId());
   l->add_option("--log-level", launch.log_level, "log level passed to every component");
   l->callback([&] {
     launch.self_dir = std::filesystem::canonical("/proc/self/exe").parent_path().string();

@@ -3,6 +3,7 @@
 // progress, and writes the run folder: the scenario played, the recording, metrics.json, plots, and
 // the offline run of the same scenario for comparison.
 #include "exit_codes.hpp"
+#include "list_option.hpp"
 #include "live_recorder.hpp"
 #include "run_mobile.hpp"
 #include "phri/scenario/plot.hpp"
@@ -125,8 +126,9 @@ void addCommands(CLI::App& app, int& rc) {
   auto* r = app.add_subcommand("run", "run a scenario live: phri-sim + the components over loopback DDS");
   r->add_option("scenario", args.file, "scenario YAML")->required()->check(CLI::ExistingFile);
   r->add_option("--out", args.out, "run folder (default runs/<name>)");
-  r->add_option("--duration", args.duration, "seconds of scenario time (default: the scenario's)");
-  r->add_option("--domain", args.domain, "DDS domain id (default: a fresh one)");
+  r->add_option("--duration", args.duration, "seconds of scenario time (default 0: the scenario's)")
+      ->check(cli::seconds(3600));
+  r->add_option("--domain", args.domain, "DDS domain id (default: a fresh one)")->check(cli::domainId());
   r->add_option("--log-level", args.log_level, "log level of the components");
   r->add_option("--arm-trigger", args.arm_trigger,
                 "what starts an arm control step: timer (its own clock) or joint_state (each sample's arrival)")

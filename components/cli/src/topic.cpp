@@ -378,7 +378,7 @@ void addCommands(CLI::App& app, int& rc) {
   auto* wc = topic->add_subcommand("watch", "subscribe with the table's QoS and print events as JSON lines");
   wc->add_option("topic", w.topic, "topic name")->required();
   wc->add_option("--rate", w.rate_hz, "expected rate in Hz (sets the deadline)");
-  wc->add_option("--duration", w.duration_s, "seconds to watch (0: until stopped)");
+  wc->add_option("--duration", w.duration_s, "seconds to watch (0: until stopped)")->check(cli::seconds(7 * 24 * 3600));
   w.dds.add(wc);
   wc->callback([&rc] { rc = cli::guarded("phri topic watch", [] { return watch(w); }); });
 }
