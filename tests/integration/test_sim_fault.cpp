@@ -65,4 +65,26 @@ TEST(SimFault, ControllerKilledMidMotionArmBrakesAndResumes) {
   for (const char* kind : {"joint_position", "joint_velocity", "joint_acceleration", "bad_command"})
     EXPECT_EQ(sim_log.find(std::string(" s: ") + kind), std::string::npos) << kind << "\n" << sim_log;
 }
+
+// Two controllers commanding one arm: the simulated drives cannot tell which to obey, and a
+// keep-last-1 reader would take whichever came last unnoticed. phri-sim reports it as a fault.
+TEST(SimFault, ASecondCommandWriterIsReported) {
+  const int domain = testDomain(19);
+  const std::vector<std::string> dds{"--domain", std::to_string(domain), "--profiles", loopbackProfilesFile(),
+                                     "--profile", "phri_loopback", "--log-level", "info"};
+  auto with = [&](std::vector<std::string> v) { v.insert(v.end(), dds.begin(), dds.end()); return v; };
+  const std::string scenario = std::string(PHRI_SOURCE_DIR) + "/tests/integration/systems/sim_fault_scenario.yaml";
+  const std::string arm_cfg = std::string(PHRI_SOURCE_DIR) + "/config/arm_control/default.yaml";
+  ChildProcess sim(with({bin("phri-sim"), "--config", scenario}));
+  ChildProcess arm(with({bin("phri-arm-control"), "--config", arm_cfg}));
+  std::string sim_log;
+  ASSERT_TRUE(waitFor(sim, "scenario clock starts", std::chrono::seconds(20), sim_log)) << sim_log;
+  EXPECT_EQ(sim_log.find("writers on"), std::string::npos) << sim_log;
+  ChildProcess rogue(with({bin("phri-arm-control"), "--config", arm_cfg}));
+  EXPECT_TRUE(waitFor(sim, "bad_command (joint or wheel -1) value 2.0000 limit 1.0000 2 writers on "
+                           "phri/arm/joint_velocity_command: commands from more than one controller",
+                      std::chrono::seconds(20), sim_log))
+      << sim_log;
+  rogue.signal(SIGTERM), arm.signal(SIGTERM), sim.signal(SIGTERM);
+}
 }  // namespace

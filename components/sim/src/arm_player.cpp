@@ -77,6 +77,7 @@ double ArmPlayer::advance(Clock::time_point now) {
     }
   }
   if (deadline_missed_.exchange(false)) arm_.commandDeadlineMissed(t_);
+  if (auto f = writers_.check(commands_.counters().active_writers.load(), t_)) own_faults_.push_back(std::move(*f));
   const double dt = std::max(0.0, clock_.started() ? clock_.since(now) - t_ : elapsed);
   if (clock_.started()) t_ += dt;
   arm_.step(dt, t_);
@@ -105,6 +106,8 @@ void ArmPlayer::publishFaults(std::vector<sim::Fault> more) {
                   sim::toString(f.kind), f.joint, f.value, f.limit, f.detail);
   };
   for (auto& f : arm_.takeFaults()) emit(f);
+  for (auto& f : own_faults_) emit(f);
+  own_faults_.clear();
   for (auto& f : more) emit(f);
 }
 

@@ -15,6 +15,7 @@
 #include "phri/kinematics/kinematics.hpp"
 #include "phri/scenario/scenario.hpp"
 #include "phri/sim/arm_sim.hpp"
+#include "phri/sim/writer_watch.hpp"
 
 #include <phri_msgs/armPubSubTypes.h>
 #include <phri_msgs/commonPubSubTypes.h>
@@ -85,6 +86,8 @@ class ArmPlayer {
   bool rest_reported_ = false;
   std::uint32_t bad_commands_ = 0;
   std::uint64_t last_sequence_ = 0, lost_commands_ = 0;  // on the listener thread
+  sim::WriterWatch writers_{"phri/arm/joint_velocity_command"};
+  std::vector<sim::Fault> own_faults_;
 };
 
 }  // namespace phri::sim_process

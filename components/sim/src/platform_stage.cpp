@@ -4,6 +4,8 @@
 // and the ground truth.
 #include "player.hpp"
 
+#include "phri/sim/writer_watch.hpp"
+
 #include "phri/core/msg_time.hpp"
 #include "phri/sim/base_sim.hpp"
 #include "phri/sim/ft_sensor.hpp"
@@ -83,7 +85,11 @@ class PlatformStage : public Stage {
     if (wrench_due_(tick)) publishWrench();
   }
 
-  std::vector<sim::Fault> takeFaults() override { return base_.takeFaults(); }
+  std::vector<sim::Fault> takeFaults() override {
+    std::vector<sim::Fault> f = base_.takeFaults();
+    if (auto w = writers_.check(base_cmd_.counters().active_writers.load(), t_)) f.push_back(std::move(*w));
+    return f;
+  }
   std::string summary() const override { return std::to_string(base_.faultCount()) + " platform fault(s)"; }
 
  private:
@@ -233,6 +239,7 @@ class PlatformStage : public Stage {
   bool base_pending_ = false;
   std::atomic<bool> base_deadline_{false};
   phri::dds::Reader<geometry_msgs::msg::TwistPubSubType> base_cmd_;
+  sim::WriterWatch writers_{"cmd_vel"};
   sensor_msgs::msg::LaserScan scan_msg_;
   geometry_msgs::msg::PoseStamped odom_msg_;
   geometry_msgs::msg::WrenchStamped wr_;

@@ -1,5 +1,6 @@
 // The simulated arm: exact integration, every excess recorded, braking on a silent command stream.
 #include "phri/sim/arm_sim.hpp"
+#include "phri/sim/writer_watch.hpp"
 
 #include <gtest/gtest.h>
 
@@ -150,5 +151,22 @@ TEST(ArmSim, PositionExcessOncePerExcursionAndBadCommandsRefused) {
   }
   EXPECT_EQ(arm.qdot()[5], -0.02);
   EXPECT_LT(arm.q()[5], m.limits()[5].max_rad);
+}
+}  // namespace
+
+namespace {
+TEST(WriterWatch, ReportsASecondWriterOncePerRise) {
+  phri::sim::WriterWatch w("phri/arm/joint_velocity_command");
+  EXPECT_FALSE(w.check(0, 0.0));
+  EXPECT_FALSE(w.check(1, 0.1));
+  const auto f = w.check(2, 0.2);
+  ASSERT_TRUE(f);
+  EXPECT_EQ(f->kind, phri::sim::FaultKind::BadCommand);
+  EXPECT_EQ(f->detail, "2 writers on phri/arm/joint_velocity_command: commands from more than one controller");
+  EXPECT_DOUBLE_EQ(f->t_s, 0.2);
+  EXPECT_FALSE(w.check(2, 0.3));  // once
+  EXPECT_TRUE(w.check(3, 0.4));   // a third
+  EXPECT_FALSE(w.check(1, 0.5));  // back to one
+  EXPECT_TRUE(w.check(2, 0.6));   // and a second again
 }
 }  // namespace

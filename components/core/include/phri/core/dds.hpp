@@ -18,6 +18,7 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cstdint>
@@ -49,6 +50,8 @@ struct EventCounters {
   std::atomic<std::uint64_t> incompatible_qos{0};
   std::atomic<std::uint64_t> samples_lost{0};
   std::atomic<int> matched{0};
+  std::atomic<int> alive{0};  // readers: matched writers whose liveliness holds
+  std::atomic<int> active_writers{0};  // readers: writers that delivered a sample in the last 100 ms
   LatencyHistogram latency;  // readers: a sample's source time (the writer's write) -> its take here
 };
 
@@ -250,6 +253,7 @@ class Reader {
       if (!info.valid_data) continue;
       const std::int64_t written = info.source_timestamp.to_ns();
       counters_.latency.record(static_cast<double>(wallNs() - written) * 1e-3);
+      countWriter(info.publication_handle);
       counters_.samples.fetch_add(1, std::memory_order_relaxed);
       if (on_sample_) on_sample_(scratch_);
       {
@@ -263,7 +267,27 @@ class Reader {
     }
   }
 
+  // Writers that delivered a sample in the last 100 ms (a second writer on a command topic is a
+  // fault; a killed one's proxy may stay matched and even "alive" for a while, so count samples).
+  void countWriter(const eprosima::fastdds::dds::InstanceHandle_t& h) {
+    const auto now = Clock::now();
+    int active = 0;
+    bool known = false;
+    for (auto& w : writers_) {
+      if (w.second != Clock::time_point{} && w.first == h) w.second = now, known = true;
+    }
+    if (!known) {
+      auto* oldest = &writers_[0];
+      for (auto& w : writers_)
+        if (w.second < oldest->second) oldest = &w;
+      *oldest = {h, now};
+    }
+    for (const auto& w : writers_) active += now - w.second < std::chrono::milliseconds(100) ? 1 : 0;
+    counters_.active_writers.store(active, std::memory_order_relaxed);
+  }
+
   const TopicSpec& spec_;
+  std::array<std::pair<eprosima::fastdds::dds::InstanceHandle_t, Clock::time_point>, 4> writers_{};
   std::function<void(const Msg&)> on_sample_;
   std::function<void()> on_stored_;
   EventCounters counters_;
