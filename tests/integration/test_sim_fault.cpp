@@ -29,13 +29,26 @@ bool waitFor(ChildProcess& p, const std::string& what, std::chrono::seconds time
   return false;
 }
 
+// What both tests start phri-sim and phri-arm-control with.
+struct SimArmRun {
+  explicit SimArmRun(int domain)
+      : dds{"--domain", std::to_string(domain), "--profiles", loopbackProfilesFile(), "--profile", "phri_loopback",
+            "--log-level", "info"} {}
+  std::vector<std::string> with(std::vector<std::string> v) const {
+    v.insert(v.end(), dds.begin(), dds.end());
+    return v;
+  }
+  std::vector<std::string> dds;
+  std::string scenario = std::string(PHRI_SOURCE_DIR) + "/tests/integration/systems/sim_fault_scenario.yaml";
+  std::string arm_cfg = std::string(PHRI_SOURCE_DIR) + "/config/arm_control/default.yaml";
+};
+
 TEST(SimFault, ControllerKilledMidMotionArmBrakesAndResumes) {
   const int domain = testDomain(8);
-  const std::vector<std::string> dds{"--domain", std::to_string(domain), "--profiles", loopbackProfilesFile(),
-                                     "--profile", "phri_loopback", "--log-level", "info"};
-  auto with = [&](std::vector<std::string> v) { v.insert(v.end(), dds.begin(), dds.end()); return v; };
-  const std::string scenario = std::string(PHRI_SOURCE_DIR) + "/tests/integration/systems/sim_fault_scenario.yaml";
-  const std::string arm_cfg = std::string(PHRI_SOURCE_DIR) + "/config/arm_control/default.yaml";
+  const SimArmRun set(domain);
+  auto with = [&](std::vector<std::string> v) { return set.with(std::move(v)); };
+  const std::string& scenario = set.scenario;
+  const std::string& arm_cfg = set.arm_cfg;
   ChildProcess sim(with({bin("phri-sim"), "--config", scenario}));
   std::string sim_log, line;
   {
@@ -70,11 +83,10 @@ TEST(SimFault, ControllerKilledMidMotionArmBrakesAndResumes) {
 // keep-last-1 reader would take whichever came last unnoticed. phri-sim reports it as a fault.
 TEST(SimFault, ASecondCommandWriterIsReported) {
   const int domain = testDomain(19);
-  const std::vector<std::string> dds{"--domain", std::to_string(domain), "--profiles", loopbackProfilesFile(),
-                                     "--profile", "phri_loopback", "--log-level", "info"};
-  auto with = [&](std::vector<std::string> v) { v.insert(v.end(), dds.begin(), dds.end()); return v; };
-  const std::string scenario = std::string(PHRI_SOURCE_DIR) + "/tests/integration/systems/sim_fault_scenario.yaml";
-  const std::string arm_cfg = std::string(PHRI_SOURCE_DIR) + "/config/arm_control/default.yaml";
+  const SimArmRun set(domain);
+  auto with = [&](std::vector<std::string> v) { return set.with(std::move(v)); };
+  const std::string& scenario = set.scenario;
+  const std::string& arm_cfg = set.arm_cfg;
   ChildProcess sim(with({bin("phri-sim"), "--config", scenario}));
   ChildProcess arm(with({bin("phri-arm-control"), "--config", arm_cfg}));
   std::string sim_log;
