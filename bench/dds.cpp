@@ -97,14 +97,14 @@ void BM_DdsChainRoundTrip(benchmark::State& state) {
     LatencyHistogram h;
     pdds::Reader<phri::msg::JointVelocityCommandPubSubType> cmd(
         p, "phri/arm/joint_velocity_command", 100, [&](const phri::msg::JointVelocityCommand& c) {
-          h.record(static_cast<double>(pdds::wallNs() - timeNs(c.joint_state_written())) * 1e-3);
+          h.record(static_cast<double>(phri::wallNs() - timeNs(c.joint_state_written())) * 1e-3);
           std::lock_guard<std::mutex> lock(m);
           ++got;
           cv.notify_one();
         });
     // Both matched: a round trip answers within a second.
     for (int k = 0; k < 100; ++k) {
-      setTimeNs(s.header().stamp(), pdds::wallNs());
+      setTimeNs(s.header().stamp(), phri::wallNs());
       js.write(s);
       std::unique_lock<std::mutex> lock(m);
       if (cv.wait_for(lock, std::chrono::milliseconds(50), [&] { return got > 0; })) break;
@@ -121,7 +121,7 @@ void BM_DdsChainRoundTrip(benchmark::State& state) {
           before = got;
         }
         const auto t0 = std::chrono::steady_clock::now();
-        setTimeNs(s.header().stamp(), pdds::wallNs());
+        setTimeNs(s.header().stamp(), phri::wallNs());
         js.write(s);
         std::unique_lock<std::mutex> lock(m);
         if (!cv.wait_for(lock, std::chrono::milliseconds(100), [&] { return got > before; })) ++lost;

@@ -56,16 +56,13 @@ class ArmControlComponent : public Component {
     std::unique_lock<std::mutex> lock(wake_mutex_);
     const auto not_before = last_wake_ + std::chrono::duration_cast<Clock::duration>(
                                              std::chrono::duration<double>(0.5 / params_.rate_hz));
-    for (;;) {
-      if (!wake_.wait_until(lock, until, [this] { return js_arrivals_ != js_seen_; })) {
-        last_wake_ = Clock::now();
-        return std::nullopt;
-      }
+    std::optional<Clock::time_point> arrived;
+    while (!arrived && wake_.wait_until(lock, until, [this] { return js_arrivals_ != js_seen_; })) {
       js_seen_ = js_arrivals_;
-      if (js_arrived_ >= not_before) break;
+      if (js_arrived_ >= not_before) arrived = js_arrived_;
     }
     last_wake_ = Clock::now();
-    return js_arrived_;
+    return arrived;
   }
   std::uint32_t rejectedInputs() const override { return rejected_.total(); }
   std::uint32_t deadlineMisses() const override {

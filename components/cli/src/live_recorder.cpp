@@ -135,7 +135,7 @@ int LiveRecorder::run(const LivePlan& plan, std::function<std::string()> status)
       std::fflush(stdout);
     }
   });
-  start_wall_s_ = static_cast<double>(dds::wallNs()) * 1e-9;
+  start_wall_s_ = static_cast<double>(wallNs()) * 1e-9;
   const int rc = launch::runSystem(plan.system, fs::absolute(plan.out).string(), plan.launch);
   done = true;
   progress.join();

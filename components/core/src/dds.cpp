@@ -175,7 +175,6 @@ void ReaderEvents::on_requested_incompatible_qos(fdds::DataReader*,
                  s.last_policy_id, s.total_count);
 }
 void ReaderEvents::on_liveliness_changed(fdds::DataReader*, const fdds::LivelinessChangedStatus& s) {
-  c_.alive = s.alive_count;
   if (s.not_alive_count_change > 0) {
     c_.liveliness_lost.fetch_add(static_cast<std::uint64_t>(s.not_alive_count_change));
     logger_->warn("{}: a writer lost liveliness ({} alive)", topic_, s.alive_count);

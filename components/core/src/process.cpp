@@ -33,7 +33,7 @@ double processCpuSeconds() {
 // One histogram into its (sparse) message, in place: after the first health message the sequences
 // have their capacity and refilling them does not allocate.
 void fillLatency(phri::msg::LatencyStats& out, const std::string& name, const LatencyHistogram& h) {
-  if (out.name().to_string() != name) out.name(name);
+  if (name != out.name().c_str()) out.name(name);
   out.bucket().clear(), out.bucket_count().clear();
   std::uint64_t total = 0;
   for (int k = 0; k < LatencyHistogram::kBuckets; ++k)

@@ -41,7 +41,7 @@ void ArmPlayer::activate(const phri::msg::ArmModeRequest& request) {
 
 void ArmPlayer::onCommand(const phri::msg::JointVelocityCommand& m) {
   if (const std::int64_t written = timeNs(m.joint_state_written()); written > 0)
-    chain_.record(static_cast<double>(dds::wallNs() - written) * 1e-3);
+    chain_.record(static_cast<double>(wallNs() - written) * 1e-3);
   std::lock_guard<std::mutex> lock(mutex_);
   pending_cmd_.resize(static_cast<Eigen::Index>(std::min<std::size_t>(m.velocity_rad_s().size(), kin::kMaxJoints)));
   for (Eigen::Index i = 0; i < pending_cmd_.size(); ++i) pending_cmd_[i] = m.velocity_rad_s()[static_cast<std::size_t>(i)];
@@ -53,7 +53,8 @@ void ArmPlayer::onCommand(const phri::msg::JointVelocityCommand& m) {
   const std::uint64_t seq = m.sequence_number();
   if (last_sequence_ > 0 && seq > last_sequence_ + 1) {
     lost_commands_ += seq - last_sequence_ - 1;
-    logger_->warn("commands #{} to #{} never arrived ({} lost so far)", last_sequence_ + 1, seq - 1, lost_commands_);
+    if (++command_gaps_ < 10 || command_gaps_ % 1000 == 0)  // on the listener thread: not a log per sample
+      logger_->warn("commands #{} to #{} never arrived ({} lost so far)", last_sequence_ + 1, seq - 1, lost_commands_);
   }
   last_sequence_ = seq;
 }

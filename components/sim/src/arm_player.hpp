@@ -85,7 +85,7 @@ class ArmPlayer {
   Clock::time_point last_tick_ = Clock::now();
   bool rest_reported_ = false;
   std::uint32_t bad_commands_ = 0;
-  std::uint64_t last_sequence_ = 0, lost_commands_ = 0;  // on the listener thread
+  std::uint64_t last_sequence_ = 0, lost_commands_ = 0, command_gaps_ = 0;  // on the listener thread
   sim::WriterWatch writers_{"phri/arm/joint_velocity_command"};
   std::vector<sim::Fault> own_faults_;
 };

@@ -6,6 +6,7 @@
 #include "phri/core/latency_histogram.hpp"
 #include "phri/core/log.hpp"
 #include "phri/core/topics.hpp"
+#include "phri/core/wall_clock.hpp"
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
@@ -50,16 +51,9 @@ struct EventCounters {
   std::atomic<std::uint64_t> incompatible_qos{0};
   std::atomic<std::uint64_t> samples_lost{0};
   std::atomic<int> matched{0};
-  std::atomic<int> alive{0};  // readers: matched writers whose liveliness holds
   std::atomic<int> active_writers{0};  // readers: writers that delivered a sample in the last 100 ms
   LatencyHistogram latency;  // readers: a sample's source time (the writer's write) -> its take here
 };
-
-// Wall-clock nanoseconds, the clock of a sample's DDS source time stamp.
-inline std::int64_t wallNs() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch())
-      .count();
-}
 
 class Participant {
  public:

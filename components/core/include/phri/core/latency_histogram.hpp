@@ -4,10 +4,11 @@
 // values past the last in the last; the count, the sum and the exact maximum are kept beside.
 #pragma once
 
+#include "phri/core/wall_clock.hpp"
+
 #include <algorithm>
 #include <array>
 #include <atomic>
-#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -35,9 +36,7 @@ class LatencyHistogram {
     while (ns > m) {
       if (max_ns_.compare_exchange_weak(m, ns, std::memory_order_relaxed)) {
         // When the worst one happened (wall clock), to line it up with the run's other events.
-        max_at_ns_.store(std::chrono::duration_cast<std::chrono::nanoseconds>(
-                             std::chrono::system_clock::now().time_since_epoch()).count(),
-                         std::memory_order_relaxed);
+        max_at_ns_.store(wallNs(), std::memory_order_relaxed);
         break;
       }
     }

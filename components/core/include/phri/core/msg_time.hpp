@@ -1,6 +1,8 @@
 // Time stamps of outgoing messages (ROS 2's builtin_interfaces::msg::Time).
 #pragma once
 
+#include "phri/core/wall_clock.hpp"
+
 #include <phri_msgs/common.h>
 
 #include <chrono>
@@ -26,11 +28,6 @@ inline std::int64_t timeNs(const builtin_interfaces::msg::Time& t) {
 }
 
 // The system clock (wall time), as ROS stamps it.
-inline void setTimeNow(builtin_interfaces::msg::Time& t) {
-  const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
-                      std::chrono::system_clock::now().time_since_epoch()).count();
-  t.sec(static_cast<int32_t>(ns / 1000000000));
-  t.nanosec(static_cast<uint32_t>(ns % 1000000000));
-}
+inline void setTimeNow(builtin_interfaces::msg::Time& t) { setTimeNs(t, wallNs()); }
 
 }  // namespace phri
