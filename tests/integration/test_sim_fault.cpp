@@ -55,6 +55,9 @@ TEST(SimFault, ControllerKilledMidMotionArmBrakesAndResumes) {
     ChildProcess arm(with({bin("phri-arm-control"), "--config", arm_cfg}));
     ASSERT_TRUE(waitFor(sim, "scenario clock starts", std::chrono::seconds(20), sim_log)) << sim_log;
     std::this_thread::sleep_for(std::chrono::seconds(3));  // mid-motion: the hand moves at 60 mm/s
+    // What phri-sim logged before the kill (a host stall may have made it brake and resume once)
+    // is read now, so the "at rest" line below is the one after the kill.
+    while (auto l = sim.readLine(std::chrono::milliseconds(50))) sim_log += *l + "\n";
     arm.signal(SIGKILL);
     arm.wait(std::chrono::seconds(5));
   }
@@ -98,5 +101,25 @@ TEST(SimFault, ASecondCommandWriterIsReported) {
                       std::chrono::seconds(20), sim_log))
       << sim_log;
   rogue.signal(SIGTERM), arm.signal(SIGTERM), sim.signal(SIGTERM);
+}
+// A controller restarted at once after a kill takes over within the killed one's last 100 ms: one
+// switch between writers is a handover, not two controllers commanding at once.
+TEST(SimFault, AnImmediateRestartIsAHandoverNotASecondWriter) {
+  const int domain = testDomain(20);
+  const SimArmRun set(domain);
+  auto with = [&](std::vector<std::string> v) { return set.with(std::move(v)); };
+  ChildProcess sim(with({bin("phri-sim"), "--config", set.scenario}));
+  std::string sim_log;
+  auto arm = std::make_unique<ChildProcess>(with({bin("phri-arm-control"), "--config", set.arm_cfg}));
+  ASSERT_TRUE(waitFor(sim, "scenario clock starts", std::chrono::seconds(20), sim_log)) << sim_log;
+  std::this_thread::sleep_for(std::chrono::seconds(1));
+  arm->signal(SIGKILL);
+  arm->wait(std::chrono::seconds(5));
+  arm = std::make_unique<ChildProcess>(with({bin("phri-arm-control"), "--config", set.arm_cfg}));
+  ASSERT_TRUE(waitFor(sim, "commands resumed at t =", std::chrono::seconds(20), sim_log)) << sim_log;
+  std::this_thread::sleep_for(std::chrono::seconds(1));
+  while (auto l = sim.readLine(std::chrono::milliseconds(50))) sim_log += *l + "\n";
+  EXPECT_EQ(sim_log.find("writers on"), std::string::npos) << sim_log;
+  arm->signal(SIGTERM), sim.signal(SIGTERM);
 }
 }  // namespace

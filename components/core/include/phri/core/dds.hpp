@@ -7,6 +7,7 @@
 #include "phri/core/log.hpp"
 #include "phri/core/topics.hpp"
 #include "phri/core/wall_clock.hpp"
+#include "phri/core/writer_switches.hpp"
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
@@ -51,7 +52,7 @@ struct EventCounters {
   std::atomic<std::uint64_t> incompatible_qos{0};
   std::atomic<std::uint64_t> samples_lost{0};
   std::atomic<int> matched{0};
-  std::atomic<int> active_writers{0};  // readers: writers that delivered a sample in the last 100 ms
+  std::atomic<int> active_writers{0};  // readers: writers interleaving their samples (1: one at a time)
   LatencyHistogram latency;  // readers: a sample's source time (the writer's write) -> its take here
 };
 
@@ -261,27 +262,13 @@ class Reader {
     }
   }
 
-  // Writers that delivered a sample in the last 100 ms (a second writer on a command topic is a
-  // fault; a killed one's proxy may stay matched and even "alive" for a while, so count samples).
+  // A second writer on a command topic is a fault; counted by interleaving (see writer_switches.hpp).
   void countWriter(const eprosima::fastdds::dds::InstanceHandle_t& h) {
-    const auto now = Clock::now();
-    int active = 0;
-    bool known = false;
-    for (auto& w : writers_) {
-      if (w.second != Clock::time_point{} && w.first == h) w.second = now, known = true;
-    }
-    if (!known) {
-      auto* oldest = &writers_[0];
-      for (auto& w : writers_)
-        if (w.second < oldest->second) oldest = &w;
-      *oldest = {h, now};
-    }
-    for (const auto& w : writers_) active += now - w.second < std::chrono::milliseconds(100) ? 1 : 0;
-    counters_.active_writers.store(active, std::memory_order_relaxed);
+    counters_.active_writers.store(writers_.sample(h, Clock::now()), std::memory_order_relaxed);
   }
 
   const TopicSpec& spec_;
-  std::array<std::pair<eprosima::fastdds::dds::InstanceHandle_t, Clock::time_point>, 4> writers_{};
+  WriterSwitches<eprosima::fastdds::dds::InstanceHandle_t, Clock> writers_;
   std::function<void(const Msg&)> on_sample_;
   std::function<void()> on_stored_;
   EventCounters counters_;
