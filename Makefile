@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=RelWithDebInfo
 
-.PHONY: soak-live all deps build test demo bench soak-base-stall campaigns clean
+.PHONY: fault-matrix soak-live all deps build test demo bench soak-base-stall campaigns clean
 
 all: build
 
@@ -20,9 +20,11 @@ build: deps $(BUILD)/Makefile
 # Live tests may repeat a run once when a measured host stall spoiled it; every such retry is listed.
 test: build
 	rm -f $(BUILD)/test-retries.log
+	touch $(BUILD)/test-started.stamp
 	cd $(BUILD) && ctest --output-on-failure -j2 --timeout 300; rc=$$?; \
 	  if [ -s test-retries.log ]; then echo "Retries after a measured host stall: $$(wc -l < test-retries.log)"; cat test-retries.log; \
-	  else echo "Retries after a measured host stall: 0"; fi; exit $$rc
+	  else echo "Retries after a measured host stall: 0"; fi; \
+	  bash $(CURDIR)/scripts/check-shm.sh test-started.stamp || rc=1; exit $$rc
 
 # The most complete end-to-end job that exists today (see docs/scenarios.md).
 demo: build
@@ -38,6 +40,12 @@ bench: build
 # A soak outside `make test`: phri-base-control stalled 0.5 s mid-run, 20 live runs (16 s each).
 soak-base-stall: build
 	bash scripts/soak-base-stall.sh 20 $(BUILD)
+
+# The kill/stall matrix (tests/integration/test_fault_matrix.cpp): 4 components x {SIGKILL, SIGSTOP
+# 0.5 s} x {under the launcher, alone}, 3 live runs of 16 s each (about 17 min); one line per cell.
+fault-matrix: build
+	$(BUILD)/bin/integration_tests --gtest_filter='All/FaultMatrix.*' 2>&1 | tee $(BUILD)/fault-matrix.log | \
+	  grep -E '^(CELL|\[  FAILED|\[  PASSED)'; grep -q '^\[  PASSED  \] 16 tests' $(BUILD)/fault-matrix.log
 
 # Live soaks of the demo (docs/live-timing.md): 20 runs of 60 s with each step trigger.
 soak-live: build

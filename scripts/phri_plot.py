@@ -104,7 +104,8 @@ def top_view(spec, png):
     for o in spec["obstacles"]:
         if o["kind"] == "wall":
             (x0, y0), (x1, y1) = o["from_mm"], o["to_mm"]
-            ax.plot([x0 * m, x1 * m], [y0 * m, y1 * m], color="0.35", lw=max(1.0, o["thickness_mm"] * m * 20),
+            # Drawn as a line whose width stands for the thickness, within what a figure can draw.
+            ax.plot([x0 * m, x1 * m], [y0 * m, y1 * m], color="0.35", lw=min(40.0, max(1.0, o["thickness_mm"] * m * 20)),
                     solid_capstyle="butt", label="_wall")
             xs += [x0, x1]
             ys += [y0, y1]

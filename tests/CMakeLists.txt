@@ -1,5 +1,6 @@
 # Integration tests: several processes over loopback DDS.
 add_subdirectory(integration)
+add_subdirectory(fuzz)
 
 # Behaviour kept: every offline scenario's metrics.json against its golden file (1e-9 relative).
 add_test(NAME golden_metrics
@@ -10,6 +11,9 @@ add_test(NAME cli_exit_codes COMMAND bash ${PHRI_SOURCE_DIR}/tests/cli/test_exit
 set_tests_properties(cli_exit_codes PROPERTIES LABELS unit)
 add_test(NAME parameter_reference COMMAND bash ${PHRI_SOURCE_DIR}/tests/cli/test_parameter_reference.sh $<TARGET_FILE:phri> ${PHRI_SOURCE_DIR})
 set_tests_properties(parameter_reference PROPERTIES LABELS unit)
+add_test(NAME topic_watch_profile COMMAND bash ${PHRI_SOURCE_DIR}/tests/cli/test_topic_watch_profile.sh $<TARGET_FILE:phri> 226
+         WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(topic_watch_profile PROPERTIES LABELS unit)
 add_test(NAME run_folder_plots COMMAND bash ${PHRI_SOURCE_DIR}/tests/golden/plots_test.sh $<TARGET_FILE:phri> ${PHRI_SOURCE_DIR})
 set_tests_properties(run_folder_plots PROPERTIES LABELS unit)
 # The arm campaign (docs/scenarios.md, "Campaigns"): 1000 random seeds from the stated envelope, every

@@ -8,7 +8,7 @@ phri_target_warnings(phri_arm_control_params)
 
 add_library(phri_arm_control STATIC src/controller.cpp src/nullspace_scaling.cpp src/joint_limit_avoidance.cpp
             src/singularity_avoidance.cpp src/obstacle_avoidance.cpp src/obstacle_avoidance_kernels.cpp
-            src/hard_stage.cpp src/clearance_constraint.cpp src/nearest_feasible_point.cpp src/braking_continuation.cpp src/joint_state_gate.cpp)
+            src/hard_stage.cpp src/clearance_constraint.cpp src/nearest_feasible_point.cpp src/braking_continuation.cpp src/joint_state_gate.cpp src/producer_watch.cpp)
 target_include_directories(phri_arm_control PUBLIC include)
 target_link_libraries(phri_arm_control PUBLIC phri_arm_control_params phri_kinematics phri_core_config)
 target_compile_options(phri_arm_control PRIVATE -fno-math-errno -fno-trapping-math -fno-tree-loop-distribute-patterns -O3)

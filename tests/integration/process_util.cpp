@@ -1,5 +1,8 @@
 #include "process_util.hpp"
 
+#include <dirent.h>
+#include <fstream>
+#include <iterator>
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
@@ -91,5 +94,19 @@ int testDomain(int offset) {
 }
 
 std::string loopbackProfilesFile() { return std::string(PHRI_SOURCE_DIR) + "/deploy/fastdds/phri_profiles.xml"; }
+
+pid_t findProcess(const std::string& exe, const std::string& tag) {
+  DIR* d = opendir("/proc");
+  pid_t found = 0;
+  while (dirent* e = d ? readdir(d) : nullptr) {
+    const pid_t pid = static_cast<pid_t>(std::atoi(e->d_name));
+    if (pid <= 0) continue;
+    std::ifstream f("/proc/" + std::to_string(pid) + "/cmdline");
+    std::string cmd((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+    if (cmd.find(exe) != std::string::npos && cmd.find(tag) != std::string::npos) found = pid;
+  }
+  if (d) closedir(d);
+  return found;
+}
 
 }  // namespace phri::testing

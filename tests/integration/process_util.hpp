@@ -35,5 +35,7 @@ std::int64_t steadyNowNs();
 // A domain id for this test: base + a per-test offset, so parallel tests differ.
 int testDomain(int offset);
 std::string loopbackProfilesFile();
+// The newest process whose command line holds both `exe` and `tag` (0: none).
+pid_t findProcess(const std::string& exe, const std::string& tag);
 
 }  // namespace phri::testing

@@ -30,7 +30,7 @@ struct System {
 };
 
 int calibrate(int domain, const std::vector<std::string>& extra, std::string& log, int interrupt_after_lines = -1) {
-  std::vector<std::string> argv{PHRI_BIN, "calibrate", "force", "--domain", std::to_string(domain), "--robot",
+  std::vector<std::string> argv{PHRI_BIN, "calibrate", "force", "--domain", std::to_string(domain), "--profile", "phri_loopback", "--robot",
                                 std::string(PHRI_SOURCE_DIR) + "/config/robots/aros.yaml"};
   argv.insert(argv.end(), extra.begin(), extra.end());
   ChildProcess c(argv);

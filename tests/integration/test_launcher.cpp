@@ -105,8 +105,39 @@ TEST(Launcher, BadSystemFileNamesFileLineAndKey) {
   const std::string file = std::string(PHRI_SOURCE_DIR) + "/tests/integration/systems/bad_key.yaml";
   EXPECT_NE(r.output.find("phri launch: " + file +
                           ":5: components[0].argz: unknown key (expected one of: args, common_flags, config, "
-                          "ends_run, executable, name)"),
+                          "ends_run, executable, name, stops_last)"),
             std::string::npos)
       << r.output;
 }
+// Ctrl-C (SIGINT to the launcher only: the components have their own process group): the
+// controller stops first, the hardware settle_s (0.5 s) after it, and the exit code says interrupted.
+TEST(Launcher, AnInterruptStopsTheControllersFirstAndExits130) {
+  ChildProcess p({PHRI_BIN, "launch", std::string(PHRI_SOURCE_DIR) + "/tests/integration/systems/staged_stop.yaml",
+                  "--duration", "60", "--domain", std::to_string(testDomain(21))});
+  std::string out;
+  int up = 0;
+  while (up < 2) {
+    auto line = p.readLine(std::chrono::seconds(10));
+    ASSERT_TRUE(line) << out;
+    out += *line + "\n";
+    if (line->find("] up") != std::string::npos) ++up;
+  }
+  p.signal(SIGINT);
+  while (auto line = p.readLine(std::chrono::seconds(10))) out += *line + "\n";
+  auto st = p.wait(std::chrono::seconds(10));
+  ASSERT_TRUE(st && WIFEXITED(*st)) << out;
+  EXPECT_EQ(WEXITSTATUS(*st), 130) << out;
+  EXPECT_NE(out.find("[launch] stopping: interrupted"), std::string::npos) << out;
+  EXPECT_NE(out.find("[launch] interrupted: all components stopped"), std::string::npos) << out;
+  auto stoppedAt = [&](const std::string& name) {
+    const auto i = out.find("[" + name + "] stopped ");
+    return i == std::string::npos ? -1.0 : std::stod(out.substr(i + name.size() + 11));
+  };
+  const double controller = stoppedAt("controller"), hardware = stoppedAt("hardware");
+  ASSERT_GT(controller, 0) << out;
+  ASSERT_GT(hardware, 0) << out;
+  EXPECT_GE(hardware - controller, 0.5) << out;
+  EXPECT_LT(hardware - controller, 2.0) << out;
+}
+
 }  // namespace

@@ -70,20 +70,6 @@ TEST(LiveMobile, PassageOnTheLeftOverDds) {
 namespace {
 using namespace phri::testing;
 
-// The pid of a process whose command line holds both `exe` and `tag` (0: none).
-pid_t findProcess(const std::string& exe, const std::string& tag) {
-  DIR* d = opendir("/proc");
-  pid_t found = 0;
-  while (dirent* e = d ? readdir(d) : nullptr) {
-    const pid_t pid = static_cast<pid_t>(std::atoi(e->d_name));
-    if (pid <= 0) continue;
-    std::ifstream f("/proc/" + std::to_string(pid) + "/cmdline");
-    std::string cmd((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
-    if (cmd.find(exe) != std::string::npos && cmd.find(tag) != std::string::npos) found = pid;
-  }
-  if (d) closedir(d);
-  return found;
-}
 
 // phri-base-control stopped for 0.5 s mid-run (SIGSTOP, then SIGCONT): the simulated drives brake on
 // their command deadline (one platform fault), and the VES resumes from the platform's braking, not

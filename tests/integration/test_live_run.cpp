@@ -9,6 +9,11 @@
 
 #include <gtest/gtest.h>
 
+#include <csignal>
+#include <thread>
+
+#include <optional>
+
 #include <fstream>
 #include <sys/wait.h>
 
@@ -81,4 +86,48 @@ TEST(LiveRun, EllipseWithObstacleMatchesTheOfflineRun) {
                            "/offline/metrics.json", "/recording/latency.csv", "/latency.png"})
     EXPECT_TRUE(std::ifstream(out + file).good()) << file;
 }
+// Ctrl-C mid-run: the controller stops first (its safe stop), phri-sim a second later, so the
+// recording shows the arm at rest; exit code 130 and metrics.json says the run was interrupted.
+TEST(LiveRun, AnInterruptedRunIsMarkedAndRecordsTheArmAtRest) {
+  const std::string out = testing::TempDir() + "phri_live_interrupted";
+  ChildProcess run({PHRI_BIN, "run", std::string(PHRI_SOURCE_DIR) + "/config/scenarios/arm_fig4_8_ellipse_avoid.yaml",
+                    "--out", out, "--domain", std::to_string(testDomain(22)), "--log-level", "info"});
+  std::string log;
+  bool started = false, sent = false;
+  while (!started) {
+    auto line = run.readLine(std::chrono::seconds(60));
+    if (!line) break;
+    log += *line + "\n";
+    started = line->find("scenario clock starts") != std::string::npos;
+  }
+  if (started) {
+    std::this_thread::sleep_for(std::chrono::seconds(3));  // mid-ellipse
+    run.signal(SIGINT);
+    sent = true;
+  }
+  while (auto line = run.readLine(std::chrono::seconds(60))) log += *line + "\n";
+  auto st = run.wait(std::chrono::seconds(30));
+  ASSERT_TRUE(sent) << log;
+  ASSERT_TRUE(st && WIFEXITED(*st)) << log;
+  EXPECT_EQ(WEXITSTATUS(*st), 130) << log;
+  std::ifstream f(out + "/metrics.json");
+  ASSERT_TRUE(f.good()) << log;
+  const nlohmann::json m = nlohmann::json::parse(f);
+  EXPECT_EQ(m["outcome"], "interrupted");
+  EXPECT_EQ(m["launch_exit_code"], 130);
+  // The last recorded joint state: the arm at rest (the drives braked on their command deadline).
+  std::ifstream csv(out + "/recording/joint_states.csv");
+  std::string row, last;
+  while (std::getline(csv, row)) last = row;
+  std::vector<double> v;
+  for (std::size_t i = 0, j; i < last.size(); i = j + 1) {
+    j = last.find(',', i);
+    if (j == std::string::npos) j = last.size();
+    v.push_back(std::stod(last.substr(i, j - i)));
+  }
+  ASSERT_EQ(v.size(), 15u) << last;
+  for (int k = 8; k < 15; ++k) EXPECT_NEAR(v[static_cast<std::size_t>(k)], 0.0, 1e-6) << "joint " << k - 7 << ": " << last;
+  EXPECT_NE(log.find("at rest at t ="), std::string::npos) << log;
+}
+
 }  // namespace

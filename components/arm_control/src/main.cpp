@@ -16,6 +16,7 @@
 #include <atomic>
 #include <condition_variable>
 #include <filesystem>
+#include <limits>
 #include <memory>
 
 namespace {
@@ -40,7 +41,8 @@ class ArmControlComponent : public Component {
         force_twist_(ctx.participant, "phri/force/twist"),
         decoupling_(ctx.participant, "phri/base/decoupling_twist"),
         command_(ctx.participant, "phri/arm/joint_velocity_command", params_.rate_hz),
-        status_(ctx.participant, "phri/arm/status") {
+        status_(ctx.participant, "phri/arm/status"),
+        producers_(params_.supervision) {
     const int n = model_.nq();
     input_.q.setZero(n);
     input_.joint_target.setZero(n);
@@ -119,6 +121,7 @@ class ArmControlComponent : public Component {
     readTask();
     readTwists();
     readObstacles();
+    superviseProducers();
     if (const char* field = arm::checkInput(input_, n, params_.controller.task)) {
       // Should not happen (each message was checked), but never let it reach the actuators.
       reject(field, "rejected by the controller's input check");
@@ -259,11 +262,17 @@ class ArmControlComponent : public Component {
     input_.task_fresh = Clock::now() - task_time_ < std::chrono::duration<double>(task_timeout_s_);
   }
 
-  void readTwist(phri::dds::Reader<geometry_msgs::msg::TwistStampedPubSubType>& r, arm::Twist& out, const char* topic) {
+  // Returns the sample's age (s; +inf when none has come).
+  double readTwist(phri::dds::Reader<geometry_msgs::msg::TwistStampedPubSubType>& r, arm::Twist& out, const char* topic) {
     Clock::time_point at;
-    if (!r.latest(tw_msg_, &at) || Clock::now() - at > std::chrono::milliseconds(100)) {
+    if (!r.latest(tw_msg_, &at)) {
+      out.setZero();
+      return std::numeric_limits<double>::infinity();
+    }
+    const double age_s = std::chrono::duration<double>(Clock::now() - at).count();
+    if (age_s > params_.supervision.twist_timeout_s) {
       out.setZero();  // missing: no contribution
-      return;
+      return age_s;
     }
     const auto& l = tw_msg_.twist().linear();
     const auto& a = tw_msg_.twist().angular();
@@ -273,19 +282,35 @@ class ArmControlComponent : public Component {
         v.tail<3>().norm() > params_.controller.task.absurd_rate_rad_s) {
       reject(topic, "non-finite or absurd twist (ignored)");
       out.setZero();
-      return;
+      return age_s;
     }
     out = v;
+    return age_s;
   }
 
   void readTwists() {
-    readTwist(force_twist_, input_.force_twist, "phri/force/twist");
-    readTwist(decoupling_, input_.decoupling_twist, "phri/base/decoupling_twist");
+    ages_.age_s[static_cast<int>(arm::Producer::ForceSensing)] = readTwist(force_twist_, input_.force_twist, "phri/force/twist");
+    ages_.age_s[static_cast<int>(arm::Producer::BaseControl)] =
+        readTwist(decoupling_, input_.decoupling_twist, "phri/base/decoupling_twist");
+  }
+
+  // A required producer silent: hold the hand (the task counts as stale; the status says so).
+  void superviseProducers() {
+    const arm::ProducerVerdict& v = producers_.tick(ages_);
+    if (v.changed && v.hold)
+      logger_->warn("{} silent ({}): holding the hand", arm::toString(v.silent),
+                    std::isfinite(v.silent_for_s) ? fmt::format("{:.0f} ms", 1000 * v.silent_for_s) : "nothing received yet");
+    else if (v.changed)
+      logger_->info("every required producer is back: following the task");
+    if (v.hold) input_.task_fresh = false;
   }
 
   void readObstacles() {
     Clock::time_point at;
-    if (!obstacles_.latest(obs_msg_, &at) || Clock::now() - at > std::chrono::milliseconds(500)) {
+    double& age_s = ages_.age_s[static_cast<int>(arm::Producer::Perception)];
+    age_s = obstacles_.latest(obs_msg_, &at) ? std::chrono::duration<double>(Clock::now() - at).count()
+                                              : std::numeric_limits<double>::infinity();
+    if (age_s > params_.supervision.obstacles_timeout_s) {
       input_.obstacle_count = 0;
       return;
     }
@@ -359,6 +384,8 @@ class ArmControlComponent : public Component {
   phri::dds::Reader<geometry_msgs::msg::TwistStampedPubSubType> decoupling_;
   phri::dds::Writer<phri::msg::JointVelocityCommandPubSubType> command_;
   phri::dds::Writer<phri::msg::ArmStatusPubSubType> status_;
+  arm::ProducerWatch producers_;
+  arm::ProducerAges ages_;
 
   arm::ArmInput input_;
   arm::ArmCommand last_cmd_;  // the controller's last (for the status)

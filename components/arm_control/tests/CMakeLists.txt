@@ -1,4 +1,4 @@
-add_executable(arm_control_tests test_controller.cpp test_clearance.cpp test_obstacle_pull.cpp test_joint_state_gate.cpp)
+add_executable(arm_control_tests test_controller.cpp test_clearance.cpp test_obstacle_pull.cpp test_joint_state_gate.cpp test_producer_watch.cpp)
 target_link_libraries(arm_control_tests PRIVATE phri_arm_control GTest::gtest_main)
 target_compile_definitions(arm_control_tests PRIVATE PHRI_SOURCE_DIR="${PHRI_SOURCE_DIR}")
 phri_target_warnings(arm_control_tests)

@@ -14,6 +14,7 @@
 #include <phri_msgs/commonPubSubTypes.h>
 
 #include <filesystem>
+#include <thread>
 
 namespace {
 using namespace phri;
@@ -103,7 +104,20 @@ class BaseControlComponent : public Component {
   }
 
   void safeStop() noexcept override {
+    // Decelerate to rest within the acceleration limits (at most 2 s), then a zero command.
     try {
+      const double dt = 1.0 / params_.rate_hz;
+      for (int k = 0; k < static_cast<int>(2 * params_.rate_hz); ++k) {
+        const base::BaseCommand& c = ves_.brakeStep(dt);
+        if (c.vx_mm_s == 0 && c.vy_mm_s == 0 && c.wz_rad_s == 0) break;
+        tw_.linear().x(c.vx_mm_s * 1e-3), tw_.linear().y(c.vy_mm_s * 1e-3), tw_.angular().z(c.wz_rad_s);
+        cmd_.write(tw_);
+        dec_.twist().linear().x(c.decoupling[0]), dec_.twist().linear().y(c.decoupling[1]);
+        dec_.twist().angular().z(c.decoupling[5]);
+        setTimeNow(dec_.header().stamp());
+        decoupling_.write(dec_);
+        std::this_thread::sleep_for(std::chrono::duration<double>(dt));
+      }
       tw_.linear().x(0), tw_.linear().y(0), tw_.angular().z(0);
       cmd_.write(tw_);
     } catch (...) {

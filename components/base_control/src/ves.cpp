@@ -39,6 +39,18 @@ void VesController::resumeFrom(double vx_mm_s, double vy_mm_s, double wz_rad_s) 
   cmd_.wz_rad_s = std::clamp(wz_rad_s, -p_.max_yaw_rate_rad_s, p_.max_yaw_rate_rad_s);
 }
 
+const BaseCommand& VesController::brakeStep(double dt) {
+  const double lin = std::hypot(cmd_.vx_mm_s, cmd_.vy_mm_s), yaw = std::abs(cmd_.wz_rad_s);
+  double drop = 1;  // the share of the command removed this step
+  if (lin > 0) drop = std::min(drop, p_.max_acceleration_mm_s2 * dt / lin);
+  if (yaw > 0) drop = std::min(drop, p_.max_yaw_acceleration_rad_s2 * dt / yaw);
+  const double keep = std::isfinite(drop) && dt > 0 ? std::clamp(1 - drop, 0.0, 1.0) : 0.0;
+  cmd_.vx_mm_s *= keep, cmd_.vy_mm_s *= keep, cmd_.wz_rad_s *= keep;
+  cmd_.decoupling *= keep;
+  cmd_.stopped = true;
+  return cmd_;
+}
+
 const BaseCommand& VesController::step(const ArmPoints& arm, const Ranges& scan, double dt) {
   const double L_SB = p_.shoulder_base_mm;
   const double phi1 = phi1Of(arm, L_SB), l2 = l2Of(arm, L_SB), phi3 = phi3Of(arm);

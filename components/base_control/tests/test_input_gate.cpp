@@ -143,6 +143,31 @@ TEST(VesResume, TheNextCommandRampsFromTheMeasuredVelocityNotFromTheLastCommand)
   EXPECT_EQ(d.vy_mm_s, 0.0);
   EXPECT_GE(d.wz_rad_s, -p.max_yaw_rate_rad_s);
 }
+// The final stop (SIGTERM) of a moving platform: every step within the acceleration limits, the
+// curvature and the decoupling twist's share kept, at rest within |v| / a_max.
+TEST(VesBrake, TheFinalStopDeceleratesWithinTheLimitsOnItsArc) {
+  base::VesParams p;
+  base::VesController ves(p);
+  const double dt = 0.02;
+  ves.resumeFrom(300, 0, 0.3);  // within the VES's own limits (0.35 rad/s, 500 mm/s)
+  double vx = 300, wz = 0.3;
+  int steps = 0;
+  for (; steps < 200; ++steps) {
+    const base::BaseCommand& c = ves.brakeStep(dt);
+    EXPECT_LE(vx - c.vx_mm_s, p.max_acceleration_mm_s2 * dt + 1e-9) << steps;
+    EXPECT_LE(wz - c.wz_rad_s, p.max_yaw_acceleration_rad_s2 * dt + 1e-9) << steps;
+    EXPECT_GE(c.vx_mm_s, 0.0);
+    if (c.vx_mm_s > 0) {
+      EXPECT_NEAR(c.wz_rad_s / c.vx_mm_s, 0.3 / 300, 1e-12) << steps;  // on its arc
+    }
+    vx = c.vx_mm_s, wz = c.wz_rad_s;
+    if (vx == 0 && wz == 0) break;
+  }
+  // Limited by the larger of 300 / 600 and 0.3 / 1.0 s: 0.5 s, 25 steps of 12 mm/s (one more for rounding).
+  EXPECT_GE(steps + 1, 25);
+  EXPECT_LE(steps + 1, 26);
+  EXPECT_EQ(ves.brakeStep(dt).vx_mm_s, 0.0);  // stays at rest
+}
 }  // namespace
 
 namespace {

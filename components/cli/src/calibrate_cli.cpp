@@ -28,10 +28,11 @@ using Clock = std::chrono::steady_clock;
 struct Args {
   std::string out, robot, end_effector = "hand", model = "polynomial", grid = "9x7", degree = "6x4";
   std::vector<double> hand_mm{450, -450, -250};
-  int samples = 50, domain = 0;
+  int samples = 50, domain = -1;
   double settle_s = 0.3, pose_timeout_s = 30, tolerance_rad = 2e-3;
   double max_force_residual_n = 0.3, max_torque_residual_nm = 0.03, max_condition = 1e8;
   std::string log_level = "info";
+  std::string profiles, profile;  // empty: FASTRTPS_DEFAULT_PROFILES_FILE / PHRI_PROFILE, else the defaults
 };
 
 std::pair<int, int> parsePair(const std::string& s, const std::string& what) {
@@ -79,7 +80,10 @@ int run(const Args& a) {
   if (nr * np < needed)
     throw std::invalid_argument(std::string(kind == force::ModelKind::Polynomial ? "polynomial fit" : "mass + CoM fit") +
                                 ": expected at least " + std::to_string(needed) + " samples, got " + std::to_string(nr * np));
-  dds::Participant participant({a.domain, dds::resolveProfilesFile(""), "phri_loopback", "phri-calibrate"}, logger);
+  // The system's profile, as every verb (--profile, else PHRI_PROFILE, else phri): on the robot the
+  // default one; phri run's simulated systems use phri_loopback.
+  dds::Participant participant({dds::resolveDomainId(a.domain), dds::resolveProfilesFile(a.profiles), a.profile, "phri-calibrate"},
+                               logger);
   dds::Reader<sensor_msgs::msg::JointStatePubSubType> joints(participant, "joint_states");
   dds::Reader<geometry_msgs::msg::WrenchStampedPubSubType> raw(participant, "force/raw");
   dds::Writer<phri::msg::ArmModeRequestPubSubType> mode(participant, "phri/arm/mode");
@@ -217,7 +221,9 @@ void addCommands(CLI::App& app, int& rc) {
   f->add_option("--max-force-residual", a.max_force_residual_n, "refuse above this (N)");
   f->add_option("--max-torque-residual", a.max_torque_residual_nm, "refuse above this (N.m)");
   f->add_option("--max-condition", a.max_condition, "refuse above this regression conditioning");
-  f->add_option("--domain", a.domain, "DDS domain id")->check(cli::domainId());
+  f->add_option("--domain", a.domain, "DDS domain id (default: PHRI_DOMAIN_ID, else 0)")->check(cli::domainId());
+  f->add_option("--profiles", a.profiles, "Fast DDS XML profiles file");
+  f->add_option("--profile", a.profile, "participant profile (default: PHRI_PROFILE, else phri)");
   f->add_option("--log-level", a.log_level, "log level");
   f->callback([&rc] {
     rc = cli::guarded("phri calibrate", [] { return run(a); });

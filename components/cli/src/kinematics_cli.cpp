@@ -111,7 +111,7 @@ int run(const std::string& cmd, const Args& a) {
     for (const auto& n : r.near) near.push_back({{"condition", n.name}, {"distance", outAngle(a, n.distance_rad)}});
     out["near"] = near;
   }
-  std::cout << out.dump() << "\n";
+  std::cout << out.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
   return 0;
 }
 }  // namespace

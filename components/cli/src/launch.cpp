@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <set>
@@ -26,6 +27,7 @@ void ComponentEntry::read(config::Reader& r) {
   r.optional("config", config);
   r.optional("common_flags", common_flags);
   r.optional("ends_run", ends_run);
+  r.optional("stops_last", stops_last);
 }
 
 config::Issues ComponentEntry::validate() const {
@@ -40,6 +42,7 @@ void SystemConfig::read(config::Reader& r) {
   r.optional("profile", profile);
   r.optional("domain_id", domain_id);
   r.optional("stop_timeout_s", stop_timeout_s);
+  r.optional("settle_s", settle_s);
   r.required("components", components);
 }
 
@@ -49,6 +52,8 @@ config::Issues SystemConfig::validate() const {
                       "expected -1 (fresh) or a domain id in [0, 232], got " + std::to_string(domain_id));
   config::requireThat(is, stop_timeout_s > 0 && stop_timeout_s <= 60, "stop_timeout_s",
                       "expected a value in (0, 60], got " + config::formatNumber(stop_timeout_s));
+  config::requireThat(is, settle_s >= 0 && settle_s <= 10, "settle_s",
+                      "expected a value in [0, 10], got " + config::formatNumber(settle_s));
   config::requireThat(is, !components.empty(), "components", "expected at least 1 component, got 0");
   std::set<std::string> names;
   for (std::size_t i = 0; i < components.size(); ++i)
@@ -67,6 +72,7 @@ struct Child {
   bool exited = false;
   int status = 0;
   bool ends_run = false;
+  bool stops_last = false;
 };
 
 std::string resolveExecutable(const std::string& exe, const std::string& self_dir) {
@@ -127,8 +133,8 @@ int runSystem(const SystemConfig& sys, const std::string& base_dir, const Launch
       argv.push_back((base / c.config).string());
     }
     if (c.common_flags) {
-      argv.insert(argv.end(), {"--domain", std::to_string(domain), "--profile", sys.profile,
-                               "--log-level", options.log_level});
+      argv.insert(argv.end(), {"--domain", std::to_string(domain), "--log-level", options.log_level});
+      if (!sys.profile.empty()) argv.insert(argv.end(), {"--profile", sys.profile});
       if (!profiles.empty()) argv.insert(argv.end(), {"--profiles", profiles});
     }
     int fds[2];
@@ -140,6 +146,9 @@ int runSystem(const SystemConfig& sys, const std::string& base_dir, const Launch
       // always stops, its safe stop first. The check after it covers a launcher that died before.
       prctl(PR_SET_PDEATHSIG, SIGTERM);
       if (getppid() != launcher) _exit(1);
+      // Its own process group: a Ctrl-C on the terminal reaches the launcher only, which stops the
+      // components in order (the controllers first, the hardware after them).
+      setpgid(0, 0);
       dup2(fds[1], STDOUT_FILENO);
       dup2(fds[1], STDERR_FILENO);
       close(fds[0]);
@@ -154,7 +163,7 @@ int runSystem(const SystemConfig& sys, const std::string& base_dir, const Launch
     }
     close(fds[1]);
     fcntl(fds[0], F_SETFL, O_NONBLOCK);
-    children.push_back({c.name, pid, fds[0], "", false, 0, c.ends_run});
+    children.push_back({c.name, pid, fds[0], "", false, 0, c.ends_run, c.stops_last});
   }
   std::printf("[launch] %zu component(s) on domain %d\n", children.size(), domain);
   std::fflush(stdout);
@@ -162,17 +171,28 @@ int runSystem(const SystemConfig& sys, const std::string& base_dir, const Launch
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
   std::string failure;
-  bool stopping = false;
-  Clock::time_point stop_deadline{};
-  auto beginStop = [&](const std::string& why) {
-    if (stopping) return;
-    stopping = true;
-    std::printf("[launch] stopping: %s\n", why.c_str());
-    std::fflush(stdout);
+  bool interrupted = false;
+  // Stopping in phases: the controllers (SIGTERM: each sends its safe stop), then, once they have
+  // exited and settle_s has passed, the stops_last ones (the hardware or its simulator).
+  enum class Phase { Running, Controllers, Settling, Last } phase = Phase::Running;
+  const bool staged = std::any_of(children.begin(), children.end(), [](const Child& c) { return c.stops_last; });
+  Clock::time_point stop_deadline{}, settle_until{};
+  auto signalPhase = [&](bool last) {
     for (auto& c : children)
-      if (!c.exited) kill(c.pid, SIGTERM);
+      if (!c.exited && c.stops_last == last) kill(c.pid, SIGTERM);
     stop_deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                        std::chrono::duration<double>(sys.stop_timeout_s));
+  };
+  auto beginStop = [&](const std::string& why) {
+    if (phase != Phase::Running) return;
+    std::printf("[launch] stopping: %s\n", why.c_str());
+    std::fflush(stdout);
+    phase = staged ? Phase::Controllers : Phase::Last;
+    signalPhase(false);
+    if (!staged) signalPhase(true);
+  };
+  auto allExited = [&](bool last) {
+    return std::all_of(children.begin(), children.end(), [&](const Child& c) { return c.exited || c.stops_last != last; });
   };
 
   for (;;) {
@@ -196,24 +216,38 @@ int runSystem(const SystemConfig& sys, const std::string& base_dir, const Launch
       if (waitpid(c.pid, &c.status, WNOHANG) == c.pid) {
         c.exited = true;
         const bool finished = c.ends_run && WIFEXITED(c.status) && WEXITSTATUS(c.status) == 0;
-        if (!stopping && finished) {
+        if (phase == Phase::Running && finished) {
           beginStop("'" + c.name + "' finished");
-        } else if (!stopping) {
-          failure = "component '" + c.name + "' " + describeExit(c.status);
-          beginStop(failure);
+        } else if (phase == Phase::Running && options.keep_going) {
+          if (failure.empty()) failure = "component '" + c.name + "' " + describeExit(c.status);
+          std::printf("[launch] component '%s' %s: the others keep running (keep going)\n", c.name.c_str(),
+                      describeExit(c.status).c_str());
+          std::fflush(stdout);
+        } else if (phase == Phase::Running) {
+          if (failure.empty()) failure = "component '" + c.name + "' " + describeExit(c.status);
+          beginStop("component '" + c.name + "' " + describeExit(c.status));
         }
       }
     }
     bool all_done = true;
     for (auto& c : children) all_done = all_done && c.exited && c.fd < 0;
     if (all_done) break;
-    if (!stopping && stopRequested()) beginStop("interrupted");
-    if (!stopping && options.duration_s > 0 &&
+    if (phase == Phase::Running && stopRequested()) interrupted = true, beginStop("interrupted");
+    if (phase == Phase::Running && options.duration_s > 0 &&
         Clock::now() - start >= std::chrono::duration<double>(options.duration_s))
       beginStop("duration reached");
-    if (stopping && Clock::now() > stop_deadline) {
+    if (phase == Phase::Controllers && allExited(false)) {
+      phase = Phase::Settling;
+      settle_until = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(sys.settle_s));
+      stop_deadline = Clock::now() + std::chrono::hours(1);
+    }
+    if (phase == Phase::Settling && Clock::now() >= settle_until) {
+      phase = Phase::Last;
+      signalPhase(true);
+    }
+    if (phase != Phase::Running && Clock::now() > stop_deadline) {
       for (auto& c : children)
-        if (!c.exited) {
+        if (!c.exited && (phase == Phase::Last || !c.stops_last)) {
           std::printf("[launch] '%s' did not stop in %.1f s: SIGKILL\n", c.name.c_str(), sys.stop_timeout_s);
           kill(c.pid, SIGKILL);
           if (failure.empty()) failure = "component '" + c.name + "' did not stop on SIGTERM";
@@ -229,6 +263,10 @@ int runSystem(const SystemConfig& sys, const std::string& base_dir, const Launch
   if (!failure.empty()) {
     std::printf("[launch] FAILED: %s\n", failure.c_str());
     return 1;
+  }
+  if (interrupted) {
+    std::printf("[launch] interrupted: all components stopped\n");
+    return 130;
   }
   std::printf("[launch] all components stopped cleanly\n");
   return 0;

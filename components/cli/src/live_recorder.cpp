@@ -58,13 +58,22 @@ void writeArmControlConfig(const scenario::Scenario& sc, const LivePlan& plan) {
   p.rate_hz = sc.sim.controller_rate_hz;
   p.trigger = plan.arm_trigger;
   p.controller = scenario::controllerParams(sc, scenario::scenarioRobot(sc));  // as offline (reach on a platform)
+  // phri-sim publishes the obstacles as perception would; on a platform the hand also depends on
+  // base control (the platform moves under it) and force sensing (the person's pull).
+  p.supervision.perception = true;
+  p.supervision.base_control = p.supervision.force_sensing = sc.platform.has_value();
   writeFileAtomically((plan.out / "arm_control.yaml").string(), config::toYaml(p));
 }
 
+const char* runOutcome(int launch_exit_code) {
+  return launch_exit_code == 0 ? "complete" : launch_exit_code == 130 ? "interrupted" : "component_failed";
+}
+
 launch::ComponentEntry liveComponent(const LivePlan& plan, const std::string& name, const std::string& executable,
-                                     const std::string& config, int rt_priority, bool ends_run) {
+                                     const std::string& config, int rt_priority, bool ends_run, bool stops_last) {
   launch::ComponentEntry e;
   e.name = name, e.executable = executable, e.config = fs::absolute(plan.out / config).string(), e.ends_run = ends_run;
+  e.stops_last = stops_last;
   e.args = {"--rt-priority", std::to_string(rt_priority)};  // real-time where permitted (a warning otherwise)
   return e;
 }

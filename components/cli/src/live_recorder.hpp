@@ -58,7 +58,11 @@ LivePlan planLiveRun(const scenario::Scenario& sc, const std::string& out, doubl
 void writeArmControlConfig(const scenario::Scenario& sc, const LivePlan& plan);
 // A component of the run, its config in the run folder, at a real-time priority (where permitted).
 launch::ComponentEntry liveComponent(const LivePlan& plan, const std::string& name, const std::string& executable,
-                                     const std::string& config, int rt_priority, bool ends_run = false);
+                                     const std::string& config, int rt_priority, bool ends_run = false,
+                                     bool stops_last = false);
+// metrics.json's "outcome" from the launcher's exit code: "complete", "component_failed" or
+// "interrupted" (an interrupted run's metrics cover only what ran).
+const char* runOutcome(int launch_exit_code);
 
 class LiveRecorder {
  public:

@@ -42,6 +42,8 @@ int main(int argc, char** argv) {
   l->add_option("--domain", launch.domain_id, "DDS domain id (default: the file's, else a fresh one)")
       ->check(phri::cli::domainId());
   l->add_option("--log-level", launch.log_level, "log level passed to every component");
+  l->add_flag("--keep-going", launch.keep_going,
+              "a component that fails does not stop the others (as under systemd without restarts); exit code 1");
   l->callback([&] {
     launch.self_dir = std::filesystem::canonical("/proc/self/exe").parent_path().string();
     rc = phri::cli::guarded("phri launch", [&] { return phri::launch::run(launch); });

@@ -84,15 +84,17 @@ struct Args {
   int domain = -1;
   std::string log_level = "warn";
   arm::StepTrigger arm_trigger = arm::StepTrigger::Timer;
+  bool keep_going = false;
 };
 
 int run(const Args& a) {
   const scenario::Scenario sc = scenario::loadScenario(a.file);
   LivePlan plan = planLiveRun(sc, a.out, a.duration, a.domain, a.log_level);
   plan.arm_trigger = a.arm_trigger;
+  plan.launch.keep_going = a.keep_going;
   if (sc.mobile()) return runMobile(sc, plan);
   writeArmControlConfig(sc, plan);
-  plan.system.components = {liveComponent(plan, "sim", "phri-sim", "scenario.yaml", 91, /*ends_run*/ true),
+  plan.system.components = {liveComponent(plan, "sim", "phri-sim", "scenario.yaml", 91, /*ends_run*/ true, /*stops_last*/ true),
                             liveComponent(plan, "arm_control", "phri-arm-control", "arm_control.yaml", 80)};
   LiveRecorder rec(plan, sc);
   const int rc = rec.run(plan, {});
@@ -105,6 +107,7 @@ int run(const Args& a) {
   m["scenario"] = sc.name;
   m["runner"] = "live";
   m["launch_exit_code"] = rc;
+  m["outcome"] = runOutcome(rc);
   rec.finish(plan, model, sc.name, m);
   const ArmTruth truth = armTruth(rec, sc, model, plan.out);
   const double deviation = pathDeviation(truth.hand_path, off.hand_path);  // in memory
@@ -134,6 +137,8 @@ void addCommands(CLI::App& app, int& rc) {
                 "what starts an arm control step: timer (its own clock) or joint_state (each sample's arrival)")
       ->transform(CLI::CheckedTransformer(std::map<std::string, arm::StepTrigger>{
           {"timer", arm::StepTrigger::Timer}, {"joint_state", arm::StepTrigger::JointState}}));
+  r->add_flag("--keep-going", args.keep_going,
+              "a component that fails does not stop the others: each one's own supervision decides (as under systemd)");
   r->callback([&rc] {
     rc = cli::guarded("phri run", [] { return run(args); });
   });

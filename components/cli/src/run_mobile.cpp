@@ -129,7 +129,7 @@ double platformPathDeviation(const std::vector<TruthSample>& live, const std::ve
 
 int runMobile(const scenario::Scenario& sc, LivePlan& plan) {
   writeComponentConfigs(sc, plan);
-  plan.system.components = {liveComponent(plan, "sim", "phri-sim", "scenario.yaml", 91, /*ends_run*/ true),
+  plan.system.components = {liveComponent(plan, "sim", "phri-sim", "scenario.yaml", 91, /*ends_run*/ true, /*stops_last*/ true),
                             liveComponent(plan, "arm_control", "phri-arm-control", "arm_control.yaml", 80),
                             liveComponent(plan, "base_control", "phri-base-control", "base_control.yaml", 75),
                             liveComponent(plan, "force_sensing", "phri-force-sensing", "force_sensing.yaml", 78)};
@@ -149,6 +149,7 @@ int runMobile(const scenario::Scenario& sc, LivePlan& plan) {
   m["scenario"] = sc.name;
   m["runner"] = "live";
   m["launch_exit_code"] = rc;
+  m["outcome"] = runOutcome(rc);
   rec.finish(plan, model, sc.name, m);
   const PlatformTruth pt = platformTruth(rec, sc, plan.out);
   const std::optional<double> arm_clear = armClearance(rec, sc, model, pt.samples);

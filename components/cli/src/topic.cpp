@@ -39,7 +39,7 @@ std::int64_t steadyNs() {
 }
 
 void emit(const nlohmann::json& j) {
-  std::printf("%s\n", j.dump().c_str());
+  std::printf("%s\n", j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
   std::fflush(stdout);
 }
 
@@ -303,9 +303,13 @@ int watch(const WatchArgs& a) {
   dds::Participant participant(a.dds.participant("phri-topic-watch"), logger);
   auto reader = it->second(participant, a.topic, a.rate_hz);
   const auto q = dds::resolveQos(spec, a.rate_hz);
-  emit({{"event", "started"}, {"topic", a.topic}, {"deadline_s", q.deadline_s}, {"t_ns", steadyNs()}});
+  // Where it listens: a watch that meets nothing is most often on another domain or profile than
+  // the system (phri run: phri_loopback, and the domain it prints).
+  emit({{"event", "started"}, {"topic", a.topic}, {"deadline_s", q.deadline_s}, {"domain", participant.domainId()},
+        {"profile", participant.profile()}, {"profiles", participant.profilesFile()}, {"t_ns", steadyNs()}});
   installStopHandlers();
   const auto& c = reader->counters();
+  bool told_nothing = false;
   std::uint64_t seen_samples = 0, seen_missed = 0, seen_lost = 0, seen_incompat = 0;
   int seen_matched = 0;
   const auto start = Clock::now();
@@ -329,6 +333,13 @@ int watch(const WatchArgs& a) {
     if (c.incompatible_qos.load() != seen_incompat) {
       seen_incompat = c.incompatible_qos.load();
       emit({{"event", "incompatible_qos"}, {"total", seen_incompat}, {"t_ns", steadyNs()}});
+    }
+    if (!told_nothing && seen_matched == 0 && Clock::now() - start > std::chrono::seconds(5)) {
+      told_nothing = true;
+      emit({{"event", "nothing_matched"}, {"topic", a.topic}, {"after_s", 5}, {"domain", participant.domainId()},
+            {"profile", participant.profile()},
+            {"hint", "no writer on this domain with this profile: check --domain / PHRI_DOMAIN_ID and --profile / "
+                     "PHRI_PROFILE (phri run uses phri_loopback and prints its domain)"}});
     }
     std::this_thread::sleep_for(std::chrono::microseconds(500));
   }

@@ -81,6 +81,35 @@ void Reader::failAt(const YAML::Node& node, const std::string& full_key,
               message);
 }
 
+namespace detail {
+std::size_t firstInvalidUtf8(const std::string& s) {
+  const auto* p = reinterpret_cast<const unsigned char*>(s.data());
+  const std::size_t n = s.size();
+  for (std::size_t i = 0; i < n;) {
+    const unsigned c = p[i];
+    std::size_t len = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
+    if (len == 0 || i + len > n) return i;
+    for (std::size_t k = 1; k < len; ++k)
+      if ((p[i + k] & 0xC0) != 0x80) return i;
+    // Overlong forms, surrogates and code points past U+10FFFF are not UTF-8 either.
+    const unsigned cp = len == 1 ? c
+                        : len == 2 ? ((c & 0x1Fu) << 6 | (p[i + 1] & 0x3Fu))
+                        : len == 3 ? ((c & 0x0Fu) << 12 | (p[i + 1] & 0x3Fu) << 6 | (p[i + 2] & 0x3Fu))
+                                   : ((c & 0x07u) << 18 | (p[i + 1] & 0x3Fu) << 12 | (p[i + 2] & 0x3Fu) << 6 | (p[i + 3] & 0x3Fu));
+    const unsigned min_cp[] = {0, 0, 0x80, 0x800, 0x10000};
+    if (cp < min_cp[len] || (cp >= 0xD800 && cp <= 0xDFFF) || cp > 0x10FFFF) return i;
+    i += len;
+  }
+  return std::string::npos;
+}
+
+std::string hexByte(char c) {
+  static const char* digits = "0123456789ABCDEF";
+  const auto u = static_cast<unsigned char>(c);
+  return std::string("0x") + digits[u >> 4] + digits[u & 0xF];
+}
+}  // namespace detail
+
 std::string Reader::scalar(const YAML::Node& node, const std::string& full_key,
                            const char* expected) const {
   if (!node.IsScalar())

@@ -25,6 +25,12 @@ int resolveDomainId(int cli_domain) {
   return id;
 }
 
+std::string resolveProfile(const std::string& cli_profile) {
+  if (!cli_profile.empty()) return cli_profile;
+  if (const char* env = std::getenv("PHRI_PROFILE"); env && *env) return env;
+  return "phri";
+}
+
 std::string resolveProfilesFile(const std::string& cli_profiles) {
   if (!cli_profiles.empty()) return cli_profiles;
   if (const char* env = std::getenv("FASTRTPS_DEFAULT_PROFILES_FILE"); env && *env) return env;
@@ -36,16 +42,18 @@ std::string resolveProfilesFile(const std::string& cli_profiles) {
 }
 
 Participant::Participant(const ParticipantOptions& options, Logger logger)
-    : logger_(std::move(logger)), domain_id_(options.domain_id) {
+    : logger_(std::move(logger)),
+      domain_id_(options.domain_id),
+      profile_(resolveProfile(options.profile)),
+      profiles_file_(options.profiles_file) {
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   if (!options.profiles_file.empty()) {
     if (factory->load_XML_profiles_file(options.profiles_file) != ReturnCode_t::RETCODE_OK)
       throw std::runtime_error("DDS profiles '" + options.profiles_file + "': cannot load (missing file or bad XML)");
-    participant_ = factory->create_participant_with_profile(options.domain_id, options.profile);
+    participant_ = factory->create_participant_with_profile(options.domain_id, profile_);
     if (!participant_)
-      throw std::runtime_error("DDS profiles '" + options.profiles_file + "': no participant profile '" +
-                               options.profile + "' (or domain " + std::to_string(options.domain_id) +
-                               " unusable)");
+      throw std::runtime_error("DDS profiles '" + options.profiles_file + "': no participant profile '" + profile_ +
+                               "' (or domain " + std::to_string(options.domain_id) + " unusable)");
   } else {
     fdds::DomainParticipantQos qos = factory->get_default_participant_qos();
     qos.name(options.name);
@@ -56,7 +64,7 @@ Participant::Participant(const ParticipantOptions& options, Logger logger)
   publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
   if (!publisher_ || !subscriber_) throw std::runtime_error("cannot create DDS publisher/subscriber");
-  logger_->debug("DDS participant on domain {} (profile '{}')", domain_id_, options.profile);
+  logger_->debug("DDS participant on domain {} (profile '{}')", domain_id_, profile_);
 }
 
 Participant::~Participant() {
@@ -90,6 +98,10 @@ fdds::Topic* Participant::topic(const TopicSpec& spec, fdds::TypeSupport type) {
 namespace {
 template <class Qos>
 void applyCommon(const ResolvedQos& q, Qos& qos) {
+  // No data sharing: its segments in /dev/shm outlive a killed process (12 after one run of the
+  // kill/stall matrix). Between processes of one host the shared-memory transport (profiles phri,
+  // phri_local_shm) is the host-local path; `fastdds shm clean` removes what a killed one left.
+  qos.data_sharing().off();
   qos.reliability().kind = q.reliability == Reliability::Reliable ? fdds::RELIABLE_RELIABILITY_QOS
                                                                    : fdds::BEST_EFFORT_RELIABILITY_QOS;
   qos.durability().kind = q.durability == Durability::Volatile ? fdds::VOLATILE_DURABILITY_QOS

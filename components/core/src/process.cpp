@@ -65,7 +65,7 @@ int runComponent(int argc, char** argv, const std::string& name, const Component
   app.add_option("--domain", domain, "DDS domain id (default: PHRI_DOMAIN_ID, else 0)");
   app.add_option("--log-level", opt.log_level, "trace, debug, info, warn, error, critical, off");
   app.add_option("--profiles", opt.profiles_file, "Fast DDS XML profiles file");
-  app.add_option("--profile", opt.profile, "participant profile in the XML (default phri)");
+  app.add_option("--profile", opt.profile, "participant profile in the XML (default: PHRI_PROFILE, else phri)");
   int rt_priority = 0;
   app.add_option("--rt-priority", rt_priority, "SCHED_FIFO priority of the loop (1-99; 0: normal scheduling)")
       ->check(CLI::Range(0, 99));

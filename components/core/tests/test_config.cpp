@@ -191,4 +191,13 @@ TEST(Config, DirectoryAndOversizedFileRefusedBeforeParsing) {
     EXPECT_EQ(std::string(e.what()), big + ": expected at most 1048576 bytes, got " + std::to_string(size));
   }
 }
+// A string reaches metrics.json, plots and logs: a non-UTF-8 scenario name left metrics.json empty.
+TEST(Config, StringsAreUtf8) {
+  EXPECT_EQ(errorOf("name: \"arm\\xFF\"\nloop: {rate_hz: 5}\n"), "no error");  // YAML's escape writes U+00FF as UTF-8
+  EXPECT_EQ(errorOf("name: arm\xFF\nloop: {rate_hz: 5}\n"), "test.yaml:1: name: expected UTF-8 text, got byte 0xFF at offset 3");
+  EXPECT_EQ(errorOf("name: \xC0\xAF\nloop: {rate_hz: 5}\n"), "test.yaml:1: name: expected UTF-8 text, got byte 0xC0 at offset 0");  // overlong
+  EXPECT_EQ(errorOf("name: \xED\xA0\x80\nloop: {rate_hz: 5}\n"), "test.yaml:1: name: expected UTF-8 text, got byte 0xED at offset 0");  // surrogate
+  EXPECT_EQ(errorOf("name: caf\xC3\xA9 \xE2\x82\xAC \xF0\x9F\xA4\x96\nloop: {rate_hz: 5}\n"), "no error");
+  EXPECT_EQ(errorOf("name: ab\xE2\x82\nloop: {rate_hz: 5}\n"), "test.yaml:1: name: expected UTF-8 text, got byte 0xE2 at offset 2");  // truncated
+}
 }  // namespace

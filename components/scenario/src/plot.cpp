@@ -27,7 +27,7 @@ json numbers(const std::vector<double>& v) {
   return a;
 }
 
-void writeSpec(const std::string& png, const json& spec) { writeFileAtomically(png + ".fig.json", spec.dump()); }
+void writeSpec(const std::string& png, const json& spec) { writeFileAtomically(png + ".fig.json", spec.dump(-1, ' ', false, json::error_handler_t::replace)); }
 }  // namespace
 
 void plotJointSeries(const std::string& png, const std::string& title, const std::string& unit,

@@ -22,7 +22,7 @@ nlohmann::json metricsDocument(const Scenario& sc, const ScenarioResult& res) {
 }
 
 void writeMetrics(const std::filesystem::path& dir, const nlohmann::json& doc) {
-  writeFileAtomically((dir / "metrics.json").string(), doc.dump(2) + "\n");
+  writeFileAtomically((dir / "metrics.json").string(), doc.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
 }
 
 }  // namespace phri::scenario

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <optional>
 #include <fstream>
 #include <limits>
 #include <random>
@@ -270,7 +271,23 @@ Scenario loadScenario(const std::string& file) {
   s.file = file;
   // The initial pose is checked at load, with the line of its key: an unreachable hand pose or a
   // joint outside its limits is a configuration error, not a run-time one.
-  const kin::ChainModel model = scenarioRobot(s);
+  // The robot file's problems are the scenario's `robot:` key's: a missing file or a bad one is
+  // reported at that key's line, with the file it resolved to.
+  auto keyLine = [&](const char* key) {
+    const YAML::Node n = config::parseFile(file)[key];
+    return std::to_string(n && n.IsDefined() ? n.Mark().line + 1 : 1);
+  };
+  const std::string robot_file = (fs::path(file).parent_path() / s.robot).string();
+  std::error_code ec;
+  if (!fs::is_regular_file(robot_file, ec))
+    throw config::Error(file + ":" + keyLine("robot") + ": robot: cannot open '" + robot_file + "' (relative to the scenario file)");
+  std::optional<kin::ChainModel> loaded;
+  try {
+    loaded.emplace(scenarioRobot(s));
+  } catch (const config::Error& e) {
+    throw config::Error(file + ":" + keyLine("robot") + ": robot: in '" + robot_file + "': " + e.what());
+  }
+  const kin::ChainModel& model = *loaded;
   try {
     initialConfiguration(s, model);
   } catch (const config::Error& e) {

@@ -91,4 +91,20 @@ TEST(ScenarioFile, DuplicateKeyRefused) {
 TEST(ScenarioFile, HexadecimalNumberRefused) {
   EXPECT_EQ(errorOf("link_radius_mm: 0x1F\n"), "6: link_radius_mm: expected a decimal number, got '0x1F'");
 }
+// Found by the config fuzzer: a robot path that names no file was reported as that path alone
+// ("…/aros.yeml: cannot open file"), without the scenario's file, line or key.
+TEST(ScenarioFile, AMissingRobotIsTheRobotKeysError) {
+  const std::string e = errorOfFile("name: bad\nrobot: robots/aros.yeml\nduration_s: 5\ninitial: {q_deg: [0, 0, 0, -60, 0, 0, 0]}\ntask: {mode: hold}\n");
+  EXPECT_EQ(e.substr(0, 17), "2: robot: cannot ") << e;
+  EXPECT_NE(e.find("robots/aros.yeml' (relative to the scenario file)"), std::string::npos) << e;
+}
+
+// A ground obstacle beyond the world a scenario can describe (a wall at 1e12 mm hung the plots).
+TEST(ScenarioFile, GroundObstaclesStayWithinTheWorld) {
+  EXPECT_EQ(errorOfFile(std::string(kHead) + "platform:\n  ground_obstacles:\n    - {shape: wall, from_mm: [0, 0], to_mm: [1e12, 0]}\n"),
+            "7: platform.ground_obstacles[0].to_mm: expected values in [-1e+06, 1e+06], got [1e+12, 0]");
+  EXPECT_EQ(errorOfFile(std::string(kHead) +
+                        "platform:\n  ground_obstacles:\n    - {shape: wall, from_mm: [0, 0], to_mm: [1, 0], thickness_mm: 1e6}\n"),
+            "7: platform.ground_obstacles[0].thickness_mm: expected <= 100000, got 1e+06");
+}
 }  // namespace

@@ -69,13 +69,20 @@ class PlatformStage : public Stage {
     {
       std::lock_guard<std::mutex> lock(mutex_);
       if (base_pending_) {
+        if (base_.braking()) logger_->info("platform commands resumed at t = {:.3f} s", t_);
         base_.command(base_cmd_v_, t_);
         base_pending_ = false;
+        base_rest_reported_ = false;
       }
     }
     if (base_deadline_.exchange(false) && started_) base_.commandDeadlineMissed(t_);
     world_.primitivesAt(t_, prims_);
     if (started_) base_.step(dt, t_, prims_);
+    const auto& v = base_.twist();
+    if (base_.braking() && !base_rest_reported_ && v.vx_mm_s == 0 && v.vy_mm_s == 0 && v.wz_rad_s == 0) {
+      base_rest_reported_ = true;
+      logger_->info("platform at rest at t = {:.3f} s, {:.3f} s after the last command", t_, t_ - base_.lastCommandTime());
+    }
     kin::forwardKinematics(model_, data_, arm.arm().q());
     if (truth_due_(tick)) publishTruth();
     if (task_due_(tick)) publishOdomAndTask();
@@ -225,7 +232,7 @@ class PlatformStage : public Stage {
   std::vector<float> ranges_;
   kin::Vec3 grip_ = kin::Vec3::Zero(), last_hand_ = kin::Vec3::Zero();
   double last_hand_t_ = 0;
-  bool last_hand_valid_ = false, started_ = false;
+  bool last_hand_valid_ = false, started_ = false, base_rest_reported_ = false;
   bool released_ = false;  // the simulated person let go of the hand (HumanSpec::release_distance_mm)
   phri::dds::Writer<sensor_msgs::msg::LaserScanPubSubType> scan_;
   phri::dds::Writer<geometry_msgs::msg::PoseStampedPubSubType> odom_;

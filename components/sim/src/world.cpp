@@ -43,6 +43,24 @@ config::Issues GroundObstacleSpec::validate() const {
   using config::formatNumber;
   using config::requireThat;
   const GroundShape k = shape;
+  // The world a scenario can describe: 1 km around the start, obstacles up to 100 m, moving at up
+  // to 10 m/s. Beyond that a value is a typo, and the geometry and plots lose their precision.
+  auto within = [&](const char* key, const std::array<double, 2>& v, double bound) {
+    requireThat(is, std::abs(v[0]) <= bound && std::abs(v[1]) <= bound, key,
+                "expected values in [-" + formatNumber(bound) + ", " + formatNumber(bound) + "], got [" +
+                    formatNumber(v[0]) + ", " + formatNumber(v[1]) + "]");
+  };
+  if (k == GroundShape::Wall) {
+    within("from_mm", from_mm, 1e6);
+    within("to_mm", to_mm, 1e6);
+    requireThat(is, thickness_mm <= 1e5, "thickness_mm", "expected <= 100000, got " + formatNumber(thickness_mm));
+  } else {
+    within("center_mm", center_mm, 1e6);
+  }
+  if (k == GroundShape::Circle)
+    requireThat(is, radius_mm <= 1e5, "radius_mm", "expected <= 100000, got " + formatNumber(radius_mm));
+  if (k == GroundShape::Box) within("size_mm", size_mm, 1e5);
+  within("velocity_mm_s", velocity_mm_s, 1e4);
   if (k == GroundShape::Circle)
     requireThat(is, radius_mm > 0, "radius_mm", "expected > 0, got " + formatNumber(radius_mm));
   if (k == GroundShape::Box)

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "phri/arm_control/params.hpp"
+#include "phri/arm_control/producer_watch.hpp"
 
 #include <array>
 #include <string>
@@ -24,6 +25,7 @@ struct ArmProcessParams {
   double default_task_timeout_s = 0.5;  // when a HandTwistCommand says 0
   int max_obstacles = 64;
   arm::ControllerParams controller;
+  SupervisionParams supervision;  // the producers whose silence holds the hand
   template <class A>
   void fields(A& r) {
     r.required("robot", robot);
@@ -32,6 +34,7 @@ struct ArmProcessParams {
     r.optional("default_task_timeout_s", default_task_timeout_s);
     r.optional("max_obstacles", max_obstacles);
     r.optional("controller", controller);
+    r.optional("supervision", supervision);
   }
   config::Issues validate() const {
     config::Issues is;

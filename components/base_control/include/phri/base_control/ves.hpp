@@ -93,6 +93,11 @@ class VesController {
   // the next step's acceleration limit counts from the platform's measured velocity (platform
   // frame), not from the last command, so the platform ramps back instead of jumping.
   void resumeFrom(double vx_mm_s, double vy_mm_s, double wz_rad_s);
+  // The final stop (SIGTERM, an exception): the last command scaled down at the acceleration
+  // limits, its curvature kept (a differential drive brakes on its arc), the decoupling twist with
+  // it (Eq 6.21 is linear in the platform's twist). Zero within |v| / a_max; a zero command at once
+  // would exceed the drives' acceleration.
+  const BaseCommand& brakeStep(double dt);
 
  private:
   struct Spring {

@@ -37,6 +37,8 @@ struct Marks {
   std::map<std::string, int> line_of_key;  // full key path -> 1-based line
 };
 std::string describe(const YAML::Node& node);
+std::size_t firstInvalidUtf8(const std::string& s);  // npos: valid
+std::string hexByte(char c);                          // "0xFF"
 }  // namespace detail
 
 class Reader;
@@ -189,6 +191,9 @@ class Reader {
       out = static_cast<T>(v);
     } else if constexpr (std::is_same_v<T, std::string>) {
       out = scalar(node, full_key, "a string");
+      // Strings reach metrics.json, plots and logs: text, never arbitrary bytes.
+      if (const std::size_t bad = detail::firstInvalidUtf8(out); bad != std::string::npos)
+        failAt(node, full_key, "expected UTF-8 text, got byte " + detail::hexByte(out[bad]) + " at offset " + std::to_string(bad));
     } else if constexpr (HasRead<T>::value || HasFields<T>::value) {
       if (!node.IsMap()) failAt(node, full_key, "expected a mapping, got " + detail::describe(node));
       Reader sub(node, marks_, full_key);

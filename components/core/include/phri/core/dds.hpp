@@ -36,7 +36,7 @@ namespace phri::dds {
 struct ParticipantOptions {
   int domain_id = 0;
   std::string profiles_file;       // XML profiles; empty: Fast DDS defaults / environment
-  std::string profile = "phri";    // participant profile name in the XML
+  std::string profile;             // participant profile name in the XML; empty: resolveProfile("")
   std::string name = "phri";
 };
 
@@ -44,6 +44,9 @@ struct ParticipantOptions {
 int resolveDomainId(int cli_domain);
 // Profiles file from --profiles, else FASTRTPS_DEFAULT_PROFILES_FILE, else phri's default.
 std::string resolveProfilesFile(const std::string& cli_profiles);
+// Participant profile from --profile, else PHRI_PROFILE, else "phri": one choice for every
+// component and every verb, so a tool meets the system it is pointed at.
+std::string resolveProfile(const std::string& cli_profile);
 
 struct EventCounters {
   std::atomic<std::uint64_t> samples{0};
@@ -68,6 +71,8 @@ class Participant {
   eprosima::fastdds::dds::Subscriber* subscriber() { return subscriber_; }
   const Logger& logger() const { return logger_; }
   int domainId() const { return domain_id_; }
+  const std::string& profile() const { return profile_; }
+  const std::string& profilesFile() const { return profiles_file_; }
 
   // The latency histograms this participant's readers (and its component) keep, by name, for the
   // health message. The histogram must outlive its registration.
@@ -82,6 +87,7 @@ class Participant {
  private:
   Logger logger_;
   int domain_id_ = 0;
+  std::string profile_, profiles_file_;
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;

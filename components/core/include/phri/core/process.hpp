@@ -20,7 +20,7 @@ struct ProcessOptions {
   std::string config_file;
   int domain_id = 0;
   std::string profiles_file;
-  std::string profile = "phri";
+  std::string profile;  // empty: PHRI_PROFILE, else phri
   std::string log_level = "info";
 };
 
