@@ -2,7 +2,8 @@
 // docs/scenarios.md), run offline in parallel; a table, cases.csv, and every failing seed as a
 // scenario file under DIR/failing/. Exit 1 when any invariant does not hold.
 #include "exit_codes.hpp"
-#include "phri/scenario/campaign.hpp"
+#include "phri/core/atomic_file.hpp"
+#include "phri//scenario/campaign.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -59,7 +60,7 @@ std::string table(const std::vector<scenario::CampaignCase>& cases) {
 template <class Make>
 int writeResults(const std::vector<scenario::CampaignCase>& cases, const std::string& kind, const Make& make) {
   fs::create_directories(fs::path(out) / "failing");
-  std::ofstream csv(fs::path(out) / "cases.csv");
+  AtomicOfstream csv((fs::path(out) / "cases.csv").string());
   csv << "seed,robot,task,obstacles,moving,noisy,parts,min_clearance_mm,task_yield_steps,clearance_nullspace_steps,"
          "clearance_unmet_steps,max_joint_velocity_ratio,max_joint_acceleration_ratio,platform_travel_after_person_stopped_mm,"
          "platform_collisions_struck,final_platform_speed_mm_s,violations\n";
@@ -79,11 +80,13 @@ int writeResults(const std::vector<scenario::CampaignCase>& cases, const std::st
         << "\"\n";
     if (c.violations.empty()) continue;
     ++failing;
-    std::ofstream(fs::path(out) / "failing" / (kind + "_seed_" + std::to_string(c.seed) + ".yaml")) << config::toYaml(make(c.seed));
+    writeFileAtomically((fs::path(out) / "failing" / (kind + "_seed_" + std::to_string(c.seed) + ".yaml")).string(),
+                        config::toYaml(make(c.seed)));
     std::cout << "seed " << c.seed << ": " << why << "\n";
   }
+  csv.commit();
   const std::string t = table(cases);
-  std::ofstream(fs::path(out) / "summary.md") << t;
+  writeFileAtomically((fs::path(out) / "summary.md").string(), t);
   int unplaced = 0;
   for (const auto& c : cases) unplaced += c.unplaced_obstacles;
   if (unplaced > 0)

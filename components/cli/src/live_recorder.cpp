@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 #include <map>
 
 #include <sched.h>
@@ -43,7 +44,11 @@ LivePlan planLiveRun(const scenario::Scenario& sc, const std::string& out, doubl
   YAML::Node node = YAML::LoadFile(sc.file);
   node["duration_s"] = p.duration_s;
   node["robot"] = p.robot;
-  std::ofstream(p.out / "scenario.yaml") << "# played by phri run from " << sc.file << "\n" << node << "\n";
+  {
+    std::ostringstream text;
+    text << "# played by phri run from " << sc.file << "\n" << node << "\n";
+    writeFileAtomically((p.out / "scenario.yaml").string(), text.str());
+  }
   p.system.profile = "phri_loopback";
   p.launch.domain_id = domain >= 0 ? domain : launch::freshDomain();
   p.launch.duration_s = p.duration_s + 60;  // a cap: the simulator ends the run at the scenario's end
@@ -162,7 +167,7 @@ void LiveRecorder::finish(const LivePlan& plan, const kin::ChainModel& model, co
   double max_v = 0;
   std::vector<double> ts;
   std::vector<std::vector<double>> vs(static_cast<std::size_t>(n));
-  std::ofstream jcsv(rec / "joint_states.csv");
+  AtomicOfstream jcsv((rec / "joint_states.csv").string());
   jcsv << "t_s";
   for (int i = 0; i < n; ++i) jcsv << ",q" << i + 1 << "_rad";
   for (int i = 0; i < n; ++i) jcsv << ",qdot" << i + 1 << "_rad_s";
@@ -180,13 +185,14 @@ void LiveRecorder::finish(const LivePlan& plan, const kin::ChainModel& model, co
       vs[static_cast<std::size_t>(i)].push_back(v * 180 / M_PI);
     }
   }
+  jcsv.commit();
   std::vector<double> lo_v, hi_v;
   for (const auto& l : model.limits()) lo_v.push_back(-l.max_velocity_rad_s * 180 / M_PI), hi_v.push_back(l.max_velocity_rad_s * 180 / M_PI);
   scenario::plotJointSeries((plan.out / "joint_velocities.png").string(), title + " (live): joint velocities and limits",
                             "deg/s", ts, vs, lo_v, hi_v);
   // The faults, by their typed kind.
   std::map<std::string, int> by_kind;
-  std::ofstream fcsv(rec / "faults.csv");
+  AtomicOfstream fcsv((rec / "faults.csv").string());
   fcsv << "t_s,kind,joint,value,limit,during_host_stall,detail\n";
   faults_in_stalls_ = 0;
   for (const auto& f : faults_) {
@@ -195,6 +201,7 @@ void LiveRecorder::finish(const LivePlan& plan, const kin::ChainModel& model, co
     fcsv << seconds(f.header().stamp()) << "," << static_cast<int>(f.kind()) << "," << f.joint() << "," << f.value() << ","
          << f.limit() << "," << f.during_host_stall() << ",\"" << f.detail() << "\"\n";
   }
+  fcsv.commit();
   const char* arm_topic = "phri/arm/joint_velocity_command";
   m["duration_s"] = plan.duration_s;
   m["arm_trigger"] = plan.arm_trigger == arm::StepTrigger::JointState ? "joint_state" : "timer";

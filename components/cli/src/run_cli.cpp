@@ -6,7 +6,8 @@
 #include "list_option.hpp"
 #include "live_recorder.hpp"
 #include "run_mobile.hpp"
-#include "phri/scenario/plot.hpp"
+#include "phri/core/atomic_file.hpp"
+#include "phri//scenario/plot.hpp"
 #include "phri/scenario/run_folder.hpp"
 #include "phri/scenario/runner.hpp"
 
@@ -54,7 +55,7 @@ ArmTruth armTruth(const LiveRecorder& rec, const scenario::Scenario& sc, const k
   const int n = model.nq();
   kin::ChainData d(model);
   const auto& joints = rec.joints();
-  std::ofstream gcsv(out / "recording" / "ground_truth.csv");
+  AtomicOfstream gcsv((out / "recording" / "ground_truth.csv").string());
   gcsv << "t_s,hand_x_mm,hand_y_mm,hand_z_mm,obstacles\n";
   std::size_t ji = 0;
   for (const auto& g : rec.truth()) {
@@ -75,6 +76,7 @@ ArmTruth armTruth(const LiveRecorder& rec, const scenario::Scenario& sc, const k
       r.min_clearance_mm = std::min(r.min_clearance_mm.value_or(clear), clear);
     }
   }
+  gcsv.commit();
   return r;
 }
 

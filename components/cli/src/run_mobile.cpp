@@ -6,7 +6,8 @@
 // and the offline run of the same scenario for comparison.
 #include "run_mobile.hpp"
 
-#include "phri/base_control/process_params.hpp"
+#include "phri/core/atomic_file.hpp"
+#include "phri//base_control/process_params.hpp"
 #include "phri/force_sensing/process_params.hpp"
 #include "phri/kinematics/kinematics.hpp"
 #include "phri/scenario/plot.hpp"
@@ -66,7 +67,7 @@ PlatformTruth platformTruth(const LiveRecorder& rec, const scenario::Scenario& s
   scenario::TopView view;
   view.obstacles = sc.platform->ground_obstacles;
   view.footprint_radius_mm = sc.platform->base.footprint_radius_mm;
-  std::ofstream gcsv(out / "recording" / "ground_truth.csv");
+  AtomicOfstream gcsv((out / "recording" / "ground_truth.csv").string());
   gcsv << "t_s,platform_x_mm,platform_y_mm,platform_yaw_rad,hand_x_mm,hand_y_mm,human_x_mm,human_y_mm,clearance_mm\n";
   for (const auto& m : rec.truth()) {
     const TruthSample s = truthSample(m);
@@ -81,6 +82,7 @@ PlatformTruth platformTruth(const LiveRecorder& rec, const scenario::Scenario& s
          << s.hand.y() << "," << s.human.x() << "," << s.human.y() << "," << c << "\n";
     r.samples.push_back(s);
   }
+  gcsv.commit();
   scenario::plotTopView((out / "top_view.png").string(), sc.name + " (live): top view", view);
   return r;
 }

@@ -23,13 +23,23 @@ struct JointYaml {
   config::Issues validate() const {
     config::Issues is;
     config::requireThat(is, !name.empty(), "name", "must not be empty");
+    // An arm a robot file can describe: links up to 10 m, angles within a turn, limits within two.
+    // Beyond that a value is a typo, and the kinematics and plots lose their precision.
+    config::requireThat(is, std::abs(dh[0]) <= 360 && std::abs(dh[3]) <= 360 && std::abs(dh[1]) <= 1e4 &&
+                                std::abs(dh[2]) <= 1e4,
+                        "dh", "expected angles in [-360, 360] deg and lengths in [-10000, 10000] mm, got [" +
+                                  config::formatNumber(dh[0]) + ", " + config::formatNumber(dh[1]) + ", " +
+                                  config::formatNumber(dh[2]) + ", " + config::formatNumber(dh[3]) + "]");
+    config::requireThat(is, std::abs(position_deg[0]) <= 720 && std::abs(position_deg[1]) <= 720, "position_deg",
+                        "expected values in [-720, 720], got [" + config::formatNumber(position_deg[0]) + ", " +
+                            config::formatNumber(position_deg[1]) + "]");
     config::requireThat(is, position_deg[0] < position_deg[1], "position_deg",
                         "expected min < max, got min " + config::formatNumber(position_deg[0]) + " >= max " +
                             config::formatNumber(position_deg[1]));
-    config::requireThat(is, max_velocity_deg_s > 0, "max_velocity_deg_s",
-                        "expected > 0, got " + config::formatNumber(max_velocity_deg_s));
-    config::requireThat(is, max_acceleration_deg_s2 > 0, "max_acceleration_deg_s2",
-                        "expected > 0, got " + config::formatNumber(max_acceleration_deg_s2));
+    config::requireThat(is, max_velocity_deg_s > 0 && max_velocity_deg_s <= 3600, "max_velocity_deg_s",
+                        "expected a value in (0, 3600], got " + config::formatNumber(max_velocity_deg_s));
+    config::requireThat(is, max_acceleration_deg_s2 > 0 && max_acceleration_deg_s2 <= 1e5, "max_acceleration_deg_s2",
+                        "expected a value in (0, 100000], got " + config::formatNumber(max_acceleration_deg_s2));
     return is;
   }
 };

@@ -68,7 +68,7 @@ TEST(RobotYaml, NonPositiveVelocityLimit) {
   EXPECT_EQ(errorOf("  - {name: j1, dh: [90, 0, 1, 0], position_deg: [-1, 1], max_velocity_deg_s: 0, "
                     "max_acceleration_deg_s2: 200}\n  - {name: j2, dh: [0, 0, 0, 0], position_deg: [-1, 1], "
                     "max_velocity_deg_s: 5, max_acceleration_deg_s2: 9}\n"),
-            "robot.yaml:4: joints[0].max_velocity_deg_s: expected > 0, got 0");
+            "robot.yaml:4: joints[0].max_velocity_deg_s: expected a value in (0, 3600], got 0");
 }
 
 TEST(RobotYaml, KeyFrameOutOfRange) {
@@ -86,5 +86,15 @@ TEST(RobotYaml, UnknownJointKey) {
                     "max_acceleration_deg_s2: 2, max_jerk: 3}\n"),
             "robot.yaml:4: joints[0].max_jerk: unknown key (expected one of: dh, max_acceleration_deg_s2, "
             "max_velocity_deg_s, name, position_deg)");
+}
+// A DH length of -1e308 was accepted and hung the run folder's plots.
+TEST(RobotYaml, DhValuesWithinWhatAnArmCanBe) {
+  EXPECT_EQ(errorOf("  - {name: j1, dh: [90, -1e308, 1, 0], position_deg: [-1, 1], max_velocity_deg_s: 1, "
+                    "max_acceleration_deg_s2: 2}\n"),
+            "robot.yaml:4: joints[0].dh: expected angles in [-360, 360] deg and lengths in [-10000, 10000] mm, got "
+            "[90, -1e+308, 1, 0]");
+  EXPECT_EQ(errorOf("  - {name: j1, dh: [90, 0, 1, 0], position_deg: [-1e9, 1], max_velocity_deg_s: 1, "
+                    "max_acceleration_deg_s2: 2}\n"),
+            "robot.yaml:4: joints[0].position_deg: expected values in [-720, 720], got [-1e+09, 1]");
 }
 }  // namespace

@@ -1,7 +1,8 @@
 // The arm runner: the chapter-4 controller against a kinematic arm, with the chapter-5 contact and
 // pull physics when the scenario has a contact section. Set-up, one step, the metric accumulators
 // and the run-folder writer are apart; the loop in runArmScenario only strings them together.
-#include "phri/arm_control/controller.hpp"
+#include "phri/core/atomic_file.hpp"
+#include "phri//arm_control/controller.hpp"
 #include "phri/force_sensing/admittance.hpp"
 #include "phri/scenario/plot.hpp"
 #include "phri/scenario/runner.hpp"
@@ -217,7 +218,7 @@ class ArmTrace {
   ArmTrace(const std::string& out_dir, int n) : n_(n), qs_(static_cast<std::size_t>(n)), vs_(static_cast<std::size_t>(n)) {
     if (out_dir.empty()) return;
     fs::create_directories(out_dir);
-    f_.open(fs::path(out_dir) / "trace.csv");
+    f_.open((fs::path(out_dir) / "trace.csv").string());
     f_ << "t_s";
     for (int i = 0; i < n; ++i) f_ << ",q" << i + 1 << "_rad";
     for (int i = 0; i < n; ++i) f_ << ",qdot" << i + 1 << "_rad_s";
@@ -242,6 +243,9 @@ class ArmTrace {
       vs_[static_cast<std::size_t>(i)].push_back(qdot[i] / kDeg);
     }
   }
+  void commit() {
+    if (f_.is_open()) f_.commit();
+  }
   void plots(const std::string& out_dir, const kin::ChainModel& model, const std::string& name) const {
     std::vector<double> lo, hi, vlo, vhi;
     for (const auto& l : model.limits()) {
@@ -258,7 +262,7 @@ class ArmTrace {
 
  private:
   int n_;
-  std::ofstream f_;
+  AtomicOfstream f_;
   std::vector<double> ts_;
   std::vector<std::vector<double>> qs_, vs_;
 };
@@ -398,6 +402,7 @@ ScenarioResult runArmScenario(const Scenario& sc, const std::string& out_dir) {
   if (!sc.baseline)
     checkArmSafety(am.max_v_ratio, am.max_a_ratio, am.violations, am.clearance(), res.failures);
   if (!out_dir.empty()) {
+    trace.commit();
     writeMetrics(out_dir, metricsDocument(sc, res));
     trace.plots(out_dir, model, sc.name);
     renderFigures(out_dir);

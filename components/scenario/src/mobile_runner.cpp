@@ -1,7 +1,8 @@
 // The mobile runner (chapter 6): the arm controller on a platform driven by the VES, a laser
 // ray-cast against the ground world, and a human who leads the hand by a spring-damper pull turned
 // into a hand twist by the admittance.
-#include "phri/arm_control/controller.hpp"
+#include "phri/core/atomic_file.hpp"
+#include "phri//arm_control/controller.hpp"
 #include "phri/base_control/ves.hpp"
 #include "phri/force_sensing/admittance.hpp"
 #include "phri/scenario/plot.hpp"
@@ -360,7 +361,7 @@ struct MobileMetrics {
 
 // trace.csv, the platform path (every 5th step) and the figures' series.
 struct MobileRecording {
-  std::ofstream trace;
+  AtomicOfstream trace;
   std::vector<double> ts;
   std::vector<std::vector<double>> qs, vs;
   std::vector<Eigen::Vector2d> platform_path;
@@ -373,7 +374,7 @@ struct MobileRecording {
     view.footprint_radius_mm = ps.base.footprint_radius_mm;
     if (out_dir.empty()) return;
     fs::create_directories(out_dir);
-    trace.open(fs::path(out_dir) / "trace.csv");
+    trace.open((fs::path(out_dir) / "trace.csv").string());
     trace << "t_s,platform_x_mm,platform_y_mm,platform_yaw_rad,hand_x_mm,hand_y_mm,hand_z_mm,human_x_mm,human_y_mm,"
              "phi1_rad,l2_mm,phi3_rad,m1,f2,advice,v_mm_s,w_rad_s,clearance_mm,stopped";
     for (std::size_t i = 0; i < qs.size(); ++i) trace << ",q" << i + 1 << "_rad";
@@ -433,6 +434,7 @@ ScenarioResult runMobileScenario(const Scenario& sc, const std::string& out_dir)
       res.failures.push_back("platform_faults: expected 0 (not a baseline), got " + std::to_string(metrics.platform_faults));
   }
   if (!out_dir.empty()) {
+    if (rec.trace.is_open()) rec.trace.commit();
     writeMetrics(out_dir, metricsDocument(sc, res));
     writeMobilePlots(out_dir, sc.name, sim.model, rec.view, rec.ts, rec.qs, rec.vs);
   }
