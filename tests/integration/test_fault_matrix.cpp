@@ -198,8 +198,12 @@ std::string violations(const Cell& cell, const Outcome& o) {
   if (o.faults_after_other != 0) v << o.faults_after_other << " fault(s) other than a command deadline; ";
   if (o.arm_deadline_faults > 1) v << o.arm_deadline_faults << " arm command deadlines; ";
   if (o.platform_deadline_faults > 1) v << o.platform_deadline_faults << " platform command deadlines; ";
-  if (o.arm_rest_s > kArmRestBound_s) v << "arm at rest " << o.arm_rest_s << " s after its last command; ";
-  if (o.platform_rest_s > kPlatformRestBound_s) v << "platform at rest " << o.platform_rest_s << " s after its last command; ";
+  // A stopped simulator's clock jumps by the stop when it resumes: its drives' time since their last
+  // command then includes the 0.5 s it was frozen (and they brake in the next steps).
+  const double frozen_s = cell.component == "sim" && cell.signal == SIGSTOP ? 0.5 : 0.0;
+  if (o.arm_rest_s > kArmRestBound_s + frozen_s) v << "arm at rest " << o.arm_rest_s << " s after its last command; ";
+  if (o.platform_rest_s > kPlatformRestBound_s + frozen_s)
+    v << "platform at rest " << o.platform_rest_s << " s after its last command; ";
   if (cell.component == "arm_control" && kill && o.arm_rest_s < 0) v << "the arm never came to rest; ";
   if (cell.component == "base_control" && kill && o.platform_rest_s < 0) v << "the platform never came to rest; ";
   if (o.platform_travel_after_arm_death_mm >= 1.0)
