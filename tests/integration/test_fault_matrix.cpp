@@ -5,11 +5,12 @@
 //   - no fault before the disruption, none after it but one command deadline per command stream
 //     (host-stall-flagged ones are counted apart, live_metrics.hpp);
 //   - every actuator whose commands stopped at rest within its deadline plus braking;
-//   - the platform still within 1 s of the arm controller's death (status timeout 0.3 s plus
+//   - the platform still within 1 s of the death of the arm controller or of force sensing (the arm
+//     then holds and says it does not follow; status timeout 0.3 s plus
 //     braking), and not moving from then on;
 //   - the arm holding its hand when a producer it depends on dies (no joint limit reached).
 // FaultMatrix (all 16 cells, 3 runs each) runs outside ctest: `make fault-matrix`; FaultMatrixSmoke
-// (3 cells, 1 run) is in ctest.
+// (4 cells, 1 run) is in ctest.
 #include "live_metrics.hpp"
 #include "process_util.hpp"
 
@@ -162,8 +163,9 @@ Outcome runCell(const Cell& cell, int run_index) {
         line.find("holding the hand") != std::string::npos && line.find("nothing received yet") == std::string::npos)
       o.arm_held_for_producer = true;
   }
-  // The platform after the arm controller's death: travel from 1 s after it to the end.
-  if (cell.component == "arm_control" && cell.signal == SIGKILL) {
+  // The platform after the death of the arm controller or of a producer the arm holds for (force
+  // sensing): travel from 1 s after it to the end.
+  if ((cell.component == "arm_control" || cell.component == "force_sensing") && cell.signal == SIGKILL) {
     std::ifstream gt(out + "/recording/ground_truth.csv");
     std::getline(gt, row);
     double px = NAN, py = NAN;
@@ -207,7 +209,7 @@ std::string violations(const Cell& cell, const Outcome& o) {
   if (cell.component == "arm_control" && kill && o.arm_rest_s < 0) v << "the arm never came to rest; ";
   if (cell.component == "base_control" && kill && o.platform_rest_s < 0) v << "the platform never came to rest; ";
   if (o.platform_travel_after_arm_death_mm >= 1.0)
-    v << "the platform moved " << o.platform_travel_after_arm_death_mm << " mm without an arm controller; ";
+    v << "the platform moved " << o.platform_travel_after_arm_death_mm << " mm without an arm controller that follows; ";
   if (cell.alone && kill && (cell.component == "base_control" || cell.component == "force_sensing") &&
       !o.arm_held_for_producer)
     v << "the arm did not hold its hand; ";
@@ -259,5 +261,8 @@ INSTANTIATE_TEST_SUITE_P(All, FaultMatrix, ::testing::ValuesIn(allCells()),
 // the others) and one stall under the launcher.
 TEST(FaultMatrixSmoke, BaseControlKilledAloneTheArmHoldsItsHand) { checkCell({"base_control", SIGKILL, true, 23}, 1); }
 TEST(FaultMatrixSmoke, ArmControlKilledAloneThePlatformStops) { checkCell({"arm_control", SIGKILL, true, 24}, 1); }
+// Found by the matrix: the arm held its hand for dead force sensing, but its status still said it
+// followed, and the platform drove on at 86 mm/s (430 mm in the last 5 s).
+TEST(FaultMatrixSmoke, ForceSensingKilledAloneThePlatformStops) { checkCell({"force_sensing", SIGKILL, true, 26}, 1); }
 TEST(FaultMatrixSmoke, ForceSensingStalledUnderTheLauncher) { checkCell({"force_sensing", SIGSTOP, false, 25}, 1); }
 }  // namespace

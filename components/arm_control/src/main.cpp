@@ -302,6 +302,7 @@ class ArmControlComponent : public Component {
                     std::isfinite(v.silent_for_s) ? fmt::format("{:.0f} ms", 1000 * v.silent_for_s) : "nothing received yet");
     else if (v.changed)
       logger_->info("every required producer is back: following the task");
+    producer_hold_ = v.hold;
     if (v.hold) input_.task_fresh = false;
   }
 
@@ -342,7 +343,9 @@ class ArmControlComponent : public Component {
     // scenario clock when the controller reports the requested mode).
     // Did every step since the last status follow its task? (A yield to an obstacle or a rejected
     // input tells phri-base-control to hold the platform.)
-    not_following_ |= stale || !arm::followedTask(last_cmd_);
+    // Holding for a silent producer is not following either: the platform must not drive on under a
+    // held hand (force sensing dead: it did, at 86 mm/s).
+    not_following_ |= stale || producer_hold_ || !arm::followedTask(last_cmd_);
     min_platform_scale_ = std::min(min_platform_scale_, last_cmd_.platform_scale);
     if (++status_tick_ % status_every_ != 0 && !mode_changed_) return;
     mode_changed_ = false;
@@ -386,6 +389,7 @@ class ArmControlComponent : public Component {
   phri::dds::Writer<phri::msg::ArmStatusPubSubType> status_;
   arm::ProducerWatch producers_;
   arm::ProducerAges ages_;
+  bool producer_hold_ = false;
 
   arm::ArmInput input_;
   arm::ArmCommand last_cmd_;  // the controller's last (for the status)
