@@ -56,13 +56,11 @@ std::vector<Corpus> corpus() {
     add(r, [](const std::string& f) { (void)config::loadFile<arm::ArmProcessParams>(f); });
   for (const char* r : {"systems/demo.yaml", "systems/calibration.yaml"})
     add(r, [](const std::string& f) { (void)config::loadFile<launch::SystemConfig>(f); });
-  // Configs phri run writes (base control, force sensing) and a calibration: from their defaults.
-  add("robots/aros.yaml", [](const std::string& f) { (void)kin::ChainModel::fromYamlFile(f); });
-  c.back().rel = "robots/base_control_fuzz.yaml";
+  // Configs phri run writes (base control, force sensing): from their defaults, beside the robots.
   base::BaseProcessParams b;
   b.robot = "aros.yaml";
-  c.back().text = config::toYaml(b);
-  c.back().load = [](const std::string& f) { (void)config::loadFile<base::BaseProcessParams>(f); };
+  c.push_back({"robots/base_control_fuzz.yaml", config::toYaml(b),
+               [](const std::string& f) { (void)config::loadFile<base::BaseProcessParams>(f); }});
   force::ForceProcessParams fp;
   fp.robot = "aros.yaml";
   fp.end_effector = "hand";

@@ -92,13 +92,8 @@ class BaseControlComponent : public Component {
       logger_->warn("stalled {:.0f} ms inside a step: its command is not sent", 1000 * age(step_start));
       return Step::Continue;
     }
-    tw_.linear().x(c.vx_mm_s * 1e-3), tw_.linear().y(c.vy_mm_s * 1e-3), tw_.angular().z(c.wz_rad_s);
-    cmd_.write(tw_);
+    sendCommand(c);
     last_command_ = Clock::now();
-    dec_.twist().linear().x(c.decoupling[0]), dec_.twist().linear().y(c.decoupling[1]);
-    dec_.twist().angular().z(c.decoupling[5]);
-    setTimeNow(dec_.header().stamp());
-    decoupling_.write(dec_);
     publishState();
     return Step::Continue;
   }
@@ -110,12 +105,7 @@ class BaseControlComponent : public Component {
       for (int k = 0; k < static_cast<int>(2 * params_.rate_hz); ++k) {
         const base::BaseCommand& c = ves_.brakeStep(dt);
         if (c.vx_mm_s == 0 && c.vy_mm_s == 0 && c.wz_rad_s == 0) break;
-        tw_.linear().x(c.vx_mm_s * 1e-3), tw_.linear().y(c.vy_mm_s * 1e-3), tw_.angular().z(c.wz_rad_s);
-        cmd_.write(tw_);
-        dec_.twist().linear().x(c.decoupling[0]), dec_.twist().linear().y(c.decoupling[1]);
-        dec_.twist().angular().z(c.decoupling[5]);
-        setTimeNow(dec_.header().stamp());
-        decoupling_.write(dec_);
+        sendCommand(c);
         std::this_thread::sleep_for(std::chrono::duration<double>(dt));
       }
       tw_.linear().x(0), tw_.linear().y(0), tw_.angular().z(0);
@@ -125,6 +115,15 @@ class BaseControlComponent : public Component {
   }
 
  private:
+  // cmd_vel (ROS units) and the decoupling twist of one command.
+  void sendCommand(const base::BaseCommand& c) {
+    tw_.linear().x(c.vx_mm_s * 1e-3), tw_.linear().y(c.vy_mm_s * 1e-3), tw_.angular().z(c.wz_rad_s);
+    cmd_.write(tw_);
+    dec_.twist().linear().x(c.decoupling[0]), dec_.twist().linear().y(c.decoupling[1]);
+    dec_.twist().angular().z(c.decoupling[5]);
+    setTimeNow(dec_.header().stamp());
+    decoupling_.write(dec_);
+  }
   // This process stalled past its command deadline (2 periods): the drives braked meanwhile, so the
   // VES continues from the platform's measured velocity (odometry), or from rest without one, and
   // ramps back within its acceleration limits (the arm controller's braking continuation, for the
