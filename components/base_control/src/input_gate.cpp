@@ -37,6 +37,22 @@ const ArmPoints& BaseInputGate::armStatus(const ArmStatusSample* s) {
   return points_;
 }
 
+const ArmPoints& BaseInputGate::handTwist(const HandTwistSample* s) {
+  rejection_ = {};
+  if (!s) {
+    points_.led_speed_mm_s = std::numeric_limits<double>::quiet_NaN();
+    return points_;
+  }
+  const double timeout = s->timeout_s > 0 ? s->timeout_s : params_.arm_status_timeout_s;
+  const double v = std::sqrt(s->vx_mm_s * s->vx_mm_s + s->vy_mm_s * s->vy_mm_s + s->vz_mm_s * s->vz_mm_s);
+  if (!std::isfinite(v) && s->sequence != rejected_twist_) {
+    rejected_twist_ = s->sequence;
+    rejection_ = {"phri/arm/hand_twist.twist.linear", "non-finite value (taken as a hand at rest)"};
+  }
+  points_.led_speed_mm_s = std::isfinite(v) && s->age_s <= timeout ? v : 0.0;
+  return points_;
+}
+
 const Ranges& BaseInputGate::scan(const ScanSample* s) {
   rejection_ = {};
   ranges_.fresh = false;

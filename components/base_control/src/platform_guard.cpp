@@ -51,7 +51,9 @@ bool platformGuard(const VesParams& p, const Ranges& scan, const BeamTable* beam
   const double a = p.max_acceleration_mm_s2, T = dt;
   const double vmax = std::isfinite(free) ? std::max(0.0, a * (-T + std::sqrt(T * T + 2.0 * free / a))) : speed;
   double cap = std::min(speed, vmax);
-  if (vx < 0 && !p.holonomic()) cap = std::min(cap, p.max_reverse_mm_s);
+  // Backwards (the laser does not see behind) at most max_reverse_mm_s: the whole velocity scaled
+  // so that its backward part stays within it (a holonomic platform keeps its direction).
+  if (vx < -p.max_reverse_mm_s) cap = std::min(cap, speed * p.max_reverse_mm_s / -vx);
   if (cap < speed) {
     vx *= cap / speed, vy *= cap / speed;
     return true;

@@ -28,6 +28,7 @@ void VesController::reset() {
   s1_ = s2_ = s3_ = {};
   cmd_ = {};
   follow_ = 1;
+  walked_ = stood_ = false, still_for_s_ = 0, was_led_ = true;
   motion_.reset();
   memory_.reset();
   last_scan_ = 0;
@@ -51,6 +52,20 @@ const BaseCommand& VesController::brakeStep(double dt) {
   return cmd_;
 }
 
+bool VesController::personStopped(const ArmPoints& arm, double dt) {
+  const PersonStopParams& p = p_.person_stop;
+  if (arm.led && !was_led_) walked_ = stood_ = false, still_for_s_ = 0;  // taken by the hand again
+  was_led_ = arm.led;
+  const double v = arm.led_speed_mm_s;
+  if (!p.enabled || std::isnan(v)) return stood_ = false;
+  const bool walks = !(v < p.walk_speed_mm_s);  // +inf too
+  walked_ = walked_ || walks;
+  still_for_s_ = v < p.still_speed_mm_s ? still_for_s_ + std::max(dt, 0.0) : 0.0;
+  // Standing latches until they walk again: a hand drifting slower than a walk does not restart it.
+  stood_ = !walks && (stood_ || (walked_ && still_for_s_ >= p.still_s));
+  return stood_;
+}
+
 const BaseCommand& VesController::step(const ArmPoints& arm, const Ranges& scan, double dt) {
   const double L_SB = p_.shoulder_base_mm;
   const double phi1 = phi1Of(arm, L_SB), l2 = l2Of(arm, L_SB), phi3 = phi3Of(arm);
@@ -72,13 +87,15 @@ const BaseCommand& VesController::step(const ArmPoints& arm, const Ranges& scan,
   double vx = 0, vy = 0, wz = 0;
   state_.held_for_arm = arm_ok && !arm.following;
   state_.not_led = arm_ok && !arm.led;
+  state_.person_stopped = personStopped(arm, dt) && arm_ok;
   if (!arm_ok || !scan.fresh || !(dt > 0)) {
     // Controlled stop: decelerate within the platform's limits, forget the VES velocities.
     s1_ = s2_ = s3_ = {};
     cmd_.stopped = true;
-  } else if (state_.held_for_arm || state_.not_led) {
-    // The arm cannot hold the hand, or nobody leads it: decelerate to rest (the springs start again
-    // from rest); never drive from an arm that does not follow, nor on after the person stops.
+  } else if (state_.held_for_arm || state_.not_led || state_.person_stopped) {
+    // The arm cannot hold the hand, nobody leads it, or the person stands: decelerate to rest (the
+    // springs start again from rest); never drive from an arm that does not follow, nor on after
+    // the person stops.
     s1_ = s2_ = s3_ = {};
     cmd_.stopped = false;
     state_.phi1 = phi1, state_.l2 = l2, state_.phi3 = phi3;

@@ -67,6 +67,7 @@ void VesParams::fields(A& r) {
   r.optional("moving", moving);
   r.optional("memory", memory);
   r.optional("stop_when_not_led", stop_when_not_led);
+  r.optional("person_stop", person_stop);
   r.optional("follow_recovery_1_s", follow_recovery_1_s);
   r.optional("max_reverse_mm_s", max_reverse_mm_s);
 }
@@ -83,6 +84,7 @@ config::Issues VesParams::validate() const {
   for (auto i : moving.validate()) is.push_back({"moving." + i.key, i.message});
   for (auto i : memory.validate()) is.push_back({"memory." + i.key, i.message});
   requireThat(is, follow_recovery_1_s > 0, "follow_recovery_1_s", "expected > 0, got " + formatNumber(follow_recovery_1_s));
+  for (auto i : person_stop.validate()) is.push_back({"person_stop." + i.key, i.message});
   requireThat(is, max_reverse_mm_s >= 0, "max_reverse_mm_s", "expected >= 0, got " + formatNumber(max_reverse_mm_s));
   return is;
 }
@@ -132,10 +134,28 @@ config::Issues ScanMemoryParams::validate() const {
   return is;
 }
 
+template <class A>
+void PersonStopParams::fields(A& r) {
+  r.optional("enabled", enabled);
+  r.optional("still_speed_mm_s", still_speed_mm_s);
+  r.optional("still_s", still_s);
+  r.optional("walk_speed_mm_s", walk_speed_mm_s);
+}
+
+config::Issues PersonStopParams::validate() const {
+  config::Issues is;
+  requireThat(is, still_speed_mm_s > 0, "still_speed_mm_s", "expected > 0, got " + formatNumber(still_speed_mm_s));
+  requireThat(is, walk_speed_mm_s > still_speed_mm_s, "walk_speed_mm_s",
+              "expected > still_speed_mm_s (" + formatNumber(still_speed_mm_s) + "), got " + formatNumber(walk_speed_mm_s));
+  requireThat(is, still_s >= 0 && still_s <= 5, "still_s", "expected in [0, 5], got " + formatNumber(still_s));
+  return is;
+}
+
 PHRI_CONFIG_FIELDS(SpringParams)
 PHRI_CONFIG_FIELDS(DsParams)
 PHRI_CONFIG_FIELDS(ScanMotionParams)
 PHRI_CONFIG_FIELDS(ScanMemoryParams)
+PHRI_CONFIG_FIELDS(PersonStopParams)
 PHRI_CONFIG_FIELDS(VesParams)
 
 }  // namespace phri::base

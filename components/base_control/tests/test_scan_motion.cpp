@@ -128,6 +128,28 @@ TEST(ScanMotion, TheGuardBrakesBeforeACrossingPedestrianEntersTheCorridor) {
   EXPECT_LT(free, 450);
 }
 
+// Backing up (the laser does not see behind) is at most max_reverse_mm_s, for a holonomic platform
+// too: its velocity scaled as a whole, so it keeps its direction; forward and sideways are not cut.
+TEST(PlatformGuard, BackingUpIsLimitedForBothPlatformKinds) {
+  BeamTable beams;
+  const std::vector<float> r(682, std::numeric_limits<float>::infinity());
+  const Ranges s{r.data(), 682, -0.5 * 239.77 * M_PI / 180, 239.77 / 681 * M_PI / 180, {}, true};
+  beams.update(s);
+  for (const PlatformKind kind : {PlatformKind::Differential, PlatformKind::Holonomic}) {
+    VesParams vp;
+    vp.platform = kind;
+    double vx = -300, vy = kind == PlatformKind::Holonomic ? 200 : 0, free = 0;
+    EXPECT_TRUE(platformGuard(vp, s, &beams, 0.02, vx, vy, free));
+    EXPECT_NEAR(vx, -vp.max_reverse_mm_s, 1e-9);
+    EXPECT_NEAR(vy, kind == PlatformKind::Holonomic ? 200.0 * vp.max_reverse_mm_s / 300 : 0.0, 1e-9);
+    vx = 300, vy = kind == PlatformKind::Holonomic ? -200 : 0;
+    EXPECT_FALSE(platformGuard(vp, s, &beams, 0.02, vx, vy, free));
+    EXPECT_EQ(vx, 300);
+    vx = -0.5 * vp.max_reverse_mm_s, vy = 0;
+    EXPECT_FALSE(platformGuard(vp, s, &beams, 0.02, vx, vy, free));
+  }
+}
+
 TEST(ScanMemory, AWallThePlatformTurnedAwayFromStillStopsItBackingUp) {
   // A wall 800 mm ahead; the platform turns half round on the spot: the wall is then behind it,
   // outside the laser's field, and backing toward it is cut short only with the memory.

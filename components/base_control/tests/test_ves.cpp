@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <limits>
 #include <random>
 #include <vector>
@@ -173,6 +174,58 @@ TEST(VesSafety, AnArmThatDoesNotFollowOrAHandNobodyHoldsStopsThePlatform) {
   }
 }
 
+// A person who walked and then stands still (the hand commanded slower than still_speed_mm_s for
+// still_s) brings the platform to rest within its deceleration, though the arm's posture is still
+// away from its rest; it stays there until they walk again. Before their first walk the VES
+// restores the posture (Fig 6.7), and taking the hand again starts that anew.
+TEST(VesSafety, APersonWhoWalkedAndStandsStillStopsThePlatform) {
+  VesParams p;
+  VesController ves(p);
+  Scan empty;
+  ArmPoints a = stretchedAhead();
+  a.led_speed_mm_s = 300;
+  double v = driveForward(ves, a, empty);
+  ASSERT_GT(v, 50);
+  EXPECT_FALSE(ves.state().person_stopped);
+  a.led_speed_mm_s = 5;  // the person stands; the arm is still stretched
+  const int detect = static_cast<int>(std::ceil(p.person_stop.still_s / 0.02));
+  for (int k = 0; k < detect - 1; ++k) {
+    v = ves.step(a, empty.view(), 0.02).vx_mm_s;
+    EXPECT_FALSE(ves.state().person_stopped) << k;
+  }
+  int steps = 0;
+  do {
+    const BaseCommand& c = ves.step(a, empty.view(), 0.02);
+    EXPECT_TRUE(ves.state().person_stopped);
+    EXPECT_FALSE(c.stopped);  // not a fault stop
+    EXPECT_GE(c.vx_mm_s, v - p.max_acceleration_mm_s2 * 0.02 - 1e-9);
+    v = c.vx_mm_s;
+  } while (v > 0 && ++steps < 1000);
+  EXPECT_EQ(v, 0.0);
+  a.led_speed_mm_s = 25;  // a slow drift of the hand, between still and walking: still at rest
+  for (int k = 0; k < 100; ++k) EXPECT_EQ(ves.step(a, empty.view(), 0.02).vx_mm_s, 0.0);
+  a.led_speed_mm_s = 300;  // walks again
+  EXPECT_GT(driveForward(ves, a, empty), 50);
+  // Let go and taken again: the person has not walked since, so the VES restores the posture.
+  a.led = false;
+  for (int k = 0; k < 100; ++k) ves.step(a, empty.view(), 0.02);
+  a.led = true, a.led_speed_mm_s = 0;
+  EXPECT_GT(driveForward(ves, a, empty), 50);
+  EXPECT_FALSE(ves.state().person_stopped);
+  // Unknown speed (NaN: no hand twist received) or detection off: no stop detected.
+  for (const bool enabled : {true, false}) {
+    VesParams q;
+    q.person_stop.enabled = enabled;
+    VesController w(q);
+    ArmPoints b = stretchedAhead();
+    b.led_speed_mm_s = enabled ? std::numeric_limits<double>::quiet_NaN() : 300.0;
+    driveForward(w, b, empty);
+    b.led_speed_mm_s = enabled ? std::numeric_limits<double>::quiet_NaN() : 0.0;
+    EXPECT_GT(driveForward(w, b, empty), 50);
+    EXPECT_FALSE(w.state().person_stopped);
+  }
+}
+
 TEST(VesSafety, TheHardStageBoundsTheSpeedByTheBrakingDistanceAhead) {
   VesParams p;
   p.ds.kappa = 0, p.ds.beta1 = 0;  // no repulsion: only the hard stage stands in the way
@@ -210,7 +263,7 @@ TEST(VesConfig, ErrorsNameFileLineAndKey) {
     EXPECT_STREQ(e.what(),
                  "ves.yaml:1: platfrom: unknown key (expected one of: ds, f2_high, follow_recovery_1_s, guard_margin_mm, "
                  "l2, max_acceleration_mm_s2, max_reverse_mm_s, max_speed_mm_s, max_yaw_acceleration_rad_s2, "
-                 "max_yaw_rate_rad_s, memory, moving, phi1, phi3, platform, scan_timeout_s, shoulder_base_mm, "
+                 "max_yaw_rate_rad_s, memory, moving, person_stop, phi1, phi3, platform, scan_timeout_s, shoulder_base_mm, "
                  "stop_when_not_led)");
   }
   try {
@@ -224,6 +277,18 @@ TEST(VesConfig, ErrorsNameFileLineAndKey) {
     FAIL();
   } catch (const config::Error& e) {
     EXPECT_STREQ(e.what(), "ves.yaml:1: memory.cell_mm: expected in [10, range_mm / 2], got 5");
+  }
+  try {
+    config::loadNode<VesParams>(config::parseString("person_stop: {walk_speed_mm_s: 5}\n", "ves.yaml"), "ves.yaml");
+    FAIL();
+  } catch (const config::Error& e) {
+    EXPECT_STREQ(e.what(), "ves.yaml:1: person_stop.walk_speed_mm_s: expected > still_speed_mm_s (10), got 5");
+  }
+  try {
+    config::loadNode<VesParams>(config::parseString("person_stop:\n  still_s: -1\n", "ves.yaml"), "ves.yaml");
+    FAIL();
+  } catch (const config::Error& e) {
+    EXPECT_STREQ(e.what(), "ves.yaml:2: person_stop.still_s: expected in [0, 5], got -1");
   }
 }
 }  // namespace

@@ -22,6 +22,7 @@ namespace fs = std::filesystem;
 
 namespace {
 std::string out;  // the campaign's folder (--out)
+bool write_all = false;  // --all: every seed's scenario under DIR/all, not only the failing ones
 
 struct Row {
   int cases = 0, violations = 0, unavoidable = 0, yielded = 0, contacts_free = 0;
@@ -60,9 +61,10 @@ std::string table(const std::vector<scenario::CampaignCase>& cases) {
 template <class Make>
 int writeResults(const std::vector<scenario::CampaignCase>& cases, const std::string& kind, const Make& make) {
   fs::create_directories(fs::path(out) / "failing");
+  if (write_all) fs::create_directories(fs::path(out) / "all");
   AtomicOfstream csv((fs::path(out) / "cases.csv").string());
   csv << "seed,robot,task,obstacles,moving,noisy,parts,min_clearance_mm,task_yield_steps,clearance_nullspace_steps,"
-         "clearance_unmet_steps,max_joint_velocity_ratio,max_joint_acceleration_ratio,platform_travel_after_person_stopped_mm,"
+         "clearance_unmet_steps,max_joint_velocity_ratio,max_joint_acceleration_ratio,platform_speed_at_person_stop_mm_s,platform_travel_after_person_stopped_mm,"
          "platform_collisions_struck,final_platform_speed_mm_s,violations\n";
   int failing = 0;
   for (const auto& c : cases) {
@@ -75,9 +77,13 @@ int writeResults(const std::vector<scenario::CampaignCase>& cases, const std::st
     csv << c.seed << "," << c.robot << "," << c.task << "," << c.obstacles << "," << c.moving << "," << c.noisy << ","
         << c.parts << "," << v("min_obstacle_clearance_mm") << "," << v("task_yield_steps") << ","
         << v("clearance_nullspace_steps") << "," << v("clearance_unmet_steps") << "," << v("max_joint_velocity_ratio")
-        << "," << v("max_joint_acceleration_ratio") << "," << v("platform_travel_after_person_stopped_mm") << ","
+        << "," << v("max_joint_acceleration_ratio") << "," << v("platform_speed_at_person_stop_mm_s") << ","
+        << v("platform_travel_after_person_stopped_mm") << ","
         << v("platform_collisions_struck") << "," << v("final_platform_speed_mm_s") << ",\"" << why
         << "\"\n";
+    if (write_all)
+      writeFileAtomically((fs::path(out) / "all" / (kind + "_seed_" + std::to_string(c.seed) + ".yaml")).string(),
+                          config::toYaml(make(c.seed)));
     if (c.violations.empty()) continue;
     ++failing;
     writeFileAtomically((fs::path(out) / "failing" / (kind + "_seed_" + std::to_string(c.seed) + ".yaml")).string(),
@@ -91,7 +97,7 @@ int writeResults(const std::vector<scenario::CampaignCase>& cases, const std::st
   for (const auto& c : cases) unplaced += c.unplaced_obstacles;
   if (unplaced > 0)
     std::cout << "obstacles drawn but not placed (arm: no spot clear of the other links; mobile: no appearance "
-                 "min_pedestrian_gap_mm from the platform): "
+                 "min_pedestrian_gap_mm from the platform, or one that would come near through the blind zone): "
               << unplaced << "\n";
   std::cout << t << "failing seeds: " << failing << " of " << cases.size() << " (scenarios in "
             << (fs::path(out) / "failing").string() << ")\n";
@@ -111,6 +117,7 @@ void addCommands(CLI::App& app, int& rc) {
   arm->add_option("--first", first, "the first seed");
   arm->add_option("--out", out, "folder for the table, cases.csv and the failing seeds")->required();
   arm->add_option("--jobs", jobs, "parallel runs (0: one per core)")->check(CLI::Range(0, 256));
+  arm->add_flag("--all", write_all, "write every seed's scenario under DIR/all, not only the failing ones");
   arm->add_option("--robot", robots, "robot files, used in turn")->check(CLI::ExistingFile);
   arm->add_flag("--thesis-arbitration", thesis_controller,
                 "the controller without the clearance stage, obstacle priority and mid-range-free centring "
@@ -120,9 +127,14 @@ void addCommands(CLI::App& app, int& rc) {
   mobile->add_option("--first", first, "the first seed");
   mobile->add_option("--out", out, "folder for the table, cases.csv and the failing seeds")->required();
   mobile->add_option("--jobs", jobs, "parallel runs (0: one per core)")->check(CLI::Range(0, 256));
+  static bool without_person_stop = false;
+  mobile->add_flag("--without-person-stop", without_person_stop,
+                   "the VES without its person-stop detection (VesParams::person_stop): what the campaign finds without it");
+  mobile->add_flag("--all", write_all, "write every seed's scenario under DIR/all, not only the failing ones");
   mobile->callback([&rc] {
     rc = cli::guarded("phri campaign", [] {
       scenario::MobileEnvelope env;
+      env.person_stop = !without_person_stop;
       env.lwa = fs::canonical("config/robots/aros.yaml").string();
       env.chain11 = fs::canonical("config/robots/aros11.yaml").string();
       const int threads = jobs > 0 ? jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));

@@ -213,9 +213,10 @@ Scenario mobileCampaignScenario(const MobileEnvelope& env, unsigned seed, int* u
     ps.ves.platform = base::PlatformKind::Holonomic;
     ps.hand_axes = {TaskAxis::Vx, TaskAxis::Vy, TaskAxis::Vz, TaskAxis::Wx, TaskAxis::Wy, TaskAxis::Wz};
   }
+  ps.ves.person_stop.enabled = env.person_stop;
   ps.admittance.gain_mm_s_per_n = 15, ps.admittance.max_speed_mm_s = 400, ps.admittance.time_constant_s = 0.1;
   sim::HumanSpec h;
-  h.stiffness_n_mm = 0.3, h.damping_n_s_mm = 0.02, h.start_s = 1;
+  h.stiffness_n_mm = 0.3, h.damping_n_s_mm = 0.02, h.start_s = 1, h.stand_fade_s = env.stand_fade_s;
   h.speed_mm_s = d.uniform(env.min_speed_mm_s, env.max_speed_mm_s);
   // The path: segments with turns of up to max_turn_deg (180: back the way it came).
   double heading = 0, length = 0;
@@ -295,12 +296,22 @@ CampaignCase checkMobileCase(const MobileEnvelope& env, const Scenario& sc, cons
   count("ves_limit_steps_without_advice", "steps with phi1 or L2 past its limit and no advice to the person");
   if (value("max_joint_velocity_ratio") > 1 + 1e-9) c.violations.push_back("joint velocity past its limit");
   if (value("max_joint_acceleration_ratio") > 1 + 1e-9) c.violations.push_back("joint acceleration past its limit");
-  // After the person stops: braking from the speed then, plus closing the gap to the rest pose
-  // around the person's hand along an arc (a differential platform cannot go sideways: pi/2 of the
-  // chord at most), plus the tolerance; and at rest at the end.
-  const double v = value("platform_speed_at_person_stop_mm_s");
-  const double allowed = v * v / (2 * sc.platform->ves.max_acceleration_mm_s2) +
-                         M_PI / 2 * value("platform_rest_gap_at_person_stop_mm") + env.travel_tolerance_mm;
+  // After the person stops: while the platform cannot know yet it may at most go on accelerating
+  // from its speed then, up to its speed limit, then it brakes; plus the tolerance; and at rest at
+  // the end. The VES does not drive on to restore the arm's posture around a person who stands
+  // (VesParams::person_stop). How long it cannot know, from the parameters: a saturated pull fades
+  // (stand_fade_s) until the admittance commands less than still_speed_mm_s, the admittance's lag
+  // (3 time constants), then still_s.
+  const auto& ves = sc.platform->ves;
+  const auto& adm = sc.platform->admittance;
+  const auto& human = *sc.platform->human;
+  const double still_force = adm.deadband_n + ves.person_stop.still_speed_mm_s / adm.gain_mm_s_per_n;
+  const double T = human.stand_fade_s * std::log(std::max(1.0, human.max_force_n / still_force)) +
+                   3 * adm.time_constant_s + ves.person_stop.still_s;
+  const double a = ves.max_acceleration_mm_s2;
+  const double v0 = value("platform_speed_at_person_stop_mm_s"), v1 = std::min(ves.max_speed_mm_s, v0 + a * T);
+  const double t_acc = (v1 - v0) / a;
+  const double allowed = 0.5 * (v0 + v1) * t_acc + v1 * (T - t_acc) + v1 * v1 / (2 * a) + env.travel_tolerance_mm;
   const double travel = value("platform_travel_after_person_stopped_mm");
   if (travel > allowed)
     c.violations.push_back("platform travelled " + std::to_string(std::lround(travel)) + " mm after the person stopped or let go (allowed " +
@@ -326,24 +337,53 @@ bool placePedestrian(const MobileEnvelope& env, Scenario& sc) {
   // Walk its appearance back along its own line (the crossing stays the same) until it appears
   // clear of the platform by the gap, where the laser looks (its field: a pedestrian that walks
   // up behind a platform is one no laser of this kind could see).
-  const Eigen::Vector2d v(ped->velocity_mm_s[0], ped->velocity_mm_s[1]);
   const double r = ped->radius_mm + sc.platform->base.footprint_radius_mm;
   const double half_fov = (0.5 * sc.platform->laser.fov_deg - env.pedestrian_view_margin_deg) * kDeg;
-  for (;;) {
-    const Eigen::Vector2d c(ped->center_mm[0], ped->center_mm[1]);
-    const std::size_t i = index(ped->appear_s);
-    const Eigen::Vector2d rel = c - path[i];
-    const double bearing = std::remainder(std::atan2(rel.y(), rel.x()) - run.platform_yaw_rad[i], 2 * M_PI);
-    if (rel.norm() - r >= env.min_pedestrian_gap_mm && std::abs(bearing) < half_fov) return true;
-    if (ped->appear_s <= 0) {
-      obstacles.erase(ped);  // dropped, as the arm campaign drops an obstacle it cannot place
-      sc.description += " (pedestrian dropped)";
-      return false;
+  const double full_fov = 0.5 * sc.platform->laser.fov_deg * kDeg;
+  enum class Placed { Yes, NoEarlyAppearance, ThroughTheBlindZone };
+  const auto place = [&](sim::GroundObstacleSpec& o) {
+    const Eigen::Vector2d v(o.velocity_mm_s[0], o.velocity_mm_s[1]);
+    for (;;) {
+      const Eigen::Vector2d c(o.center_mm[0], o.center_mm[1]);
+      const std::size_t i = index(o.appear_s);
+      const Eigen::Vector2d rel = c - path[i];
+      const double bearing = std::remainder(std::atan2(rel.y(), rel.x()) - run.platform_yaw_rad[i], 2 * M_PI);
+      if (rel.norm() - r >= env.min_pedestrian_gap_mm && std::abs(bearing) < half_fov) break;
+      if (o.appear_s <= 0) return Placed::NoEarlyAppearance;
+      const double back = std::min(0.1, o.appear_s);
+      o.appear_s -= back;
+      o.center_mm = {c.x() - back * v.x(), c.y() - back * v.y()};
     }
-    const double back = std::min(0.1, ped->appear_s);
-    ped->appear_s -= back;
-    ped->center_mm = {c.x() - back * v.x(), c.y() - back * v.y()};
+    // Near the platform only where the laser looks (the full field: it must see it, not more).
+    const Eigen::Vector2d c0(o.center_mm[0], o.center_mm[1]);
+    for (double t = o.appear_s; t < std::min(o.vanish_s, sc.duration_s); t += 5 * sc.dt_s) {
+      const std::size_t i = index(t);
+      const Eigen::Vector2d rel = c0 + (t - o.appear_s) * v - path[i];
+      const double bearing = std::remainder(std::atan2(rel.y(), rel.x()) - run.platform_yaw_rad[i], 2 * M_PI);
+      if (rel.norm() - r < env.pedestrian_seen_within_mm && std::abs(bearing) >= full_fov) return Placed::ThroughTheBlindZone;
+    }
+    return Placed::Yes;
+  };
+  sim::GroundObstacleSpec first = *ped;
+  Placed placed = place(first);
+  if (placed == Placed::ThroughTheBlindZone) {
+    // The same crossing from the other side: mirrored through where it crosses the person's path
+    // (at vanish_s - 800 mm / its speed, mobileCampaignScenario), walking the other way.
+    sim::GroundObstacleSpec other = *ped;
+    const Eigen::Vector2d v(ped->velocity_mm_s[0], ped->velocity_mm_s[1]), c(ped->center_mm[0], ped->center_mm[1]);
+    const Eigen::Vector2d at = c + (ped->vanish_s - 800.0 / v.norm() - ped->appear_s) * v, m = 2 * at - c;
+    other.center_mm = {m.x(), m.y()}, other.velocity_mm_s = {-v.x(), -v.y()};
+    placed = place(other);
+    if (placed == Placed::Yes) first = other, sc.description += " (pedestrian from the other side)";
   }
+  if (placed != Placed::Yes) {
+    obstacles.erase(ped);  // dropped, as the arm campaign drops an obstacle it cannot place
+    sc.description += placed == Placed::NoEarlyAppearance ? " (pedestrian dropped)"
+                                                          : " (pedestrian dropped: it would come near through the blind zone)";
+    return false;
+  }
+  *ped = first;
+  return true;
 }
 
 std::vector<CampaignCase> runMobileCampaign(const MobileEnvelope& env, unsigned first, int count, int jobs) {

@@ -88,7 +88,7 @@ class MobileSimulation {
       Vec3 vh;
       human = ps_.human->handFrom(grip_, t, &vh);
       const bool held = !released;
-      pull = ps_.human->pull(human, vh, hand_world, hand_v, released);
+      pull = ps_.human->pull(human, vh, hand_world, hand_v, released) * ps_.human->pullFactor(t);
       if (held && released) released_s = t;
       if (!released) lag_mm = (human - hand_world).norm();  // while the person holds the hand
     }
@@ -108,6 +108,7 @@ class MobileSimulation {
     pts.platform_scale = cmd ? cmd->platform_scale : 1.0;
     // Led while the person holds the hand (the simulated person knows; a robot needs a grip sensor).
     pts.led = !ps_.ves.stop_when_not_led || (ps_.human && !released);
+    pts.led_speed_mm_s = v_task.head<3>().norm();  // what the person commands the hand at
     if (k % control_every_ == 0) {
       base::Ranges scan{ranges_.data(), static_cast<int>(ranges_.size()), ps_.laser.angleMin(), ps_.laser.angleIncrement(),
                         {ps_.laser.mount_xy_yaw[0], ps_.laser.mount_xy_yaw[1], ps_.laser.mount_xy_yaw[2] * kDeg},

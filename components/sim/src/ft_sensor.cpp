@@ -97,6 +97,7 @@ void HumanSpec::fields(A& r) {
   r.optional("damping_n_s_mm", damping_n_s_mm);
   r.optional("max_force_n", max_force_n);
   r.optional("release_distance_mm", release_distance_mm);
+  r.optional("stand_fade_s", stand_fade_s);
 }
 
 double HumanSpec::stopsAt() const {
@@ -104,6 +105,11 @@ double HumanSpec::stopsAt() const {
   for (std::size_t i = 1; i < path_mm.size(); ++i)
     length += std::hypot(path_mm[i][0] - path_mm[i - 1][0], path_mm[i][1] - path_mm[i - 1][1]);
   return start_s + (speed_mm_s > 0 ? length / speed_mm_s : 0.0);
+}
+
+double HumanSpec::pullFactor(double t) const {
+  const double stop = stopsAt();
+  return stand_fade_s > 0 && t > stop ? std::exp(-(t - stop) / stand_fade_s) : 1.0;
 }
 
 config::Issues HumanSpec::validate() const {
@@ -115,6 +121,7 @@ config::Issues HumanSpec::validate() const {
   requireThat(is, stiffness_n_mm >= 0 && damping_n_s_mm >= 0, "stiffness_n_mm", "expected >= 0");
   requireThat(is, max_force_n > 0, "max_force_n", "expected > 0, got " + formatNumber(max_force_n));
   requireThat(is, release_distance_mm > 0, "release_distance_mm", "expected > 0, got " + formatNumber(release_distance_mm));
+  requireThat(is, stand_fade_s >= 0, "stand_fade_s", "expected >= 0, got " + formatNumber(stand_fade_s));
   return is;
 }
 

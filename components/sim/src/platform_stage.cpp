@@ -211,7 +211,8 @@ class PlatformStage : public Stage {
     last_hand_ = hand, last_hand_t_ = t_, last_hand_valid_ = true;
     sim::Wrench ext = sim::Wrench::Zero();
     if (sc_.platform->human && started_) {
-      ext.head<3>() = base_.pose().vectorToBase(sc_.platform->human->pull(target, vh, hand, hand_v, released_));
+      ext.head<3>() = base_.pose().vectorToBase(sc_.platform->human->pull(target, vh, hand, hand_v, released_) *
+                                                  sc_.platform->human->pullFactor(t_));
     }
     const sim::Wrench w = ft_.read(kin::handRotation(model_, data_), ext, 1.0 / sc_.platform->ft_sensor.rate_hz);
     wr_.wrench().force().x(w[0]), wr_.wrench().force().y(w[1]), wr_.wrench().force().z(w[2]);

@@ -273,6 +273,26 @@ TEST(Human, WalksThePathAndPullsWithABoundedForce) {
   EXPECT_NEAR((h.handFrom(grip, 1.0, &vh) - grip).x(), 500, 1e-12);
 }
 
+// At the path's end the person stands; with stand_fade_s their pull fades (they hold the hand), by
+// default it does not (they go on pulling toward where they stand).
+TEST(Human, StandingThePullFadesWithStandFade) {
+  HumanSpec h;
+  h.path_mm = {{0, 0}, {1000, 0}};
+  h.speed_mm_s = 500, h.start_s = 1;
+  ASSERT_DOUBLE_EQ(h.stopsAt(), 3.0);
+  EXPECT_EQ(h.pullFactor(10), 1.0);
+  h.stand_fade_s = 0.2;
+  EXPECT_EQ(h.pullFactor(2.9), 1.0);
+  EXPECT_EQ(h.pullFactor(3.0), 1.0);
+  EXPECT_NEAR(h.pullFactor(3.2), std::exp(-1.0), 1e-12);
+  EXPECT_NEAR(h.pullFactor(4.0), std::exp(-5.0), 1e-12);
+  h.stand_fade_s = -1;
+  const auto is = h.validate();
+  ASSERT_EQ(is.size(), 1u);
+  EXPECT_EQ(is[0].key, "stand_fade_s");
+  EXPECT_EQ(is[0].message, "expected >= 0, got -1");
+}
+
 TEST(Pose2, FramesRoundTripAndTurnWithTheYaw) {
   Pose2 p{1000, -500, 0.7};
   const Eigen::Vector3d x0(300, -200, 150);

@@ -1,6 +1,7 @@
 // phri-base-control's input handling as a plain class (no DDS): the joint state becomes the arm's
 // points for the VES, or a NaN hand (the VES then stops the platform) when it is missing, stale or
-// bad; the scan becomes Ranges in mm, not fresh when it is old or its geometry is unusable. Each
+// bad; the scan becomes Ranges in mm, not fresh when it is old or its geometry is unusable; the hand
+// twist becomes the speed the person leads the hand at. Each
 // rejected sample names its field and why, once per sample.
 #pragma once
 
@@ -41,6 +42,13 @@ struct ArmStatusSample {  // the newest phri/arm/status
   double age_s = 0;
 };
 
+struct HandTwistSample {  // the newest phri/arm/hand_twist (what the person commands the hand at)
+  double vx_mm_s = 0, vy_mm_s = 0, vz_mm_s = 0;
+  double timeout_s = 0;  // the message's own; <= 0: arm_status_timeout_s
+  double age_s = 0;
+  std::uint64_t sequence = 0;
+};
+
 struct PlatformVelocity {  // platform frame
   double vx_mm_s = 0, vy_mm_s = 0, wz_rad_s = 0;
 };
@@ -62,6 +70,10 @@ class BaseInputGate {
   // missing, older than arm_status_timeout_s, or says so.
   const ArmPoints& armStatus(const ArmStatusSample* s);
   const Ranges& scan(const ScanSample* s);
+  // The speed the person commands the hand at (ArmPoints::led_speed_mm_s, for
+  // VesParams::person_stop): NaN while none was received; 0 when it is older than its timeout (no
+  // one commands the hand) or not finite (rejected, once per sample); else the linear part's norm.
+  const ArmPoints& handTwist(const HandTwistSample* s);
   // Odometry, each new sample kept; the platform's velocity from the last two, or none when they
   // are missing, the newest is older than max_age_s, they lie more than max_span_s apart (a
   // velocity averaged over a stall says nothing about now) or are not finite.
@@ -78,7 +90,7 @@ class BaseInputGate {
   ArmPoints points_;
   Ranges ranges_;
   std::vector<float> ranges_mm_;
-  std::uint64_t rejected_sequence_ = ~std::uint64_t{0};
+  std::uint64_t rejected_sequence_ = ~std::uint64_t{0}, rejected_twist_ = ~std::uint64_t{0};
   struct Pose {
     double t = 0, x = 0, y = 0, yaw = 0, received_age = 0;
     std::uint64_t sequence = 0;

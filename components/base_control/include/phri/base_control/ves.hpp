@@ -12,6 +12,7 @@
 #include "phri/kinematics/model.hpp"
 
 #include <array>
+#include <limits>
 #include <vector>
 
 namespace phri::base {
@@ -40,6 +41,9 @@ struct ArmPoints {  // in frame {0}
   // Whether someone holds the hand. A platform nobody holds stops: it does not drive on to relax
   // its springs after the person lets go (VesParams::stop_when_not_led).
   bool led = true;
+  // The speed the person commands the hand at (the admittance's output, linear part, mm/s; live:
+  // phri/arm/hand_twist). NaN: not known, so no stop is detected (VesParams::person_stop).
+  double led_speed_mm_s = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct VesState {
@@ -56,6 +60,7 @@ struct VesState {
   int moving_points = 0;       // laser points moving in the last scan (ScanMotion)
   bool held_for_arm = false;   // the arm did not follow: the platform decelerates to rest
   bool not_led = false;        // nobody leads the hand: the platform decelerates to rest
+  bool person_stopped = false; // the person walked, then stood still: the platform decelerates to rest
   double follow_scale = 1;     // the VES's speeds were multiplied by this (ArmPoints::platform_scale, filtered)
 };
 
@@ -100,6 +105,7 @@ class VesController {
   const BaseCommand& brakeStep(double dt);
 
  private:
+  bool personStopped(const ArmPoints& arm, double dt);  // PersonStopParams, updated once per step
   struct Spring {
     double rate = 0;  // the VES state's derivative (integrated)
   };
@@ -115,6 +121,10 @@ class VesController {
   DeadReckoning odo_;
   double clock_s_ = 0;            // the sum of the steps' dt
   double moving_seen_s_ = -1e9;   // when moving points were last seen
+  bool walked_ = false;           // the person walked since they took the hand (PersonStopParams)
+  bool stood_ = false;            // and stands now
+  double still_for_s_ = 0;        // how long the hand has been commanded slower than still_speed_mm_s
+  bool was_led_ = true;
   std::uint64_t last_scan_ = 0;   // the sequence of the last scan given to motion_
 };
 

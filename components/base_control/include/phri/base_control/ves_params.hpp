@@ -61,6 +61,23 @@ struct ScanMemoryParams {
   config::Issues validate() const;
 };
 
+// The person stops, the platform stops. Once the person has walked (commanded the hand faster
+// than walk_speed_mm_s), a hand commanded slower than still_speed_mm_s for still_s means they
+// stand: the VES brakes to rest and holds there until they walk again (faster than
+// walk_speed_mm_s; a slower drift of the hand does not restart it); it does not drive on to
+// restore the arm's posture around a person who stands still. Restoring with the person standing
+// (Fig 6.7's transformation from a compact pose) happens when they take the hand, before their
+// first walk.
+struct PersonStopParams {
+  bool enabled = true;
+  double still_speed_mm_s = 10;
+  double still_s = 0.3;
+  double walk_speed_mm_s = 40;
+  template <class A>
+  void fields(A& a);
+  config::Issues validate() const;
+};
+
 enum class PlatformKind { Differential, Holonomic };
 constexpr auto enumNames(PlatformKind) {
   return std::array{config::EnumName<PlatformKind>{"differential", PlatformKind::Differential},
@@ -91,6 +108,7 @@ struct VesParams {
   // Stop when nobody holds the hand (ArmPoints::led): the platform does not drive on after the
   // person lets go. false: the VES also restores the arm's posture with nobody holding it.
   bool stop_when_not_led = true;
+  PersonStopParams person_stop;
   // How fast the VES's speeds come back after the arm's task scale dropped (ArmPoints::task_scale):
   // 1/s of the full speed per second.
   double follow_recovery_1_s = 2;

@@ -50,9 +50,19 @@ struct MobileEnvelope {
   // earlier appearance on its line qualifies, it is dropped and counted (unplaced).
   double min_pedestrian_gap_mm = 1000;
   double pedestrian_view_margin_deg = 20;  // inside the laser's field by this much
+  // And in the laser's field whenever it is nearer the platform than this (in the run without it):
+  // a pedestrian that comes up through the blind zone behind the laser is one no laser of this kind
+  // could see; such a crossing is dropped and counted (unplaced).
+  double pedestrian_seen_within_mm = 1500;
   double settle_s = 8;               // the run goes on this long after the person stops
-  // After the person stops: at most braking + pi/2 x the gap to the rest poses + this; at the end
-  // at rest (below max_final_speed_mm_s).
+  // The person stops at the path's end: they stand and hold the hand, their pull fading with this
+  // time constant (HumanSpec::stand_fade_s).
+  double stand_fade_s = 0.2;
+  bool person_stop = true;  // VesParams::person_stop.enabled (false: what the campaign finds without it)
+  // After the person stops: at most what the platform covers accelerating from its speed then (up to
+  // its speed limit) for as long as it cannot know (checkMobileCase: the pull fading from
+  // max_force_n, the admittance's lag, VesParams::person_stop.still_s), then braking, plus
+  // travel_tolerance_mm; at the end at rest (below max_final_speed_mm_s).
   double travel_tolerance_mm = 100;
   double max_final_speed_mm_s = 5;
 };
@@ -71,7 +81,8 @@ std::vector<CampaignCase> runArmCampaign(const ArmEnvelope& envelope, unsigned f
 Scenario mobileCampaignScenario(const MobileEnvelope& envelope, unsigned seed, int* unplaced = nullptr);
 // Moves the pedestrian's appearance (if any) back along its line until it appears at least
 // min_pedestrian_gap_mm from the platform's path without it and in the laser's field; where not
-// even t = 0 does, drops it and returns false.
+// even t = 0 does, or where it would come nearer than pedestrian_seen_within_mm outside the
+// laser's field, drops it and returns false.
 bool placePedestrian(const MobileEnvelope& envelope, Scenario& scenario);
 // No collision the platform drove into, no platform fault, every joint limit held, no input
 // rejected, no step with phi1 or L2 past the VES's limits without advice to the person, after the

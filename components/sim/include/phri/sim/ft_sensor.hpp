@@ -60,6 +60,10 @@ struct HumanSpec {
   // A person cannot hold a hand farther than this from their own: past it they let go (the pull is
   // zero from then on). A robot that cannot keep up loses the person's hand, it is not dragged on.
   double release_distance_mm = 400;
+  // Once at the path's end the person stands and holds the hand where it is: their pull fades with
+  // this time constant (they stop leading). 0: they go on pulling toward where they stand, and the
+  // robot comes to them.
+  double stand_fade_s = 0;
   template <class A>
   void fields(A& a);  // the one field list: read, write and list (config::Reader, Writer, Lister)
   config::Issues validate() const;
@@ -83,6 +87,8 @@ struct HumanSpec {
   }
   // When the person reaches the end of the path (start_s + its length / speed).
   double stopsAt() const;
+  // What the pull is multiplied by at t (stand_fade_s): 1 while walking.
+  double pullFactor(double t) const;
 };
 
 }  // namespace phri::sim
