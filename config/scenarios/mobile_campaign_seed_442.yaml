@@ -217,4 +217,4 @@ expect:
   final_platform_speed_mm_s:
     max: 5
   platform_travel_after_person_stopped_mm:
-    max: 400
+    max: 450  # this file predates human.stand_fade_s: the person goes on pulling after the stop and the platform comes to them (lag <= 300 mm, braking <= 102 mm)

@@ -24,5 +24,5 @@ expect:
   input_rejected_steps: {max: 0}
   max_l2_mm: {max: 700}
   max_hand_lag_mm: {max: 400}
-  platform_travel_after_person_stopped_mm: {max: 100}
+  platform_travel_after_person_stopped_mm: {max: 110}  # braking from 350 mm/s at 600 mm/s² (102 mm) + one 50 Hz period (7 mm)
   max_joint_acceleration_ratio: {max: 1}

@@ -283,12 +283,15 @@ const ArmCommand& ArmController::step(const ArmInput& in, double dt) {
     cmd_.qdot = qdot_ + qdot_null_;
   }
   cmd_.platform_scale = 1;
+  cmd_.beyond_reach = false;
   if (in.mode == Mode::HandVelocity && cmd_.scale < 1) {
     const Vec3 d = in.decoupling_twist.head<3>(), h = (in.hand_twist + in.force_twist).head<3>();
     // A hand at its reach limit that the platform carries where the person pulls over the floor
     // (within 60 deg; frame {0}'s z is up): the person out-walks the arm, only the platform can
     // follow. Not a vertical pull the arm cannot reach (seed 442: a limit cycle after the stop).
     const Vec3 h_floor(h.x(), h.y(), 0);
+    cmd_.beyond_reach = cmd_.reach_limited && h_floor.norm() > 0.5 * h.norm() &&
+                        h_floor.norm() > params_.reach.beyond_speed_mm_s;
     const bool carries = cmd_.reach_limited && d.dot(h_floor) > 0.5 * d.norm() * h_floor.norm();
     if (!carries && d.dot(d - h) > 0) cmd_.platform_scale = cmd_.scale;
   }

@@ -347,6 +347,7 @@ class ArmControlComponent : public Component {
     // held hand (force sensing dead: it did, at 86 mm/s).
     not_following_ |= stale || producer_hold_ || !arm::followedTask(last_cmd_);
     min_platform_scale_ = std::min(min_platform_scale_, last_cmd_.platform_scale);
+    beyond_reach_ &= last_cmd_.beyond_reach;
     if (++status_tick_ % status_every_ != 0 && !mode_changed_) return;
     mode_changed_ = false;
     status_msg_.following_task(!not_following_);
@@ -359,6 +360,11 @@ class ArmControlComponent : public Component {
     status_msg_.command_scale(last_cmd_.scale);
     status_msg_.platform_scale(min_platform_scale_);  // the least since the last status: phri-base-control slows by it
     min_platform_scale_ = 1;
+    status_msg_.beyond_reach(beyond_reach_);
+    status_msg_.led_speed_mm_s(input_.mode == arm::Mode::HandVelocity
+                                   ? (input_.hand_twist + input_.force_twist).head<3>().norm()
+                                   : std::numeric_limits<double>::quiet_NaN());
+    beyond_reach_ = true;
     status_msg_.joint_state_stale(stale);
     status_msg_.rejected_inputs(rejected_.total());
     status_msg_.truncated_obstacles(truncated_);
@@ -369,6 +375,7 @@ class ArmControlComponent : public Component {
 
   bool not_following_ = false;
   double min_platform_scale_ = 1;
+  bool beyond_reach_ = true;  // every step since the last status (ArmCommand::beyond_reach)
   Logger logger_;
   arm::ArmProcessParams params_;
   kin::ChainModel model_;

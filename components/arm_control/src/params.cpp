@@ -114,6 +114,7 @@ void ReachParams::fields(A& r) {
   r.optional("max_fraction", max_fraction);
   r.optional("influence_mm", influence_mm);
   r.optional("gain_1_s", gain_1_s);
+  r.optional("beyond_speed_mm_s", beyond_speed_mm_s);
 }
 config::Issues ReachParams::validate() const {
   config::Issues is;
@@ -122,6 +123,7 @@ config::Issues ReachParams::validate() const {
   requireThat(is, influence_mm > 0 && influence_mm <= 500, "influence_mm",
               "expected a value in (0, 500], got " + formatNumber(influence_mm));
   requireThat(is, gain_1_s > 0 && gain_1_s <= 100, "gain_1_s", "expected a value in (0, 100], got " + formatNumber(gain_1_s));
+  requireThat(is, beyond_speed_mm_s >= 0, "beyond_speed_mm_s", "expected >= 0, got " + formatNumber(beyond_speed_mm_s));
   return is;
 }
 

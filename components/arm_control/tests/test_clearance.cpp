@@ -159,4 +159,46 @@ TEST(ArmController, ReachRowKeepsTheArmShortOfItsStretch) {
   EXPECT_GT(limited, 100);
 }
 
+// Led beyond the reach (ArmCommand::beyond_reach, the person out-walks the arm): a hand pulled over
+// the floor past the limit faster than reach.beyond_speed_mm_s; not a slower pull, not one mostly
+// vertical, not before the limit.
+TEST(ArmController, BeyondReachIsAHandLedOverTheFloorPastTheLimit) {
+  const auto model = lwa();
+  kin::ChainData d(model);
+  ControllerParams p;
+  p.reach.enabled = true;
+  kin::JointVector q0(7);
+  q0 << -0.35, -0.87, 0, -1.22, 0, -0.52, 0;
+  kin::forwardKinematics(model, d, q0);
+  const Vec3 out = kin::hand(model, d) - kin::shoulder(model, d);
+  const Vec3 floor = Vec3(out.x(), out.y(), 0).normalized();
+  const auto run = [&](const Vec3& v, int& first_beyond) {
+    ArmController ctl(model, p);
+    kin::JointVector q = q0;
+    ArmInput in;
+    in.mode = Mode::HandVelocity;
+    in.axis_mask = kin::kLinear;
+    in.hand_twist.head<3>() = v;
+    int beyond = 0;
+    first_beyond = -1;
+    for (int step = 0; step < 800; ++step) {
+      in.q = q;
+      const ArmCommand& cmd = ctl.step(in, 0.01);
+      if (cmd.beyond_reach) {
+        EXPECT_TRUE(cmd.reach_limited);
+        EXPECT_LT(cmd.scale, 1.0);
+        if (first_beyond < 0) first_beyond = step;
+        ++beyond;
+      }
+      q += cmd.qdot * 0.01;
+    }
+    return beyond;
+  };
+  int first = 0;
+  EXPECT_GT(run(150 * floor, first), 100);
+  EXPECT_GT(first, 10);  // not before the arm reaches its limit
+  EXPECT_EQ(run(0.5 * p.reach.beyond_speed_mm_s * floor, first), 0);
+  EXPECT_EQ(run(Vec3(0, 0, 150) + 20 * floor, first), 0);  // mostly vertical
+}
+
 }  // namespace

@@ -34,22 +34,15 @@ const ArmPoints& BaseInputGate::arm(const JointPositions* js) {
 const ArmPoints& BaseInputGate::armStatus(const ArmStatusSample* s) {
   points_.following = s && s->age_s <= params_.arm_status_timeout_s && s->following;
   points_.platform_scale = points_.following && std::isfinite(s->platform_scale) ? std::clamp(s->platform_scale, 0.0, 1.0) : 0.0;
-  return points_;
-}
-
-const ArmPoints& BaseInputGate::handTwist(const HandTwistSample* s) {
-  rejection_ = {};
+  points_.beyond_reach = points_.following && s->beyond_reach;
+  // NaN: the arm is not led by velocity (no stop to detect); Inf or an old status: a hand at rest.
   if (!s) {
     points_.led_speed_mm_s = std::numeric_limits<double>::quiet_NaN();
-    return points_;
+  } else if (std::isnan(s->led_speed_mm_s)) {
+    points_.led_speed_mm_s = s->led_speed_mm_s;
+  } else {
+    points_.led_speed_mm_s = std::isfinite(s->led_speed_mm_s) && s->age_s <= params_.arm_status_timeout_s ? s->led_speed_mm_s : 0.0;
   }
-  const double timeout = s->timeout_s > 0 ? s->timeout_s : params_.arm_status_timeout_s;
-  const double v = std::sqrt(s->vx_mm_s * s->vx_mm_s + s->vy_mm_s * s->vy_mm_s + s->vz_mm_s * s->vz_mm_s);
-  if (!std::isfinite(v) && s->sequence != rejected_twist_) {
-    rejected_twist_ = s->sequence;
-    rejection_ = {"phri/arm/hand_twist.twist.linear", "non-finite value (taken as a hand at rest)"};
-  }
-  points_.led_speed_mm_s = std::isfinite(v) && s->age_s <= timeout ? v : 0.0;
   return points_;
 }
 

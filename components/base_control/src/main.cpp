@@ -1,4 +1,4 @@
-// phri-base-control: the VES as a process. joint_states + scan (+ the arm's status and hand twist) in; cmd_vel (m/s, rad/s as in ROS),
+// phri-base-control: the VES as a process. joint_states + scan (+ the arm's status) in; cmd_vel (m/s, rad/s as in ROS),
 // the decoupling twist for the arm controller (Eq 6.21, mm/s in the arm base frame) and the VES state
 // out. A thin adapter over phri_base_control.
 #include "phri/base_control/input_gate.hpp"
@@ -33,7 +33,6 @@ class BaseControlComponent : public Component {
         scan_(ctx.participant, "scan", 10),
         odom_(ctx.participant, "odom_pose"),
         arm_status_(ctx.participant, "phri/arm/status"),
-        hand_twist_(ctx.participant, "phri/arm/hand_twist"),
         cmd_(ctx.participant, "cmd_vel", params_.rate_hz),
         decoupling_(ctx.participant, "phri/base/decoupling_twist", params_.rate_hz),
         state_(ctx.participant, "phri/base/ves_state", params_.rate_hz) {
@@ -58,19 +57,13 @@ class BaseControlComponent : public Component {
     if (gate_.rejection().field) reject(gate_.rejection().field, gate_.rejection().why);
     base::ArmStatusSample as;
     const bool have_status = arm_status_.latest(arm_status_msg_, &at);
-    if (have_status) as = {arm_status_msg_.following_task(), arm_status_msg_.platform_scale(), age(at)};
+    if (have_status)
+      as = {arm_status_msg_.following_task(), arm_status_msg_.platform_scale(), age(at), arm_status_msg_.beyond_reach(),
+            arm_status_msg_.led_speed_mm_s()};
     const base::ArmPoints& arm = gate_.armStatus(have_status ? &as : nullptr);
     if (!arm.following && !holding_) logger_->warn("the arm controller's status is {}: holding the platform",
                                                     have_status ? (as.following ? "old" : "not following its task") : "missing");
     holding_ = !arm.following;
-    base::HandTwistSample hs;
-    const bool have_twist = hand_twist_.latest(hand_twist_msg_, &at);
-    if (have_twist) {
-      const auto& l = hand_twist_msg_.twist().linear();
-      hs = {l.x(), l.y(), l.z(), hand_twist_msg_.timeout_s(), age(at), hand_twist_.counters().samples.load()};
-    }
-    gate_.handTwist(have_twist ? &hs : nullptr);
-    if (gate_.rejection().field) reject(gate_.rejection().field, gate_.rejection().why);
     base::ScanSample ss;
     const bool have_scan = scan_.latest(scan_msg_, &at);
     if (have_scan)
@@ -166,6 +159,7 @@ class BaseControlComponent : public Component {
                : s.advice == base::Advice::SlowDown ? phri::msg::VES_ADVICE_SLOW_DOWN
                                                     : phri::msg::VES_ADVICE_NONE);
     st_.scan_stale(s.scan_stale);
+    st_.past_limits(s.past_limits);
     setTimeNow(st_.header().stamp());
     state_.write(st_);
   }
@@ -180,8 +174,6 @@ class BaseControlComponent : public Component {
   phri::dds::Reader<geometry_msgs::msg::PoseStampedPubSubType> odom_;
   phri::dds::Reader<phri::msg::ArmStatusPubSubType> arm_status_;
   phri::msg::ArmStatus arm_status_msg_;
-  phri::dds::Reader<phri::msg::HandTwistCommandPubSubType> hand_twist_;
-  phri::msg::HandTwistCommand hand_twist_msg_;
   bool holding_ = false;
   phri::dds::Writer<geometry_msgs::msg::TwistPubSubType> cmd_;
   phri::dds::Writer<geometry_msgs::msg::TwistStampedPubSubType> decoupling_;

@@ -28,7 +28,7 @@ void VesController::reset() {
   s1_ = s2_ = s3_ = {};
   cmd_ = {};
   follow_ = 1;
-  walked_ = stood_ = false, still_for_s_ = 0, was_led_ = true;
+  walked_ = stood_ = false, still_for_s_ = 0, was_led_ = true, beyond_for_s_ = 0, outwalked_until_s_ = -1;
   motion_.reset();
   memory_.reset();
   last_scan_ = 0;
@@ -88,6 +88,12 @@ const BaseCommand& VesController::step(const ArmPoints& arm, const Ranges& scan,
   state_.held_for_arm = arm_ok && !arm.following;
   state_.not_led = arm_ok && !arm.led;
   state_.person_stopped = personStopped(arm, dt) && arm_ok;
+  // Out-walked: the arm reports the led hand beyond its reach for after_s; it stays so for hold_s
+  // after the last such report (the report flickers at the limit), not once nobody holds the hand.
+  const bool beyond = arm_ok && arm.led && arm.beyond_reach;
+  beyond_for_s_ = beyond ? beyond_for_s_ + std::max(dt, 0.0) : 0.0;
+  if (p_.outwalked.enabled && beyond_for_s_ > 0 && beyond_for_s_ >= p_.outwalked.after_s) outwalked_until_s_ = clock_s_ + p_.outwalked.hold_s;
+  state_.outwalked = arm_ok && arm.led && clock_s_ < outwalked_until_s_;
   if (!arm_ok || !scan.fresh || !(dt > 0)) {
     // Controlled stop: decelerate within the platform's limits, forget the VES velocities.
     s1_ = s2_ = s3_ = {};
@@ -122,6 +128,21 @@ const BaseCommand& VesController::step(const ArmPoints& arm, const Ranges& scan,
     } else {
       state_.phi3_rate = 0, state_.phi3_steady = phi3;
       vx = -state_.l2_rate * arm.wrist.x() / l2;  // Eq 6.20
+    }
+  }
+  // Out-walked: the springs' direction at the platform's top speed (the yaw rate scaled alike, within
+  // its limit, so the path keeps its curvature). Only from a clear direction (> 10 mm/s), on open
+  // floor (no repulsion, the guard did not limit the last step: near obstacles the VES's own speeds
+  // hold) and while the person commands the hand faster than the platform goes (not once they slow).
+  const double going = std::hypot(cmd_.vx_mm_s, cmd_.vy_mm_s);
+  const bool open_floor = state_.m1 == 0 && state_.f2 == 0 && state_.f_lateral == 0 && !state_.guard_limited;
+  if (state_.outwalked && p_.outwalked.top_speed && open_floor && arm.led_speed_mm_s > going) {
+    const double v = std::hypot(vx, vy);
+    if (v > 10) {
+      double k = p_.max_speed_mm_s / v;
+      if (std::abs(wz) > 0) k = std::min(k, p_.max_yaw_rate_rad_s / std::abs(wz));
+      k = std::max(k, 1.0);
+      vx *= k, vy *= k, wz *= k;
     }
   }
   // An arm that achieves only part of its task is dragged by the platform (its joints cannot cancel
@@ -167,9 +188,10 @@ const BaseCommand& VesController::step(const ArmPoints& arm, const Ranges& scan,
   state_.near_limits = near;
   const bool strong = state_.f2 > p_.f2_high;
   const bool past = arm_ok && (phi1 < p_.phi1.min || phi1 > p_.phi1.max || l2 < p_.l2.min || l2 > p_.l2.max);
+  state_.past_limits = past;
   state_.advice = (near & kPhi1Low) && (near & kL2High) && strong   ? Advice::MoveRight
                   : (near & kPhi1High) && (near & kL2High) && strong ? Advice::MoveLeft
-                  : past                                             ? Advice::SlowDown
+                  : past || state_.outwalked                         ? Advice::SlowDown
                                                                      : Advice::None;
   return cmd_;
 }

@@ -68,6 +68,7 @@ void VesParams::fields(A& r) {
   r.optional("memory", memory);
   r.optional("stop_when_not_led", stop_when_not_led);
   r.optional("person_stop", person_stop);
+  r.optional("outwalked", outwalked);
   r.optional("follow_recovery_1_s", follow_recovery_1_s);
   r.optional("max_reverse_mm_s", max_reverse_mm_s);
 }
@@ -85,6 +86,7 @@ config::Issues VesParams::validate() const {
   for (auto i : memory.validate()) is.push_back({"memory." + i.key, i.message});
   requireThat(is, follow_recovery_1_s > 0, "follow_recovery_1_s", "expected > 0, got " + formatNumber(follow_recovery_1_s));
   for (auto i : person_stop.validate()) is.push_back({"person_stop." + i.key, i.message});
+  for (auto i : outwalked.validate()) is.push_back({"outwalked." + i.key, i.message});
   requireThat(is, max_reverse_mm_s >= 0, "max_reverse_mm_s", "expected >= 0, got " + formatNumber(max_reverse_mm_s));
   return is;
 }
@@ -151,11 +153,27 @@ config::Issues PersonStopParams::validate() const {
   return is;
 }
 
+template <class A>
+void OutwalkedParams::fields(A& r) {
+  r.optional("enabled", enabled);
+  r.optional("after_s", after_s);
+  r.optional("hold_s", hold_s);
+  r.optional("top_speed", top_speed);
+}
+
+config::Issues OutwalkedParams::validate() const {
+  config::Issues is;
+  requireThat(is, after_s >= 0 && after_s <= 5, "after_s", "expected in [0, 5], got " + formatNumber(after_s));
+  requireThat(is, hold_s >= 0 && hold_s <= 10, "hold_s", "expected in [0, 10], got " + formatNumber(hold_s));
+  return is;
+}
+
 PHRI_CONFIG_FIELDS(SpringParams)
 PHRI_CONFIG_FIELDS(DsParams)
 PHRI_CONFIG_FIELDS(ScanMotionParams)
 PHRI_CONFIG_FIELDS(ScanMemoryParams)
 PHRI_CONFIG_FIELDS(PersonStopParams)
+PHRI_CONFIG_FIELDS(OutwalkedParams)
 PHRI_CONFIG_FIELDS(VesParams)
 
 }  // namespace phri::base

@@ -183,22 +183,22 @@ TEST_F(BaseGate, TheArmsStatusMissingOldOrNotFollowingHoldsThePlatform) {
   EXPECT_FALSE(gate_->armStatus(&s).following);
   s = {true, params_.arm_status_timeout_s};
   EXPECT_TRUE(gate_->armStatus(&s).following);
+  EXPECT_FALSE(gate_->armStatus(&s).beyond_reach);
+  s.beyond_reach = true;  // the person out-walks the arm: passed on while the status is fresh
+  EXPECT_TRUE(gate_->armStatus(&s).beyond_reach);
+  s.age_s = params_.arm_status_timeout_s + 0.01;
+  EXPECT_FALSE(gate_->armStatus(&s).beyond_reach);
 }
 
-TEST_F(BaseGate, TheHandTwistGivesTheSpeedThePersonLeadsAtZeroWhenOldOrBad) {
-  EXPECT_TRUE(std::isnan(gate_->handTwist(nullptr).led_speed_mm_s));  // none yet: no stop detection
-  EXPECT_EQ(gate_->rejection().field, nullptr);
-  base::HandTwistSample s{30, -40, 0, 0.2, 0.05, 1};
-  EXPECT_DOUBLE_EQ(gate_->handTwist(&s).led_speed_mm_s, 50);
-  s.age_s = 0.21;  // past its own timeout: nobody commands the hand
-  EXPECT_EQ(gate_->handTwist(&s).led_speed_mm_s, 0.0);
-  s.timeout_s = 0, s.age_s = params_.arm_status_timeout_s;  // no timeout of its own: the status's
-  EXPECT_DOUBLE_EQ(gate_->handTwist(&s).led_speed_mm_s, 50);
-  s.age_s = 0.05, s.vz_mm_s = std::numeric_limits<double>::quiet_NaN(), s.sequence = 2;
-  EXPECT_EQ(gate_->handTwist(&s).led_speed_mm_s, 0.0);
-  EXPECT_STREQ(gate_->rejection().field, "phri/arm/hand_twist.twist.linear");
-  EXPECT_STREQ(gate_->rejection().why, "non-finite value (taken as a hand at rest)");
-  gate_->handTwist(&s);  // the same sample read again: rejected once
-  EXPECT_EQ(gate_->rejection().field, nullptr);
+TEST_F(BaseGate, TheArmsStatusGivesTheSpeedThePersonLeadsAtZeroWhenOld) {
+  EXPECT_TRUE(std::isnan(gate_->armStatus(nullptr).led_speed_mm_s));  // none yet: no stop detection
+  base::ArmStatusSample s{true, 1, 0.05, false, 50};
+  EXPECT_DOUBLE_EQ(gate_->armStatus(&s).led_speed_mm_s, 50);
+  s.age_s = params_.arm_status_timeout_s + 0.01;  // old: nobody is known to command the hand
+  EXPECT_EQ(gate_->armStatus(&s).led_speed_mm_s, 0.0);
+  s.age_s = 0.05, s.led_speed_mm_s = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(gate_->armStatus(&s).led_speed_mm_s, 0.0);
+  s.led_speed_mm_s = std::numeric_limits<double>::quiet_NaN();  // not in hand-velocity mode
+  EXPECT_TRUE(std::isnan(gate_->armStatus(&s).led_speed_mm_s));
 }
 }  // namespace

@@ -226,6 +226,57 @@ TEST(VesSafety, APersonWhoWalkedAndStandsStillStopsThePlatform) {
   }
 }
 
+// The arm reports the led hand beyond its reach for after_s: the person is told to slow down and,
+// on open floor, the platform goes at its top speed in the springs' direction; the advice holds for
+// hold_s after the last report, and not once nobody holds the hand.
+TEST(VesOutwalked, TheArmBeyondItsReachMeansSlowDownAndTopSpeed) {
+  VesParams p;
+  VesController ves(p);
+  Scan empty;
+  ArmPoints a = stretchedAhead();
+  a.led_speed_mm_s = 400;
+  const double before = driveForward(ves, a, empty);
+  ASSERT_GT(before, 50);
+  ASSERT_LT(before, p.max_speed_mm_s - 50);
+  EXPECT_EQ(ves.state().advice, Advice::None);
+  a.beyond_reach = true;
+  const int after = static_cast<int>(std::ceil(p.outwalked.after_s / 0.02));
+  for (int k = 0; k < after - 1; ++k) {
+    ves.step(a, empty.view(), 0.02);
+    EXPECT_FALSE(ves.state().outwalked) << k;
+  }
+  double v = 0;
+  for (int k = 0; k < 100; ++k) {
+    v = ves.step(a, empty.view(), 0.02).vx_mm_s;
+    EXPECT_TRUE(ves.state().outwalked);
+    EXPECT_EQ(ves.state().advice, Advice::SlowDown);
+  }
+  EXPECT_NEAR(v, p.max_speed_mm_s, 1e-9);
+  a.beyond_reach = false;  // the report stops: the advice holds for hold_s
+  const int hold = static_cast<int>(std::floor(p.outwalked.hold_s / 0.02));
+  for (int k = 0; k < hold - 1; ++k) {
+    ves.step(a, empty.view(), 0.02);
+    EXPECT_TRUE(ves.state().outwalked) << k;
+  }
+  for (int k = 0; k < 3; ++k) ves.step(a, empty.view(), 0.02);
+  EXPECT_FALSE(ves.state().outwalked);
+  EXPECT_EQ(ves.state().advice, Advice::None);
+  // Slower than the platform goes: told, but no top speed.
+  VesController w(p);
+  ArmPoints b = stretchedAhead();
+  b.led_speed_mm_s = 400;
+  driveForward(w, b, empty);
+  b.beyond_reach = true, b.led_speed_mm_s = 50;
+  for (int k = 0; k < 100; ++k) v = w.step(b, empty.view(), 0.02).vx_mm_s;
+  EXPECT_TRUE(w.state().outwalked);
+  EXPECT_NEAR(v, before, 1.0);
+  // Let go: no advice for nobody.
+  b.led = false;
+  w.step(b, empty.view(), 0.02);
+  EXPECT_FALSE(w.state().outwalked);
+  EXPECT_EQ(w.state().advice, Advice::None);
+}
+
 TEST(VesSafety, TheHardStageBoundsTheSpeedByTheBrakingDistanceAhead) {
   VesParams p;
   p.ds.kappa = 0, p.ds.beta1 = 0;  // no repulsion: only the hard stage stands in the way
@@ -263,7 +314,7 @@ TEST(VesConfig, ErrorsNameFileLineAndKey) {
     EXPECT_STREQ(e.what(),
                  "ves.yaml:1: platfrom: unknown key (expected one of: ds, f2_high, follow_recovery_1_s, guard_margin_mm, "
                  "l2, max_acceleration_mm_s2, max_reverse_mm_s, max_speed_mm_s, max_yaw_acceleration_rad_s2, "
-                 "max_yaw_rate_rad_s, memory, moving, person_stop, phi1, phi3, platform, scan_timeout_s, shoulder_base_mm, "
+                 "max_yaw_rate_rad_s, memory, moving, outwalked, person_stop, phi1, phi3, platform, scan_timeout_s, shoulder_base_mm, "
                  "stop_when_not_led)");
   }
   try {

@@ -21,7 +21,7 @@ Admittance::Admittance(const AdmittanceParams& p) : p_(p) {
   }
 }
 
-const Twist& Admittance::step(const Wrench& w, bool fresh, double dt) {
+const Twist& Admittance::step(const Wrench& w, bool fresh, double dt, bool at_limits) {
   if (!fresh || !w.allFinite() || !(dt > 0)) {
     v_.setZero();  // no trustworthy force: no force-derived motion
     return v_;
@@ -35,7 +35,7 @@ const Twist& Admittance::step(const Wrench& w, bool fresh, double dt) {
       target[i] = std::clamp(p_.force_gain_mm_s_per_n * (w[i] - p_.force_setpoint_n), -p_.force_max_speed_mm_s,
                              p_.force_max_speed_mm_s);
     } else if (i < 3) {
-      target[i] = p_.gain_mm_s_per_n * deadband(w[i], p_.deadband_n);
+      target[i] = (at_limits ? p_.limit_gain_scale : 1.0) * p_.gain_mm_s_per_n * deadband(w[i], p_.deadband_n);
     } else {
       target[i] = p_.gain_rad_s_per_nm * deadband(w[i], p_.deadband_nm);
     }

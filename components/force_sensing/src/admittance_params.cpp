@@ -19,6 +19,7 @@ void AdmittanceParams::fields(A& r) {
   r.optional("max_speed_mm_s", max_speed_mm_s);
   r.optional("max_rate_rad_s", max_rate_rad_s);
   r.optional("time_constant_s", time_constant_s);
+  r.optional("limit_gain_scale", limit_gain_scale);
   r.optional("force_axis", force_axis);
   r.optional("force_setpoint_n", force_setpoint_n);
   r.optional("force_gain_mm_s_per_n", force_gain_mm_s_per_n);
@@ -36,6 +37,8 @@ config::Issues AdmittanceParams::validate() const {
   requireThat(is, gain_mm_s_per_n >= 0 && gain_rad_s_per_nm >= 0, "gain_mm_s_per_n", "expected gains >= 0");
   requireThat(is, max_speed_mm_s > 0 && max_rate_rad_s > 0, "max_speed_mm_s", "expected limits > 0");
   requireThat(is, time_constant_s >= 0, "time_constant_s", "expected >= 0, got " + formatNumber(time_constant_s));
+  requireThat(is, limit_gain_scale > 0 && limit_gain_scale <= 1, "limit_gain_scale",
+              "expected in (0, 1], got " + formatNumber(limit_gain_scale));
   requireThat(is, force_axis.empty() || force_axis == "fx" || force_axis == "fy" || force_axis == "fz", "force_axis",
               "expected fx, fy, fz or empty, got '" + force_axis + "'");
   requireThat(is, force_max_speed_mm_s > 0, "force_max_speed_mm_s", "expected > 0, got " + formatNumber(force_max_speed_mm_s));

@@ -8,6 +8,7 @@
 #include "phri/force_sensing/input_gate.hpp"
 #include "phri/kinematics/kinematics.hpp"
 
+#include <phri_msgs/basePubSubTypes.h>
 #include <phri_msgs/commonPubSubTypes.h>
 #include <phri_msgs/forcePubSubTypes.h>
 
@@ -30,6 +31,7 @@ class ForceSensingComponent : public Component {
         raw_(ctx.participant, "force/raw", params_.rate_hz),
         joints_(ctx.participant, "joint_states"),
         zero_(ctx.participant, "phri/force/zero_bias"),
+        ves_state_(ctx.participant, "phri/base/ves_state"),
         compensated_(ctx.participant, "force/compensated", params_.rate_hz),
         twist_(ctx.participant, "phri/force/twist", params_.rate_hz),
         status_(ctx.participant, "phri/force/status"),
@@ -84,7 +86,13 @@ class ForceSensingComponent : public Component {
       setTimeNow(out_.header().stamp());
       compensated_.write(out_);
     }
-    const force::Twist& v = admittance_.step(comp, fresh && !gate_.zeroing(), dt);
+    force::VesLimitsSample vs;
+    const bool have_ves = ves_state_.latest(ves_msg_, &at);
+    if (have_ves) vs = {ves_msg_.past_limits(), age(at)};
+    const bool stiff = force::stiffenForLimits(have_ves ? &vs : nullptr, params_.ves_state_timeout_s);
+    if (stiff != stiff_) logger_->info(stiff ? "the VES is past its limits: the hand's admittance stiffens" : "admittance gain restored");
+    stiff_ = stiff;
+    const force::Twist& v = admittance_.step(comp, fresh && !gate_.zeroing(), dt, stiff);
     if (params_.publish_twist && v.allFinite()) {
       tw_.twist().linear().x(v[0]), tw_.twist().linear().y(v[1]), tw_.twist().linear().z(v[2]);
       tw_.twist().angular().x(v[3]), tw_.twist().angular().y(v[4]), tw_.twist().angular().z(v[5]);
@@ -170,6 +178,9 @@ class ForceSensingComponent : public Component {
   phri::dds::Reader<geometry_msgs::msg::WrenchStampedPubSubType> raw_;
   phri::dds::Reader<sensor_msgs::msg::JointStatePubSubType> joints_;
   phri::dds::Reader<phri::msg::ZeroBiasRequestPubSubType> zero_;
+  phri::dds::Reader<phri::msg::VesStatePubSubType> ves_state_;
+  phri::msg::VesState ves_msg_;
+  bool stiff_ = false;
   phri::dds::Writer<geometry_msgs::msg::WrenchStampedPubSubType> compensated_;
   phri::dds::Writer<geometry_msgs::msg::TwistStampedPubSubType> twist_;
   phri::dds::Writer<phri::msg::ForceSensingStatusPubSubType> status_;

@@ -177,6 +177,24 @@ TEST(Admittance, StaleOrNonFiniteWrenchGivesZero) {
   EXPECT_EQ(a.step(w, true, 0.01).norm(), 0.0);
 }
 
+// Past the VES's limits the hand stiffens: the linear gain is scaled by limit_gain_scale (the
+// steady speed under the same pull too), the rotational gain is not.
+TEST(Admittance, AtTheLimitsTheLinearGainIsScaled) {
+  AdmittanceParams p;
+  p.axes = {"vx", "vy", "vz", "wx", "wy", "wz"};
+  p.limit_gain_scale = 0.4;
+  Admittance free(p), stiff(p);
+  Wrench w = Wrench::Zero();
+  w[0] = 6, w[3] = 0.6;
+  for (int k = 0; k < 200; ++k) free.step(w, true, 0.01), stiff.step(w, true, 0.01, true);
+  EXPECT_NEAR(free.twist()[0], p.gain_mm_s_per_n * (6 - p.deadband_n), 1e-6);
+  EXPECT_NEAR(stiff.twist()[0], 0.4 * free.twist()[0], 1e-6);
+  EXPECT_NEAR(stiff.twist()[3], free.twist()[3], 1e-12);
+  p.limit_gain_scale = 0;
+  ASSERT_EQ(p.validate().size(), 1u);
+  EXPECT_EQ(p.validate()[0].message, "expected in (0, 1], got 0");
+}
+
 TEST(Admittance, ForceAxisMovesTowardTheSurfaceBelowTheSetpoint) {
   AdmittanceParams p;
   p.axes = {"vx", "vy"};

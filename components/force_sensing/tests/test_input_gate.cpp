@@ -98,4 +98,14 @@ TEST_F(WrenchGateTest, ReZeroingAveragesTheNextNewGoodSamples) {
   EXPECT_NEAR((*d.zero_mean)[2], 3.0, 1e-12);
   EXPECT_FALSE(gate_->zeroing());
 }
+// The admittance stiffens only on a fresh VES state that says phi1 or L2 is past its limit.
+TEST(StiffenForLimits, OnlyAFreshStatePastTheLimits) {
+  EXPECT_FALSE(force::stiffenForLimits(nullptr, 0.2));  // a fixed arm: no VES
+  force::VesLimitsSample s{true, 0.1};
+  EXPECT_TRUE(force::stiffenForLimits(&s, 0.2));
+  s.age_s = 0.25;
+  EXPECT_FALSE(force::stiffenForLimits(&s, 0.2));
+  s = {false, 0.0};
+  EXPECT_FALSE(force::stiffenForLimits(&s, 0.2));
+}
 }  // namespace

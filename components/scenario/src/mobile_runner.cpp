@@ -94,7 +94,7 @@ class MobileSimulation {
     }
     force::Wrench w = force::Wrench::Zero();
     w.head<3>() = pose.vectorToBase(pull);
-    const force::Twist& v_task = admittance_.step(w, true, dt_);
+    const force::Twist& v_task = admittance_.step(w, true, dt_, ves_.state().past_limits);
     // The laser at its rate; VES and platform commands at theirs.
     if (k % scan_every_ == 0) {
       laser_.scan(prims, pose, ranges_);
@@ -106,6 +106,7 @@ class MobileSimulation {
     // phri-base-control sees the arm's last status)?
     pts.following = !cmd || arm::followedTask(*cmd);
     pts.platform_scale = cmd ? cmd->platform_scale : 1.0;
+    pts.beyond_reach = cmd && cmd->beyond_reach;
     // Led while the person holds the hand (the simulated person knows; a robot needs a grip sensor).
     pts.led = !ps_.ves.stop_when_not_led || (ps_.human && !released);
     pts.led_speed_mm_s = v_task.head<3>().norm();  // what the person commands the hand at
@@ -229,7 +230,7 @@ struct MobileMetrics {
   // the circle of rest poses around the person's hand (its distance to the hand at the start, where
   // the arm rests): the VES may still close that gap (Fig 6.7), nothing more.
   bool stop_seen = false;
-  double rest_radius_mm = 0, speed_at_stop = 0, owed_at_stop = 0, final_speed = 0;
+  double rest_radius_mm = 0, speed_at_stop = 0, owed_at_stop = 0, final_speed = 0, max_speed = 0;
   std::optional<double> released_s;
   long held_for_arm = 0, limits_without_advice = 0;
   double min_ground_clear = std::numeric_limits<double>::infinity();
@@ -304,6 +305,7 @@ struct MobileMetrics {
     }
     if (stopped) travel_after_stop += moved;
     final_speed = speed;
+    max_speed = std::max(max_speed, speed);
     released_s = s.released_s;
     held_for_arm += s.ves().held_for_arm;
     last_pose = s.base.pose();
@@ -347,6 +349,7 @@ struct MobileMetrics {
     m["platform_speed_at_person_stop_mm_s"] = stop_seen ? std::optional<double>(speed_at_stop) : std::nullopt;
     m["platform_rest_gap_at_person_stop_mm"] = stop_seen ? std::optional<double>(owed_at_stop) : std::nullopt;
     m["final_platform_speed_mm_s"] = final_speed;
+    m["max_platform_speed_mm_s"] = max_speed;
     m["person_let_go_s"] = released_s;
     m["platform_held_for_arm_steps"] = static_cast<double>(held_for_arm);
     m["ves_limit_steps_without_advice"] = static_cast<double>(limits_without_advice);

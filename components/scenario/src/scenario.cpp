@@ -262,7 +262,7 @@ const std::set<std::string>& mobileMetricNames() {
       "min_arm_ground_clearance_mm", "person_let_go_s", "platform_held_for_arm_steps",
       "ves_limit_steps_without_advice", "platform_collisions_driving", "platform_collisions_struck",
       "max_collision_approach_mm_s", "platform_speed_at_person_stop_mm_s", "platform_rest_gap_at_person_stop_mm",
-      "final_platform_speed_mm_s"};
+      "final_platform_speed_mm_s", "max_platform_speed_mm_s"};
   return names;
 }
 

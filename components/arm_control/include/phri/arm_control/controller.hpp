@@ -100,6 +100,9 @@ struct ArmCommand {
   ClearanceOutcome clearance = ClearanceOutcome::Inactive;
   int clearance_rows = 0;         // segment-obstacle pairs constrained this step (and the reach row)
   bool reach_limited = false;     // the reach row was active (the arm near its stretch limit)
+  // The person leads the hand beyond the arm's reach, over the floor (the task scaled at the reach
+  // limit, the pull within 60 deg of horizontal): they out-walk the robot, and must be told.
+  bool beyond_reach = false;
   int obstacle_rows = 0;          // of clearance_rows, those for obstacles
   double min_link_gap_mm = 0;     // smallest surface gap the clearance stage saw (inf: none in range)
 };

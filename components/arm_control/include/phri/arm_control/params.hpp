@@ -98,6 +98,9 @@ struct ReachParams {
   bool enabled = false;
   double max_fraction = 0.91;  // of the full stretch (LWA: 765 mm -> 696 mm)
   double influence_mm = 60;
+  // A hand commanded over the floor faster than this at the limit is led beyond the reach
+  // (ArmCommand::beyond_reach: the person out-walks the arm); slower is the admittance settling.
+  double beyond_speed_mm_s = 20;
   double gain_1_s = 5;
 };
 

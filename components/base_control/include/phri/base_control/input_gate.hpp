@@ -1,7 +1,6 @@
 // phri-base-control's input handling as a plain class (no DDS): the joint state becomes the arm's
 // points for the VES, or a NaN hand (the VES then stops the platform) when it is missing, stale or
-// bad; the scan becomes Ranges in mm, not fresh when it is old or its geometry is unusable; the hand
-// twist becomes the speed the person leads the hand at. Each
+// bad; the scan becomes Ranges in mm, not fresh when it is old or its geometry is unusable. Each
 // rejected sample names its field and why, once per sample.
 #pragma once
 
@@ -40,13 +39,8 @@ struct ArmStatusSample {  // the newest phri/arm/status
   bool following = true;  // the arm followed its task (no yield to an obstacle, no rejected input)
   double platform_scale = 1;  // the least share of the platform's motion the arm could cancel since its last status
   double age_s = 0;
-};
-
-struct HandTwistSample {  // the newest phri/arm/hand_twist (what the person commands the hand at)
-  double vx_mm_s = 0, vy_mm_s = 0, vz_mm_s = 0;
-  double timeout_s = 0;  // the message's own; <= 0: arm_status_timeout_s
-  double age_s = 0;
-  std::uint64_t sequence = 0;
+  bool beyond_reach = false;  // the person led the hand beyond the arm's reach since its last status
+  double led_speed_mm_s = 0;  // the hand's commanded linear speed (NaN: not in hand-velocity mode)
 };
 
 struct PlatformVelocity {  // platform frame
@@ -67,13 +61,12 @@ class BaseInputGate {
   // nullptr: none received yet.
   const ArmPoints& arm(const JointPositions* js);
   // Then the arm controller's status: the points say the arm does not follow when the status is
-  // missing, older than arm_status_timeout_s, or says so.
+  // missing, older than arm_status_timeout_s, or says so. The speed the person leads the hand at
+  // (ArmPoints::led_speed_mm_s, for VesParams::person_stop): NaN while no status was received or
+  // the arm is not in hand-velocity mode; 0 when the status is old or the value infinite; else the
+  // status's.
   const ArmPoints& armStatus(const ArmStatusSample* s);
   const Ranges& scan(const ScanSample* s);
-  // The speed the person commands the hand at (ArmPoints::led_speed_mm_s, for
-  // VesParams::person_stop): NaN while none was received; 0 when it is older than its timeout (no
-  // one commands the hand) or not finite (rejected, once per sample); else the linear part's norm.
-  const ArmPoints& handTwist(const HandTwistSample* s);
   // Odometry, each new sample kept; the platform's velocity from the last two, or none when they
   // are missing, the newest is older than max_age_s, they lie more than max_span_s apart (a
   // velocity averaged over a stall says nothing about now) or are not finite.
@@ -90,7 +83,7 @@ class BaseInputGate {
   ArmPoints points_;
   Ranges ranges_;
   std::vector<float> ranges_mm_;
-  std::uint64_t rejected_sequence_ = ~std::uint64_t{0}, rejected_twist_ = ~std::uint64_t{0};
+  std::uint64_t rejected_sequence_ = ~std::uint64_t{0};
   struct Pose {
     double t = 0, x = 0, y = 0, yaw = 0, received_age = 0;
     std::uint64_t sequence = 0;

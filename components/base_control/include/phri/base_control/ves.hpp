@@ -20,7 +20,8 @@ namespace phri::base {
 using kin::Vec3;
 
 // What the person is told (the supervisor speaks it): Eq 6.27-6.28's move right / left, and slow
-// down whenever phi1 or L2 is past its limit otherwise (the robot cannot follow: a person who
+// down whenever phi1 or L2 is past its limit otherwise, or the person out-walks the arm's reach
+// (VesParams::outwalked) (the robot cannot follow: a person who
 // turns or walks faster than the platform must hear it, not find out).
 enum class Advice { None, MoveRight, MoveLeft, SlowDown };
 const char* toString(Advice a);
@@ -42,8 +43,12 @@ struct ArmPoints {  // in frame {0}
   // its springs after the person lets go (VesParams::stop_when_not_led).
   bool led = true;
   // The speed the person commands the hand at (the admittance's output, linear part, mm/s; live:
-  // phri/arm/hand_twist). NaN: not known, so no stop is detected (VesParams::person_stop).
+  // phri/force/twist). NaN: not known, so no stop is detected (VesParams::person_stop).
   double led_speed_mm_s = std::numeric_limits<double>::quiet_NaN();
+  // The person leads the hand beyond the arm's reach (ArmCommand::beyond_reach; live: phri/arm/status):
+  // held for VesParams::outwalked.after_s, the person is told to slow down and the platform goes at
+  // its top speed.
+  bool beyond_reach = false;
 };
 
 struct VesState {
@@ -61,6 +66,8 @@ struct VesState {
   bool held_for_arm = false;   // the arm did not follow: the platform decelerates to rest
   bool not_led = false;        // nobody leads the hand: the platform decelerates to rest
   bool person_stopped = false; // the person walked, then stood still: the platform decelerates to rest
+  bool outwalked = false;      // the person out-walks the robot (OutwalkedParams): slow-down advice, top speed
+  bool past_limits = false;    // phi1 or L2 outside its limits: the hand's admittance stiffens
   double follow_scale = 1;     // the VES's speeds were multiplied by this (ArmPoints::platform_scale, filtered)
 };
 
@@ -123,6 +130,8 @@ class VesController {
   double moving_seen_s_ = -1e9;   // when moving points were last seen
   bool walked_ = false;           // the person walked since they took the hand (PersonStopParams)
   bool stood_ = false;            // and stands now
+  double beyond_for_s_ = 0;       // how long the arm has reported the hand beyond its reach
+  double outwalked_until_s_ = -1; // VesState::outwalked holds until then (OutwalkedParams::hold_s)
   double still_for_s_ = 0;        // how long the hand has been commanded slower than still_speed_mm_s
   bool was_led_ = true;
   std::uint64_t last_scan_ = 0;   // the sequence of the last scan given to motion_

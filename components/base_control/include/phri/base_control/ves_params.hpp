@@ -78,6 +78,21 @@ struct PersonStopParams {
   config::Issues validate() const;
 };
 
+// The person out-walks the robot: the arm reports the hand led beyond its reach
+// (ArmPoints::beyond_reach) for after_s. The person is told to slow down (Advice::SlowDown), and
+// with top_speed the VES drives at the platform's top speed in the direction its springs ask (their
+// equilibrium at the arm's reach is below it: a person at 300 mm/s out-walked a platform held at
+// 270 mm/s of its 350).
+struct OutwalkedParams {
+  bool enabled = true;
+  double after_s = 0.1;  // a person at 1000 mm/s pulls the hand out of reach within 0.6 s
+  double hold_s = 1.0;  // the advice stays this long after the arm last reported it (no flicker)
+  bool top_speed = true;
+  template <class A>
+  void fields(A& a);
+  config::Issues validate() const;
+};
+
 enum class PlatformKind { Differential, Holonomic };
 constexpr auto enumNames(PlatformKind) {
   return std::array{config::EnumName<PlatformKind>{"differential", PlatformKind::Differential},
@@ -109,6 +124,7 @@ struct VesParams {
   // person lets go. false: the VES also restores the arm's posture with nobody holding it.
   bool stop_when_not_led = true;
   PersonStopParams person_stop;
+  OutwalkedParams outwalked;
   // How fast the VES's speeds come back after the arm's task scale dropped (ArmPoints::task_scale):
   // 1/s of the full speed per second.
   double follow_recovery_1_s = 2;

@@ -12,8 +12,9 @@ namespace phri::force {
 class Admittance {
  public:
   explicit Admittance(const AdmittanceParams& p);
-  // One step: the compensated wrench, whether it is fresh (a stale stream gives zero), dt.
-  const Twist& step(const Wrench& base, bool fresh, double dt);
+  // One step: the compensated wrench, whether it is fresh (a stale stream gives zero), dt, and
+  // whether the platform is past its limits (AdmittanceParams::limit_gain_scale: stiffer).
+  const Twist& step(const Wrench& base, bool fresh, double dt, bool at_limits = false);
   void reset() { v_.setZero(); }
   const Twist& twist() const { return v_; }
   std::uint8_t axisMask() const { return mask_; }

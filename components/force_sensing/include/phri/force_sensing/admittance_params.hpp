@@ -22,6 +22,9 @@ struct AdmittanceParams {
   double gain_mm_s_per_n = 8.0, gain_rad_s_per_nm = 0.2;  // = 1 / virtual damping
   double max_speed_mm_s = 80, max_rate_rad_s = 0.3;
   double time_constant_s = 0.1;  // virtual mass / damping; 0: pure damper
+  // While the platform cannot follow (the VES's phi1 or L2 past its limit) the linear gain is scaled
+  // by this: the hand stiffens, and the person feels the robot hold back before the arm runs out.
+  double limit_gain_scale = 0.5;
   // Force control of one axis toward a setpoint (disabled when force_axis is empty).
   std::string force_axis;         // fx | fy | fz
   double force_setpoint_n = 2.0;  // contact force the surface exerts on the tool along +axis

@@ -36,6 +36,16 @@ struct WrenchDecision {
   std::uint32_t zero_samples = 0;
 };
 
+struct VesLimitsSample {  // the newest phri/base/ves_state
+  bool past_limits = false;
+  double age_s = 0;
+};
+// Whether the admittance stiffens (AdmittanceParams::limit_gain_scale): the VES says phi1 or L2 is
+// past its limit, in a state younger than timeout_s. None (a fixed arm) or old: no.
+inline bool stiffenForLimits(const VesLimitsSample* s, double timeout_s) {
+  return s && s->age_s <= timeout_s && s->past_limits;
+}
+
 class WrenchGate {
  public:
   WrenchGate(const kin::ChainModel& model, const ForceProcessParams& params);
