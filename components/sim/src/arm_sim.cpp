@@ -70,12 +70,12 @@ bool ArmSim::command(const JointVector& qdot, double t) {
   return true;
 }
 
-void ArmSim::commandDeadlineMissed(double t) {
+void ArmSim::commandDeadlineMissed(double t, double deadline_s) {
   // An event that a command has overtaken (it fired as a new writer's first sample arrived) is
   // stale: braking then would fight the command just applied.
   if (!commanded_ || braking_ || t - last_cmd_t_ <= 1.5 * params_.command_period_s) return;
   braking_ = true;
-  fault(FaultKind::CommandDeadline, -1, t - last_cmd_t_, params_.command_deadline_s, t, "braking at the acceleration limits");
+  fault(FaultKind::CommandDeadline, -1, t - last_cmd_t_, deadline_s, t, "braking at the acceleration limits (DDS deadline)");
 }
 
 void ArmSim::step(double dt, double t) {

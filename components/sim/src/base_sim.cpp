@@ -101,15 +101,15 @@ bool BaseSim::command(const PlatformTwist& v, double t) {
   return true;
 }
 
-void BaseSim::commandDeadlineMissed(double t) {
+void BaseSim::commandDeadlineMissed(double t, double deadline_s) {
   if (braking_ || (commanded_ && t - last_cmd_t_ <= 1.5 * p_.command_period_s)) return;  // stale (see ArmSim)
   braking_ = true;
   setpoint_.setZero();
-  fault(FaultKind::CommandDeadline, -1, t - last_cmd_t_, p_.command_deadline_s, t, "platform command stream silent");
+  fault(FaultKind::CommandDeadline, -1, t - last_cmd_t_, deadline_s, t, "platform command stream silent");
 }
 
 void BaseSim::step(double dt, double t, const Primitives& world) {
-  if (commanded_ && !braking_ && t - last_cmd_t_ > p_.command_deadline_s) commandDeadlineMissed(t);
+  if (commanded_ && !braking_ && t - last_cmd_t_ > p_.command_deadline_s) commandDeadlineMissed(t, p_.command_deadline_s);
   // The drives follow their setpoint within the acceleration limit.
   for (int i = 0; i < 3; ++i) {
     const double dv = std::clamp(setpoint_[i] - actuators_[i], -accel_limit_[i] * dt, accel_limit_[i] * dt);

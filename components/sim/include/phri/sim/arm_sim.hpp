@@ -49,8 +49,9 @@ class ArmSim {
   // against the acceleration limits over the time since the last command (at least the controller's
   // period); after braking on a deadline the drives ramp back to the commands at their limits.
   bool command(const JointVector& qdot, double t);
-  // The command stream missed its deadline (the DDS event): brake now.
-  void commandDeadlineMissed(double t);
+  // The command stream missed its deadline (the DDS event, deadline_s: the limit the fault reports):
+  // brake now.
+  void commandDeadlineMissed(double t, double deadline_s);
   // Advances the arm by dt ending at sim time t.
   void step(double dt, double t);
 

@@ -45,7 +45,7 @@ class BaseSim {
   // differential drive is a bad command; excess speed or acceleration is recorded, and the drive
   // saturates at its limit as real drives do.
   bool command(const PlatformTwist& v, double t);
-  void commandDeadlineMissed(double t);
+  void commandDeadlineMissed(double t, double deadline_s);  // the DDS event; deadline_s: the limit reported
   // Advances by dt ending at t; checks the footprint against `world`.
   void step(double dt, double t, const Primitives& world);
 
