@@ -33,7 +33,10 @@ double StallLog::stalledWithin(double t0_s, double t1_s) const {
 
 bool StallLog::explainsSilence(double end_s, double silence_s, double deadline_s) const {
   const double stalled = stalledWithin(end_s - silence_s, end_s);
-  return stalled >= 0.5 * deadline_s && silence_s - stalled < 2.0 * deadline_s;
+  // A stall through most of a deadline and what riding through it takes; or a shorter one (10 ms,
+  // the shortest the live tests call a stall) without which the deadline would have held.
+  return (stalled >= 0.5 * deadline_s && silence_s - stalled < 2.0 * deadline_s) ||
+         (stalled >= kMinExplainingStall_s && silence_s - stalled < deadline_s);
 }
 
 StallLog StallLog::merged(const std::vector<const StallLog*>& logs) {

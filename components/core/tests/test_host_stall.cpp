@@ -51,6 +51,22 @@ TEST(StallLog, ExplainsASilenceOnlyWhenTheHostStalledThroughMostOfIt) {
   EXPECT_FALSE(log.explainsSilence(1.055, 0.020, D));
 }
 
+// A longer deadline (cmd_vel's 40 ms) missed by a step that a 14 ms stall stretched: under half the
+// deadline stalled, but without the stall the stream would have held it. Not when the rest alone
+// reaches the deadline, nor for a stall shorter than 10 ms.
+TEST(StallLog, ExplainsASilenceTheStallMadeTheDifferenceFor) {
+  StallLog log(0.001, 0.005);
+  for (double t = 0; t < 1.0; t += 0.001) log.tick(t);
+  log.tick(1.015);  // stalled [1.000, 1.015]
+  for (double t = 1.016; t < 2.0; t += 0.001) log.tick(t);
+  log.tick(2.009);  // stalled [2.000, 2.009]
+  const double D = 0.040;
+  EXPECT_NEAR(log.stalledWithin(0.98, 1.03), 0.015, 1e-6);
+  EXPECT_TRUE(log.explainsSilence(1.030, 0.046, D));   // 31 ms not stalled: under D
+  EXPECT_FALSE(log.explainsSilence(1.040, 0.056, D));  // 41 ms not stalled: the publisher's own
+  EXPECT_FALSE(log.explainsSilence(2.030, 0.042, D));  // 9 ms stalled: too short to explain
+}
+
 // Two CPUs' watches: stalled where either was, overlaps counted once.
 TEST(StallLog, MergedIsTheUnionOfTheCpusStalls) {
   StallLog a(0.001, 0.005), b(0.001, 0.005);

@@ -21,11 +21,35 @@ TEST(FixedRateLoop, CountsOverrunsInsteadOfDrifting) {
   EXPECT_GE(loop.overruns(), 4u);
   EXPECT_GE(loop.overruns(), passed);
   EXPECT_LE(loop.overruns(), passed + 1);
-  // Re-anchored: the deadline it waited for was the first one after the call, so the next one is at
-  // most two periods after it (no burst of catch-up ticks), and still on the original grid.
+  // The newest deadline that passed is served at once (late), the older ones skipped: the next one
+  // is at most a period after the call (no burst of catch-up ticks), still on the original grid.
+  const auto served = loop.lastDeadline();
+  EXPECT_LE(served, called);
+  EXPECT_LT(called - served, period);
   const auto next = loop.nextDeadline();
-  EXPECT_GT(next - called, period);
-  EXPECT_LE(next - called, 2 * period);
+  EXPECT_GT(next, called);
+  EXPECT_LE(next - called, period);
   EXPECT_EQ((next - missed_from) % period, Clock::duration::zero());
+}
+
+// A tick that overran its period by a little is served late, not dropped: the gap between the
+// ticks stays below two periods (a dropped tick made it exactly two: a command stream's 2-period
+// DDS deadline then fired on the jitter of a single late step).
+TEST(FixedRateLoop, ALateTickIsServedNotDropped) {
+  phri::FixedRateLoop loop(100.0);  // 10 ms
+  const auto period = loop.period();
+  loop.waitNext();
+  const auto first = loop.lastDeadline();
+  // The step overran into the next period (the deadline passed a little before the call).
+  std::this_thread::sleep_until(loop.nextDeadline() + std::chrono::microseconds(200));
+  const auto overruns = loop.overruns();
+  const auto called = Clock::now();
+  loop.waitNext();
+  // The late tick's own deadline, not the one after (a host stall may have made the call later
+  // still: then the newest deadline before the call).
+  const auto own = first + period * ((called - first) / period);
+  EXPECT_EQ(loop.lastDeadline(), own);
+  EXPECT_GE(loop.overruns(), overruns + 1);
+  EXPECT_EQ(loop.nextDeadline(), own + period);
 }
 }  // namespace

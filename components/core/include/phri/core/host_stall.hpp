@@ -30,8 +30,11 @@ class StallLog {
   // Whether a stream silent for silence_s up to end_s, against its deadline_s, missed it because of
   // the host: the host stalled for at least half the deadline within the silence, and the rest of
   // the silence is under two deadlines (what a consumer needs after a stall: a fresh input, then its
-  // next tick).
+  // next tick); or it stalled for at least kMinExplainingStall_s and the rest of the silence is
+  // under the deadline (without the stall the stream would have met it: a 40 ms deadline missed
+  // by a step that a 14 ms stall stretched).
   bool explainsSilence(double end_s, double silence_s, double deadline_s) const;
+  static constexpr double kMinExplainingStall_s = 0.010;
 
   // The union of several logs' spans (several CPUs' watches): stalled where any of them was.
   static StallLog merged(const std::vector<const StallLog*>& logs);

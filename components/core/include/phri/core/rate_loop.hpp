@@ -16,16 +16,20 @@ class FixedRateLoop {
       : period_(std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / rate_hz))),
         next_(Clock::now() + period_) {}
 
-  // Sleeps until the next absolute deadline. If one or more deadlines were already missed,
-  // counts them as overruns and re-anchors on the next future deadline (no burst of catch-up ticks).
+  // Sleeps until the next absolute deadline. A deadline that already passed is served at once, late
+  // (its lateness is now - lastDeadline()), and counted as an overrun; deadlines a whole period or
+  // more older are skipped and counted too (no burst of catch-up ticks). Skipping the late one as
+  // well, as this loop once did, turned any tick that overran by a microsecond into a silence of two
+  // periods: exactly the 2-period DDS deadline of a command stream.
   void waitNext() {
     const auto now = Clock::now();
     if (now > next_) {
-      const auto late = (now - next_) / period_ + 1;
-      overruns_ += static_cast<std::uint64_t>(late);
-      next_ += period_ * late;
+      const auto skipped = (now - next_) / period_;
+      overruns_ += static_cast<std::uint64_t>(skipped) + 1;
+      next_ += period_ * skipped;
+    } else {
+      std::this_thread::sleep_until(next_);
     }
-    std::this_thread::sleep_until(next_);
     next_ += period_;
     ++ticks_;
   }
