@@ -71,16 +71,16 @@ const Ranges& BaseInputGate::scan(const ScanSample* s) {
 
 void BaseInputGate::odometry(const OdometrySample& s) {
   if (odom_[0].valid && s.sequence == odom_[0].sequence) {
-    odom_[0].received_age = s.age_s;
+    odom_[0].received_age = s.age_s, odom_[0].written_age = s.written_age_s;
     return;
   }
   odom_[1] = odom_[0];
-  odom_[0] = {s.stamp_s, s.x_m * 1000.0, s.y_m * 1000.0, 2 * std::atan2(s.qz, s.qw), s.age_s, s.sequence, true};
+  odom_[0] = {s.stamp_s, s.x_m * 1000.0, s.y_m * 1000.0, 2 * std::atan2(s.qz, s.qw), s.age_s, s.written_age_s, s.sequence, true};
 }
 
 bool BaseInputGate::measuredVelocity(double max_age_s, double max_span_s, PlatformVelocity& out) const {
   const Pose &a = odom_[1], &b = odom_[0];
-  if (!a.valid || !b.valid || b.received_age > max_age_s) return false;
+  if (!a.valid || !b.valid || b.received_age > max_age_s || !(b.written_age <= max_age_s)) return false;
   const double dt = b.t - a.t;
   if (!(dt > 0) || dt > max_span_s || !std::isfinite(b.x + b.y + b.yaw + a.x + a.y + a.yaw)) return false;
   const double dx = b.x - a.x, dy = b.y - a.y, c = std::cos(b.yaw), s = std::sin(b.yaw);

@@ -71,10 +71,11 @@ class BaseControlComponent : public Component {
             age(at), scan_.counters().samples.load()};
     const base::Ranges& scan = gate_.scan(have_scan ? &ss : nullptr);
     if (gate_.rejection().field) reject(gate_.rejection().field, gate_.rejection().why);
-    if (odom_.latest(odom_msg_, &at)) {
+    std::int64_t written_ns = 0;
+    if (odom_.latest(odom_msg_, &at, &written_ns)) {
       const auto& p = odom_msg_.pose();
       gate_.odometry({seconds(odom_msg_.header().stamp()), p.position().x(), p.position().y(), p.orientation().z(),
-                      p.orientation().w(), age(at), odom_.counters().samples.load()});
+                      p.orientation().w(), age(at), odom_.counters().samples.load(), 1e-9 * static_cast<double>(wallNs() - written_ns)});
     }
     resumeAfterAGap(dt);
     if (!scan.fresh && !stale_) logger_->warn("scan stale or unusable: stopping the platform");

@@ -97,8 +97,9 @@ TEST_F(BaseGate, InfAndNanRangesPassAsREP117SaysButBadGeometryIsRejectedOncePerS
 namespace {
 using namespace phri;
 
-base::OdometrySample odom(double t, double x_m, double y_m, double yaw, std::uint64_t seq, double age = 0) {
-  return {t, x_m, y_m, std::sin(yaw / 2), std::cos(yaw / 2), age, seq};
+base::OdometrySample odom(double t, double x_m, double y_m, double yaw, std::uint64_t seq, double age = 0,
+                          double written_age = 0) {
+  return {t, x_m, y_m, std::sin(yaw / 2), std::cos(yaw / 2), age, seq, written_age};
 }
 
 TEST_F(BaseGate, ThePlatformsVelocityFromTheLastTwoOdometrySamplesInItsOwnFrame) {
@@ -118,6 +119,14 @@ TEST_F(BaseGate, ThePlatformsVelocityFromTheLastTwoOdometrySamplesInItsOwnFrame)
   EXPECT_FALSE(gate_->measuredVelocity(0.1, 0.1, v));  // stale
   gate_->odometry(odom(1.50, 1.0, 2.05, M_PI / 2 + 0.01, 3));
   EXPECT_FALSE(gate_->measuredVelocity(0.1, 0.1, v));  // 0.48 s apart: an average over a stall
+  gate_->odometry(odom(1.52, 1.0, 2.052, M_PI / 2 + 0.01, 4));
+  gate_->odometry(odom(1.54, 1.0, 2.054, M_PI / 2 + 0.01, 5));
+  EXPECT_TRUE(gate_->measuredVelocity(0.1, 0.1, v));
+  // Resumed after a 0.5 s stall: the samples queued meanwhile arrive now, received fresh, written
+  // when the platform still moved (its drives have braked since): no velocity from them.
+  gate_->odometry(odom(1.56, 1.0, 2.056, M_PI / 2 + 0.01, 6, /*age*/ 0, /*written*/ 0.45));
+  gate_->odometry(odom(1.58, 1.0, 2.058, M_PI / 2 + 0.01, 7, /*age*/ 0, /*written*/ 0.43));
+  EXPECT_FALSE(gate_->measuredVelocity(0.1, 0.1, v));
 }
 
 TEST(VesResume, TheNextCommandRampsFromTheMeasuredVelocityNotFromTheLastCommand) {

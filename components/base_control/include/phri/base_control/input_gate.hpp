@@ -33,6 +33,9 @@ struct OdometrySample {  // the newest odom_pose sample (ROS: metres, quaternion
   double x_m = 0, y_m = 0, qz = 0, qw = 1;
   double age_s = 0;
   std::uint64_t sequence = 0;
+  // Since its writer wrote it (DDS source time, wall clock): a process resumed after a stall
+  // receives the samples queued meanwhile, fresh in reception (age_s) and old in content.
+  double written_age_s = 0;
 };
 
 struct ArmStatusSample {  // the newest phri/arm/status
@@ -68,7 +71,8 @@ class BaseInputGate {
   const ArmPoints& armStatus(const ArmStatusSample* s);
   const Ranges& scan(const ScanSample* s);
   // Odometry, each new sample kept; the platform's velocity from the last two, or none when they
-  // are missing, the newest is older than max_age_s, they lie more than max_span_s apart (a
+  // are missing, the newest is older than max_age_s (received or written: after a stall, a sample
+  // queued meanwhile holds the velocity from before the drives braked), they lie more than max_span_s apart (a
   // velocity averaged over a stall says nothing about now) or are not finite.
   void odometry(const OdometrySample& s);
   bool measuredVelocity(double max_age_s, double max_span_s, PlatformVelocity& out) const;
@@ -85,7 +89,7 @@ class BaseInputGate {
   std::vector<float> ranges_mm_;
   std::uint64_t rejected_sequence_ = ~std::uint64_t{0};
   struct Pose {
-    double t = 0, x = 0, y = 0, yaw = 0, received_age = 0;
+    double t = 0, x = 0, y = 0, yaw = 0, received_age = 0, written_age = 0;
     std::uint64_t sequence = 0;
     bool valid = false;
   };
