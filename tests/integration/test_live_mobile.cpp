@@ -74,8 +74,9 @@ using namespace phri::testing;
 // phri-base-control stopped for 0.5 s mid-run (SIGSTOP, then SIGCONT): the simulated drives brake on
 // their command deadline (one platform fault), and the VES resumes from the platform's braking, not
 // from its last command: no wheel fault follows (before: 9-11 wheel-acceleration faults every run).
-// A soak (`make soak-base-stall`, 20 runs), not in ctest: 19 of 20 runs are clean so far; the
-// cause of the last wheel fault is still open (see docs/architecture.md).
+// A soak (`make soak-base-stall`, 20 runs), not in ctest: 20 of 20 clean since the VES resumes only
+// from odometry written within 3 periods (before: 19 of 20, the twentieth resuming from a pose
+// queued while the process stood; docs/architecture.md).
 TEST(LiveSoak, BaseControlStalledHalfASecondResumesWithoutAWheelFault) {
   const std::string out = testing::TempDir() + "phri_live_base_stall";
   ChildProcess run({PHRI_BIN, "run", std::string(PHRI_SOURCE_DIR) + "/config/scenarios/live_passage_left.yaml", "--out",
