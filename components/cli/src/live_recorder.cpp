@@ -91,11 +91,11 @@ LiveRecorder::LiveRecorder(const LivePlan& plan, const scenario::Scenario& sc)
       participant_({plan.launch.domain_id, dds::resolveProfilesFile(""), "phri_loopback", "phri-run"}, logger_),
       duration_s_(plan.duration_s),
       arm_cmd_(participant_, "phri/arm/joint_velocity_command", sc.sim.controller_rate_hz) {
-  arm_misses_ = std::make_unique<MissLedger>(arm_cmd_, sc.sim.controller_rate_hz, playing_);
+  arm_misses_ = std::make_unique<MissLedger>(arm_cmd_, playing_);
   if (sc.platform) {
     base_cmd_ = std::make_unique<dds::Reader<geometry_msgs::msg::TwistPubSubType>>(participant_, "cmd_vel",
                                                                                   sc.platform->control_rate_hz);
-    base_misses_ = std::make_unique<MissLedger>(*base_cmd_, sc.platform->control_rate_hz, playing_);
+    base_misses_ = std::make_unique<MissLedger>(*base_cmd_, playing_);
   }
   const double js_rate = sc.sim.joint_state_rate_hz;
   js_ = std::make_unique<dds::Reader<sensor_msgs::msg::JointStatePubSubType>>(
@@ -110,7 +110,7 @@ LiveRecorder::LiveRecorder(const LivePlan& plan, const scenario::Scenario& sc)
         // and the controllers, rightly, stop commanding.
         if (t >= duration_s_ - 1.5 / js_rate) playing_ = false;
       });
-  js_misses_ = std::make_unique<MissLedger>(*js_, js_rate, playing_);
+  js_misses_ = std::make_unique<MissLedger>(*js_, playing_);
   gt_ = std::make_unique<dds::Reader<phri::msg::GroundTruthPubSubType>>(
       participant_, "sim/ground_truth", js_rate, [this](const phri::msg::GroundTruth& m) {
         std::lock_guard<std::mutex> lock(mutex_);

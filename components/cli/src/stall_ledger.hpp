@@ -5,7 +5,6 @@
 
 #include "phri/core/dds.hpp"
 #include "phri/core/host_stall.hpp"
-#include "phri/core/topics.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -28,8 +27,7 @@ class MissLedger {
   // Hooks the reader's deadline event; `playing` false stops the count (after the scenario the
   // controllers rightly stop commanding).
   template <class Reader>
-  MissLedger(Reader& reader, double rate_hz, const std::atomic<bool>& playing)
-      : deadline_s_(resolveQos(reader.spec(), rate_hz).deadline_s), playing_(playing) {
+  MissLedger(Reader& reader, const std::atomic<bool>& playing) : deadline_s_(reader.qos().deadline_s), playing_(playing) {
     reader.onDeadlineMissed([this, &reader](std::uint64_t total) {
       std::lock_guard<std::mutex> lock(mutex_);
       const std::uint64_t periods = total - std::min(total, seen_);

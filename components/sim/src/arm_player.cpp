@@ -23,7 +23,6 @@ ArmPlayer::ArmPlayer(ProcessContext& ctx, const scenario::Scenario& sc, const ki
       status_(ctx.participant, "phri/arm/status", 0,
               [this](const phri::msg::ArmStatus& m) { clock_.onControllerMode(static_cast<int>(m.mode())); }) {
   commands_.onDeadlineMissed([this](std::uint64_t) { deadline_missed_ = true; });
-  command_deadline_s_ = dds::resolveQos(dds::topicSpec("phri/arm/joint_velocity_command"), sc.sim.controller_rate_hz).deadline_s;
   participant_.addLatency(kChainName, &chain_);
   const auto n = static_cast<std::size_t>(model_.nq());
   js_.name(model_.jointNames());
@@ -78,7 +77,7 @@ double ArmPlayer::advance(Clock::time_point now) {
       rest_reported_ = false;
     }
   }
-  if (deadline_missed_.exchange(false)) arm_.commandDeadlineMissed(t_, command_deadline_s_);
+  if (deadline_missed_.exchange(false)) arm_.commandDeadlineMissed(t_, commands_.qos().deadline_s);
   if (auto f = writers_.check(commands_.counters().active_writers.load(), t_)) own_faults_.push_back(std::move(*f));
   const double dt = std::max(0.0, clock_.started() ? clock_.since(now) - t_ : elapsed);
   if (clock_.started()) t_ += dt;

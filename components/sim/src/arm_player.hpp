@@ -77,7 +77,6 @@ class ArmPlayer {
   bool pending_ = false;
   Clock::time_point pending_at_{};
   std::atomic<bool> deadline_missed_{false};
-  double command_deadline_s_ = 0;  // the DDS deadline of the command stream (the limit a fault reports)
   phri::dds::Reader<phri::msg::JointVelocityCommandPubSubType> commands_;
   ScenarioClock clock_;
   phri::dds::Reader<phri::msg::ArmStatusPubSubType> status_;

@@ -44,7 +44,6 @@ class PlatformStage : public Stage {
     if (sc_.platform->arm_mount_rpy_deg != std::array<double, 3>{})
       throw config::Error(sc_.file + ": platform.arm_mount_rpy_deg: the live system needs the chain's base frame to be {0}");
     base_cmd_.onDeadlineMissed([this](std::uint64_t) { base_deadline_ = true; });
-    base_deadline_s_ = dds::resolveQos(dds::topicSpec("cmd_vel"), sc_.platform->control_rate_hz).deadline_s;
     const auto& lp = sc_.platform->laser;
     scan_msg_.header().frame_id("laser");
     scan_msg_.angle_min(static_cast<float>(lp.angleMin()));
@@ -76,7 +75,7 @@ class PlatformStage : public Stage {
         base_rest_reported_ = false;
       }
     }
-    if (base_deadline_.exchange(false) && started_) base_.commandDeadlineMissed(t_, base_deadline_s_);
+    if (base_deadline_.exchange(false) && started_) base_.commandDeadlineMissed(t_, base_cmd_.qos().deadline_s);
     world_.primitivesAt(t_, prims_);
     if (started_) base_.step(dt, t_, prims_);
     const auto& v = base_.twist();
@@ -247,7 +246,6 @@ class PlatformStage : public Stage {
   sim::PlatformTwist base_cmd_v_;
   bool base_pending_ = false;
   std::atomic<bool> base_deadline_{false};
-  double base_deadline_s_ = 0;  // cmd_vel's DDS deadline (the limit a fault reports)
   phri::dds::Reader<geometry_msgs::msg::TwistPubSubType> base_cmd_;
   sim::WriterWatch writers_{"cmd_vel"};
   sensor_msgs::msg::LaserScan scan_msg_;

@@ -204,6 +204,7 @@ class Reader {
   Reader(Participant& participant, std::string_view topic_name, double rate_hz = 0,
          std::function<void(const Msg&)> on_sample = {}, std::function<void()> on_stored = {})
       : spec_(topicSpec(topic_name)),
+        qos_(resolveQos(spec_, rate_hz)),
         on_sample_(std::move(on_sample)),
         on_stored_(std::move(on_stored)),
         events_(std::string(topic_name), participant.logger(), counters_, [this](eprosima::fastdds::dds::DataReader* r) { drain(r); }) {
@@ -212,7 +213,7 @@ class Reader {
     auto* topic = participant.topic(spec_, type);
     auto* sub = participant.subscriber();
     subscriber_ = sub;
-    reader_ = sub->create_datareader(topic, readerQos(resolveQos(spec_, rate_hz), sub->get_default_datareader_qos()),
+    reader_ = sub->create_datareader(topic, readerQos(qos_, sub->get_default_datareader_qos()),
                                      &events_, eprosima::fastdds::dds::StatusMask::all());
     if (!reader_) throw std::runtime_error("topic '" + std::string(topic_name) + "': cannot create reader");
     participant_ = &participant;
@@ -246,6 +247,7 @@ class Reader {
   void onDeadlineMissed(std::function<void(std::uint64_t)> f) { events_.on_deadline_missed = std::move(f); }
   const EventCounters& counters() const { return counters_; }
   const TopicSpec& spec() const { return spec_; }
+  const ResolvedQos& qos() const { return qos_; }  // as requested (deadline_s: the one onDeadlineMissed reports)
 
  private:
   void drain(eprosima::fastdds::dds::DataReader* reader) {
@@ -274,6 +276,7 @@ class Reader {
   }
 
   const TopicSpec& spec_;
+  ResolvedQos qos_;
   WriterSwitches<eprosima::fastdds::dds::InstanceHandle_t, Clock> writers_;
   std::function<void(const Msg&)> on_sample_;
   std::function<void()> on_stored_;
