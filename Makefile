@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=RelWithDebInfo
 
-.PHONY: fault-matrix soak-live all deps build test demo bench soak-base-stall campaigns clean
+.PHONY: fault-matrix soak-live all deps build test demo bench soak-base-stall campaigns perception-campaign clean
 
 all: build
 
@@ -36,6 +36,7 @@ bench: build
 	$(BUILD)/bin/bench_sim --benchmark_min_time=0.2
 	$(BUILD)/bin/bench_base_control --benchmark_min_time=0.2
 	$(BUILD)/bin/bench_dds
+	$(BUILD)/bin/bench_perception --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 
 # A soak outside `make test`: phri-base-control stalled 0.5 s mid-run, 20 live runs (16 s each).
 soak-base-stall: build
@@ -56,6 +57,13 @@ soak-live: build
 campaigns: build
 	$(BUILD)/bin/phri campaign arm --seeds 1000 --out $(BUILD)/runs/campaign_arm
 	$(BUILD)/bin/phri campaign mobile --seeds 500 --out $(BUILD)/runs/campaign_mobile
+	$(MAKE) perception-campaign
+
+# The perception campaign (docs/perception.md): 200 rendered sequences (12000 stereo pairs, about
+# 8 min on one core); `make test` runs a 10-sequence smoke of it.
+perception-campaign: build
+	mkdir -p $(BUILD)/runs
+	$(BUILD)/bin/phri perception evaluate --sequences 200 --seed 1000 --out $(BUILD)/runs/perception_campaign.md
 
 clean:
 	rm -rf $(BUILD)

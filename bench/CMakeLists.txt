@@ -23,3 +23,7 @@ phri_target_warnings(bench_base_control)
 add_executable(bench_dds dds.cpp)
 target_link_libraries(bench_dds PRIVATE phri_core benchmark::benchmark)
 phri_target_warnings(bench_dds)
+
+add_executable(bench_perception perception.cpp)
+target_link_libraries(bench_perception PRIVATE phri_perception phri_perception_eval phri_sim_camera opencv_calib3d benchmark::benchmark)
+phri_target_warnings(bench_perception)

@@ -3,6 +3,7 @@
 # -> scenario -> processes and the CLI. tests/architecture checks it over the link graph.
 add_subdirectory(core)
 add_subdirectory(kinematics)
+add_subdirectory(perception)
 add_subdirectory(sim)
 add_subdirectory(arm_control)
 add_subdirectory(force_sensing)

@@ -19,3 +19,9 @@ add_subdirectory(tests)
 
 # The plotter beside the binaries, where renderFigures finds it.
 configure_file(${PHRI_SOURCE_DIR}/scripts/phri_plot.py ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/phri_plot.py COPYONLY)
+
+# phri_perception_eval: the perception campaign (the simulator's stereo pair through the pipeline).
+add_library(phri_perception_eval STATIC src/perception_eval.cpp)
+target_include_directories(phri_perception_eval PUBLIC include)
+target_link_libraries(phri_perception_eval PUBLIC phri_perception phri_sim_camera)
+phri_target_warnings(phri_perception_eval)

@@ -11,6 +11,8 @@ sources' includes:
 - The simulator's models (phri_sim) reach no controller.
 - The scenario schema reaches no controller; the scenario layer reaches no DDS.
 - phri-sim reaches no controller; only executables reach the DDS layer.
+- Perception (phri_camera, phri_perception) reaches no DDS, JSON, simulator, scenario layer or
+  controller; the simulator's camera (phri_sim_camera) reaches no perception pipeline.
 
   check_layers.py LINK_GRAPH.tsv SOURCE_DIR            exit 1 with one line per violation
   check_layers.py --self-test LINK_GRAPH.tsv SOURCE_DIR the checker fails on planted violations
@@ -24,6 +26,7 @@ PARAMS = {"phri_arm_control_params", "phri_force_sensing_params", "phri_base_con
 PURE = CONTROLLERS | PARAMS | {"phri_kinematics", "phri_core_config"}
 DDS = {"phri_core", "phri_msgs", "fastrtps", "fastcdr", "fastdds"}
 SCENARIO = {"phri_scenario", "phri_scenario_schema"}
+PERCEPTION = {"phri_camera", "phri_perception"}
 
 
 def is_opencv(name):
@@ -111,6 +114,15 @@ def check(graph, root):
             for d in sorted(c):
                 if is_opencv(d) or is_json(d) or d in DDS:
                     v.append(f"{name} links {d} (models and the schema are pure)")
+        if name in PERCEPTION:
+            for d in sorted(c):
+                why = ("JSON" if is_json(d) else "DDS" if d in DDS else
+                       "the simulator" if d.startswith("phri_sim") else "the scenario layer" if d in SCENARIO else
+                       "a controller" if d in CONTROLLERS | PARAMS else None)
+                if why:
+                    v.append(f"{name} links {d} ({why}; perception is pure of it)")
+        if name == "phri_sim_camera" and "phri_perception" in c:
+            v.append("phri_sim_camera links phri_perception (the renderer never uses the pipeline it tests)")
         if name in SCENARIO:
             for d in sorted(c & DDS):
                 v.append(f"{name} links {d} (DDS; only processes do)")
@@ -134,6 +146,9 @@ def self_test(graph, root):
         "simulator links a controller": ("phri_sim", "phri_arm_control"),
         "phri-sim links the runners": ("phri-sim", "phri_scenario"),
         "scenario layer links DDS": ("phri_scenario", "phri_msgs"),
+        "perception links the simulator": ("phri_perception", "phri_sim_camera"),
+        "perception links DDS": ("phri_camera", "phri_msgs"),
+        "the renderer links the pipeline": ("phri_sim_camera", "phri_perception"),
     }
     bad = 0
     for what, (target, dep) in cases.items():
@@ -154,7 +169,7 @@ def main(argv):
     if len(argv) >= 1 and argv[0] == "--self-test":
         return self_test(load(argv[1]), argv[2])
     graph = load(argv[0])
-    missing = sorted((PURE | {"phri_sim", "phri-sim"} | SCENARIO) - set(graph))
+    missing = sorted((PURE | {"phri_sim", "phri-sim", "phri_sim_camera"} | SCENARIO | PERCEPTION) - set(graph))
     if missing:
         print(f"check_layers: expected targets {', '.join(missing)} in {argv[0]}")
         return 1

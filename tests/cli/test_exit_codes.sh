@@ -40,4 +40,16 @@ expect domain-out-of-range 2 "--domain: Value 500 not in range -1 to 232" "$phri
 expect ik-beyond-limits 1 "ik: joint 2 at -118.4 deg is beyond its limits [-105.0, 91.0] deg" \
   "$phri" kinematics ik --robot "$robot" --position 0,0,0 --rpy 0,0,0 --psi 0 --deg
 expect help-states-codes 0 'Exit codes: 0 success; 1 run-time failure' "$phri" --help
+# Stereo calibration: refused with the reason (nothing written), or written and loadable.
+expect stereo-calibration-too-few 1 "refused: expected at least 8 pairs with the 9x6 checkerboard found in both images, got 4; $tmp/cal_few.yaml not written" \
+  "$phri" calibrate stereo --render 4 --out "$tmp/cal_few.yaml"
+[ -e "$tmp/cal_few.yaml" ] && { echo "FAIL stereo-calibration-too-few wrote its file"; fail=1; }
+expect stereo-calibration-bound 1 "px above the bound 0.010 px; $tmp/cal_bound.yaml not written" \
+  "$phri" calibrate stereo --render 9 --max-error 0.01 --out "$tmp/cal_bound.yaml"
+expect stereo-calibration-board 2 "--board: expected COLSxROWS inner corners, got '9by6'" \
+  "$phri" calibrate stereo --render 9 --board 9by6 --out "$tmp/cal_b.yaml"
+expect stereo-calibration-no-source 2 "expected one of --images DIR, --cameras LEFT RIGHT or --render N" \
+  "$phri" calibrate stereo --out "$tmp/cal_n.yaml"
+expect stereo-calibration-ok 0 "wrote $tmp/cal.yaml" "$phri" calibrate stereo --render 10 --out "$tmp/cal.yaml"
+expect stereo-calibration-reload 1 "median track error" "$phri" perception evaluate --calibration "$tmp/cal.yaml" --sequences 1 --frames 2
 exit $fail

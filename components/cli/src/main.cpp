@@ -27,6 +27,9 @@ void addCommands(CLI::App& app, int& rc);
 namespace phri::campaign_cli {
 void addCommands(CLI::App& app, int& rc);
 }
+namespace phri::perception_cli {
+void addCommands(CLI::App& app, int& rc);  // after calibrate_cli: adds `calibrate stereo`
+}
 
 int main(int argc, char** argv) {
   CLI::App app{"phri: physical human-robot interaction control for mobile manipulators"};
@@ -56,6 +59,7 @@ int main(int argc, char** argv) {
   phri::calibrate_cli::addCommands(app, rc);
   phri::params_cli::addCommands(app, rc);
   phri::campaign_cli::addCommands(app, rc);
+  phri::perception_cli::addCommands(app, rc);
 
   try {
     app.parse(argc, argv);

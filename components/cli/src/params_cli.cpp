@@ -5,6 +5,7 @@
 #include "phri/arm_control/process_params.hpp"
 #include "phri/base_control/process_params.hpp"
 #include "phri/force_sensing/process_params.hpp"
+#include "phri/perception/params.hpp"
 #include "phri/scenario/scenario.hpp"
 
 #include <CLI/CLI.hpp>
@@ -42,6 +43,7 @@ std::string reference() {
   section<arm::ArmProcessParams>(os, "phri-arm-control", "`phri-arm-control --config` (written by `phri run` from the scenario).");
   section<base::BaseProcessParams>(os, "phri-base-control", "`phri-base-control --config` (written by `phri run` from the scenario).");
   section<force::ForceProcessParams>(os, "phri-force-sensing", "`phri-force-sensing --config` (written by `phri run` from the scenario).");
+  section<perception::PerceptionParams>(os, "Perception", "`config/perception/perception.yaml`: `phri perception evaluate --config` (docs/perception.md).");
   return os.str();
 }
 
