@@ -75,6 +75,24 @@ void BM_StereoSGBM(benchmark::State& st) {
 }
 BENCHMARK(BM_StereoSGBM)->Unit(benchmark::kMillisecond);
 
+// What the simulator's images cost (phri-perception renders them live from phri-sim's truth).
+void BM_RenderStereoPair(benchmark::State& st) {
+  Pair p;
+  sim::StereoRenderer ren(p.calib, 3);
+  sim::RenderScene s;
+  sim::RenderCapsule c;
+  c.a_mm = c.b_mm = p.cam * Eigen::Vector3d(0, 0, 1000);
+  s.objects.assign(3, c);
+  s.objects[1].a_mm = s.objects[1].b_mm = p.cam * Eigen::Vector3d(200, 100, 1300);
+  s.objects[2].a_mm = s.objects[2].b_mm = p.cam * Eigen::Vector3d(-300, -100, 800);
+  sim::RenderOptions o;
+  o.noise_sd = st.range(0);
+  o.noise_bank = st.range(1) != 0;
+  cv::Mat l, r;
+  for (auto _ : st) ren.render(s, p.cam, o, l, r);
+}
+BENCHMARK(BM_RenderStereoPair)->Args({0, 0})->Args({3, 0})->Args({3, 1})->Unit(benchmark::kMillisecond);
+
 }  // namespace
 
 BENCHMARK_MAIN();

@@ -30,3 +30,5 @@ neck:
   tilt_max_deg: 60
   max_speed_deg_s: 90
 look_at: target
+rest_gaze_mm: [500, -400, -400]   # where the neck looks with no look_at track ({0}, mm)
+source: {kind: simulator}          # simulator | v4l2 (left_device, right_device) | files (folder, loop)

@@ -4,13 +4,30 @@
 // zero, since on a shared VM without a real-time kernel it is the host's.
 #pragma once
 
+#include "process_util.hpp"
+
 #include <nlohmann/json.hpp>
+
+#include <sys/wait.h>
 
 #include <cstdio>
 #include <fstream>
 #include <string>
 
 namespace phri::testing {
+
+// `phri run SCENARIO --out OUT --domain D`: its output into `log`, the metrics it wrote (null when
+// it failed or wrote none).
+inline nlohmann::json phriRun(const std::string& scenario_file, const std::string& out, int domain, std::string& log,
+                              std::chrono::seconds line_timeout = std::chrono::seconds(90)) {
+  ChildProcess run({PHRI_BIN, "run", scenario_file, "--out", out, "--domain", std::to_string(domain)});
+  log.clear();
+  while (auto line = run.readLine(line_timeout)) log += *line + "\n";
+  auto st = run.wait(std::chrono::seconds(30));
+  if (!(st && WIFEXITED(*st) && WEXITSTATUS(*st) == 0)) return nullptr;
+  std::ifstream f(out + "/metrics.json");
+  return f.good() ? nlohmann::json::parse(f) : nlohmann::json(nullptr);
+}
 
 inline int faultsNotFromHostStalls(const nlohmann::json& m) {
   return m["faults"].get<int>() - m["faults_during_host_stalls"].get<int>();

@@ -21,14 +21,7 @@ namespace {
 using namespace phri::testing;
 
 nlohmann::json liveRun(const std::string& out, std::string& log) {
-  ChildProcess run({PHRI_BIN, "run", std::string(PHRI_SOURCE_DIR) + "/config/scenarios/live_passage_left.yaml", "--out",
-                    out, "--domain", std::to_string(testDomain(11))});
-  log.clear();
-  while (auto line = run.readLine(std::chrono::seconds(120))) log += *line + "\n";
-  auto st = run.wait(std::chrono::seconds(30));
-  if (!(st && WIFEXITED(*st) && WEXITSTATUS(*st) == 0)) return nullptr;
-  std::ifstream f(out + "/metrics.json");
-  return f.good() ? nlohmann::json::parse(f) : nlohmann::json(nullptr);
+  return phriRun(std::string(PHRI_SOURCE_DIR) + "/config/scenarios/live_passage_left.yaml", out, testDomain(11), log, std::chrono::seconds(120));
 }
 
 TEST(LiveMobile, PassageOnTheLeftOverDds) {

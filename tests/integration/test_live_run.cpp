@@ -22,14 +22,7 @@ using namespace phri::testing;
 
 // One live run; the metrics it wrote.
 nlohmann::json liveRun(const std::string& out, std::string& log) {
-  ChildProcess run({PHRI_BIN, "run", std::string(PHRI_SOURCE_DIR) + "/config/scenarios/arm_fig4_8_ellipse_avoid.yaml",
-                    "--out", out, "--domain", std::to_string(testDomain(7))});
-  log.clear();
-  while (auto line = run.readLine(std::chrono::seconds(90))) log += *line + "\n";
-  auto st = run.wait(std::chrono::seconds(30));
-  if (!(st && WIFEXITED(*st) && WEXITSTATUS(*st) == 0)) return nullptr;
-  std::ifstream f(out + "/metrics.json");
-  return f.good() ? nlohmann::json::parse(f) : nlohmann::json(nullptr);
+  return phriRun(std::string(PHRI_SOURCE_DIR) + "/config/scenarios/arm_fig4_8_ellipse_avoid.yaml", out, testDomain(7), log);
 }
 
 TEST(LiveRun, EllipseWithObstacleMatchesTheOfflineRun) {

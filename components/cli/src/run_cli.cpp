@@ -5,6 +5,7 @@
 #include "exit_codes.hpp"
 #include "list_option.hpp"
 #include "live_recorder.hpp"
+#include "phri/perception/params.hpp"
 #include "run_mobile.hpp"
 #include "phri/core/atomic_file.hpp"
 #include "phri//scenario/plot.hpp"
@@ -80,6 +81,30 @@ ArmTruth armTruth(const LiveRecorder& rec, const scenario::Scenario& sc, const k
   return r;
 }
 
+// phri-perception for a live arm run from images: the simulator's rig and the default classes; the
+// neck holds its gaze on the middle of the workspace the scenario uses (its obstacles' paths and
+// the initial hand), so every obstacle stays in view.
+void writePerceptionConfig(const scenario::Scenario& sc, const LivePlan& plan) {
+  perception::PerceptionParams p;
+  p.classes = perception::defaultClasses();
+  p.rate_hz = sc.sim.obstacle_rate_hz;
+  p.look_at = "";
+  p.source.kind = perception::SourceKind::Simulator;
+  const kin::ChainModel model = scenario::scenarioRobot(sc);
+  kin::ChainData d(model);
+  kin::forwardKinematics(model, d, scenario::initialConfiguration(sc, model));
+  Eigen::Vector3d sum = kin::hand(model, d);
+  int n = 1;
+  for (const auto& o : sc.obstacles)
+    for (int i = 0; i <= 10; ++i) {
+      const double t = o.appear_s + (std::min(o.vanish_s, sc.duration_s) - o.appear_s) * i / 10.0;
+      sum += scenario::obstacleAt(o, t), ++n;
+    }
+  const Eigen::Vector3d gaze = sum / n;
+  p.rest_gaze_mm = {gaze.x(), gaze.y(), gaze.z()};
+  writeFileAtomically((plan.out / "perception.yaml").string(), config::toYaml(p));
+}
+
 struct Args {
   std::string file, out;
   double duration = 0;
@@ -98,6 +123,13 @@ int run(const Args& a) {
   writeArmControlConfig(sc, plan);
   plan.system.components = {liveComponent(plan, "sim", "phri-sim", "scenario.yaml", 91, /*ends_run*/ true, /*stops_last*/ true),
                             liveComponent(plan, "arm_control", "phri-arm-control", "arm_control.yaml", 80)};
+  if (sc.sim.arm_obstacles_from == scenario::ObstacleSource::Images) {  // started before the arm controller
+    writePerceptionConfig(sc, plan);
+    // Normal scheduling: its 30 Hz frames of 7 ms, carried by the tracker's persistence, must not
+    // preempt the recorder and the middleware's threads the way the 1 kHz loops may.
+    plan.system.components.insert(plan.system.components.begin() + 1,
+                                  liveComponent(plan, "perception", "phri-perception", "perception.yaml", 0));
+  }
   LiveRecorder rec(plan, sc);
   const int rc = rec.run(plan, {});
 

@@ -105,6 +105,8 @@ const std::map<std::string, ReaderFactory>& readerFactories() {
       entry<phri::msg::ArmStatusPubSubType>("phri::msg::ArmStatus"),
       entry<phri::msg::ObstacleArrayPubSubType>("phri::msg::ObstacleArray"),
       entry<phri::msg::TrackedObjectPubSubType>("phri::msg::TrackedObject"),
+      entry<phri::msg::NeckJointsPubSubType>("phri::msg::NeckJoints"),
+      entry<phri::msg::PerceptionStatusPubSubType>("phri::msg::PerceptionStatus"),
       entry<phri::msg::ForceSensingStatusPubSubType>("phri::msg::ForceSensingStatus"),
       entry<phri::msg::ZeroBiasRequestPubSubType>("phri::msg::ZeroBiasRequest"),
       entry<phri::msg::VesStatePubSubType>("phri::msg::VesState"),

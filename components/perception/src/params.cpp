@@ -85,6 +85,16 @@ config::Issues TrackingParams::validate() const {
 }
 
 template <class A>
+void SourceParams::fields(A& a) {
+  a.optional("kind", kind);
+  a.optional("left_device", left_device);
+  a.optional("right_device", right_device);
+  a.optional("folder", folder);
+  a.optional("loop", loop);
+}
+PHRI_CONFIG_FIELDS(SourceParams)
+
+template <class A>
 void PerceptionParams::fields(A& a) {
   a.optional("calibration", calibration);
   a.optional("rate_hz", rate_hz);
@@ -94,6 +104,8 @@ void PerceptionParams::fields(A& a) {
   a.optional("tracking", tracking);
   a.optional("neck", neck);
   a.optional("look_at", look_at);
+  a.optional("rest_gaze_mm", rest_gaze_mm);
+  a.optional("source", source);
 }
 PHRI_CONFIG_FIELDS(PerceptionParams)
 
@@ -113,6 +125,7 @@ config::Issues PerceptionParams::validate() const {
   bool found = look_at.empty();
   for (const auto& c : classes) found = found || c.name == look_at;
   requireThat(is, found, "look_at", "expected \"\" or a class name, got '" + look_at + "'");
+  requireThat(is, source.kind != SourceKind::Files || !source.folder.empty(), "source.folder", "expected a folder for kind files");
   return is;
 }
 
@@ -121,6 +134,8 @@ PerceptionParams loadPerceptionParams(const std::string& file) {
   p.file = file;
   if (!p.calibration.empty() && std::filesystem::path(p.calibration).is_relative())
     p.calibration = (std::filesystem::path(file).parent_path() / p.calibration).string();
+  if (!p.source.folder.empty() && std::filesystem::path(p.source.folder).is_relative())
+    p.source.folder = (std::filesystem::path(file).parent_path() / p.source.folder).string();
   return p;
 }
 

@@ -1,4 +1,4 @@
-add_executable(perception_tests test_camera.cpp test_pipeline.cpp test_tracker.cpp test_stereo_calibration.cpp)
+add_executable(perception_tests test_camera.cpp test_pipeline.cpp test_tracker.cpp test_stereo_calibration.cpp test_sources.cpp)
 target_link_libraries(perception_tests PRIVATE phri_perception phri_core_config phri_perception_eval phri_sim_camera GTest::gtest_main)
 target_compile_definitions(perception_tests PRIVATE PHRI_SOURCE_DIR="${PHRI_SOURCE_DIR}")
 phri_target_warnings(perception_tests)

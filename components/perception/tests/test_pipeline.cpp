@@ -141,3 +141,34 @@ TEST(PerceptionCampaign, CanFail) {
   EXPECT_LT(s.recall(), 0.99);
   EXPECT_LT(s.precision(), 0.99);
 }
+
+// The live Fig 4.8 view: the neck at rest gazing between the initial hand and the obstacle, the
+// obstacle (505, -490, -218) mm of radius 30 mm rendered with the live noise: seen where it is.
+TEST(StereoPipeline, TheFig48ObstacleIsSeenFromTheNeck) {
+  Rig r;
+  const Eigen::Vector3d obstacle(505, -490, -218), hand(500, -400, -400);
+  const Eigen::Vector3d gaze = (hand + 11 * obstacle) / 12;
+  const NeckState q = lookAtAngles(r.params.neck, gaze);
+  const Eigen::Isometry3d cam = cameraInBase(r.params.neck, q);
+  StereoPipeline pipe(r.params, r.calib);
+  sim::StereoRenderer ren(r.calib, 11);
+  sim::RenderScene s;
+  sim::RenderCapsule c;
+  c.a_mm = c.b_mm = obstacle;
+  c.radius_mm = 30, c.bgr = {30, 200, 230};
+  s.objects.push_back(c);
+  sim::RenderOptions o;
+  o.noise_sd = 3, o.jitter_px = 1, o.noise_bank = true;
+  cv::Mat l, rt;
+  std::vector<Detection> dets;
+  double worst = 0;
+  for (int i = 0; i < 30; ++i) {
+    ren.render(s, cam, o, l, rt);
+    ASSERT_EQ(pipe.detect(l, rt, cam, dets), FrameStatus::Ok);
+    ASSERT_EQ(dets.size(), 1u) << "frame " << i;
+    worst = std::max(worst, (dets[0].centre_mm - obstacle).norm());
+    EXPECT_NEAR(dets[0].radius_mm, 30, 4);
+  }
+  std::printf("depth %.0f mm, worst error %.1f mm\n", (cam.inverse() * obstacle).z(), worst);
+  EXPECT_LT(worst, 25);
+}

@@ -95,6 +95,7 @@ void SimSpec::fields(A& r) {
   r.optional("task_rate_hz", task_rate_hz);
   r.optional("odom_rate_hz", odom_rate_hz);
   r.optional("ft_sensor", ft_sensor);
+  r.optional("arm_obstacles_from", arm_obstacles_from);
 }
 config::Issues SimSpec::validate() const {
   config::Issues is;

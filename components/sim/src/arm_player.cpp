@@ -59,7 +59,7 @@ void ArmPlayer::onCommand(const phri::msg::JointVelocityCommand& m) {
   last_sequence_ = seq;
 }
 
-double ArmPlayer::advance(Clock::time_point now) {
+double ArmPlayer::advance(Clock::time_point now, bool may_start) {
   // Scenario time is wall time since t = 0: a late tick integrates the time it was late (never
   // slower than the controller's clock, whose twists it plays).
   const double elapsed = std::min(0.005, std::chrono::duration<double>(now - last_tick_).count());
@@ -67,7 +67,7 @@ double ArmPlayer::advance(Clock::time_point now) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     if (pending_) {
-      if (clock_.tryStart(true, now)) logger_->info("controller commanding in its mode: scenario clock starts");
+      if (may_start && clock_.tryStart(true, now)) logger_->info("controller commanding in its mode: scenario clock starts");
       if (arm_.braking()) logger_->info("commands resumed at t = {:.3f} s", t_);
       // Judged at its arrival (the listener's clock), not at this tick: the loop's own jitter must
       // not count as a late command.

@@ -48,7 +48,7 @@ class ArmPlayer {
 
   // One loop tick: the pending command (judged at its arrival), a missed command deadline, the
   // scenario time, the arm's motion. Returns the tick's dt in scenario time.
-  double advance(Clock::time_point now);
+  double advance(Clock::time_point now, bool may_start = true);
 
   void publishJointState();
   // The arm's faults and `more` (the other models'), each marked when a host stall explains it.

@@ -24,10 +24,16 @@ class ArmStage : public Stage {
         twist_(ctx.participant, "phri/arm/hand_twist", sc.sim.task_rate_hz),
         truth_(ctx.participant, "sim/ground_truth", sc.sim.joint_state_rate_hz),
         ft_(sc.sim.ft_sensor.value_or(sim::FtSensorParams{}), sc.noise.seed + 3),
-        wrench_(ctx.participant, "force/raw", sc.sim.ft_sensor ? sc.sim.ft_sensor->rate_hz : 0.0) {
+        wrench_(ctx.participant, "force/raw", sc.sim.ft_sensor ? sc.sim.ft_sensor->rate_hz : 0.0),
+        neck_cmd_(ctx.participant, "phri/perception/neck_command"),
+        neck_state_(ctx.participant, "phri/perception/neck_state", sc.sim.obstacle_rate_hz),
+        seen_(ctx.participant, "phri/perception/arm_obstacles") {
   }
 
   arm::Mode requestedMode() const override { return sc_.task.mode; }
+  bool readyToStart() const override {
+    return sc_.sim.arm_obstacles_from == scenario::ObstacleSource::Truth || seen_.counters().samples.load() > 0;
+  }
   phri::msg::ArmModeRequest modeRequest() const override {
     phri::msg::ArmModeRequest m;
     m.mode(static_cast<phri::msg::ArmMode>(static_cast<int>(sc_.task.mode)));
@@ -40,7 +46,9 @@ class ArmStage : public Stage {
   void step(const ArmPlayer& arm, double /*dt*/, long tick) override {
     if (truth_due_(tick)) publishTruth(arm);
     if (task_due_(tick)) publishTask(arm);
-    if (obstacles_due_(tick)) publishObstacles(arm);
+    // From images, phri-perception sees them: phri-sim publishes only the truth and the neck.
+    if (obstacles_due_(tick) && sc_.sim.arm_obstacles_from == scenario::ObstacleSource::Truth) publishObstacles(arm);
+    if (obstacles_due_(tick)) echoNeck();
     if (wrench_due_(tick) && sc_.sim.ft_sensor) publishWrench(arm);
   }
 
@@ -90,6 +98,13 @@ class ArmStage : public Stage {
     wrench_.write(wr_);
   }
 
+  // The neck reaches what phri-perception commands (it limits the speed itself) and reports it.
+  void echoNeck() {
+    if (!neck_cmd_.latest(neck_)) return;
+    setTimeNow(neck_.header().stamp());
+    neck_state_.write(neck_);
+  }
+
   void publishObstacles(const ArmPlayer& arm) {
     obs_.points().clear();
     std::uniform_real_distribution<double> unit(0, 1);
@@ -120,6 +135,10 @@ class ArmStage : public Stage {
   phri::dds::Writer<phri::msg::GroundTruthPubSubType> truth_;
   sim::FtSensorSim ft_;
   phri::dds::Writer<geometry_msgs::msg::WrenchStampedPubSubType> wrench_;
+  phri::dds::Reader<phri::msg::NeckJointsPubSubType> neck_cmd_;
+  phri::dds::Writer<phri::msg::NeckJointsPubSubType> neck_state_;
+  phri::msg::NeckJoints neck_;
+  phri::dds::Reader<phri::msg::ObstacleArrayPubSubType> seen_;  // images: phri-perception's, only to start
   phri::msg::ObstacleArray obs_;
   phri::msg::HandTwistCommand tw_;
   phri::msg::GroundTruth gt_;

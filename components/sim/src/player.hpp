@@ -47,6 +47,9 @@ class Stage {
   virtual void step(const ArmPlayer& arm, double dt, long tick) = 0;
   virtual std::vector<sim::Fault> takeFaults() { return {}; }
   virtual std::string summary() const { return ""; }  // for the closing log line
+  // Whether the scenario clock may start: an arm scenario seen through images waits for
+  // phri-perception's first obstacle set (as the truth's would be there from the start).
+  virtual bool readyToStart() const { return true; }
 };
 
 // An arm scenario: the scenario's task (mode and hand twist), its obstacles as perception would see

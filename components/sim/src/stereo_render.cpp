@@ -46,6 +46,9 @@ double hitCapsule(const Eigen::Vector3d& o, const Eigen::Vector3d& d, const Eige
   return t;
 }
 
+// A grey, unsaturated background with a soft gradient (never any class's colour).
+double backgroundGrey(const Eigen::Vector3d& d, int x, int y) { return 95 + 40 * d.y() + 15 * std::sin(0.02 * x) * std::cos(0.03 * y); }
+
 }  // namespace
 
 perception::StereoCalibration simulatorRig() {
@@ -74,6 +77,32 @@ const StereoRenderer::Rays& StereoRenderer::rays(int camera, int factor) {
   r.dirs.resize(norm.size());
   for (std::size_t i = 0; i < norm.size(); ++i) r.dirs[i] = Eigen::Vector3f(norm[i].x, norm[i].y, 1.0f).normalized();
   r.factor = factor;
+  // Tiles: a ray of a tile lies within `angle` of its centre ray (an object's cone that misses this
+  // cone misses every pixel of the tile).
+  const int w = cam.width_px, h = cam.height_px, ff = factor * factor;
+  r.tiles_x = (w + kTile - 1) / kTile;
+  r.tiles.clear();
+  for (int ty = 0; ty < h; ty += kTile)
+    for (int tx = 0; tx < w; tx += kTile) {
+      const int cx = std::min(w - 1, tx + kTile / 2), cy = std::min(h - 1, ty + kTile / 2);
+      Tile t;
+      t.dir = r.dirs[static_cast<std::size_t>((cy * w + cx) * ff)].cast<double>();
+      double cosmin = 1;
+      for (int y = ty; y < std::min(h, ty + kTile); ++y)
+        for (int x = tx; x < std::min(w, tx + kTile); ++x)
+          for (int s = 0; s < ff; ++s)
+            cosmin = std::min(cosmin, t.dir.dot(r.dirs[static_cast<std::size_t>((y * w + x) * ff + s)].cast<double>()));
+      t.angle = std::acos(std::clamp(cosmin, -1.0, 1.0)) + 1e-6;
+      r.tiles.push_back(t);
+    }
+  r.background.create(h, w, CV_32FC3);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      double g = 0;
+      for (int s = 0; s < ff; ++s) g += backgroundGrey(r.dirs[static_cast<std::size_t>((y * w + x) * ff + s)].cast<double>(), x, y);
+      g /= ff;
+      r.background.at<cv::Vec3f>(y, x) = cv::Vec3f(static_cast<float>(g), static_cast<float>(g + 3), static_cast<float>(g + 6));
+    }
   return r;
 }
 
@@ -139,9 +168,22 @@ void StereoRenderer::renderOne(const RenderScene& scene, const Eigen::Isometry3d
   Eigen::Isometry3d board_inv = Eigen::Isometry3d::Identity();
   if (scene.board) board_inv = (cam.inverse() * scene.board->pose).inverse();
   const Eigen::Vector3d origin = Eigen::Vector3d::Zero();
-  for (int y = 0; y < size.height; ++y) {
+  // Without a board, a tile no object's cone reaches is the background: copied, not ray-cast.
+  for (int ty = 0; ty < size.height; ty += kTile)
+    for (int tx = 0; tx < size.width; tx += kTile) {
+      const Tile& tile = rays.tiles[static_cast<std::size_t>((ty / kTile) * rays.tiles_x + tx / kTile)];
+      bool any = scene.board.has_value();
+      for (const Obj& k : objs)
+        any = any || k.cos_cone < -1.0 || std::acos(std::clamp(tile.dir.dot(k.dir_c), -1.0, 1.0)) < std::acos(k.cos_cone) + tile.angle;
+      const cv::Rect rt(tx, ty, std::min(kTile, size.width - tx), std::min(kTile, size.height - ty));
+      if (!any) {
+        rays.background(rt).convertTo(out(rt), CV_8UC3, o.light_gain);
+        if (ids) (*ids)(rt).setTo(-1);
+        continue;
+      }
+  for (int y = rt.y; y < rt.y + rt.height; ++y) {
     cv::Vec3b* row = out.ptr<cv::Vec3b>(y);
-    for (int x = 0; x < size.width; ++x) {
+    for (int x = rt.x; x < rt.x + rt.width; ++x) {
       Eigen::Vector3d acc = Eigen::Vector3d::Zero();
       int nearest_obj = -1;
       for (int s = 0; s < ff; ++s) {
@@ -185,8 +227,7 @@ void StereoRenderer::renderOne(const RenderScene& scene, const Eigen::Isometry3d
             colour = objs[static_cast<std::size_t>(hit)].bgr * shade;
             if (s == 0) nearest_obj = hit;
           } else {
-            // A grey, unsaturated background with a soft gradient (never any class's colour).
-            const double g = 95 + 40 * d.y() + 15 * std::sin(0.02 * x) * std::cos(0.03 * y);
+            const double g = backgroundGrey(d, x, y);
             colour = Eigen::Vector3d(g, g + 3, g + 6);
           }
         }
@@ -198,13 +239,23 @@ void StereoRenderer::renderOne(const RenderScene& scene, const Eigen::Isometry3d
       row[x] = cv::Vec3b(cv::saturate_cast<uchar>(acc[0]), cv::saturate_cast<uchar>(acc[1]), cv::saturate_cast<uchar>(acc[2]));
     }
   }
+    }
   if (o.noise_sd > 0) {
-    noise_.create(size, CV_16SC3);
-    noise_rng_.fill(noise_, cv::RNG::NORMAL, cv::Scalar::all(0), cv::Scalar::all(o.noise_sd));
-    cv::Mat tmp;
-    out.convertTo(tmp, CV_16SC3);
-    tmp += noise_;
-    tmp.convertTo(out, CV_8UC3);
+    const cv::Mat* noise = &noise_;
+    if (o.noise_bank) {
+      if (bank_sd_ != o.noise_sd) {
+        bank_.assign(8, cv::Mat());
+        for (auto& m : bank_) m.create(size, CV_16SC3), noise_rng_.fill(m, cv::RNG::NORMAL, cv::Scalar::all(0), cv::Scalar::all(o.noise_sd));
+        bank_sd_ = o.noise_sd;
+      }
+      noise = &bank_[static_cast<std::size_t>(rng_() % bank_.size())];
+    } else {
+      noise_.create(size, CV_16SC3);
+      noise_rng_.fill(noise_, cv::RNG::NORMAL, cv::Scalar::all(0), cv::Scalar::all(o.noise_sd));
+    }
+    out.convertTo(wide_, CV_16SC3);
+    wide_ += *noise;
+    wide_.convertTo(out, CV_8UC3);
   }
 }
 

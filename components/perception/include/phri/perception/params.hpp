@@ -56,6 +56,22 @@ struct TrackingParams {
   config::Issues validate() const;
 };
 
+// Where the stereo pairs come from.
+enum class SourceKind { Simulator, V4l2, Files };
+constexpr auto enumNames(SourceKind) {
+  return std::array{config::EnumName<SourceKind>{"simulator", SourceKind::Simulator},
+                    config::EnumName<SourceKind>{"v4l2", SourceKind::V4l2},
+                    config::EnumName<SourceKind>{"files", SourceKind::Files}};
+}
+struct SourceParams {
+  SourceKind kind = SourceKind::Simulator;  // simulator: rendered from phri-sim's ground truth
+  int left_device = 0, right_device = 1;    // v4l2: /dev/videoN
+  std::string folder;                       // files: left_*.png with right_*.png, in name order
+  bool loop = false;                        // files: start again at the end
+  template <class A>
+  void fields(A& a);  // the one field list: read, write and list (config::Reader, Writer, Lister)
+};
+
 struct PerceptionParams {
   std::string calibration;   // FileStorage YAML, relative to this file ("" in tests: the designed rig)
   double rate_hz = 30;       // stereo pairs per second
@@ -64,7 +80,9 @@ struct PerceptionParams {
   MatchParams matching;
   TrackingParams tracking;
   NeckParams neck;
-  std::string look_at = "target";  // class whose track the neck keeps centred ("" = hold still)
+  std::string look_at = "target";  // class whose track the neck keeps centred ("" = the rest gaze)
+  std::array<double, 3> rest_gaze_mm{500, -400, -400};  // {0}: where the neck looks with no such track
+  SourceParams source;
   template <class A>
   void fields(A& a);  // the one field list: read, write and list (config::Reader, Writer, Lister)
   config::Issues validate() const;

@@ -111,6 +111,14 @@ struct NoiseSpec {
 
 // How phri-sim plays the scenario live (ignored by the offline runner); every rate and divider of
 // both players and of `phri run` comes from here.
+// Where a live arm scenario's obstacles come from: phri-sim's ground truth with the noise model, or
+// phri-perception seeing them in the simulator's stereo images (docs/perception.md).
+enum class ObstacleSource { Truth, Images };
+constexpr auto enumNames(ObstacleSource) {
+  return std::array{config::EnumName<ObstacleSource>{"truth", ObstacleSource::Truth},
+                    config::EnumName<ObstacleSource>{"images", ObstacleSource::Images}};
+}
+
 struct SimSpec {
   double rate_hz = 1000;             // the simulator's loop: integration of arm and platform
   double joint_state_rate_hz = 100;  // joint_states (and sim/ground_truth) publication
@@ -119,6 +127,7 @@ struct SimSpec {
   double task_rate_hz = 50;          // phri/arm/hand_twist publication
   double odom_rate_hz = 50;          // odom_pose publication (mobile)
   std::optional<sim::FtSensorParams> ft_sensor;  // when given: force/raw from the wrist sensor model
+  ObstacleSource arm_obstacles_from = ObstacleSource::Truth;  // live arm runs: truth | images
   template <class A>
   void fields(A& a);  // the one field list: read, write and list (config::Reader, Writer, Lister)
   config::Issues validate() const;

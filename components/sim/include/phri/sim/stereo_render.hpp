@@ -46,6 +46,7 @@ struct RenderOptions {
   double noise_sd = 2.0;                       // per-channel Gaussian pixel noise (8-bit levels)
   double jitter_px = 0.0;                      // each camera shifted by up to +-jitter_px per frame, x and y
   int supersample = 1;                         // rays per pixel side (2: 4 rays, anti-aliased edges)
+  bool noise_bank = false;                     // live: one of 8 noise images drawn once (a Gaussian fill costs 6 ms per image)
 };
 
 struct RenderCounts {  // per object, indexed as RenderScene::objects
@@ -65,9 +66,17 @@ class StereoRenderer {
   void reseed(unsigned seed) { rng_.seed(seed), noise_rng_ = cv::RNG(seed * 7919u + 1u); }
 
  private:
+  struct Tile {  // kTile x kTile pixels: the ray of its centre and the cone holding all of its rays
+    Eigen::Vector3d dir;
+    double angle;
+  };
+  static constexpr int kTile = 16;
   struct Rays {
     int factor = 0;
     std::vector<Eigen::Vector3f> dirs;  // unit rays, camera frame, row-major, factor^2 per pixel
+    std::vector<Tile> tiles;            // row-major over the image
+    int tiles_x = 0;
+    cv::Mat background;                 // CV_32FC3, before the lighting gain
   };
   const Rays& rays(int camera, int factor);
   void renderOne(const RenderScene& scene, const Eigen::Isometry3d& camera_in_scene, const RenderOptions& o,
@@ -77,7 +86,9 @@ class StereoRenderer {
   Rays rays_[2];
   std::mt19937 rng_;
   cv::RNG noise_rng_;
-  cv::Mat noise_;
+  cv::Mat noise_, wide_;
+  std::vector<cv::Mat> bank_;
+  double bank_sd_ = -1;
 };
 
 // Checkerboard pairs for calibration: boards at random poses 0.6..1.2 m ahead, between the two
