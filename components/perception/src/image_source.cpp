@@ -33,7 +33,9 @@ class V4l2Source : public ImageSource {
       if (!cap->open(dev, cv::CAP_V4L2)) throw CameraError("camera device /dev/video" + std::to_string(dev) + " (" + side + ") cannot be opened");
       cap->set(cv::CAP_PROP_FRAME_WIDTH, w), cap->set(cv::CAP_PROP_FRAME_HEIGHT, h);
     }
+    size_ = cv::Size(static_cast<int>(left_.get(cv::CAP_PROP_FRAME_WIDTH)), static_cast<int>(left_.get(cv::CAP_PROP_FRAME_HEIGHT)));
   }
+  cv::Size size() const override { return size_; }
   GrabStatus grab(cv::Mat& l, cv::Mat& r, double& exposure_s) override {
     // Grab both first, then decode: the two exposures as close as the driver allows.
     const bool gl = left_.grab(), gr = right_.grab();
@@ -49,6 +51,7 @@ class V4l2Source : public ImageSource {
  private:
   int ld_, rd_;
   cv::VideoCapture left_, right_;
+  cv::Size size_;
 };
 
 class FileSource : public ImageSource {
@@ -61,7 +64,10 @@ class FileSource : public ImageSource {
     }
     std::sort(names_.begin(), names_.end());
     if (names_.empty()) throw CameraError(folder + ": no left_*.png image pairs");
+    const cv::Mat first = cv::imread((std::filesystem::path(folder_) / ("left_" + names_[0])).string(), cv::IMREAD_COLOR);
+    size_ = first.size();
   }
+  cv::Size size() const override { return size_; }
   GrabStatus grab(cv::Mat& l, cv::Mat& r, double& exposure_s) override {
     if (next_ >= names_.size()) {
       if (!loop_) return GrabStatus::EndOfStream;
@@ -80,6 +86,7 @@ class FileSource : public ImageSource {
   bool loop_;
   double period_;
   std::vector<std::string> names_;
+  cv::Size size_;
   std::size_t next_ = 0;
   long frame_ = 0;
 };

@@ -98,6 +98,7 @@ class PerceptionComponent : public Component {
         source_ = perception::openFiles(params_.source.folder, params_.source.loop, params_.rate_hz);
         break;
     }
+    if (source_->size().area() > 0) perception::checkResolution(calib_, source_->size().width, source_->size().height);
     logger_->info("source: {}; calibration: {} ({:.2f} px reprojection error)", source_->describe(), calib_.source,
                   calib_.reprojection_error_px);
     obs_.header().frame_id("arm_base"), obj_.header().frame_id("arm_base"), per_.header().frame_id("arm_base");
@@ -132,6 +133,10 @@ class PerceptionComponent : public Component {
       tracker_.update(dets_, exposure_s);
       ++frames_;
       last_exposure_ = exposure_s;
+    } else if (g == perception::GrabStatus::EndOfStream) {
+      logger_->info("end of the image stream: {} frames, {} bad, {} missed", frames_, bad_frames_, missed_frames_);
+      publishStatus();
+      return Step::Finished;
     } else {
       // Nothing usable: tracks age (an obstacle unseen past the persistence leaves the output).
       const std::string why = g != perception::GrabStatus::Ok ? perception::toString(g) : perception::toString(fs);
@@ -142,7 +147,6 @@ class PerceptionComponent : public Component {
       last_bad_ = why;
       last_exposure_ += 1.0 / params_.rate_hz;
       tracker_.age(last_exposure_);
-      if (g == perception::GrabStatus::EndOfStream) return Step::Finished;
     }
     // Nothing is published before the first frame is seen: an empty set would say "no obstacles"
     // while nothing has been looked at yet (the arm holds while perception is silent).

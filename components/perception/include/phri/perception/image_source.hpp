@@ -27,6 +27,9 @@ class ImageSource {
   // The next pair; exposure_s is when it was taken (the source's clock: wall or scenario time).
   virtual GrabStatus grab(cv::Mat& left, cv::Mat& right, double& exposure_s) = 0;
   virtual std::string describe() const = 0;
+  // The image size the source gives, when known before the first grab (0 x 0 otherwise): checked
+  // against the calibration at set-up.
+  virtual cv::Size size() const { return {}; }
 };
 
 // Throws CameraError naming the device that cannot be opened.
