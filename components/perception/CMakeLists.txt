@@ -17,7 +17,7 @@ phri_target_warnings(phri_perception)
 
 
 add_executable(phri-perception src/main.cpp)
-target_link_libraries(phri-perception PRIVATE phri_perception phri_sim_camera phri_core)
+target_link_libraries(phri-perception PRIVATE phri_perception phri_sim_camera phri_kinematics phri_core)
 phri_target_warnings(phri-perception)
 
 add_subdirectory(tests)

@@ -90,6 +90,8 @@ void writePerceptionConfig(const scenario::Scenario& sc, const LivePlan& plan) {
   p.rate_hz = sc.sim.obstacle_rate_hz;
   p.look_at = "";
   p.source.kind = perception::SourceKind::Simulator;
+  p.source.robot = plan.robot;  // the arm hides what is behind it
+  p.source.link_radius_mm = sc.link_radius_mm;
   const kin::ChainModel model = scenario::scenarioRobot(sc);
   kin::ChainData d(model);
   kin::forwardKinematics(model, d, scenario::initialConfiguration(sc, model));

@@ -3,6 +3,7 @@
 // the neck's look_at out. A thin adapter over phri_perception: segmentation, matching, tracking.
 #include "phri/core/msg_time.hpp"
 #include "phri/core/process.hpp"
+#include "phri/kinematics/kinematics.hpp"
 #include "phri/perception/image_source.hpp"
 #include "phri/perception/obstacle_output.hpp"
 #include "phri/perception/stereo_pipeline.hpp"
@@ -10,6 +11,7 @@
 #include "phri/sim/stereo_render.hpp"
 
 #include <phri_msgs/perceptionPubSubTypes.h>
+#include <phri_msgs/commonPubSubTypes.h>
 #include <phri_msgs/simPubSubTypes.h>
 
 #include <opencv2/imgproc.hpp>
@@ -22,8 +24,15 @@ using Clock = std::chrono::steady_clock;
 // from where the neck looks, with pixel noise and the +-1 px jitter (docs/perception.md).
 class SimulatorSource : public perception::ImageSource {
  public:
-  SimulatorSource(phri::dds::Participant& p, const perception::StereoCalibration& c, cv::Vec3b obstacle_bgr)
-      : truth_(p, "sim/ground_truth"), renderer_(c, 11), bgr_(obstacle_bgr) {
+  SimulatorSource(phri::dds::Participant& p, const perception::StereoCalibration& c, cv::Vec3b obstacle_bgr,
+                  const perception::SourceParams& sp)
+      : joints_(p, "joint_states"), link_radius_mm_(sp.link_radius_mm), truth_(p, "sim/ground_truth"), renderer_(c, 11),
+        bgr_(obstacle_bgr) {
+    if (!sp.robot.empty()) {
+      model_ = std::make_unique<kin::ChainModel>(kin::ChainModel::fromYamlFile(sp.robot));
+      data_ = std::make_unique<kin::ChainData>(*model_);
+      q_ = kin::JointVector::Zero(model_->nq());
+    }
     options_.noise_sd = 3, options_.jitter_px = 1, options_.noise_bank = true;
     cv::Mat l, r;  // the renderer's rays, tiles and noise are built here, not in the first frame
     renderer_.render(scene_, cam_, options_, l, r);
@@ -39,13 +48,36 @@ class SimulatorSource : public perception::ImageSource {
       c.radius_mm = o.effective_radius_mm(), c.bgr = bgr_;
       scene_.objects.push_back(c);
     }
+    addArm();
     exposure_s = gt_.header().stamp().sec() + 1e-9 * gt_.header().stamp().nanosec();
     renderer_.render(scene_, cam_, options_, l, r);
     return perception::GrabStatus::Ok;
   }
-  std::string describe() const override { return "the simulator's stereo images (sim/ground_truth)"; }
+  std::string describe() const override {
+    return std::string("the simulator's stereo images (sim/ground_truth") + (model_ ? ", the arm drawn from joint_states)" : ")");
+  }
 
  private:
+  // The arm's links as grey capsules (no colour class takes them): they hide what is behind them.
+  void addArm() {
+    if (!model_ || !joints_.latest(js_) || static_cast<int>(js_.position().size()) != model_->nq()) return;
+    for (int i = 0; i < model_->nq(); ++i) q_[i] = js_.position()[static_cast<std::size_t>(i)];
+    kin::forwardKinematics(*model_, *data_, q_);
+    const kin::Vec3 pts[] = {kin::shoulder(*model_, *data_), kin::elbow(*model_, *data_), kin::wrist(*model_, *data_),
+                             kin::hand(*model_, *data_)};
+    for (int k = 0; k < 3; ++k) {
+      sim::RenderCapsule c;
+      c.a_mm = pts[k], c.b_mm = pts[k + 1], c.radius_mm = link_radius_mm_, c.bgr = {118, 120, 124};
+      c.id = -1 - k;
+      scene_.objects.push_back(c);
+    }
+  }
+  phri::dds::Reader<sensor_msgs::msg::JointStatePubSubType> joints_;
+  sensor_msgs::msg::JointState js_;
+  std::unique_ptr<kin::ChainModel> model_;
+  std::unique_ptr<kin::ChainData> data_;
+  kin::JointVector q_;
+  double link_radius_mm_;
   phri::dds::Reader<phri::msg::GroundTruthPubSubType> truth_;
   phri::msg::GroundTruth gt_;
   sim::StereoRenderer renderer_;
@@ -85,7 +117,8 @@ class PerceptionComponent : public Component {
     switch (params_.source.kind) {
       case perception::SourceKind::Simulator: {
         if (obstacle_cls_ < 0) throw config::Error(params_.file + ": source.kind: simulator needs a class of role obstacle");
-        auto s = std::make_unique<SimulatorSource>(ctx.participant, calib_, colourOf(params_.classes[static_cast<std::size_t>(obstacle_cls_)]));
+        auto s = std::make_unique<SimulatorSource>(ctx.participant, calib_, colourOf(params_.classes[static_cast<std::size_t>(obstacle_cls_)]),
+                                                   params_.source);
         sim_ = s.get();
         source_ = std::move(s);
         break;

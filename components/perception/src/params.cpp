@@ -91,6 +91,8 @@ void SourceParams::fields(A& a) {
   a.optional("right_device", right_device);
   a.optional("folder", folder);
   a.optional("loop", loop);
+  a.optional("robot", robot);
+  a.optional("link_radius_mm", link_radius_mm);
 }
 PHRI_CONFIG_FIELDS(SourceParams)
 
@@ -134,6 +136,8 @@ PerceptionParams loadPerceptionParams(const std::string& file) {
   p.file = file;
   if (!p.calibration.empty() && std::filesystem::path(p.calibration).is_relative())
     p.calibration = (std::filesystem::path(file).parent_path() / p.calibration).string();
+  if (!p.source.robot.empty() && std::filesystem::path(p.source.robot).is_relative())
+    p.source.robot = (std::filesystem::path(file).parent_path() / p.source.robot).string();
   if (!p.source.folder.empty() && std::filesystem::path(p.source.folder).is_relative())
     p.source.folder = (std::filesystem::path(file).parent_path() / p.source.folder).string();
   return p;

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
 using namespace phri;
 using namespace phri::perception;
 
@@ -171,4 +173,36 @@ TEST(StereoPipeline, TheFig48ObstacleIsSeenFromTheNeck) {
   }
   std::printf("depth %.0f mm, worst error %.1f mm\n", (cam.inverse() * obstacle).z(), worst);
   EXPECT_LT(worst, 25);
+}
+
+// The renderer's tile culling is exact: the same images as ray-casting every pixel, long links
+// across the view and objects at the border included.
+TEST(StereoRender, TileCullingChangesNoObjectPixel) {
+  Rig r;
+  sim::StereoRenderer a(r.calib, 5), b(r.calib, 5);
+  sim::RenderScene s;
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> U(-1, 1);
+  for (int i = 0; i < 8; ++i) {
+    sim::RenderCapsule c;
+    const Eigen::Vector3d mid(500 * U(rng), 350 * U(rng), 1200 + 500 * U(rng));
+    const Eigen::Vector3d half = i % 2 ? Eigen::Vector3d(300 * U(rng), 300 * U(rng), 200 * U(rng)) : Eigen::Vector3d::Zero();
+    c.a_mm = r.cam * (mid - half), c.b_mm = r.cam * (mid + half), c.radius_mm = 20 + 40 * (U(rng) + 1);
+    c.bgr = {static_cast<uchar>(100 + 100 * U(rng)), 180, 60};
+    s.objects.push_back(c);
+  }
+  sim::RenderOptions o;
+  o.noise_sd = 0;
+  cv::Mat l1, r1, l2, r2;
+  sim::RenderCounts c1, c2;
+  a.render(s, r.cam, o, l1, r1, &c1);
+  o.cull_tiles = false;
+  b.render(s, r.cam, o, l2, r2, &c2);
+  // Every pixel sees the same object; the background differs by rounding only (cached in float).
+  EXPECT_EQ(cv::countNonZero(c1.ids_left != c2.ids_left), 0);
+  EXPECT_EQ(cv::countNonZero(c1.ids_right != c2.ids_right), 0);
+  EXPECT_LE(cv::norm(l1, l2, cv::NORM_INF), 1.0);
+  EXPECT_LE(cv::norm(r1, r2, cv::NORM_INF), 1.0);
+  EXPECT_EQ(c1.unoccluded_left, c2.unoccluded_left);
+  EXPECT_GT(cv::countNonZero(c1.ids_left >= 0), 10000);
 }

@@ -46,6 +46,25 @@ double hitCapsule(const Eigen::Vector3d& o, const Eigen::Vector3d& d, const Eige
   return t;
 }
 
+// Whether a ray cone (unit axis u from the origin, half angle a) can meet a capsule: the closest
+// points of the axis (s >= 0) and the segment are within r plus the cone's width there.
+bool rayNearCapsule(const Eigen::Vector3d& u, double a, const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, double r) {
+  const Eigen::Vector3d v = p1 - p0;
+  const double vv = v.dot(v), uv = u.dot(v), up = u.dot(p0), vp = v.dot(p0);
+  double s = 0, t = 0;
+  const double den = vv - uv * uv;  // |u| = 1
+  if (vv < 1e-12) {
+    s = std::max(0.0, up);
+  } else {
+    t = den > 1e-12 ? std::clamp((uv * up - vp) / den, 0.0, 1.0) : 0.0;
+    s = std::max(0.0, up + t * uv);
+    t = std::clamp((s * uv - vp) / vv, 0.0, 1.0);  // re-project once after clamping s
+    s = std::max(0.0, up + t * uv);
+  }
+  const double dist = (s * u - (p0 + t * v)).norm();
+  return dist <= r + s * std::tan(a) * 1.05 + 1.0;
+}
+
 // A grey, unsaturated background with a soft gradient (never any class's colour).
 double backgroundGrey(const Eigen::Vector3d& d, int x, int y) { return 95 + 40 * d.y() + 15 * std::sin(0.02 * x) * std::cos(0.03 * y); }
 
@@ -172,9 +191,13 @@ void StereoRenderer::renderOne(const RenderScene& scene, const Eigen::Isometry3d
   for (int ty = 0; ty < size.height; ty += kTile)
     for (int tx = 0; tx < size.width; tx += kTile) {
       const Tile& tile = rays.tiles[static_cast<std::size_t>((ty / kTile) * rays.tiles_x + tx / kTile)];
-      bool any = scene.board.has_value();
-      for (const Obj& k : objs)
-        any = any || k.cos_cone < -1.0 || std::acos(std::clamp(tile.dir.dot(k.dir_c), -1.0, 1.0)) < std::acos(k.cos_cone) + tile.angle;
+      bool any = scene.board.has_value() || !o.cull_tiles;
+      for (const Obj& k : objs) {
+        if (any) break;
+        if (k.cos_cone < -1.0) any = true;
+        else if (std::acos(std::clamp(tile.dir.dot(k.dir_c), -1.0, 1.0)) < std::acos(k.cos_cone) + tile.angle)
+          any = rayNearCapsule(tile.dir, tile.angle, k.a, k.b, k.r);  // the cone only bounds a long link loosely
+      }
       const cv::Rect rt(tx, ty, std::min(kTile, size.width - tx), std::min(kTile, size.height - ty));
       if (!any) {
         rays.background(rt).convertTo(out(rt), CV_8UC3, o.light_gain);

@@ -68,6 +68,8 @@ struct SourceParams {
   int left_device = 0, right_device = 1;    // v4l2: /dev/videoN
   std::string folder;                       // files: left_*.png with right_*.png, in name order
   bool loop = false;                        // files: start again at the end
+  std::string robot;                        // simulator: the arm drawn grey from joint_states, hiding what is behind it
+  double link_radius_mm = 40;               // simulator: the links' radius when drawn
   template <class A>
   void fields(A& a);  // the one field list: read, write and list (config::Reader, Writer, Lister)
 };

@@ -46,6 +46,7 @@ struct RenderOptions {
   double noise_sd = 2.0;                       // per-channel Gaussian pixel noise (8-bit levels)
   double jitter_px = 0.0;                      // each camera shifted by up to +-jitter_px per frame, x and y
   int supersample = 1;                         // rays per pixel side (2: 4 rays, anti-aliased edges)
+  bool cull_tiles = true;                      // skip tiles no object can reach (exact; off: ray-cast every pixel)
   bool noise_bank = false;                     // live: one of 8 noise images drawn once (a Gaussian fill costs 6 ms per image)
 };
 
