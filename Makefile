@@ -60,7 +60,7 @@ campaigns: build
 	$(MAKE) perception-campaign
 
 # The perception campaign (docs/perception.md): 200 rendered sequences (12000 stereo pairs, about
-# 8 min on one core); `make test` runs a 10-sequence smoke of it.
+# 2.5 min on one core); `make test` runs a 10-sequence smoke of it.
 perception-campaign: build
 	mkdir -p $(BUILD)/runs
 	$(BUILD)/bin/phri perception evaluate --sequences 200 --seed 1000 --out $(BUILD)/runs/perception_campaign.md

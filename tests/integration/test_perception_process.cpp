@@ -1,5 +1,6 @@
 // phri-perception on bad input: a corrupt file and a frame of the wrong size are counted skips with
-// their reason (the process goes on and ends cleanly at the end of its stream); a calibration for
+// their reason (the process goes on and ends cleanly at the end of its stream); no usable frame for
+// the persistence silences the obstacle output (never an empty set that says the way is clear); a calibration for
 // another resolution and a camera that cannot be opened are set-up errors that say what and where.
 #include "process_util.hpp"
 
@@ -53,17 +54,22 @@ TEST(PerceptionProcess, CorruptAndWrongSizeFramesAreCountedSkips) {
   for (int y = 200; y < 240; ++y)
     for (int x = 300; x < 340; ++x)
       if ((x - 320) * (x - 320) + (y - 220) * (y - 220) < 400) ball.at<cv::Vec3b>(y, x) = {30, 200, 230};
-  for (int i = 0; i < 6; ++i) {
+  for (int i = 0; i < 18; ++i) {
     char n[32];
     std::snprintf(n, sizeof n, "%03d.png", i);
     cv::imwrite(d + "/left_" + n, ball), cv::imwrite(d + "/right_" + n, i == 4 ? cv::Mat(240, 320, CV_8UC3, cv::Scalar(0)) : ball);
   }
   std::ofstream(d + "/left_002.png", std::ios::trunc) << "not a png";
+  for (int i = 6; i < 15; ++i)  // 9 frames (0.3 s at 30 Hz) that cannot be read: longer than the persistence
+    std::ofstream(d + "/left_0" + std::to_string(i / 10) + std::to_string(i % 10) + ".png", std::ios::trunc) << "x";
   const Result r = runPerception(writeConfig(d, "{kind: files, folder: " + d + "}"), 60);
   EXPECT_EQ(r.rc, 0) << r.log;
   EXPECT_NE(r.log.find("frame skipped: corrupt frame (1 bad, 0 missed so far)"), std::string::npos) << r.log;
   EXPECT_NE(r.log.find("frame skipped: wrong image size (2 bad, 0 missed so far)"), std::string::npos) << r.log;
-  EXPECT_NE(r.log.find("end of the image stream: 4 frames, 2 bad, 0 missed"), std::string::npos) << r.log;
+  EXPECT_NE(r.log.find("no usable frame for 0.25 s: phri/perception/arm_obstacles silent until one comes"), std::string::npos)
+      << r.log;
+  EXPECT_NE(r.log.find("frames usable again: publishing"), std::string::npos) << r.log;
+  EXPECT_NE(r.log.find("end of the image stream: 7 frames, 11 bad, 0 missed"), std::string::npos) << r.log;
 }
 
 TEST(PerceptionProcess, ACalibrationForAnotherResolutionIsRefused) {

@@ -163,9 +163,13 @@ class PerceptionComponent : public Component {
     perception::FrameStatus fs = perception::FrameStatus::Ok;
     if (g == perception::GrabStatus::Ok) fs = pipe_.detect(left_, right_, cam, dets_);
     if (g == perception::GrabStatus::Ok && fs == perception::FrameStatus::Ok) {
+      // The tracker's clock never stands still (the simulator stamps every frame before its
+      // scenario starts at t = 0).
+      if (frames_ > 0 && exposure_s <= last_exposure_) exposure_s = last_exposure_ + 1.0 / params_.rate_hz;
       tracker_.update(dets_, exposure_s);
       ++frames_;
       last_exposure_ = exposure_s;
+      last_good_ = t0;
     } else if (g == perception::GrabStatus::EndOfStream) {
       logger_->info("end of the image stream: {} frames, {} bad, {} missed", frames_, bad_frames_, missed_frames_);
       publishStatus();
@@ -181,9 +185,16 @@ class PerceptionComponent : public Component {
       last_exposure_ += 1.0 / params_.rate_hz;
       tracker_.age(last_exposure_);
     }
-    // Nothing is published before the first frame is seen: an empty set would say "no obstacles"
-    // while nothing has been looked at yet (the arm holds while perception is silent).
-    if (frames_ > 0) publish(last_exposure_, t0);
+    // Nothing is published before the first frame is seen, nor once no usable frame came for the
+    // persistence: an empty set would say "no obstacles" while nothing is being looked at. The arm
+    // controller holds its hand while perception is silent.
+    const bool seeing = frames_ > 0 && t0 - last_good_ <= std::chrono::duration<double>(params_.tracking.persistence_s);
+    if (seeing) publish(last_exposure_, t0);
+    if (seeing != seeing_) {
+      if (!seeing) logger_->warn("no usable frame for {:.2f} s: phri/perception/arm_obstacles silent until one comes", params_.tracking.persistence_s);
+      else if (frames_ > 1) logger_->info("frames usable again: publishing");
+      seeing_ = seeing;
+    }
     steerNeck(q);
     if (++ticks_ % std::max(1, static_cast<int>(params_.rate_hz / 2)) == 0) publishStatus();
     return Step::Continue;
@@ -202,7 +213,6 @@ class PerceptionComponent : public Component {
   void publish(double t, Clock::time_point t0) {
     points_.clear();
     int dropped = 0;
-    const perception::Track* target = nullptr;
     std::optional<perception::Track> best_target, best_person;
     tracker_.forEachPublished(t, [&](const perception::Track& k) {
       const auto& c = params_.classes[static_cast<std::size_t>(k.cls)];
@@ -219,7 +229,6 @@ class PerceptionComponent : public Component {
       }
       if (k.cls == look_cls_ && (!look_ || k.last_seen_s > look_->last_seen_s)) look_ = k;
     });
-    (void)target;
     if (dropped && ++dropped_logs_ < 10) logger_->warn("phri/perception/arm_obstacles.points: {} points over 128 not sent", dropped);
     const double latency_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
     obs_.points().clear();
@@ -293,7 +302,8 @@ class PerceptionComponent : public Component {
   std::vector<perception::Detection> dets_;
   std::vector<perception::OutputPoint> points_;
   perception::NeckState cmd_;
-  bool neck_seen_ = false;
+  bool neck_seen_ = false, seeing_ = false;
+  Clock::time_point last_good_{};
   std::uint32_t frames_ = 0, bad_frames_ = 0, missed_frames_ = 0, last_points_ = 0;
   int dropped_logs_ = 0;
   std::string last_bad_;

@@ -55,6 +55,7 @@ void Tracker::age(double t_s) {
 }
 
 void Tracker::update(const std::vector<Detection>& detections, double t_s) {
+  ++frame_;
   for (Track& k : tracks_) predict(k, t_s);
   used_.assign(detections.size(), 0);
   std::vector<int>& used = used_;
@@ -63,7 +64,7 @@ void Tracker::update(const std::vector<Detection>& detections, double t_s) {
     double best = params_.gate_mm;
     int bt = -1, bd = -1;
     for (std::size_t i = 0; i < tracks_.size(); ++i) {
-      if (tracks_[i].last_seen_s == t_s) continue;  // already associated this frame
+      if (tracks_[i].associated_frame == frame_) continue;  // already given a detection this frame
       for (std::size_t j = 0; j < detections.size(); ++j) {
         if (used[j] || detections[j].cls != tracks_[i].cls) continue;
         const double dist = (detections[j].centre_mm - tracks_[i].position_mm).norm();
@@ -74,12 +75,13 @@ void Tracker::update(const std::vector<Detection>& detections, double t_s) {
     Track& k = tracks_[static_cast<std::size_t>(bt)];
     correct(k, detections[static_cast<std::size_t>(bd)]);
     k.last_seen_s = t_s;
+    k.associated_frame = frame_;
     ++k.hits;
     if (k.hits >= params_.confirm_frames) k.confirmed = true;
     used[static_cast<std::size_t>(bd)] = 1;
   }
   for (Track& k : tracks_)
-    if (k.last_seen_s != t_s) k.hits = 0;
+    if (k.associated_frame != frame_) k.hits = 0;
   for (std::size_t j = 0; j < detections.size(); ++j) {
     if (used[j] || tracks_.size() >= kMaxTracks) continue;
     Track k;
@@ -89,6 +91,7 @@ void Tracker::update(const std::vector<Detection>& detections, double t_s) {
     k.half_axis_mm = detections[j].half_axis_mm;
     k.radius_mm = detections[j].radius_mm;
     k.updated_s = k.last_seen_s = t_s;
+    k.associated_frame = frame_;
     k.hits = 1;
     k.confirmed = params_.confirm_frames <= 1;
     const double r = params_.measurement_noise_mm * params_.measurement_noise_mm + detections[j].depth_sd_mm * detections[j].depth_sd_mm;

@@ -88,3 +88,13 @@ TEST(Tracker, AnUnusableFrameAgesTracks) {
   t.age(1.0);
   EXPECT_TRUE(t.tracks().empty());
 }
+
+// Frames stamped alike (a simulator before its clock starts) still associate: one track, not one
+// per frame.
+TEST(Tracker, FramesWithTheSameStampAssociate) {
+  TrackingParams p;
+  Tracker t(p);
+  for (int i = 0; i < 20; ++i) t.update({at(1000, 0, 0)}, 0.0);
+  EXPECT_EQ(t.tracksStarted(), 1u);
+  EXPECT_EQ(published(t, 0.0), 1);
+}

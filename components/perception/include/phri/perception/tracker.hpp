@@ -22,6 +22,7 @@ struct Track {
   double radius_mm = 0;
   double updated_s = 0, last_seen_s = 0;
   int hits = 0;  // consecutive frames with a detection
+  std::uint64_t associated_frame = 0;  // the last update() that gave it a detection
   bool confirmed = false;
   std::array<Eigen::Matrix2d, 3> P;  // per axis: position, velocity covariance
 };
@@ -55,6 +56,7 @@ class Tracker {
   std::vector<Track> tracks_;
   std::vector<int> used_;
   std::uint32_t next_id_ = 0;
+  std::uint64_t frame_ = 0;  // update() calls: association is per frame, whatever the stamps say
 };
 
 }  // namespace phri::perception
