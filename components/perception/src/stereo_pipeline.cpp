@@ -26,7 +26,7 @@ StereoPipeline::StereoPipeline(const PerceptionParams& params, const StereoCalib
       seg_right_(params.classes, params.morphology_px, size_) {
   if (calibration.right.width_px != size_.width || calibration.right.height_px != size_.height)
     throw CalibrationError(calibration.source + ": the two cameras differ in image size");
-  left_.reserve(64), right_.reserve(64), raw_.reserve(320), rect_left_.reserve(320), rect_right_.reserve(320), taken_.reserve(64);
+  left_.reserve(64), right_.reserve(64), raw_.reserve(320), rect_left_.reserve(320), rect_right_.reserve(320), taken_.reserve(64), taken_left_.reserve(64);
 }
 
 void StereoPipeline::rectifyBlobs(const std::vector<Blob>& blobs, const CameraIntrinsics& cam, const cv::Matx33d& R,
@@ -82,13 +82,14 @@ FrameStatus StereoPipeline::detect(const cv::Mat& left_bgr, const cv::Mat& right
   const Eigen::Matrix3d R1t = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(rect_.R1.val).transpose();
   const Eigen::Isometry3d to_base = camera_in_base;
   taken_.assign(right_.size(), 0);
+  taken_left_.assign(left_.size(), 0);
 
   // Greedy one-to-one matching of each class, cheapest pair first (pairs are few: a handful of blobs).
   for (;;) {
     double best = 1e18;
     int bl = -1, br = -1;
     for (std::size_t i = 0; i < left_.size(); ++i) {
-      if (left_[i].cls < 0) continue;
+      if (taken_left_[i]) continue;
       const cv::Point2d pl = rect_left_[kPts * i];
       for (std::size_t j = 0; j < right_.size(); ++j) {
         if (taken_[j] || right_[j].cls != left_[i].cls) continue;
@@ -137,8 +138,7 @@ FrameStatus StereoPipeline::detect(const cv::Mat& left_bgr, const cv::Mat& right
     det.disparity_px = d;
     if (d < min_disp || d > max_disp) {
       ++counts_.rejected_depth;
-      left_[static_cast<std::size_t>(bl)].cls = -1 - left_[static_cast<std::size_t>(bl)].cls;
-      taken_[static_cast<std::size_t>(br)] = 1;
+      taken_left_[static_cast<std::size_t>(bl)] = taken_[static_cast<std::size_t>(br)] = 1;
       continue;
     }
     const Eigen::Vector3d c_rect = triangulateRectified(rect_, pl.x, y, d);
@@ -164,11 +164,8 @@ FrameStatus StereoPipeline::detect(const cv::Mat& left_bgr, const cv::Mat& right
     }
     out.push_back(det);
     ++counts_.matched;
-    left_[static_cast<std::size_t>(bl)].cls = -1 - left_[static_cast<std::size_t>(bl)].cls;  // taken
-    taken_[static_cast<std::size_t>(br)] = 1;
+    taken_left_[static_cast<std::size_t>(bl)] = taken_[static_cast<std::size_t>(br)] = 1;
   }
-  for (Blob& b : left_)
-    if (b.cls < 0) b.cls = -1 - b.cls;
   return FrameStatus::Ok;
 }
 

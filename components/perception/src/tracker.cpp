@@ -57,8 +57,8 @@ void Tracker::age(double t_s) {
 void Tracker::update(const std::vector<Detection>& detections, double t_s) {
   ++frame_;
   for (Track& k : tracks_) predict(k, t_s);
-  used_.assign(detections.size(), 0);
   std::vector<int>& used = used_;
+  used.assign(detections.size(), 0);
   // Greedy nearest pairs within the gate (a handful of tracks: quadratic is cheap).
   for (std::size_t pass = 0; pass < tracks_.size(); ++pass) {
     double best = params_.gate_mm;

@@ -7,6 +7,7 @@
 
 #include <phri_msgs/perceptionPubSubTypes.h>
 
+#include <optional>
 #include <random>
 
 namespace phri::sim_process {
@@ -26,13 +27,13 @@ class ArmStage : public Stage {
         ft_(sc.sim.ft_sensor.value_or(sim::FtSensorParams{}), sc.noise.seed + 3),
         wrench_(ctx.participant, "force/raw", sc.sim.ft_sensor ? sc.sim.ft_sensor->rate_hz : 0.0),
         neck_cmd_(ctx.participant, "phri/perception/neck_command"),
-        neck_state_(ctx.participant, "phri/perception/neck_state", sc.sim.obstacle_rate_hz),
-        seen_(ctx.participant, "phri/perception/arm_obstacles") {
+        neck_state_(ctx.participant, "phri/perception/neck_state", sc.sim.obstacle_rate_hz) {
+    if (sc.sim.arm_obstacles_from == scenario::ObstacleSource::Images) seen_.emplace(ctx.participant, "phri/perception/arm_obstacles");
   }
 
   arm::Mode requestedMode() const override { return sc_.task.mode; }
   bool readyToStart() const override {
-    return sc_.sim.arm_obstacles_from == scenario::ObstacleSource::Truth || seen_.counters().samples.load() > 0;
+    return !seen_ || seen_->counters().samples.load() > 0;
   }
   phri::msg::ArmModeRequest modeRequest() const override {
     phri::msg::ArmModeRequest m;
@@ -138,7 +139,7 @@ class ArmStage : public Stage {
   phri::dds::Reader<phri::msg::NeckJointsPubSubType> neck_cmd_;
   phri::dds::Writer<phri::msg::NeckJointsPubSubType> neck_state_;
   phri::msg::NeckJoints neck_;
-  phri::dds::Reader<phri::msg::ObstacleArrayPubSubType> seen_;  // images: phri-perception's, only to start
+  std::optional<phri::dds::Reader<phri::msg::ObstacleArrayPubSubType>> seen_;  // images only: phri-perception's, to start
   phri::msg::ObstacleArray obs_;
   phri::msg::HandTwistCommand tw_;
   phri::msg::GroundTruth gt_;

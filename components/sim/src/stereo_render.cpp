@@ -164,14 +164,9 @@ void StereoRenderer::renderOne(const RenderScene& scene, const Eigen::Isometry3d
   out.create(size, CV_8UC3);
   if (ids) ids->create(size, CV_16SC1);
   const int f = rays.factor, ff = f * f;
-  // Everything in the camera frame.
-  struct Obj {
-    Eigen::Vector3d a, b, dir_c;
-    double r, cos_cone;
-    Eigen::Vector3d bgr;
-  };
-  std::vector<Obj> objs;
-  objs.reserve(scene.objects.size());
+  // Everything in the camera frame (a member: no allocation per frame once grown).
+  std::vector<Obj>& objs = objs_;
+  objs.clear();
   const Eigen::Isometry3d inv = cam.inverse();
   for (const RenderCapsule& c : scene.objects) {
     Obj k;

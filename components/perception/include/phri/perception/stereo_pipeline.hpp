@@ -56,7 +56,7 @@ class StereoPipeline {
   ColorSegmenter seg_left_, seg_right_;
   std::vector<Blob> left_, right_;
   std::vector<cv::Point2d> raw_, rect_left_, rect_right_;  // per blob: centroid, end a, end b
-  std::vector<int> taken_;
+  std::vector<char> taken_, taken_left_;  // blobs already matched this frame
   FrameCounts counts_;
 };
 

@@ -83,8 +83,14 @@ class StereoRenderer {
   void renderOne(const RenderScene& scene, const Eigen::Isometry3d& camera_in_scene, const RenderOptions& o,
                  const Rays& rays, const cv::Size& size, cv::Mat& out, std::vector<int>* visible, std::vector<int>* unoccluded,
                  cv::Mat* ids);
+  struct Obj {  // an object in the camera frame, with the cone that bounds it
+    Eigen::Vector3d a, b, dir_c;
+    double r, cos_cone;
+    Eigen::Vector3d bgr;
+  };
   perception::StereoCalibration calib_;
   Rays rays_[2];
+  std::vector<Obj> objs_;
   std::mt19937 rng_;
   cv::RNG noise_rng_;
   cv::Mat noise_, wide_;
