@@ -1,6 +1,6 @@
 # phri_core_config: strict YAML config, logging, the fixed-rate loop, host stalls. No DDS, usable by the
 # algorithm libraries. phri_core: adds the DDS layer and the process frame.
-add_library(phri_core_config STATIC src/config.cpp src/log.cpp src/host_stall.cpp src/atomic_file.cpp)
+add_library(phri_core_config STATIC src/config.cpp src/log.cpp src/host_stall.cpp src/atomic_file.cpp src/estop.cpp)
 target_include_directories(phri_core_config PUBLIC include)
 find_package(Threads REQUIRED)
 target_link_libraries(phri_core_config PUBLIC yaml-cpp spdlog::spdlog Threads::Threads)

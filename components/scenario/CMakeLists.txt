@@ -6,12 +6,12 @@
 add_library(phri_scenario_schema STATIC src/scenario.cpp)
 target_include_directories(phri_scenario_schema PUBLIC include)
 target_link_libraries(phri_scenario_schema PUBLIC phri_arm_control_params phri_base_control_params
-                      phri_force_sensing_params phri_sim phri_kinematics phri_core_config)
+                      phri_force_sensing_params phri_supervisor_params phri_sim phri_kinematics phri_core_config)
 phri_target_warnings(phri_scenario_schema)
 
 add_library(phri_scenario STATIC src/arm_runner.cpp src/campaign.cpp src/mobile_runner.cpp src/metrics.cpp src/run_folder.cpp src/plot.cpp)
 target_include_directories(phri_scenario PUBLIC include)
-target_link_libraries(phri_scenario PUBLIC phri_scenario_schema phri_arm_control phri_base_control phri_force_sensing phri_sim
+target_link_libraries(phri_scenario PUBLIC phri_scenario_schema phri_arm_control phri_base_control phri_force_sensing phri_supervisor phri_sim
                       PRIVATE nlohmann_json::nlohmann_json)
 phri_target_warnings(phri_scenario)
 

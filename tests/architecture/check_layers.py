@@ -21,8 +21,8 @@ import os
 import re
 import sys
 
-CONTROLLERS = {"phri_arm_control", "phri_force_sensing", "phri_base_control"}
-PARAMS = {"phri_arm_control_params", "phri_force_sensing_params", "phri_base_control_params"}
+CONTROLLERS = {"phri_arm_control", "phri_force_sensing", "phri_base_control", "phri_supervisor"}
+PARAMS = {"phri_arm_control_params", "phri_force_sensing_params", "phri_base_control_params", "phri_supervisor_params"}
 PURE = CONTROLLERS | PARAMS | {"phri_kinematics", "phri_core_config"}
 DDS = {"phri_core", "phri_msgs", "fastrtps", "fastcdr", "fastdds"}
 SCENARIO = {"phri_scenario", "phri_scenario_schema"}
@@ -68,7 +68,7 @@ FORBIDDEN_INCLUDES = [("OpenCV", "opencv2/"), ("JSON", "nlohmann/"), ("DDS", "fa
                       ("DDS", "phri_msgs/"), ("DDS", "phri/core/dds.hpp"), ("DDS", "phri/core/process.hpp"),
                       ("the simulator", "phri/sim/"), ("the scenario layer", "phri/scenario/")]
 COMPONENT_OF = {"phri_arm_control": "arm_control", "phri_force_sensing": "force_sensing",
-                "phri_base_control": "base_control"}
+                "phri_base_control": "base_control", "phri_supervisor": "supervisor"}
 
 
 def include_violations(graph, name, root):

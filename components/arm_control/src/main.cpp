@@ -6,6 +6,7 @@
 #include "phri/core/msg_time.hpp"
 #include "phri/arm_control/process_params.hpp"
 #include "phri/core/process.hpp"
+#include "phri/core/estop_watch.hpp"
 
 #include <phri_msgs/armPubSubTypes.h>
 #include <phri_msgs/commonPubSubTypes.h>
@@ -42,7 +43,8 @@ class ArmControlComponent : public Component {
         decoupling_(ctx.participant, "phri/base/decoupling_twist"),
         command_(ctx.participant, "phri/arm/joint_velocity_command", params_.rate_hz),
         status_(ctx.participant, "phri/arm/status"),
-        producers_(params_.supervision) {
+        producers_(params_.supervision),
+        estop_(ctx.participant, "phri-arm-control", ctx.logger) {
     const int n = model_.nq();
     input_.q.setZero(n);
     input_.joint_target.setZero(n);
@@ -70,6 +72,8 @@ class ArmControlComponent : public Component {
   std::uint32_t deadlineMisses() const override {
     return static_cast<std::uint32_t>(joint_state_.counters().deadline_missed.load());
   }
+  bool estopLatched() const override { return estop_.latched(); }
+  std::string healthMessage() const override { return estop_.latched() ? "emergency stop " + estop_.describe() : ""; }
 
   Step step() override {
     const int n = model_.nq();
@@ -116,6 +120,25 @@ class ArmControlComponent : public Component {
       return Step::Continue;
     }
     input_.q = g.q;
+    // The latched emergency stop: every joint brakes at its acceleration limit and stays at rest;
+    // after the reset the arm holds until a mode is requested again (nothing restarts by itself).
+    if (estop_.latched()) {
+      if (!estopped_) input_.mode = arm::Mode::Hold, mode_changed_ = true;
+      estopped_ = true;
+      const kin::JointVector qdot = arm::brakingContinuation(model_, controller_.previousCommand(), dt);
+      controller_.resume(qdot, 0.0);
+      publishCommand(qdot, step_start);
+      publishStatus(true);
+      return Step::Continue;
+    }
+    if (estopped_) {
+      estopped_ = false;
+      controller_.reset();
+      input_.mode = arm::Mode::Hold;
+      mode_changed_ = true;
+      mode_seen_ = mode_.counters().samples.load();  // the mode in force before the stop is not resumed
+      logger_->info("emergency stop reset: holding until a mode is requested");
+    }
     if (resume_gap >= 0) controller_.resume(controller_.previousCommand(), resume_gap);  // the drives follow
     readMode();
     readTask();
@@ -395,6 +418,8 @@ class ArmControlComponent : public Component {
   phri::dds::Writer<phri::msg::JointVelocityCommandPubSubType> command_;
   phri::dds::Writer<phri::msg::ArmStatusPubSubType> status_;
   arm::ProducerWatch producers_;
+  phri::EstopWatch estop_;
+  bool estopped_ = false;
   arm::ProducerAges ages_;
   bool producer_hold_ = false;
 

@@ -6,6 +6,7 @@
 #include "phri/core/msg_time.hpp"
 #include "phri/base_control/process_params.hpp"
 #include "phri/core/process.hpp"
+#include "phri/core/estop_watch.hpp"
 #include "phri/core/rejections.hpp"
 #include "phri/kinematics/kinematics.hpp"
 
@@ -35,7 +36,8 @@ class BaseControlComponent : public Component {
         arm_status_(ctx.participant, "phri/arm/status"),
         cmd_(ctx.participant, "cmd_vel", params_.rate_hz),
         decoupling_(ctx.participant, "phri/base/decoupling_twist", params_.rate_hz),
-        state_(ctx.participant, "phri/base/ves_state", params_.rate_hz) {
+        state_(ctx.participant, "phri/base/ves_state", params_.rate_hz),
+        estop_(ctx.participant, "phri-base-control", ctx.logger) {
     dec_.header().frame_id("arm_base");
   }
 
@@ -44,6 +46,8 @@ class BaseControlComponent : public Component {
   std::uint32_t deadlineMisses() const override {
     return static_cast<std::uint32_t>(scan_.counters().deadline_missed.load());
   }
+  bool estopLatched() const override { return estop_.latched(); }
+  std::string healthMessage() const override { return estop_.latched() ? "emergency stop " + estop_.describe() : ""; }
 
   Step step() override {
     const auto step_start = Clock::now();
@@ -84,6 +88,14 @@ class BaseControlComponent : public Component {
     // loop runs early (its first one after a stall lands anywhere on the period's grid) must not
     // step a whole period's worth.
     const double since = last_command_ == Clock::time_point{} ? dt : std::min(dt, age(last_command_));
+    // The latched emergency stop: brake at the platform's deceleration limits and stay at rest.
+    if (estop_.latched()) {
+      const base::BaseCommand& b = ves_.brakeStep(since);
+      sendCommand(b);
+      last_command_ = Clock::now();
+      publishState();
+      return Step::Continue;
+    }
     const base::BaseCommand& c = ves_.step(arm, scan, since);
     if (!std::isfinite(c.vx_mm_s) || !std::isfinite(c.vy_mm_s) || !std::isfinite(c.wz_rad_s) || !c.decoupling.allFinite()) {
       logger_->critical("non-finite platform command suppressed");  // an invariant of the VES
@@ -189,6 +201,7 @@ class BaseControlComponent : public Component {
   phri::msg::VesState st_;
   RejectionCounter rejected_;
   bool stale_ = true;
+  phri::EstopWatch estop_;
 };
 }  // namespace
 

@@ -27,6 +27,9 @@ void addCommands(CLI::App& app, int& rc);
 namespace phri::campaign_cli {
 void addCommands(CLI::App& app, int& rc);
 }
+namespace phri::estop_cli {
+void addCommands(CLI::App& app, int& rc);
+}
 namespace phri::perception_cli {
 void addCommands(CLI::App& app, int& rc);  // after calibrate_cli: adds `calibrate stereo`
 }
@@ -60,6 +63,7 @@ int main(int argc, char** argv) {
   phri::params_cli::addCommands(app, rc);
   phri::campaign_cli::addCommands(app, rc);
   phri::perception_cli::addCommands(app, rc);
+  phri::estop_cli::addCommands(app, rc);
 
   try {
     app.parse(argc, argv);

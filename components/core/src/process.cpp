@@ -128,7 +128,8 @@ int runComponent(int argc, char** argv, const std::string& name, const Component
     h.loop_overruns(static_cast<uint32_t>(overruns));
     h.rejected_inputs(component->rejectedInputs());
     h.deadline_misses(component->deadlineMisses());
-    h.message(msg.substr(0, 255));
+    h.message((msg.empty() ? component->healthMessage() : msg).substr(0, 255));
+    h.estop_latched(component->estopLatched());
     h.uptime_s(std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
     h.cpu_s(processCpuSeconds());
     std::size_t i = 0;

@@ -5,6 +5,7 @@
 #include "phri//arm_control/controller.hpp"
 #include "phri/base_control/ves.hpp"
 #include "phri/force_sensing/admittance.hpp"
+#include "phri/supervisor/speech_rules.hpp"
 #include "phri/scenario/plot.hpp"
 #include "phri/scenario/run_folder.hpp"
 #include "phri/scenario/runner.hpp"
@@ -68,10 +69,12 @@ class MobileSimulation {
     kin::forwardKinematics(model, data_, q);
     hand_world = toWorld(base.pose(), M_ * kin::hand(model, data_));
     grip_ = hand_world;  // the person holds the hand where it is at the start: the path is relative to that grip
+    if (ps_.human) person.emplace(*ps_.human, grip_);
   }
 
   void step(int k) {
     const double t = k * dt_;
+    said.reset();
     world_.primitivesAt(t, prims);
     pose = base.pose();
     kin::forwardKinematics(model, data_, q);
@@ -84,11 +87,12 @@ class MobileSimulation {
     Vec3 pull = Vec3::Zero();
     human = hand_world;
     lag_mm.reset();
-    if (ps_.human) {
-      Vec3 vh;
-      human = ps_.human->handFrom(grip_, t, &vh);
+    if (person) {
+      person->step(t, hand_world);
+      human = person->hand();
+      const Vec3 vh = person->velocity();
       const bool held = !released;
-      pull = ps_.human->pull(human, vh, hand_world, hand_v, released) * ps_.human->pullFactor(t);
+      pull = ps_.human->pull(human, vh, hand_world, hand_v, released) * person->pullFactor();
       if (held && released) released_s = t;
       if (!released) lag_mm = (human - hand_world).norm();  // while the person holds the hand
     }
@@ -116,6 +120,14 @@ class MobileSimulation {
                         t - scan_time_ <= ps_.ves.scan_timeout_s, scan_count_, t - scan_time_};
       bc = ves_.step(pts, scan, control_every_ * dt_);
       base.command({bc.vx_mm_s, bc.vy_mm_s, bc.wz_rad_s}, t);
+      // The supervisor's speech rules on the VES state; the person hears what is said.
+      const base::VesState& vs = ves_.state();
+      if ((said = rules_.step({t, vs.phi1, vs.l2, vs.f2, std::isfinite(vs.phi1) && std::isfinite(vs.l2)}))) {
+        using supervisor::Phrase;
+        if (person && said->phrase == Phrase::MoveRight) person->hear(sim::Heard::MoveRight, t);
+        if (person && said->phrase == Phrase::MoveLeft) person->hear(sim::Heard::MoveLeft, t);
+        if (person && said->phrase == Phrase::Proceed) person->hear(sim::Heard::Proceed, t);
+      }
     }
     // The arm: the task in {0}, minus the platform's share (Eq 6.21).
     arm::ArmInput in;
@@ -148,15 +160,30 @@ class MobileSimulation {
 
   const base::VesState& ves() const { return ves_.state(); }
 
-  // The arm's link capsules against the ground obstacles (the schema gives them no height: full-height
-  // prisms, as walls and cupboards are), each link sampled at 9 points; into arm_ground_clearance_mm.
+  // The arm's link capsules against the ground obstacles (full-height prisms, as walls and cupboards
+  // are, unless a height_mm is given: a link point more than its radius above a low obstacle passes
+  // over it), each link sampled at 9 points; into arm_ground_clearance_mm.
   void armGroundClearance(const sim::Pose2& at, const std::array<Vec3, 4>& joints0, const sim::Primitives& world) {
     double c = std::numeric_limits<double>::infinity();
+    const auto& specs = world_.obstacles();
+    bool any_low = false;
+    for (const auto& o : specs) any_low |= o.height_mm.has_value();
     for (int k = 0; k < 3; ++k)
       for (int j = 0; j <= 8; ++j) {
         const Vec3 p = toWorld(at, joints0[static_cast<std::size_t>(k)] +
                                          (j / 8.0) * (joints0[static_cast<std::size_t>(k) + 1] - joints0[static_cast<std::size_t>(k)]));
-        c = std::min(c, sim::signedDistance(world, sim::Vec2(p.x(), p.y())) - sc_.link_radius_mm);
+        const sim::Primitives* near = &world;
+        if (any_low) {  // only the obstacles this point is not above
+          const auto tall = [&](int id) {
+            const auto& h = specs[static_cast<std::size_t>(id)].height_mm;
+            return !h || p.z() - sc_.link_radius_mm < *h;
+          };
+          tall_.clear();
+          for (const auto& cap : world.capsules) if (tall(cap.id)) tall_.capsules.push_back(cap);
+          for (const auto& box : world.boxes) if (tall(box.id)) tall_.boxes.push_back(box);
+          near = &tall_;
+        }
+        c = std::min(c, sim::signedDistance(*near, sim::Vec2(p.x(), p.y())) - sc_.link_radius_mm);
       }
     arm_ground_clearance_mm = c;
   }
@@ -180,7 +207,9 @@ class MobileSimulation {
  private:
   arm::ArmController ctl_;
   base::VesController ves_;
+  supervisor::SpeechRules rules_{ps_.speech};
   sim::World world_;
+  sim::Primitives tall_;  // armGroundClearance's workspace
 
  public:
   sim::BaseSim base;
@@ -204,6 +233,8 @@ class MobileSimulation {
   sim::Pose2 pose;  // at the step's start
   Vec3 hand_world = Vec3::Zero(), hand_v = Vec3::Zero(), asked_world_v = Vec3::Zero(), human = Vec3::Zero();
   std::optional<double> lag_mm, min_clearance_mm;
+  std::optional<sim::Person> person;
+  std::optional<supervisor::Utterance> said;  // what the robot said this step
   bool released = false;             // the person let go of the hand (HumanSpec::release_distance_mm)
   std::optional<double> released_s;
   double arm_ground_clearance_mm = std::numeric_limits<double>::infinity();
@@ -225,6 +256,11 @@ struct MobileMetrics {
   sim::Pose2 last_pose;
 
   std::optional<double> person_stops_s;  // when the person reaches the path's end
+  // What the robot said (supervisor::SpeechRules), and when it advised, the person stepped aside,
+  // the platform passed (PlatformSpec::pass_x_mm).
+  std::array<long, supervisor::kPhraseCount> said{};
+  std::vector<supervisor::Utterance> utterances;
+  std::optional<double> first_direction_s, advice_after_blocking_s, stepped_aside_s, passed_s;
   double travel_after_stop = 0;
   // At the moment the person stops (or lets go): the platform's speed, and how far it still is from
   // the circle of rest poses around the person's hand (its distance to the hand at the start, where
@@ -297,7 +333,7 @@ struct MobileMetrics {
     const double speed = std::hypot(s.base.twist().vx_mm_s, s.base.twist().vy_mm_s);
     const double to_hand = std::hypot(s.pose.x_mm - s.human.x(), s.pose.y_mm - s.human.y());
     if (k == 0) rest_radius_mm = to_hand;
-    const bool stopped = (person_stops_s && k * dt >= *person_stops_s) || s.released;
+    const bool stopped = (person_stops_s && s.person && s.person->atPathEnd()) || s.released;
     if (stopped && !stop_seen) {
       stop_seen = true;
       speed_at_stop = speed;
@@ -320,6 +356,14 @@ struct MobileMetrics {
     }
     minx = std::min(minx, s.pose.x_mm), maxx = std::max(maxx, s.pose.x_mm);
     miny = std::min(miny, s.pose.y_mm), maxy = std::max(maxy, s.pose.y_mm);
+    if (s.said) {
+      ++said[static_cast<std::size_t>(s.said->phrase)];
+      const bool direction = s.said->phrase == supervisor::Phrase::MoveRight || s.said->phrase == supervisor::Phrase::MoveLeft;
+      if (direction && !first_direction_s) first_direction_s = s.said->t_s, advice_after_blocking_s = s.said->t_s - s.said->condition_s;
+      utterances.push_back(*s.said);
+    }
+    if (s.person && s.person->steppedAsideAt()) stepped_aside_s = *s.person->steppedAsideAt();
+    if (ps.pass_x_mm && !passed_s && s.pose.x_mm > *ps.pass_x_mm) passed_s = k * dt;
     right_steps += vst.advice == Advice::MoveRight;
     left_steps += vst.advice == Advice::MoveLeft;
     slow_steps += vst.advice == Advice::SlowDown;
@@ -343,6 +387,17 @@ struct MobileMetrics {
     m["advice_move_right_steps"] = static_cast<double>(right_steps);
     m["advice_move_left_steps"] = static_cast<double>(left_steps);
     m["advice_slow_down_steps"] = static_cast<double>(slow_steps);
+    using supervisor::Phrase;
+    const auto count = [&](Phrase p) { return static_cast<double>(said[static_cast<std::size_t>(p)]); };
+    m["said_move_right"] = count(Phrase::MoveRight), m["said_move_left"] = count(Phrase::MoveLeft);
+    m["said_proceed"] = count(Phrase::Proceed), m["said_pull_hard"] = count(Phrase::PullHard);
+    m["said_push_hard"] = count(Phrase::PushHard), m["said_too_fast"] = count(Phrase::TooFast);
+    m["first_direction_advice_s"] = first_direction_s;
+    m["advice_after_blocking_s"] = advice_after_blocking_s;
+    m["person_stepped_aside_s"] = stepped_aside_s;
+    m["passed_s"] = passed_s;
+    m["passed_after_stepping_aside_s"] =
+        passed_s && stepped_aside_s ? std::optional<double>(*passed_s - *stepped_aside_s) : std::nullopt;
     m["max_hand_lag_mm"] = max_lag;
     m["platform_travel_mm"] = travel;
     m["platform_travel_after_person_stopped_mm"] = person_stops_s ? std::optional<double>(travel_after_stop) : std::nullopt;
@@ -439,6 +494,14 @@ ScenarioResult runMobileScenario(const Scenario& sc, const std::string& out_dir)
   }
   if (!out_dir.empty()) {
     if (rec.trace.is_open()) rec.trace.commit();
+    // What the robot said (the speech log a live run gets from phri-speech).
+    AtomicOfstream speech((fs::path(out_dir) / "speech.csv").string());
+    speech << "t_s,rule,text,phi1_deg,l2_mm,f2,condition_since_s\n";
+    const supervisor::PhraseBook phrases;
+    for (const auto& u : metrics.utterances)
+      speech << u.t_s << "," << supervisor::ruleName(u.phrase) << ",\"" << phrases.text(u.phrase) << "\"," << u.cause.phi1_rad / kDeg << ","
+             << u.cause.l2_mm << "," << u.cause.f2 << "," << u.condition_s << "\n";
+    speech.commit();
     writeMetrics(out_dir, metricsDocument(sc, res));
     writeMobilePlots(out_dir, sc.name, sim.model, rec.view, rec.ts, rec.qs, rec.vs);
   }

@@ -98,6 +98,75 @@ void HumanSpec::fields(A& r) {
   r.optional("max_force_n", max_force_n);
   r.optional("release_distance_mm", release_distance_mm);
   r.optional("stand_fade_s", stand_fade_s);
+  r.optional("reacts_to_advice", reacts_to_advice);
+}
+
+template <class A>
+void AdviceReaction::fields(A& r) {
+  r.optional("reaction_s", reaction_s);
+  r.optional("side_speed_mm_s", side_speed_mm_s);
+  r.optional("max_side_mm", max_side_mm);
+  r.optional("wait_lag_mm", wait_lag_mm);
+  r.optional("back_deg", back_deg);
+}
+
+config::Issues AdviceReaction::validate() const {
+  using config::formatNumber;
+  using config::requireThat;
+  config::Issues is;
+  requireThat(is, reaction_s >= 0 && reaction_s <= 10, "reaction_s", "expected in [0, 10], got " + formatNumber(reaction_s));
+  requireThat(is, side_speed_mm_s > 0 && side_speed_mm_s <= 1500, "side_speed_mm_s",
+              "expected in (0, 1500], got " + formatNumber(side_speed_mm_s));
+  requireThat(is, max_side_mm > 0, "max_side_mm", "expected > 0, got " + formatNumber(max_side_mm));
+  requireThat(is, wait_lag_mm >= 0, "wait_lag_mm", "expected >= 0, got " + formatNumber(wait_lag_mm));
+  requireThat(is, back_deg >= 0 && back_deg <= 80, "back_deg", "expected in [0, 80], got " + formatNumber(back_deg));
+  return is;
+}
+
+void Person::hear(Heard h, double t) {
+  if (!spec_.reacts_to_advice) return;
+  const double react = spec_.reacts_to_advice->reaction_s;
+  if (h == Heard::Proceed) {
+    if (begin_at_ && !end_at_) end_at_ = t + react;
+    return;
+  }
+  // A repeat of the advice they are following changes nothing; a new one starts a new side step.
+  if (begin_at_ && !end_at_ && pending_ == h) return;
+  pending_ = h;
+  begin_at_ = t + react;
+  end_at_.reset();
+  stepped_ = 0;
+}
+
+void Person::step(double t, const Eigen::Vector3d& robot_hand) {
+  const double dt = started_ ? std::max(0.0, t - t_) : 0.0;
+  started_ = true;
+  t_ = t;
+  const AdviceReaction* r = spec_.reacts_to_advice ? &*spec_.reacts_to_advice : nullptr;
+  const bool waits = r && r->wait_lag_mm > 0 && (hand_ - robot_hand).norm() > r->wait_lag_mm;
+  const bool aside_phase = r && begin_at_ && t >= *begin_at_ && !(end_at_ && t >= *end_at_) && stepped_ < r->max_side_mm;
+  const bool aside = aside_phase && !waits;  // they step aside holding the hand: waiting for it too
+  if (aside_phase && !stepping_) {
+    // Right of the way they lead (x forward, y left: right is (u.y, -u.x)).
+    const Eigen::Vector2d right(walking_.y(), -walking_.x());
+    const double b = r->back_deg * M_PI / 180;
+    dir_ = std::cos(b) * (pending_ == Heard::MoveLeft ? Eigen::Vector2d(-right) : right) - std::sin(b) * walking_;
+    if (!aside_at_) aside_at_ = t;
+  }
+  stepping_ = aside_phase;
+  Eigen::Vector2d side_v = Eigen::Vector2d::Zero();
+  if (aside) {
+    const double ds = std::min(r->side_speed_mm_s * dt, r->max_side_mm - stepped_);
+    offset_ += ds * dir_;
+    stepped_ += ds;
+    side_v = r->side_speed_mm_s * dir_;
+  }
+  if (aside_phase || waits) paused_ += dt;
+  path_t_ = t - paused_;  // the time spent stepping aside or waiting is not spent on the path (exactly t without)
+  Eigen::Vector3d v;
+  hand_ = spec_.handFrom(grip_, path_t_, &v) + Eigen::Vector3d(offset_.x(), offset_.y(), 0);
+  if (v.head<2>().norm() > 0) walking_ = v.head<2>().normalized();
+  velocity_ = aside ? Eigen::Vector3d(side_v.x(), side_v.y(), 0) : waits ? Eigen::Vector3d::Zero() : v;
 }
 
 double HumanSpec::stopsAt() const {
@@ -152,5 +221,6 @@ Eigen::Vector3d HumanSpec::pull(const Eigen::Vector3d& human_hand, const Eigen::
 
 PHRI_CONFIG_FIELDS(FtSensorParams)
 PHRI_CONFIG_FIELDS(HumanSpec)
+PHRI_CONFIG_FIELDS(AdviceReaction)
 
 }  // namespace phri::sim

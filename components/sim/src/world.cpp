@@ -36,6 +36,7 @@ void GroundObstacleSpec::fields(A& r) {
   r.optional("velocity_mm_s", velocity_mm_s);
   r.optional("appear_s", appear_s);
   r.optional("vanish_s", vanish_s);
+  r.optional("height_mm", height_mm);
 }
 
 config::Issues GroundObstacleSpec::validate() const {
@@ -43,6 +44,7 @@ config::Issues GroundObstacleSpec::validate() const {
   using config::formatNumber;
   using config::requireThat;
   const GroundShape k = shape;
+  if (height_mm) requireThat(is, *height_mm > 0 && *height_mm <= 5000, "height_mm", "expected in (0, 5000], got " + formatNumber(*height_mm));
   // The world a scenario can describe: 1 km around the start, obstacles up to 100 m, moving at up
   // to 10 m/s. Beyond that a value is a typo, and the geometry and plots lose their precision.
   auto within = [&](const char* key, const std::array<double, 2>& v, double bound) {

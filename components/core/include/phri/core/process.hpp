@@ -45,6 +45,9 @@ class Component {
   virtual void safeStop() noexcept {}  // send the final stop; must not throw
   virtual std::uint32_t rejectedInputs() const { return 0; }
   virtual std::uint32_t deadlineMisses() const { return 0; }
+  // Health beside the counters: whether the emergency stop holds it, and a short state line.
+  virtual bool estopLatched() const { return false; }
+  virtual std::string healthMessage() const { return {}; }
 };
 
 struct ProcessContext {

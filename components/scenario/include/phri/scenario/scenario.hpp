@@ -12,6 +12,7 @@
 #include "phri/force_sensing/model_kind.hpp"
 #include "phri/kinematics/kinematics.hpp"
 #include "phri/sim/base_sim.hpp"
+#include "phri/supervisor/speech_params.hpp"
 #include "phri/sim/ft_sensor.hpp"
 #include "phri/sim/laser.hpp"
 #include "phri/sim/world.hpp"
@@ -193,6 +194,8 @@ struct PlatformSpec {  // the `platform:` section of a scenario
   std::vector<GraspObject> objects;  // live: phri-sim reports the nearest visible one's handle
   force::AdmittanceParams admittance;
   sim::FtSensorParams ft_sensor;  // live runs only (the offline runner feeds the pull directly)
+  supervisor::SpeechRuleParams speech;  // the supervisor's speech rules (§6.5) on this run's VES state
+  std::optional<double> pass_x_mm;  // metrics: the platform has passed the blocking obstacles past this x (world)
   unsigned seed = 1;
   template <class A>
   void fields(A& a);  // the one field list: read, write and list (config::Reader, Writer, Lister)

@@ -7,6 +7,7 @@
 #include "phri/core/config.hpp"
 #include "phri/kinematics/model.hpp"
 
+#include <optional>
 #include <random>
 
 namespace phri::sim {
@@ -49,6 +50,23 @@ class FtSensorSim {
   Wrench gravity(const kin::Mat3& R) const;
 };
 
+// How the simulated person reacts to the robot's spoken advice (§6.5): reaction_s after hearing
+// "move to my right/left" they stop walking their path and step to the right/left of the way they
+// lead the robot (their path's direction there: the robot follows behind them) at side_speed, until
+// they hear "you can proceed as you wish" (and react to it) or have stepped max_side_mm; then they
+// walk the rest of their path shifted by what they stepped. A person who leads also waits for the
+// robot: while its hand is more than wait_lag_mm behind theirs they do not walk on (0: never wait).
+struct AdviceReaction {
+  double reaction_s = 1.0;
+  double side_speed_mm_s = 200;
+  double max_side_mm = 1500;
+  double wait_lag_mm = 0;
+  double back_deg = 0;  // the side step turned this much back toward the robot (room for it to turn)
+  template <class A>
+  void fields(A& a);  // the one field list: read, write and list (config::Reader, Writer, Lister)
+  config::Issues validate() const;
+};
+
 // The human partner who holds the robot's hand and walks a path (world frame, mm).
 struct HumanSpec {
   std::vector<std::array<double, 2>> path_mm;  // waypoints; the hand follows it at speed
@@ -64,6 +82,7 @@ struct HumanSpec {
   // this time constant (they stop leading). 0: they go on pulling toward where they stand, and the
   // robot comes to them.
   double stand_fade_s = 0;
+  std::optional<AdviceReaction> reacts_to_advice;  // none: the person walks their path whatever is said
   template <class A>
   void fields(A& a);  // the one field list: read, write and list (config::Reader, Writer, Lister)
   config::Issues validate() const;
@@ -89,6 +108,40 @@ struct HumanSpec {
   double stopsAt() const;
   // What the pull is multiplied by at t (stand_fade_s): 1 while walking.
   double pullFactor(double t) const;
+};
+
+// What the person heard the robot say (the rules that concern them).
+enum class Heard { MoveRight, MoveLeft, Proceed };
+
+// The person over time: their hand on the path from where they took the robot's hand (`grip`),
+// plus what they stepped aside on advice (AdviceReaction). Stepped at the simulation's rate.
+// Without a reaction (or with nothing heard) hand(t) is exactly HumanSpec::handFrom(grip, t).
+class Person {
+ public:
+  Person(const HumanSpec& spec, const Eigen::Vector3d& grip) : spec_(spec), grip_(grip) {}
+  void hear(Heard h, double t);
+  // Advance to t (non-decreasing): the hand and its velocity there. `robot_hand`: where the robot's
+  // hand is (AdviceReaction::wait_lag_mm).
+  void step(double t, const Eigen::Vector3d& robot_hand);
+  const Eigen::Vector3d& hand() const { return hand_; }
+  const Eigen::Vector3d& velocity() const { return velocity_; }
+  // The time along the path (t less what was spent stepping aside).
+  double pathTime() const { return path_t_; }
+  bool atPathEnd() const { return path_t_ >= spec_.stopsAt(); }
+  double pullFactor() const { return spec_.pullFactor(path_t_); }
+  std::optional<double> steppedAsideAt() const { return aside_at_; }  // when they first began to step aside
+  double sideOffsetMm() const { return offset_.norm(); }
+
+ private:
+  const HumanSpec& spec_;
+  Eigen::Vector3d grip_;
+  Eigen::Vector3d hand_ = Eigen::Vector3d::Zero(), velocity_ = Eigen::Vector3d::Zero();
+  Eigen::Vector2d offset_ = Eigen::Vector2d::Zero(), dir_ = Eigen::Vector2d::Zero();
+  double t_ = 0, path_t_ = 0, paused_ = 0, stepped_ = 0;
+  bool started_ = false, stepping_ = false;
+  std::optional<double> begin_at_, end_at_, aside_at_;  // when stepping aside begins, ends (after reacting)
+  std::optional<Heard> pending_;
+  Eigen::Vector2d walking_ = Eigen::Vector2d(1, 0);  // the path's last direction of travel
 };
 
 }  // namespace phri::sim

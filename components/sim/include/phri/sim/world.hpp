@@ -11,6 +11,7 @@
 #include <cmath>
 
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -64,6 +65,9 @@ struct GroundObstacleSpec {
   std::array<double, 2> velocity_mm_s{};     // every shape moves rigidly
   double appear_s = 0;
   double vanish_s = 1e9;
+  // Above the floor; none: full height (a wall, a cupboard). A low box (Fig 6.11's passages "formed
+  // by obstacles on the ground") stops the platform, but the arm may reach over it.
+  std::optional<double> height_mm;
   template <class A>
   void fields(A& a);  // the one field list: read, write and list (config::Reader, Writer, Lister)
   config::Issues validate() const;

@@ -1,0 +1,72 @@
+// phri estop: raise (or, with --reset, release) the latched emergency stop on phri/safety/estop, then
+// report which components hold their actuators at rest, from their health.
+#include "common_flags.hpp"
+#include "exit_codes.hpp"
+#include "timing_report.hpp"
+
+#include "phri/core/estop_watch.hpp"
+#include "phri/core/log.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <thread>
+
+namespace phri::estop_cli {
+namespace {
+
+struct Args {
+  cli::DdsFlags dds;
+  bool reset = false;
+  std::string reason = "operator";
+  double wait_s = 3;
+};
+
+int run(const Args& a) {
+  auto logger = makeLogger("estop", a.dds.log_level);
+  dds::Participant participant(a.dds.participant("phri-estop"), logger);
+  run_cli::HealthLedger health(participant);
+  EstopWatch estop(participant, "phri estop");
+  // Let discovery match the components' readers first: a reliable, transient-local event still
+  // reaches a reader matched later, but the report below needs their health.
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  if (a.reset) estop.reset(a.reason);
+  else estop.raise(a.reason);
+  const bool want = !a.reset;
+  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(a.wait_s);
+  std::map<std::string, phri::msg::ComponentHealth> seen;
+  const auto sent = std::chrono::steady_clock::now();
+  bool all = false;
+  while (std::chrono::steady_clock::now() < until) {
+    seen = health.snapshot();
+    all = !seen.empty();
+    for (const auto& [name, h] : seen)
+      if (h.state() == phri::msg::LIFECYCLE_ACTIVE && h.estop_latched() != want) all = false;
+    // Health comes at 1 Hz: the verdict needs one sent after the event.
+    if (all && std::chrono::steady_clock::now() - sent > std::chrono::milliseconds(1200)) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  std::printf("emergency stop %s (%s)\n", a.reset ? "reset" : "raised", a.reason.c_str());
+  for (const auto& [name, h] : seen)
+    if (h.state() == phri::msg::LIFECYCLE_ACTIVE)
+      std::printf("  %-20s %s\n", name.c_str(), h.estop_latched() ? "latched: actuators at rest" : "running");
+  if (seen.empty()) std::printf("  no component answered on this domain\n");
+  // Give the reliable writer time to deliver before the participant goes.
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  return all ? cli::kExitOk : cli::kExitFailure;
+}
+
+}  // namespace
+
+void addCommands(CLI::App& app, int& rc) {
+  static Args a;
+  auto* e = app.add_subcommand("estop", "raise the latched emergency stop (or release it with --reset)");
+  a.dds.add(e);
+  e->add_flag("--reset", a.reset, "release it: components come out of the stop, holding until commanded again");
+  e->add_option("--reason", a.reason, "why (logged by every component, shown in health)");
+  e->add_option("--wait", a.wait_s, "wait this long for every component's health to agree (s)")->check(CLI::Range(0.0, 60.0));
+  e->callback([&] { rc = cli::guarded("phri estop", [&] { return run(a); }); });
+}
+
+}  // namespace phri::estop_cli

@@ -1,0 +1,71 @@
+// The DDS side of the latched emergency stop: reads phri/safety/estop (every sample, from any
+// writer) into an EstopLatch, and raises or resets it. A control loop asks latched() each step.
+#pragma once
+
+#include "phri/core/dds.hpp"
+#include "phri/core/estop.hpp"
+#include "phri/core/log.hpp"
+#include "phri/core/msg_time.hpp"
+
+#include <phri_msgs/supervisorPubSubTypes.h>
+
+#include <atomic>
+#include <mutex>
+
+namespace phri {
+
+class EstopWatch {
+ public:
+  EstopWatch(dds::Participant& participant, std::string component, Logger logger = nullptr)
+      : component_(std::move(component)),
+        logger_(std::move(logger)),
+        reader_(participant, "phri/safety/estop", 0, [this](const phri::msg::EmergencyStop& m) { onEvent(m); }),
+        writer_(participant, "phri/safety/estop") {}
+
+  bool latched() const { return latched_.load(std::memory_order_acquire); }
+  // Raise it from this component (a fault it detected); reset it (the operator's explicit reset).
+  void raise(const std::string& reason) { send(true, reason); }
+  void reset(const std::string& reason) { send(false, reason); }
+  std::string describe() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return latch_.describe();
+  }
+  EstopEvent lastRaise() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return latch_.lastRaise();
+  }
+  std::uint64_t changes() const { return changes_.load(); }
+
+ private:
+  void send(bool raise, const std::string& reason) {
+    phri::msg::EmergencyStop m;
+    setTimeNow(m.header().stamp());
+    m.raise(raise);
+    m.source(component_.substr(0, 64));
+    m.reason(reason.substr(0, 128));
+    writer_.write(m);
+    onEvent(m);  // our own event counts at once (the reader may not see its own writer)
+  }
+  void onEvent(const phri::msg::EmergencyStop& m) {
+    const double stamp = m.header().stamp().sec() + 1e-9 * m.header().stamp().nanosec();
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!latch_.apply({m.raise(), std::string(m.source().c_str()), std::string(m.reason().c_str()), stamp})) return;
+    latched_.store(latch_.latched(), std::memory_order_release);
+    ++changes_;
+    if (logger_) {
+      if (latch_.latched()) logger_->warn("emergency stop {}: bringing the actuators to rest", latch_.describe());
+      else logger_->warn("emergency stop reset by {} ({})", m.source().c_str(), m.reason().c_str());
+    }
+  }
+
+  std::string component_;
+  Logger logger_;
+  mutable std::mutex mutex_;
+  EstopLatch latch_;
+  std::atomic<bool> latched_{false};
+  std::atomic<std::uint64_t> changes_{0};
+  dds::Reader<phri::msg::EmergencyStopPubSubType> reader_;
+  dds::Writer<phri::msg::EmergencyStopPubSubType> writer_;
+};
+
+}  // namespace phri
