@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=RelWithDebInfo
 
-.PHONY: fault-matrix soak-live all deps build test demo bench soak-base-stall campaigns perception-campaign clean
+.PHONY: fault-matrix estop-campaign soak-live all deps build test demo bench soak-base-stall campaigns perception-campaign clean
 
 all: build
 
@@ -47,6 +47,11 @@ soak-base-stall: build
 fault-matrix: build
 	$(BUILD)/bin/integration_tests --gtest_filter='All/FaultMatrix.*' 2>&1 | tee $(BUILD)/fault-matrix.log | \
 	  grep -E '^(CELL|\[  FAILED|\[  PASSED)'; grep -q '^\[  PASSED  \] 16 tests' $(BUILD)/fault-matrix.log
+
+# The latched emergency stop, 50 trials at random moments of a live walk (docs/supervisor.md).
+estop-campaign: build
+	$(BUILD)/bin/integration_tests --gtest_filter='EstopCampaign.*' 2>&1 | tee $(BUILD)/estop-campaign.log | \
+	  grep -E '^(ESTOP|estop seed|\[  FAILED|\[  PASSED)'; grep -q '^\[  PASSED  \] 1 test' $(BUILD)/estop-campaign.log
 
 # Live soaks of the demo (docs/live-timing.md): 20 runs of 60 s with each step trigger.
 soak-live: build

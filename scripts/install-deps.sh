@@ -13,6 +13,7 @@ packages=(
   liborocos-kdl-dev                           # test and benchmark oracle only
   python3-matplotlib                          # the run folders' plots (scripts/phri_plot.py)
   python3-yaml                                # tests: the parameter reference against the shipped scenarios
+  libespeak-ng-dev                            # phri-speech: speech synthesis (brings espeak-ng-data)
 )
 
 missing=()

@@ -47,6 +47,7 @@ class BaseControlComponent : public Component {
     return static_cast<std::uint32_t>(scan_.counters().deadline_missed.load());
   }
   bool estopLatched() const override { return estop_.latched(); }
+  bool commandsActuators() const override { return true; }
   std::string healthMessage() const override { return estop_.latched() ? "emergency stop " + estop_.describe() : ""; }
 
   Step step() override {

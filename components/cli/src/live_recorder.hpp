@@ -79,6 +79,7 @@ class LiveRecorder {
   const std::vector<phri::msg::GroundTruth>& truth() const { return truth_; }
   const std::vector<phri::msg::SimFault>& faults() const { return faults_; }
   std::mutex& mutex() { return mutex_; }  // for status() while running
+  dds::Participant& participant() { return participant_; }  // for the callers' own readers
 
   // Writes the recordings and the joint-velocity figure; fills the metrics every live run has.
   void finish(const LivePlan& plan, const kin::ChainModel& model, const std::string& title, nlohmann::json& m);

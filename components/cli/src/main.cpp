@@ -27,6 +27,9 @@ void addCommands(CLI::App& app, int& rc);
 namespace phri::campaign_cli {
 void addCommands(CLI::App& app, int& rc);
 }
+namespace phri::task_cli {
+void addCommands(CLI::App& app, int& rc);
+}
 namespace phri::estop_cli {
 void addCommands(CLI::App& app, int& rc);
 }
@@ -64,6 +67,7 @@ int main(int argc, char** argv) {
   phri::campaign_cli::addCommands(app, rc);
   phri::perception_cli::addCommands(app, rc);
   phri::estop_cli::addCommands(app, rc);
+  phri::task_cli::addCommands(app, rc);
 
   try {
     app.parse(argc, argv);

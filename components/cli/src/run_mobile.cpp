@@ -9,6 +9,13 @@
 #include "phri/core/atomic_file.hpp"
 #include "phri//base_control/process_params.hpp"
 #include "phri/force_sensing/process_params.hpp"
+#include "phri/supervisor/process_params.hpp"
+
+#include <phri_msgs/supervisorPubSubTypes.h>
+
+#include <iomanip>
+#include <map>
+#include <sstream>
 #include "phri/kinematics/kinematics.hpp"
 #include "phri/scenario/plot.hpp"
 #include "phri/scenario/run_folder.hpp"
@@ -38,7 +45,50 @@ void writeComponentConfigs(const scenario::Scenario& sc, const LivePlan& plan) {
   f.rate_hz = sc.platform->ft_sensor.rate_hz;
   f.admittance = sc.platform->admittance;
   writeFileAtomically((plan.out / "force_sensing.yaml").string(), config::toYaml(f));
+  supervisor::SupervisorParams sp;
+  sp.rate_hz = sc.platform->control_rate_hz;
+  sp.speech = sc.platform->speech;
+  writeFileAtomically((plan.out / "supervisor.yaml").string(), config::toYaml(sp));
+  supervisor::SpeechProcessParams speech;
+  speech.output = supervisor::SpeechOutput::Wav;  // a run folder keeps what was said
+  writeFileAtomically((plan.out / "speech.yaml").string(), config::toYaml(speech));
 }
+
+// What phri-speech said during the run (phri/speech/utterance): speech.csv and the counts by rule.
+struct SpeechLog {
+  std::mutex mutex;
+  std::vector<phri::msg::SpeechUtterance> said;
+  dds::Reader<phri::msg::SpeechUtterancePubSubType> reader;
+  explicit SpeechLog(dds::Participant& p)
+      : reader(p, "phri/speech/utterance", 0, [this](const phri::msg::SpeechUtterance& u) {
+          std::lock_guard<std::mutex> lock(mutex);
+          said.push_back(u);
+        }) {}
+  void write(const fs::path& out, json& m) {
+    std::lock_guard<std::mutex> lock(mutex);
+    std::ostringstream csv;
+    csv << "said_wall_s,requested_wall_s,rule,text,phi1_deg,l2_mm,f2,condition_held_s,duration_s,wav_file\n";
+    std::map<std::string, int> counts;
+    double max_latency = 0;
+    for (const auto& u : said) {
+      const double at = seconds(u.header().stamp()), asked = seconds(u.requested());
+      max_latency = std::max(max_latency, at - asked);
+      const std::string rule = u.rule().c_str();
+      ++counts[rule];
+      csv << std::fixed << std::setprecision(3) << at << "," << asked << "," << rule << ",\"" << u.text().c_str() << "\","
+          << u.cause().phi1_rad() * 180 / M_PI << "," << u.cause().l2_mm() << "," << u.cause().f2() << ","
+          << u.cause().condition_s() << "," << u.duration_s() << "," << fs::path(u.wav_file().c_str()).filename().string() << "\n";
+    }
+    writeFileAtomically((out / "speech.csv").string(), csv.str());
+    for (const auto& [p, n] : {std::pair{"move_right", 0}, {"move_left", 0}, {"proceed", 0}, {"pull_hard", 0},
+                               {"push_hard", 0}, {"too_fast", 0}}) {
+      (void)n;
+      m[std::string("said_") + p] = counts["ves." + std::string(p)];
+    }
+    m["said_emergency_stop"] = counts["safety.emergency_stop"];
+    m["speech_request_to_said_max_s"] = said.empty() ? json(nullptr) : json(max_latency);
+  }
+};
 
 struct TruthSample {
   double t = 0;
@@ -134,8 +184,12 @@ int runMobile(const scenario::Scenario& sc, LivePlan& plan) {
   plan.system.components = {liveComponent(plan, "sim", "phri-sim", "scenario.yaml", 91, /*ends_run*/ true, /*stops_last*/ true),
                             liveComponent(plan, "arm_control", "phri-arm-control", "arm_control.yaml", 80),
                             liveComponent(plan, "base_control", "phri-base-control", "base_control.yaml", 75),
-                            liveComponent(plan, "force_sensing", "phri-force-sensing", "force_sensing.yaml", 78)};
+                            liveComponent(plan, "force_sensing", "phri-force-sensing", "force_sensing.yaml", 78),
+                            // Normal scheduling: speech rules at the VES's rate and synthesis are no control loop.
+                            liveComponent(plan, "supervisor", "phri-supervisor", "supervisor.yaml", 0),
+                            liveComponent(plan, "speech", "phri-speech", "speech.yaml", 0)};
   LiveRecorder rec(plan, sc);
+  SpeechLog speech(rec.participant());
   const int rc = rec.run(plan, [&rec] {
     std::lock_guard<std::mutex> lock(rec.mutex());
     const double x = rec.truth().empty() ? 0.0 : rec.truth().back().base_pose_mm().position().x();
@@ -161,6 +215,7 @@ int runMobile(const scenario::Scenario& sc, LivePlan& plan) {
   m["min_platform_clearance_mm"] = std::isfinite(pt.min_clearance_mm) ? json(pt.min_clearance_mm) : json(nullptr);
   m["min_obstacle_clearance_mm"] = arm_clear ? json(*arm_clear) : json(nullptr);
   m["max_platform_x_mm"] = pt.max_x_mm;
+  speech.write(plan.out, m);
   m["offline"] = scenario::metricsJson(off.metrics);
   scenario::writeMetrics(plan.out, m);  // atomically
   scenario::renderFigures(plan.out.string());

@@ -130,6 +130,7 @@ int runComponent(int argc, char** argv, const std::string& name, const Component
     h.deadline_misses(component->deadlineMisses());
     h.message((msg.empty() ? component->healthMessage() : msg).substr(0, 255));
     h.estop_latched(component->estopLatched());
+    h.commands_actuators(component->commandsActuators());
     h.uptime_s(std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
     h.cpu_s(processCpuSeconds());
     std::size_t i = 0;

@@ -138,10 +138,18 @@ void Person::hear(Heard h, double t) {
   stepped_ = 0;
 }
 
-void Person::step(double t, const Eigen::Vector3d& robot_hand) {
+void Person::step(double t, const Eigen::Vector3d& robot_hand, bool frozen) {
   const double dt = started_ ? std::max(0.0, t - t_) : 0.0;
   started_ = true;
   t_ = t;
+  if (frozen) {
+    paused_ += dt;
+    if (begin_at_) *begin_at_ += dt;  // what they were about to do waits too
+    if (end_at_) *end_at_ += dt;
+    path_t_ = t - paused_;
+    velocity_.setZero();
+    return;
+  }
   const AdviceReaction* r = spec_.reacts_to_advice ? &*spec_.reacts_to_advice : nullptr;
   const bool waits = r && r->wait_lag_mm > 0 && (hand_ - robot_hand).norm() > r->wait_lag_mm;
   const bool aside_phase = r && begin_at_ && t >= *begin_at_ && !(end_at_ && t >= *end_at_) && stepped_ < r->max_side_mm;

@@ -6,6 +6,7 @@
 
 #include "phri/sim/writer_watch.hpp"
 
+#include "phri/core/estop_watch.hpp"
 #include "phri/core/msg_time.hpp"
 #include "phri/sim/base_sim.hpp"
 #include "phri/sim/ft_sensor.hpp"
@@ -13,6 +14,7 @@
 #include "phri/sim/world.hpp"
 
 #include <phri_msgs/perceptionPubSubTypes.h>
+#include <phri_msgs/supervisorPubSubTypes.h>
 
 #include <limits>
 
@@ -40,7 +42,9 @@ class PlatformStage : public Stage {
         twist_(ctx.participant, "phri/arm/hand_twist", sc_.sim.task_rate_hz),
         truth_(ctx.participant, "sim/ground_truth", sc_.sim.joint_state_rate_hz),
         base_cmd_(ctx.participant, "cmd_vel", sc_.platform->control_rate_hz,
-                  [this](const geometry_msgs::msg::Twist& m) { onBase(m); }) {
+                  [this](const geometry_msgs::msg::Twist& m) { onBase(m); }),
+        heard_(ctx.participant, "phri/speech/utterance", 0, [this](const phri::msg::SpeechUtterance& u) { onHeard(u); }),
+        estop_(ctx.participant, "phri-sim (the person)") {
     if (sc_.platform->arm_mount_rpy_deg != std::array<double, 3>{})
       throw config::Error(sc_.file + ": platform.arm_mount_rpy_deg: the live system needs the chain's base frame to be {0}");
     base_cmd_.onDeadlineMissed([this](std::uint64_t) { base_deadline_ = true; });
@@ -54,6 +58,7 @@ class PlatformStage : public Stage {
     scan_msg_.range_max(static_cast<float>(lp.range_max_mm * 1e-3));
     kin::forwardKinematics(model_, data_, scenario::initialConfiguration(sc_, model_));
     grip_ = handWorld();
+    if (sc_.platform->human) person_.emplace(*sc_.platform->human, grip_);
     logger_->info("mobile scenario '{}': {} s, waiting for the arm controller in hand-velocity mode", sc_.name, sc_.duration_s);
   }
 
@@ -78,6 +83,7 @@ class PlatformStage : public Stage {
     if (base_deadline_.exchange(false) && started_) base_.commandDeadlineMissed(t_, base_cmd_.qos().deadline_s);
     world_.primitivesAt(t_, prims_);
     if (started_) base_.step(dt, t_, prims_);
+    stepPerson();
     const auto& v = base_.twist();
     if (base_.braking() && !base_rest_reported_ && v.vx_mm_s == 0 && v.vy_mm_s == 0 && v.wz_rad_s == 0) {
       base_rest_reported_ = true;
@@ -138,11 +144,38 @@ class PlatformStage : public Stage {
     truth_.write(gt_);
   }
   kin::Vec3 human(kin::Vec3* v = nullptr) const {
-    if (!sc_.platform->human) return handWorld();
-    kin::Vec3 vh;
-    const kin::Vec3 p = sc_.platform->human->handFrom(grip_, started_ ? t_ : 0, &vh);
-    if (v) *v = vh;
-    return p;
+    if (!person_) return handWorld();
+    if (v) *v = person_->velocity();
+    return person_->hand();
+  }
+  // The person: their path, what they heard phri-speech say (they react to the advice), and an
+  // emergency stop, on which they stand and wait for the robot.
+  void stepPerson() {
+    if (!person_) return;
+    std::vector<sim::Heard> heard;
+    {
+      std::lock_guard<std::mutex> lock(heard_mutex_);
+      heard.swap(heard_pending_);
+    }
+    for (const auto h : heard) person_->hear(h, t_);
+    const bool latched = estop_.latched();
+    if (latched != estop_seen_) {
+      estop_seen_ = latched;
+      logger_->warn("emergency stop {} at t = {:.3f} s: the person {}", latched ? "latched" : "released", t_,
+                    latched ? "stands and waits" : "goes on");
+    }
+    person_->step(started_ ? t_ : 0, handWorld(), latched);
+  }
+  void onHeard(const phri::msg::SpeechUtterance& u) {
+    const std::string rule = u.rule().c_str();
+    std::optional<sim::Heard> h;
+    if (rule == "ves.move_right") h = sim::Heard::MoveRight;
+    if (rule == "ves.move_left") h = sim::Heard::MoveLeft;
+    if (rule == "ves.proceed") h = sim::Heard::Proceed;
+    if (!h) return;
+    logger_->info("the person hears \"{}\"", u.text().c_str());
+    std::lock_guard<std::mutex> lock(heard_mutex_);
+    heard_pending_.push_back(*h);
   }
   void publishOdomAndTask() {
     const auto& o = base_.odometry();
@@ -212,7 +245,7 @@ class PlatformStage : public Stage {
     sim::Wrench ext = sim::Wrench::Zero();
     if (sc_.platform->human && started_) {
       ext.head<3>() = base_.pose().vectorToBase(sc_.platform->human->pull(target, vh, hand, hand_v, released_) *
-                                                  sc_.platform->human->pullFactor(t_));
+                                                  person_->pullFactor());
     }
     const sim::Wrench w = ft_.read(kin::handRotation(model_, data_), ext, 1.0 / sc_.platform->ft_sensor.rate_hz);
     wr_.wrench().force().x(w[0]), wr_.wrench().force().y(w[1]), wr_.wrench().force().z(w[2]);
@@ -235,6 +268,10 @@ class PlatformStage : public Stage {
   double last_hand_t_ = 0;
   bool last_hand_valid_ = false, started_ = false, base_rest_reported_ = false;
   bool released_ = false;  // the simulated person let go of the hand (HumanSpec::release_distance_mm)
+  std::optional<sim::Person> person_;
+  bool estop_seen_ = false;
+  std::mutex heard_mutex_;
+  std::vector<sim::Heard> heard_pending_;
   phri::dds::Writer<sensor_msgs::msg::LaserScanPubSubType> scan_;
   phri::dds::Writer<geometry_msgs::msg::PoseStampedPubSubType> odom_;
   phri::dds::Writer<geometry_msgs::msg::WrenchStampedPubSubType> wrench_;
@@ -247,6 +284,8 @@ class PlatformStage : public Stage {
   bool base_pending_ = false;
   std::atomic<bool> base_deadline_{false};
   phri::dds::Reader<geometry_msgs::msg::TwistPubSubType> base_cmd_;
+  phri::dds::Reader<phri::msg::SpeechUtterancePubSubType> heard_;
+  phri::EstopWatch estop_;
   sim::WriterWatch writers_{"cmd_vel"};
   sensor_msgs::msg::LaserScan scan_msg_;
   geometry_msgs::msg::PoseStamped odom_msg_;

@@ -103,3 +103,46 @@ PHRI_CONFIG_FIELDS(PhraseBook)
 PHRI_CONFIG_FIELDS(SpeechRuleParams)
 
 }  // namespace phri::supervisor
+
+#include "phri/supervisor/process_params.hpp"
+
+namespace phri::supervisor {
+
+template <class A>
+void SupervisorParams::fields(A& r) {
+  r.optional("rate_hz", rate_hz);
+  r.optional("ves_timeout_s", ves_timeout_s);
+  r.optional("speech", speech);
+  r.optional("phrases", phrases);
+  r.optional("phrases_file", phrases_file);
+}
+
+config::Issues SupervisorParams::validate() const {
+  config::Issues is;
+  config::requireThat(is, rate_hz > 0 && rate_hz <= 1000, "rate_hz", "expected a value in (0, 1000], got " + config::formatNumber(rate_hz));
+  config::requireThat(is, ves_timeout_s > 0 && ves_timeout_s <= 5, "ves_timeout_s",
+                      "expected a value in (0, 5], got " + config::formatNumber(ves_timeout_s));
+  return is;
+}
+
+template <class A>
+void SpeechProcessParams::fields(A& r) {
+  r.optional("voice", voice);
+  r.optional("rate_wpm", rate_wpm);
+  r.optional("output", output);
+  r.optional("wav_dir", wav_dir);
+  r.optional("max_queue", max_queue);
+}
+
+config::Issues SpeechProcessParams::validate() const {
+  config::Issues is;
+  config::requireThat(is, rate_wpm >= 80 && rate_wpm <= 450, "rate_wpm", "expected 80..450, got " + std::to_string(rate_wpm));
+  config::requireThat(is, !voice.empty(), "voice", "expected a voice name, e.g. en");
+  config::requireThat(is, max_queue >= 1 && max_queue <= 256, "max_queue", "expected 1..256, got " + std::to_string(max_queue));
+  return is;
+}
+
+PHRI_CONFIG_FIELDS(SupervisorParams)
+PHRI_CONFIG_FIELDS(SpeechProcessParams)
+
+}  // namespace phri::supervisor

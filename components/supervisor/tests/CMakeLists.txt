@@ -1,5 +1,5 @@
-add_executable(supervisor_tests test_speech_rules.cpp)
-target_link_libraries(supervisor_tests PRIVATE phri_supervisor GTest::gtest_main)
+add_executable(supervisor_tests test_speech_rules.cpp test_tasks_and_synth.cpp)
+target_link_libraries(supervisor_tests PRIVATE phri_supervisor phri_speech_synth GTest::gtest_main)
 target_compile_definitions(supervisor_tests PRIVATE PHRI_SOURCE_DIR="${PHRI_SOURCE_DIR}")
 phri_target_warnings(supervisor_tests)
 gtest_discover_tests(supervisor_tests PROPERTIES LABELS unit)

@@ -28,6 +28,7 @@
 #include <mutex>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -182,6 +183,25 @@ class Writer {
   }
   const EventCounters& counters() const { return counters_; }
   const TopicSpec& spec() const { return spec_; }
+  // Reliable topics: until every matched reader acknowledged what was written (false: timed out).
+  bool waitForAcknowledgments(double seconds) {
+    eprosima::fastrtps::Duration_t d(seconds);
+    return writer_->wait_for_acknowledgments(d) == ReturnCode_t::RETCODE_OK;
+  }
+  // Until at least `readers` readers matched and none more for `settle_s` (discovery done), or
+  // `timeout_s`; returns the number matched.
+  int waitForReaders(int readers, double settle_s, double timeout_s) const {
+    const auto t0 = std::chrono::steady_clock::now();
+    auto changed = t0;
+    int last = counters_.matched.load();
+    while (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < timeout_s) {
+      const int m = counters_.matched.load();
+      if (m != last) last = m, changed = std::chrono::steady_clock::now();
+      if (m >= readers && std::chrono::duration<double>(std::chrono::steady_clock::now() - changed).count() >= settle_s) break;
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    return counters_.matched.load();
+  }
 
  private:
   const TopicSpec& spec_;

@@ -10,6 +10,7 @@
 #include <phri_msgs/supervisorPubSubTypes.h>
 
 #include <atomic>
+#include <cmath>
 #include <mutex>
 
 namespace phri {
@@ -35,6 +36,23 @@ class EstopWatch {
     return latch_.lastRaise();
   }
   std::uint64_t changes() const { return changes_.load(); }
+  // For a short-lived sender (phri estop): discovery first, delivery after.
+  int waitForReaders(int readers, double settle_s, double timeout_s) const {
+    return writer_.waitForReaders(readers, settle_s, timeout_s);
+  }
+  bool flush(double timeout_s) { return writer_.waitForAcknowledgments(timeout_s); }
+  // Republish another writer's raise with its own stamp (so a late joiner still gets it after that
+  // writer is gone, and the newest-raise-against-newest-reset verdict is unchanged).
+  void relay(const EstopEvent& e) {
+    phri::msg::EmergencyStop m;
+    const double sec = std::floor(e.stamp_s);
+    m.header().stamp().sec(static_cast<std::int32_t>(sec));
+    m.header().stamp().nanosec(static_cast<std::uint32_t>(std::lround((e.stamp_s - sec) * 1e9) % 1000000000));
+    m.raise(e.raise);
+    m.source((e.source + " via " + component_).substr(0, 64));
+    m.reason(e.reason.substr(0, 128));
+    writer_.write(m);
+  }
 
  private:
   void send(bool raise, const std::string& reason) {

@@ -47,6 +47,7 @@ class Component {
   virtual std::uint32_t deadlineMisses() const { return 0; }
   // Health beside the counters: whether the emergency stop holds it, and a short state line.
   virtual bool estopLatched() const { return false; }
+  virtual bool commandsActuators() const { return false; }
   virtual std::string healthMessage() const { return {}; }
 };
 

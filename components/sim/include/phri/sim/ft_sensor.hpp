@@ -122,7 +122,8 @@ class Person {
   void hear(Heard h, double t);
   // Advance to t (non-decreasing): the hand and its velocity there. `robot_hand`: where the robot's
   // hand is (AdviceReaction::wait_lag_mm).
-  void step(double t, const Eigen::Vector3d& robot_hand);
+  // `frozen`: they stand where they are (the robot stopped on an emergency stop: they wait for it).
+  void step(double t, const Eigen::Vector3d& robot_hand, bool frozen = false);
   const Eigen::Vector3d& hand() const { return hand_; }
   const Eigen::Vector3d& velocity() const { return velocity_; }
   // The time along the path (t less what was spent stepping aside).

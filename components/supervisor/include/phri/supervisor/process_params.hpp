@@ -1,0 +1,39 @@
+// phri-supervisor's and phri-speech's config files (one field list each: the process reads it,
+// `phri run` writes it, `phri params` documents it).
+#pragma once
+
+#include "phri/supervisor/speech_params.hpp"
+
+#include <string>
+
+namespace phri::supervisor {
+
+struct SupervisorParams {
+  double rate_hz = 50;
+  double ves_timeout_s = 0.2;  // an older VES state is no reading: the rules say nothing and start again
+  SpeechRuleParams speech;
+  PhraseBook phrases;          // the wording; or from phrases_file (relative to this file), which wins
+  std::string phrases_file;
+  template <class A>
+  void fields(A& a);  // the one field list: read, write and list (config::Reader, Writer, Lister)
+  config::Issues validate() const;
+};
+
+enum class SpeechOutput { Auto, Device, Wav };
+constexpr auto enumNames(SpeechOutput) {
+  using N = config::EnumName<SpeechOutput>;
+  return std::array{N{"auto", SpeechOutput::Auto}, N{"device", SpeechOutput::Device}, N{"wav", SpeechOutput::Wav}};
+}
+
+struct SpeechProcessParams {
+  std::string voice = "en";
+  int rate_wpm = 150;
+  SpeechOutput output = SpeechOutput::Auto;  // auto: the audio device when there is one, else WAV files
+  std::string wav_dir = "speech";            // relative to this file
+  int max_queue = 16;                        // more waiting requests: the oldest non-urgent one is dropped, counted
+  template <class A>
+  void fields(A& a);  // the one field list: read, write and list (config::Reader, Writer, Lister)
+  config::Issues validate() const;
+};
+
+}  // namespace phri::supervisor
