@@ -66,7 +66,7 @@ void runEstops(int domain_offset, unsigned seed, int trials, RunStats& stats) {
   const std::string out = testing::TempDir() + "phri_estop_" + std::to_string(seed);
   const std::string domain = std::to_string(testDomain(domain_offset));
   ChildProcess run({PHRI_BIN, "run", std::string(PHRI_SOURCE_DIR) + "/config/scenarios/live_estop_walk.yaml", "--out", out,
-                    "--duration", std::to_string(10 + 16 * trials), "--domain", domain, "--log-level", "info"});
+                    "--duration", std::to_string(10 + 30 * trials), "--domain", domain, "--log-level", "info"});
   std::string log;
   bool started = false;
   while (!started) {

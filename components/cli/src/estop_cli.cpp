@@ -28,17 +28,18 @@ int run(const Args& a) {
   dds::Participant participant(a.dds.participant("phri-estop"), logger);
   run_cli::HealthLedger health(participant);
   dds::Writer<phri::msg::EmergencyStopPubSubType> writer(participant, "phri/safety/estop");
-  // Discovery first (a reader matched and none more for 2 s: on a loaded host with real-time
-  // loops it trickles in), so that the event reaches every component before this short-lived
-  // participant goes; a reader matched later still gets it from the transient-local history while
-  // we live (and a raise from phri-supervisor's relay after that).
-  const int readers = writer.waitForReaders(1, 2.0, 8.0);
+  // Sent as soon as a reader matched (the latency of a stop is discovery's first match); then this
+  // short-lived participant stays until no new reader matched for 2 s (on a loaded host with
+  // real-time loops discovery trickles in over seconds): a reader matched later gets the event
+  // from the transient-local history meanwhile (and a raise from phri-supervisor's relay after).
+  writer.waitForReaders(1, 0.0, 8.0);
   phri::msg::EmergencyStop ev;
   setTimeNow(ev.header().stamp());
   ev.raise(!a.reset);
   ev.source("phri estop");
   ev.reason(a.reason.substr(0, 128));
-  writer.write(ev);
+  writer.write(ev);  // with no reader yet, the history delivers it to one that matches below
+  const int readers = writer.waitForReaders(1, 2.0, 8.0);
   if (readers == 0) {
     std::fprintf(stderr, "phri estop: no component listens to phri/safety/estop on domain %d\n", participant.domainId());
     return cli::kExitFailure;
