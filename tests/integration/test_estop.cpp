@@ -53,13 +53,10 @@ int runCli(const std::vector<std::string>& args, std::string& log) {
   return st && WIFEXITED(*st) ? WEXITSTATUS(*st) : -1;
 }
 
-struct Trial {
-  double latched_t = NAN, released_t = NAN;
-};
-
 struct RunStats {
   int trials = 0, moving_at_raise = 0, failures = 0;
   double max_arm_rest_s = 0, max_platform_rest_s = 0;
+  double max_spread_s = 0;  // between the arm's and the platform's latch
 };
 
 void runEstops(int domain_offset, unsigned seed, int trials, RunStats& stats) {
@@ -105,69 +102,58 @@ void runEstops(int domain_offset, unsigned seed, int trials, RunStats& stats) {
   done = true;
   drain.join();
   EXPECT_TRUE(st && WIFEXITED(*st)) << log;
-  // The simulator's time line of the stops. Each component hears the reset when its reader
-  // matched the short-lived `phri estop` (on a loaded host up to a second apart): the hold ends at
-  // the first actuator component's reset, mapped to scenario time through the simulator's clock.
-  std::vector<Trial> ts;
-  const std::regex latch(R"(^\[sim\] (\d\d):(\d\d):([0-9.]+) .*emergency stop (latched|released) at t = ([0-9.]+) s)");
-  const std::regex reset(R"(^\[(arm_control|base_control)\] (\d\d):(\d\d):([0-9.]+) .*emergency stop reset by)");
-  const std::regex raised(R"(^\[(arm_control|base_control)\] (\d\d):(\d\d):([0-9.]+) .*emergency stop latched by)");
+  // Each component latches and resets when its own reader gets the event: the short-lived
+  // `phri estop` sends at its first matched reader and the others follow as they match (on a
+  // loaded host up to a second apart). So each actuator is judged from its own component's latch
+  // to its own reset (their log lines, mapped to scenario time through the simulator's clock).
+  const std::regex sim_line(R"(^\[sim\] (\d\d):(\d\d):([0-9.]+) .*emergency stop (latched|released) at t = ([0-9.]+) s)");
+  const std::regex comp_line(
+      R"(^\[(arm_control|base_control)\] (\d\d):(\d\d):([0-9.]+) .*emergency stop (latched by|reset by))");
   const auto wall = [](const std::smatch& m, int i) {
     return 3600 * std::stod(m[i]) + 60 * std::stod(m[i + 1]) + std::stod(m[i + 2]);
   };
   double offset = NAN;  // scenario time - wall time of day
-  std::vector<double> resets, raises;
+  std::vector<double> arm_latch, arm_reset, base_latch, base_reset;
   std::istringstream lines(log);
   std::string line;
   while (std::getline(lines, line)) {
     std::smatch m;
-    if (std::regex_search(line, m, reset)) {
-      resets.push_back(wall(m, 2));
-      continue;
+    if (std::regex_search(line, m, comp_line)) {
+      const bool arm = m[1] == "arm_control", latch = m[5] == "latched by";
+      (arm ? (latch ? arm_latch : arm_reset) : (latch ? base_latch : base_reset)).push_back(wall(m, 2));
+    } else if (std::regex_search(line, m, sim_line)) {
+      offset = std::stod(m[5]) - wall(m, 1);
     }
-    if (std::regex_search(line, m, raised)) {
-      raises.push_back(wall(m, 2));
-      continue;
-    }
-    if (!std::regex_search(line, m, latch)) continue;
-    offset = std::stod(m[5]) - wall(m, 1);
-    if (m[4] == "latched") ts.push_back({std::stod(m[5]), NAN});
-    else if (!ts.empty()) ts.back().released_t = std::stod(m[5]);
   }
-  // The latch likewise: rest times count from the first actuator component that latched.
-  for (auto& tr : ts) {
-    for (double w : resets)
-      if (std::isfinite(offset) && w + offset > tr.latched_t && w + offset < tr.released_t) tr.released_t = w + offset;
-    for (double w : raises)
-      if (std::isfinite(offset) && w + offset < tr.latched_t && w + offset > tr.latched_t - 1.0) tr.latched_t = w + offset;
+  ASSERT_TRUE(std::isfinite(offset)) << log;
+  for (auto* v : {&arm_latch, &arm_reset, &base_latch, &base_reset}) {
+    ASSERT_EQ(static_cast<int>(v->size()), trials) << log << cli_log;
+    for (double& w : *v) w += offset;
   }
-  ASSERT_EQ(static_cast<int>(ts.size()), trials) << log << cli_log;
   const auto js = readCsv(out + "/recording/joint_states.csv");     // t, q1..7, qdot1..7
   const auto gt = readCsv(out + "/recording/ground_truth.csv");     // t, x, y, yaw, ...
   ASSERT_FALSE(js.empty());
   ASSERT_FALSE(gt.empty());
-  for (std::size_t k = 0; k < ts.size(); ++k) {
-    const Trial& tr = ts[k];
-    ASSERT_TRUE(std::isfinite(tr.released_t)) << "trial " << k << " never released\n" << log;
+  for (std::size_t k = 0; k < static_cast<std::size_t>(trials); ++k) {
     ++stats.trials;
     // Moving at the raise (the person leads): any joint faster than 0.01 rad/s or the platform.
-    bool moving = false;
+    bool moving = false, moved_after_rest = false;
     double arm_rest = NAN, platform_rest = NAN;
-    bool moved_after_rest = false;
+    const double a0 = arm_latch[k], a1 = arm_reset[k], b0 = base_latch[k], b1 = base_reset[k];
     for (const auto& r : js) {
-      if (r.size() < 15 || r[0] < tr.latched_t - 0.1 || r[0] > tr.released_t) continue;
+      if (r.size() < 15 || r[0] < a0 - 0.1 || r[0] > a1) continue;
       double vmax = 0;
       for (int i = 8; i < 15; ++i) vmax = std::max(vmax, std::abs(r[static_cast<std::size_t>(i)]));
-      if (r[0] <= tr.latched_t) moving |= vmax > 0.01;
-      else if (vmax == 0 && std::isnan(arm_rest)) arm_rest = r[0] - tr.latched_t;
+      if (r[0] <= a0) moving |= vmax > 0.01;
+      else if (vmax == 0 && std::isnan(arm_rest)) arm_rest = r[0] - a0;
       else if (vmax > 0 && !std::isnan(arm_rest)) moved_after_rest = true;
     }
     for (std::size_t i = 1; i < gt.size(); ++i) {
       const auto &a = gt[i - 1], &b = gt[i];
-      if (b[0] < tr.latched_t - 0.1 || b[0] > tr.released_t) continue;
+      if (b[0] < b0 - 0.1 || b[0] > b1) continue;
       const double step = std::hypot(b[1] - a[1], b[2] - a[2]) + 500 * std::abs(b[3] - a[3]);  // yaw at a 0.5 m lever
-      if (b[0] <= tr.latched_t) moving |= step > 0.05;
-      else if (step == 0 && std::isnan(platform_rest)) platform_rest = b[0] - tr.latched_t;
+      if (b[0] <= b0) moving |= step > 0.05;
+      else if (step == 0 && std::isnan(platform_rest)) platform_rest = b[0] - b0;
       else if (step > 0 && !std::isnan(platform_rest)) moved_after_rest = true;
     }
     stats.moving_at_raise += moving;
@@ -176,9 +162,10 @@ void runEstops(int domain_offset, unsigned seed, int trials, RunStats& stats) {
     stats.failures += !ok;
     if (std::isfinite(arm_rest)) stats.max_arm_rest_s = std::max(stats.max_arm_rest_s, arm_rest);
     if (std::isfinite(platform_rest)) stats.max_platform_rest_s = std::max(stats.max_platform_rest_s, platform_rest);
-    std::printf("estop seed %u trial %zu: latched at t = %.3f s (%s), arm at rest after %.3f s, platform after %.3f s, "
-                "released at t = %.3f s%s\n", seed, k, tr.latched_t, moving ? "moving" : "at rest already", arm_rest,
-                platform_rest, tr.released_t, moved_after_rest ? ", MOVED while latched" : "");
+    stats.max_spread_s = std::max(stats.max_spread_s, std::abs(a0 - b0));
+    std::printf("estop seed %u trial %zu: arm latched at t = %.3f s, platform at %.3f s (%s); arm at rest after %.3f s, "
+                "platform after %.3f s; reset at %.3f / %.3f s%s\n", seed, k, a0, b0, moving ? "moving" : "at rest already",
+                arm_rest, platform_rest, a1, b1, moved_after_rest ? ", MOVED while latched" : "");
     EXPECT_TRUE(ok) << "trial " << k;
   }
   // Nothing restarted by itself: the arm's "holding until a mode is requested" after each reset.
@@ -191,9 +178,9 @@ void runEstops(int domain_offset, unsigned seed, int trials, RunStats& stats) {
 
 void report(const RunStats& s) {
   std::printf("ESTOP %d trial(s), %d with the robot moving at the raise, %d failed; max at rest after the latch: arm "
-              "%.3f s (bound %.3f s), platform %.3f s (bound %.3f s)\n",
+              "%.3f s (bound %.3f s), platform %.3f s (bound %.3f s); arm and platform latched at most %.3f s apart\n",
               s.trials, s.moving_at_raise, s.failures, s.max_arm_rest_s, kArmRestBound_s, s.max_platform_rest_s,
-              kPlatformRestBound_s);
+              kPlatformRestBound_s, s.max_spread_s);
 }
 
 }  // namespace
