@@ -9,6 +9,7 @@
 
 #include <phri_msgs/supervisorPubSubTypes.h>
 
+#include <atomic>
 #include <deque>
 #include <filesystem>
 #include <mutex>
@@ -31,10 +32,10 @@ class SpeechComponent : public Component {
   }
 
   double rateHz() const override { return 20; }
-  std::uint32_t rejectedInputs() const override { return rejected_.total() + static_cast<std::uint32_t>(dropped_); }
+  std::uint32_t rejectedInputs() const override { return rejected_.total() + static_cast<std::uint32_t>(dropped_.load()); }
   std::string healthMessage() const override {
     return std::to_string(spoken_) + " said" + (device_ ? " on the audio device" : " into WAV files") +
-           (dropped_ ? ", " + std::to_string(dropped_) + " dropped (queue full)" : "");
+           (dropped_.load() ? ", " + std::to_string(dropped_.load()) + " dropped (queue full)" : "");
   }
 
   Step step() override {
@@ -92,12 +93,12 @@ class SpeechComponent : public Component {
         if (it->priority() != phri::msg::SPEECH_URGENT) { victim = it; break; }
       if (victim == queue_.end() && r.priority() != phri::msg::SPEECH_URGENT) {
         ++dropped_;
-        logger_->warn("speech queue full: dropped \"{}\" ({} dropped so far)", text, dropped_);
+        logger_->warn("speech queue full: dropped \"{}\" ({} dropped so far)", text, dropped_.load());
         return;
       }
       if (victim != queue_.end()) {
         ++dropped_;
-        logger_->warn("speech queue full: dropped \"{}\" ({} dropped so far)", victim->text().c_str(), dropped_);
+        logger_->warn("speech queue full: dropped \"{}\" ({} dropped so far)", victim->text().c_str(), dropped_.load());
         queue_.erase(victim);
       }
     }
@@ -114,7 +115,8 @@ class SpeechComponent : public Component {
   supervisor::SpeechSynth synth_;
   std::mutex mutex_;
   std::deque<phri::msg::SpeechRequest> queue_;
-  std::uint64_t dropped_ = 0, spoken_ = 0;
+  std::atomic<std::uint64_t> dropped_{0};  // the listener thread counts, health reads
+  std::uint64_t spoken_ = 0;
   RejectionCounter rejected_;
   phri::dds::Reader<phri::msg::SpeechRequestPubSubType> requests_;
   phri::dds::Writer<phri::msg::SpeechUtterancePubSubType> said_;

@@ -1,6 +1,6 @@
 // phri-supervisor: the speech rules of §6.5 on phri/base/ves_state (speech requests to phri-speech),
-// the task requests (one task at a time; task_status), and the emergency stop: it relays a raise so
-// that late joiners see it, announces it, and aborts the running task. A thin adapter over
+// the task requests (one task at a time; task_status), and the emergency stop: it announces it and
+// aborts the running task (its EstopWatch relays it, as every component's does). A thin adapter over
 // phri_supervisor.
 #include "phri/core/estop_watch.hpp"
 #include "phri/core/msg_time.hpp"
@@ -55,13 +55,11 @@ class SupervisorComponent : public Component {
 
   Step step() override {
     const double now = wallSeconds();
-    // The emergency stop: announce it, relay it, abort the task; and its reset.
+    // The emergency stop: announce it, abort the task; and its reset.
     const bool latched = estop_.latched();
     if (latched != was_latched_) {
       was_latched_ = latched;
       if (latched) {
-        const EstopEvent e = estop_.lastRaise();
-        if (e.source != "phri-supervisor") estop_.relay(e);
         say(supervisor::Phrase::EmergencyStop, {});
         if (auto v = tasks_.onEstop()) publishStatus(*v);
       } else {

@@ -10,7 +10,6 @@
 #include <phri_msgs/supervisorPubSubTypes.h>
 
 #include <atomic>
-#include <cmath>
 #include <mutex>
 
 namespace phri {
@@ -20,8 +19,8 @@ class EstopWatch {
   EstopWatch(dds::Participant& participant, std::string component, Logger logger = nullptr)
       : component_(std::move(component)),
         logger_(std::move(logger)),
-        reader_(participant, "phri/safety/estop", 0, [this](const phri::msg::EmergencyStop& m) { onEvent(m); }),
-        writer_(participant, "phri/safety/estop") {}
+        writer_(participant, "phri/safety/estop"),
+        reader_(participant, "phri/safety/estop", 0, [this](const phri::msg::EmergencyStop& m) { onEvent(m); }) {}
 
   bool latched() const { return latched_.load(std::memory_order_acquire); }
   // Raise it from this component (a fault it detected); reset it (the operator's explicit reset).
@@ -41,18 +40,6 @@ class EstopWatch {
     return writer_.waitForReaders(readers, settle_s, timeout_s);
   }
   bool flush(double timeout_s) { return writer_.waitForAcknowledgments(timeout_s); }
-  // Republish another writer's raise with its own stamp (so a late joiner still gets it after that
-  // writer is gone, and the newest-raise-against-newest-reset verdict is unchanged).
-  void relay(const EstopEvent& e) {
-    phri::msg::EmergencyStop m;
-    const double sec = std::floor(e.stamp_s);
-    m.header().stamp().sec(static_cast<std::int32_t>(sec));
-    m.header().stamp().nanosec(static_cast<std::uint32_t>(std::lround((e.stamp_s - sec) * 1e9) % 1000000000));
-    m.raise(e.raise);
-    m.source((e.source + " via " + component_).substr(0, 64));
-    m.reason(e.reason.substr(0, 128));
-    writer_.write(m);
-  }
 
  private:
   void send(bool raise, const std::string& reason) {
@@ -62,17 +49,28 @@ class EstopWatch {
     m.source(component_.substr(0, 64));
     m.reason(reason.substr(0, 128));
     writer_.write(m);
-    onEvent(m);  // our own event counts at once (the reader may not see its own writer)
+    onEvent(m, true);  // our own event counts at once (the reader may not see its own writer)
   }
-  void onEvent(const phri::msg::EmergencyStop& m) {
+  void onEvent(const phri::msg::EmergencyStop& m, bool own = false) {
     const double stamp = m.header().stamp().sec() + 1e-9 * m.header().stamp().nanosec();
-    std::lock_guard<std::mutex> lock(mutex_);
-    if (!latch_.apply({m.raise(), std::string(m.source().c_str()), std::string(m.reason().c_str()), stamp})) return;
-    latched_.store(latch_.latched(), std::memory_order_release);
-    ++changes_;
-    if (logger_) {
-      if (latch_.latched()) logger_->warn("emergency stop {}: bringing the actuators to rest", latch_.describe());
-      else logger_->warn("emergency stop reset by {} ({})", m.source().c_str(), m.reason().c_str());
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (!latch_.apply({m.raise(), std::string(m.source().c_str()), std::string(m.reason().c_str()), stamp})) return;
+      latched_.store(latch_.latched(), std::memory_order_release);
+      ++changes_;
+      if (logger_) {
+        if (latch_.latched()) logger_->warn("emergency stop {}: bringing the actuators to rest", latch_.describe());
+        else logger_->warn("emergency stop reset by {} ({})", m.source().c_str(), m.reason().c_str());
+      }
+    }
+    // Every component that hears an event first passes it on, stamp unchanged (the verdict is the
+    // same everywhere): its writer is long matched to the others' readers, so one that has not yet
+    // matched a short-lived sender (phri estop) hears it within milliseconds. A relayed event
+    // changes no latch that already holds it, so it is relayed once per component.
+    if (!own) {
+      phri::msg::EmergencyStop r = m;
+      r.source((std::string(m.source().c_str()) + " via " + component_).substr(0, 64));
+      writer_.write(r);
     }
   }
 
@@ -82,8 +80,10 @@ class EstopWatch {
   EstopLatch latch_;
   std::atomic<bool> latched_{false};
   std::atomic<std::uint64_t> changes_{0};
-  dds::Reader<phri::msg::EmergencyStopPubSubType> reader_;
+  // The writer first: the reader's callback (a transient-local history may arrive while it is
+  // being built) relays through it.
   dds::Writer<phri::msg::EmergencyStopPubSubType> writer_;
+  dds::Reader<phri::msg::EmergencyStopPubSubType> reader_;
 };
 
 }  // namespace phri
