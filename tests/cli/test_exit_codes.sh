@@ -3,14 +3,7 @@
 set -u
 phri=$1; src=$(cd "$2" && pwd)
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
-fail=0
-expect() {  # name, expected rc, expected substring of the output, command...
-  local name=$1 want_rc=$2 want=$3; shift 3
-  local out rc; out=$("$@" 2>&1); rc=$?
-  if [ "$rc" -ne "$want_rc" ] || [[ "$out" != *"$want"* ]]; then
-    echo "FAIL $name: expected rc $want_rc and '$want', got rc $rc: $out"; fail=1
-  else echo "ok   $name"; fi
-}
+source "$(dirname "$0")/expect.sh"
 robot=$src/config/robots/aros.yaml
 expect success 0 '"points"' "$phri" kinematics fk --robot "$robot" --q 0,0,0,0,0,0,0
 expect unknown-option 2 'The following argument was not expected: --bogus' "$phri" kinematics fk --robot "$robot" --q 0 --bogus

@@ -7,14 +7,7 @@
 set -u
 bin=$1; domain=$2
 tmp=$(mktemp -d); trap 'kill $sup 2>/dev/null; rm -rf "$tmp"' EXIT
-fail=0
-expect() {  # name, expected rc, expected substring of the output, command...
-  local name=$1 want_rc=$2 want=$3; shift 3
-  local out rc; out=$("$@" 2>&1); rc=$?
-  if [ "$rc" -ne "$want_rc" ] || [[ "$out" != *"$want"* ]]; then
-    echo "FAIL $name: expected rc $want_rc and '$want', got rc $rc: $out"; fail=1
-  else echo "ok   $name"; fi
-}
+source "$(dirname "$0")/expect.sh"
 printf 'phrases_file: phrases.yaml\n' > "$tmp/supervisor.yaml"
 printf 'move_right: Please move to my right\nmove_upward: Jump\n' > "$tmp/phrases.yaml"
 expect phrase-file-unknown-key 2 "phrases.yaml:2: move_upward: unknown key" \

@@ -109,4 +109,12 @@ pid_t findProcess(const std::string& exe, const std::string& tag) {
   return found;
 }
 
+bool waitForLine(ChildProcess& p, const std::string& needle, std::string& log, std::chrono::seconds per_line) {
+  while (auto line = p.readLine(per_line)) {
+    log += *line + "\n";
+    if (line->find(needle) != std::string::npos) return true;
+  }
+  return false;
+}
+
 }  // namespace phri::testing

@@ -31,6 +31,10 @@ class ChildProcess {
   bool reaped_ = false;
 };
 
+// Reads p's lines into `log` until one contains `needle` (true), or none came for `per_line`.
+bool waitForLine(ChildProcess& p, const std::string& needle, std::string& log,
+                 std::chrono::seconds per_line = std::chrono::seconds(60));
+
 std::int64_t steadyNowNs();
 // A domain id for this test: base + a per-test offset, so parallel tests differ.
 int testDomain(int offset);

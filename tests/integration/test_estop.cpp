@@ -65,13 +65,7 @@ void runEstops(int domain_offset, unsigned seed, int trials, RunStats& stats) {
   ChildProcess run({PHRI_BIN, "run", std::string(PHRI_SOURCE_DIR) + "/config/scenarios/live_estop_walk.yaml", "--out", out,
                     "--duration", std::to_string(10 + 30 * trials), "--domain", domain, "--log-level", "info"});
   std::string log;
-  bool started = false;
-  while (!started) {
-    auto line = run.readLine(std::chrono::seconds(60));
-    if (!line) break;
-    log += *line + "\n";
-    started = line->find("scenario clock starts") != std::string::npos;
-  }
+  const bool started = waitForLine(run, "scenario clock starts", log);
   ASSERT_TRUE(started) << log;
   // Drain the run's output meanwhile (the sim's latch lines are parsed afterwards).
   std::atomic<bool> done{false};

@@ -90,13 +90,7 @@ Outcome runCell(const Cell& cell, int run_index) {
   if (cell.alone) argv.push_back("--keep-going");
   ChildProcess run(argv);
   std::string& log = o.log;
-  bool started = false;
-  while (!started) {
-    auto line = run.readLine(std::chrono::seconds(60));
-    if (!line) break;
-    log += *line + "\n";
-    started = line->find("scenario clock starts") != std::string::npos;
-  }
+  const bool started = waitForLine(run, "scenario clock starts", log);
   EXPECT_TRUE(started) << log;
   if (!started) return o;
   const auto t0 = Clock::now();

@@ -4,8 +4,10 @@
 #include "exit_codes.hpp"
 #include "timing_report.hpp"
 
-#include "phri/core/estop_watch.hpp"
 #include "phri/core/log.hpp"
+#include "phri/core/msg_time.hpp"
+
+#include <phri_msgs/supervisorPubSubTypes.h>
 
 #include <CLI/CLI.hpp>
 

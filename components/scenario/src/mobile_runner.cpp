@@ -10,6 +10,7 @@
 #include "phri/scenario/run_folder.hpp"
 #include "phri/scenario/runner.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -166,14 +167,12 @@ class MobileSimulation {
   void armGroundClearance(const sim::Pose2& at, const std::array<Vec3, 4>& joints0, const sim::Primitives& world) {
     double c = std::numeric_limits<double>::infinity();
     const auto& specs = world_.obstacles();
-    bool any_low = false;
-    for (const auto& o : specs) any_low |= o.height_mm.has_value();
     for (int k = 0; k < 3; ++k)
       for (int j = 0; j <= 8; ++j) {
         const Vec3 p = toWorld(at, joints0[static_cast<std::size_t>(k)] +
                                          (j / 8.0) * (joints0[static_cast<std::size_t>(k) + 1] - joints0[static_cast<std::size_t>(k)]));
         const sim::Primitives* near = &world;
-        if (any_low) {  // only the obstacles this point is not above
+        if (any_low_) {  // only the obstacles this point is not above
           const auto tall = [&](int id) {
             const auto& h = specs[static_cast<std::size_t>(id)].height_mm;
             return !h || p.z() - sc_.link_radius_mm < *h;
@@ -210,6 +209,8 @@ class MobileSimulation {
   supervisor::SpeechRules rules_{ps_.speech};
   sim::World world_;
   sim::Primitives tall_;  // armGroundClearance's workspace
+  const bool any_low_ = std::any_of(ps_.ground_obstacles.begin(), ps_.ground_obstacles.end(),
+                                    [](const auto& o) { return o.height_mm.has_value(); });
 
  public:
   sim::BaseSim base;

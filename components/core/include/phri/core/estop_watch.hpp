@@ -1,11 +1,11 @@
 // The DDS side of the latched emergency stop: reads phri/safety/estop (every sample, from any
-// writer) into an EstopLatch, and raises or resets it. A control loop asks latched() each step.
+// writer) into an EstopLatch and relays the first event it hears. A control loop asks latched()
+// each step; raising and resetting is phri estop's (or any writer's) on the same topic.
 #pragma once
 
 #include "phri/core/dds.hpp"
 #include "phri/core/estop.hpp"
 #include "phri/core/log.hpp"
-#include "phri/core/msg_time.hpp"
 
 #include <phri_msgs/supervisorPubSubTypes.h>
 
@@ -23,41 +23,18 @@ class EstopWatch {
         reader_(participant, "phri/safety/estop", 0, [this](const phri::msg::EmergencyStop& m) { onEvent(m); }) {}
 
   bool latched() const { return latched_.load(std::memory_order_acquire); }
-  // Raise it from this component (a fault it detected); reset it (the operator's explicit reset).
-  void raise(const std::string& reason) { send(true, reason); }
-  void reset(const std::string& reason) { send(false, reason); }
   std::string describe() const {
     std::lock_guard<std::mutex> lock(mutex_);
     return latch_.describe();
   }
-  EstopEvent lastRaise() const {
-    std::lock_guard<std::mutex> lock(mutex_);
-    return latch_.lastRaise();
-  }
-  std::uint64_t changes() const { return changes_.load(); }
-  // For a short-lived sender (phri estop): discovery first, delivery after.
-  int waitForReaders(int readers, double settle_s, double timeout_s) const {
-    return writer_.waitForReaders(readers, settle_s, timeout_s);
-  }
-  bool flush(double timeout_s) { return writer_.waitForAcknowledgments(timeout_s); }
 
  private:
-  void send(bool raise, const std::string& reason) {
-    phri::msg::EmergencyStop m;
-    setTimeNow(m.header().stamp());
-    m.raise(raise);
-    m.source(component_.substr(0, 64));
-    m.reason(reason.substr(0, 128));
-    writer_.write(m);
-    onEvent(m, true);  // our own event counts at once (the reader may not see its own writer)
-  }
-  void onEvent(const phri::msg::EmergencyStop& m, bool own = false) {
+  void onEvent(const phri::msg::EmergencyStop& m) {
     const double stamp = m.header().stamp().sec() + 1e-9 * m.header().stamp().nanosec();
     {
       std::lock_guard<std::mutex> lock(mutex_);
       if (!latch_.apply({m.raise(), std::string(m.source().c_str()), std::string(m.reason().c_str()), stamp})) return;
       latched_.store(latch_.latched(), std::memory_order_release);
-      ++changes_;
       if (logger_) {
         if (latch_.latched()) logger_->warn("emergency stop {}: bringing the actuators to rest", latch_.describe());
         else logger_->warn("emergency stop reset by {} ({})", m.source().c_str(), m.reason().c_str());
@@ -67,11 +44,9 @@ class EstopWatch {
     // same everywhere): its writer is long matched to the others' readers, so one that has not yet
     // matched a short-lived sender (phri estop) hears it within milliseconds. A relayed event
     // changes no latch that already holds it, so it is relayed once per component.
-    if (!own) {
-      phri::msg::EmergencyStop r = m;
-      r.source((std::string(m.source().c_str()) + " via " + component_).substr(0, 64));
-      writer_.write(r);
-    }
+    phri::msg::EmergencyStop r = m;
+    r.source((std::string(m.source().c_str()) + " via " + component_).substr(0, 64));
+    writer_.write(r);
   }
 
   std::string component_;
@@ -79,7 +54,6 @@ class EstopWatch {
   mutable std::mutex mutex_;
   EstopLatch latch_;
   std::atomic<bool> latched_{false};
-  std::atomic<std::uint64_t> changes_{0};
   // The writer first: the reader's callback (a transient-local history may arrive while it is
   // being built) relays through it.
   dds::Writer<phri::msg::EmergencyStopPubSubType> writer_;
