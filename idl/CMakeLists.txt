@@ -3,7 +3,7 @@ set(PHRI_IDL_ALL
   ${CMAKE_CURRENT_SOURCE_DIR}/common.idl ${CMAKE_CURRENT_SOURCE_DIR}/arm.idl
   ${CMAKE_CURRENT_SOURCE_DIR}/force.idl ${CMAKE_CURRENT_SOURCE_DIR}/base.idl
   ${CMAKE_CURRENT_SOURCE_DIR}/perception.idl ${CMAKE_CURRENT_SOURCE_DIR}/supervisor.idl
-  ${CMAKE_CURRENT_SOURCE_DIR}/sim.idl)
+  ${CMAKE_CURRENT_SOURCE_DIR}/sim.idl ${CMAKE_CURRENT_SOURCE_DIR}/gripper.idl)
 set(gen_dir ${CMAKE_CURRENT_BINARY_DIR}/generated/phri_msgs)
 phri_generate_idl(gen_sources ${gen_dir} ${PHRI_IDL_ALL})
 add_library(phri_msgs STATIC ${gen_sources})

@@ -37,6 +37,7 @@ class ArmControlComponent : public Component {
         gate_(model_, 1.0 / params_.rate_hz),
         joint_state_(ctx.participant, "joint_states", params_.rate_hz, {}, [this] { onJointState(); }),
         hand_twist_(ctx.participant, "phri/arm/hand_twist"),
+        target_(ctx.participant, "phri/arm/target"),
         mode_(ctx.participant, "phri/arm/mode"),
         obstacles_(ctx.participant, "phri/perception/arm_obstacles"),
         force_twist_(ctx.participant, "phri/force/twist"),
@@ -44,7 +45,8 @@ class ArmControlComponent : public Component {
         command_(ctx.participant, "phri/arm/joint_velocity_command", params_.rate_hz),
         status_(ctx.participant, "phri/arm/status"),
         producers_(params_.supervision),
-        estop_(ctx.participant, "phri-arm-control", ctx.logger) {
+        estop_(ctx.participant, "phri-arm-control", ctx.logger),
+        status_data_(model_) {
     const int n = model_.nq();
     input_.q.setZero(n);
     input_.joint_target.setZero(n);
@@ -236,6 +238,8 @@ class ArmControlComponent : public Component {
         if (!target.allFinite()) return reject("phri/arm/mode.target_mm", "non-finite value");
         input_.target_mm = target;
         input_.mode = arm::Mode::TargetTracking;
+        target_stream_ = false;  // the mode's own target until phri/arm/target moves it
+        target_seen_ = target_.counters().samples.load();
         break;
       }
       case phri::msg::ARM_JOINT_MOVE: {
@@ -259,6 +263,7 @@ class ArmControlComponent : public Component {
   }
 
   void readTask() {
+    if (input_.mode == arm::Mode::TargetTracking) return readTarget();
     Clock::time_point at;
     if (!hand_twist_.latest(twist_msg_, &at)) {
       input_.task_fresh = false;
@@ -284,6 +289,28 @@ class ArmControlComponent : public Component {
       }
     }
     input_.task_fresh = Clock::now() - task_time_ < std::chrono::duration<double>(task_timeout_s_);
+  }
+
+  // Target tracking: the mode's target holds until phri/arm/target moves it; from then on the
+  // stream's newest sample, fresh for its timeout_s (stale: the arm decelerates to rest).
+  void readTarget() {
+    Clock::time_point at;
+    const auto seq = target_.counters().samples.load();
+    if (seq != target_seen_ && target_.latest(target_msg_, &at)) {
+      target_seen_ = seq;
+      const auto& t = target_msg_.target_mm();
+      const kin::Vec3 target(t.x(), t.y(), t.z());
+      const double timeout = target_msg_.timeout_s();
+      if (!target.allFinite() || !(timeout > 0) || !std::isfinite(timeout)) {
+        reject("phri/arm/target", "non-finite target or timeout_s not > 0 (last good target holds)");
+      } else {
+        input_.target_mm = target;
+        target_timeout_s_ = timeout;
+        target_time_ = at;
+        target_stream_ = true;
+      }
+    }
+    input_.task_fresh = !target_stream_ || Clock::now() - target_time_ < std::chrono::duration<double>(target_timeout_s_);
   }
 
   // Returns the sample's age (s; +inf when none has come).
@@ -389,6 +416,9 @@ class ArmControlComponent : public Component {
                                    ? (input_.hand_twist + input_.force_twist).head<3>().norm()
                                    : std::numeric_limits<double>::quiet_NaN());
     beyond_reach_ = true;
+    kin::forwardKinematics(model_, status_data_, input_.q);
+    const kin::Vec3 hand = kin::hand(model_, status_data_);
+    status_msg_.hand_mm().x(hand.x()), status_msg_.hand_mm().y(hand.y()), status_msg_.hand_mm().z(hand.z());
     status_msg_.joint_state_stale(stale);
     status_msg_.rejected_inputs(rejected_.total());
     status_msg_.truncated_obstacles(truncated_);
@@ -412,6 +442,12 @@ class ArmControlComponent : public Component {
   Clock::time_point js_arrived_{}, last_wake_{};
   phri::dds::Reader<sensor_msgs::msg::JointStatePubSubType> joint_state_;
   phri::dds::Reader<phri::msg::HandTwistCommandPubSubType> hand_twist_;
+  phri::dds::Reader<phri::msg::TargetCommandPubSubType> target_;
+  phri::msg::TargetCommand target_msg_;
+  std::uint64_t target_seen_ = 0;
+  bool target_stream_ = false;
+  double target_timeout_s_ = 0;
+  Clock::time_point target_time_{};
   phri::dds::Reader<phri::msg::ArmModeRequestPubSubType> mode_;
   phri::dds::Reader<phri::msg::ObstacleArrayPubSubType> obstacles_;
   phri::dds::Reader<geometry_msgs::msg::TwistStampedPubSubType> force_twist_;
@@ -420,6 +456,7 @@ class ArmControlComponent : public Component {
   phri::dds::Writer<phri::msg::ArmStatusPubSubType> status_;
   arm::ProducerWatch producers_;
   phri::EstopWatch estop_;
+  kin::ChainData status_data_;  // the hand for the status (10 Hz)
   bool estopped_ = false;
   arm::ProducerAges ages_;
   bool producer_hold_ = false;

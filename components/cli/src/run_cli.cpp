@@ -8,6 +8,7 @@
 #include "phri/perception/params.hpp"
 #include "run_mobile.hpp"
 #include "phri/core/atomic_file.hpp"
+#include "phri/core/msg_time.hpp"
 #include "phri//scenario/plot.hpp"
 #include "phri/scenario/run_folder.hpp"
 #include "phri/scenario/runner.hpp"
@@ -15,14 +16,19 @@
 #include <phri_msgs/armPubSubTypes.h>
 #include <phri_msgs/commonPubSubTypes.h>
 #include <phri_msgs/simPubSubTypes.h>
+#include <phri_msgs/supervisorPubSubTypes.h>
+#include "phri/supervisor/process_params.hpp"
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <iostream>
+#include <mutex>
 #include <optional>
+#include <sstream>
 
 namespace phri::run_cli {
 namespace {
@@ -107,6 +113,80 @@ void writePerceptionConfig(const scenario::Scenario& sc, const LivePlan& plan) {
   writeFileAtomically((plan.out / "perception.yaml").string(), config::toYaml(p));
 }
 
+// A grasp scenario: phri-supervisor's task states (task.csv) and what the ground truth says of the
+// object: when it was grasped, how far from the hand, where it ended against the goal.
+struct TaskLog {
+  std::mutex mutex;
+  std::vector<phri::msg::TaskStatus> states;
+  dds::Reader<phri::msg::TaskStatusPubSubType> reader;
+  explicit TaskLog(dds::Participant& p)
+      : reader(p, "phri/supervisor/task_status", 0, [this](const phri::msg::TaskStatus& m) {
+          std::lock_guard<std::mutex> lock(mutex);
+          states.push_back(m);
+        }) {}
+  void write(const fs::path& out, json& m) {
+    std::lock_guard<std::mutex> lock(mutex);
+    std::ostringstream csv;
+    csv << "wall_s,request_id,task,state,step,detail\n";
+    static const char* names[] = {"idle", "running", "succeeded", "failed", "cancelled", "rejected"};
+    for (const auto& s : states)
+      csv << std::fixed << std::setprecision(3) << seconds(s.header().stamp()) << "," << s.request_id() << "," << s.task().c_str()
+          << "," << names[static_cast<int>(s.state())] << "," << s.step().c_str() << ",\"" << s.detail().c_str() << "\"\n";
+    writeFileAtomically((out / "task.csv").string(), csv.str());
+    m["task_state"] = states.empty() ? json(nullptr) : json(names[static_cast<int>(states.back().state())]);
+    m["task_detail"] = states.empty() ? json(nullptr) : json(states.back().detail().c_str());
+  }
+};
+
+// The wrist sensor's raw stream of a grasp scenario (recording/force_raw.csv): the object's weight
+// must show on it, as the step of the reading across the grasp (scenario time stamps; 0.1 s windows: the hand turns while it tracks, and the tool's own weight turns with it).
+struct WrenchLog {
+  std::mutex mutex;
+  std::vector<std::array<double, 4>> samples;  // t, fx, fy, fz (sensor frame)
+  dds::Reader<geometry_msgs::msg::WrenchStampedPubSubType> reader;
+  explicit WrenchLog(dds::Participant& p)
+      : reader(p, "force/raw", 0, [this](const geometry_msgs::msg::WrenchStamped& w) {
+          std::lock_guard<std::mutex> lock(mutex);
+          samples.push_back({seconds(w.header().stamp()), w.wrench().force().x(), w.wrench().force().y(), w.wrench().force().z()});
+        }) {}
+  void write(const fs::path& out, std::optional<double> grasped_s, json& m) {
+    std::lock_guard<std::mutex> lock(mutex);
+    AtomicOfstream csv((out / "recording" / "force_raw.csv").string());
+    csv << "t_s,fx_n,fy_n,fz_n\n";
+    for (const auto& s : samples) csv << s[0] << "," << s[1] << "," << s[2] << "," << s[3] << "\n";
+    csv.commit();
+    m["object_weight_step_n"] = nullptr;
+    if (!grasped_s) return;
+    Eigen::Vector3d before = Eigen::Vector3d::Zero(), after = Eigen::Vector3d::Zero();
+    int nb = 0, na = 0;
+    for (const auto& s : samples) {
+      const double dt = s[0] - *grasped_s;
+      if (dt > -0.12 && dt < -0.02) before += Eigen::Vector3d(s[1], s[2], s[3]), ++nb;
+      if (dt > 0.02 && dt < 0.12) after += Eigen::Vector3d(s[1], s[2], s[3]), ++na;
+    }
+    if (nb > 0 && na > 0) m["object_weight_step_n"] = (after / na - before / nb).norm();
+  }
+};
+
+void graspMetrics(const LiveRecorder& rec, const scenario::GraspSpec& g, json& m) {
+  std::optional<double> grasped_at, released_at, grasp_error;
+  kin::Vec3 last = kin::Vec3::Zero();
+  bool any = false;
+  for (const auto& s : rec.truth()) {
+    const double t = seconds(s.header().stamp());
+    const kin::Vec3 o(s.object_mm().x(), s.object_mm().y(), s.object_mm().z());
+    const kin::Vec3 h(s.hand_mm().x(), s.hand_mm().y(), s.hand_mm().z());
+    if (s.object_held() && !grasped_at) grasped_at = t, grasp_error = (o - h).norm();
+    if (!s.object_held() && grasped_at && !released_at) released_at = t;
+    last = o, any = true;
+  }
+  const kin::Vec3 goal(g.goal_mm[0], g.goal_mm[1], g.goal_mm[2]);
+  m["object_grasped_s"] = grasped_at ? json(*grasped_at) : json(nullptr);
+  m["object_grasp_error_mm"] = grasp_error ? json(*grasp_error) : json(nullptr);
+  m["object_released_s"] = released_at ? json(*released_at) : json(nullptr);
+  m["object_final_to_goal_mm"] = any ? json((last - goal).norm()) : json(nullptr);
+}
+
 struct Args {
   std::string file, out;
   double duration = 0;
@@ -132,7 +212,16 @@ int run(const Args& a) {
     plan.system.components.insert(plan.system.components.begin() + 1,
                                   liveComponent(plan, "perception", "phri-perception", "perception.yaml", 0));
   }
+  if (sc.grasp) {  // the supervisor runs the task phri-sim asks for
+    supervisor::SupervisorParams sp;
+    writeFileAtomically((plan.out / "supervisor.yaml").string(), config::toYaml(sp));
+    plan.system.components.push_back(liveComponent(plan, "supervisor", "phri-supervisor", "supervisor.yaml", 0));
+  }
   LiveRecorder rec(plan, sc);
+  std::optional<TaskLog> tasks;
+  std::optional<WrenchLog> wrench;
+  if (sc.grasp) tasks.emplace(rec.participant());
+  if (sc.grasp && sc.sim.ft_sensor) wrench.emplace(rec.participant());
   const int rc = rec.run(plan, {});
 
   // The offline run of the same scenario, for comparison.
@@ -150,6 +239,12 @@ int run(const Args& a) {
   m["min_obstacle_clearance_mm"] = truth.min_clearance_mm ? json(*truth.min_clearance_mm) : json(nullptr);
   m["hand_path_deviation_from_offline_mm"] = deviation;
   m["offline"] = scenario::metricsJson(off.metrics);
+  if (sc.grasp) {
+    tasks->write(plan.out, m);
+    graspMetrics(rec, *sc.grasp, m);
+    if (wrench)
+      wrench->write(plan.out, m["object_grasped_s"].is_number() ? std::optional(m["object_grasped_s"].get<double>()) : std::nullopt, m);
+  }
   scenario::writeMetrics(plan.out, m);  // atomically
   scenario::renderFigures(plan.out.string());
   std::printf("[run] %s: %zu fault(s), %llu command deadline miss(es), hand path within %.2f mm of the offline run\n",

@@ -11,6 +11,7 @@
 #include <phri_msgs/basePubSubTypes.h>
 #include <phri_msgs/commonPubSubTypes.h>
 #include <phri_msgs/forcePubSubTypes.h>
+#include <phri_msgs/gripperPubSubTypes.h>
 #include <phri_msgs/perceptionPubSubTypes.h>
 #include <phri_msgs/simPubSubTypes.h>
 #include <phri_msgs/supervisorPubSubTypes.h>
@@ -103,6 +104,9 @@ const std::map<std::string, ReaderFactory>& readerFactories() {
       entry<phri::msg::HandTwistCommandPubSubType>("phri::msg::HandTwistCommand"),
       entry<phri::msg::ArmModeRequestPubSubType>("phri::msg::ArmModeRequest"),
       entry<phri::msg::ArmStatusPubSubType>("phri::msg::ArmStatus"),
+      entry<phri::msg::TargetCommandPubSubType>("phri::msg::TargetCommand"),
+      entry<phri::msg::GripperCommandPubSubType>("phri::msg::GripperCommand"),
+      entry<phri::msg::GripperStatePubSubType>("phri::msg::GripperState"),
       entry<phri::msg::ObstacleArrayPubSubType>("phri::msg::ObstacleArray"),
       entry<phri::msg::TrackedObjectPubSubType>("phri::msg::TrackedObject"),
       entry<phri::msg::NeckJointsPubSubType>("phri::msg::NeckJoints"),

@@ -135,6 +135,32 @@ void Pull::fields(A& r) {
 }
 
 template <class A>
+void GraspSpec::fields(A& r) {
+  r.optional("object_diameter_mm", object_diameter_mm);
+  r.optional("object_mass_kg", object_mass_kg);
+  r.optional("capture_mm", capture_mm);
+  r.required("goal_mm", goal_mm);
+  r.optional("tolerance_mm", tolerance_mm);
+  r.optional("lift_mm", lift_mm);
+  r.optional("lead_s", lead_s);
+  r.optional("gripper", gripper);
+}
+config::Issues GraspSpec::validate() const {
+  config::Issues is;
+  requireThat(is, object_diameter_mm > 0 && object_diameter_mm < gripper.open_diameter_mm, "object_diameter_mm",
+              "expected in (0, gripper.open_diameter_mm = " + formatNumber(gripper.open_diameter_mm) + "), got " +
+                  formatNumber(object_diameter_mm));
+  requireThat(is, object_mass_kg >= 0 && object_mass_kg <= 5, "object_mass_kg", "expected in [0, 5], got " + formatNumber(object_mass_kg));
+  requireThat(is, capture_mm > 0, "capture_mm", "expected > 0, got " + formatNumber(capture_mm));
+  requireThat(is, tolerance_mm >= 1 && tolerance_mm <= 200, "tolerance_mm", "expected in [1, 200], got " + formatNumber(tolerance_mm));
+  requireThat(is, lift_mm >= 0 && lift_mm <= 500, "lift_mm", "expected in [0, 500], got " + formatNumber(lift_mm));
+  requireThat(is, lead_s >= 0 && lead_s <= 5, "lead_s", "expected in [0, 5], got " + formatNumber(lead_s));
+  for (double g : goal_mm) requireThat(is, std::isfinite(g), "goal_mm", "expected finite values");
+  return is;
+}
+PHRI_CONFIG_FIELDS(GraspSpec)
+
+template <class A>
 void ContactSpec::fields(A& r) {
   r.optional("surface_z_mm", surface_z_mm);
   r.optional("pulls", pulls);
@@ -231,6 +257,7 @@ void Scenario::fields(A& r) {
     r.optional("noise", noise);
     r.optional("sim", sim);
     r.optional("contact", contact);
+    r.optional("grasp", grasp);
   }
   r.optional("expect", expect);
 }
@@ -244,6 +271,9 @@ config::Issues Scenario::validate() const {
               "expected a value in (0, 3600], got " + formatNumber(duration_s));
   if (!mobile())
     requireThat(is, link_radius_mm >= 0, "link_radius_mm", "expected >= 0, got " + formatNumber(link_radius_mm));
+  if (grasp && !mobile())
+    requireThat(is, task.mode == arm::Mode::TargetTracking, "grasp",
+                std::string("expected task.mode target_tracking (the object moves on task.target), got ") + arm::toString(task.mode));
   const auto& names = mobile() ? mobileMetricNames() : armMetricNames();
   for (const auto& [k, b] : expect) {
     requireThat(is, names.count(k) == 1, "expect." + k, "unknown metric");

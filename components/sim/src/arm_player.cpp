@@ -33,9 +33,10 @@ ArmPlayer::ArmPlayer(ProcessContext& ctx, const scenario::Scenario& sc, const ki
 
 ArmPlayer::~ArmPlayer() { participant_.removeLatency(&chain_); }
 
-void ArmPlayer::activate(const phri::msg::ArmModeRequest& request) {
+void ArmPlayer::activate(const std::optional<phri::msg::ArmModeRequest>& request) {
   stall_watch_ = std::make_unique<StallWatch>();
-  phri::msg::ArmModeRequest m = request;
+  if (!request) return;
+  phri::msg::ArmModeRequest m = *request;
   mode_.write(m);
 }
 

@@ -25,6 +25,7 @@
 #include <chrono>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <vector>
 
 namespace phri::sim_process {
@@ -44,7 +45,8 @@ class ArmPlayer {
 
   // Active: the stall watch starts (at the loop's priority) and the mode request goes out
   // (transient-local: the controller gets it whenever it joins).
-  void activate(const phri::msg::ArmModeRequest& request);
+  // None: another component requests the mode.
+  void activate(const std::optional<phri::msg::ArmModeRequest>& request);
 
   // One loop tick: the pending command (judged at its arrival), a missed command deadline, the
   // scenario time, the arm's motion. Returns the tick's dt in scenario time.

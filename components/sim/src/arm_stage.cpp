@@ -2,16 +2,172 @@
 // obstacles as perception would see them, the ground truth, and the wrist sensor.
 #include "player.hpp"
 
+#include "phri/core/estop_watch.hpp"
 #include "phri/core/msg_time.hpp"
+#include "phri/sim/bh8.hpp"
 #include "phri/sim/ft_sensor.hpp"
 
+#include <phri_msgs/gripperPubSubTypes.h>
 #include <phri_msgs/perceptionPubSubTypes.h>
+#include <phri_msgs/supervisorPubSubTypes.h>
 
+#include <mutex>
 #include <optional>
 #include <random>
+#include <vector>
 
 namespace phri::sim_process {
 namespace {
+
+// The object to grasp and the BH8 (scenario `grasp:`): the object moves on task.target's path until
+// the hand grasps it, then with the hand; opened, the hand leaves it where it is. The hand obeys
+// phri/gripper/command (nothing during an emergency stop: the fingers halt where they are and wait
+// for a new command after the reset) and reports phri/gripper/state; the object is published on
+// phri/perception/tracked_object as perception would (ground truth). Before the scenario clock
+// starts it asks phri-supervisor for track_grasp_drop, once its reader is there.
+class GraspStage {
+ public:
+  GraspStage(ProcessContext& ctx, const scenario::GraspSpec& g, const scenario::TargetPath& path,
+             const kin::ChainModel& model, double period_s)
+      : logger_(ctx.logger),
+        g_(g),
+        path_(path),
+        model_(model),
+        data_(model),
+        hand_(g.gripper),
+        period_s_(period_s),
+        command_(ctx.participant, "phri/gripper/command", 0,
+                 [this](const phri::msg::GripperCommand& m) { onCommand(m); }),
+        state_(ctx.participant, "phri/gripper/state"),
+        object_msg_writer_(ctx.participant, "phri/perception/tracked_object"),
+        request_(ctx.participant, "phri/supervisor/task_request"),
+        estop_(ctx.participant, "phri-sim (the gripper)") {}
+
+  bool held() const { return held_; }
+  const kin::Vec3& object() const { return object_; }
+  std::string summary() const {
+    if (grasped_at_ < 0) return "the object was not grasped";
+    return fmt::format("the object grasped at t = {:.2f} s ({:.1f} mm from the hand), {}", grasped_at_, grasp_error_mm_,
+                       released_at_ >= 0 ? fmt::format("released at t = {:.2f} s", released_at_) : std::string("still held"));
+  }
+
+  void step(const ArmPlayer& arm, bool publish_due) {
+    if (!task_asked_ && request_.counters().matched.load() > 0) askForTask();
+    kin::forwardKinematics(model_, data_, arm.arm().q());
+    const kin::Vec3 hand = kin::hand(model_, data_);
+    if (held_) object_ = hand + hold_offset_;
+    else if (released_at_ < 0) object_ = scenario::targetAt(path_, arm.t());
+    // The handle is between the fingers while held or when the hand is close enough.
+    const bool between = held_ || (hand - object_).norm() <= g_.capture_mm;
+    // Commands, in arrival order; none while the emergency stop holds.
+    std::vector<phri::msg::GripperCommand> cmds;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      cmds.swap(pending_);
+    }
+    const bool latched = estop_.latched();
+    if (latched && !halted_) logger_->warn("emergency stop: the fingers halt where they are");
+    halted_ = latched;
+    if (latched) {
+      hand_.halt();
+    } else {
+      for (const auto& c : cmds) {
+        last_action_ = c.action(), last_seq_ = c.sequence_number();
+        switch (c.action()) {
+          case phri::msg::GRIPPER_STOP: hand_.command(sim::GripperAction::Stop); break;
+          case phri::msg::GRIPPER_OPEN: hand_.command(sim::GripperAction::Open); break;
+          case phri::msg::GRIPPER_CLOSE: hand_.command(sim::GripperAction::Close); break;
+          case phri::msg::GRIPPER_SPREAD: hand_.command(sim::GripperAction::Spread, c.spread_rad()); break;
+        }
+      }
+    }
+    hand_.step(period_s_, between ? std::optional<double>(g_.object_diameter_mm) : std::nullopt);
+    const auto& st = hand_.state();
+    if (st.grasped && !held_) {
+      held_ = true;
+      hold_offset_ = object_ - hand;
+      grasp_error_mm_ = hold_offset_.norm();
+      grasped_at_ = arm.t();
+      logger_->info("the hand grasped the object at t = {:.3f} s, {:.1f} mm from the hand", arm.t(), grasp_error_mm_);
+    } else if (held_ && !st.grasped) {
+      held_ = false;
+      released_at_ = arm.t();
+      logger_->info("the hand released the object at t = {:.3f} s at ({:.0f}, {:.0f}, {:.0f}) mm", arm.t(), object_.x(),
+                    object_.y(), object_.z());
+    }
+    if (publish_due) publish();
+  }
+
+ private:
+  void onCommand(const phri::msg::GripperCommand& m) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    pending_.push_back(m);
+  }
+
+  void askForTask() {
+    task_asked_ = true;
+    phri::msg::TaskRequest r;
+    setTimeNow(r.header().stamp());
+    r.request_id(1);
+    r.task("track_grasp_drop");
+    const auto param = [&](const char* name, double v) {
+      phri::msg::TaskParameter p;
+      p.name(name), p.value(v);
+      r.parameters().push_back(p);
+    };
+    param("tolerance_mm", g_.tolerance_mm);
+    param("goal_x_mm", g_.goal_mm[0]), param("goal_y_mm", g_.goal_mm[1]), param("goal_z_mm", g_.goal_mm[2]);
+    param("lift_mm", g_.lift_mm);
+    param("lead_s", g_.lead_s);
+    request_.write(r);
+    logger_->info("asked phri-supervisor for track_grasp_drop");
+  }
+
+  void publish() {
+    const auto& st = hand_.state();
+    setTimeNow(state_msg_.header().stamp());
+    for (std::size_t i = 0; i < 3; ++i) {
+      state_msg_.finger_rad()[i] = st.finger_rad[i];
+      state_msg_.strain()[i] = st.strain[i];
+      state_msg_.stalled()[i] = st.stalled[i];
+    }
+    state_msg_.spread_rad(st.spread_rad);
+    state_msg_.grasped(st.grasped);
+    state_msg_.moving(st.moving);
+    state_msg_.action(last_action_);
+    state_msg_.sequence_number(last_seq_);
+    state_msg_.halted(halted_);
+    state_.write(state_msg_);
+    setTimeNow(obj_.header().stamp());
+    obj_.id(1);
+    obj_.visible(true);
+    obj_.handle_mm().x(object_.x()), obj_.handle_mm().y(object_.y()), obj_.handle_mm().z(object_.z());
+    obj_.latency_ms(0);
+    object_msg_writer_.write(obj_);
+  }
+
+  Logger logger_;
+  const scenario::GraspSpec& g_;
+  const scenario::TargetPath& path_;
+  const kin::ChainModel& model_;
+  kin::ChainData data_;
+  sim::Bh8Sim hand_;
+  const double period_s_;  // the hand moves on the loop's clock, before the scenario clock too
+  std::mutex mutex_;
+  std::vector<phri::msg::GripperCommand> pending_;
+  phri::dds::Reader<phri::msg::GripperCommandPubSubType> command_;
+  phri::dds::Writer<phri::msg::GripperStatePubSubType> state_;
+  phri::dds::Writer<phri::msg::TrackedObjectPubSubType> object_msg_writer_;
+  phri::dds::Writer<phri::msg::TaskRequestPubSubType> request_;
+  phri::EstopWatch estop_;
+  phri::msg::GripperState state_msg_;
+  phri::msg::TrackedObject obj_;
+  phri::msg::GripperAction last_action_ = phri::msg::GRIPPER_STOP;
+  std::uint32_t last_seq_ = 0;
+  bool task_asked_ = false, held_ = false, halted_ = false;
+  kin::Vec3 object_ = kin::Vec3::Zero(), hold_offset_ = kin::Vec3::Zero();
+  double grasp_error_mm_ = 0, grasped_at_ = -1, released_at_ = -1;
+};
 
 class ArmStage : public Stage {
  public:
@@ -29,7 +185,12 @@ class ArmStage : public Stage {
         neck_cmd_(ctx.participant, "phri/perception/neck_command"),
         neck_state_(ctx.participant, "phri/perception/neck_state", sc.sim.obstacle_rate_hz) {
     if (sc.sim.arm_obstacles_from == scenario::ObstacleSource::Images) seen_.emplace(ctx.participant, "phri/perception/arm_obstacles");
+    if (sc.grasp) grasp_.emplace(ctx, *sc.grasp, sc.task.target, model, 1.0 / sc.sim.rate_hz);
   }
+
+  // With a grasp the supervisor's task requests the mode; phri-sim asks for the task.
+  bool sendsModeRequest() const override { return !grasp_; }
+  std::string summary() const override { return grasp_ ? grasp_->summary() : ""; }
 
   arm::Mode requestedMode() const override { return sc_.task.mode; }
   bool readyToStart() const override {
@@ -50,6 +211,7 @@ class ArmStage : public Stage {
     // From images, phri-perception sees them: phri-sim publishes only the truth and the neck.
     if (obstacles_due_(tick) && sc_.sim.arm_obstacles_from == scenario::ObstacleSource::Truth) publishObstacles(arm);
     if (obstacles_due_(tick)) echoNeck();
+    if (grasp_) grasp_->step(arm, grasp_due_(tick));
     if (wrench_due_(tick) && sc_.sim.ft_sensor) publishWrench(arm);
   }
 
@@ -73,6 +235,11 @@ class ArmStage : public Stage {
       p.effective_radius_mm(o.radius_mm);
       gt_.arm_obstacles().push_back(p);
     }
+    if (grasp_) {
+      const kin::Vec3 o = grasp_->object();
+      gt_.object_mm().x(o.x()), gt_.object_mm().y(o.y()), gt_.object_mm().z(o.z());
+      gt_.object_held(grasp_->held());
+    }
     setTime(gt_.header().stamp(), arm.t());
     truth_.write(gt_);
   }
@@ -88,10 +255,13 @@ class ArmStage : public Stage {
     twist_.write(tw_);
   }
 
-  // Nothing touches the hand here, so the reading is the sensor's orientation error alone.
+  // Nothing touches the hand here: the reading is the sensor's orientation error and the weight of
+  // a held object (at the sensor's origin: its handle is in the hand).
   void publishWrench(const ArmPlayer& arm) {
     kin::forwardKinematics(model_, truth_data_, arm.arm().q());
-    const sim::Wrench w = ft_.read(kin::handRotation(model_, truth_data_), sim::Wrench::Zero(), 1.0 / sc_.sim.ft_sensor->rate_hz);
+    sim::Wrench ext = sim::Wrench::Zero();
+    if (grasp_ && grasp_->held()) ext[2] = -sc_.grasp->object_mass_kg * 9.80665;
+    const sim::Wrench w = ft_.read(kin::handRotation(model_, truth_data_), ext, 1.0 / sc_.sim.ft_sensor->rate_hz);
     wr_.wrench().force().x(w[0]), wr_.wrench().force().y(w[1]), wr_.wrench().force().z(w[2]);
     wr_.wrench().torque().x(w[3]), wr_.wrench().torque().y(w[4]), wr_.wrench().torque().z(w[5]);
     wr_.header().frame_id("ft_sensor");
@@ -139,14 +309,16 @@ class ArmStage : public Stage {
   phri::dds::Reader<phri::msg::NeckJointsPubSubType> neck_cmd_;
   phri::dds::Writer<phri::msg::NeckJointsPubSubType> neck_state_;
   phri::msg::NeckJoints neck_;
-  std::optional<phri::dds::Reader<phri::msg::ObstacleArrayPubSubType>> seen_;  // images only: phri-perception's, to start
+  std::optional<phri::dds::Reader<phri::msg::ObstacleArrayPubSubType>> seen_;
+  std::optional<GraspStage> grasp_;  // images only: phri-perception's, to start
   phri::msg::ObstacleArray obs_;
   phri::msg::HandTwistCommand tw_;
   phri::msg::GroundTruth gt_;
   geometry_msgs::msg::WrenchStamped wr_;
   Divider truth_due_{every(sc_.sim.joint_state_rate_hz), kPhaseTruth}, task_due_{every(sc_.sim.task_rate_hz), kPhaseTask},
       obstacles_due_{every(sc_.sim.obstacle_rate_hz), kPhaseObstacles},
-      wrench_due_{sc_.sim.ft_sensor ? every(sc_.sim.ft_sensor->rate_hz) : 1, kPhaseWrench};
+      wrench_due_{sc_.sim.ft_sensor ? every(sc_.sim.ft_sensor->rate_hz) : 1, kPhaseWrench},
+      grasp_due_{every(sc_.sim.obstacle_rate_hz), kPhaseObject};
 };
 
 }  // namespace

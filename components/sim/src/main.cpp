@@ -9,6 +9,7 @@
 #include "phri/core/process.hpp"
 
 #include <memory>
+#include <optional>
 
 namespace phri::sim_process {
 namespace {
@@ -29,7 +30,9 @@ class ScenarioPlayer : public Component {
   double rateHz() const override { return sc_.sim.rate_hz; }
   std::uint32_t rejectedInputs() const override { return arm_.badCommands(); }
 
-  void activate() override { arm_.activate(stage_->modeRequest()); }
+  void activate() override {
+    arm_.activate(stage_->sendsModeRequest() ? std::optional(stage_->modeRequest()) : std::nullopt);
+  }
 
   Step step() override {
     const auto now = ArmPlayer::Clock::now();

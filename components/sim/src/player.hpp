@@ -43,6 +43,8 @@ class Stage {
   virtual ~Stage() = default;
   virtual arm::Mode requestedMode() const = 0;
   virtual phri::msg::ArmModeRequest modeRequest() const = 0;
+  // False when another component requests the mode (the supervisor running a task).
+  virtual bool sendsModeRequest() const { return true; }
   // tick counts loop ticks (publication dividers); dt is 0 until the scenario clock starts.
   virtual void step(const ArmPlayer& arm, double dt, long tick) = 0;
   virtual std::vector<sim::Fault> takeFaults() { return {}; }

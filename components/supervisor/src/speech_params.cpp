@@ -112,6 +112,8 @@ template <class A>
 void SupervisorParams::fields(A& r) {
   r.optional("rate_hz", rate_hz);
   r.optional("ves_timeout_s", ves_timeout_s);
+  r.optional("input_timeout_s", input_timeout_s);
+  r.optional("target_timeout_s", target_timeout_s);
   r.optional("speech", speech);
   r.optional("phrases", phrases);
   r.optional("phrases_file", phrases_file);
@@ -122,6 +124,10 @@ config::Issues SupervisorParams::validate() const {
   config::requireThat(is, rate_hz > 0 && rate_hz <= 1000, "rate_hz", "expected a value in (0, 1000], got " + config::formatNumber(rate_hz));
   config::requireThat(is, ves_timeout_s > 0 && ves_timeout_s <= 5, "ves_timeout_s",
                       "expected a value in (0, 5], got " + config::formatNumber(ves_timeout_s));
+  config::requireThat(is, input_timeout_s > 0 && input_timeout_s <= 5, "input_timeout_s",
+                      "expected a value in (0, 5], got " + config::formatNumber(input_timeout_s));
+  config::requireThat(is, target_timeout_s > 0 && target_timeout_s <= 2, "target_timeout_s",
+                      "expected a value in (0, 2], got " + config::formatNumber(target_timeout_s));
   return is;
 }
 

@@ -8,14 +8,18 @@
 #include "phri/supervisor/process_params.hpp"
 #include "phri/supervisor/speech_rules.hpp"
 #include "phri/supervisor/task_manager.hpp"
+#include "phri/supervisor/track_grasp_drop.hpp"
 
 #include <phri_msgs/armPubSubTypes.h>
 #include <phri_msgs/basePubSubTypes.h>
+#include <phri_msgs/gripperPubSubTypes.h>
+#include <phri_msgs/perceptionPubSubTypes.h>
 #include <phri_msgs/supervisorPubSubTypes.h>
 
 #include <deque>
 #include <filesystem>
 #include <mutex>
+#include <optional>
 
 namespace {
 using namespace phri;
@@ -40,6 +44,11 @@ class SupervisorComponent : public Component {
         speech_(ctx.participant, "phri/supervisor/speech"),
         status_(ctx.participant, "phri/supervisor/task_status"),
         mode_(ctx.participant, "phri/arm/mode"),
+        target_(ctx.participant, "phri/arm/target"),
+        gripper_cmd_(ctx.participant, "phri/gripper/command"),
+        arm_status_(ctx.participant, "phri/arm/status"),
+        object_(ctx.participant, "phri/perception/tracked_object"),
+        gripper_state_(ctx.participant, "phri/gripper/state"),
         estop_(ctx.participant, "phri-supervisor", ctx.logger) {}
 
   double rateHz() const override { return params_.rate_hz; }
@@ -62,6 +71,7 @@ class SupervisorComponent : public Component {
       if (latched) {
         say(supervisor::Phrase::EmergencyStop, {});
         if (auto v = tasks_.onEstop()) publishStatus(*v);
+        grasp_.reset(), grasp_wait_until_ = 0;  // the hand halts where it is (the simulator or the driver does)
       } else {
         say(supervisor::Phrase::EstopReset, {});
       }
@@ -77,6 +87,10 @@ class SupervisorComponent : public Component {
     if (tasks_.running() && tasks_.current().task == "guided_walk") {
       const double d = tasks_.current().parameters.at("duration_s");
       if (d > 0 && now - task_started_ >= d) publishStatus(tasks_.finish(supervisor::TaskState::Succeeded, "duration reached"));
+    }
+    if (tasks_.running() && tasks_.current().task == "track_grasp_drop") {
+      if (grasp_wait_until_ > 0) waitToStartGrasp(now);
+      else if (grasp_) stepGrasp(now);
     }
     // The speech rules on the VES state (nothing while it is old: a reading that is not there).
     Clock::time_point at;
@@ -116,19 +130,128 @@ class SupervisorComponent : public Component {
     if (v.state == supervisor::TaskState::Running && !was_running) {
       task_started_ = wallSeconds();
       if (v.task == "guided_walk") sendMode(phri::msg::ARM_HAND_VELOCITY);
+      if (v.task == "track_grasp_drop") return startGrasp(v);
     }
-    if (v.state == supervisor::TaskState::Cancelled) sendMode(phri::msg::ARM_HOLD);
+    if (v.state == supervisor::TaskState::Cancelled) {
+      sendMode(phri::msg::ARM_HOLD);
+      if (grasp_) sendGripper(phri::msg::GRIPPER_STOP);
+      grasp_.reset(), grasp_wait_until_ = 0;
+    }
     publishStatus(v);
     // The topic's last sample is the current task's state (what `phri task status` and a late
     // joiner see), not the rejection just answered.
     if (v.state == supervisor::TaskState::Rejected && !tasks_.current().task.empty()) publishStatus(tasks_.current());
   }
 
-  void sendMode(phri::msg::ArmMode mode) {
+  void sendMode(phri::msg::ArmMode mode, const supervisor::Point3* target = nullptr) {
     phri::msg::ArmModeRequest m;
     setTimeNow(m.header().stamp());
     m.mode(mode);
+    if (target) m.target_mm().x((*target)[0]), m.target_mm().y((*target)[1]), m.target_mm().z((*target)[2]);
     mode_.write(m);
+  }
+
+  void sendGripper(phri::msg::GripperAction a) {
+    phri::msg::GripperCommand c;
+    setTimeNow(c.header().stamp());
+    c.action(a);
+    c.sequence_number(++gripper_seq_);
+    gripper_cmd_.write(c);
+  }
+
+  template <class Reader, class Msg>
+  bool fresh(Reader& r, Msg& m, double max_age_s) {
+    Clock::time_point at;
+    return r.latest(m, &at) && Clock::now() - at < std::chrono::duration<double>(max_age_s);
+  }
+
+  supervisor::GraspInput graspInput(double now) {
+    supervisor::GraspInput in;
+    in.t_s = now;
+    if ((in.hand_valid = fresh(arm_status_, arm_msg_, params_.input_timeout_s)))
+      in.hand_mm = {arm_msg_.hand_mm().x(), arm_msg_.hand_mm().y(), arm_msg_.hand_mm().z()};
+    if (fresh(object_, object_msg_, params_.input_timeout_s) && object_msg_.visible()) {
+      const auto& h = object_msg_.handle_mm();
+      if (std::isfinite(h.x()) && std::isfinite(h.y()) && std::isfinite(h.z())) {
+        in.object_seen = true;
+        in.handle_mm = {h.x(), h.y(), h.z()};
+      } else {
+        ++rejected_;  // never aimed at
+      }
+    }
+    if ((in.gripper_valid = fresh(gripper_state_, gripper_msg_, params_.input_timeout_s))) {
+      in.grasped = gripper_msg_.grasped();
+      in.fingers_moving = gripper_msg_.moving();
+      in.fingers_open = true;
+      for (double f : gripper_msg_.finger_rad()) in.fingers_open &= f < 0.05;
+    }
+    return in;
+  }
+
+  void startGrasp(const supervisor::TaskVerdict& v) {
+    supervisor::TrackGraspDropParams p;
+    const auto& q = v.parameters;
+    p.tolerance_mm = q.at("tolerance_mm");
+    p.goal_mm = {q.at("goal_x_mm"), q.at("goal_y_mm"), q.at("goal_z_mm")};
+    p.lift_mm = q.at("lift_mm");
+    p.lead_s = q.at("lead_s");
+    p.attempts = static_cast<int>(q.at("attempts"));
+    p.timeout_s = q.at("timeout_s");
+    grasp_params_ = p;
+    grasp_wait_until_ = wallSeconds() + kStartWait_s;
+    tasks_.setStep("waiting for the arm and the gripper");
+    publishStatus(tasks_.current());
+  }
+
+  // A task starts from where the hand is, with the gripper's state: both may come a moment after
+  // the request (a system that is just starting).
+  static constexpr double kStartWait_s = 5.0;
+  void waitToStartGrasp(double now) {
+    const supervisor::GraspInput in = graspInput(now);
+    if (in.hand_valid && in.gripper_valid) {
+      grasp_wait_until_ = 0;
+      grasp_.emplace(grasp_params_);
+      applyGrasp(grasp_->start(now));
+      sendMode(phri::msg::ARM_TARGET_TRACKING, &in.hand_mm);  // from where the hand is; the targets move it
+      return;
+    }
+    if (now < grasp_wait_until_) return;
+    grasp_wait_until_ = 0;
+    sendMode(phri::msg::ARM_HOLD);
+    publishStatus(tasks_.finish(supervisor::TaskState::Failed,
+                                !in.hand_valid ? "the arm's status is missing (phri/arm/status): where the hand is is unknown"
+                                               : "the gripper's state is missing (phri/gripper/state)"));
+  }
+
+  void stepGrasp(double now) { applyGrasp(grasp_->step(graspInput(now))); }
+
+  void applyGrasp(const supervisor::GraspOutput& o) {
+    switch (o.gripper) {
+      case supervisor::GripperOrder::None: break;
+      case supervisor::GripperOrder::Open: sendGripper(phri::msg::GRIPPER_OPEN); break;
+      case supervisor::GripperOrder::Close: sendGripper(phri::msg::GRIPPER_CLOSE); break;
+      case supervisor::GripperOrder::Stop: sendGripper(phri::msg::GRIPPER_STOP); break;
+    }
+    if (o.target_mm) {
+      phri::msg::TargetCommand t;
+      setTimeNow(t.header().stamp());
+      t.target_mm().x((*o.target_mm)[0]), t.target_mm().y((*o.target_mm)[1]), t.target_mm().z((*o.target_mm)[2]);
+      t.timeout_s(params_.target_timeout_s);
+      target_.write(t);
+    }
+    if (!o.step_changed) return;
+    logger_->info("track_grasp_drop: {}{}", supervisor::toString(o.step), o.detail.empty() ? "" : " (" + o.detail + ")");
+    if (o.step == supervisor::GraspStep::Done || o.step == supervisor::GraspStep::Failed) {
+      sendMode(phri::msg::ARM_HOLD);
+      const bool ok = o.step == supervisor::GraspStep::Done;
+      const std::string detail = o.detail;  // o is grasp_'s
+      grasp_.reset();
+      publishStatus(tasks_.finish(ok ? supervisor::TaskState::Succeeded : supervisor::TaskState::Failed, detail));
+      return;
+    }
+    tasks_.setStep(supervisor::toString(o.step));
+    tasks_.setDetail(o.detail);
+    publishStatus(tasks_.current());
   }
 
   void publishStatus(const supervisor::TaskVerdict& v) {
@@ -167,6 +290,18 @@ class SupervisorComponent : public Component {
   phri::dds::Writer<phri::msg::SpeechRequestPubSubType> speech_;
   phri::dds::Writer<phri::msg::TaskStatusPubSubType> status_;
   phri::dds::Writer<phri::msg::ArmModeRequestPubSubType> mode_;
+  phri::dds::Writer<phri::msg::TargetCommandPubSubType> target_;
+  phri::dds::Writer<phri::msg::GripperCommandPubSubType> gripper_cmd_;
+  phri::dds::Reader<phri::msg::ArmStatusPubSubType> arm_status_;
+  phri::dds::Reader<phri::msg::TrackedObjectPubSubType> object_;
+  phri::dds::Reader<phri::msg::GripperStatePubSubType> gripper_state_;
+  phri::msg::ArmStatus arm_msg_;
+  phri::msg::TrackedObject object_msg_;
+  phri::msg::GripperState gripper_msg_;
+  std::optional<supervisor::TrackGraspDrop> grasp_;
+  supervisor::TrackGraspDropParams grasp_params_;
+  double grasp_wait_until_ = 0;  // > 0: the task waits for the hand's and the gripper's state
+  std::uint32_t gripper_seq_ = 0;
   phri::EstopWatch estop_;
   bool was_latched_ = false;
   double task_started_ = 0;

@@ -12,6 +12,7 @@
 #include "phri/force_sensing/model_kind.hpp"
 #include "phri/kinematics/kinematics.hpp"
 #include "phri/sim/base_sim.hpp"
+#include "phri/sim/bh8.hpp"
 #include "phri/supervisor/speech_params.hpp"
 #include "phri/sim/ft_sensor.hpp"
 #include "phri/sim/laser.hpp"
@@ -202,6 +203,24 @@ struct PlatformSpec {  // the `platform:` section of a scenario
   config::Issues validate() const;
 };
 
+// A supervised track-grasp-drop (section 4.5, Fig 4.9), live only: phri-sim moves the object on
+// task.target's path until the hand grasps it (then it moves with the hand and weighs on the wrist
+// sensor), has the BH8 on the gripper topics, and asks phri-supervisor for the task
+// track_grasp_drop with these parameters. Arm base frame, mm.
+struct GraspSpec {
+  double object_diameter_mm = 40;   // the handle, between the fingers
+  double object_mass_kg = 0.3;
+  double capture_mm = 25;           // the handle is between the fingers when the hand is this close
+  std::array<double, 3> goal_mm{};  // where the object is to be dropped
+  double tolerance_mm = 20;         // the task's: close when the hand is this close to the handle
+  double lift_mm = 100;
+  double lead_s = 0.5;              // the task aims this far ahead of the moving object
+  sim::Bh8Params gripper;
+  template <class A>
+  void fields(A& a);  // the one field list: read, write and list (config::Reader, Writer, Lister)
+  config::Issues validate() const;
+};
+
 struct Scenario {
   std::string name;
   std::string description;
@@ -218,6 +237,7 @@ struct Scenario {
   NoiseSpec noise;
   SimSpec sim;
   std::optional<ContactSpec> contact;
+  std::optional<GraspSpec> grasp;
   // Mobile scenarios:
   std::vector<Obstacle> arm_obstacles;  // world frame
   std::optional<PlatformSpec> platform;

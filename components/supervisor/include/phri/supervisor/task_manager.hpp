@@ -53,6 +53,7 @@ class TaskManager {
   // The running task ended by itself.
   TaskVerdict finish(TaskState how, const std::string& detail);
   void setStep(const std::string& step) { current_.step = step; }
+  void setDetail(const std::string& detail) { current_.detail = detail; }
   const TaskVerdict& current() const { return current_; }
   bool running() const { return current_.state == TaskState::Running; }
 
