@@ -15,15 +15,14 @@ task:
   mode: target_tracking
   # 120 mm x 0.4167 rad/s = 50 mm/s
   target: {start_mm: [620, -560, -380], circle_radius_mm: 120, circle_omega_rad_s: 0.4167}
+  supervisor:
+    task: track_grasp_drop
+    parameters: {tolerance_mm: 20, goal_x_mm: 450, goal_y_mm: -250, goal_z_mm: -380, lift_mm: 100, lead_s: 0.5}
 controller:
   task: {target_gain_1_s: 2.0, target_max_speed_mm_s: 150}
 grasp:
   object_diameter_mm: 40
   object_mass_kg: 0.3
   capture_mm: 25
-  goal_mm: [450, -250, -380]
-  tolerance_mm: 20
-  lift_mm: 100
-  lead_s: 0.5
 sim:
   ft_sensor: {}

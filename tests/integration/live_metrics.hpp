@@ -63,4 +63,20 @@ inline std::string hostStallSummary(const nlohmann::json& m) {
          std::to_string(static_cast<int>(m["host_stalls"]["longest_ms"].get<double>())) + " ms";
 }
 
+// phriRun under the retry rule: repeated once when the first run had a fault that no host stall
+// explains and the host measurably stalled during it (counted by recordRetry). The last run's
+// metrics (null when the run failed).
+inline nlohmann::json phriRunWithStallRetry(const std::string& test, const std::string& scenario_file, const std::string& out,
+                                            int domain, std::string& log) {
+  nlohmann::json m;
+  for (int attempt = 1; attempt <= 2; ++attempt) {
+    m = phriRun(scenario_file, out, domain, log);
+    if (m.is_null()) return m;
+    printHostStalls(m);
+    if (faultsNotFromHostStalls(m) == 0 || attempt == 2 || !spoiledByHostStall(m)) break;
+    recordRetry(test, hostStallSummary(m));
+  }
+  return m;
+}
+
 }  // namespace phri::testing

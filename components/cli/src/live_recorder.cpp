@@ -64,9 +64,11 @@ void writeArmControlConfig(const scenario::Scenario& sc, const LivePlan& plan) {
   p.trigger = plan.arm_trigger;
   p.controller = scenario::controllerParams(sc, scenario::scenarioRobot(sc));  // as offline (reach on a platform)
   // phri-sim publishes the obstacles as perception would; on a platform the hand also depends on
-  // base control (the platform moves under it) and force sensing (the person's pull).
+  // base control (the platform moves under it) and force sensing (the person's pull); in contact
+  // with a surface, on force sensing (the admittance holds the contact force).
   p.supervision.perception = true;
-  p.supervision.base_control = p.supervision.force_sensing = sc.platform.has_value();
+  p.supervision.base_control = sc.platform.has_value();
+  p.supervision.force_sensing = sc.platform.has_value() || sc.contact.has_value();  // a contact: the force axis
   writeFileAtomically((plan.out / "arm_control.yaml").string(), config::toYaml(p));
 }
 

@@ -18,6 +18,7 @@
 #include <phri_msgs/simPubSubTypes.h>
 #include <phri_msgs/supervisorPubSubTypes.h>
 #include "phri/supervisor/process_params.hpp"
+#include "phri/force_sensing/process_params.hpp"
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -26,6 +27,8 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <limits>
+#include <map>
 #include <mutex>
 #include <optional>
 #include <sstream>
@@ -168,7 +171,28 @@ struct WrenchLog {
   }
 };
 
-void graspMetrics(const LiveRecorder& rec, const scenario::GraspSpec& g, json& m) {
+// A contact scenario: the true contact force from the first contact at the setpoint (within 1 N)
+// plus the settle time to the end of the run (the drawing and the hold after it).
+void contactMetrics(const LiveRecorder& rec, const scenario::ContactSpec& c, json& m) {
+  std::optional<double> from;
+  double lo = std::numeric_limits<double>::infinity(), hi = 0, path = 0;
+  std::optional<kin::Vec3> last;
+  for (const auto& s : rec.truth()) {
+    const double t = seconds(s.header().stamp()), f = s.contact_force_n();
+    if (!from && std::abs(f - c.admittance.force_setpoint_n) <= 1.0) from = t;
+    if (!from || t < *from + c.settle_s) continue;
+    lo = std::min(lo, f), hi = std::max(hi, f);
+    const kin::Vec3 h(s.hand_mm().x(), s.hand_mm().y(), 0);
+    if (last) path += (h - *last).norm();
+    last = h;
+  }
+  m["contact_first_s"] = from ? json(*from) : json(nullptr);
+  m["contact_force_min_n"] = from ? json(lo) : json(nullptr);
+  m["contact_force_max_n"] = from ? json(hi) : json(nullptr);
+  m["contact_path_mm"] = path;  // in the surface's plane, while in contact
+}
+
+void graspMetrics(const LiveRecorder& rec, const std::map<std::string, double>& task, json& m) {
   std::optional<double> grasped_at, released_at, grasp_error;
   kin::Vec3 last = kin::Vec3::Zero();
   bool any = false;
@@ -180,7 +204,7 @@ void graspMetrics(const LiveRecorder& rec, const scenario::GraspSpec& g, json& m
     if (!s.object_held() && grasped_at && !released_at) released_at = t;
     last = o, any = true;
   }
-  const kin::Vec3 goal(g.goal_mm[0], g.goal_mm[1], g.goal_mm[2]);
+  const kin::Vec3 goal(task.at("goal_x_mm"), task.at("goal_y_mm"), task.at("goal_z_mm"));  // required by the scenario
   m["object_grasped_s"] = grasped_at ? json(*grasped_at) : json(nullptr);
   m["object_grasp_error_mm"] = grasp_error ? json(*grasp_error) : json(nullptr);
   m["object_released_s"] = released_at ? json(*released_at) : json(nullptr);
@@ -212,7 +236,22 @@ int run(const Args& a) {
     plan.system.components.insert(plan.system.components.begin() + 1,
                                   liveComponent(plan, "perception", "phri-perception", "perception.yaml", 0));
   }
-  if (sc.grasp) {  // the supervisor runs the task phri-sim asks for
+  if (sc.contact) {  // force sensing: the sensor calibrated as offline, the scenario's admittance
+    force::ForceProcessParams f;
+    f.robot = plan.robot;
+    f.end_effector = "tool";
+    f.rate_hz = sc.contact->sensor.rate_hz;
+    f.range_force_n = sc.contact->sensor.range_force_n, f.range_torque_nm = sc.contact->sensor.range_torque_nm;
+    f.admittance = sc.contact->admittance;
+    if (sc.contact->compensation != force::ModelKind::None) {
+      force::writeCalibration(scenario::contactCalibration(sc), (plan.out / "ft_calibration.yaml").string());
+      f.calibration = "ft_calibration.yaml";
+    }
+    writeFileAtomically((plan.out / "force_sensing.yaml").string(), config::toYaml(f));
+    plan.system.components.insert(plan.system.components.begin() + 1,
+                                  liveComponent(plan, "force_sensing", "phri-force-sensing", "force_sensing.yaml", 85));
+  }
+  if (sc.task.supervisor) {  // the supervisor runs the task phri-sim asks for
     supervisor::SupervisorParams sp;
     writeFileAtomically((plan.out / "supervisor.yaml").string(), config::toYaml(sp));
     plan.system.components.push_back(liveComponent(plan, "supervisor", "phri-supervisor", "supervisor.yaml", 0));
@@ -220,7 +259,7 @@ int run(const Args& a) {
   LiveRecorder rec(plan, sc);
   std::optional<TaskLog> tasks;
   std::optional<WrenchLog> wrench;
-  if (sc.grasp) tasks.emplace(rec.participant());
+  if (sc.task.supervisor) tasks.emplace(rec.participant());
   if (sc.grasp && sc.sim.ft_sensor) wrench.emplace(rec.participant());
   const int rc = rec.run(plan, {});
 
@@ -239,9 +278,10 @@ int run(const Args& a) {
   m["min_obstacle_clearance_mm"] = truth.min_clearance_mm ? json(*truth.min_clearance_mm) : json(nullptr);
   m["hand_path_deviation_from_offline_mm"] = deviation;
   m["offline"] = scenario::metricsJson(off.metrics);
+  if (tasks) tasks->write(plan.out, m);
+  if (sc.contact) contactMetrics(rec, *sc.contact, m);
   if (sc.grasp) {
-    tasks->write(plan.out, m);
-    graspMetrics(rec, *sc.grasp, m);
+    graspMetrics(rec, sc.task.supervisor->parameters, m);
     if (wrench)
       wrench->write(plan.out, m["object_grasped_s"].is_number() ? std::optional(m["object_grasped_s"].get<double>()) : std::nullopt, m);
   }

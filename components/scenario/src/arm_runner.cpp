@@ -36,22 +36,29 @@ struct ContactRig {
   force::FitReport fit;
 };
 
-void calibrateContact(const Scenario& sc, ContactRig& rig) {
+// The calibration on `sensor`, which goes on from there (its drift and noise).
+force::Calibration calibrate(const Scenario& sc, sim::FtSensorSim& sensor) {
   const auto& c = *sc.contact;
-  rig.sensor.emplace(c.sensor, sc.noise.seed + 5);
   std::vector<force::Sample> samples;
   std::mt19937 yaw_rng(sc.noise.seed + 6);
   std::uniform_real_distribution<double> yaw(-M_PI, M_PI);
   for (const auto& [a, b] : force::sampleGrid(c.grid[0], c.grid[1])) {
     force::Sample smp;
     smp.R = kin::rotationFromRpy(a, b, yaw(yaw_rng));
-    for (int k = 0; k < 50; ++k) smp.reading += rig.sensor->read(smp.R, force::Wrench::Zero(), 0.01) / 50.0;
+    for (int k = 0; k < 50; ++k) smp.reading += sensor.read(smp.R, force::Wrench::Zero(), 0.01) / 50.0;
     samples.push_back(smp);
   }
   force::Calibration cal;
   cal.model = force::ModelKind::None;
   if (c.compensation == force::ModelKind::Polynomial) cal = force::fitPolynomial(samples, c.degree[0], c.degree[1], "tool");
   if (c.compensation == force::ModelKind::MassCom) cal = force::fitMassCom(samples, "tool");
+  return cal;
+}
+
+void calibrateContact(const Scenario& sc, ContactRig& rig) {
+  const auto& c = *sc.contact;
+  rig.sensor.emplace(c.sensor, sc.noise.seed + 5);
+  const force::Calibration cal = calibrate(sc, *rig.sensor);
   rig.fit = cal.report;
   rig.compensator.emplace(cal);
   rig.admittance.emplace(c.admittance);
@@ -303,6 +310,11 @@ ArmInput initialInput(const Scenario& sc, int n) {
   return in;
 }
 }  // namespace
+
+force::Calibration contactCalibration(const Scenario& sc) {
+  sim::FtSensorSim sensor(sc.contact->sensor, sc.noise.seed + 5);
+  return calibrate(sc, sensor);
+}
 
 ScenarioResult runArmScenario(const Scenario& sc, const std::string& out_dir) {
   const kin::ChainModel model = scenarioRobot(sc);

@@ -72,6 +72,12 @@ void TaskSpec::fields(A& r) {
   if (mode == Mode::TargetTracking) r.required("target", target);
   else r.optional("target", target);
   r.optional("joint_target_deg", joint_target_deg);
+  r.optional("supervisor", supervisor);
+}
+template <class A>
+void SupervisorTaskSpec::fields(A& r) {
+  r.required("task", task);
+  r.optional("parameters", parameters);
 }
 template <class A>
 void NoiseSpec::fields(A& r) {
@@ -139,10 +145,6 @@ void GraspSpec::fields(A& r) {
   r.optional("object_diameter_mm", object_diameter_mm);
   r.optional("object_mass_kg", object_mass_kg);
   r.optional("capture_mm", capture_mm);
-  r.required("goal_mm", goal_mm);
-  r.optional("tolerance_mm", tolerance_mm);
-  r.optional("lift_mm", lift_mm);
-  r.optional("lead_s", lead_s);
   r.optional("gripper", gripper);
 }
 config::Issues GraspSpec::validate() const {
@@ -152,10 +154,6 @@ config::Issues GraspSpec::validate() const {
                   formatNumber(object_diameter_mm));
   requireThat(is, object_mass_kg >= 0 && object_mass_kg <= 5, "object_mass_kg", "expected in [0, 5], got " + formatNumber(object_mass_kg));
   requireThat(is, capture_mm > 0, "capture_mm", "expected > 0, got " + formatNumber(capture_mm));
-  requireThat(is, tolerance_mm >= 1 && tolerance_mm <= 200, "tolerance_mm", "expected in [1, 200], got " + formatNumber(tolerance_mm));
-  requireThat(is, lift_mm >= 0 && lift_mm <= 500, "lift_mm", "expected in [0, 500], got " + formatNumber(lift_mm));
-  requireThat(is, lead_s >= 0 && lead_s <= 5, "lead_s", "expected in [0, 5], got " + formatNumber(lead_s));
-  for (double g : goal_mm) requireThat(is, std::isfinite(g), "goal_mm", "expected finite values");
   return is;
 }
 PHRI_CONFIG_FIELDS(GraspSpec)
@@ -271,9 +269,16 @@ config::Issues Scenario::validate() const {
               "expected a value in (0, 3600], got " + formatNumber(duration_s));
   if (!mobile())
     requireThat(is, link_radius_mm >= 0, "link_radius_mm", "expected >= 0, got " + formatNumber(link_radius_mm));
-  if (grasp && !mobile())
+  if (grasp && !mobile()) {
     requireThat(is, task.mode == arm::Mode::TargetTracking, "grasp",
                 std::string("expected task.mode target_tracking (the object moves on task.target), got ") + arm::toString(task.mode));
+    requireThat(is, task.supervisor && task.supervisor->task == "track_grasp_drop", "grasp",
+                "expected task.supervisor.task track_grasp_drop (what to do with the object)");
+    if (task.supervisor)
+      for (const char* k : {"goal_x_mm", "goal_y_mm", "goal_z_mm"})
+        requireThat(is, task.supervisor->parameters.count(k) == 1, "task.supervisor.parameters",
+                    std::string("expected ") + k + " (where the object goes: the run judges it)");
+  }
   const auto& names = mobile() ? mobileMetricNames() : armMetricNames();
   for (const auto& [k, b] : expect) {
     requireThat(is, names.count(k) == 1, "expect." + k, "unknown metric");
@@ -434,6 +439,7 @@ PHRI_CONFIG_FIELDS(InitialState)
 PHRI_CONFIG_FIELDS(TwistProfile)
 PHRI_CONFIG_FIELDS(TargetPath)
 PHRI_CONFIG_FIELDS(TaskSpec)
+PHRI_CONFIG_FIELDS(SupervisorTaskSpec)
 PHRI_CONFIG_FIELDS(NoiseSpec)
 PHRI_CONFIG_FIELDS(SimSpec)
 PHRI_CONFIG_FIELDS(Bound)

@@ -23,8 +23,7 @@ namespace {
 // the hand grasps it, then with the hand; opened, the hand leaves it where it is. The hand obeys
 // phri/gripper/command (nothing during an emergency stop: the fingers halt where they are and wait
 // for a new command after the reset) and reports phri/gripper/state; the object is published on
-// phri/perception/tracked_object as perception would (ground truth). Before the scenario clock
-// starts it asks phri-supervisor for track_grasp_drop, once its reader is there.
+// phri/perception/tracked_object as perception would (ground truth).
 class GraspStage {
  public:
   GraspStage(ProcessContext& ctx, const scenario::GraspSpec& g, const scenario::TargetPath& path,
@@ -40,7 +39,6 @@ class GraspStage {
                  [this](const phri::msg::GripperCommand& m) { onCommand(m); }),
         state_(ctx.participant, "phri/gripper/state"),
         object_msg_writer_(ctx.participant, "phri/perception/tracked_object"),
-        request_(ctx.participant, "phri/supervisor/task_request"),
         estop_(ctx.participant, "phri-sim (the gripper)") {}
 
   bool held() const { return held_; }
@@ -52,7 +50,6 @@ class GraspStage {
   }
 
   void step(const ArmPlayer& arm, bool publish_due) {
-    if (!task_asked_ && request_.counters().matched.load() > 0) askForTask();
     kin::forwardKinematics(model_, data_, arm.arm().q());
     const kin::Vec3 hand = kin::hand(model_, data_);
     if (held_) object_ = hand + hold_offset_;
@@ -104,25 +101,6 @@ class GraspStage {
     pending_.push_back(m);
   }
 
-  void askForTask() {
-    task_asked_ = true;
-    phri::msg::TaskRequest r;
-    setTimeNow(r.header().stamp());
-    r.request_id(1);
-    r.task("track_grasp_drop");
-    const auto param = [&](const char* name, double v) {
-      phri::msg::TaskParameter p;
-      p.name(name), p.value(v);
-      r.parameters().push_back(p);
-    };
-    param("tolerance_mm", g_.tolerance_mm);
-    param("goal_x_mm", g_.goal_mm[0]), param("goal_y_mm", g_.goal_mm[1]), param("goal_z_mm", g_.goal_mm[2]);
-    param("lift_mm", g_.lift_mm);
-    param("lead_s", g_.lead_s);
-    request_.write(r);
-    logger_->info("asked phri-supervisor for track_grasp_drop");
-  }
-
   void publish() {
     const auto& st = hand_.state();
     setTimeNow(state_msg_.header().stamp());
@@ -158,13 +136,12 @@ class GraspStage {
   phri::dds::Reader<phri::msg::GripperCommandPubSubType> command_;
   phri::dds::Writer<phri::msg::GripperStatePubSubType> state_;
   phri::dds::Writer<phri::msg::TrackedObjectPubSubType> object_msg_writer_;
-  phri::dds::Writer<phri::msg::TaskRequestPubSubType> request_;
   phri::EstopWatch estop_;
   phri::msg::GripperState state_msg_;
   phri::msg::TrackedObject obj_;
   phri::msg::GripperAction last_action_ = phri::msg::GRIPPER_STOP;
   std::uint32_t last_seq_ = 0;
-  bool task_asked_ = false, held_ = false, halted_ = false;
+  bool held_ = false, halted_ = false;
   kin::Vec3 object_ = kin::Vec3::Zero(), hold_offset_ = kin::Vec3::Zero();
   double grasp_error_mm_ = 0, grasped_at_ = -1, released_at_ = -1;
 };
@@ -172,7 +149,8 @@ class GraspStage {
 class ArmStage : public Stage {
  public:
   ArmStage(ProcessContext& ctx, const scenario::Scenario& sc, const kin::ChainModel& model)
-      : sc_(sc),
+      : logger_(ctx.logger),
+        sc_(sc),
         model_(model),
         truth_data_(model),
         rng_(sc.noise.seed),
@@ -180,16 +158,18 @@ class ArmStage : public Stage {
         obstacles_(ctx.participant, "phri/perception/arm_obstacles", sc.sim.obstacle_rate_hz),
         twist_(ctx.participant, "phri/arm/hand_twist", sc.sim.task_rate_hz),
         truth_(ctx.participant, "sim/ground_truth", sc.sim.joint_state_rate_hz),
-        ft_(sc.sim.ft_sensor.value_or(sim::FtSensorParams{}), sc.noise.seed + 3),
-        wrench_(ctx.participant, "force/raw", sc.sim.ft_sensor ? sc.sim.ft_sensor->rate_hz : 0.0),
+        sensor_(sc.contact ? std::optional(sc.contact->sensor) : sc.sim.ft_sensor),
+        ft_(sensor_.value_or(sim::FtSensorParams{}), sc.noise.seed + 3),
+        wrench_(ctx.participant, "force/raw", sensor_ ? sensor_->rate_hz : 0.0),
         neck_cmd_(ctx.participant, "phri/perception/neck_command"),
         neck_state_(ctx.participant, "phri/perception/neck_state", sc.sim.obstacle_rate_hz) {
     if (sc.sim.arm_obstacles_from == scenario::ObstacleSource::Images) seen_.emplace(ctx.participant, "phri/perception/arm_obstacles");
     if (sc.grasp) grasp_.emplace(ctx, *sc.grasp, sc.task.target, model, 1.0 / sc.sim.rate_hz);
+    if (sc.task.supervisor) request_.emplace(ctx.participant, "phri/supervisor/task_request");
   }
 
-  // With a grasp the supervisor's task requests the mode; phri-sim asks for the task.
-  bool sendsModeRequest() const override { return !grasp_; }
+  // A supervised task requests the mode and sends the task itself; phri-sim asks for it.
+  bool sendsModeRequest() const override { return !sc_.task.supervisor; }
   std::string summary() const override { return grasp_ ? grasp_->summary() : ""; }
 
   arm::Mode requestedMode() const override { return sc_.task.mode; }
@@ -206,13 +186,15 @@ class ArmStage : public Stage {
   }
 
   void step(const ArmPlayer& arm, double /*dt*/, long tick) override {
+    // Once the supervisor's reader is there (volatile: a request before it would be lost).
+    if (request_ && !task_asked_ && request_->counters().matched.load() > 0) askForTask();
     if (truth_due_(tick)) publishTruth(arm);
     if (task_due_(tick)) publishTask(arm);
     // From images, phri-perception sees them: phri-sim publishes only the truth and the neck.
     if (obstacles_due_(tick) && sc_.sim.arm_obstacles_from == scenario::ObstacleSource::Truth) publishObstacles(arm);
     if (obstacles_due_(tick)) echoNeck();
     if (grasp_) grasp_->step(arm, grasp_due_(tick));
-    if (wrench_due_(tick) && sc_.sim.ft_sensor) publishWrench(arm);
+    if (wrench_due_(tick) && sensor_) publishWrench(arm);
   }
 
  private:
@@ -240,12 +222,28 @@ class ArmStage : public Stage {
       gt_.object_mm().x(o.x()), gt_.object_mm().y(o.y()), gt_.object_mm().z(o.z());
       gt_.object_held(grasp_->held());
     }
+    gt_.contact_force_n(contactForce());
     setTime(gt_.header().stamp(), arm.t());
     truth_.write(gt_);
   }
 
+  void askForTask() {
+    task_asked_ = true;
+    phri::msg::TaskRequest r;
+    setTimeNow(r.header().stamp());
+    r.request_id(1);
+    r.task(sc_.task.supervisor->task);
+    for (const auto& [name, value] : sc_.task.supervisor->parameters) {
+      phri::msg::TaskParameter p;
+      p.name(name), p.value(value);
+      r.parameters().push_back(p);
+    }
+    request_->write(r);
+    logger_->info("asked phri-supervisor for {}", sc_.task.supervisor->task);
+  }
+
   void publishTask(const ArmPlayer& arm) {
-    if (sc_.task.mode != arm::Mode::HandVelocity) return;
+    if (sc_.task.mode != arm::Mode::HandVelocity || sc_.task.supervisor) return;
     const arm::Twist v = arm.started() ? scenario::twistAt(sc_.task.twist, arm.t()) : arm::Twist::Zero();
     tw_.twist().linear().x(v[0]), tw_.twist().linear().y(v[1]), tw_.twist().linear().z(v[2]);
     tw_.twist().angular().x(v[3]), tw_.twist().angular().y(v[4]), tw_.twist().angular().z(v[5]);
@@ -255,13 +253,19 @@ class ArmStage : public Stage {
     twist_.write(tw_);
   }
 
-  // Nothing touches the hand here: the reading is the sensor's orientation error and the weight of
-  // a held object (at the sensor's origin: its handle is in the hand).
+  // The contact of the tool with the surface (`contact:`, a spring pushing up along +z), the
+  // orientation error of the sensor and the weight of a held object (at the sensor's origin: its
+  // handle is in the hand).
+  double contactForce() const {
+    if (!sc_.contact || !sc_.contact->surface_z_mm) return 0;
+    return sc_.contact->stiffness_n_mm * std::max(0.0, *sc_.contact->surface_z_mm - kin::hand(model_, truth_data_).z());
+  }
   void publishWrench(const ArmPlayer& arm) {
     kin::forwardKinematics(model_, truth_data_, arm.arm().q());
     sim::Wrench ext = sim::Wrench::Zero();
     if (grasp_ && grasp_->held()) ext[2] = -sc_.grasp->object_mass_kg * 9.80665;
-    const sim::Wrench w = ft_.read(kin::handRotation(model_, truth_data_), ext, 1.0 / sc_.sim.ft_sensor->rate_hz);
+    ext[2] += contactForce();
+    const sim::Wrench w = ft_.read(kin::handRotation(model_, truth_data_), ext, 1.0 / sensor_->rate_hz);
     wr_.wrench().force().x(w[0]), wr_.wrench().force().y(w[1]), wr_.wrench().force().z(w[2]);
     wr_.wrench().torque().x(w[3]), wr_.wrench().torque().y(w[4]), wr_.wrench().torque().z(w[5]);
     wr_.header().frame_id("ft_sensor");
@@ -296,6 +300,7 @@ class ArmStage : public Stage {
     obstacles_.write(obs_);
   }
 
+  Logger logger_;
   const scenario::Scenario& sc_;
   const kin::ChainModel& model_;
   kin::ChainData truth_data_;
@@ -304,20 +309,23 @@ class ArmStage : public Stage {
   phri::dds::Writer<phri::msg::ObstacleArrayPubSubType> obstacles_;
   phri::dds::Writer<phri::msg::HandTwistCommandPubSubType> twist_;
   phri::dds::Writer<phri::msg::GroundTruthPubSubType> truth_;
+  std::optional<sim::FtSensorParams> sensor_;  // contact.sensor, else sim.ft_sensor, else none
   sim::FtSensorSim ft_;
   phri::dds::Writer<geometry_msgs::msg::WrenchStampedPubSubType> wrench_;
   phri::dds::Reader<phri::msg::NeckJointsPubSubType> neck_cmd_;
   phri::dds::Writer<phri::msg::NeckJointsPubSubType> neck_state_;
   phri::msg::NeckJoints neck_;
-  std::optional<phri::dds::Reader<phri::msg::ObstacleArrayPubSubType>> seen_;
-  std::optional<GraspStage> grasp_;  // images only: phri-perception's, to start
+  std::optional<phri::dds::Reader<phri::msg::ObstacleArrayPubSubType>> seen_;  // images only: phri-perception's, to start
+  std::optional<GraspStage> grasp_;
+  std::optional<phri::dds::Writer<phri::msg::TaskRequestPubSubType>> request_;
+  bool task_asked_ = false;
   phri::msg::ObstacleArray obs_;
   phri::msg::HandTwistCommand tw_;
   phri::msg::GroundTruth gt_;
   geometry_msgs::msg::WrenchStamped wr_;
   Divider truth_due_{every(sc_.sim.joint_state_rate_hz), kPhaseTruth}, task_due_{every(sc_.sim.task_rate_hz), kPhaseTask},
       obstacles_due_{every(sc_.sim.obstacle_rate_hz), kPhaseObstacles},
-      wrench_due_{sc_.sim.ft_sensor ? every(sc_.sim.ft_sensor->rate_hz) : 1, kPhaseWrench},
+      wrench_due_{sensor_ ? every(sensor_->rate_hz) : 1, kPhaseWrench},
       grasp_due_{every(sc_.sim.obstacle_rate_hz), kPhaseObject};
 };
 

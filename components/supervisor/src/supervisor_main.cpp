@@ -5,6 +5,7 @@
 #include "phri/core/estop_watch.hpp"
 #include "phri/core/msg_time.hpp"
 #include "phri/core/process.hpp"
+#include "phri/supervisor/fragile_drawing.hpp"
 #include "phri/supervisor/process_params.hpp"
 #include "phri/supervisor/speech_rules.hpp"
 #include "phri/supervisor/task_manager.hpp"
@@ -12,6 +13,7 @@
 
 #include <phri_msgs/armPubSubTypes.h>
 #include <phri_msgs/basePubSubTypes.h>
+#include <phri_msgs/commonPubSubTypes.h>
 #include <phri_msgs/gripperPubSubTypes.h>
 #include <phri_msgs/perceptionPubSubTypes.h>
 #include <phri_msgs/supervisorPubSubTypes.h>
@@ -47,8 +49,8 @@ class SupervisorComponent : public Component {
         target_(ctx.participant, "phri/arm/target"),
         gripper_cmd_(ctx.participant, "phri/gripper/command"),
         arm_status_(ctx.participant, "phri/arm/status"),
-        object_(ctx.participant, "phri/perception/tracked_object"),
-        gripper_state_(ctx.participant, "phri/gripper/state"),
+        participant_(ctx.participant),
+        hand_twist_(ctx.participant, "phri/arm/hand_twist"),
         estop_(ctx.participant, "phri-supervisor", ctx.logger) {}
 
   double rateHz() const override { return params_.rate_hz; }
@@ -71,7 +73,7 @@ class SupervisorComponent : public Component {
       if (latched) {
         say(supervisor::Phrase::EmergencyStop, {});
         if (auto v = tasks_.onEstop()) publishStatus(*v);
-        grasp_.reset(), grasp_wait_until_ = 0;  // the hand halts where it is (the simulator or the driver does)
+        dropTask();  // the hand halts where it is (the simulator or the driver does)
       } else {
         say(supervisor::Phrase::EstopReset, {});
       }
@@ -87,6 +89,10 @@ class SupervisorComponent : public Component {
     if (tasks_.running() && tasks_.current().task == "guided_walk") {
       const double d = tasks_.current().parameters.at("duration_s");
       if (d > 0 && now - task_started_ >= d) publishStatus(tasks_.finish(supervisor::TaskState::Succeeded, "duration reached"));
+    }
+    if (tasks_.running() && tasks_.current().task == "fragile_drawing") {
+      if (drawing_wait_until_ > 0) waitToStartDrawing(now);
+      else if (drawing_) applyDrawing(drawing_->step(drawingInput(now)));
     }
     if (tasks_.running() && tasks_.current().task == "track_grasp_drop") {
       if (grasp_wait_until_ > 0) waitToStartGrasp(now);
@@ -131,11 +137,12 @@ class SupervisorComponent : public Component {
       task_started_ = wallSeconds();
       if (v.task == "guided_walk") sendMode(phri::msg::ARM_HAND_VELOCITY);
       if (v.task == "track_grasp_drop") return startGrasp(v);
+      if (v.task == "fragile_drawing") return startDrawing(v);
     }
     if (v.state == supervisor::TaskState::Cancelled) {
       sendMode(phri::msg::ARM_HOLD);
       if (grasp_) sendGripper(phri::msg::GRIPPER_STOP);
-      grasp_.reset(), grasp_wait_until_ = 0;
+      dropTask();
     }
     publishStatus(v);
     // The topic's last sample is the current task's state (what `phri task status` and a late
@@ -170,7 +177,7 @@ class SupervisorComponent : public Component {
     in.t_s = now;
     if ((in.hand_valid = fresh(arm_status_, arm_msg_, params_.input_timeout_s)))
       in.hand_mm = {arm_msg_.hand_mm().x(), arm_msg_.hand_mm().y(), arm_msg_.hand_mm().z()};
-    if (fresh(object_, object_msg_, params_.input_timeout_s) && object_msg_.visible()) {
+    if (fresh(*object_, object_msg_, params_.input_timeout_s) && object_msg_.visible()) {
       const auto& h = object_msg_.handle_mm();
       if (std::isfinite(h.x()) && std::isfinite(h.y()) && std::isfinite(h.z())) {
         in.object_seen = true;
@@ -179,7 +186,7 @@ class SupervisorComponent : public Component {
         ++rejected_;  // never aimed at
       }
     }
-    if ((in.gripper_valid = fresh(gripper_state_, gripper_msg_, params_.input_timeout_s))) {
+    if ((in.gripper_valid = fresh(*gripper_state_, gripper_msg_, params_.input_timeout_s))) {
       in.grasped = gripper_msg_.grasped();
       in.fingers_moving = gripper_msg_.moving();
       in.fingers_open = true;
@@ -198,6 +205,8 @@ class SupervisorComponent : public Component {
     p.attempts = static_cast<int>(q.at("attempts"));
     p.timeout_s = q.at("timeout_s");
     grasp_params_ = p;
+    object_.emplace(participant_, "phri/perception/tracked_object");
+    gripper_state_.emplace(participant_, "phri/gripper/state");
     grasp_wait_until_ = wallSeconds() + kStartWait_s;
     tasks_.setStep("waiting for the arm and the gripper");
     publishStatus(tasks_.current());
@@ -216,11 +225,73 @@ class SupervisorComponent : public Component {
       return;
     }
     if (now < grasp_wait_until_) return;
-    grasp_wait_until_ = 0;
+    endTask(false, !in.hand_valid ? "the arm's status is missing (phri/arm/status): where the hand is is unknown"
+                                  : "the gripper's state is missing (phri/gripper/state)");
+  }
+
+  supervisor::DrawingInput drawingInput(double now) {
+    supervisor::DrawingInput in;
+    in.t_s = now;
+    if ((in.force_valid = fresh(*wrench_, wrench_msg_, params_.input_timeout_s))) in.contact_force_n = wrench_msg_.wrench().force().z();
+    return in;
+  }
+
+  void startDrawing(const supervisor::TaskVerdict& v) {
+    supervisor::FragileDrawingParams p;
+    const auto& q = v.parameters;
+    p.force_n = q.at("force_n"), p.band_n = q.at("band_n"), p.max_force_n = q.at("max_force_n");
+    p.ax_mm_s = q.at("ax_mm_s"), p.ay_mm_s = q.at("ay_mm_s"), p.omega_rad_s = q.at("omega_rad_s");
+    p.duration_s = q.at("duration_s"), p.approach_timeout_s = q.at("approach_timeout_s");
+    drawing_params_ = p;
+    wrench_.emplace(participant_, "force/compensated");
+    drawing_wait_until_ = wallSeconds() + kStartWait_s;
+    tasks_.setStep("waiting for the contact force");
+    publishStatus(tasks_.current());
+  }
+
+  void waitToStartDrawing(double now) {
+    Clock::time_point at;
+    if (wrench_->latest(wrench_msg_, &at) && Clock::now() - at < std::chrono::duration<double>(params_.input_timeout_s)) {
+      drawing_wait_until_ = 0;
+      drawing_.emplace(drawing_params_);
+      sendMode(phri::msg::ARM_HAND_VELOCITY);
+      applyDrawing(drawing_->start(now));
+      return;
+    }
+    if (now < drawing_wait_until_) return;
+    drawing_wait_until_ = 0;
+    endTask(false, "the contact force is missing (force/compensated)");
+  }
+
+  void dropTask() {
+    grasp_.reset(), drawing_.reset();
+    grasp_wait_until_ = drawing_wait_until_ = 0;
+    object_.reset(), gripper_state_.reset(), wrench_.reset();
+  }
+
+  // A task's end: the arm holds, the task's streams are no longer read.
+  void endTask(bool ok, const std::string& detail) {
     sendMode(phri::msg::ARM_HOLD);
-    publishStatus(tasks_.finish(supervisor::TaskState::Failed,
-                                !in.hand_valid ? "the arm's status is missing (phri/arm/status): where the hand is is unknown"
-                                               : "the gripper's state is missing (phri/gripper/state)"));
+    dropTask();
+    publishStatus(tasks_.finish(ok ? supervisor::TaskState::Succeeded : supervisor::TaskState::Failed, detail));
+  }
+
+  void applyDrawing(const supervisor::DrawingOutput& o) {
+    if (o.send_twist) {
+      phri::msg::HandTwistCommand c;
+      setTimeNow(c.header().stamp());
+      c.twist().linear().x(o.twist_mm_s[0]), c.twist().linear().y(o.twist_mm_s[1]), c.twist().linear().z(o.twist_mm_s[2]);
+      c.axis_mask(phri::msg::AXIS_VX | phri::msg::AXIS_VY | phri::msg::AXIS_VZ);
+      c.timeout_s(params_.target_timeout_s);
+      hand_twist_.write(c);
+    }
+    if (!o.step_changed) return;
+    logger_->info("fragile_drawing: {}{}", supervisor::toString(o.step), o.detail.empty() ? "" : " (" + o.detail + ")");
+    if (o.step == supervisor::DrawingStep::Done || o.step == supervisor::DrawingStep::Failed)
+      return endTask(o.step == supervisor::DrawingStep::Done, std::string(o.detail));  // a copy: o is drawing_'s
+    tasks_.setStep(supervisor::toString(o.step));
+    tasks_.setDetail(o.detail);
+    publishStatus(tasks_.current());
   }
 
   void stepGrasp(double now) { applyGrasp(grasp_->step(graspInput(now))); }
@@ -241,14 +312,8 @@ class SupervisorComponent : public Component {
     }
     if (!o.step_changed) return;
     logger_->info("track_grasp_drop: {}{}", supervisor::toString(o.step), o.detail.empty() ? "" : " (" + o.detail + ")");
-    if (o.step == supervisor::GraspStep::Done || o.step == supervisor::GraspStep::Failed) {
-      sendMode(phri::msg::ARM_HOLD);
-      const bool ok = o.step == supervisor::GraspStep::Done;
-      const std::string detail = o.detail;  // o is grasp_'s
-      grasp_.reset();
-      publishStatus(tasks_.finish(ok ? supervisor::TaskState::Succeeded : supervisor::TaskState::Failed, detail));
-      return;
-    }
+    if (o.step == supervisor::GraspStep::Done || o.step == supervisor::GraspStep::Failed)
+      return endTask(o.step == supervisor::GraspStep::Done, std::string(o.detail));  // a copy: o is grasp_'s
     tasks_.setStep(supervisor::toString(o.step));
     tasks_.setDetail(o.detail);
     publishStatus(tasks_.current());
@@ -293,13 +358,22 @@ class SupervisorComponent : public Component {
   phri::dds::Writer<phri::msg::TargetCommandPubSubType> target_;
   phri::dds::Writer<phri::msg::GripperCommandPubSubType> gripper_cmd_;
   phri::dds::Reader<phri::msg::ArmStatusPubSubType> arm_status_;
-  phri::dds::Reader<phri::msg::TrackedObjectPubSubType> object_;
-  phri::dds::Reader<phri::msg::GripperStatePubSubType> gripper_state_;
+  // A task's own streams are read only while it runs (force/compensated is 100 Hz: a guided walk
+  // must not pay for it).
+  phri::dds::Participant& participant_;
+  std::optional<phri::dds::Reader<phri::msg::TrackedObjectPubSubType>> object_;
+  std::optional<phri::dds::Reader<phri::msg::GripperStatePubSubType>> gripper_state_;
+  std::optional<phri::dds::Reader<geometry_msgs::msg::WrenchStampedPubSubType>> wrench_;
+  phri::dds::Writer<phri::msg::HandTwistCommandPubSubType> hand_twist_;
+  geometry_msgs::msg::WrenchStamped wrench_msg_;
+  std::optional<supervisor::FragileDrawing> drawing_;
   phri::msg::ArmStatus arm_msg_;
   phri::msg::TrackedObject object_msg_;
   phri::msg::GripperState gripper_msg_;
   std::optional<supervisor::TrackGraspDrop> grasp_;
   supervisor::TrackGraspDropParams grasp_params_;
+  supervisor::FragileDrawingParams drawing_params_;
+  double drawing_wait_until_ = 0;
   double grasp_wait_until_ = 0;  // > 0: the task waits for the hand's and the gripper's state
   std::uint32_t gripper_seq_ = 0;
   phri::EstopWatch estop_;

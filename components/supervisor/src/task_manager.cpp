@@ -33,7 +33,15 @@ const std::vector<TaskKind>& taskKinds() {
         {"timeout_s", 90, 1, 3600}},
        true},
       {"fragile_drawing", "Fig 5.3-5.5: hold the contact force along the tool axis while a shape is drawn",
-       {{"force_n", 2, 0.5, 20}}, false},
+       {{"force_n", 2, 0.5, 20},
+        {"band_n", 1, 0.1, 10},
+        {"max_force_n", 5, 1, 50},
+        {"ax_mm_s", 40, 0, 100},
+        {"ay_mm_s", 60, 0, 100},
+        {"omega_rad_s", 0.2, 0.01, 2},
+        {"duration_s", 31.4, 1, 600},
+        {"approach_timeout_s", 30, 1, 300}},
+       true},
       {"ready_from_compact", "Fig 6.7: from the compact pose to the ready pose", {}, false},
   };
   return kinds;

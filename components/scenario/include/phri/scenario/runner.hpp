@@ -3,6 +3,7 @@
 // trace.csv, plots) when given one.
 #pragma once
 
+#include "phri/force_sensing/compensation.hpp"
 #include "phri/scenario/scenario.hpp"
 
 #include <array>
@@ -41,6 +42,9 @@ void checkArmSafety(double max_velocity_ratio, double max_acceleration_ratio, lo
 // is non-empty.
 ScenarioResult runScenario(const Scenario& scenario, const std::string& out_dir);
 ScenarioResult runArmScenario(const Scenario& scenario, const std::string& out_dir);
+// A contact scenario's sensor calibrated as the offline run does (as `phri calibrate force` would:
+// the mean of 50 readings at each orientation of the grid), on a sensor of the scenario's model.
+force::Calibration contactCalibration(const Scenario& scenario);
 ScenarioResult runMobileScenario(const Scenario& scenario, const std::string& out_dir);
 
 }  // namespace phri::scenario

@@ -92,12 +92,22 @@ struct TargetPath {
   void fields(A& a);  // the one field list: read, write and list (config::Reader, Writer, Lister)
 };
 
+// Live: phri-sim asks phri-supervisor for this task (with these parameters) instead of playing the
+// task itself; the supervisor then requests the arm's mode and sends the hand twist or target.
+struct SupervisorTaskSpec {
+  std::string task;
+  std::map<std::string, double> parameters;
+  template <class A>
+  void fields(A& a);  // the one field list: read, write and list (config::Reader, Writer, Lister)
+};
+
 struct TaskSpec {
   arm::Mode mode = arm::Mode::HandVelocity;  // hold | hand_velocity | target_tracking | joint_move
   std::vector<TaskAxis> axes;          // vx vy vz wx wy wz
   TwistProfile twist;
   TargetPath target;
   std::vector<double> joint_target_deg;
+  std::optional<SupervisorTaskSpec> supervisor;
   template <class A>
   void fields(A& a);  // the one field list: read, write and list (config::Reader, Writer, Lister)
 };
@@ -203,18 +213,13 @@ struct PlatformSpec {  // the `platform:` section of a scenario
   config::Issues validate() const;
 };
 
-// A supervised track-grasp-drop (section 4.5, Fig 4.9), live only: phri-sim moves the object on
-// task.target's path until the hand grasps it (then it moves with the hand and weighs on the wrist
-// sensor), has the BH8 on the gripper topics, and asks phri-supervisor for the task
-// track_grasp_drop with these parameters. Arm base frame, mm.
+// An object to grasp (section 4.5, Fig 4.9), live only: phri-sim moves it on task.target's path
+// until the hand grasps it (then it moves with the hand and weighs on the wrist sensor) and has the
+// BH8 on the gripper topics; task.supervisor (track_grasp_drop) says what to do with it. mm.
 struct GraspSpec {
   double object_diameter_mm = 40;   // the handle, between the fingers
   double object_mass_kg = 0.3;
   double capture_mm = 25;           // the handle is between the fingers when the hand is this close
-  std::array<double, 3> goal_mm{};  // where the object is to be dropped
-  double tolerance_mm = 20;         // the task's: close when the hand is this close to the handle
-  double lift_mm = 100;
-  double lead_s = 0.5;              // the task aims this far ahead of the moving object
   sim::Bh8Params gripper;
   template <class A>
   void fields(A& a);  // the one field list: read, write and list (config::Reader, Writer, Lister)

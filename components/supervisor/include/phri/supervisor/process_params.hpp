@@ -12,7 +12,7 @@ struct SupervisorParams {
   double rate_hz = 50;
   double ves_timeout_s = 0.2;  // an older VES state is no reading: the rules say nothing and start again
   double input_timeout_s = 0.5;   // tasks: an older arm status, track or gripper state is missing
-  double target_timeout_s = 0.3;  // phri/arm/target's timeout_s: a silent supervisor brings the arm to rest
+  double target_timeout_s = 0.3;  // timeout_s of phri/arm/target and phri/arm/hand_twist: a silent supervisor brings the arm to rest
   SpeechRuleParams speech;
   PhraseBook phrases;          // the wording; or from phrases_file (relative to this file), which wins
   std::string phrases_file;
