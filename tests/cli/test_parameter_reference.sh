@@ -14,12 +14,14 @@ fi
 import re, sys, yaml
 ref = open(sys.argv[1]).read().split("## phri-arm-control")[0]
 keys = set(re.findall(r"^\| `([^`]+)` \|", ref, re.M))
+# A mapping of name to value (task.supervisor.parameters, expect): its names are the user's.
+free = set(re.findall(r"^\| `([^`]+)` \| mapping of name to", ref, re.M))
 missing = []
 def walk(node, prefix):
     if isinstance(node, dict):
         for k, v in node.items():
             key = prefix + str(k)
-            if prefix.startswith("expect.") or key.startswith("expect."):
+            if prefix.startswith("expect.") or key.startswith("expect.") or prefix[:-1] in free:
                 continue
             if key not in keys:
                 missing.append(key)
