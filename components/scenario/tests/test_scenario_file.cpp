@@ -108,3 +108,16 @@ TEST(ScenarioFile, GroundObstaclesStayWithinTheWorld) {
             "7: platform.ground_obstacles[0].thickness_mm: expected <= 100000, got 1e+06");
 }
 }  // namespace
+
+// An object to grasp needs the task that grasps it, with the goal the run judges it by.
+TEST(ScenarioFile, AGraspNeedsTrackGraspDropWithItsGoal) {
+  EXPECT_EQ(errorOf("grasp: {}\n"), "6: grasp: expected task.mode target_tracking (the object moves on task.target), got hand_velocity");
+  EXPECT_EQ(errorOfFile(std::string(kHead) + "task: {mode: target_tracking, target: {start_mm: [500, -400, -400]}}\ngrasp: {}\n"),
+            "6: grasp: expected task.supervisor.task track_grasp_drop (what to do with the object)");
+  const std::string tracking = "task: {mode: target_tracking, target: {start_mm: [500, -400, -400]}, supervisor: "
+                               "{task: track_grasp_drop, parameters: {goal_x_mm: 450, goal_y_mm: -250}}}\n";
+  EXPECT_EQ(errorOfFile(std::string(kHead) + tracking + "grasp: {object_diameter_mm: 200}\n"),
+            "6: grasp.object_diameter_mm: expected in (0, gripper.open_diameter_mm = 180), got 200");
+  EXPECT_EQ(errorOfFile(std::string(kHead) + tracking + "grasp: {}\n"),
+            "5: task.supervisor.parameters: expected goal_z_mm (where the object goes: the run judges it)");
+}
