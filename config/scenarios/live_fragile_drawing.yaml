@@ -7,7 +7,7 @@ name: live_fragile_drawing
 description: fragile_drawing live, the contact force held at 2 N while the ellipse is drawn
 robot: ../robots/aros.yaml
 dt_s: 0.01
-duration_s: 40
+duration_s: 34
 link_radius_mm: 40
 initial:
   hand: {position_mm: [500, -400, -400], rpy_deg: [180, 0, 0], psi_deg: 0}

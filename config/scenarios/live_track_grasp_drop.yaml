@@ -7,7 +7,7 @@ name: live_track_grasp_drop
 description: a handle moving at 50 mm/s grasped within 20 mm, carried and dropped at the goal
 robot: ../robots/aros.yaml
 dt_s: 0.01
-duration_s: 25
+duration_s: 12
 link_radius_mm: 40
 initial:
   hand: {position_mm: [500, -400, -400], rpy_deg: [180, 0, 0], psi_deg: 0}

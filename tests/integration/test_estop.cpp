@@ -194,3 +194,57 @@ TEST(EstopCampaign, FiftyStopsAtRandomMoments) {
   EXPECT_EQ(s.trials, 50);
   EXPECT_EQ(s.failures, 0);
 }
+
+// The gripper too: an emergency stop while the hand carries the grasped object (live
+// track_grasp_drop). The arm at rest within its bound and still until the end, the fingers halted
+// holding the object (never released), the task aborted, nothing resumed after the reset.
+TEST(EstopSmoke, AStopWhileCarryingHaltsTheArmAndTheHandHoldingTheObject) {
+  const std::string out = testing::TempDir() + "phri_estop_grasp";
+  const std::string domain = std::to_string(testDomain(76));
+  ChildProcess run({PHRI_BIN, "run", std::string(PHRI_SOURCE_DIR) + "/config/scenarios/live_track_grasp_drop.yaml", "--out", out,
+                    "--domain", domain, "--log-level", "info"});
+  std::string log, cli_log;
+  ASSERT_TRUE(waitForLine(run, "the hand grasped the object", log)) << log;
+  std::this_thread::sleep_for(std::chrono::milliseconds(400));  // lifting: the arm moves
+  EXPECT_EQ(runCli({"estop", "--domain", domain, "--reason", "carrying", "--wait", "0"}, cli_log), 0) << cli_log;
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  EXPECT_EQ(runCli({"estop", "--reset", "--domain", domain, "--reason", "carrying", "--wait", "0"}, cli_log), 0) << cli_log;
+  while (auto line = run.readLine(std::chrono::seconds(60))) log += *line + "\n";
+  auto st = run.wait(std::chrono::seconds(30));
+  ASSERT_TRUE(st && WIFEXITED(*st) && WEXITSTATUS(*st) == 0) << log;
+  // The arm's latch in scenario time, through the fingers' latch line (it has both clocks).
+  const std::regex sim_line(R"(^\[sim\] (\d\d):(\d\d):([0-9.]+) .*emergency stop latched at t = ([0-9.]+) s: the fingers halt)");
+  const std::regex arm_line(R"(^\[arm_control\] (\d\d):(\d\d):([0-9.]+) .*emergency stop latched by)");
+  const auto wall = [](const std::smatch& m) { return 3600 * std::stod(m[1]) + 60 * std::stod(m[2]) + std::stod(m[3]); };
+  double offset = NAN, arm_latch_wall = NAN;
+  std::istringstream lines(log);
+  for (std::string line; std::getline(lines, line);) {
+    std::smatch m;
+    if (std::regex_search(line, m, sim_line)) offset = std::stod(m[4]) - wall(m);
+    else if (std::regex_search(line, m, arm_line)) arm_latch_wall = wall(m);
+  }
+  ASSERT_TRUE(std::isfinite(offset) && std::isfinite(arm_latch_wall)) << log;
+  const double a0 = arm_latch_wall + offset;
+  double arm_rest = NAN;
+  bool moving = false, moved_after_rest = false;
+  for (const auto& r : readCsv(out + "/recording/joint_states.csv")) {
+    if (r.size() < 15 || r[0] < a0 - 0.1) continue;
+    double vmax = 0;
+    for (int i = 8; i < 15; ++i) vmax = std::max(vmax, std::abs(r[static_cast<std::size_t>(i)]));
+    if (r[0] <= a0) moving |= vmax > 0.01;
+    else if (vmax == 0 && std::isnan(arm_rest)) arm_rest = r[0] - a0;
+    else if (vmax > 0 && !std::isnan(arm_rest)) moved_after_rest = true;  // to the end: nothing resumes
+  }
+  EXPECT_TRUE(moving) << "the stop did not catch the arm moving";
+  EXPECT_LE(arm_rest, kArmRestBound_s);
+  EXPECT_FALSE(moved_after_rest);
+  std::ifstream mf(out + "/metrics.json");
+  const auto m = nlohmann::json::parse(mf);
+  EXPECT_EQ(m["task_state"], "failed");
+  EXPECT_EQ(m["task_detail"], "aborted by the emergency stop");
+  EXPECT_TRUE(m["object_grasped_s"].is_number());
+  EXPECT_TRUE(m["object_released_s"].is_null()) << "the hand let the object go";
+  EXPECT_NE(log.find("emergency stop released at t = "), std::string::npos);
+  std::printf("estop while carrying: arm latched at t = %.3f s, at rest after %.3f s (bound %.3f s); the object still held\n", a0,
+              arm_rest, kArmRestBound_s);
+}

@@ -63,7 +63,9 @@ class GraspStage {
       cmds.swap(pending_);
     }
     const bool latched = estop_.latched();
-    if (latched && !halted_) logger_->warn("emergency stop: the fingers halt where they are");
+    if (latched != halted_)
+      logger_->warn("emergency stop {} at t = {:.3f} s: the fingers {}", latched ? "latched" : "released", arm.t(),
+                    latched ? "halt where they are" : "wait for a new command");
     halted_ = latched;
     if (latched) {
       hand_.halt();
