@@ -7,6 +7,7 @@
 #include "live_recorder.hpp"
 #include "phri/perception/params.hpp"
 #include "run_mobile.hpp"
+#include "task_log.hpp"
 #include "phri/core/atomic_file.hpp"
 #include "phri/core/msg_time.hpp"
 #include "phri//scenario/plot.hpp"
@@ -115,31 +116,6 @@ void writePerceptionConfig(const scenario::Scenario& sc, const LivePlan& plan) {
   p.rest_gaze_mm = {gaze.x(), gaze.y(), gaze.z()};
   writeFileAtomically((plan.out / "perception.yaml").string(), config::toYaml(p));
 }
-
-// A grasp scenario: phri-supervisor's task states (task.csv) and what the ground truth says of the
-// object: when it was grasped, how far from the hand, where it ended against the goal.
-struct TaskLog {
-  std::mutex mutex;
-  std::vector<phri::msg::TaskStatus> states;
-  dds::Reader<phri::msg::TaskStatusPubSubType> reader;
-  explicit TaskLog(dds::Participant& p)
-      : reader(p, "phri/supervisor/task_status", 0, [this](const phri::msg::TaskStatus& m) {
-          std::lock_guard<std::mutex> lock(mutex);
-          states.push_back(m);
-        }) {}
-  void write(const fs::path& out, json& m) {
-    std::lock_guard<std::mutex> lock(mutex);
-    std::ostringstream csv;
-    csv << "wall_s,request_id,task,state,step,detail\n";
-    static const char* names[] = {"idle", "running", "succeeded", "failed", "cancelled", "rejected"};
-    for (const auto& s : states)
-      csv << std::fixed << std::setprecision(3) << seconds(s.header().stamp()) << "," << s.request_id() << "," << s.task().c_str()
-          << "," << names[static_cast<int>(s.state())] << "," << s.step().c_str() << ",\"" << s.detail().c_str() << "\"\n";
-    writeFileAtomically((out / "task.csv").string(), csv.str());
-    m["task_state"] = states.empty() ? json(nullptr) : json(names[static_cast<int>(states.back().state())]);
-    m["task_detail"] = states.empty() ? json(nullptr) : json(states.back().detail().c_str());
-  }
-};
 
 // The wrist sensor's raw stream of a grasp scenario (recording/force_raw.csv): the object's weight
 // must show on it, as the step of the reading across the grasp (scenario time stamps; 0.1 s windows: the hand turns while it tracks, and the tool's own weight turns with it).

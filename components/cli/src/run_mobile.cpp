@@ -5,6 +5,7 @@
 // scenario played, the generated component configs, the recording (CSV), metrics.json, a top view
 // and the offline run of the same scenario for comparison.
 #include "run_mobile.hpp"
+#include "task_log.hpp"
 
 #include "phri/core/atomic_file.hpp"
 #include "phri//base_control/process_params.hpp"
@@ -190,6 +191,7 @@ int runMobile(const scenario::Scenario& sc, LivePlan& plan) {
                             liveComponent(plan, "speech", "phri-speech", "speech.yaml", 0)};
   LiveRecorder rec(plan, sc);
   SpeechLog speech(rec.participant());
+  TaskLog tasks(rec.participant());
   const int rc = rec.run(plan, [&rec] {
     std::lock_guard<std::mutex> lock(rec.mutex());
     const double x = rec.truth().empty() ? 0.0 : rec.truth().back().base_pose_mm().position().x();
@@ -216,6 +218,7 @@ int runMobile(const scenario::Scenario& sc, LivePlan& plan) {
   m["min_obstacle_clearance_mm"] = arm_clear ? json(*arm_clear) : json(nullptr);
   m["max_platform_x_mm"] = pt.max_x_mm;
   speech.write(plan.out, m);
+  tasks.write(plan.out, m);
   m["offline"] = scenario::metricsJson(off.metrics);
   scenario::writeMetrics(plan.out, m);  // atomically
   scenario::renderFigures(plan.out.string());

@@ -216,6 +216,7 @@ void PlatformSpec::fields(A& r) {
   r.optional("ft_sensor", ft_sensor);
   r.optional("speech", speech);
   r.optional("pass_x_mm", pass_x_mm);
+  r.optional("supervisor_task", supervisor_task);
   r.optional("seed", seed);
 }
 

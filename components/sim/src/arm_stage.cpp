@@ -1,6 +1,7 @@
 // The stage of an arm scenario: the task (mode once, the hand twist of the scenario's profile), the
 // obstacles as perception would see them, the ground truth, and the wrist sensor.
 #include "player.hpp"
+#include "task_asker.hpp"
 
 #include "phri/core/estop_watch.hpp"
 #include "phri/core/msg_time.hpp"
@@ -151,8 +152,7 @@ class GraspStage {
 class ArmStage : public Stage {
  public:
   ArmStage(ProcessContext& ctx, const scenario::Scenario& sc, const kin::ChainModel& model)
-      : logger_(ctx.logger),
-        sc_(sc),
+      : sc_(sc),
         model_(model),
         truth_data_(model),
         rng_(sc.noise.seed),
@@ -167,7 +167,7 @@ class ArmStage : public Stage {
         neck_state_(ctx.participant, "phri/perception/neck_state", sc.sim.obstacle_rate_hz) {
     if (sc.sim.arm_obstacles_from == scenario::ObstacleSource::Images) seen_.emplace(ctx.participant, "phri/perception/arm_obstacles");
     if (sc.grasp) grasp_.emplace(ctx, *sc.grasp, sc.task.target, model, 1.0 / sc.sim.rate_hz);
-    if (sc.task.supervisor) request_.emplace(ctx.participant, "phri/supervisor/task_request");
+    if (sc.task.supervisor) asker_.emplace(ctx.participant, *sc.task.supervisor, ctx.logger);
   }
 
   // A supervised task requests the mode and sends the task itself; phri-sim asks for it.
@@ -188,8 +188,7 @@ class ArmStage : public Stage {
   }
 
   void step(const ArmPlayer& arm, double /*dt*/, long tick) override {
-    // Once the supervisor's reader is there (volatile: a request before it would be lost).
-    if (request_ && !task_asked_ && request_->counters().matched.load() > 0) askForTask();
+    if (asker_) asker_->step();
     if (truth_due_(tick)) publishTruth(arm);
     if (task_due_(tick)) publishTask(arm);
     // From images, phri-perception sees them: phri-sim publishes only the truth and the neck.
@@ -227,21 +226,6 @@ class ArmStage : public Stage {
     gt_.contact_force_n(contactForce());
     setTime(gt_.header().stamp(), arm.t());
     truth_.write(gt_);
-  }
-
-  void askForTask() {
-    task_asked_ = true;
-    phri::msg::TaskRequest r;
-    setTimeNow(r.header().stamp());
-    r.request_id(1);
-    r.task(sc_.task.supervisor->task);
-    for (const auto& [name, value] : sc_.task.supervisor->parameters) {
-      phri::msg::TaskParameter p;
-      p.name(name), p.value(value);
-      r.parameters().push_back(p);
-    }
-    request_->write(r);
-    logger_->info("asked phri-supervisor for {}", sc_.task.supervisor->task);
   }
 
   void publishTask(const ArmPlayer& arm) {
@@ -302,7 +286,6 @@ class ArmStage : public Stage {
     obstacles_.write(obs_);
   }
 
-  Logger logger_;
   const scenario::Scenario& sc_;
   const kin::ChainModel& model_;
   kin::ChainData truth_data_;
@@ -319,8 +302,7 @@ class ArmStage : public Stage {
   phri::msg::NeckJoints neck_;
   std::optional<phri::dds::Reader<phri::msg::ObstacleArrayPubSubType>> seen_;  // images only: phri-perception's, to start
   std::optional<GraspStage> grasp_;
-  std::optional<phri::dds::Writer<phri::msg::TaskRequestPubSubType>> request_;
-  bool task_asked_ = false;
+  std::optional<TaskAsker> asker_;
   phri::msg::ObstacleArray obs_;
   phri::msg::HandTwistCommand tw_;
   phri::msg::GroundTruth gt_;

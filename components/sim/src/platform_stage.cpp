@@ -3,6 +3,7 @@
 // odom_pose, force/raw; cmd_vel in), the arm obstacles and objects as perception would report them,
 // and the ground truth.
 #include "player.hpp"
+#include "task_asker.hpp"
 
 #include "phri/sim/writer_watch.hpp"
 
@@ -60,7 +61,11 @@ class PlatformStage : public Stage {
     grip_ = handWorld();
     if (sc_.platform->human) person_.emplace(*sc_.platform->human, grip_);
     logger_->info("mobile scenario '{}': {} s, waiting for the arm controller in hand-velocity mode", sc_.name, sc_.duration_s);
+    if (sc_.platform->supervisor_task) asker_.emplace(ctx.participant, *sc_.platform->supervisor_task, ctx.logger);
   }
+
+  // A supervised task requests the mode itself; phri-sim asks for it.
+  bool sendsModeRequest() const override { return !sc_.platform->supervisor_task; }
 
   arm::Mode requestedMode() const override { return arm::Mode::HandVelocity; }
   phri::msg::ArmModeRequest modeRequest() const override {
@@ -71,6 +76,7 @@ class PlatformStage : public Stage {
 
   void step(const ArmPlayer& arm, double dt, long tick) override {
     t_ = arm.t(), started_ = arm.started();
+    if (asker_) asker_->step();
     {
       std::lock_guard<std::mutex> lock(mutex_);
       if (base_pending_) {
@@ -286,6 +292,7 @@ class PlatformStage : public Stage {
   phri::dds::Reader<geometry_msgs::msg::TwistPubSubType> base_cmd_;
   phri::dds::Reader<phri::msg::SpeechUtterancePubSubType> heard_;
   phri::EstopWatch estop_;
+  std::optional<TaskAsker> asker_;
   sim::WriterWatch writers_{"cmd_vel"};
   sensor_msgs::msg::LaserScan scan_msg_;
   geometry_msgs::msg::PoseStamped odom_msg_;

@@ -7,6 +7,7 @@
 #include "phri/core/process.hpp"
 #include "phri/supervisor/fragile_drawing.hpp"
 #include "phri/supervisor/process_params.hpp"
+#include "phri/supervisor/ready_from_compact.hpp"
 #include "phri/supervisor/speech_rules.hpp"
 #include "phri/supervisor/task_manager.hpp"
 #include "phri/supervisor/track_grasp_drop.hpp"
@@ -90,6 +91,7 @@ class SupervisorComponent : public Component {
       const double d = tasks_.current().parameters.at("duration_s");
       if (d > 0 && now - task_started_ >= d) publishStatus(tasks_.finish(supervisor::TaskState::Succeeded, "duration reached"));
     }
+    if (ready_ && tasks_.running()) stepReady(now);
     if (tasks_.running() && tasks_.current().task == "fragile_drawing") {
       if (drawing_wait_until_ > 0) waitToStartDrawing(now);
       else if (drawing_) applyDrawing(drawing_->step(drawingInput(now)));
@@ -138,6 +140,7 @@ class SupervisorComponent : public Component {
       if (v.task == "guided_walk") sendMode(phri::msg::ARM_HAND_VELOCITY);
       if (v.task == "track_grasp_drop") return startGrasp(v);
       if (v.task == "fragile_drawing") return startDrawing(v);
+      if (v.task == "ready_from_compact") return startReady(v);
     }
     if (v.state == supervisor::TaskState::Cancelled) {
       sendMode(phri::msg::ARM_HOLD);
@@ -263,8 +266,37 @@ class SupervisorComponent : public Component {
     endTask(false, "the contact force is missing (force/compensated)");
   }
 
+  void startReady(const supervisor::TaskVerdict& v) {
+    supervisor::ReadyFromCompactParams p;
+    const auto& q = v.parameters;
+    p.phi1_deg = q.at("phi1_deg"), p.l2_mm = q.at("l2_mm"), p.tolerance_deg = q.at("tolerance_deg");
+    p.tolerance_mm = q.at("tolerance_mm"), p.hold_s = q.at("hold_s"), p.timeout_s = q.at("timeout_s");
+    ready_.emplace(p);
+    ready_->start(wallSeconds());
+    sendMode(phri::msg::ARM_HAND_VELOCITY);  // the person holds the hand; the VES moves the platform
+    tasks_.setStep("waiting for the ready pose");
+    publishStatus(tasks_.current());
+  }
+
+  void stepReady(double now) {
+    supervisor::VesSample v;
+    v.t_s = now;
+    Clock::time_point at;
+    if (ves_.latest(ves_msg_, &at) && Clock::now() - at < std::chrono::duration<double>(params_.ves_timeout_s))
+      v.valid = true, v.phi1_rad = ves_msg_.phi1_rad(), v.l2_mm = ves_msg_.l2_mm();
+    const supervisor::ReadyResult r = ready_->step(v);
+    if (r == supervisor::ReadyResult::Running) return;
+    const std::string detail = ready_->detail();
+    // Succeeded: the person goes on leading (the arm stays in hand-velocity mode); failed: hold.
+    if (r == supervisor::ReadyResult::Failed) sendMode(phri::msg::ARM_HOLD);
+    dropTask();
+    publishStatus(tasks_.finish(r == supervisor::ReadyResult::Succeeded ? supervisor::TaskState::Succeeded
+                                                                        : supervisor::TaskState::Failed,
+                                detail));
+  }
+
   void dropTask() {
-    grasp_.reset(), drawing_.reset();
+    grasp_.reset(), drawing_.reset(), ready_.reset();
     grasp_wait_until_ = drawing_wait_until_ = 0;
     object_.reset(), gripper_state_.reset(), wrench_.reset();
   }
@@ -367,6 +399,7 @@ class SupervisorComponent : public Component {
   phri::dds::Writer<phri::msg::HandTwistCommandPubSubType> hand_twist_;
   geometry_msgs::msg::WrenchStamped wrench_msg_;
   std::optional<supervisor::FragileDrawing> drawing_;
+  std::optional<supervisor::ReadyFromCompact> ready_;
   phri::msg::ArmStatus arm_msg_;
   phri::msg::TrackedObject object_msg_;
   phri::msg::GripperState gripper_msg_;

@@ -42,7 +42,14 @@ const std::vector<TaskKind>& taskKinds() {
         {"duration_s", 31.4, 1, 600},
         {"approach_timeout_s", 30, 1, 300}},
        true},
-      {"ready_from_compact", "Fig 6.7: from the compact pose to the ready pose", {}, false},
+      {"ready_from_compact", "Fig 6.7: the VES brings the arm from the compact pose to the ready pose while the person holds the hand",
+       {{"phi1_deg", 130, 0, 360},
+        {"l2_mm", 630, 100, 2000},
+        {"tolerance_deg", 5, 0.5, 45},
+        {"tolerance_mm", 20, 1, 300},
+        {"hold_s", 1, 0, 30},
+        {"timeout_s", 30, 1, 600}},
+       true},
   };
   return kinds;
 }

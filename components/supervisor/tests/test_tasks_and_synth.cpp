@@ -33,8 +33,8 @@ TEST(TaskManager, UnknownBusyEstopAndBadParametersAreRejectedWithTheReason) {
   EXPECT_TRUE(m.running());  // the running task is untouched by a rejected request
   // Not yet built: refused, never faked.
   TaskManager n;
-  v = n.request({7, "ready_from_compact", false, {}}, false);
-  EXPECT_EQ(v.detail, "task 'ready_from_compact' is not available in this build yet");
+  v = n.request({7, "joint_transportation", false, {}}, false);
+  EXPECT_EQ(v.detail, "task 'joint_transportation' is not available in this build yet");
   v = n.request({9, "track_grasp_drop", false, {{"attempts", 0}}}, false);
   EXPECT_EQ(v.detail, "task 'track_grasp_drop': attempts: expected a value in [1, 10], got 0");
   // The emergency stop aborts the running task; a cancel without one is rejected.

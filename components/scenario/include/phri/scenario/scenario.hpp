@@ -207,6 +207,8 @@ struct PlatformSpec {  // the `platform:` section of a scenario
   sim::FtSensorParams ft_sensor;  // live runs only (the offline runner feeds the pull directly)
   supervisor::SpeechRuleParams speech;  // the supervisor's speech rules (§6.5) on this run's VES state
   std::optional<double> pass_x_mm;  // metrics: the platform has passed the blocking obstacles past this x (world)
+  // Live: phri-sim asks phri-supervisor for this task and requests no mode itself.
+  std::optional<SupervisorTaskSpec> supervisor_task;
   unsigned seed = 1;
   template <class A>
   void fields(A& a);  // the one field list: read, write and list (config::Reader, Writer, Lister)
