@@ -17,8 +17,6 @@ platform:
     stiffness_n_mm: 0.3
     damping_n_s_mm: 0.02
   admittance: {gain_mm_s_per_n: 15, max_speed_mm_s: 400, time_constant_s: 0.1}
-  # Live today the task fails: phi1 settles at 122.5 deg with L2 633 mm (the platform stops at x -125 mm,
-  # yaw -14.5 deg; offline x -168 mm, yaw -8.4 deg, phi1 130.0 deg by t = 10 s): see docs/supervisor.md.
   supervisor_task: {task: ready_from_compact, parameters: {phi1_deg: 130, l2_mm: 630, tolerance_deg: 5, tolerance_mm: 20, timeout_s: 15}}
 expect:
   platform_faults: {max: 0}

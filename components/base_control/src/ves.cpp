@@ -54,12 +54,13 @@ const BaseCommand& VesController::brakeStep(double dt) {
 
 bool VesController::personStopped(const ArmPoints& arm, double dt) {
   const PersonStopParams& p = p_.person_stop;
-  if (arm.led && !was_led_) walked_ = stood_ = false, still_for_s_ = 0;  // taken by the hand again
+  if (arm.led && !was_led_) walked_ = stood_ = false, still_for_s_ = walking_for_s_ = 0;  // taken by the hand again
   was_led_ = arm.led;
   const double v = arm.led_speed_mm_s;
   if (!p.enabled || std::isnan(v)) return stood_ = false;
   const bool walks = !(v < p.walk_speed_mm_s);  // +inf too
-  walked_ = walked_ || walks;
+  walking_for_s_ = walks ? walking_for_s_ + std::max(dt, 0.0) : 0.0;
+  walked_ = walked_ || (walks && walking_for_s_ >= p.walk_s);
   still_for_s_ = v < p.still_speed_mm_s ? still_for_s_ + std::max(dt, 0.0) : 0.0;
   // Standing latches until they walk again: a hand drifting slower than a walk does not restart it.
   stood_ = !walks && (stood_ || (walked_ && still_for_s_ >= p.still_s));

@@ -142,6 +142,7 @@ void PersonStopParams::fields(A& r) {
   r.optional("still_speed_mm_s", still_speed_mm_s);
   r.optional("still_s", still_s);
   r.optional("walk_speed_mm_s", walk_speed_mm_s);
+  r.optional("walk_s", walk_s);
 }
 
 config::Issues PersonStopParams::validate() const {
@@ -150,6 +151,7 @@ config::Issues PersonStopParams::validate() const {
   requireThat(is, walk_speed_mm_s > still_speed_mm_s, "walk_speed_mm_s",
               "expected > still_speed_mm_s (" + formatNumber(still_speed_mm_s) + "), got " + formatNumber(walk_speed_mm_s));
   requireThat(is, still_s >= 0 && still_s <= 5, "still_s", "expected in [0, 5], got " + formatNumber(still_s));
+  requireThat(is, walk_s >= 0 && walk_s <= 5, "walk_s", "expected in [0, 5], got " + formatNumber(walk_s));
   return is;
 }
 

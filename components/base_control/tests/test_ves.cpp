@@ -174,6 +174,25 @@ TEST(VesSafety, AnArmThatDoesNotFollowOrAHandNobodyHoldsStopsThePlatform) {
   }
 }
 
+// A short pull of the hand faster than a walk (shorter than walk_s: the person's grip as the
+// platform starts under them during the compact-to-ready recovery, live) is no walk: standing
+// still after it does not stop the platform. A walk of walk_s does.
+TEST(VesSafety, AShortPullIsNoWalkToStopAfter) {
+  VesParams p;
+  Scan empty;
+  for (const double pull_s : {p.person_stop.walk_s - 0.1, p.person_stop.walk_s + 0.1}) {
+    VesController ves(p);
+    ArmPoints a = stretchedAhead();
+    a.led_speed_mm_s = 0;
+    for (int k = 0; k < 10; ++k) ves.step(a, empty.view(), 0.02);
+    a.led_speed_mm_s = 120;
+    for (int k = 0; k < static_cast<int>(std::lround(pull_s / 0.02)); ++k) ves.step(a, empty.view(), 0.02);
+    a.led_speed_mm_s = 2;
+    for (int k = 0; k < 50; ++k) ves.step(a, empty.view(), 0.02);
+    EXPECT_EQ(ves.state().person_stopped, pull_s > p.person_stop.walk_s) << pull_s;
+  }
+}
+
 // A person who walked and then stands still (the hand commanded slower than still_speed_mm_s for
 // still_s) brings the platform to rest within its deceleration, though the arm's posture is still
 // away from its rest; it stays there until they walk again. Before their first walk the VES

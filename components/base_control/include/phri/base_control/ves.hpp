@@ -132,6 +132,7 @@ class VesController {
   bool stood_ = false;            // and stands now
   double beyond_for_s_ = 0;       // how long the arm has reported the hand beyond its reach
   double outwalked_until_s_ = -1; // VesState::outwalked holds until then (OutwalkedParams::hold_s)
+  double walking_for_s_ = 0;      // how long the hand has been commanded at walk_speed_mm_s or faster
   double still_for_s_ = 0;        // how long the hand has been commanded slower than still_speed_mm_s
   bool was_led_ = true;
   std::uint64_t last_scan_ = 0;   // the sequence of the last scan given to motion_

@@ -73,6 +73,9 @@ struct PersonStopParams {
   double still_speed_mm_s = 10;
   double still_s = 0.3;
   double walk_speed_mm_s = 40;
+  // A walk counts once it lasted this long: the hand's short pull as the platform starts under a
+  // still person (the compact-to-ready recovery, live) is no walk to stop after.
+  double walk_s = 0.5;
   template <class A>
   void fields(A& a);
   config::Issues validate() const;
