@@ -185,8 +185,9 @@ class SupervisorComponent : public Component {
       if (std::isfinite(h.x()) && std::isfinite(h.y()) && std::isfinite(h.z())) {
         in.object_seen = true;
         in.handle_mm = {h.x(), h.y(), h.z()};
-      } else {
-        ++rejected_;  // never aimed at
+      } else if (const auto seq = object_->counters().samples.load(); seq != bad_object_seen_) {
+        bad_object_seen_ = seq;  // counted once per sample, never aimed at
+        ++rejected_;
       }
     }
     if ((in.gripper_valid = fresh(*gripper_state_, gripper_msg_, params_.input_timeout_s))) {
@@ -402,6 +403,7 @@ class SupervisorComponent : public Component {
   std::optional<supervisor::ReadyFromCompact> ready_;
   phri::msg::ArmStatus arm_msg_;
   phri::msg::TrackedObject object_msg_;
+  std::uint64_t bad_object_seen_ = 0;
   phri::msg::GripperState gripper_msg_;
   std::optional<supervisor::TrackGraspDrop> grasp_;
   supervisor::TrackGraspDropParams grasp_params_;
