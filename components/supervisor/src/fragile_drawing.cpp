@@ -87,9 +87,7 @@ const DrawingOutput& FragileDrawing::step(const DrawingInput& in) {
         low_since_s_ = -1;
       }
       if (s >= p_.duration_s) {
-        const double lo = out_.min_force_n, hi = out_.max_force_n;
-        go(DrawingStep::Done, t, fmt("drawn; contact force %.2f-", lo) + fmt("%.2f N", hi));
-        out_.min_force_n = lo, out_.max_force_n = hi;
+        go(DrawingStep::Done, t, fmt("drawn; contact force %.2f-%.2f N", out_.min_force_n, out_.max_force_n));
         out_.send_twist = false;
         return out_;
       }

@@ -86,12 +86,17 @@ class SupervisorComponent : public Component {
       reqs.swap(pending_);
     }
     for (const auto& r : reqs) handle(r, latched);
+    // The VES state, once per step (nothing while it is old: a reading that is not there).
+    supervisor::VesReading v;
+    v.t_s = now;
+    if ((v.valid = fresh(ves_, ves_msg_, params_.ves_timeout_s)))
+      v.phi1_rad = ves_msg_.phi1_rad(), v.l2_mm = ves_msg_.l2_mm(), v.f2 = ves_msg_.f2();
     // A guided walk with a duration ends by itself.
     if (tasks_.running() && tasks_.current().task == "guided_walk") {
       const double d = tasks_.current().parameters.at("duration_s");
       if (d > 0 && now - task_started_ >= d) publishStatus(tasks_.finish(supervisor::TaskState::Succeeded, "duration reached"));
     }
-    if (ready_ && tasks_.running()) stepReady(now);
+    if (ready_ && tasks_.running()) stepReady(v);
     if (tasks_.running() && tasks_.current().task == "fragile_drawing") {
       if (drawing_wait_until_ > 0) waitToStartDrawing(now);
       else if (drawing_) applyDrawing(drawing_->step(drawingInput(now)));
@@ -100,14 +105,7 @@ class SupervisorComponent : public Component {
       if (grasp_wait_until_ > 0) waitToStartGrasp(now);
       else if (grasp_) stepGrasp(now);
     }
-    // The speech rules on the VES state (nothing while it is old: a reading that is not there).
-    Clock::time_point at;
-    supervisor::VesReading v;
-    v.t_s = now;
-    if (ves_.latest(ves_msg_, &at) && Clock::now() - at < std::chrono::duration<double>(params_.ves_timeout_s)) {
-      v.phi1_rad = ves_msg_.phi1_rad(), v.l2_mm = ves_msg_.l2_mm(), v.f2 = ves_msg_.f2();
-      v.valid = true;
-    }
+    // The speech rules on the VES state.
     if (!latched)
       if (auto u = rules_.step(v)) say(u->phrase, *u);
     return Step::Continue;
@@ -254,8 +252,7 @@ class SupervisorComponent : public Component {
   }
 
   void waitToStartDrawing(double now) {
-    Clock::time_point at;
-    if (wrench_->latest(wrench_msg_, &at) && Clock::now() - at < std::chrono::duration<double>(params_.input_timeout_s)) {
+    if (fresh(*wrench_, wrench_msg_, params_.input_timeout_s)) {
       drawing_wait_until_ = 0;
       drawing_.emplace(drawing_params_);
       sendMode(phri::msg::ARM_HAND_VELOCITY);
@@ -279,13 +276,8 @@ class SupervisorComponent : public Component {
     publishStatus(tasks_.current());
   }
 
-  void stepReady(double now) {
-    supervisor::VesSample v;
-    v.t_s = now;
-    Clock::time_point at;
-    if (ves_.latest(ves_msg_, &at) && Clock::now() - at < std::chrono::duration<double>(params_.ves_timeout_s))
-      v.valid = true, v.phi1_rad = ves_msg_.phi1_rad(), v.l2_mm = ves_msg_.l2_mm();
-    const supervisor::ReadyResult r = ready_->step(v);
+  void stepReady(const supervisor::VesReading& ves) {
+    const supervisor::ReadyResult r = ready_->step({ves.t_s, ves.valid, ves.phi1_rad, ves.l2_mm});
     if (r == supervisor::ReadyResult::Running) return;
     const std::string detail = ready_->detail();
     // Succeeded: the person goes on leading (the arm stays in hand-velocity mode); failed: hold.
@@ -318,12 +310,19 @@ class SupervisorComponent : public Component {
       c.timeout_s(params_.target_timeout_s);
       hand_twist_.write(c);
     }
-    if (!o.step_changed) return;
-    logger_->info("fragile_drawing: {}{}", supervisor::toString(o.step), o.detail.empty() ? "" : " (" + o.detail + ")");
-    if (o.step == supervisor::DrawingStep::Done || o.step == supervisor::DrawingStep::Failed)
-      return endTask(o.step == supervisor::DrawingStep::Done, std::string(o.detail));  // a copy: o is drawing_'s
-    tasks_.setStep(supervisor::toString(o.step));
-    tasks_.setDetail(o.detail);
+    if (o.step_changed)
+      stepChanged("fragile_drawing", supervisor::toString(o.step), o.detail,
+                  o.step == supervisor::DrawingStep::Done || o.step == supervisor::DrawingStep::Failed,
+                  o.step == supervisor::DrawingStep::Done);
+  }
+
+  // A task's state machine changed step: logged and reported; at its end the task ends. `detail`
+  // is taken by value: it belongs to the state machine that ending the task destroys.
+  void stepChanged(const char* task, const char* step, std::string detail, bool ended, bool ok) {
+    logger_->info("{}: {}{}", task, step, detail.empty() ? "" : " (" + detail + ")");
+    if (ended) return endTask(ok, detail);
+    tasks_.setStep(step);
+    tasks_.setDetail(detail);
     publishStatus(tasks_.current());
   }
 
@@ -343,13 +342,10 @@ class SupervisorComponent : public Component {
       t.timeout_s(params_.target_timeout_s);
       target_.write(t);
     }
-    if (!o.step_changed) return;
-    logger_->info("track_grasp_drop: {}{}", supervisor::toString(o.step), o.detail.empty() ? "" : " (" + o.detail + ")");
-    if (o.step == supervisor::GraspStep::Done || o.step == supervisor::GraspStep::Failed)
-      return endTask(o.step == supervisor::GraspStep::Done, std::string(o.detail));  // a copy: o is grasp_'s
-    tasks_.setStep(supervisor::toString(o.step));
-    tasks_.setDetail(o.detail);
-    publishStatus(tasks_.current());
+    if (o.step_changed)
+      stepChanged("track_grasp_drop", supervisor::toString(o.step), o.detail,
+                  o.step == supervisor::GraspStep::Done || o.step == supervisor::GraspStep::Failed,
+                  o.step == supervisor::GraspStep::Done);
   }
 
   void publishStatus(const supervisor::TaskVerdict& v) {
