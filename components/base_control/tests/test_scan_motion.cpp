@@ -190,3 +190,53 @@ TEST(ScanMemory, AWallThePlatformTurnedAwayFromStillStopsItBackingUp) {
 }
 
 }  // namespace
+
+// A wall beside the platform within its margin (340 mm from the centre: radius 300, margin 60;
+// passed beside at half the margin or more):
+// driving along it, or away, only opens the gap and is not cut; turning 20 deg into it is. Before,
+// every point inside the margin that was not behind the centre blocked all travel, and the
+// platform of Fig 6.13, parallel to the boxes 77 mm off, could not drive on past their end.
+TEST(PlatformGuard, AWallBesideWithinTheMarginDoesNotBlockDrivingAlongIt) {
+  World w;
+  w.wall_y = 340;
+  VesParams vp;
+  ASSERT_LT(w.wall_y, vp.ds.robot_radius_mm + vp.guard_margin_mm);
+  DeadReckoning pose;  // at the origin, facing +x
+  BeamTable beams;
+  const Ranges s = w.scan(pose, 1);
+  beams.update(s);
+  double vx = 300, vy = 0, free = 0;
+  EXPECT_FALSE(platformGuard(vp, s, &beams, 0.02, vx, vy, free)) << "free " << free;
+  EXPECT_EQ(vx, 300);
+  EXPECT_TRUE(std::isinf(free));
+  // A holonomic platform moving away from it (right) or along it is not cut either; toward it, it stops.
+  vp.platform = PlatformKind::Holonomic;
+  vx = 0, vy = -200;
+  EXPECT_FALSE(platformGuard(vp, s, &beams, 0.02, vx, vy, free));
+  vx = 0, vy = 200;
+  EXPECT_TRUE(platformGuard(vp, s, &beams, 0.02, vx, vy, free));
+  EXPECT_EQ(vy, 0);
+  EXPECT_EQ(free, 0);
+  // Heading 20 deg into the wall (as the robot of Fig 6.13 turned in): the gap closes, cut to 0.
+  vp.platform = PlatformKind::Differential;
+  vx = 300 * std::cos(20 * M_PI / 180), vy = 300 * std::sin(20 * M_PI / 180);
+  EXPECT_TRUE(platformGuard(vp, s, &beams, 0.02, vx, vy, free));
+  EXPECT_EQ(free, 0);
+  EXPECT_EQ(vx, 0);
+}
+
+// Closer than half the margin (a wall 320 mm from the centre: 20 mm from the footprint), driving
+// along it is cut: the straight motion would not touch it, but an arc could.
+TEST(PlatformGuard, AWallBesideCloserThanHalfTheMarginStopsTheDrive) {
+  World w;
+  w.wall_y = 320;
+  VesParams vp;
+  ASSERT_LT(w.wall_y, vp.ds.robot_radius_mm + 0.5 * vp.guard_margin_mm);
+  DeadReckoning pose;
+  BeamTable beams;
+  const Ranges s = w.scan(pose, 1);
+  beams.update(s);
+  double vx = 300, vy = 0, free = 0;
+  EXPECT_TRUE(platformGuard(vp, s, &beams, 0.02, vx, vy, free));
+  EXPECT_EQ(free, 0);
+}

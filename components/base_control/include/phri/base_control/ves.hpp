@@ -91,8 +91,9 @@ struct Repulsion {
 Repulsion repulsion(const DsParams& p, double shoulder_base_mm, const Ranges& scan, const BeamTable* beams = nullptr);
 
 // Free travel (mm) of a disc of `radius` along the unit direction (dx, dy) of the platform frame
-// before it touches a scan point; +inf when no point lies in that corridor.
-double freeTravel(const Ranges& scan, double radius, double dx, double dy, const BeamTable* beams = nullptr);
+// before it touches a scan point ahead of its centre; +inf when none lies in that corridor. A point
+// the motion passes beside at `pass` mm or more from the centre does not count.
+double freeTravel(const Ranges& scan, double radius, double pass, double dx, double dy, const BeamTable* beams = nullptr);
 
 class VesController {
  public:

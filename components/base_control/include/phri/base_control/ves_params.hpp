@@ -118,7 +118,8 @@ struct VesParams {
   double max_acceleration_mm_s2 = 600, max_yaw_acceleration_rad_s2 = 1.0;
   double scan_timeout_s = 0.3;    // older scan: stop the platform
   // The hard stage: whatever the VES asks, the platform's speed along its motion stays within what
-  // it can brake from before the footprint (plus the margin) meets a laser point in its corridor.
+  // it can brake from before the footprint (plus the margin) meets a laser point in its corridor
+  // ahead of its centre; one it passes beside at half the margin or more does not count.
   double guard_margin_mm = 60;
   ScanMotionParams moving;        // the guard brakes for where moving points will be
   ScanMemoryParams memory;        // and for what it saw where the laser cannot see now (behind)
