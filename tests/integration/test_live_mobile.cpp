@@ -54,6 +54,7 @@ TEST(LiveMobile, PassageOnTheLeftOverDds) {
   EXPECT_GT(m["max_platform_x_mm"].get<double>(), 3000.0);  // through the passage (the wall is at 2300)
   EXPECT_GT(m["min_platform_clearance_mm"].get<double>(), 20.0);
   EXPECT_LT(m["platform_path_deviation_from_offline_mm"].get<double>(), 100.0);
+  EXPECT_LT(m["platform_end_gap_from_offline_mm"].get<double>(), 100.0);  // it did not stop short (3.7 mm measured)
   for (const char* file : {"/scenario.yaml", "/base_control.yaml", "/force_sensing.yaml", "/recording/ground_truth.csv",
                            "/recording/faults.csv", "/top_view.png", "/offline/metrics.json"})
     EXPECT_TRUE(std::ifstream(out + file).good()) << file;

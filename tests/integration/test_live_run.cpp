@@ -52,6 +52,7 @@ TEST(LiveRun, EllipseWithObstacleMatchesTheOfflineRun) {
   EXPECT_EQ(faultsNotFromHostStalls(m), 0) << log;
   // 0.1-0.5 mm without a stall; a host stall brakes the drives and leaves up to about 1.2 mm.
   EXPECT_LE(m["hand_path_deviation_from_offline_mm"].get<double>(), 2.0);
+  EXPECT_LE(m["hand_end_gap_from_offline_mm"].get<double>(), 10.0);  // it did not stop short (1.5 mm measured)
   EXPECT_GT(m["min_obstacle_clearance_mm"].get<double>(), 0.0);
   // 31.4 s at 100 Hz, less what the host's stalls took: a frozen VM runs no simulator tick, and the
   // simulator skips the ticks it missed (measured: 37 stalls in one run left 2978 samples).

@@ -109,7 +109,9 @@ ArmController::ArmController(const kin::ChainModel& model, const ControllerParam
     const auto& l = model.limits()[static_cast<std::size_t>(i)];
     jl_center_[i] = 0.5 * (l.max_rad + l.min_rad);
     jl_inv_range_[i] = 1.0 / (l.max_rad - l.min_rad);
-    limit_max_[i] = l.max_rad, limit_min_[i] = l.min_rad;
+    // Inside by the margin (at most a quarter of the range, for a joint with a tiny one).
+    const double margin = params_.hard_limits.enabled ? std::min(params_.hard_limits.position_margin_rad, 0.25 * (l.max_rad - l.min_rad)) : 0.0;
+    limit_max_[i] = l.max_rad - margin, limit_min_[i] = l.min_rad + margin;
     limit_acc_[i] = l.max_acceleration_rad_s2, limit_inv_acc_[i] = 1.0 / l.max_acceleration_rad_s2;
   }
 }

@@ -80,8 +80,12 @@ const GateDecision& JointStateGate::tick(double now_s, const JointSample* s, con
     return d_;
   }
   d_.q = candidate_;
-  // A late sample (older than a period) is moved forward by the time it is late.
-  if (age > dt_ && recent_count > 0) d_.q += last_sent * (std::min(age, 3.0 * dt_) - dt_);
+  // The sample moved forward by its age with the last command: where the joints are now. The hard
+  // stage's braking bound counts the hold of the command it computes (1.5 periods), not the age of
+  // the position it starts from. Only a sample more than a period late was moved before (by what it
+  // was late): a timer-triggered loop controlled from positions up to a period old, and live the
+  // arm reached q2's limit braking toward it (a position fault in Fig 6.13).
+  if (age > 0 && recent_count > 0) d_.q += last_sent * std::min(age, 3.0 * dt_);
   d_.verdict = GateVerdict::Use;
   return d_;
 }

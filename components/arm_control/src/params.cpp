@@ -141,8 +141,16 @@ config::Issues ObstacleFilterParams::validate() const {
 }
 
 template <class A>
-void HardLimitParams::fields(A& r) { r.optional("enabled", enabled); }
-config::Issues HardLimitParams::validate() const { return {}; }
+void HardLimitParams::fields(A& r) {
+  r.optional("enabled", enabled);
+  r.optional("position_margin_rad", position_margin_rad);
+}
+config::Issues HardLimitParams::validate() const {
+  config::Issues is;
+  config::requireThat(is, position_margin_rad >= 0 && position_margin_rad <= 0.1, "position_margin_rad",
+                      "expected 0 to 0.1, got " + config::formatNumber(position_margin_rad));
+  return is;
+}
 
 template <class A>
 void TaskParams::fields(A& r) {

@@ -124,6 +124,47 @@ TEST(ArmController, HardStageHoldsEveryLimitOnRandomCases) {
   EXPECT_GT(infeasible, 1000);  // the cases do push the limits
 }
 
+// The position margin (HardLimitParams::position_margin_rad): joints pushed into their limits by
+// fast tasks, with the position the controller sees a period old (as live, timer-triggered, before
+// the joint-state gate moved it forward): with the margin no joint reaches the model's limit; with
+// none the braking bound, which aims at the limit itself, overshoots it.
+double closestToALimit(const kin::ChainModel& model, double margin_rad) {
+  std::mt19937 rng(77);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const double dt = 0.01;
+  double closest = 1e9;
+  for (int c = 0; c < 60; ++c) {
+    ControllerParams p;
+    p.hard_limits.position_margin_rad = margin_rad;
+    ArmController ctl(model, p);
+    ArmInput in;
+    kin::JointVector q = randomQ(model, rng), q_seen = q;
+    in.mode = Mode::HandVelocity;
+    in.axis_mask = kin::kAll6;
+    for (int i = 0; i < 3; ++i) in.hand_twist[i] = 400 * u(rng);
+    for (int k = 0; k < 300; ++k) {
+      in.q = q_seen;  // a period old
+      const ArmCommand& cmd = ctl.step(in, dt);
+      q_seen = q;
+      q += cmd.qdot * dt;
+      for (int i = 0; i < 7; ++i) {
+        const auto& l = model.limits()[static_cast<std::size_t>(i)];
+        closest = std::min({closest, q[i] - l.min_rad, l.max_rad - q[i]});
+      }
+    }
+  }
+  return closest;
+}
+
+TEST(ArmController, ThePositionMarginKeepsLateMeasuredJointsOffTheirLimits) {
+  const auto model = lwa();
+  const double without = closestToALimit(model, 0.0);
+  const double with = closestToALimit(model, ControllerParams{}.hard_limits.position_margin_rad);
+  std::printf("closest to a limit, a period late: %.2e rad without the margin, %.2e rad with it\n", without, with);
+  EXPECT_LT(without, 0.0) << "without the margin a joint passes its limit";
+  EXPECT_GT(with, 0.0);
+}
+
 TEST(ArmController, InfeasibleTaskIsScaledKeepingItsDirection) {
   const auto model = lwa();
   ControllerParams p;

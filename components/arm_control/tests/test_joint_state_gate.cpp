@@ -72,16 +72,22 @@ TEST_F(Gate, TheFirstSampleBeforeAnyCommandResumesNothing) {
   EXPECT_LT(d.resume_gap_s, 0);
 }
 
-TEST_F(Gate, ALateSampleIsMovedForwardWithTheLastCommand) {
+TEST_F(Gate, ASampleIsMovedForwardByItsAgeWithTheLastCommand) {
   last_.setConstant(0.2);
   recent_[0] = last_;
   vel_.assign(7, 0.2);  // the drives follow it
   auto s = sample(1.0);
   const auto& d = tick(1.0 + 2.5 * dt_, &s);
   ASSERT_EQ(d.verdict, arm::GateVerdict::Use);
-  for (int i = 0; i < 7; ++i) EXPECT_NEAR(d.q[i], 0.1 + 0.2 * 1.5 * dt_, 1e-12);
+  for (int i = 0; i < 7; ++i) EXPECT_NEAR(d.q[i], 0.1 + 0.2 * 2.5 * dt_, 1e-12);
+  // Within a period too: by its age (before, a sample up to a period old was used as it was).
   const auto& on_time = tick(1.0 + 0.5 * dt_, &s);
-  for (int i = 0; i < 7; ++i) EXPECT_DOUBLE_EQ(on_time.q[i], 0.1);
+  for (int i = 0; i < 7; ++i) EXPECT_NEAR(on_time.q[i], 0.1 + 0.2 * 0.5 * dt_, 1e-12);
+  const auto& fresh = tick(1.0, &s);
+  for (int i = 0; i < 7; ++i) EXPECT_DOUBLE_EQ(fresh.q[i], 0.1);
+  // At most three periods (older is stale).
+  const auto& old = tick(1.0 + 2.99 * dt_, &s);
+  for (int i = 0; i < 7; ++i) EXPECT_NEAR(old.q[i], 0.1 + 0.2 * 2.99 * dt_, 1e-12);
 }
 
 TEST_F(Gate, BadSamplesAreRejectedOnceWithTheirReasonAndTheLastGoodOneHolds) {

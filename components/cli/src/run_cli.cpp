@@ -253,6 +253,10 @@ int run(const Args& a) {
   const double deviation = pathDeviation(truth.hand_path, off.hand_path);  // in memory
   m["min_obstacle_clearance_mm"] = truth.min_clearance_mm ? json(*truth.min_clearance_mm) : json(nullptr);
   m["hand_path_deviation_from_offline_mm"] = deviation;
+  // Where each run ended (a live run that stopped short keeps every sample near the offline path).
+  m["hand_end_gap_from_offline_mm"] = truth.hand_path.empty() || off.hand_path.empty()
+                                          ? json(nullptr)
+                                          : json((truth.hand_path.back() - off.hand_path.back()).norm());
   m["offline"] = scenario::metricsJson(off.metrics);
   if (tasks) tasks->write(plan.out, m);
   if (sc.contact) contactMetrics(rec, *sc.contact, m);

@@ -213,6 +213,20 @@ int runMobile(const scenario::Scenario& sc, LivePlan& plan) {
   const std::optional<double> arm_clear = armClearance(rec, sc, model, pt.samples);
   const double deviation = platformPathDeviation(pt.samples, off.platform_path);  // in memory
   m["platform_path_deviation_from_offline_mm"] = deviation;
+  // Where each run ended (a live run that stopped short keeps every sample near the offline path).
+  m["platform_end_gap_from_offline_mm"] = pt.samples.empty() || off.platform_path.empty()
+                                              ? json(nullptr)
+                                              : json((pt.samples.back().base.position() - off.platform_path.back()).norm());
+  // Past the blocking obstacles (as the offline metric): the first time the platform's x exceeded pass_x_mm.
+  if (sc.platform->pass_x_mm) {
+    json passed = nullptr;
+    for (const auto& s : pt.samples)
+      if (s.base.position().x() > *sc.platform->pass_x_mm) {
+        passed = s.t;
+        break;
+      }
+    m["passed_s"] = passed;
+  }
   m["platform_collisions"] = m["faults_by_kind"].value("platform_collision", 0);
   m["min_platform_clearance_mm"] = std::isfinite(pt.min_clearance_mm) ? json(pt.min_clearance_mm) : json(nullptr);
   m["min_obstacle_clearance_mm"] = arm_clear ? json(*arm_clear) : json(nullptr);

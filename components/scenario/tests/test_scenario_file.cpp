@@ -84,6 +84,13 @@ TEST(ScenarioFile, NegativeJointLimitGainRefused) {
             "6: controller.joint_limits.k_j1: expected >= 0, got -0.4");
 }
 
+TEST(ScenarioFile, PositionMarginOutOfRangeRefused) {
+  EXPECT_EQ(errorOf("controller: {hard_limits: {position_margin_rad: -0.01}}\n"),
+            "6: controller.hard_limits.position_margin_rad: expected 0 to 0.1, got -0.01");
+  EXPECT_EQ(errorOf("controller: {hard_limits: {position_margin_rad: 0.5}}\n"),
+            "6: controller.hard_limits.position_margin_rad: expected 0 to 0.1, got 0.5");
+}
+
 TEST(ScenarioFile, DuplicateKeyRefused) {
   EXPECT_EQ(errorOf("noise: {amplitude_mm: 1, seed: 3, seed: 4}\n"), "6: noise.seed: duplicate key (first at line 6)");
 }

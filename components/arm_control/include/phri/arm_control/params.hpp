@@ -117,6 +117,10 @@ struct HardLimitParams {
   void fields(A& a);  // the one field list: read and write (config::Reader, config::Writer)
   config::Issues validate() const;
   bool enabled = true;  // off only in offline baseline scenarios (the process refuses it)
+  // The position limits it brakes to lie this far inside the model's (the drives' own limits): the
+  // braking bound arrives at its limit exactly, and live a command's latency let q2 of Fig 6.13
+  // reach the drive's limit (a position fault in phri-sim).
+  double position_margin_rad = 0.005;
 };
 
 struct TaskParams {
