@@ -35,6 +35,26 @@ TEST(ArmControlProcess, CorruptInputsNeverReachTheCommands) {
   EXPECT_NE(out.find("phri/perception/arm_obstacles.points: 100 points over the bound 64: truncated"), std::string::npos);
 }
 
+// The target stream of target tracking (phri/arm/target) corrupt every 5th sample: each kind is
+// rejected with its reason, the last good target holds, and no command is non-finite.
+TEST(ArmControlProcess, CorruptTargetsNeverReachTheCommands) {
+  ChildProcess launch({PHRI_BIN, "launch", std::string(PHRI_SOURCE_DIR) + "/tests/integration/systems/arm_adversarial_target.yaml",
+                       "--duration", "5", "--domain", std::to_string(testDomain(9))});
+  std::string out;
+  while (auto line = launch.readLine(std::chrono::seconds(30))) out += *line + "\n";
+  auto st = launch.wait(std::chrono::seconds(10));
+  ASSERT_TRUE(st && WIFEXITED(*st) && WEXITSTATUS(*st) == 0) << out;
+  const auto pos = out.find("[command_watch] {\"deadline_missed\"");
+  ASSERT_NE(pos, std::string::npos) << out;
+  const json stopped = json::parse(out.substr(pos + 16, out.find('\n', pos) - pos - 16));
+  EXPECT_EQ(stopped.value("non_finite_samples", -1), 0);
+  EXPECT_GT(stopped.value("samples", 0), 300);
+  EXPECT_NE(out.find("rejected input phri/arm/target: non-finite target or timeout_s not > 0 (last good target holds)"),
+            std::string::npos) << out;
+  EXPECT_NE(out.find("rejected input phri/arm/target: absurd value (farther than "), std::string::npos) << out;
+  EXPECT_NE(out.find("mm, four arm lengths) (last good target holds)"), std::string::npos);
+}
+
 TEST(ArmControlProcess, StaleJointStateStopsCommanding) {
   const int domain = testDomain(6);
   const std::vector<std::string> dds{"--domain", std::to_string(domain), "--profiles", loopbackProfilesFile(),

@@ -53,6 +53,7 @@ class ArmControlComponent : public Component {
     cmd_msg_.velocity_rad_s().assign(static_cast<std::size_t>(n), 0.0);
     cmd_msg_.header().frame_id("arm_base");
     status_every_ = std::max(1, static_cast<int>(params_.rate_hz / 10));
+    absurd_target_mm_ = 4.0 * kin::fullStretchMm(model_);
   }
 
   double rateHz() const override { return params_.rate_hz; }
@@ -221,6 +222,11 @@ class ArmControlComponent : public Component {
   void reject(const std::string& field, const std::string& why) {
     if (rejected_.count()) logger_->warn("rejected input {}: {} ({} rejected so far)", field, why, rejected_.total());
   }
+  // A target farther than four arm lengths from the base is no reading of anything: corrupt.
+  double absurdTargetMm() const { return absurd_target_mm_; }
+  std::string absurdTargetWhy() const {
+    return "absurd value (farther than " + std::to_string(static_cast<int>(absurdTargetMm())) + " mm, four arm lengths)";
+  }
   static double seconds(Clock::time_point t) { return std::chrono::duration<double>(t.time_since_epoch()).count(); }
 
   void readMode() {
@@ -236,6 +242,7 @@ class ArmControlComponent : public Component {
         const auto& t = mode_msg_.target_mm();
         kin::Vec3 target(t.x(), t.y(), t.z());
         if (!target.allFinite()) return reject("phri/arm/mode.target_mm", "non-finite value");
+        if (target.norm() > absurdTargetMm()) return reject("phri/arm/mode.target_mm", absurdTargetWhy());
         input_.target_mm = target;
         input_.mode = arm::Mode::TargetTracking;
         target_stream_ = false;  // the mode's own target until phri/arm/target moves it
@@ -303,6 +310,8 @@ class ArmControlComponent : public Component {
       const double timeout = target_msg_.timeout_s();
       if (!target.allFinite() || !(timeout > 0) || !std::isfinite(timeout)) {
         reject("phri/arm/target", "non-finite target or timeout_s not > 0 (last good target holds)");
+      } else if (target.norm() > absurdTargetMm()) {
+        reject("phri/arm/target", absurdTargetWhy() + " (last good target holds)");
       } else {
         input_.target_mm = target;
         target_timeout_s_ = timeout;
@@ -428,6 +437,7 @@ class ArmControlComponent : public Component {
   }
 
   bool not_following_ = false;
+  double absurd_target_mm_ = 0;
   double min_platform_scale_ = 1;
   bool beyond_reach_ = true;  // every step since the last status (ArmCommand::beyond_reach)
   Logger logger_;

@@ -136,6 +136,8 @@ struct PubArgs {
   double timeout_s = 0.5;
   std::string mode = "hand_velocity";
   int points = 10;
+  std::vector<double> target{400, -500, 0};  // phri/arm/target: mm, arm base frame
+  bool no_velocity = false;                    // joint_states: positions only
 };
 
 struct WatchArgs {
@@ -184,7 +186,7 @@ int pubJointStates(const PubArgs& a) {
   msg.name().resize(static_cast<std::size_t>(a.joints));
   for (int i = 0; i < a.joints; ++i) msg.name()[static_cast<std::size_t>(i)] = "joint" + std::to_string(i + 1);
   msg.position().assign(static_cast<std::size_t>(a.joints), 0.0);
-  msg.velocity().assign(static_cast<std::size_t>(a.joints), 0.0);
+  msg.velocity().assign(a.no_velocity ? 0 : static_cast<std::size_t>(a.joints), 0.0);
   installStopHandlers();
   FixedRateLoop loop(a.rate_hz);
   emit({{"event", "started"}, {"topic", a.topic}, {"pid", ::getpid()}, {"t_ns", steadyNs()}});
@@ -192,7 +194,7 @@ int pubJointStates(const PubArgs& a) {
     const double t = static_cast<double>(n) / a.rate_hz;
     for (int i = 0; i < a.joints; ++i) {
       msg.position()[static_cast<std::size_t>(i)] = 0.1 * std::sin(0.5 * t + i);
-      msg.velocity()[static_cast<std::size_t>(i)] = 0.05 * std::cos(0.5 * t + i);
+      if (!a.no_velocity) msg.velocity()[static_cast<std::size_t>(i)] = 0.05 * std::cos(0.5 * t + i);
     }
     // Adversarial samples for robustness tests: NaN, Inf, absurd, wrong length, in turn.
     const bool corrupt = a.corrupt_every > 0 && n % a.corrupt_every == a.corrupt_every - 1;
@@ -276,6 +278,29 @@ int pubArm(const PubArgs& a) {
     }
     FixedRateLoop loop(a.rate_hz);
     for (long n = 0; !stopRequested() && (a.count == 0 || n < a.count); ++n) {
+      writer.write(m);
+      loop.waitNext();
+    }
+    return 0;
+  }
+  if (a.topic == "phri/arm/target") {
+    // A fixed target; --corrupt-every: every Nth sample in turn a NaN x, an infinite z, timeout_s 0,
+    // a target 1e9 mm away.
+    dds::Writer<phri::msg::TargetCommandPubSubType> writer(participant, a.topic, a.rate_hz);
+    phri::msg::TargetCommand m;
+    FixedRateLoop loop(a.rate_hz);
+    for (long n = 0; !stopRequested() && (a.count == 0 || n < a.count); ++n) {
+      m.target_mm().x(a.target[0]), m.target_mm().y(a.target[1]), m.target_mm().z(a.target[2]);
+      m.timeout_s(a.timeout_s);
+      if (a.corrupt_every > 0 && n % a.corrupt_every == a.corrupt_every - 1) {
+        switch ((n / a.corrupt_every) % 4) {
+          case 0: m.target_mm().x(std::numeric_limits<double>::quiet_NaN()); break;
+          case 1: m.target_mm().z(std::numeric_limits<double>::infinity()); break;
+          case 2: m.timeout_s(0); break;
+          default: m.target_mm().x(1e9); break;
+        }
+      }
+      setTime(m.header().stamp(), static_cast<double>(n) / a.rate_hz);
       writer.write(m);
       loop.waitNext();
     }
@@ -372,7 +397,9 @@ void addCommands(CLI::App& app, int& rc) {
   p->add_option("--count", pub.count, "samples to send (0: until stopped)");
   cli::addList(p, "--twist", pub.twist, "phri/arm/hand_twist: vx,vy,vz (mm/s),wx,wy,wz (rad/s)", 6);
   p->add_option("--mask", pub.mask, "phri/arm/hand_twist: axis mask (bits vx..wz)")->check(CLI::Range(0, 63));
-  p->add_option("--timeout", pub.timeout_s, "phri/arm/hand_twist: timeout_s");
+  p->add_option("--timeout", pub.timeout_s, "phri/arm/hand_twist, phri/arm/target: timeout_s");
+  cli::addList(p, "--target", pub.target, "phri/arm/target: x,y,z (mm, arm base frame)", 3);
+  p->add_flag("--no-velocity", pub.no_velocity, "joint_states: positions only (a consumer cannot tell whether the drives follow)");
   p->add_option("--mode", pub.mode, "phri/arm/mode: hold, hand_velocity, target_tracking, joint_move");
   cli::addList(p, "--wrench", pub.wrench, "force/raw: fx,fy,fz (N),tx,ty,tz (N.m), sensor frame", 6);
   p->add_option("--points", pub.points, "phri/perception/arm_obstacles: number of points")->check(CLI::Range(0, 128));
@@ -384,9 +411,10 @@ void addCommands(CLI::App& app, int& rc) {
       const auto& spec = dds::topicSpec(pub.topic);
       if (spec.type == "sensor_msgs::msg::JointState") return pubJointStates(pub);
       if (pub.topic == "force/raw") return pubWrench(pub);
-      if (pub.topic == "phri/arm/hand_twist" || pub.topic == "phri/arm/mode" || pub.topic == "phri/perception/arm_obstacles")
+      if (pub.topic == "phri/arm/hand_twist" || pub.topic == "phri/arm/mode" || pub.topic == "phri/arm/target" ||
+          pub.topic == "phri/perception/arm_obstacles")
         return pubArm(pub);
-      throw std::invalid_argument("supports joint_states, force/raw, phri/arm/hand_twist, phri/arm/mode and "
+      throw std::invalid_argument("supports joint_states, force/raw, phri/arm/hand_twist, phri/arm/mode, phri/arm/target and "
                                   "phri/perception/arm_obstacles, got " + pub.topic);
     });
   });
