@@ -25,6 +25,12 @@ void StallLog::tick(double now_s) {
   last_s_ = now_s;
 }
 
+StallLog StallLog::through(double now_s) const {
+  StallLog copy = *this;
+  if (has_last_ && now_s > last_s_) copy.tick(now_s);
+  return copy;
+}
+
 double StallLog::stalledWithin(double t0_s, double t1_s) const {
   double sum = 0;
   for (const auto& s : spans_) sum += std::max(0.0, std::min(t1_s, s.end_s) - std::max(t0_s, s.start_s));
@@ -95,9 +101,16 @@ void StallWatch::stop() {
 }
 
 StallLog StallWatch::snapshot() const {
+  const double now = nowSeconds();
   std::lock_guard<std::mutex> lock(mutex_);
+  // Each CPU's gap still open counts: the thread that raised a fault may run before the watch on
+  // its CPU has ticked again after the host resumed (a 15 ms stall in the recorder's log was missed
+  // so, and its command-deadline fault counted as the software's).
+  std::vector<StallLog> open;
+  open.reserve(logs_.size());
+  for (const auto& l : logs_) open.push_back(l.through(now));
   std::vector<const StallLog*> logs;
-  for (const auto& l : logs_) logs.push_back(&l);
+  for (const auto& l : open) logs.push_back(&l);
   return StallLog::merged(logs);
 }
 

@@ -27,6 +27,23 @@ TEST(StallLog, RecordsOnlyGapsPastTheThreshold) {
   EXPECT_NEAR(log.spans()[0].end_s - log.spans()[0].start_s, 0.039, 1e-12);
 }
 
+// A gap still open when the log is read counts as a stall up to then (the fault raised as the host
+// resumes is judged before the watch's next tick); the log itself is not changed.
+TEST(StallLog, ThroughCountsTheGapStillOpen) {
+  StallLog log(0.001, 0.005);
+  double t = 0;
+  for (int k = 0; k < 100; ++k) log.tick(t += 0.001);
+  EXPECT_EQ(log.through(t + 0.0015).count(), 0u);  // a tick a little late: no stall
+  const StallLog open = log.through(t + 0.016);
+  ASSERT_EQ(open.count(), 1u);
+  EXPECT_NEAR(open.longestSeconds(), 0.015, 1e-12);
+  EXPECT_NEAR(open.stalledWithin(t, t + 0.016), 0.015, 1e-12);
+  EXPECT_TRUE(open.explainsSilence(t + 0.016, 0.0188, 0.020));  // Fig 6.13 live: 18.8 ms silent, 15 ms stalled
+  EXPECT_FALSE(log.explainsSilence(t + 0.016, 0.0188, 0.020));  // what the fault saw before
+  EXPECT_EQ(log.count(), 0u);
+  EXPECT_EQ(StallLog().through(1.0).count(), 0u);  // never ticked: nothing to judge from
+}
+
 TEST(StallLog, StalledTimeIsTheOverlapWithTheWindow) {
   StallLog log(0.001, 0.005);
   log.tick(1.000);

@@ -25,6 +25,9 @@ class StallLog {
   explicit StallLog(double tick_s = 0.001, double min_stall_s = 0.005, std::size_t max_spans = 4096);
 
   void tick(double now_s);
+  // This log as it would be with a tick at now_s: the gap still open since the last tick counts
+  // (a fault judged as the host resumes, before the watch has ticked again, sees the stall).
+  StallLog through(double now_s) const;
   // Total stalled time within [t0_s, t1_s].
   double stalledWithin(double t0_s, double t1_s) const;
   // Whether a stream silent for silence_s up to end_s, against its deadline_s, missed it because of
@@ -57,7 +60,8 @@ class StallLog {
 // One thread per CPU, pinned to it and at the highest real-time priority where permitted, that
 // sleeps 1 ms at a time and logs the gaps: a shared VM may stop one virtual CPU alone, and a thread
 // of the same process on another CPU would not see it; at that priority only the host stops one.
-// Times are steady-clock seconds (nowSeconds()); snapshot() is the union over the CPUs.
+// Times are steady-clock seconds (nowSeconds()); snapshot() is the union over the CPUs, each with
+// its gap still open at the call (StallLog::through).
 class StallWatch {
  public:
   StallWatch();
