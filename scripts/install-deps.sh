@@ -14,6 +14,7 @@ packages=(
   python3-matplotlib                          # the run folders' plots (scripts/phri_plot.py)
   python3-yaml                                # tests: the parameter reference against the shipped scenarios
   libespeak-ng-dev                            # phri-speech: speech synthesis (brings espeak-ng-data)
+  systemd                                     # tests: systemd-analyze verify on deploy/systemd
 )
 
 missing=()

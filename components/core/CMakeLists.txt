@@ -6,7 +6,7 @@ find_package(Threads REQUIRED)
 target_link_libraries(phri_core_config PUBLIC yaml-cpp spdlog::spdlog Threads::Threads)
 phri_target_warnings(phri_core_config)
 
-add_library(phri_core STATIC src/topics.cpp src/dds.cpp src/process.cpp)
+add_library(phri_core STATIC src/topics.cpp src/dds.cpp src/process.cpp src/service_notify.cpp)
 target_include_directories(phri_core PUBLIC include)
 target_link_libraries(phri_core PUBLIC phri_core_config phri_msgs fastrtps fastcdr PRIVATE CLI11::CLI11)
 target_compile_definitions(phri_core PRIVATE

@@ -1,4 +1,5 @@
 #include "phri/core/process.hpp"
+#include "phri/core/service_notify.hpp"
 
 #include "phri/core/config.hpp"
 #include "phri/core/msg_time.hpp"
@@ -155,6 +156,7 @@ int runComponent(int argc, char** argv, const std::string& name, const Component
                    std::min(99, rt_priority + kMiddlewarePriorityAbove));
   }
   int rc = 0;
+  ServiceNotifier service;  // systemd Type=notify (nothing without NOTIFY_SOCKET)
   FixedRateLoop loop(component->rateHz());
   std::uint64_t ticks = 0;
   const auto health_every = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(component->rateHz()));
@@ -162,6 +164,9 @@ int runComponent(int argc, char** argv, const std::string& name, const Component
     component->activate();
     logger->info("active");
     publishHealth(phri::msg::LIFECYCLE_ACTIVE, 0, "");
+    service.ready("active");
+    if (service.watchdogInterval().count() > 0)
+      logger->info("systemd watchdog: fed from the control loop every {} ms", service.watchdogInterval().count() / 2000);
     // Lateness: of the wake-up after the period's deadline (timer), or after the input's arrival
     // (event-driven; after `until` when none came).
     const bool event_driven = component->eventDriven();
@@ -177,19 +182,25 @@ int runComponent(int argc, char** argv, const std::string& name, const Component
         due = loop.lastDeadline();
       }
       const auto woke = last_wake = std::chrono::steady_clock::now();
+      service.watchdog(woke);  // only a loop that runs feeds it
       lateness.record(std::chrono::duration<double, std::micro>(woke - due).count());
       const Step st = component->step();
       step_time.record(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - woke).count());
       if (st == Step::Finished) break;
-      if (++ticks % health_every == 0) publishHealth(phri::msg::LIFECYCLE_ACTIVE, loop.overruns(), "");
+      if (++ticks % health_every == 0) {
+        publishHealth(phri::msg::LIFECYCLE_ACTIVE, loop.overruns(), "");
+        if (service.enabled()) service.status("active: " + std::to_string(ticks) + " ticks, " + std::to_string(loop.overruns()) + " overruns");
+      }
     }
   } catch (const std::exception& e) {
     component->safeStop();
     logger->critical("stopped after a failure: {}", e.what());
+    service.stopping(std::string("failed: ") + e.what());
     publishHealth(phri::msg::LIFECYCLE_FAULT, loop.overruns(), e.what());
     rc = 1;
   }
   if (rc == 0) {
+    service.stopping("stopping");
     component->safeStop();
     publishHealth(phri::msg::LIFECYCLE_STOPPED, loop.overruns(), "");
     logger->info("stopped ({} ticks, {} overruns)", ticks, loop.overruns());
