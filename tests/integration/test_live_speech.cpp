@@ -2,7 +2,8 @@
 // -> phri-speech (WAV files here) -> phri/speech/utterance -> phri-sim's person, who steps aside.
 // The run must say "Move to my right" (Eq 6.27), the person must leave their path to the right,
 // and nothing may collide. When "proceed" comes depends on how the platform meets the boxes after
-// the side step, which differs between live runs: it is printed, not required.
+// the side step, which differs between live runs: it is printed, not required. The whole run (70 s)
+// passes the boxes (docs/supervisor.md); this test stops at 26 s.
 #include "live_metrics.hpp"
 #include "process_util.hpp"
 
@@ -34,7 +35,10 @@ TEST(LiveSpeech, Fig6_13AdviceIsSaidHeardAndFollowed) {
   EXPECT_EQ(m["platform_collisions"].get<int>(), 0) << log;
   EXPECT_GE(m["said_move_right"].get<int>(), 1) << log;
   EXPECT_EQ(m["said_move_left"].get<int>(), 0);
-  EXPECT_EQ(m["said_pull_hard"].get<int>() + m["said_push_hard"].get<int>() + m["said_too_fast"].get<int>(), 0);
+  EXPECT_EQ(m["said_pull_hard"].get<int>() + m["said_push_hard"].get<int>(), 0);
+  // Since the robot drives on after "proceed" (issue 13's guard fix), the person walking on at
+  // 150 mm/s can be told "You move too fast" 2 s later, as offline (twice in 70 s).
+  EXPECT_LE(m["said_too_fast"].get<int>(), 2);
   EXPECT_LT(m["speech_request_to_said_max_s"].get<double>(), 0.5);
   // speech.csv: the first utterance is the advice, after its condition held the confirmation time;
   // each has its WAV file.

@@ -33,6 +33,9 @@ void addCommands(CLI::App& app, int& rc);
 namespace phri::estop_cli {
 void addCommands(CLI::App& app, int& rc);
 }
+namespace phri::monitor_cli {
+void addCommands(CLI::App& app, int& rc);
+}
 namespace phri::perception_cli {
 void addCommands(CLI::App& app, int& rc);  // after calibrate_cli: adds `calibrate stereo`
 }
@@ -68,6 +71,7 @@ int main(int argc, char** argv) {
   phri::perception_cli::addCommands(app, rc);
   phri::estop_cli::addCommands(app, rc);
   phri::task_cli::addCommands(app, rc);
+  phri::monitor_cli::addCommands(app, rc);
 
   try {
     app.parse(argc, argv);
