@@ -16,18 +16,25 @@ using nlohmann::json;
 
 std::string bin(const std::string& name) { return std::string(PHRI_BIN_DIR) + "/" + name; }
 
-TEST(ArmControlProcess, CorruptInputsNeverReachTheCommands) {
-  ChildProcess launch({PHRI_BIN, "launch", std::string(PHRI_SOURCE_DIR) + "/tests/integration/systems/arm_adversarial.yaml",
-                       "--duration", "5", "--domain", std::to_string(testDomain(5))});
-  std::string out;
+// Launches tests/integration/systems/SYSTEM for 5 s: `out` gets its whole output; returns the
+// command watcher's last line (its counts), null when the launch failed or the line is missing.
+json runAdversarial(const std::string& system, int domain_offset, std::string& out) {
+  ChildProcess launch({PHRI_BIN, "launch", std::string(PHRI_SOURCE_DIR) + "/tests/integration/systems/" + system,
+                       "--duration", "5", "--domain", std::to_string(testDomain(domain_offset))});
   while (auto line = launch.readLine(std::chrono::seconds(30))) out += *line + "\n";
   auto st = launch.wait(std::chrono::seconds(10));
-  ASSERT_TRUE(st && WIFEXITED(*st) && WEXITSTATUS(*st) == 0) << out;
+  if (!(st && WIFEXITED(*st) && WEXITSTATUS(*st) == 0)) return nullptr;
   const auto pos = out.find("[command_watch] {\"deadline_missed\"");
-  ASSERT_NE(pos, std::string::npos) << out;
-  const json stopped = json::parse(out.substr(pos + 16, out.find('\n', pos) - pos - 16));
+  if (pos == std::string::npos) return nullptr;
+  return json::parse(out.substr(pos + 16, out.find('\n', pos) - pos - 16));
+}
+
+TEST(ArmControlProcess, CorruptInputsNeverReachTheCommands) {
+  std::string out;
+  const json stopped = runAdversarial("arm_adversarial.yaml", 5, out);
+  ASSERT_FALSE(stopped.is_null()) << "the launch failed or the command watcher said nothing\n" << out;
   EXPECT_EQ(stopped.value("non_finite_samples", -1), 0);
-  EXPECT_GT(stopped.value("samples", 0), 300);  // about 100 Hz for ~4 s after discovery
+  EXPECT_GT(stopped.value("samples", 0), 300) << out;  // about 100 Hz for ~4 s after discovery
   // Each kind of corruption was seen and rejected.
   for (const char* why : {"non-finite value", "absurd value (beyond 4 pi rad)", "wrong number of positions"})
     EXPECT_NE(out.find(std::string("rejected input joint_states.position: ") + why), std::string::npos) << why;
@@ -38,15 +45,9 @@ TEST(ArmControlProcess, CorruptInputsNeverReachTheCommands) {
 // The target stream of target tracking (phri/arm/target) corrupt every 5th sample: each kind is
 // rejected with its reason, the last good target holds, and no command is non-finite.
 TEST(ArmControlProcess, CorruptTargetsNeverReachTheCommands) {
-  ChildProcess launch({PHRI_BIN, "launch", std::string(PHRI_SOURCE_DIR) + "/tests/integration/systems/arm_adversarial_target.yaml",
-                       "--duration", "5", "--domain", std::to_string(testDomain(9))});
   std::string out;
-  while (auto line = launch.readLine(std::chrono::seconds(30))) out += *line + "\n";
-  auto st = launch.wait(std::chrono::seconds(10));
-  ASSERT_TRUE(st && WIFEXITED(*st) && WEXITSTATUS(*st) == 0) << out;
-  const auto pos = out.find("[command_watch] {\"deadline_missed\"");
-  ASSERT_NE(pos, std::string::npos) << out;
-  const json stopped = json::parse(out.substr(pos + 16, out.find('\n', pos) - pos - 16));
+  const json stopped = runAdversarial("arm_adversarial_target.yaml", 9, out);
+  ASSERT_FALSE(stopped.is_null()) << "the launch failed or the command watcher said nothing\n" << out;
   EXPECT_EQ(stopped.value("non_finite_samples", -1), 0);
   EXPECT_GT(stopped.value("samples", 0), 300);
   EXPECT_NE(out.find("rejected input phri/arm/target: non-finite target or timeout_s not > 0 (last good target holds)"),

@@ -70,9 +70,10 @@ int pings(const std::vector<std::string>& ds) {
 }
 
 TEST(ServiceNotify, ReadyWatchdogFromTheLoopAndStopping) {
-  NotifySocket sock(testing::TempDir() + "phri_notify_" + std::to_string(::getpid()) + ".sock");
+  const std::string path = testing::TempDir() + "phri_notify_" + std::to_string(::getpid()) + ".sock";
+  NotifySocket sock(path);
   ASSERT_TRUE(sock.bound());
-  ::setenv("NOTIFY_SOCKET", (testing::TempDir() + "phri_notify_" + std::to_string(::getpid()) + ".sock").c_str(), 1);
+  ::setenv("NOTIFY_SOCKET", path.c_str(), 1);
   ::setenv("WATCHDOG_USEC", "200000", 1);  // 200 ms: a ping every 100 ms
   const int domain = testDomain(10);
   ChildProcess arm({std::string(PHRI_BIN_DIR) + "/phri-arm-control", "--config",
