@@ -44,7 +44,7 @@ inline void printHostStalls(const nlohmann::json& m) {
 }
 
 // The retry rule: a live run is repeated at most once, and only when the host measurably stalled
-// during it (a stall watch saw the whole process frozen for >= 10 ms, half the 20 ms deadlines):
+// during it (a stall watch saw the whole process frozen for >= 10 ms, half the platform's 20 ms of slack):
 // a stall brakes the drives, and what follows (late joint states, a stale controller) is the
 // host's too but cannot be told apart sample by sample. A run with an unexplained fault and no
 // such stall fails at once. Every retry is printed and appended to the build tree's

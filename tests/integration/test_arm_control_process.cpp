@@ -82,7 +82,7 @@ TEST(ArmControlProcess, StaleJointStateStopsCommanding) {
   }
   ASSERT_TRUE(missed) << "the command stream did not stop after the joint states went stale";
   const double periods = (missed->value("t_ns", std::int64_t{0}) - killed_at) / 1e7;
-  EXPECT_LE(periods, 6.0);  // 2 periods to judge the state stale, then the command deadline (2 periods)
+  EXPECT_LE(periods, 7.0);  // 3 periods to judge the state stale, then the command deadline (3 periods)
   std::printf("command stream stopped %.2f periods after the joint-state source was killed\n", periods);
   arm.signal(SIGTERM);
   auto st = arm.wait(std::chrono::seconds(5));

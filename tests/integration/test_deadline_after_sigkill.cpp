@@ -1,5 +1,5 @@
-// Process A publishes joint_states at 100 Hz (deadline 2 periods = 20 ms); process B subscribes and
-// sees the data; after A is killed with SIGKILL, B reports the deadline miss within 3 periods.
+// Process A publishes joint_states at 100 Hz (deadline 3 periods = 30 ms); process B subscribes and
+// sees the data; after A is killed with SIGKILL, B reports the deadline miss within 4 periods.
 // Repeated 20 times; prints the median and the max detection delay in periods.
 #include "live_metrics.hpp"
 #include "phri/core/host_stall.hpp"
@@ -72,7 +72,7 @@ TEST(DeadlineAfterSigkill, DetectedWithinThreePeriods) {
   RecordProperty("max_periods", std::to_string(max));
   for (double d : delays_periods) {
     EXPECT_GT(d, 0.0);
-    EXPECT_LE(d, 3.0);
+    EXPECT_LE(d, 4.0);
   }
 }
 
@@ -82,7 +82,7 @@ TEST(DeadlineAfterSigkill, NoMissWhilePublisherAlive) {
   std::vector<std::string> pub{PHRI_BIN, "topic", "pub", "joint_states", "--rate", "100"};
   for (const auto& a : ddsArgs(domain)) { watch.push_back(a); pub.push_back(a); }
   // A miss is allowed only where the host stalled (this process's stall watch saw a gap of at least
-  // half the 20 ms deadline); then the measurement is repeated once, counted (live_metrics.hpp).
+  // 10 ms, a third of the 30 ms deadline); then the measurement is repeated once, counted (live_metrics.hpp).
   int misses = -1;
   for (int attempt = 1; attempt <= 2 && misses != 0; ++attempt) {
     phri::StallWatch host;

@@ -23,9 +23,9 @@ using namespace phri::testing;
 using Clock = std::chrono::steady_clock;
 
 // Deadline plus braking from the fastest the drives go at their slowest deceleration (the fault
-// matrix's bounds): arm 2 periods at 100 Hz + 0.91 rad/s at 2.876 rad/s^2 + the simulator's tick
+// matrix's bounds): arm 3 periods at 100 Hz + 0.91 rad/s at 2.876 rad/s^2 + the simulator's tick
 // and sampling (10 ms); platform 2 periods at 50 Hz + 8 rad/s at 12 rad/s^2 wheel + 10 ms.
-constexpr double kArmRestBound_s = 0.02 + 0.91 / 2.876 + 0.01;
+constexpr double kArmRestBound_s = 0.03 + 0.91 / 2.876 + 0.01;
 constexpr double kPlatformRestBound_s = 0.04 + 8.0 / 12.0 + 0.01;
 
 std::vector<std::vector<double>> readCsv(const std::string& file) {

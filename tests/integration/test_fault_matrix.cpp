@@ -180,10 +180,10 @@ Outcome runCell(const Cell& cell, int run_index) {
   return o;
 }
 
-// Deadline (2 periods of 20 ms) plus braking from the fastest the drives go at their slowest
+// Deadline (arm 3 periods of 10 ms, platform 2 of 20 ms) plus braking from the fastest the drives go at their slowest
 // deceleration: arm 0.91 rad/s at 2.876 rad/s^2, platform wheels 8 rad/s at 12 rad/s^2 (+10 ms of
 // the simulator's tick and logging).
-constexpr double kArmRestBound_s = 0.02 + 0.91 / 2.876 + 0.01;
+constexpr double kArmRestBound_s = 0.03 + 0.91 / 2.876 + 0.01;
 constexpr double kPlatformRestBound_s = 0.04 + 8.0 / 12.0 + 0.01;
 
 // What a run got wrong ("" when nothing).

@@ -29,7 +29,7 @@ TEST(LiveRun, EllipseWithObstacleMatchesTheOfflineRun) {
   const std::string out = testing::TempDir() + "phri_live_fig4_8";
   std::string log;
   // This machine is a shared 2-core VM without a real-time kernel: now and then the whole VM stalls
-  // for tens of ms, a command misses its 20 ms deadline, the simulated drives brake (a recorded
+  // for tens of ms, a command misses its 30 ms deadline, the simulated drives brake (a recorded
   // fault) and the controller resumes. The run says which faults and misses came with such a host
   // stall; those are printed and are the host's. One it does not explain fails the test, unless
   // the run was measurably spoiled by a host stall: then it is run once more (live_metrics.hpp).

@@ -65,10 +65,10 @@ TEST(SimFault, ControllerKilledMidMotionArmBrakesAndResumes) {
   std::smatch m;
   ASSERT_TRUE(std::regex_search(line, m, std::regex(R"(([0-9.]+) s after the last command)"))) << line;
   const double rest_after = std::stod(m[1]);
-  // Deadline (2 periods, 20 ms) plus braking from at most 0.91 rad/s at the LWA's slowest
+  // Deadline (3 periods, 30 ms) plus braking from at most 0.91 rad/s at the LWA's slowest
   // deceleration (2.88 rad/s^2) is 0.34 s; the ellipse's joint speeds are far lower.
   std::printf("simulated arm at rest %.3f s after the controller's last command\n", rest_after);
-  EXPECT_LE(rest_after, 0.02 + 0.91 / 2.876 + 0.01);
+  EXPECT_LE(rest_after, 0.03 + 0.91 / 2.876 + 0.01);
   // A restarted controller resumes the task.
   ChildProcess arm2(with({bin("phri-arm-control"), "--config", arm_cfg}));
   ASSERT_TRUE(waitFor(sim, "commands resumed at t =", std::chrono::seconds(20), sim_log)) << sim_log;

@@ -16,13 +16,14 @@ PHRI_MULTIVERSION void ArmController::hardStage(const JointVector& q, double dt)
   constexpr double kInside = 1.0 - 1e-9;
   tmp_ = qdot_ + qdot_null_;  // what the task and the behaviours asked for
   // Braking bounds toward each limit: the largest speed toward a limit d away that can still stop
-  // in time at deceleration a, for commands held over dt (distance covered: v^2 / (2a) + 1.5 v dt,
-  // conservative): a (sqrt(2.25 dt^2 + 2 d / a) - 1.5 dt), 0 at or past the limit. All joints in
+  // in time at deceleration a, for a command held until the drives brake on its deadline (distance
+  // covered: v^2 / (2a) + v h, h = kCommandHoldPeriods dt): a (sqrt(h^2 + 2 d / a) - h), 0 at or
+  // past the limit. All joints in
   // packets (the joints past n_ are padding).
   JointArray qa = jl_center_;  // padding past n_: any finite value (a copy, not a memset)
   qa.head(n_) = q.array();
   const JointArray d_hi = limit_max_ - qa, d_lo = qa - limit_min_;
-  const double c = 2.25 * dt * dt, h = 1.5 * dt;
+  const double h = kCommandHoldPeriods * dt, c = h * h;
   const JointArray b_hi = limit_acc_ * ((c + 2.0 * d_hi.max(0.0) * limit_inv_acc_).sqrt() - h);
   const JointArray b_lo = limit_acc_ * ((c + 2.0 * d_lo.max(0.0) * limit_inv_acc_).sqrt() - h);
   const JointArray pos_hi = (d_hi > 0.0).select(b_hi, 0.0), pos_lo = (d_lo > 0.0).select(-b_lo, 0.0);

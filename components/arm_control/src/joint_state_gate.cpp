@@ -81,7 +81,7 @@ const GateDecision& JointStateGate::tick(double now_s, const JointSample* s, con
   }
   d_.q = candidate_;
   // The sample moved forward by its age with the last command: where the joints are now. The hard
-  // stage's braking bound counts the hold of the command it computes (1.5 periods), not the age of
+  // stage's braking bound counts the hold of the command it computes (to its deadline), not the age of
   // the position it starts from. Only a sample more than a period late was moved before (by what it
   // was late): a timer-triggered loop controlled from positions up to a period old, and live the
   // arm reached q2's limit braking toward it (a position fault in Fig 6.13).

@@ -7,12 +7,15 @@
 #include "phri/arm_control/process_params.hpp"
 #include "phri/core/process.hpp"
 #include "phri/core/estop_watch.hpp"
+#include "phri/core/topics.hpp"
 
 #include <phri_msgs/armPubSubTypes.h>
 #include <phri_msgs/commonPubSubTypes.h>
 #include <phri_msgs/perceptionPubSubTypes.h>
 
 #include <algorithm>
+#include <cmath>
+#include <stdexcept>
 #include <array>
 #include <atomic>
 #include <condition_variable>
@@ -47,6 +50,11 @@ class ArmControlComponent : public Component {
         producers_(params_.supervision),
         estop_(ctx.participant, "phri-arm-control", ctx.logger),
         status_data_(model_) {
+    // The hard stage's braking bound counts the command's hold to its deadline: the two must agree.
+    if (const double d = phri::dds::topicSpec("phri/arm/joint_velocity_command").deadline_periods; std::abs(d - arm::kCommandHoldPeriods) > 1e-9)
+      throw std::runtime_error("phri/arm/joint_velocity_command: the hard stage counts a hold of " +
+                               std::to_string(arm::kCommandHoldPeriods) + " periods, expected a deadline of as many, got " +
+                               std::to_string(d));
     const int n = model_.nq();
     input_.q.setZero(n);
     input_.joint_target.setZero(n);
@@ -83,7 +91,7 @@ class ArmControlComponent : public Component {
     const int n = model_.nq();
     const double dt = 1.0 / params_.rate_hz;
     const auto step_start = Clock::now();
-    // Joint state. Older than 3 periods (past its 2-period DDS deadline and a period of slack):
+    // Joint state. Older than 3 periods (its DDS deadline):
     // stale, stop commanding (the drives brake on their own deadline). Younger: used; a late one is
     // predicted forward with the last command, so a late sample neither gaps the command stream nor
     // lets the limits be judged on an old position.

@@ -165,6 +165,53 @@ TEST(ArmController, ThePositionMarginKeepsLateMeasuredJointsOffTheirLimits) {
   EXPECT_GT(with, 0.0);
 }
 
+// A command stream that stops: the drives keep the last command until its deadline
+// (kCommandHoldPeriods) and then brake at their deceleration limit, as phri-sim's drives do. From
+// any step of fast tasks pushing the joints into their limits, no joint passes a limit so, even
+// with no position margin. With the braking bound counting 1.5 periods of hold, as it did before
+// it counted the deadline, joints passed their limits by 20.6 mrad here.
+TEST(ArmController, ALostCommandStreamNeverCarriesAJointPastItsLimit) {
+  const auto model = lwa();
+  std::mt19937 rng(303);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const double dt = 0.01, tick = 0.001;
+  double closest = 1e9;
+  long stops = 0;
+  for (int c = 0; c < 80; ++c) {
+    ControllerParams p;
+    p.hard_limits.position_margin_rad = 0.0;
+    ArmController ctl(model, p);
+    ArmInput in;
+    in.q = randomQ(model, rng);
+    in.mode = Mode::HandVelocity;
+    in.axis_mask = kin::kAll6;
+    for (int i = 0; i < 3; ++i) in.hand_twist[i] = 400 * u(rng);
+    for (int k = 0; k < 300; ++k) {
+      const kin::JointVector v0 = ctl.step(in, dt).qdot;
+      if (k % 10 == 9) {  // the stream stops here: hold, then brake (the controller's own run goes on)
+        kin::JointVector q = in.q, v = v0;
+        for (double t = 0; v.cwiseAbs().maxCoeff() > 0; t += tick) {
+          if (t >= kCommandHoldPeriods * dt)
+            for (int i = 0; i < 7; ++i) {
+              const double dv = model.limits()[static_cast<std::size_t>(i)].max_acceleration_rad_s2 * tick;
+              v[i] = std::abs(v[i]) <= dv ? 0.0 : v[i] - std::copysign(dv, v[i]);
+            }
+          q += v * tick;
+          for (int i = 0; i < 7; ++i) {
+            const auto& l = model.limits()[static_cast<std::size_t>(i)];
+            closest = std::min({closest, q[i] - l.min_rad, l.max_rad - q[i]});
+          }
+        }
+        ++stops;
+      }
+      in.q += v0 * dt;
+    }
+  }
+  std::printf("closest to a limit after %ld lost command streams: %.2e rad\n", stops, closest);
+  EXPECT_EQ(stops, 2400);
+  EXPECT_GT(closest, -1e-9);
+}
+
 TEST(ArmController, InfeasibleTaskIsScaledKeepingItsDirection) {
   const auto model = lwa();
   ControllerParams p;

@@ -8,12 +8,17 @@ namespace {
 using R = Reliability;
 using D = Durability;
 
+// The arm's 100 Hz chain has 3-period deadlines (30 ms): with 2 periods the slack beyond one period
+// was 10 ms, and this project's 2-vCPU hosts stall every thread (steal time) for 5-11 ms several
+// times in a 30 s run, so one such stall beside a late tick missed it (a fresh clone's CI run:
+// 13 ms of lateness, no stall of 10 ms logged). 3 periods is also what the arm controller's
+// joint-state gate tolerates before it stops commanding. cmd_vel (50 Hz) keeps 2 periods: 20 ms of slack.
 const std::vector<TopicSpec> kTable = {
     {"joint_states", "sensor_msgs::msg::JointState", "phri-sim, arm driver",
-     "phri-arm-control, phri-force-sensing, phri-base-control", 100, R::BestEffort, D::Volatile, 1, 2, 3,
+     "phri-arm-control, phri-force-sensing, phri-base-control", 100, R::BestEffort, D::Volatile, 1, 3, 4,
      "control input: only the newest sample matters; a missed deadline stops the arm controller"},
     {"phri/arm/joint_velocity_command", "phri::msg::JointVelocityCommand", "phri-arm-control",
-     "phri-sim, arm driver", 100, R::BestEffort, D::Volatile, 1, 2, 3,
+     "phri-sim, arm driver", 100, R::BestEffort, D::Volatile, 1, 3, 4,
      "actuator command: a missed deadline makes the drives brake at their acceleration limit"},
     {"phri/arm/hand_twist", "phri::msg::HandTwistCommand", "phri-supervisor", "phri-arm-control", 50,
      R::Reliable, D::Volatile, 1, 0, 0,

@@ -26,9 +26,9 @@ TEST(Topics, UnknownTopicIsAnError) {
 
 TEST(Topics, DeadlineFollowsConfiguredRate) {
   const auto& cmd = topicSpec("phri/arm/joint_velocity_command");
-  EXPECT_DOUBLE_EQ(resolveQos(cmd).deadline_s, 0.02);        // 2 periods at the nominal 100 Hz
-  EXPECT_DOUBLE_EQ(resolveQos(cmd, 1000).deadline_s, 0.002);  // 2 periods at 1 kHz
-  EXPECT_DOUBLE_EQ(resolveQos(cmd, 1000).lease_s, 0.003);
+  EXPECT_DOUBLE_EQ(resolveQos(cmd).deadline_s, 0.03);        // 3 periods at the nominal 100 Hz
+  EXPECT_DOUBLE_EQ(resolveQos(cmd, 1000).deadline_s, 0.003);  // 3 periods at 1 kHz
+  EXPECT_DOUBLE_EQ(resolveQos(cmd, 1000).lease_s, 0.004);
   EXPECT_EQ(resolveQos(cmd).reliability, Reliability::BestEffort);
   EXPECT_EQ(resolveQos(topicSpec("sim/faults")).history_depth, 0);  // KEEP_ALL
   EXPECT_DOUBLE_EQ(resolveQos(topicSpec("phri/arm/mode")).deadline_s, 0.0);

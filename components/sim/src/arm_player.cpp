@@ -12,7 +12,7 @@ ArmPlayer::ArmPlayer(ProcessContext& ctx, const scenario::Scenario& sc, const ki
       participant_(ctx.participant),
       model_(model),
       arm_(model_, scenario::initialConfiguration(sc, model_),
-           // The DDS deadline (2 periods) triggers braking; the sim's own clock is the fallback at 4.
+           // The DDS deadline (3 periods) triggers braking; the sim's own clock is the fallback at 4.
            sim::ArmSimParams{1.0 / sc.sim.controller_rate_hz, 4.0 / sc.sim.controller_rate_hz, 1e-6}),
       joint_states_(ctx.participant, "joint_states", sc.sim.joint_state_rate_hz),
       mode_(ctx.participant, "phri/arm/mode"),

@@ -25,6 +25,10 @@ struct Obstacle {
 
 // Obstacle points by column in single precision, padded to whole packets of the best kernel with
 // far points that pull nothing, so the distance kernel runs on aligned packets.
+// How long the drives keep a command before they brake when no newer one comes: the arm command's
+// DDS deadline in periods (core/topics.cpp; phri-arm-control refuses to start if the two differ).
+// The hard stage's braking bound counts this hold, so a lost command cannot carry a joint past its limit.
+constexpr double kCommandHoldPeriods = 3.0;
 constexpr int kObstacleAlignment = 16;  // floats: the widest packet
 struct ObstacleColumns {
   static constexpr float kFarAway_mm = 1e7f;

@@ -14,7 +14,7 @@ using kin::JointVector;
 
 struct ArmSimParams {
   double command_period_s = 0.01;    // the controller's nominal period: accelerations are judged on it
-  double command_deadline_s = 0.02;  // silence longer than this: brake
+  double command_deadline_s = 0.03;  // silence longer than this: brake (the DDS deadline, 3 periods)
   double tolerance = 1e-6;           // relative slack before a ratio counts as exceeded
 };
 
