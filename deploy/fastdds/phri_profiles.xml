@@ -14,6 +14,11 @@
           <address>127.0.0.1</address>
         </interfaceWhiteList>
       </transport_descriptor>
+      <!-- UDPv4 on every interface, multicast discovery: the robot's network between hosts. -->
+      <transport_descriptor>
+        <transport_id>phri_udp</transport_id>
+        <type>UDPv4</type>
+      </transport_descriptor>
       <!-- Shared memory between the processes of one host (segments of 2 MB per participant). -->
       <transport_descriptor>
         <transport_id>phri_shm</transport_id>
@@ -27,6 +32,19 @@
     <participant profile_name="phri" is_default_profile="true">
       <rtps>
         <name>phri</name>
+      </rtps>
+    </participant>
+
+    <!-- Hosts on a network, every sample on the wire: UDPv4 only (multicast discovery, unicast
+         data), no shared memory. For hosts emulated as network namespaces on one machine, where
+         shared memory would carry the data past a cut link; on separate computers "phri" is the same. -->
+    <participant profile_name="phri_hosts">
+      <rtps>
+        <name>phri_hosts</name>
+        <userTransports>
+          <transport_id>phri_udp</transport_id>
+        </userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
       </rtps>
     </participant>
 

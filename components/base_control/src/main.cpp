@@ -68,6 +68,7 @@ class BaseControlComponent : public Component {
     const base::ArmPoints& arm = gate_.armStatus(have_status ? &as : nullptr);
     if (!arm.following && !holding_) logger_->warn("the arm controller's status is {}: holding the platform",
                                                     have_status ? (as.following ? "old" : "not following its task") : "missing");
+    if (arm.following && holding_) logger_->info("the arm controller follows its task: the platform follows the VES");
     holding_ = !arm.following;
     base::ScanSample ss;
     const bool have_scan = scan_.latest(scan_msg_, &at);
@@ -84,6 +85,7 @@ class BaseControlComponent : public Component {
     }
     resumeAfterAGap(dt);
     if (!scan.fresh && !stale_) logger_->warn("scan stale or unusable: stopping the platform");
+    if (scan.fresh && stale_) logger_->info("scan fresh");
     stale_ = !scan.fresh;
     // The VES limits its acceleration over the time since the last command it sent: a tick that the
     // loop runs early (its first one after a stall lands anywhere on the period's grid) must not

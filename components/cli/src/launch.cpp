@@ -4,6 +4,7 @@
 
 #include <fcntl.h>
 #include <poll.h>
+#include <sched.h>
 #include <signal.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
@@ -28,12 +29,15 @@ void ComponentEntry::read(config::Reader& r) {
   r.optional("common_flags", common_flags);
   r.optional("ends_run", ends_run);
   r.optional("stops_last", stops_last);
+  r.optional("netns", netns);
 }
 
 config::Issues ComponentEntry::validate() const {
   config::Issues is;
   config::requireThat(is, !name.empty(), "name", "must not be empty");
   config::requireThat(is, !executable.empty(), "executable", "must not be empty");
+  config::requireThat(is, netns.find('/') == std::string::npos && netns != "." && netns != "..", "netns",
+                      "expected a name under /run/netns, got '" + netns + "'");
   return is;
 }
 
@@ -154,6 +158,18 @@ int runSystem(const SystemConfig& sys, const std::string& base_dir, const Launch
       close(fds[0]);
       close(fds[1]);
       setenv("PHRI_DOMAIN_ID", std::to_string(domain).c_str(), 1);
+      // Another host, emulated: the component's sockets live in its own network namespace (its
+      // shared-memory segments do not: a profile without shared memory keeps every sample on the wire).
+      if (!c.netns.empty()) {
+        const std::string path = "/run/netns/" + c.netns;
+        const int ns = open(path.c_str(), O_RDONLY | O_CLOEXEC);
+        if (ns < 0 || setns(ns, CLONE_NEWNET) != 0) {
+          std::fprintf(stderr, "cannot enter network namespace '%s' (%s): %s\n", c.netns.c_str(), path.c_str(),
+                       std::strerror(errno));
+          _exit(127);
+        }
+        close(ns);
+      }
       std::vector<char*> cargv;
       for (auto& a : argv) cargv.push_back(a.data());
       cargv.push_back(nullptr);

@@ -19,6 +19,7 @@ struct ComponentEntry {
   bool common_flags = true;        // pass --domain/--profiles/--profile/--log-level
   bool ends_run = false;           // its clean exit ends the run (the others are stopped, success)
   bool stops_last = false;         // hardware or its stand-in: stopped settle_s after the others exited
+  std::string netns;               // optional: run in this network namespace (/run/netns/<name>, as `ip netns` makes)
   void read(config::Reader& r);
   config::Issues validate() const;
 };

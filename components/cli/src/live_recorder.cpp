@@ -8,7 +8,9 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -90,7 +92,7 @@ LiveRecorder::LiveRecorder(const LivePlan& plan, const scenario::Scenario& sc)
     // here must not wait behind the control loops, or the recorder would count its own delays.
     : realtime_(enterRealTime(90)),
       logger_(makeLogger("run", plan.launch.log_level)),
-      participant_({plan.launch.domain_id, dds::resolveProfilesFile(""), "phri_loopback", "phri-run"}, logger_),
+      participant_({plan.launch.domain_id, dds::resolveProfilesFile(""), plan.system.profile, "phri-run"}, logger_),
       duration_s_(plan.duration_s),
       arm_cmd_(participant_, "phri/arm/joint_velocity_command", sc.sim.controller_rate_hz) {
   arm_misses_ = std::make_unique<MissLedger>(arm_cmd_, playing_);
@@ -151,8 +153,20 @@ int LiveRecorder::run(const LivePlan& plan, std::function<std::string()> status)
       std::fflush(stdout);
     }
   });
+  launch::SystemConfig system = plan.system;
+  for (const auto& [component, ns] : plan.netns) {
+    auto it = std::find_if(system.components.begin(), system.components.end(),
+                           [&](const launch::ComponentEntry& c) { return c.name == component; });
+    if (it == system.components.end()) {
+      std::string names;
+      for (const auto& c : system.components) names += (names.empty() ? "" : ", ") + c.name;
+      throw std::invalid_argument("--netns " + component + "=" + ns + ": no component '" + component +
+                                  "' in this run (it has " + names + ")");
+    }
+    it->netns = ns;
+  }
   start_wall_s_ = static_cast<double>(wallNs()) * 1e-9;
-  const int rc = launch::runSystem(plan.system, fs::absolute(plan.out).string(), plan.launch);
+  const int rc = launch::runSystem(system, fs::absolute(plan.out).string(), plan.launch);
   done = true;
   progress.join();
   if (tty) std::printf("\n");

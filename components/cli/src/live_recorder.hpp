@@ -27,6 +27,7 @@
 #include <atomic>
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -50,6 +51,8 @@ struct LivePlan {
   arm::StepTrigger arm_trigger = arm::StepTrigger::Timer;
   launch::SystemConfig system;
   launch::LaunchOptions launch;
+  // Components run as on other hosts: component name -> network namespace (phri run --netns).
+  std::map<std::string, std::string> netns;
 };
 LivePlan planLiveRun(const scenario::Scenario& sc, const std::string& out, double duration, int domain,
                      const std::string& log_level);

@@ -194,6 +194,8 @@ struct Args {
   std::string log_level = "warn";
   arm::StepTrigger arm_trigger = arm::StepTrigger::Timer;
   bool keep_going = false;
+  std::string profile = "phri_loopback";
+  std::vector<std::string> netns;  // COMPONENT=NAMESPACE
 };
 
 int run(const Args& a) {
@@ -201,6 +203,13 @@ int run(const Args& a) {
   LivePlan plan = planLiveRun(sc, a.out, a.duration, a.domain, a.log_level);
   plan.arm_trigger = a.arm_trigger;
   plan.launch.keep_going = a.keep_going;
+  plan.system.profile = a.profile;
+  for (const auto& kv : a.netns) {
+    const auto eq = kv.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == kv.size())
+      throw std::invalid_argument("--netns: expected COMPONENT=NAMESPACE, got '" + kv + "'");
+    plan.netns[kv.substr(0, eq)] = kv.substr(eq + 1);
+  }
   if (sc.mobile()) return runMobile(sc, plan);
   writeArmControlConfig(sc, plan);
   plan.system.components = {liveComponent(plan, "sim", "phri-sim", "scenario.yaml", 91, /*ends_run*/ true, /*stops_last*/ true),
@@ -290,6 +299,11 @@ void addCommands(CLI::App& app, int& rc) {
           {"timer", arm::StepTrigger::Timer}, {"joint_state", arm::StepTrigger::JointState}}));
   r->add_flag("--keep-going", args.keep_going,
               "a component that fails does not stop the others: each one's own supervision decides (as under systemd)");
+  r->add_option("--profile", args.profile,
+                "Fast DDS participant profile of every component and the recorder (phri_loopback; across "
+                "network namespaces or hosts: phri_hosts, or phri, the default with shared memory)");
+  r->add_option("--netns", args.netns,
+                "COMPONENT=NAMESPACE: run that component in a network namespace (as on another host); repeatable");
   r->callback([&rc] {
     rc = cli::guarded("phri run", [] { return run(args); });
   });
