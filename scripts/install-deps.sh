@@ -15,6 +15,7 @@ packages=(
   python3-yaml                                # tests: the parameter reference against the shipped scenarios
   libespeak-ng-dev                            # phri-speech: speech synthesis (brings espeak-ng-data)
   systemd                                     # tests: systemd-analyze verify on deploy/systemd
+  iproute2                                    # tests: hosts as network namespaces (ip netns, veth, bridge)
 )
 
 missing=()
