@@ -16,6 +16,7 @@ packages=(
   libespeak-ng-dev                            # phri-speech: speech synthesis (brings espeak-ng-data)
   systemd                                     # tests: systemd-analyze verify on deploy/systemd
   iproute2                                    # tests: hosts as network namespaces (ip netns, veth, bridge)
+  fastdds-tools                               # tests: fast-discovery-server; fastdds shm clean
 )
 
 missing=()

@@ -13,8 +13,10 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <csignal>
 #include <cstdlib>
 #include <ctime>
+#include <filesystem>
 #include <fstream>
 #include <optional>
 #include <regex>
@@ -42,11 +44,16 @@ class Hosts {
   std::string ns(const std::string& host) const { return prefix_ + "-" + host; }
   bool cut(const std::string& host) const { return sh(kHosts + " cut " + prefix_ + " " + host) == 0; }
   bool join(const std::string& host) const { return sh(kHosts + " join " + prefix_ + " " + host) == 0; }
-  std::vector<std::string> run(const std::string& out, int domain, double duration_s) const {
-    return {"/usr/sbin/ip", "netns", "exec", ns("op"), PHRI_BIN, "run", kPassage, "--out", out, "--domain", std::to_string(domain),
+  // phri run in the operator's namespace; `env`: variables for it and its components.
+  std::vector<std::string> run(const std::string& out, int domain, double duration_s, const std::string& env = "") const {
+    std::vector<std::string> argv{"/usr/sbin/ip", "netns", "exec", ns("op")};
+    if (!env.empty()) argv.insert(argv.end(), {"/usr/bin/env", env});
+    std::vector<std::string> rest{PHRI_BIN, "run", kPassage, "--out", out, "--domain", std::to_string(domain),
             "--duration", std::to_string(duration_s), "--log-level", "info", "--profile", "phri_hosts",
             "--netns", "sim=" + ns("sim"), "--netns", "arm_control=" + ns("arm"), "--netns", "force_sensing=" + ns("arm"),
             "--netns", "base_control=" + ns("base")};
+    argv.insert(argv.end(), rest.begin(), rest.end());
+    return argv;
   }
 
  private:
@@ -86,10 +93,70 @@ nlohmann::json metricsOf(const std::string& out) {
   return f.good() ? nlohmann::json::parse(f) : nlohmann::json(nullptr);
 }
 
+// Runs phri run to its end; its metrics (null when it failed).
+nlohmann::json runToEnd(const std::vector<std::string>& argv, const std::string& out, std::string& log) {
+  ChildProcess run(argv);
+  log.clear();
+  while (auto line = run.readLine(std::chrono::seconds(120))) log += *line + "\n";
+  const auto st = run.wait(std::chrono::seconds(30));
+  if (!(st && WIFEXITED(*st) && WEXITSTATUS(*st) == 0)) return nullptr;
+  return metricsOf(out);
+}
+
+// Discovery through a Fast DDS discovery server (fastdds-tools' fast-discovery-server) in the
+// operator's namespace instead of multicast: every participant a client of it (ROS_DISCOVERY_SERVER).
+// Without the server nothing meets (so the setting is what discovery goes through); with it, the passage.
+TEST(MultiHost, ThePassageWithADiscoveryServerInsteadOfMulticast) {
+  Hosts hosts("phri-mh" + std::to_string(testDomain(92)));
+  if (!hosts.ok()) GTEST_SKIP() << "cannot create network namespaces here (needs CAP_NET_ADMIN and /usr/sbin/ip)";
+  const std::string out = testing::TempDir() + "phri_multi_host_discovery_server";
+  std::filesystem::remove_all(out);  // no metrics of an earlier run
+  const std::string env = "ROS_DISCOVERY_SERVER=10.231.0.1:11811";
+  std::string log;
+  {
+    // The simulator waits for a controller that never meets it: no scenario clock in 6 s, no joint
+    // state at the recorder; interrupted (Ctrl-C) then.
+    ChildProcess alone(hosts.run(out, testDomain(92), 3, env));
+    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(6);
+    while (std::chrono::steady_clock::now() < until)
+      if (auto line = alone.readLine(std::chrono::milliseconds(200))) log += *line + "\n";
+    alone.signal(SIGINT);
+    while (auto line = alone.readLine(std::chrono::seconds(20))) log += *line + "\n";
+    alone.wait(std::chrono::seconds(20));
+    const nlohmann::json none = metricsOf(out);
+    const int unmet = none.is_null() ? -1 : none["samples"]["joint_states"].get<int>();
+    std::printf("no discovery server: %d joint state(s) recorded in 6 s\n", unmet);
+    EXPECT_EQ(unmet, 0) << log;
+    EXPECT_EQ(log.find("scenario clock starts"), std::string::npos) << log;
+  }
+  ChildProcess server({"/usr/sbin/ip", "netns", "exec", hosts.ns("op"), "/usr/bin/fast-discovery-server", "-i", "0", "-l",
+                       "10.231.0.1", "-p", "11811"});
+  std::string server_log;
+  ASSERT_TRUE(waitForLine(server, "Server is running", server_log, std::chrono::seconds(10))) << server_log;
+  nlohmann::json m;
+  for (int attempt = 1; attempt <= 2; ++attempt) {
+    m = runToEnd(hosts.run(out, testDomain(92), 36, env), out, log);
+    ASSERT_FALSE(m.is_null()) << log;
+    printHostStalls(m);
+    if (faultsNotFromHostStalls(m) == 0 || attempt == 2 || !spoiledByHostStall(m)) break;
+    recordRetry("MultiHost.ThePassageWithADiscoveryServerInsteadOfMulticast", hostStallSummary(m));
+  }
+  server.signal(SIGTERM);
+  server.wait(std::chrono::seconds(5));
+  std::printf("discovery server: platform x max %.0f mm, path %.1f mm from the offline run, faults %d\n",
+              m["max_platform_x_mm"].get<double>(), m["platform_path_deviation_from_offline_mm"].get<double>(),
+              m["faults"].get<int>());
+  EXPECT_EQ(faultsNotFromHostStalls(m), 0) << log;
+  EXPECT_EQ(m["platform_collisions"].get<int>(), 0);
+  EXPECT_GT(m["max_platform_x_mm"].get<double>(), 3000.0);
+  EXPECT_LT(m["platform_path_deviation_from_offline_mm"].get<double>(), 100.0);
+}
+
 TEST(MultiHost, ThePassageAcrossThreeHostsRunsAsOnLoopback) {
   Hosts hosts("phri-mh" + std::to_string(testDomain(90)));
   if (!hosts.ok()) GTEST_SKIP() << "cannot create network namespaces here (needs CAP_NET_ADMIN and /usr/sbin/ip)";
   const std::string out = testing::TempDir() + "phri_multi_host_passage";
+  std::filesystem::remove_all(out);  // no metrics of an earlier run
   nlohmann::json m;
   std::string log;
   for (int attempt = 1; attempt <= 2; ++attempt) {
@@ -124,6 +191,7 @@ TEST(MultiHost, TheBaseHostCutOffForASecondStopsThePlatformAndTheChainResumes) {
   Hosts hosts("phri-mh" + std::to_string(testDomain(91)));
   if (!hosts.ok()) GTEST_SKIP() << "cannot create network namespaces here (needs CAP_NET_ADMIN and /usr/sbin/ip)";
   const std::string out = testing::TempDir() + "phri_multi_host_cut";
+  std::filesystem::remove_all(out);  // no metrics of an earlier run
   ChildProcess run(hosts.run(out, testDomain(91), 14));
   std::string log;
   ASSERT_TRUE(waitForLine(run, "scenario clock starts", log)) << log;
