@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=RelWithDebInfo
 
-.PHONY: fault-matrix estop-campaign soak-live all deps build test demo bench soak-base-stall campaigns perception-campaign clean
+.PHONY: npm-test-deps fault-matrix estop-campaign soak-live all deps build test demo bench soak-base-stall campaigns perception-campaign clean
 
 all: build
 
@@ -18,7 +18,13 @@ build: deps $(BUILD)/Makefile
 
 # Unit and integration tests (ctest). Integration tests pick their own DDS domain ids.
 # Live tests may repeat a run once when a measured host stall spoiled it; every such retry is listed.
-test: build
+# Test-only npm packages (the MCAP reference reader and the ROS 2 CDR decoder) into the build tree.
+NPM_TEST_PACKAGES = @mcap/core@2.2.2 @foxglove/rosmsg@5.0.5 @foxglove/rosmsg2-serialization@3.1.0
+npm-test-deps:
+	@if [ ! -d $(BUILD)/npm/node_modules/@mcap/core ]; then mkdir -p $(BUILD)/npm && \
+	  npm install --prefix $(BUILD)/npm --no-audit --no-fund $(NPM_TEST_PACKAGES); fi
+
+test: build npm-test-deps
 	rm -f $(BUILD)/test-retries.log
 	touch $(BUILD)/test-started.stamp
 	cd $(BUILD) && ctest --output-on-failure -j2 --timeout 300; rc=$$?; \

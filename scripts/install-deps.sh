@@ -19,6 +19,10 @@ packages=(
   fastdds-tools                               # tests: fast-discovery-server; fastdds shm clean
 )
 
+# Node.js runs the MCAP reference reader in a test (npm packages into the build tree); Debian's
+# unless a node is already on the PATH.
+command -v node >/dev/null 2>&1 && command -v npm >/dev/null 2>&1 || packages+=(nodejs npm)
+
 missing=()
 for p in "${packages[@]}"; do
   if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then

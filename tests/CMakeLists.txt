@@ -18,6 +18,11 @@ set_tests_properties(parameter_reference PROPERTIES LABELS unit)
 add_test(NAME topic_watch_profile COMMAND bash ${PHRI_SOURCE_DIR}/tests/cli/test_topic_watch_profile.sh $<TARGET_FILE:phri> 226
          WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 set_tests_properties(topic_watch_profile PROPERTIES LABELS unit)
+# phri record / replay against the MCAP reference reader (npm packages that `make test` installs
+# into the build tree): a live run of its own, so serial with the other live tests.
+add_test(NAME mcap_record_replay
+         COMMAND bash ${PHRI_SOURCE_DIR}/tests/cli/test_mcap.sh $<TARGET_FILE:phri> ${CMAKE_BINARY_DIR} ${PHRI_SOURCE_DIR} 228 229)
+set_tests_properties(mcap_record_replay PROPERTIES LABELS integration RUN_SERIAL TRUE)
 add_test(NAME run_folder_plots COMMAND bash ${PHRI_SOURCE_DIR}/tests/golden/plots_test.sh $<TARGET_FILE:phri> ${PHRI_SOURCE_DIR})
 set_tests_properties(run_folder_plots PROPERTIES LABELS unit)
 # The arm campaign (docs/scenarios.md, "Campaigns"): 1000 random seeds from the stated envelope, every

@@ -36,6 +36,9 @@ void addCommands(CLI::App& app, int& rc);
 namespace phri::monitor_cli {
 void addCommands(CLI::App& app, int& rc);
 }
+namespace phri::record_cli {
+void addCommands(CLI::App& app, int& rc);
+}
 namespace phri::perception_cli {
 void addCommands(CLI::App& app, int& rc);  // after calibrate_cli: adds `calibrate stereo`
 }
@@ -72,6 +75,7 @@ int main(int argc, char** argv) {
   phri::estop_cli::addCommands(app, rc);
   phri::task_cli::addCommands(app, rc);
   phri::monitor_cli::addCommands(app, rc);
+  phri::record_cli::addCommands(app, rc);
 
   try {
     app.parse(argc, argv);
