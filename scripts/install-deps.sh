@@ -17,6 +17,7 @@ packages=(
   systemd                                     # tests: systemd-analyze verify on deploy/systemd
   iproute2                                    # tests: hosts as network namespaces (ip netns, veth, bridge)
   fastdds-tools                               # tests: fast-discovery-server; fastdds shm clean
+  cyclonedds-dev cyclonedds-tools             # tests: ROS 2 interoperability with a second DDS (Cyclone DDS, idlc)
 )
 
 # Node.js runs the MCAP reference reader in a test (npm packages into the build tree); Debian's

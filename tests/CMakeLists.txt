@@ -1,6 +1,7 @@
 # Integration tests: several processes over loopback DDS.
 add_subdirectory(integration)
 add_subdirectory(fuzz)
+add_subdirectory(interop)
 
 # Behaviour kept: every offline scenario's metrics.json against its golden file (1e-9 relative).
 add_test(NAME golden_metrics
