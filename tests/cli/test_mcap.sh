@@ -1,7 +1,7 @@
 #!/bin/bash
 # phri record to MCAP, read back by the MCAP reference reader (@mcap/core, with the ROS 2 CDR
-# decoder): every message decodes with its schema; phri replay of that file onto another domain,
-# recorded again, gives the same joint-state path.
+# decoder): every message decodes with its schema; phri run's own run.mcap holds the same joint
+# states; phri replay of the file onto another domain, recorded again, gives the same joint-state path.
 #   test_mcap.sh PHRI BUILD_DIR SOURCE_DIR DOMAIN_A DOMAIN_B
 set -euo pipefail
 phri=$1 build=$2 src=$3 da=$4 db=$5
@@ -33,6 +33,19 @@ assert len(js["first"]["position"]) == 7 and js["stamps_ordered"]
 for t in ["/odom_pose", "/cmd_vel", "/scan", "/force/raw", "/force/compensated"]:
     assert d["topics"][t]["messages"] > 0, t
 assert d["topics"]["/scan"]["first"]["ranges"], "scan without ranges"
+PY
+
+# phri run's own recording of the same run (recording/run.mcap): decodes, and its joint states are
+# the ones phri record took (two readers of one stream).
+node "$npm_dir/read_mcap.mjs" "$out/run/recording/run.mcap" > "$out/run.json"
+node "$npm_dir/compare_mcap.mjs" "$out/a.mcap" "$out/run/recording/run.mcap" /joint_states position > "$out/runcmp.json"
+python3 - "$out/run.json" "$out/runcmp.json" <<'PY'
+import json, sys
+d, c = json.load(open(sys.argv[1])), json.load(open(sys.argv[2]))
+assert d["failures"] == 0 and d["topics"]["/joint_states"]["messages"] > 400 and d["topics"]["/cmd_vel"]["messages"] > 0, d
+assert c["matched"] >= 0.99 * c["first"] and c["max_difference"] == 0, c
+print("run.mcap: %d joint states, %d cmd_vel; %d of phri record's %d joint states in it, identical"
+      % (d["topics"]["/joint_states"]["messages"], d["topics"]["/cmd_vel"]["messages"], c["matched"], c["first"]))
 PY
 
 # Replayed onto another domain, recorded there.

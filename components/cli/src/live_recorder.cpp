@@ -1,6 +1,8 @@
 #include "live_recorder.hpp"
 
 #include "fault_kind.hpp"
+#include "mcap.hpp"
+#include "ros2_schemas.hpp"
 
 #include "phri/arm_control/process_params.hpp"
 #include "phri/core/atomic_file.hpp"
@@ -97,17 +99,23 @@ LiveRecorder::LiveRecorder(const LivePlan& plan, const scenario::Scenario& sc)
       arm_cmd_(participant_, "phri/arm/joint_velocity_command", sc.sim.controller_rate_hz) {
   arm_misses_ = std::make_unique<MissLedger>(arm_cmd_, playing_);
   if (sc.platform) {
-    base_cmd_ = std::make_unique<dds::Reader<geometry_msgs::msg::TwistPubSubType>>(participant_, "cmd_vel",
-                                                                                  sc.platform->control_rate_hz);
+    base_cmd_ = std::make_unique<dds::Reader<geometry_msgs::msg::TwistPubSubType>>(
+        participant_, "cmd_vel", sc.platform->control_rate_hz, [this](const geometry_msgs::msg::Twist& m) {
+          auto cdr = record_cli::cdrPayload<geometry_msgs::msg::TwistPubSubType>(m);
+          std::lock_guard<std::mutex> lock(mutex_);
+          cdr_.push_back({1, static_cast<std::uint64_t>(wallNs()), std::move(cdr)});
+        });
     base_misses_ = std::make_unique<MissLedger>(*base_cmd_, playing_);
   }
   const double js_rate = sc.sim.joint_state_rate_hz;
   js_ = std::make_unique<dds::Reader<sensor_msgs::msg::JointStatePubSubType>>(
       participant_, "joint_states", js_rate, [this, js_rate](const sensor_msgs::msg::JointState& m) {
         const double t = seconds(m.header().stamp());
+        auto cdr = record_cli::cdrPayload<sensor_msgs::msg::JointStatePubSubType>(m);
         {
           std::lock_guard<std::mutex> lock(mutex_);
           joints_.push_back({t, m.position(), m.velocity()});
+          cdr_.push_back({0, static_cast<std::uint64_t>(wallNs()), std::move(cdr)});
         }
         t_ = t;
         // Misses count while the scenario plays: after its last joint state the simulator stops
@@ -202,6 +210,21 @@ void LiveRecorder::finish(const LivePlan& plan, const kin::ChainModel& model, co
     }
   }
   jcsv.commit();
+  // The same streams as MCAP (the CDR off the wire, ROS 2 definitions): Foxglove and the ROS 2
+  // bag tools open it; phri replay plays it.
+  {
+    mcap::Writer mc((rec / "run.mcap").string());
+    std::uint16_t ch[2];
+    const char* types[2] = {"sensor_msgs::msg::JointState", "geometry_msgs::msg::Twist"};
+    const char* names[2] = {"/joint_states", "/cmd_vel"};
+    for (int k = 0; k < (base_cmd_ ? 2 : 1); ++k) {
+      const auto& rt = record_cli::rosTypes().at(types[k]);
+      ch[k] = mc.addChannel(mc.addSchema(rt.schema_name, "ros2msg", rt.definition), names[k], "cdr");
+    }
+    for (const auto& c : cdr_)
+      if (!c.data.empty()) mc.write(ch[c.topic], c.log_ns, c.log_ns, c.data.data(), c.data.size());
+    mc.close();
+  }
   std::vector<double> lo_v, hi_v;
   for (const auto& l : model.limits()) lo_v.push_back(-l.max_velocity_rad_s * 180 / M_PI), hi_v.push_back(l.max_velocity_rad_s * 180 / M_PI);
   scenario::plotJointSeries((plan.out / "joint_velocities.png").string(), title + " (live): joint velocities and limits",

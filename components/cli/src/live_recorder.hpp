@@ -100,6 +100,13 @@ class LiveRecorder {
   double duration_s_;
   std::mutex mutex_;
   std::vector<JointRecord> joints_;
+  // joint_states and cmd_vel as they came off the wire, for recording/run.mcap.
+  struct CdrSample {
+    int topic;  // 0 joint_states, 1 cmd_vel
+    std::uint64_t log_ns;
+    std::vector<std::uint8_t> data;
+  };
+  std::vector<CdrSample> cdr_;
   std::vector<phri::msg::GroundTruth> truth_;
   std::vector<phri::msg::SimFault> faults_;
   std::atomic<double> t_{0};

@@ -6,6 +6,7 @@
 #include "exit_codes.hpp"
 #include "list_option.hpp"
 #include "mcap.hpp"
+#include "ros2_schemas.hpp"
 
 #include "phri/core/dds.hpp"
 #include "phri/core/log.hpp"
@@ -30,47 +31,6 @@ namespace phri::record_cli {
 namespace {
 using Clock = std::chrono::steady_clock;
 
-// ROS 2 message definitions (ros2msg: the type's fields, then each dependency after a separator
-// line and "MSG: name"), as rosidl and the MCAP ros2 profile give them.
-const std::string kSep = "\n================================================================================\n";
-const std::string kTime = "MSG: builtin_interfaces/Time\nint32 sec\nuint32 nanosec";
-const std::string kHeader = "MSG: std_msgs/Header\nbuiltin_interfaces/Time stamp\nstring frame_id";
-const std::string kVector3 = "MSG: geometry_msgs/Vector3\nfloat64 x\nfloat64 y\nfloat64 z";
-const std::string kTwist = "MSG: geometry_msgs/Twist\nVector3 linear\nVector3 angular";
-
-struct RosType {
-  const char* schema_name;  // e.g. sensor_msgs/msg/JointState
-  std::string definition;
-};
-const std::map<std::string, RosType>& rosTypes() {
-  static const std::map<std::string, RosType> m = {
-      {"sensor_msgs::msg::JointState",
-       {"sensor_msgs/msg/JointState",
-        "std_msgs/Header header\nstring[] name\nfloat64[] position\nfloat64[] velocity\nfloat64[] effort" + kSep + kHeader +
-            kSep + kTime}},
-      {"sensor_msgs::msg::LaserScan",
-       {"sensor_msgs/msg/LaserScan",
-        "std_msgs/Header header\nfloat32 angle_min\nfloat32 angle_max\nfloat32 angle_increment\nfloat32 time_increment\n"
-        "float32 scan_time\nfloat32 range_min\nfloat32 range_max\nfloat32[] ranges\nfloat32[] intensities" +
-            kSep + kHeader + kSep + kTime}},
-      {"geometry_msgs::msg::Twist", {"geometry_msgs/msg/Twist", "Vector3 linear\nVector3 angular" + kSep + kVector3}},
-      {"geometry_msgs::msg::TwistStamped",
-       {"geometry_msgs/msg/TwistStamped",
-        "std_msgs/Header header\nTwist twist" + kSep + kHeader + kSep + kTime + kSep + kTwist + kSep + kVector3}},
-      {"geometry_msgs::msg::WrenchStamped",
-       {"geometry_msgs/msg/WrenchStamped",
-        "std_msgs/Header header\nWrench wrench" + kSep + kHeader + kSep + kTime + kSep +
-            "MSG: geometry_msgs/Wrench\nVector3 force\nVector3 torque" + kSep + kVector3}},
-      {"geometry_msgs::msg::PoseStamped",
-       {"geometry_msgs/msg/PoseStamped",
-        "std_msgs/Header header\nPose pose" + kSep + kHeader + kSep + kTime + kSep +
-            "MSG: geometry_msgs/Pose\nPoint position\nQuaternion orientation" + kSep +
-            "MSG: geometry_msgs/Point\nfloat64 x\nfloat64 y\nfloat64 z" + kSep +
-            "MSG: geometry_msgs/Quaternion\nfloat64 x\nfloat64 y\nfloat64 z\nfloat64 w"}},
-  };
-  return m;
-}
-
 std::vector<std::string> rosTopics() {
   std::vector<std::string> out;
   for (const auto& t : dds::topicTable())
@@ -87,12 +47,10 @@ using Sink = std::function<void(const std::uint8_t*, std::size_t)>;
 template <class PubSubT>
 struct Tap : AnyTap {
   Tap(dds::Participant& p, const std::string& topic, Sink sink)
-      : reader(p, topic, 0, [this, sink = std::move(sink)](const typename PubSubT::type& m) {
-          auto* data = const_cast<typename PubSubT::type*>(&m);
-          eprosima::fastrtps::rtps::SerializedPayload_t payload(type.getSerializedSizeProvider(data)());
-          if (type.serialize(data, &payload)) sink(payload.data, payload.length);
+      : reader(p, topic, 0, [sink = std::move(sink)](const typename PubSubT::type& m) {
+          const std::vector<std::uint8_t> cdr = cdrPayload<PubSubT>(m);
+          if (!cdr.empty()) sink(cdr.data(), cdr.size());
         }) {}
-  PubSubT type;
   dds::Reader<PubSubT> reader;
 };
 
