@@ -105,7 +105,7 @@ TEST(Launcher, BadSystemFileNamesFileLineAndKey) {
   const std::string file = std::string(PHRI_SOURCE_DIR) + "/tests/integration/systems/bad_key.yaml";
   EXPECT_NE(r.output.find("phri launch: " + file +
                           ":5: components[0].argz: unknown key (expected one of: args, common_flags, config, "
-                          "ends_run, executable, name, stops_last)"),
+                          "ends_run, executable, name, netns, stops_last)"),
             std::string::npos)
       << r.output;
 }

@@ -131,6 +131,15 @@ TEST(MultiHost, ThePassageWithADiscoveryServerInsteadOfMulticast) {
   }
   ChildProcess server({"/usr/sbin/ip", "netns", "exec", hosts.ns("op"), "/usr/bin/fast-discovery-server", "-i", "0", "-l",
                        "10.231.0.1", "-p", "11811"});
+  // Stopped with SIGINT however the test ends: on SIGTERM (or SIGKILL) it leaves its shared-memory
+  // segments in /dev/shm (a fresh clone's make test found 5).
+  struct Interrupt {
+    ChildProcess& p;
+    ~Interrupt() {
+      p.signal(SIGINT);
+      p.wait(std::chrono::seconds(5));
+    }
+  } stop_server{server};
   std::string server_log;
   ASSERT_TRUE(waitForLine(server, "Server is running", server_log, std::chrono::seconds(10))) << server_log;
   nlohmann::json m;
@@ -141,8 +150,6 @@ TEST(MultiHost, ThePassageWithADiscoveryServerInsteadOfMulticast) {
     if (faultsNotFromHostStalls(m) == 0 || attempt == 2 || !spoiledByHostStall(m)) break;
     recordRetry("MultiHost.ThePassageWithADiscoveryServerInsteadOfMulticast", hostStallSummary(m));
   }
-  server.signal(SIGTERM);
-  server.wait(std::chrono::seconds(5));
   std::printf("discovery server: platform x max %.0f mm, path %.1f mm from the offline run, faults %d\n",
               m["max_platform_x_mm"].get<double>(), m["platform_path_deviation_from_offline_mm"].get<double>(),
               m["faults"].get<int>());
