@@ -30,6 +30,11 @@ expect expect-min-above-max 2 "expect.steps: expected min <= max, got min 5 > ma
 expect duration-nan 2 "--duration: expected seconds in [0, 3600], got 'nan'" "$phri" run "$src/config/scenarios/demo.yaml" --duration nan
 expect duration-negative 2 "--duration: expected seconds in [0, 3600], got '-1'" "$phri" run "$src/config/scenarios/demo.yaml" --duration -1
 expect domain-out-of-range 2 "--domain: Value 500 not in range -1 to 232" "$phri" run "$src/config/scenarios/demo.yaml" --domain 500
+expect netns-not-a-pair 2 "phri run: --netns: expected COMPONENT=NAMESPACE, got 'arm'" "$phri" run "$src/config/scenarios/demo.yaml" --netns arm --out "$tmp/ns1"
+expect netns-unknown-component 2 "phri run: --netns armcontrol=h1: no component 'armcontrol' in this run (it has sim, arm_control, base_control" \
+  "$phri" run "$src/config/scenarios/demo.yaml" --netns armcontrol=h1 --out "$tmp/ns2" --domain 225
+expect record-phri-type 2 "phri record: topic 'phri/health' has phri's own type phri::msg::ComponentHealth" \
+  "$phri" record --topics phri/health --out "$tmp/x.mcap"
 expect ik-beyond-limits 1 "ik: joint 2 at -118.4 deg is beyond its limits [-105.0, 91.0] deg" \
   "$phri" kinematics ik --robot "$robot" --position 0,0,0 --rpy 0,0,0 --psi 0 --deg
 expect help-states-codes 0 'Exit codes: 0 success; 1 run-time failure' "$phri" --help

@@ -139,6 +139,19 @@ LiveRecorder::LiveRecorder(const LivePlan& plan, const scenario::Scenario& sc)
 LiveRecorder::~LiveRecorder() { stall_watch_.stop(); }
 
 int LiveRecorder::run(const LivePlan& plan, std::function<std::string()> status) {
+  // Before the progress thread: a bad --netns throws with nothing started.
+  launch::SystemConfig system = plan.system;
+  for (const auto& [component, ns] : plan.netns) {
+    auto it = std::find_if(system.components.begin(), system.components.end(),
+                           [&](const launch::ComponentEntry& c) { return c.name == component; });
+    if (it == system.components.end()) {
+      std::string names;
+      for (const auto& c : system.components) names += (names.empty() ? "" : ", ") + c.name;
+      throw std::invalid_argument("--netns " + component + "=" + ns + ": no component '" + component +
+                                  "' in this run (it has " + names + ")");
+    }
+    it->netns = ns;
+  }
   std::atomic<bool> done{false};
   const bool tty = isatty(STDOUT_FILENO);
   std::thread progress([&] {
@@ -161,18 +174,6 @@ int LiveRecorder::run(const LivePlan& plan, std::function<std::string()> status)
       std::fflush(stdout);
     }
   });
-  launch::SystemConfig system = plan.system;
-  for (const auto& [component, ns] : plan.netns) {
-    auto it = std::find_if(system.components.begin(), system.components.end(),
-                           [&](const launch::ComponentEntry& c) { return c.name == component; });
-    if (it == system.components.end()) {
-      std::string names;
-      for (const auto& c : system.components) names += (names.empty() ? "" : ", ") + c.name;
-      throw std::invalid_argument("--netns " + component + "=" + ns + ": no component '" + component +
-                                  "' in this run (it has " + names + ")");
-    }
-    it->netns = ns;
-  }
   start_wall_s_ = static_cast<double>(wallNs()) * 1e-9;
   const int rc = launch::runSystem(system, fs::absolute(plan.out).string(), plan.launch);
   done = true;
