@@ -16,17 +16,24 @@
 
 namespace phri::testing {
 
-// `phri run SCENARIO --out OUT --domain D`: its output into `log`, the metrics it wrote (null when
-// it failed or wrote none).
-inline nlohmann::json phriRun(const std::string& scenario_file, const std::string& out, int domain, std::string& log,
-                              std::chrono::seconds line_timeout = std::chrono::seconds(90)) {
-  ChildProcess run({PHRI_BIN, "run", scenario_file, "--out", out, "--domain", std::to_string(domain)});
+// A command that runs phri run into OUT (argv: the whole command line): its output into `log`, the
+// metrics it wrote (null when it failed or wrote none).
+inline nlohmann::json phriRunCommand(const std::vector<std::string>& argv, const std::string& out, std::string& log,
+                                     std::chrono::seconds line_timeout = std::chrono::seconds(90)) {
+  ChildProcess run(argv);
   log.clear();
   while (auto line = run.readLine(line_timeout)) log += *line + "\n";
   auto st = run.wait(std::chrono::seconds(30));
   if (!(st && WIFEXITED(*st) && WEXITSTATUS(*st) == 0)) return nullptr;
   std::ifstream f(out + "/metrics.json");
   return f.good() ? nlohmann::json::parse(f) : nlohmann::json(nullptr);
+}
+
+// `phri run SCENARIO --out OUT --domain D`.
+inline nlohmann::json phriRun(const std::string& scenario_file, const std::string& out, int domain, std::string& log,
+                              std::chrono::seconds line_timeout = std::chrono::seconds(90)) {
+  return phriRunCommand({PHRI_BIN, "run", scenario_file, "--out", out, "--domain", std::to_string(domain)}, out, log,
+                        line_timeout);
 }
 
 inline int faultsNotFromHostStalls(const nlohmann::json& m) {

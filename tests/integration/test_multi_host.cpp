@@ -18,6 +18,7 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <optional>
 #include <regex>
 #include <thread>
@@ -93,14 +94,19 @@ nlohmann::json metricsOf(const std::string& out) {
   return f.good() ? nlohmann::json::parse(f) : nlohmann::json(nullptr);
 }
 
-// Runs phri run to its end; its metrics (null when it failed).
-nlohmann::json runToEnd(const std::vector<std::string>& argv, const std::string& out, std::string& log) {
-  ChildProcess run(argv);
-  log.clear();
-  while (auto line = run.readLine(std::chrono::seconds(120))) log += *line + "\n";
-  const auto st = run.wait(std::chrono::seconds(30));
-  if (!(st && WIFEXITED(*st) && WEXITSTATUS(*st) == 0)) return nullptr;
-  return metricsOf(out);
+// The passage under the retry rule (live_metrics.hpp): once more only when `clean` fails and a
+// measured host stall spoiled the run, counted. Null when phri run failed.
+nlohmann::json passageWithStallRetry(const std::string& test, const std::vector<std::string>& argv, const std::string& out,
+                                     std::string& log, const std::function<bool(const nlohmann::json&)>& clean) {
+  nlohmann::json m;
+  for (int attempt = 1; attempt <= 2; ++attempt) {
+    m = phriRunCommand(argv, out, log, std::chrono::seconds(120));
+    if (m.is_null()) return m;
+    printHostStalls(m);
+    if (clean(m) || attempt == 2 || !spoiledByHostStall(m)) break;
+    recordRetry(test, hostStallSummary(m));
+  }
+  return m;
 }
 
 // Discovery through a Fast DDS discovery server (fastdds-tools' fast-discovery-server) in the
@@ -142,14 +148,10 @@ TEST(MultiHost, ThePassageWithADiscoveryServerInsteadOfMulticast) {
   } stop_server{server};
   std::string server_log;
   ASSERT_TRUE(waitForLine(server, "Server is running", server_log, std::chrono::seconds(10))) << server_log;
-  nlohmann::json m;
-  for (int attempt = 1; attempt <= 2; ++attempt) {
-    m = runToEnd(hosts.run(out, testDomain(92), 36, env), out, log);
-    ASSERT_FALSE(m.is_null()) << log;
-    printHostStalls(m);
-    if (faultsNotFromHostStalls(m) == 0 || attempt == 2 || !spoiledByHostStall(m)) break;
-    recordRetry("MultiHost.ThePassageWithADiscoveryServerInsteadOfMulticast", hostStallSummary(m));
-  }
+  const nlohmann::json m = passageWithStallRetry("MultiHost.ThePassageWithADiscoveryServerInsteadOfMulticast",
+                                                 hosts.run(out, testDomain(92), 36, env), out, log,
+                                                 [](const nlohmann::json& r) { return faultsNotFromHostStalls(r) == 0; });
+  ASSERT_FALSE(m.is_null()) << log;
   std::printf("discovery server: platform x max %.0f mm, path %.1f mm from the offline run, faults %d\n",
               m["max_platform_x_mm"].get<double>(), m["platform_path_deviation_from_offline_mm"].get<double>(),
               m["faults"].get<int>());
@@ -164,22 +166,13 @@ TEST(MultiHost, ThePassageAcrossThreeHostsRunsAsOnLoopback) {
   if (!hosts.ok()) GTEST_SKIP() << "cannot create network namespaces here (needs CAP_NET_ADMIN and /usr/sbin/ip)";
   const std::string out = testing::TempDir() + "phri_multi_host_passage";
   std::filesystem::remove_all(out);  // no metrics of an earlier run
-  nlohmann::json m;
   std::string log;
-  for (int attempt = 1; attempt <= 2; ++attempt) {
-    ChildProcess run(hosts.run(out, testDomain(90), 36));
-    log.clear();
-    while (auto line = run.readLine(std::chrono::seconds(120))) log += *line + "\n";
-    const auto st = run.wait(std::chrono::seconds(30));
-    ASSERT_TRUE(st && WIFEXITED(*st) && WEXITSTATUS(*st) == 0) << log;
-    m = metricsOf(out);
-    ASSERT_FALSE(m.is_null()) << log;
-    printHostStalls(m);
-    const bool clean = faultsNotFromHostStalls(m) == 0 && missesNotFromHostStalls(m, "cmd_vel") == 0 &&
-                       missesNotFromHostStalls(m, "phri/arm/joint_velocity_command") == 0;
-    if (clean || attempt == 2 || !spoiledByHostStall(m)) break;
-    recordRetry("MultiHost.ThePassageAcrossThreeHostsRunsAsOnLoopback", hostStallSummary(m));
-  }
+  const nlohmann::json m = passageWithStallRetry("MultiHost.ThePassageAcrossThreeHostsRunsAsOnLoopback", hosts.run(out, testDomain(90), 36), out,
+                            log, [](const nlohmann::json& r) {
+                              return faultsNotFromHostStalls(r) == 0 && missesNotFromHostStalls(r, "cmd_vel") == 0 &&
+                                     missesNotFromHostStalls(r, "phri/arm/joint_velocity_command") == 0;
+                            });
+  ASSERT_FALSE(m.is_null()) << log;
   std::printf("three hosts: platform x max %.0f mm, clearance %.0f mm, path %.1f mm from the offline run, faults %d\n",
               m["max_platform_x_mm"].get<double>(), m["min_platform_clearance_mm"].get<double>(),
               m["platform_path_deviation_from_offline_mm"].get<double>(), m["faults"].get<int>());
