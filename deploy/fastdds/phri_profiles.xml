@@ -10,14 +10,20 @@
         <type>UDPv4</type>
         <!-- Discovery probes this many participant ids per host: room for a whole system. -->
         <maxInitialPeersRange>32</maxInitialPeersRange>
+        <non_blocking_send>true</non_blocking_send>
         <interfaceWhiteList>
           <address>127.0.0.1</address>
         </interfaceWhiteList>
       </transport_descriptor>
-      <!-- UDPv4 on every interface, multicast discovery: the robot's network between hosts. -->
+      <!-- UDPv4 on every interface, multicast discovery: the robot's network between hosts.
+           Sends never block: a peer whose link is down holds the socket's send buffer with datagrams
+           queued for its address resolution, and a blocking send then stalled the whole control loop
+           (phri-base-control blocked 0.6-1.6 s by a 1 s cut, in sock_alloc_send_pskb). Dropped
+           instead: best-effort streams are newest-only, reliable ones are repaired. -->
       <transport_descriptor>
         <transport_id>phri_udp</transport_id>
         <type>UDPv4</type>
+        <non_blocking_send>true</non_blocking_send>
       </transport_descriptor>
       <!-- Shared memory between the processes of one host (segments of 2 MB per participant). -->
       <transport_descriptor>

@@ -17,6 +17,7 @@
 #include <cstdlib>
 #include <ctime>
 #include <filesystem>
+#include <algorithm>
 #include <fstream>
 #include <functional>
 #include <optional>
@@ -197,9 +198,13 @@ TEST(MultiHost, TheBaseHostCutOffForASecondStopsThePlatformAndTheChainResumes) {
   ASSERT_TRUE(waitForLine(run, "scenario clock starts", log)) << log;
   // 4 s into the walk (straight, open floor), the base host's link goes down for 1 s.
   std::this_thread::sleep_for(std::chrono::seconds(4));
+  // The link changes at the end of each command (its netlink call), a few ms before it returns:
+  // the instants are taken when it returns, and what follows the join is looked for from when the
+  // join began (data may pass in those few ms).
   ASSERT_TRUE(hosts.cut("base"));
   const double cut_s = secondsOfDay(Clock::now());
   std::this_thread::sleep_for(std::chrono::seconds(1));
+  const double join_begun_s = secondsOfDay(Clock::now());
   ASSERT_TRUE(hosts.join("base"));
   const double join_s = secondsOfDay(Clock::now());
   while (auto line = run.readLine(std::chrono::seconds(120))) log += *line + "\n";
@@ -213,9 +218,9 @@ TEST(MultiHost, TheBaseHostCutOffForASecondStopsThePlatformAndTheChainResumes) {
   const auto sim_rest = stampOf(log, "sim", "platform at rest at t =", cut_s, &rest_line);
   const auto arm_holds = stampOf(log, "arm_control", "phri-base-control silent", cut_s);
   const auto base_stops = stampOf(log, "base_control", "scan stale or unusable: stopping the platform", cut_s);
-  const auto sim_resumed = stampOf(log, "sim", "platform commands resumed", join_s);
-  const auto arm_back = stampOf(log, "arm_control", "every required producer is back", join_s);
-  const auto base_back = stampOf(log, "base_control", "the arm controller follows its task", join_s);
+  const auto sim_resumed = stampOf(log, "sim", "platform commands resumed", join_begun_s);
+  const auto arm_back = stampOf(log, "arm_control", "every required producer is back", join_begun_s);
+  const auto base_back = stampOf(log, "base_control", "the arm controller follows its task", join_begun_s);
   ASSERT_TRUE(sim_fault && sim_rest && arm_holds && base_stops && sim_resumed && arm_back && base_back) << log;
   std::smatch rm;
   ASSERT_TRUE(std::regex_search(rest_line, rm, std::regex(R"(([0-9.]+) s after the last command)"))) << rest_line;
@@ -233,11 +238,25 @@ TEST(MultiHost, TheBaseHostCutOffForASecondStopsThePlatformAndTheChainResumes) {
   EXPECT_LE(*base_stops - cut_s, 0.300 + 0.030);
   // At rest within the platform's bound (deadline, braking from 8 rad/s at 12 rad/s^2, a tick).
   EXPECT_LE(rest_after_s, 0.04 + 8.0 / 12.0 + 0.01);
-  // Back within a few of the slowest stream's periods (scan, 10 Hz) once the link is up.
+  // Back within a few of the slowest stream's periods (scan, 10 Hz) once the link is up, and the
+  // host's neighbour retry (deploy/sysctl: 100 ms; with the kernel's 1 s the drives' command stream
+  // stayed lost up to 1.02 s after the link came back).
   EXPECT_LE(*sim_resumed - join_s, 0.5);
   EXPECT_LE(*arm_back - join_s, 0.5);
   EXPECT_LE(*base_back - join_s, 0.5);
-  // No fault but the platform's command deadline: no joint or wheel limit, no collision.
+  // Base control's loop ran through the cut: no send blocked it (with blocking sends its socket
+  // filled with datagrams queued for the unresolved peers and the loop stopped 0.6-1.6 s).
+  double longest_gap_ms = 0;
+  const std::regex gap_re(R"(^\[base_control\] .*no command for ([0-9]+) ms)");
+  for (std::size_t i = 0, j; (j = log.find('\n', i)) != std::string::npos; i = j + 1) {
+    std::smatch g;
+    const std::string line = log.substr(i, j - i);
+    if (std::regex_search(line, g, gap_re)) longest_gap_ms = std::max(longest_gap_ms, std::stod(g[1]));
+  }
+  std::printf("base control's longest gap between commands: %.0f ms\n", longest_gap_ms);
+  EXPECT_LT(longest_gap_ms, 200.0) << log;
+  // No fault but the platform's command deadline: no joint or wheel limit (the drives are not asked
+  // to jump when the commands reach them again: base control continues from the odometry), no collision.
   const auto kinds = m["faults_by_kind"];
   std::printf("faults by kind: %s\n", kinds.dump().c_str());
   EXPECT_EQ(kinds.value("command_deadline", 0), 1) << log;

@@ -1,6 +1,7 @@
 // phri-base-control: the VES as a process. joint_states + scan (+ the arm's status) in; cmd_vel (m/s, rad/s as in ROS),
 // the decoupling twist for the arm controller (Eq 6.21, mm/s in the arm base frame) and the VES state
 // out. A thin adapter over phri_base_control.
+#include "phri/base_control/drive_follow.hpp"
 #include "phri/base_control/input_gate.hpp"
 #include "phri/base_control/ves.hpp"
 #include "phri/core/msg_time.hpp"
@@ -14,6 +15,7 @@
 #include <phri_msgs/basePubSubTypes.h>
 #include <phri_msgs/commonPubSubTypes.h>
 
+#include <cmath>
 #include <filesystem>
 #include <thread>
 
@@ -84,6 +86,7 @@ class BaseControlComponent : public Component {
                       p.orientation().w(), age(at), odom_.counters().samples.load(), 1e-9 * static_cast<double>(wallNs() - written_ns)});
     }
     resumeAfterAGap(dt);
+    resumeIfNotFollowed(dt);
     if (!scan.fresh && !stale_) logger_->warn("scan stale or unusable: stopping the platform");
     if (scan.fresh && stale_) logger_->info("scan fresh");
     stale_ = !scan.fresh;
@@ -158,6 +161,25 @@ class BaseControlComponent : public Component {
       logger_->warn("no command for {:.0f} ms: the drives braked; resuming from {} ({:.0f} mm/s, {:.2f} rad/s)",
                     1000 * gap, measured ? "the measured velocity" : "rest (no fresh odometry)", v.vx_mm_s, v.wz_rad_s);
   }
+  // The drives braked while this controller was running (its commands lost on their way, e.g. a
+  // link down toward the drives only): the VES continues from the measured velocity, so the first
+  // commands that reach the drives again ask no jump of them.
+  void resumeIfNotFollowed(double dt) {
+    base::PlatformVelocity v;
+    if (last_command_ == Clock::time_point{} || !gate_.measuredVelocity(3 * dt, 3 * dt, v)) return;
+    const base::BaseCommand& c = ves_.command();
+    if (base::drivesFollow(c, v, params_.ves, params_.drive_follow_window_s)) {
+      if (not_followed_) logger_->info("the drives follow the commands again");
+      not_followed_ = false;
+      return;
+    }
+    if (!not_followed_)
+      logger_->warn("the drives do not follow the commands (commanded {:.0f} mm/s {:.2f} rad/s, measured {:.0f} mm/s "
+                    "{:.2f} rad/s): continuing from the measured velocity",
+                    std::hypot(c.vx_mm_s, c.vy_mm_s), c.wz_rad_s, std::hypot(v.vx_mm_s, v.vy_mm_s), v.wz_rad_s);
+    not_followed_ = true;
+    ves_.resumeFrom(v.vx_mm_s, v.vy_mm_s, v.wz_rad_s);
+  }
   static double seconds(const builtin_interfaces::msg::Time& t) { return t.sec() + t.nanosec() * 1e-9; }
   static double age(Clock::time_point at) { return std::chrono::duration<double>(Clock::now() - at).count(); }
   void reject(const std::string& field, const std::string& why) {
@@ -191,6 +213,7 @@ class BaseControlComponent : public Component {
   phri::dds::Reader<phri::msg::ArmStatusPubSubType> arm_status_;
   phri::msg::ArmStatus arm_status_msg_;
   bool holding_ = false;
+  bool not_followed_ = false;
   phri::dds::Writer<geometry_msgs::msg::TwistPubSubType> cmd_;
   phri::dds::Writer<geometry_msgs::msg::TwistStampedPubSubType> decoupling_;
   phri::dds::Writer<phri::msg::VesStatePubSubType> state_;

@@ -1,5 +1,6 @@
 // The Virtual Elastic System and the dynamical-systems repulsion (chapter 6): the arm parameters,
 // the signs and asymmetry of the repulsion, the springs' response, the hard stage and bad input.
+#include "phri/base_control/drive_follow.hpp"
 #include "phri/base_control/ves.hpp"
 
 #include <gtest/gtest.h>
@@ -362,3 +363,36 @@ TEST(VesConfig, ErrorsNameFileLineAndKey) {
   }
 }
 }  // namespace
+
+// Drives that follow with up to 3 periods of lag (latency, the odometry period, its finite
+// difference) are judged following for every command sequence within the acceleration limits;
+// drives braked to rest under a moving command, or turning otherwise, are not.
+TEST(DriveFollow, ALaggingDriveFollowsABrakedOneDoesNot) {
+  const VesParams p;
+  const double dt = 0.02, window = 0.12;
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int seq = 0; seq < 200; ++seq) {
+    std::vector<BaseCommand> sent(1);
+    for (int k = 1; k < 200; ++k) {
+      BaseCommand c = sent.back();
+      c.vx_mm_s = std::clamp(c.vx_mm_s + u(rng) * p.max_acceleration_mm_s2 * dt, -p.max_speed_mm_s, p.max_speed_mm_s);
+      c.wz_rad_s = std::clamp(c.wz_rad_s + u(rng) * p.max_yaw_acceleration_rad_s2 * dt, -p.max_yaw_rate_rad_s,
+                              p.max_yaw_rate_rad_s);
+      sent.push_back(c);
+      const BaseCommand& lagged = sent[static_cast<std::size_t>(std::max(0, k - 3))];
+      // The measured velocity: the average over the odometry period ending 3 periods back.
+      const BaseCommand& before = sent[static_cast<std::size_t>(std::max(0, k - 4))];
+      const PlatformVelocity m{0.5 * (lagged.vx_mm_s + before.vx_mm_s), 0, 0.5 * (lagged.wz_rad_s + before.wz_rad_s)};
+      ASSERT_TRUE(drivesFollow(c, m, p, window)) << "sequence " << seq << " step " << k;
+    }
+  }
+  BaseCommand moving;
+  moving.vx_mm_s = 300;
+  EXPECT_FALSE(drivesFollow(moving, {}, p, window));               // braked to rest
+  EXPECT_TRUE(drivesFollow(moving, {260, 0, 0}, p, window));       // 40 mm/s behind: 67 ms of ramp
+  EXPECT_FALSE(drivesFollow(moving, {200, 0, 0}, p, window));      // 100 mm/s behind: 167 ms
+  EXPECT_FALSE(drivesFollow(moving, {300, 0, 0.2}, p, window));    // turning, commanded straight
+  EXPECT_FALSE(drivesFollow(moving, {300, 80, 0}, p, window));     // sliding sideways
+  EXPECT_FALSE(drivesFollow(moving, {std::nan(""), 0, 0}, p, window));
+}

@@ -17,6 +17,10 @@ struct BaseProcessParams {
   // not follow its task: the platform decelerates to rest (it never moves without a live arm
   // controller that holds the hand).
   double arm_status_timeout_s = 0.3;
+  // Odometry that differs from the last command by more than the VES's acceleration limits reach in
+  // this window: the drives do not follow (commands lost on the way), so the VES continues from the
+  // measured velocity. 6 periods at 50 Hz: latency, the odometry period and its finite difference.
+  double drive_follow_window_s = 0.12;
   base::VesParams ves;
   template <class A>
   void fields(A& r) {
@@ -25,6 +29,7 @@ struct BaseProcessParams {
     r.optional("laser_mount_xy_yaw", laser_mount_xy_yaw);
     r.optional("joint_state_timeout_s", joint_state_timeout_s);
     r.optional("arm_status_timeout_s", arm_status_timeout_s);
+    r.optional("drive_follow_window_s", drive_follow_window_s);
     r.optional("ves", ves);
   }
   config::Issues validate() const {
@@ -34,6 +39,8 @@ struct BaseProcessParams {
     config::requireThat(is, joint_state_timeout_s > 0, "joint_state_timeout_s", "expected > 0");
     config::requireThat(is, arm_status_timeout_s > 0 && arm_status_timeout_s <= 5, "arm_status_timeout_s",
                         "expected a value in (0, 5], got " + config::formatNumber(arm_status_timeout_s));
+    config::requireThat(is, drive_follow_window_s > 0 && drive_follow_window_s <= 1, "drive_follow_window_s",
+                        "expected a value in (0, 1], got " + config::formatNumber(drive_follow_window_s));
     return is;
   }
 };

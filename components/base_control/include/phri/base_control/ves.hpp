@@ -101,6 +101,7 @@ class VesController {
   // One step: the arm's key points (frame {0}), the scan, dt.
   const BaseCommand& step(const ArmPoints& arm, const Ranges& scan, double dt);
   const VesState& state() const { return state_; }
+  const BaseCommand& command() const { return cmd_; }  // the last one (step or brakeStep)
   void reset();
   // After a disruption (this controller stalled past its command deadline) the drives have braked:
   // the next step's acceleration limit counts from the platform's measured velocity (platform
