@@ -20,8 +20,8 @@ add_executable(bench_base_control base_control.cpp)
 target_link_libraries(bench_base_control PRIVATE phri_base_control phri_sim benchmark::benchmark)
 phri_target_warnings(bench_base_control)
 
-add_executable(bench_dds dds.cpp)
-target_link_libraries(bench_dds PRIVATE phri_core benchmark::benchmark)
+add_executable(bench_dds dds.cpp ${PHRI_SECURITY_INIT_SOURCES})
+target_link_libraries(bench_dds PRIVATE phri_core OpenSSL::Crypto benchmark::benchmark)
 phri_target_warnings(bench_dds)
 
 add_executable(bench_perception perception.cpp)

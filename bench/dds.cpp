@@ -7,10 +7,13 @@
 //   Arg 0: the profile (0 phri_loopback: UDP on 127.0.0.1, as every live run; 1 phri_local_shm).
 //   Arg 1: the pause between round trips in us (0: back to back; 10000: the 100 Hz chain's period).
 //   Arg 2: SCHED_FIFO priority of both processes' middleware threads (0: normal scheduling).
+//   Arg 3: DDS Security (1: `phri security init`'s governance, data signed; 2: data encrypted; the
+//          pinger as phri-sim, the echo as phri-arm-control, as in a secured system). 0: off.
 // Counters p50_us, p99_us, max_us: the round trip's percentiles (LatencyHistogram buckets).
 #include "phri/core/dds.hpp"
 #include "phri/core/latency_histogram.hpp"
 #include "phri/core/msg_time.hpp"
+#include "phri/core/security_init.hpp"
 
 #include <phri_msgs/armPubSubTypes.h>
 #include <phri_msgs/commonPubSubTypes.h>
@@ -66,8 +69,32 @@ int echoMain(int domain, const char* profile, int priority) {
   return 0;
 }
 
+// One security directory per kind for the whole binary (the keys take a moment to make).
+std::string securityDir(bool encrypt) {
+  static std::string dirs[2];
+  std::string& d = dirs[encrypt ? 1 : 0];
+  if (d.empty()) {
+    char tmpl[] = "/tmp/phri-bench-security-XXXXXX";
+    if (!mkdtemp(tmpl)) return {};
+    d = tmpl;
+    pdds::SecurityInitOptions o;
+    o.encrypt = encrypt;
+    o.identities = {"phri-sim", "phri-arm-control"};
+    pdds::initSecurityDirectory(d, o);
+  }
+  return d;
+}
+
 void BM_DdsChainRoundTrip(benchmark::State& state) {
   const char* profile = kProfiles[state.range(0)];
+  const int secure = static_cast<int>(state.range(3));
+  if (secure > 0) {
+    setenv("PHRI_SECURITY_DIR", securityDir(secure == 2).c_str(), 1);
+    setenv("PHRI_SECURITY_IDENTITY", "phri-arm-control", 1);  // the echo's, inherited at its start
+  } else {
+    unsetenv("PHRI_SECURITY_DIR");
+    unsetenv("PHRI_SECURITY_IDENTITY");
+  }
   const auto pause = std::chrono::microseconds(state.range(1));
   const int priority = static_cast<int>(state.range(2));
   const int domain = 200 + static_cast<int>(getpid() % 30);
@@ -84,6 +111,7 @@ void BM_DdsChainRoundTrip(benchmark::State& state) {
     state.SkipWithError("cannot start the echo process");
     return;
   }
+  if (secure > 0) setenv("PHRI_SECURITY_IDENTITY", "phri-sim", 1);
   {
     auto logger = makeLogger("bench", "warn");
     pdds::Participant p({domain, pdds::resolveProfilesFile(""), profile, "bench-ping"}, logger);
@@ -145,13 +173,17 @@ void BM_DdsChainRoundTrip(benchmark::State& state) {
   waitpid(child, nullptr, 0);
 }
 BENCHMARK(BM_DdsChainRoundTrip)
-    ->ArgNames({"shm", "pause_us", "prio"})
-    ->Args({0, 0, 0})
-    ->Args({1, 0, 0})
-    ->Args({0, 10000, 0})
-    ->Args({1, 10000, 0})
-    ->Args({0, 10000, 70})
-    ->Args({1, 10000, 70})
+    ->ArgNames({"shm", "pause_us", "prio", "secure"})
+    ->Args({0, 0, 0, 0})
+    ->Args({1, 0, 0, 0})
+    ->Args({0, 10000, 0, 0})
+    ->Args({1, 10000, 0, 0})
+    ->Args({0, 10000, 70, 0})
+    ->Args({1, 10000, 70, 0})
+    // The cost of DDS Security on the command chain: the same round trip, plain, signed, encrypted.
+    ->Args({0, 1000, 0, 0})
+    ->Args({0, 1000, 0, 1})
+    ->Args({0, 1000, 0, 2})
     ->UseManualTime()
     ->Iterations(2000)
     ->Unit(benchmark::kMicrosecond);

@@ -18,6 +18,7 @@ packages=(
   iproute2                                    # tests: hosts as network namespaces (ip netns, veth, bridge)
   fastdds-tools                               # tests: fast-discovery-server; fastdds shm clean
   cyclonedds-dev cyclonedds-tools             # tests: ROS 2 interoperability with a second DDS (Cyclone DDS, idlc)
+  libssl-dev openssl                          # phri security init (certificates, S/MIME); tests verify with openssl
 )
 
 # Node.js runs the MCAP reference reader in a test (npm packages into the build tree); Debian's

@@ -24,6 +24,11 @@ set_tests_properties(topic_watch_profile PROPERTIES LABELS unit)
 add_test(NAME mcap_record_replay
          COMMAND bash ${PHRI_SOURCE_DIR}/tests/cli/test_mcap.sh $<TARGET_FILE:phri> ${CMAKE_BINARY_DIR} ${PHRI_SOURCE_DIR} 228 229)
 set_tests_properties(mcap_record_replay PROPERTIES LABELS integration RUN_SERIAL TRUE)
+# DDS Security: a secured run with three intruders publishing cmd_vel, and one intruder against an
+# open run (two live runs of their own, so serial with the other live tests).
+add_test(NAME dds_security_intruders
+         COMMAND bash ${PHRI_SOURCE_DIR}/tests/security/test_security.sh $<TARGET_FILE:phri> ${PHRI_SOURCE_DIR} 223 224)
+set_tests_properties(dds_security_intruders PROPERTIES LABELS integration RUN_SERIAL TRUE)
 add_test(NAME run_folder_plots COMMAND bash ${PHRI_SOURCE_DIR}/tests/golden/plots_test.sh $<TARGET_FILE:phri> ${PHRI_SOURCE_DIR})
 set_tests_properties(run_folder_plots PROPERTIES LABELS unit)
 # The arm campaign (docs/scenarios.md, "Campaigns"): 1000 random seeds from the stated envelope, every

@@ -39,6 +39,9 @@ void addCommands(CLI::App& app, int& rc);
 namespace phri::record_cli {
 void addCommands(CLI::App& app, int& rc);
 }
+namespace phri::security_cli {
+void addCommands(CLI::App& app, int& rc);
+}
 namespace phri::perception_cli {
 void addCommands(CLI::App& app, int& rc);  // after calibrate_cli: adds `calibrate stereo`
 }
@@ -76,6 +79,7 @@ int main(int argc, char** argv) {
   phri::task_cli::addCommands(app, rc);
   phri::monitor_cli::addCommands(app, rc);
   phri::record_cli::addCommands(app, rc);
+  phri::security_cli::addCommands(app, rc);
 
   try {
     app.parse(argc, argv);

@@ -8,6 +8,7 @@
 #include "phri/perception/params.hpp"
 #include "run_mobile.hpp"
 #include "task_log.hpp"
+#include "phri/core/security.hpp"
 #include "phri/core/atomic_file.hpp"
 #include "phri/core/msg_time.hpp"
 #include "phri//scenario/plot.hpp"
@@ -196,6 +197,7 @@ struct Args {
   bool keep_going = false;
   std::string profile = "phri_loopback";
   std::vector<std::string> netns;  // COMPONENT=NAMESPACE
+  std::string security;            // a `phri security init` directory: DDS Security for every participant
 };
 
 int run(const Args& a) {
@@ -204,6 +206,12 @@ int run(const Args& a) {
   plan.arm_trigger = a.arm_trigger;
   plan.launch.keep_going = a.keep_going;
   plan.system.profile = a.profile;
+  if (!a.security.empty()) {
+    // Every participant of the run takes it from the environment: the components, and this one.
+    if (!std::filesystem::is_regular_file(dds::caCertificatePath(a.security)))
+      throw std::invalid_argument("--security: " + a.security + " has no ca.cert.pem (make it with `phri security init`)");
+    setenv("PHRI_SECURITY_DIR", std::filesystem::absolute(a.security).string().c_str(), 1);
+  }
   for (const auto& kv : a.netns) {
     const auto eq = kv.find('=');
     if (eq == std::string::npos || eq == 0 || eq + 1 == kv.size())
@@ -302,6 +310,8 @@ void addCommands(CLI::App& app, int& rc) {
   r->add_option("--profile", args.profile,
                 "Fast DDS participant profile of every component and the recorder (phri_loopback; across "
                 "network namespaces or hosts: phri_hosts, or phri, the default with shared memory)");
+  r->add_option("--security", args.security,
+                "DDS Security from this `phri security init` directory for every participant (PHRI_SECURITY_DIR)");
   r->add_option("--netns", args.netns,
                 "COMPONENT=NAMESPACE: run that component in a network namespace (as on another host); repeatable");
   r->callback([&rc] {

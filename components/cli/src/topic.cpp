@@ -244,6 +244,29 @@ int pubWrench(const PubArgs& a) {
   return 0;
 }
 
+// A platform velocity command at a fixed rate (ROS units: m/s, rad/s), as a base controller or a
+// ROS 2 teleop would send it; the last line says how many readers it ever matched.
+int pubCmdVel(const PubArgs& a) {
+  const std::vector<double>& v = a.twist;
+  auto logger = makeLogger("topic-pub", a.dds.log_level);
+  dds::Participant participant(a.dds.participant("phri-topic-pub"), logger);
+  dds::Writer<geometry_msgs::msg::TwistPubSubType> writer(participant, a.topic, a.rate_hz);
+  geometry_msgs::msg::Twist m;
+  m.linear().x(v[0]), m.linear().y(v[1]), m.linear().z(v[2]);
+  m.angular().x(v[3]), m.angular().y(v[4]), m.angular().z(v[5]);
+  installStopHandlers();
+  FixedRateLoop loop(a.rate_hz);
+  emit({{"event", "started"}, {"topic", a.topic}, {"pid", ::getpid()}, {"t_ns", steadyNs()}});
+  int matched = 0;
+  for (long n = 0; !stopRequested() && (a.count == 0 || n < a.count); ++n) {
+    writer.write(m);
+    matched = std::max(matched, writer.counters().matched.load());
+    loop.waitNext();
+  }
+  emit({{"event", "stopped"}, {"samples", writer.counters().samples.load()}, {"readers_matched", matched}});
+  return 0;
+}
+
 // A hand twist command at a fixed rate (or a mode request, transient-local, sent once and kept).
 int pubArm(const PubArgs& a) {
   auto logger = makeLogger("topic-pub", a.dds.log_level);
@@ -395,7 +418,7 @@ void addCommands(CLI::App& app, int& rc) {
   p->add_option("--rate", pub.rate_hz, "rate in Hz")->check(CLI::PositiveNumber);
   p->add_option("--joints", pub.joints, "joint count")->check(CLI::Range(1, 12));
   p->add_option("--count", pub.count, "samples to send (0: until stopped)");
-  cli::addList(p, "--twist", pub.twist, "phri/arm/hand_twist: vx,vy,vz (mm/s),wx,wy,wz (rad/s)", 6);
+  cli::addList(p, "--twist", pub.twist, "phri/arm/hand_twist: vx,vy,vz (mm/s),wx,wy,wz (rad/s); cmd_vel: m/s, rad/s", 6);
   p->add_option("--mask", pub.mask, "phri/arm/hand_twist: axis mask (bits vx..wz)")->check(CLI::Range(0, 63));
   p->add_option("--timeout", pub.timeout_s, "phri/arm/hand_twist, phri/arm/target: timeout_s");
   cli::addList(p, "--target", pub.target, "phri/arm/target: x,y,z (mm, arm base frame)", 3);
@@ -411,10 +434,11 @@ void addCommands(CLI::App& app, int& rc) {
       const auto& spec = dds::topicSpec(pub.topic);
       if (spec.type == "sensor_msgs::msg::JointState") return pubJointStates(pub);
       if (pub.topic == "force/raw") return pubWrench(pub);
+      if (pub.topic == "cmd_vel") return pubCmdVel(pub);
       if (pub.topic == "phri/arm/hand_twist" || pub.topic == "phri/arm/mode" || pub.topic == "phri/arm/target" ||
           pub.topic == "phri/perception/arm_obstacles")
         return pubArm(pub);
-      throw std::invalid_argument("supports joint_states, force/raw, phri/arm/hand_twist, phri/arm/mode, phri/arm/target and "
+      throw std::invalid_argument("supports joint_states, force/raw, cmd_vel, phri/arm/hand_twist, phri/arm/mode, phri/arm/target and "
                                   "phri/perception/arm_obstacles, got " + pub.topic);
     });
   });

@@ -1,9 +1,11 @@
 #include "phri/core/dds.hpp"
+#include "phri/core/security.hpp"
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 
 #include <algorithm>
 #include <cstdlib>
+#include <sstream>
 
 namespace phri::dds {
 namespace fdds = eprosima::fastdds::dds;
@@ -47,7 +49,24 @@ Participant::Participant(const ParticipantOptions& options, Logger logger)
       profile_(resolveProfile(options.profile)),
       profiles_file_(options.profiles_file) {
   auto* factory = fdds::DomainParticipantFactory::get_instance();
-  if (!options.profiles_file.empty()) {
+  if (const auto sec = resolveSecurity(options.name)) {
+    // The profile's QoS with the security plugins' properties added.
+    fdds::DomainParticipantQos qos = factory->get_default_participant_qos();
+    if (!options.profiles_file.empty()) {
+      if (factory->load_XML_profiles_file(options.profiles_file) != ReturnCode_t::RETCODE_OK)
+        throw std::runtime_error("DDS profiles '" + options.profiles_file + "': cannot load (missing file or bad XML)");
+      if (factory->get_participant_qos_from_profile(profile_, qos) != ReturnCode_t::RETCODE_OK)
+        throw std::runtime_error("DDS profiles '" + options.profiles_file + "': no participant profile '" + profile_ + "'");
+    }
+    qos.name(options.name);
+    for (const auto& [k, v] : securityProperties(*sec)) qos.properties().properties().emplace_back(k, v);
+    security_events_ = std::make_unique<SecurityEvents>(logger_);
+    participant_ = factory->create_participant(options.domain_id, qos, security_events_.get(), fdds::StatusMask::none());
+    if (!participant_)
+      throw std::runtime_error("DDS Security (" + sec->dir + "): cannot create the participant as '" + sec->identity +
+                               "' (certificate, governance or permissions refused; Fast DDS logs why)");
+    security_identity_ = sec->identity;
+  } else if (!options.profiles_file.empty()) {
     if (factory->load_XML_profiles_file(options.profiles_file) != ReturnCode_t::RETCODE_OK)
       throw std::runtime_error("DDS profiles '" + options.profiles_file + "': cannot load (missing file or bad XML)");
     participant_ = factory->create_participant_with_profile(options.domain_id, profile_);
@@ -65,6 +84,21 @@ Participant::Participant(const ParticipantOptions& options, Logger logger)
   subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
   if (!publisher_ || !subscriber_) throw std::runtime_error("cannot create DDS publisher/subscriber");
   logger_->debug("DDS participant on domain {} (profile '{}')", domain_id_, profile_);
+  if (!security_identity_.empty()) logger_->info("DDS Security on: identity {}", security_identity_);
+}
+
+void SecurityEvents::onParticipantAuthentication(fdds::DomainParticipant*,
+                                                 eprosima::fastrtps::rtps::ParticipantAuthenticationInfo&& info) {
+  std::ostringstream guid;
+  guid << info.guid.guidPrefix;
+  if (info.status == eprosima::fastrtps::rtps::ParticipantAuthenticationInfo::AUTHORIZED_PARTICIPANT) {
+    ++authorized;
+    logger_->debug("DDS Security: participant {} authenticated", guid.str());
+  } else {
+    const auto n = ++refused;
+    if (n <= 10 || n % 100 == 0)
+      logger_->warn("DDS Security: participant {} refused (authentication failed; {} so far)", guid.str(), n);
+  }
 }
 
 Participant::~Participant() {

@@ -10,6 +10,7 @@
 #include "phri/core/writer_switches.hpp"
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/DataWriterListener.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
@@ -21,6 +22,7 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
 #include <array>
+#include <memory>
 #include <atomic>
 #include <chrono>
 #include <cstdint>
@@ -38,7 +40,7 @@ struct ParticipantOptions {
   int domain_id = 0;
   std::string profiles_file;       // XML profiles; empty: Fast DDS defaults / environment
   std::string profile;             // participant profile name in the XML; empty: resolveProfile("")
-  std::string name = "phri";
+  std::string name = "phri";  // also picks the DDS Security identity (resolveSecurity)
 };
 
 // Domain id from --domain (if >= 0), else PHRI_DOMAIN_ID, else 0. Throws on a bad value.
@@ -60,6 +62,19 @@ struct EventCounters {
   LatencyHistogram latency;  // readers: a sample's source time (the writer's write) -> its take here
 };
 
+// With DDS Security: every remote participant's authentication, logged (a refused one is an
+// intruder or a misconfigured host) and counted.
+class SecurityEvents : public eprosima::fastdds::dds::DomainParticipantListener {
+ public:
+  explicit SecurityEvents(Logger logger) : logger_(std::move(logger)) {}
+  void onParticipantAuthentication(eprosima::fastdds::dds::DomainParticipant*,
+                                   eprosima::fastrtps::rtps::ParticipantAuthenticationInfo&& info) override;
+  std::atomic<std::uint64_t> authorized{0}, refused{0};
+
+ private:
+  Logger logger_;
+};
+
 class Participant {
  public:
   Participant(const ParticipantOptions& options, Logger logger);
@@ -74,6 +89,9 @@ class Participant {
   int domainId() const { return domain_id_; }
   const std::string& profile() const { return profile_; }
   const std::string& profilesFile() const { return profiles_file_; }
+  const std::string& securityIdentity() const { return security_identity_; }  // empty: security off
+  // Remote participants refused by authentication (0 without security).
+  std::uint64_t refusedParticipants() const { return security_events_ ? security_events_->refused.load() : 0; }
 
   // The latency histograms this participant's readers (and its component) keep, by name, for the
   // health message. The histogram must outlive its registration.
@@ -89,6 +107,8 @@ class Participant {
   Logger logger_;
   int domain_id_ = 0;
   std::string profile_, profiles_file_;
+  std::string security_identity_;  // empty: security off
+  std::unique_ptr<SecurityEvents> security_events_;
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
@@ -167,7 +187,11 @@ class Writer {
     auto* pub = participant.publisher();
     writer_ = pub->create_datawriter(topic, writerQos(resolveQos(spec_, rate_hz), pub->get_default_datawriter_qos()),
                                      &events_, eprosima::fastdds::dds::StatusMask::all());
-    if (!writer_) throw std::runtime_error("topic '" + std::string(topic_name) + "': cannot create writer");
+    if (!writer_)
+      throw std::runtime_error("topic '" + std::string(topic_name) + "': cannot create writer" +
+                               (participant.securityIdentity().empty()
+                                    ? std::string()
+                                    : " (DDS Security: identity '" + participant.securityIdentity() + "' may not publish it)"));
     publisher_ = pub;
   }
   ~Writer() {
@@ -235,7 +259,11 @@ class Reader {
     subscriber_ = sub;
     reader_ = sub->create_datareader(topic, readerQos(qos_, sub->get_default_datareader_qos()),
                                      &events_, eprosima::fastdds::dds::StatusMask::all());
-    if (!reader_) throw std::runtime_error("topic '" + std::string(topic_name) + "': cannot create reader");
+    if (!reader_)
+      throw std::runtime_error("topic '" + std::string(topic_name) + "': cannot create reader" +
+                               (participant.securityIdentity().empty()
+                                    ? std::string()
+                                    : " (DDS Security: identity '" + participant.securityIdentity() + "' may not subscribe to it)"));
     participant_ = &participant;
     participant.addLatency(std::string(topic_name), &counters_.latency);
   }
