@@ -36,6 +36,17 @@ add_subdirectory(components)
 add_subdirectory(tests)
 add_subdirectory(bench)
 
+# cmake --install: the components and the CLI to bin/, systemd units, the phri user, the host network
+# settings and the Fast DDS profiles where systemd looks under the prefix (default /usr/local, which
+# the units' ExecStart names), the shipped configs to share/phri/.
+install(TARGETS phri phri-sim phri-arm-control phri-base-control phri-force-sensing phri-supervisor phri-speech
+                phri-perception RUNTIME DESTINATION bin)
+install(FILES deploy/systemd/phri@.service deploy/systemd/phri.target DESTINATION lib/systemd/system)
+install(FILES deploy/systemd/phri.sysusers.conf DESTINATION lib/sysusers.d RENAME phri.conf)
+install(FILES deploy/sysctl/60-phri-network.conf DESTINATION lib/sysctl.d)
+install(FILES deploy/fastdds/phri_profiles.xml deploy/systemd/phri.env.example DESTINATION share/phri)
+install(DIRECTORY config/ DESTINATION share/phri/config)
+
 # The layer rule, checked over the real link graph (tests/architecture): every target of the
 # project with its sources and link libraries, written at generate time.
 function(phri_collect_targets dir out)

@@ -14,6 +14,8 @@ add_test(NAME supervisor_bad_input COMMAND bash ${PHRI_SOURCE_DIR}/tests/cli/tes
 set_tests_properties(supervisor_bad_input PROPERTIES LABELS integration RUN_SERIAL TRUE)
 add_test(NAME systemd_units COMMAND bash ${PHRI_SOURCE_DIR}/tests/cli/test_systemd_units.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} ${PHRI_SOURCE_DIR})
 set_tests_properties(systemd_units PROPERTIES LABELS unit)
+add_test(NAME cmake_install COMMAND bash ${PHRI_SOURCE_DIR}/tests/cli/test_install.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(cmake_install PROPERTIES LABELS unit)
 add_test(NAME parameter_reference COMMAND bash ${PHRI_SOURCE_DIR}/tests/cli/test_parameter_reference.sh $<TARGET_FILE:phri> ${PHRI_SOURCE_DIR})
 set_tests_properties(parameter_reference PROPERTIES LABELS unit)
 add_test(NAME topic_watch_profile COMMAND bash ${PHRI_SOURCE_DIR}/tests/cli/test_topic_watch_profile.sh $<TARGET_FILE:phri> 226
