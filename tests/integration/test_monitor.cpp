@@ -34,6 +34,25 @@ TEST(Monitor, ShowsTheLoopAndItsStreamsAndNamesAComponentLost) {
     if (!arm_seen.is_null()) break;
   }
   ASSERT_FALSE(arm_seen.is_null()) << log;
+  // From discovery: joint_states written by the stand-in driver, read by the arm controller; the
+  // arm's command stream written by it.
+  json topics;
+  for (std::size_t i = log.rfind("{\"components\""); i != std::string::npos;) {
+    topics = json::parse(log.substr(i, log.find('\n', i) - i), nullptr, false)["topics"];
+    break;
+  }
+  auto topic = [&](const std::string& name) {
+    for (const auto& t : topics)
+      if (t["topic"] == name) return t;
+    return json();
+  };
+  const json js = topic("joint_states"), cmd = topic("phri/arm/joint_velocity_command");
+  ASSERT_FALSE(js.is_null() || cmd.is_null()) << topics.dump();
+  EXPECT_EQ(js["writers"], 1) << js.dump();
+  EXPECT_EQ(js["writer_participants"], json::array({"phri-topic-pub"})) << js.dump();
+  EXPECT_GE(js["readers"].get<int>(), 1) << js.dump();
+  EXPECT_NE(js["reader_participants"].dump().find("phri-arm-control"), std::string::npos) << js.dump();
+  EXPECT_EQ(cmd["writer_participants"], json::array({"phri-arm-control"})) << cmd.dump();
   EXPECT_EQ(arm_seen["state"], "active");
   EXPECT_NEAR(arm_seen["loop_rate_hz"].get<double>(), 100.0, 10.0) << arm_seen.dump();
   bool joint_states = false;

@@ -3,8 +3,8 @@
 // deadline misses, the loop's lateness and step p99, CPU, the emergency stop) and of every stream a
 // component reads (its rate and write -> take p99, from that reader's histogram). A component whose
 // health stops for --lost-after seconds, or that reports a fault, ends the monitor with exit 1 and
-// a line that names it. --json: one object per refresh instead of the table.
-// Not yet here: writers and readers per topic from DDS discovery (issue 18).
+// a line that names it. Every topic's writers and readers (and their participants) from DDS
+// discovery. --json: one object per refresh instead of the table.
 #include "common_flags.hpp"
 #include "exit_codes.hpp"
 #include "list_option.hpp"
@@ -129,6 +129,13 @@ void printTable(const json& snapshot) {
     for (const auto& t : c["reads"])
       std::printf("%-40s %-16s %8s %12s\n", t["topic"].get<std::string>().c_str(), c["component"].get<std::string>().c_str(),
                   cell(t["rate_hz"], "%.1f").c_str(), cell(t["latency_p99_ms"], "%.2f").c_str());
+  std::printf("%-34s %7s %7s  %s\n", "topic (discovery)", "writers", "readers", "written by");
+  for (const auto& t : snapshot["topics"]) {
+    std::string by;
+    for (const auto& w : t["writer_participants"]) by += (by.empty() ? "" : ", ") + w.get<std::string>();
+    std::printf("%-34s %7d %7d  %s\n", t["topic"].get<std::string>().c_str(), t["writers"].get<int>(),
+                t["readers"].get<int>(), by.c_str());
+  }
   std::printf("\n");
   std::fflush(stdout);
 }
@@ -167,6 +174,12 @@ int run(const Args& a) {
         failed += "component failed: " + name + ": " + s.last.message().to_string() + "\n";
       snapshot["components"].push_back(componentJson(name, s, age));
     }
+    // Every topic's remote writers and readers, from DDS discovery (this monitor's own are not counted).
+    snapshot["topics"] = json::array();
+    for (const auto& [topic, e] : participant.discoveredEndpoints())
+      snapshot["topics"].push_back({{"topic", topic}, {"writers", e.writers}, {"readers", e.readers},
+                                    {"writer_participants", e.writer_participants},
+                                    {"reader_participants", e.reader_participants}});
     if (a.json_lines) std::printf("%s\n", snapshot.dump().c_str()), std::fflush(stdout);
     else printTable(snapshot);
     if (!failed.empty()) {
@@ -182,7 +195,7 @@ int run(const Args& a) {
 
 void addCommands(CLI::App& app, int& rc) {
   static Args a;
-  auto* m = app.add_subcommand("monitor", "live table of the components (phri/health) and the streams they read");
+  auto* m = app.add_subcommand("monitor", "live table of the components (phri/health), the streams they read, and every topic's writers and readers");
   m->add_flag("--json", a.json_lines, "one JSON object per refresh instead of the table");
   m->add_option("--duration", a.duration_s, "stop after S seconds (0: until Ctrl-C)")->check(cli::seconds(7 * 24 * 3600));
   m->add_option("--period", a.period_s, "refresh every S seconds")->check(CLI::Range(0.1, 60.0));

@@ -49,37 +49,29 @@ Participant::Participant(const ParticipantOptions& options, Logger logger)
       profile_(resolveProfile(options.profile)),
       profiles_file_(options.profiles_file) {
   auto* factory = fdds::DomainParticipantFactory::get_instance();
-  if (const auto sec = resolveSecurity(options.name)) {
-    // The profile's QoS with the security plugins' properties added.
-    fdds::DomainParticipantQos qos = factory->get_default_participant_qos();
-    if (!options.profiles_file.empty()) {
-      if (factory->load_XML_profiles_file(options.profiles_file) != ReturnCode_t::RETCODE_OK)
-        throw std::runtime_error("DDS profiles '" + options.profiles_file + "': cannot load (missing file or bad XML)");
-      if (factory->get_participant_qos_from_profile(profile_, qos) != ReturnCode_t::RETCODE_OK)
-        throw std::runtime_error("DDS profiles '" + options.profiles_file + "': no participant profile '" + profile_ + "'");
-    }
-    qos.name(options.name);
-    for (const auto& [k, v] : securityProperties(*sec)) qos.properties().properties().emplace_back(k, v);
-    security_events_ = std::make_unique<SecurityEvents>(logger_);
-    participant_ = factory->create_participant(options.domain_id, qos, security_events_.get(), fdds::StatusMask::none());
-    if (!participant_)
-      throw std::runtime_error("DDS Security (" + sec->dir + "): cannot create the participant as '" + sec->identity +
-                               "' (certificate, governance or permissions refused; Fast DDS logs why)");
-    security_identity_ = sec->identity;
-  } else if (!options.profiles_file.empty()) {
+  events_ = std::make_unique<ParticipantEvents>(logger_);
+  fdds::DomainParticipantQos qos = factory->get_default_participant_qos();
+  const std::string unusable = "DDS profiles '" + options.profiles_file + "': no participant profile '" + profile_ +
+                               "' (or domain " + std::to_string(options.domain_id) + " unusable)";
+  if (!options.profiles_file.empty()) {
     if (factory->load_XML_profiles_file(options.profiles_file) != ReturnCode_t::RETCODE_OK)
       throw std::runtime_error("DDS profiles '" + options.profiles_file + "': cannot load (missing file or bad XML)");
-    participant_ = factory->create_participant_with_profile(options.domain_id, profile_);
-    if (!participant_)
-      throw std::runtime_error("DDS profiles '" + options.profiles_file + "': no participant profile '" + profile_ +
-                               "' (or domain " + std::to_string(options.domain_id) + " unusable)");
-  } else {
-    fdds::DomainParticipantQos qos = factory->get_default_participant_qos();
-    qos.name(options.name);
-    participant_ = factory->create_participant(options.domain_id, qos);
-    if (!participant_) throw std::runtime_error("cannot create DDS participant on domain " +
-                                                std::to_string(options.domain_id));
+    if (factory->get_participant_qos_from_profile(profile_, qos) != ReturnCode_t::RETCODE_OK) throw std::runtime_error(unusable);
   }
+  qos.name(options.name);  // the name discovery shows (phri monitor), not the profile's
+  const auto sec = resolveSecurity(options.name);
+  if (sec)  // the plugins' properties added to the profile's QoS
+    for (const auto& [k, v] : securityProperties(*sec)) qos.properties().properties().emplace_back(k, v);
+  participant_ = factory->create_participant(options.domain_id, qos, events_.get(), fdds::StatusMask::none());
+  if (!participant_) {
+    if (sec)
+      throw std::runtime_error("DDS Security (" + sec->dir + "): cannot create the participant as '" + sec->identity +
+                               "' (certificate, governance or permissions refused; Fast DDS logs why)");
+    throw std::runtime_error(options.profiles_file.empty()
+                                 ? "cannot create DDS participant on domain " + std::to_string(options.domain_id)
+                                 : unusable);
+  }
+  if (sec) security_identity_ = sec->identity;
   publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
   if (!publisher_ || !subscriber_) throw std::runtime_error("cannot create DDS publisher/subscriber");
@@ -87,18 +79,68 @@ Participant::Participant(const ParticipantOptions& options, Logger logger)
   if (!security_identity_.empty()) logger_->info("DDS Security on: identity {}", security_identity_);
 }
 
-void SecurityEvents::onParticipantAuthentication(fdds::DomainParticipant*,
-                                                 eprosima::fastrtps::rtps::ParticipantAuthenticationInfo&& info) {
+void ParticipantEvents::onParticipantAuthentication(fdds::DomainParticipant*,
+                                                    eprosima::fastrtps::rtps::ParticipantAuthenticationInfo&& info) {
+  if (info.status == eprosima::fastrtps::rtps::ParticipantAuthenticationInfo::AUTHORIZED_PARTICIPANT) return;
   std::ostringstream guid;
   guid << info.guid.guidPrefix;
-  if (info.status == eprosima::fastrtps::rtps::ParticipantAuthenticationInfo::AUTHORIZED_PARTICIPANT) {
-    ++authorized;
-    logger_->debug("DDS Security: participant {} authenticated", guid.str());
-  } else {
-    const auto n = ++refused;
-    if (n <= 10 || n % 100 == 0)
-      logger_->warn("DDS Security: participant {} refused (authentication failed; {} so far)", guid.str(), n);
+  const auto n = ++refused;
+  if (n <= 10 || n % 100 == 0)
+    logger_->warn("DDS Security: participant {} refused (authentication failed; {} so far)", guid.str(), n);
+}
+
+void ParticipantEvents::on_participant_discovery(fdds::DomainParticipant*,
+                                                 eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) {
+  using S = eprosima::fastrtps::rtps::ParticipantDiscoveryInfo;
+  std::lock_guard<std::mutex> lock(mutex_);
+  const auto& prefix = info.info.m_guid.guidPrefix;
+  if (info.status == S::DISCOVERED_PARTICIPANT || info.status == S::CHANGED_QOS_PARTICIPANT) {
+    participant_names_[prefix] = info.info.m_participantName.to_string();
+  } else {  // removed, dropped, ignored: its endpoints with it
+    participant_names_.erase(prefix);
+    for (auto it = endpoints_.begin(); it != endpoints_.end();)
+      it = it->second.participant == prefix ? endpoints_.erase(it) : std::next(it);
   }
+}
+
+namespace {
+std::string rosName(const std::string& wire) { return wire.rfind("rt/", 0) == 0 ? wire.substr(3) : wire; }
+}  // namespace
+
+void ParticipantEvents::on_subscriber_discovery(fdds::DomainParticipant*,
+                                                eprosima::fastrtps::rtps::ReaderDiscoveryInfo&& info) {
+  using S = eprosima::fastrtps::rtps::ReaderDiscoveryInfo;
+  std::lock_guard<std::mutex> lock(mutex_);
+  const auto& guid = info.info.guid();
+  if (info.status == S::DISCOVERED_READER || info.status == S::CHANGED_QOS_READER)
+    endpoints_[guid] = {rosName(info.info.topicName().to_string()), guid.guidPrefix, false};
+  else
+    endpoints_.erase(guid);
+}
+
+void ParticipantEvents::on_publisher_discovery(fdds::DomainParticipant*,
+                                               eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) {
+  using S = eprosima::fastrtps::rtps::WriterDiscoveryInfo;
+  std::lock_guard<std::mutex> lock(mutex_);
+  const auto& guid = info.info.guid();
+  if (info.status == S::DISCOVERED_WRITER || info.status == S::CHANGED_QOS_WRITER)
+    endpoints_[guid] = {rosName(info.info.topicName().to_string()), guid.guidPrefix, true};
+  else
+    endpoints_.erase(guid);
+}
+
+std::map<std::string, ParticipantEvents::TopicEndpoints> ParticipantEvents::endpoints() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::map<std::string, TopicEndpoints> out;
+  for (const auto& [guid, e] : endpoints_) {
+    TopicEndpoints& t = out[e.topic];
+    const auto name = participant_names_.find(e.participant);
+    const std::string who = name != participant_names_.end() && !name->second.empty() ? name->second : "?";
+    (e.writer ? t.writers : t.readers) += 1;
+    auto& names = e.writer ? t.writer_participants : t.reader_participants;
+    if (std::find(names.begin(), names.end(), who) == names.end()) names.insert(std::upper_bound(names.begin(), names.end(), who), who);
+  }
+  return out;
 }
 
 Participant::~Participant() {

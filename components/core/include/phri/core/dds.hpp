@@ -22,6 +22,7 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
 #include <array>
+#include <map>
 #include <memory>
 #include <atomic>
 #include <chrono>
@@ -62,17 +63,39 @@ struct EventCounters {
   LatencyHistogram latency;  // readers: a sample's source time (the writer's write) -> its take here
 };
 
-// With DDS Security: every remote participant's authentication, logged (a refused one is an
-// intruder or a misconfigured host) and counted.
-class SecurityEvents : public eprosima::fastdds::dds::DomainParticipantListener {
+// Every participant's listener: remote participants, writers and readers from discovery (what a
+// monitor shows per topic), and with DDS Security each remote participant's authentication, logged
+// (a refused one is an intruder or a misconfigured host) and counted.
+class ParticipantEvents : public eprosima::fastdds::dds::DomainParticipantListener {
  public:
-  explicit SecurityEvents(Logger logger) : logger_(std::move(logger)) {}
+  explicit ParticipantEvents(Logger logger) : logger_(std::move(logger)) {}
+  void on_participant_discovery(eprosima::fastdds::dds::DomainParticipant*,
+                                eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override;
+  void on_subscriber_discovery(eprosima::fastdds::dds::DomainParticipant*,
+                               eprosima::fastrtps::rtps::ReaderDiscoveryInfo&& info) override;
+  void on_publisher_discovery(eprosima::fastdds::dds::DomainParticipant*,
+                              eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override;
   void onParticipantAuthentication(eprosima::fastdds::dds::DomainParticipant*,
                                    eprosima::fastrtps::rtps::ParticipantAuthenticationInfo&& info) override;
-  std::atomic<std::uint64_t> authorized{0}, refused{0};
+  std::atomic<std::uint64_t> refused{0};
+
+  // Remote endpoints of one topic (ROS 2 name) and the names of their participants.
+  struct TopicEndpoints {
+    int writers = 0, readers = 0;
+    std::vector<std::string> writer_participants, reader_participants;  // sorted, unique
+  };
+  std::map<std::string, TopicEndpoints> endpoints() const;
 
  private:
+  struct Endpoint {
+    std::string topic;
+    eprosima::fastrtps::rtps::GuidPrefix_t participant;
+    bool writer = false;
+  };
   Logger logger_;
+  mutable std::mutex mutex_;
+  std::map<eprosima::fastrtps::rtps::GuidPrefix_t, std::string> participant_names_;
+  std::map<eprosima::fastrtps::rtps::GUID_t, Endpoint> endpoints_;
 };
 
 class Participant {
@@ -91,7 +114,9 @@ class Participant {
   const std::string& profilesFile() const { return profiles_file_; }
   const std::string& securityIdentity() const { return security_identity_; }  // empty: security off
   // Remote participants refused by authentication (0 without security).
-  std::uint64_t refusedParticipants() const { return security_events_ ? security_events_->refused.load() : 0; }
+  std::uint64_t refusedParticipants() const { return events_->refused.load(); }
+  // Remote writers and readers per topic, from discovery.
+  std::map<std::string, ParticipantEvents::TopicEndpoints> discoveredEndpoints() const { return events_->endpoints(); }
 
   // The latency histograms this participant's readers (and its component) keep, by name, for the
   // health message. The histogram must outlive its registration.
@@ -108,7 +133,7 @@ class Participant {
   int domain_id_ = 0;
   std::string profile_, profiles_file_;
   std::string security_identity_;  // empty: security off
-  std::unique_ptr<SecurityEvents> security_events_;
+  std::unique_ptr<ParticipantEvents> events_;
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
