@@ -141,3 +141,15 @@ TEST(Launcher, AnInterruptStopsTheControllersFirstAndExits130) {
 }
 
 }  // namespace
+
+namespace {
+TEST(Launcher, AComponentInheritsOnlyItsStandardStreams) {
+  const Result r = launch("open_fds.yaml", {"--duration", "5"});
+  ASSERT_TRUE(WIFEXITED(r.status)) << r.output;
+  std::vector<std::string> fds;
+  std::istringstream in(r.output);
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("[fds] ", 0) == 0) fds.push_back(line.substr(6));
+  EXPECT_EQ(fds, (std::vector<std::string>{"0", "1", "2", "3"})) << r.output;
+}
+}  // namespace

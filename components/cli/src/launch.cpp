@@ -170,6 +170,10 @@ int runSystem(const SystemConfig& sys, const std::string& base_dir, const Launch
         }
         close(ns);
       }
+      // Nothing of the launcher's but stdio: its DDS participant's sockets (phri run records the
+      // run) were inherited by every component, so datagrams for the run's participant id went to
+      // whichever process read first, and the other children's output pipes too.
+      close_range(3, ~0U, 0);
       std::vector<char*> cargv;
       for (auto& a : argv) cargv.push_back(a.data());
       cargv.push_back(nullptr);
