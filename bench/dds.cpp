@@ -184,6 +184,8 @@ BENCHMARK(BM_DdsChainRoundTrip)
     ->Args({0, 1000, 0, 0})
     ->Args({0, 1000, 0, 1})
     ->Args({0, 1000, 0, 2})
+    ->Args({0, 10000, 0, 1})   // at the arm chain's period, beside {0, 10000, 0, 0} above
+    ->Args({0, 10000, 0, 2})
     ->UseManualTime()
     ->Iterations(2000)
     ->Unit(benchmark::kMicrosecond);
