@@ -231,11 +231,13 @@ TEST(MultiHost, TheBaseHostCutOffForASecondStopsThePlatformAndTheChainResumes) {
               cut_s, join_s, 1000 * (*sim_fault - cut_s), 1000 * (*arm_holds - cut_s), 1000 * (*base_stops - cut_s),
               rest_after_s, 1000 * (*sim_resumed - join_s), 1000 * (*arm_back - join_s), 1000 * (*base_back - join_s));
   // Detection within each side's deadline: cmd_vel 40 ms at the drives (+ a 10 ms tick and the
-  // log's millisecond stamps), the arm's producer timeout (100 ms), base control's scan deadline
-  // (200 ms) and its stale judgement (+ a period of 100 ms).
+  // log's millisecond stamps), the arm's producer timeout (100 ms), base control's scan timeout
+  // (ves.scan_timeout_s, 0.3 s from the last scan, which came at most a 10 Hz period before the cut,
+  // so 0.2-0.3 s after it) and one of its 50 Hz ticks (+ 30 ms as for the arm). Measured 231-309 ms
+  // in 6 runs: the old bound, 330 ms, left the 20 ms tick no room.
   EXPECT_LE(*sim_fault - cut_s, 0.040 + 0.020);
   EXPECT_LE(*arm_holds - cut_s, 0.100 + 0.030);
-  EXPECT_LE(*base_stops - cut_s, 0.300 + 0.030);
+  EXPECT_LE(*base_stops - cut_s, 0.300 + 0.020 + 0.030);
   // At rest within the platform's bound (deadline, braking from 8 rad/s at 12 rad/s^2, a tick).
   EXPECT_LE(rest_after_s, 0.04 + 8.0 / 12.0 + 0.01);
   // Back within a few of the slowest stream's periods (scan, 10 Hz) once the link is up, and the
