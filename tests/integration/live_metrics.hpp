@@ -12,6 +12,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <functional>
 #include <string>
 
 namespace phri::testing {
@@ -70,20 +71,28 @@ inline std::string hostStallSummary(const nlohmann::json& m) {
          std::to_string(static_cast<int>(m["host_stalls"]["longest_ms"].get<double>())) + " ms";
 }
 
-// phriRun under the retry rule: repeated once when the first run had a fault that no host stall
-// explains and the host measurably stalled during it (counted by recordRetry). The last run's
-// metrics (null when the run failed).
-inline nlohmann::json phriRunWithStallRetry(const std::string& test, const std::string& scenario_file, const std::string& out,
-                                            int domain, std::string& log) {
+// The retry rule for one live run: `run` once more only when `clean` fails for the first run and
+// the host measurably stalled during it (counted by recordRetry). The last run's metrics (null
+// when a run failed).
+inline nlohmann::json runWithStallRetry(const std::string& test, const std::function<nlohmann::json()>& run,
+                                        const std::function<bool(const nlohmann::json&)>& clean) {
   nlohmann::json m;
   for (int attempt = 1; attempt <= 2; ++attempt) {
-    m = phriRun(scenario_file, out, domain, log);
+    m = run();
     if (m.is_null()) return m;
     printHostStalls(m);
-    if (faultsNotFromHostStalls(m) == 0 || attempt == 2 || !spoiledByHostStall(m)) break;
+    if (clean(m) || attempt == 2 || !spoiledByHostStall(m)) break;
     recordRetry(test, hostStallSummary(m));
   }
   return m;
+}
+
+// phriRun under the retry rule, clean meaning no fault that no host stall explains.
+inline nlohmann::json phriRunWithStallRetry(const std::string& test, const std::string& scenario_file, const std::string& out,
+                                            int domain, std::string& log) {
+  return runWithStallRetry(
+      test, [&] { return phriRun(scenario_file, out, domain, log); },
+      [](const nlohmann::json& m) { return faultsNotFromHostStalls(m) == 0; });
 }
 
 }  // namespace phri::testing

@@ -95,19 +95,10 @@ nlohmann::json metricsOf(const std::string& out) {
   return f.good() ? nlohmann::json::parse(f) : nlohmann::json(nullptr);
 }
 
-// The passage under the retry rule (live_metrics.hpp): once more only when `clean` fails and a
-// measured host stall spoiled the run, counted. Null when phri run failed.
+// The passage under the retry rule (live_metrics.hpp). Null when phri run failed.
 nlohmann::json passageWithStallRetry(const std::string& test, const std::vector<std::string>& argv, const std::string& out,
                                      std::string& log, const std::function<bool(const nlohmann::json&)>& clean) {
-  nlohmann::json m;
-  for (int attempt = 1; attempt <= 2; ++attempt) {
-    m = phriRunCommand(argv, out, log, std::chrono::seconds(120));
-    if (m.is_null()) return m;
-    printHostStalls(m);
-    if (clean(m) || attempt == 2 || !spoiledByHostStall(m)) break;
-    recordRetry(test, hostStallSummary(m));
-  }
-  return m;
+  return runWithStallRetry(test, [&] { return phriRunCommand(argv, out, log, std::chrono::seconds(120)); }, clean);
 }
 
 // Discovery through a Fast DDS discovery server (fastdds-tools' fast-discovery-server) in the

@@ -107,26 +107,32 @@ namespace {
 std::string rosName(const std::string& wire) { return wire.rfind("rt/", 0) == 0 ? wire.substr(3) : wire; }
 }  // namespace
 
+namespace {
+// One remote endpoint discovered (alive) or gone, in the ledger keyed by its GUID.
+template <class Ledger>
+void noteEndpoint(Ledger& ledger, const eprosima::fastrtps::rtps::GUID_t& guid, const std::string& wire_topic, bool alive,
+                  bool writer) {
+  if (alive)
+    ledger[guid] = {rosName(wire_topic), guid.guidPrefix, writer};
+  else
+    ledger.erase(guid);
+}
+}  // namespace
+
 void ParticipantEvents::on_subscriber_discovery(fdds::DomainParticipant*,
                                                 eprosima::fastrtps::rtps::ReaderDiscoveryInfo&& info) {
   using S = eprosima::fastrtps::rtps::ReaderDiscoveryInfo;
   std::lock_guard<std::mutex> lock(mutex_);
-  const auto& guid = info.info.guid();
-  if (info.status == S::DISCOVERED_READER || info.status == S::CHANGED_QOS_READER)
-    endpoints_[guid] = {rosName(info.info.topicName().to_string()), guid.guidPrefix, false};
-  else
-    endpoints_.erase(guid);
+  noteEndpoint(endpoints_, info.info.guid(), info.info.topicName().to_string(),
+               info.status == S::DISCOVERED_READER || info.status == S::CHANGED_QOS_READER, false);
 }
 
 void ParticipantEvents::on_publisher_discovery(fdds::DomainParticipant*,
                                                eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) {
   using S = eprosima::fastrtps::rtps::WriterDiscoveryInfo;
   std::lock_guard<std::mutex> lock(mutex_);
-  const auto& guid = info.info.guid();
-  if (info.status == S::DISCOVERED_WRITER || info.status == S::CHANGED_QOS_WRITER)
-    endpoints_[guid] = {rosName(info.info.topicName().to_string()), guid.guidPrefix, true};
-  else
-    endpoints_.erase(guid);
+  noteEndpoint(endpoints_, info.info.guid(), info.info.topicName().to_string(),
+               info.status == S::DISCOVERED_WRITER || info.status == S::CHANGED_QOS_WRITER, true);
 }
 
 std::map<std::string, ParticipantEvents::TopicEndpoints> ParticipantEvents::endpoints() const {
