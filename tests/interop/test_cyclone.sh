@@ -10,6 +10,10 @@ trap '[ -n "${KEEP:-}" ] || rm -rf "$out"' EXIT
 # The component configs of the left passage, as phri run writes them (a 1 s run), played 14 s.
 "$phri" run "$src/config/scenarios/live_passage_left.yaml" --out "$out/gen" --domain "$domain" --duration 1 > "$out/gen.log" 2>&1
 sed -i 's/^duration_s: .*/duration_s: 14/' "$out/gen/scenario.yaml"
+# A partial system: the Cyclone peer drives the platform and sends no decoupling twist, so the arm's
+# inputs never all come: the clock starts on the controller's mode alone.
+grep -q '^sim:' "$out/gen/scenario.yaml" && { echo "the scenario has a sim: section already" >&2; exit 1; }
+echo 'sim: {start_waits_for_inputs: false}' >> "$out/gen/scenario.yaml"
 cat > "$out/system.yaml" <<YAML
 profiles: $src/deploy/fastdds/phri_profiles.xml
 profile: phri_loopback

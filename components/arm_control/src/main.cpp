@@ -416,8 +416,11 @@ class ArmControlComponent : public Component {
     not_following_ |= stale || producer_hold_ || !arm::followedTask(last_cmd_);
     min_platform_scale_ = std::min(min_platform_scale_, last_cmd_.platform_scale);
     beyond_reach_ &= last_cmd_.beyond_reach;
-    if (++status_tick_ % status_every_ != 0 && !mode_changed_) return;
+    // Inputs ready (or not) is said at once too: phri-sim starts its scenario clock on it.
+    const bool inputs_ready = !stale && !producer_hold_;
+    if (++status_tick_ % status_every_ != 0 && !mode_changed_ && inputs_ready == status_msg_.inputs_ready()) return;
     mode_changed_ = false;
+    status_msg_.inputs_ready(inputs_ready);
     status_msg_.following_task(!not_following_);
     not_following_ = false;
     status_msg_.mode(static_cast<phri::msg::ArmMode>(static_cast<int>(input_.mode)));

@@ -85,8 +85,9 @@ class BaseControlComponent : public Component {
       gate_.odometry({seconds(odom_msg_.header().stamp()), p.position().x(), p.position().y(), p.orientation().z(),
                       p.orientation().w(), age(at), odom_.counters().samples.load(), 1e-9 * static_cast<double>(wallNs() - written_ns)});
     }
-    resumeAfterAGap(dt);
+    const bool resumed = resumeAfterAGap(dt);
     resumeIfNotFollowed(dt);
+    inputs_ready_ = have_status && as.age_s <= params_.arm_status_timeout_s && have_js && scan.fresh;
     if (!scan.fresh && !stale_) logger_->warn("scan stale or unusable: stopping the platform");
     if (scan.fresh && stale_) logger_->info("scan fresh");
     stale_ = !scan.fresh;
@@ -99,6 +100,10 @@ class BaseControlComponent : public Component {
       const base::BaseCommand& b = ves_.brakeStep(since);
       sendCommand(b);
       last_command_ = Clock::now();
+      publishState();
+      return Step::Continue;
+    }
+    if (!resumed) {  // after a gap, no command until the drives' velocity is known (they brake meanwhile)
       publishState();
       return Step::Continue;
     }
@@ -146,20 +151,32 @@ class BaseControlComponent : public Component {
     decoupling_.write(dec_);
   }
   // This process stalled past its command deadline (2 periods): the drives braked meanwhile, so the
-  // VES continues from the platform's measured velocity (odometry), or from rest without one, and
-  // ramps back within its acceleration limits (the arm controller's braking continuation, for the
-  // platform).
-  void resumeAfterAGap(double dt) {
-    if (last_command_ == Clock::time_point{}) return;
+  // VES continues from the platform's measured velocity (odometry) and ramps back within its
+  // acceleration limits (the arm controller's braking continuation, for the platform). Without
+  // fresh odometry (the stall delayed it too) it sends nothing until some arrives: resuming "from
+  // rest" while the drives were still braking asked them for a jump (measured: wheel accelerations
+  // of 18-58 rad/s2 against 12 after stalls of 40-90 ms). After resume_odometry_wait_s without
+  // any, the drives have braked to rest. False while it waits.
+  bool resumeAfterAGap(double dt) {
+    if (last_command_ == Clock::time_point{}) return true;
     const double gap = age(last_command_);
-    if (gap <= 2 * dt) return;
+    if (gap <= 2 * dt) return true;
     base::PlatformVelocity v;
     const bool measured = gate_.measuredVelocity(3 * dt, 3 * dt, v);
+    if (!measured && gap < params_.resume_odometry_wait_s) {
+      if (!awaiting_odometry_ && (++resumes_ < 10 || resumes_ % 1000 == 0))
+        logger_->warn("no command for {:.0f} ms and no fresh odometry: waiting for it (the drives brake meanwhile)", 1000 * gap);
+      awaiting_odometry_ = true;
+      return false;
+    }
     if (!measured) v = {};
     ves_.resumeFrom(v.vx_mm_s, v.vy_mm_s, v.wz_rad_s);
-    if (++resumes_ < 10 || resumes_ % 1000 == 0)
-      logger_->warn("no command for {:.0f} ms: the drives braked; resuming from {} ({:.0f} mm/s, {:.2f} rad/s)",
-                    1000 * gap, measured ? "the measured velocity" : "rest (no fresh odometry)", v.vx_mm_s, v.wz_rad_s);
+    if (awaiting_odometry_ || ++resumes_ < 10 || resumes_ % 1000 == 0)
+      logger_->warn("no command for {:.0f} ms: the drives braked; resuming from {} ({:.0f} mm/s, {:.2f} rad/s)", 1000 * gap,
+                    measured ? "the measured velocity" : "rest (no odometry within resume_odometry_wait_s)", v.vx_mm_s,
+                    v.wz_rad_s);
+    awaiting_odometry_ = false;
+    return true;
   }
   // The drives braked while this controller was running (its commands lost on their way, e.g. a
   // link down toward the drives only): the VES continues from the measured velocity, so the first
@@ -198,6 +215,7 @@ class BaseControlComponent : public Component {
                                                     : phri::msg::VES_ADVICE_NONE);
     st_.scan_stale(s.scan_stale);
     st_.past_limits(s.past_limits);
+    st_.inputs_ready(inputs_ready_);
     setTimeNow(st_.header().stamp());
     state_.write(st_);
   }
@@ -213,6 +231,8 @@ class BaseControlComponent : public Component {
   phri::dds::Reader<phri::msg::ArmStatusPubSubType> arm_status_;
   phri::msg::ArmStatus arm_status_msg_;
   bool holding_ = false;
+  bool inputs_ready_ = false;
+  bool awaiting_odometry_ = false;  // VesState::inputs_ready: phri-sim starts its scenario clock on it
   bool not_followed_ = false;
   phri::dds::Writer<geometry_msgs::msg::TwistPubSubType> cmd_;
   phri::dds::Writer<geometry_msgs::msg::TwistStampedPubSubType> decoupling_;

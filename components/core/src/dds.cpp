@@ -96,6 +96,8 @@ void ParticipantEvents::on_participant_discovery(fdds::DomainParticipant*,
   const auto& prefix = info.info.m_guid.guidPrefix;
   if (info.status == S::DISCOVERED_PARTICIPANT || info.status == S::CHANGED_QOS_PARTICIPANT) {
     participant_names_[prefix] = info.info.m_participantName.to_string();
+    if (info.status == S::DISCOVERED_PARTICIPANT)
+      logger_->debug("participant '{}' discovered", info.info.m_participantName.to_string());
   } else {  // removed, dropped, ignored: its endpoints with it
     participant_names_.erase(prefix);
     for (auto it = endpoints_.begin(); it != endpoints_.end();)

@@ -102,6 +102,7 @@ void SimSpec::fields(A& r) {
   r.optional("odom_rate_hz", odom_rate_hz);
   r.optional("ft_sensor", ft_sensor);
   r.optional("arm_obstacles_from", arm_obstacles_from);
+  r.optional("start_waits_for_inputs", start_waits_for_inputs);
 }
 config::Issues SimSpec::validate() const {
   config::Issues is;

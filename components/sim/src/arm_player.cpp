@@ -19,9 +19,9 @@ ArmPlayer::ArmPlayer(ProcessContext& ctx, const scenario::Scenario& sc, const ki
       faults_(ctx.participant, "sim/faults"),
       commands_(ctx.participant, "phri/arm/joint_velocity_command", sc.sim.controller_rate_hz,
                 [this](const phri::msg::JointVelocityCommand& m) { onCommand(m); }),
-      clock_(static_cast<int>(requested)),
+      clock_(static_cast<int>(requested), sc.sim.start_waits_for_inputs),
       status_(ctx.participant, "phri/arm/status", 0,
-              [this](const phri::msg::ArmStatus& m) { clock_.onControllerMode(static_cast<int>(m.mode())); }) {
+              [this](const phri::msg::ArmStatus& m) { clock_.onControllerStatus(static_cast<int>(m.mode()), m.inputs_ready()); }) {
   commands_.onDeadlineMissed([this](std::uint64_t) { deadline_missed_ = true; });
   participant_.addLatency(kChainName, &chain_);
   const auto n = static_cast<std::size_t>(model_.nq());
@@ -60,7 +60,7 @@ void ArmPlayer::onCommand(const phri::msg::JointVelocityCommand& m) {
   last_sequence_ = seq;
 }
 
-double ArmPlayer::advance(Clock::time_point now, bool may_start) {
+double ArmPlayer::advance(Clock::time_point now, const char* stage_wait) {
   // Scenario time is wall time since t = 0: a late tick integrates the time it was late (never
   // slower than the controller's clock, whose twists it plays).
   const double elapsed = std::min(0.005, std::chrono::duration<double>(now - last_tick_).count());
@@ -68,7 +68,18 @@ double ArmPlayer::advance(Clock::time_point now, bool may_start) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     if (pending_) {
-      if (may_start && clock_.tryStart(true, now)) logger_->info("controller commanding in its mode: scenario clock starts");
+      if (clock_.tryStart(stage_wait == nullptr, now)) {
+        logger_->info("controller commanding in its mode, every input of the chain fresh: scenario clock starts");
+      } else if (!clock_.started()) {
+        if (waiting_since_ == Clock::time_point{}) waiting_since_ = now;
+        if (!start_wait_said_ && now - waiting_since_ > std::chrono::seconds(3)) {
+          start_wait_said_ = true;
+          logger_->warn("the scenario clock waits: the controller commands, but {}",
+                        !clock_.controllerInMode()        ? std::string("does not report the requested mode")
+                        : !clock_.controllerInputsReady() ? std::string("holds for an input (phri/arm/status: inputs not ready)")
+                                                          : std::string("the scenario waits for ") + stage_wait);
+        }
+      }
       if (arm_.braking()) logger_->info("commands resumed at t = {:.3f} s", t_);
       // Judged at its arrival (the listener's clock), not at this tick: the loop's own jitter must
       // not count as a late command.

@@ -50,7 +50,8 @@ class ArmPlayer {
 
   // One loop tick: the pending command (judged at its arrival), a missed command deadline, the
   // scenario time, the arm's motion. Returns the tick's dt in scenario time.
-  double advance(Clock::time_point now, bool may_start = true);
+  // stage_wait: what the stage's start waits for (nullptr: nothing).
+  double advance(Clock::time_point now, const char* stage_wait = nullptr);
 
   void publishJointState();
   // The arm's faults and `more` (the other models'), each marked when a host stall explains it.
@@ -81,6 +82,8 @@ class ArmPlayer {
   std::atomic<bool> deadline_missed_{false};
   phri::dds::Reader<phri::msg::JointVelocityCommandPubSubType> commands_;
   ScenarioClock clock_;
+  Clock::time_point waiting_since_{};  // the first command before the clock could start
+  bool start_wait_said_ = false;
   phri::dds::Reader<phri::msg::ArmStatusPubSubType> status_;
   sensor_msgs::msg::JointState js_;
   double t_ = 0;

@@ -175,8 +175,8 @@ class ArmStage : public Stage {
   std::string summary() const override { return grasp_ ? grasp_->summary() : ""; }
 
   arm::Mode requestedMode() const override { return sc_.task.mode; }
-  bool readyToStart() const override {
-    return !seen_ || seen_->counters().samples.load() > 0;
+  const char* startWait() const override {
+    return !seen_ || seen_->counters().samples.load() > 0 ? nullptr : "phri/perception/arm_obstacles: nothing received yet";
   }
   phri::msg::ArmModeRequest modeRequest() const override {
     phri::msg::ArmModeRequest m;

@@ -36,7 +36,7 @@ class ScenarioPlayer : public Component {
 
   Step step() override {
     const auto now = ArmPlayer::Clock::now();
-    const double dt = arm_.advance(now, stage_->readyToStart());
+    const double dt = arm_.advance(now, stage_->startWait());
     // The tick on the loop's time grid (overrun ticks counted), for the publication dividers.
     if (tick_ == 0) first_tick_ = now;
     tick_ = 1 + static_cast<long>(std::chrono::duration<double>(now - first_tick_).count() * sc_.sim.rate_hz);

@@ -15,6 +15,7 @@
 #include "phri/sim/world.hpp"
 
 #include <phri_msgs/perceptionPubSubTypes.h>
+#include <phri_msgs/basePubSubTypes.h>
 #include <phri_msgs/supervisorPubSubTypes.h>
 
 #include <limits>
@@ -45,6 +46,8 @@ class PlatformStage : public Stage {
         base_cmd_(ctx.participant, "cmd_vel", sc_.platform->control_rate_hz,
                   [this](const geometry_msgs::msg::Twist& m) { onBase(m); }),
         heard_(ctx.participant, "phri/speech/utterance", 0, [this](const phri::msg::SpeechUtterance& u) { onHeard(u); }),
+        ves_(ctx.participant, "phri/base/ves_state", 0,
+             [this](const phri::msg::VesState& m) { base_inputs_ready_.store(m.inputs_ready()); }),
         estop_(ctx.participant, "phri-sim (the person)") {
     if (sc_.platform->arm_mount_rpy_deg != std::array<double, 3>{})
       throw config::Error(sc_.file + ": platform.arm_mount_rpy_deg: the live system needs the chain's base frame to be {0}");
@@ -68,6 +71,11 @@ class PlatformStage : public Stage {
   bool sendsModeRequest() const override { return !sc_.platform->supervisor_task; }
 
   arm::Mode requestedMode() const override { return arm::Mode::HandVelocity; }
+  const char* startWait() const override {
+    return !sc_.sim.start_waits_for_inputs || base_inputs_ready_.load()
+               ? nullptr
+               : "phri-base-control's inputs (phri/base/ves_state: inputs not ready)";
+  }
   phri::msg::ArmModeRequest modeRequest() const override {
     phri::msg::ArmModeRequest m;
     m.mode(phri::msg::ARM_HAND_VELOCITY);
@@ -291,6 +299,8 @@ class PlatformStage : public Stage {
   std::atomic<bool> base_deadline_{false};
   phri::dds::Reader<geometry_msgs::msg::TwistPubSubType> base_cmd_;
   phri::dds::Reader<phri::msg::SpeechUtterancePubSubType> heard_;
+  std::atomic<bool> base_inputs_ready_{false};
+  phri::dds::Reader<phri::msg::VesStatePubSubType> ves_;  // base control's inputs, to start
   phri::EstopWatch estop_;
   std::optional<TaskAsker> asker_;
   sim::WriterWatch writers_{"cmd_vel"};

@@ -49,9 +49,10 @@ class Stage {
   virtual void step(const ArmPlayer& arm, double dt, long tick) = 0;
   virtual std::vector<sim::Fault> takeFaults() { return {}; }
   virtual std::string summary() const { return ""; }  // for the closing log line
-  // Whether the scenario clock may start: an arm scenario seen through images waits for
-  // phri-perception's first obstacle set (as the truth's would be there from the start).
-  virtual bool readyToStart() const { return true; }
+  // What the scenario clock waits for besides the controller (nullptr: nothing): an arm scenario
+  // seen through images waits for phri-perception's first obstacle set (as the truth's would be
+  // there from the start), a mobile one for base control's inputs.
+  virtual const char* startWait() const { return nullptr; }
 };
 
 // An arm scenario: the scenario's task (mode and hand twist), its obstacles as perception would see

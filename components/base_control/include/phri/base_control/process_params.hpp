@@ -21,6 +21,9 @@ struct BaseProcessParams {
   // this window: the drives do not follow (commands lost on the way), so the VES continues from the
   // measured velocity. 6 periods at 50 Hz: latency, the odometry period and its finite difference.
   double drive_follow_window_s = 0.12;
+  // After this process stalled past its command deadline without fresh odometry, the longest it
+  // waits for some before resuming from rest: at least the drives' braking time from full speed.
+  double resume_odometry_wait_s = 0.5;
   base::VesParams ves;
   template <class A>
   void fields(A& r) {
@@ -30,6 +33,7 @@ struct BaseProcessParams {
     r.optional("joint_state_timeout_s", joint_state_timeout_s);
     r.optional("arm_status_timeout_s", arm_status_timeout_s);
     r.optional("drive_follow_window_s", drive_follow_window_s);
+    r.optional("resume_odometry_wait_s", resume_odometry_wait_s);
     r.optional("ves", ves);
   }
   config::Issues validate() const {
@@ -41,6 +45,8 @@ struct BaseProcessParams {
                         "expected a value in (0, 5], got " + config::formatNumber(arm_status_timeout_s));
     config::requireThat(is, drive_follow_window_s > 0 && drive_follow_window_s <= 1, "drive_follow_window_s",
                         "expected a value in (0, 1], got " + config::formatNumber(drive_follow_window_s));
+    config::requireThat(is, resume_odometry_wait_s > 0 && resume_odometry_wait_s <= 5, "resume_odometry_wait_s",
+                        "expected a value in (0, 5], got " + config::formatNumber(resume_odometry_wait_s));
     return is;
   }
 };

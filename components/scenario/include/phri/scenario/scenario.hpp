@@ -140,6 +140,10 @@ struct SimSpec {
   double odom_rate_hz = 50;          // odom_pose publication (mobile)
   std::optional<sim::FtSensorParams> ft_sensor;  // when given: force/raw from the wrist sensor model
   ObstacleSource arm_obstacles_from = ObstacleSource::Truth;  // live arm runs: truth | images
+  // Live: t = 0 waits until the arm controller (and in a mobile scenario phri-base-control) reports
+  // every input fresh. false for a partial system whose chain never completes (another base
+  // controller, no decoupling twist): the clock starts at the controller's first command in mode.
+  bool start_waits_for_inputs = true;
   template <class A>
   void fields(A& a);  // the one field list: read, write and list (config::Reader, Writer, Lister)
   config::Issues validate() const;
