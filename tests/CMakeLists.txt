@@ -18,6 +18,9 @@ add_test(NAME cmake_install COMMAND bash ${PHRI_SOURCE_DIR}/tests/cli/test_insta
 set_tests_properties(cmake_install PROPERTIES LABELS unit)
 add_test(NAME parameter_reference COMMAND bash ${PHRI_SOURCE_DIR}/tests/cli/test_parameter_reference.sh $<TARGET_FILE:phri> ${PHRI_SOURCE_DIR})
 set_tests_properties(parameter_reference PROPERTIES LABELS unit)
+# A tool joining a running system meets it within 1.5 s (the profiles' 0.5 s participant announcements).
+add_test(NAME late_join_discovery COMMAND bash ${PHRI_SOURCE_DIR}/tests/cli/test_late_join.sh $<TARGET_FILE:phri> 230)
+set_tests_properties(late_join_discovery PROPERTIES LABELS integration)
 add_test(NAME topic_watch_profile COMMAND bash ${PHRI_SOURCE_DIR}/tests/cli/test_topic_watch_profile.sh $<TARGET_FILE:phri> 226
          WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 set_tests_properties(topic_watch_profile PROPERTIES LABELS unit)

@@ -38,6 +38,14 @@
     <participant profile_name="phri" is_default_profile="true">
       <rtps>
         <name>phri</name>
+        <builtin>
+          <discovery_config>
+            <!-- Every 0.5 s, not Fast DDS's 3 s: a participant that joins a running system (phri estop,
+                 topic watch, monitor) is found by the others at once, but hears of them only at their
+                 next announcement (measured with Fast DDS 2.9: 2.8-3.0 s with 3 s, 0.39-0.51 s with 0.5 s). -->
+            <leaseAnnouncement><sec>0</sec><nanosec>500000000</nanosec></leaseAnnouncement>
+          </discovery_config>
+        </builtin>
       </rtps>
     </participant>
 
@@ -47,6 +55,12 @@
     <participant profile_name="phri_hosts">
       <rtps>
         <name>phri_hosts</name>
+        <builtin>
+          <discovery_config>
+            <!-- 0.5 s: see the profile "phri" -->
+            <leaseAnnouncement><sec>0</sec><nanosec>500000000</nanosec></leaseAnnouncement>
+          </discovery_config>
+        </builtin>
         <userTransports>
           <transport_id>phri_udp</transport_id>
         </userTransports>
@@ -63,6 +77,10 @@
         </userTransports>
         <useBuiltinTransports>false</useBuiltinTransports>
         <builtin>
+          <discovery_config>
+            <!-- 0.5 s: see the profile "phri" -->
+            <leaseAnnouncement><sec>0</sec><nanosec>500000000</nanosec></leaseAnnouncement>
+          </discovery_config>
           <initialPeersList>
             <locator>
               <udpv4>
@@ -99,6 +117,10 @@
         </userTransports>
         <useBuiltinTransports>false</useBuiltinTransports>
         <builtin>
+          <discovery_config>
+            <!-- 0.5 s: see the profile "phri" -->
+            <leaseAnnouncement><sec>0</sec><nanosec>500000000</nanosec></leaseAnnouncement>
+          </discovery_config>
           <initialPeersList>
             <locator>
               <udpv4>

@@ -11,10 +11,15 @@
 #include <openssl/x509.h>
 #include <openssl/x509v3.h>
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <chrono>
+#include <cstring>
 #include <ctime>
 #include <filesystem>
-#include <fstream>
 #include <memory>
 #include <stdexcept>
 
@@ -77,10 +82,19 @@ Cert newCertificate(EVP_PKEY* key, const std::string& cn, X509* issuer, EVP_PKEY
 }
 
 void writeFile(const fs::path& p, const std::string& text, std::vector<std::string>& written, bool secret = false) {
-  std::ofstream f(p, std::ios::binary | std::ios::trunc);
-  if (!(f << text)) throw std::runtime_error(p.string() + ": cannot write");
-  f.close();
-  if (secret) fs::permissions(p, fs::perms::owner_read | fs::perms::owner_write);
+  // A private key is created 0600 (never readable by others, not even between create and chmod);
+  // an existing file (init --force) is truncated and set to 0600 before it is written.
+  const int fd = ::open(p.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, secret ? 0600 : 0644);
+  if (fd < 0) throw std::runtime_error(p.string() + ": cannot write (" + std::strerror(errno) + ")");
+  bool ok = !secret || ::fchmod(fd, 0600) == 0;
+  for (std::size_t done = 0; ok && done < text.size();) {
+    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    ok = n > 0;
+    if (ok) done += static_cast<std::size_t>(n);
+  }
+  ok = ::close(fd) == 0 && ok;
+  if (!ok) throw std::runtime_error(p.string() + ": cannot write");
   written.push_back(p.string());
 }
 
