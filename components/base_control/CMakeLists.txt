@@ -7,7 +7,7 @@ target_link_libraries(phri_base_control_params PUBLIC phri_core_config)
 phri_target_warnings(phri_base_control_params)
 
 add_library(phri_base_control STATIC src/ves.cpp src/ves_springs.cpp src/ds_repulsion.cpp src/platform_guard.cpp src/scan.cpp src/scan_motion.cpp src/scan_memory.cpp
-            src/decoupling_twist.cpp src/input_gate.cpp src/drive_follow.cpp)
+            src/decoupling_twist.cpp src/input_gate.cpp src/drive_follow.cpp src/resume_after_gap.cpp)
 target_include_directories(phri_base_control PUBLIC include)
 target_link_libraries(phri_base_control PUBLIC phri_base_control_params phri_kinematics phri_core_config)
 target_compile_options(phri_base_control PRIVATE -fno-math-errno -O3)

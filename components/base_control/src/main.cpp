@@ -2,6 +2,7 @@
 // the decoupling twist for the arm controller (Eq 6.21, mm/s in the arm base frame) and the VES state
 // out. A thin adapter over phri_base_control.
 #include "phri/base_control/drive_follow.hpp"
+#include "phri/base_control/resume_after_gap.hpp"
 #include "phri/base_control/input_gate.hpp"
 #include "phri/base_control/ves.hpp"
 #include "phri/core/msg_time.hpp"
@@ -150,31 +151,28 @@ class BaseControlComponent : public Component {
     setTimeNow(dec_.header().stamp());
     decoupling_.write(dec_);
   }
-  // This process stalled past its command deadline (2 periods): the drives braked meanwhile, so the
-  // VES continues from the platform's measured velocity (odometry) and ramps back within its
-  // acceleration limits (the arm controller's braking continuation, for the platform). Without
-  // fresh odometry (the stall delayed it too) it sends nothing until some arrives: resuming "from
-  // rest" while the drives were still braking asked them for a jump (measured: wheel accelerations
-  // of 18-58 rad/s2 against 12 after stalls of 40-90 ms). After resume_odometry_wait_s without
-  // any, the drives have braked to rest. False while it waits.
+  // After this process stalled past its command deadline (base::resumeAfterGap): from the measured
+  // velocity, nothing until fresh odometry comes, or from rest after resume_odometry_wait_s.
+  // False while it waits.
   bool resumeAfterAGap(double dt) {
     if (last_command_ == Clock::time_point{}) return true;
     const double gap = age(last_command_);
-    if (gap <= 2 * dt) return true;
     base::PlatformVelocity v;
     const bool measured = gate_.measuredVelocity(3 * dt, 3 * dt, v);
-    if (!measured && gap < params_.resume_odometry_wait_s) {
+    const base::Resume r = base::resumeAfterGap(gap, dt, measured, params_.resume_odometry_wait_s);
+    if (r == base::Resume::NoGap) return true;
+    if (r == base::Resume::Wait) {
       if (!awaiting_odometry_ && (++resumes_ < 10 || resumes_ % 1000 == 0))
         logger_->warn("no command for {:.0f} ms and no fresh odometry: waiting for it (the drives brake meanwhile)", 1000 * gap);
       awaiting_odometry_ = true;
       return false;
     }
-    if (!measured) v = {};
+    if (r == base::Resume::FromRest) v = {};
     ves_.resumeFrom(v.vx_mm_s, v.vy_mm_s, v.wz_rad_s);
     if (awaiting_odometry_ || ++resumes_ < 10 || resumes_ % 1000 == 0)
       logger_->warn("no command for {:.0f} ms: the drives braked; resuming from {} ({:.0f} mm/s, {:.2f} rad/s)", 1000 * gap,
-                    measured ? "the measured velocity" : "rest (no odometry within resume_odometry_wait_s)", v.vx_mm_s,
-                    v.wz_rad_s);
+                    r == base::Resume::FromMeasured ? "the measured velocity" : "rest (no odometry within resume_odometry_wait_s)",
+                    v.vx_mm_s, v.wz_rad_s);
     awaiting_odometry_ = false;
     return true;
   }

@@ -1,6 +1,7 @@
 // The Virtual Elastic System and the dynamical-systems repulsion (chapter 6): the arm parameters,
 // the signs and asymmetry of the repulsion, the springs' response, the hard stage and bad input.
 #include "phri/base_control/drive_follow.hpp"
+#include "phri/base_control/resume_after_gap.hpp"
 #include "phri/base_control/ves.hpp"
 
 #include <gtest/gtest.h>
@@ -395,4 +396,19 @@ TEST(DriveFollow, ALaggingDriveFollowsABrakedOneDoesNot) {
   EXPECT_FALSE(drivesFollow(moving, {300, 0, 0.2}, p, window));    // turning, commanded straight
   EXPECT_FALSE(drivesFollow(moving, {300, 80, 0}, p, window));     // sliding sideways
   EXPECT_FALSE(drivesFollow(moving, {std::nan(""), 0, 0}, p, window));
+}
+
+// After a stall: resume from the measured velocity, wait (send nothing) while no fresh odometry
+// has come, from rest only after wait_s; no gap within 2 periods.
+TEST(ResumeAfterGap, FromTheMeasuredVelocityElseWaitThenFromRest) {
+  using phri::base::Resume;
+  using phri::base::resumeAfterGap;
+  const double T = 0.02, wait = 0.5;
+  EXPECT_EQ(resumeAfterGap(0.02, T, false, wait), Resume::NoGap);
+  EXPECT_EQ(resumeAfterGap(0.04, T, false, wait), Resume::NoGap);  // 2 periods: still on time
+  EXPECT_EQ(resumeAfterGap(0.041, T, true, wait), Resume::FromMeasured);
+  EXPECT_EQ(resumeAfterGap(0.041, T, false, wait), Resume::Wait);
+  EXPECT_EQ(resumeAfterGap(0.499, T, false, wait), Resume::Wait);
+  EXPECT_EQ(resumeAfterGap(0.5, T, false, wait), Resume::FromRest);
+  EXPECT_EQ(resumeAfterGap(3.0, T, true, wait), Resume::FromMeasured);  // odometry beats the wait
 }

@@ -1,0 +1,21 @@
+#pragma once
+// How phri-base-control resumes after it stalled past its command deadline (no command for more
+// than 2 periods): the drives braked meanwhile, so the VES continues from their measured velocity.
+// Without fresh odometry (a host stall delays it too) it sends nothing until some arrives: the
+// drives keep braking on their own, while resuming "from rest" during their braking asked them for
+// a jump (wheel accelerations of 18-58 rad/s^2 against 12 after 40-90 ms stalls). After wait_s
+// without any, the drives have braked to rest.
+namespace phri::base {
+
+enum class Resume {
+  NoGap,         // commands flowed: the VES continues from its last command
+  FromMeasured,  // from the measured velocity
+  Wait,          // send nothing this tick (no fresh odometry yet)
+  FromRest,      // waited wait_s without odometry: from rest
+};
+
+// gap_s: since the last command sent; measured: a fresh odometry velocity exists
+// (BaseInputGate::measuredVelocity), the one to resume from with FromMeasured.
+Resume resumeAfterGap(double gap_s, double period_s, bool measured, double wait_s);
+
+}  // namespace phri::base

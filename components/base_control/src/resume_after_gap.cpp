@@ -1,0 +1,11 @@
+#include "phri/base_control/resume_after_gap.hpp"
+
+namespace phri::base {
+
+Resume resumeAfterGap(double gap_s, double period_s, bool measured, double wait_s) {
+  if (!(gap_s > 2 * period_s)) return Resume::NoGap;
+  if (measured) return Resume::FromMeasured;
+  return gap_s < wait_s ? Resume::Wait : Resume::FromRest;
+}
+
+}  // namespace phri::base
