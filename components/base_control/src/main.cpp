@@ -159,7 +159,9 @@ class BaseControlComponent : public Component {
     const double gap = age(last_command_);
     base::PlatformVelocity v;
     const bool measured = gate_.measuredVelocity(3 * dt, 3 * dt, v);
-    const base::Resume r = base::resumeAfterGap(gap, dt, measured, params_.resume_odometry_wait_s);
+    const base::BaseCommand& last = ves_.command();
+    const bool last_at_rest = last.vx_mm_s == 0 && last.vy_mm_s == 0 && last.wz_rad_s == 0;
+    const base::Resume r = base::resumeAfterGap(gap, dt, measured, last_at_rest, params_.resume_odometry_wait_s);
     if (r == base::Resume::NoGap) return true;
     if (r == base::Resume::Wait) {
       if (!awaiting_odometry_ && (++resumes_ < 10 || resumes_ % 1000 == 0))
@@ -171,7 +173,9 @@ class BaseControlComponent : public Component {
     ves_.resumeFrom(v.vx_mm_s, v.vy_mm_s, v.wz_rad_s);
     if (awaiting_odometry_ || ++resumes_ < 10 || resumes_ % 1000 == 0)
       logger_->warn("no command for {:.0f} ms: the drives braked; resuming from {} ({:.0f} mm/s, {:.2f} rad/s)", 1000 * gap,
-                    r == base::Resume::FromMeasured ? "the measured velocity" : "rest (no odometry within resume_odometry_wait_s)",
+                    r == base::Resume::FromMeasured ? "the measured velocity"
+                    : last_at_rest                  ? "rest (its last command)"
+                                                    : "rest (no odometry within resume_odometry_wait_s)",
                     v.vx_mm_s, v.wz_rad_s);
     awaiting_odometry_ = false;
     return true;

@@ -399,16 +399,19 @@ TEST(DriveFollow, ALaggingDriveFollowsABrakedOneDoesNot) {
 }
 
 // After a stall: resume from the measured velocity, wait (send nothing) while no fresh odometry
-// has come, from rest only after wait_s; no gap within 2 periods.
+// has come, from rest only after wait_s (or at once when its last command was zero); no gap
+// within 2 periods.
 TEST(ResumeAfterGap, FromTheMeasuredVelocityElseWaitThenFromRest) {
   using phri::base::Resume;
   using phri::base::resumeAfterGap;
   const double T = 0.02, wait = 0.5;
-  EXPECT_EQ(resumeAfterGap(0.02, T, false, wait), Resume::NoGap);
-  EXPECT_EQ(resumeAfterGap(0.04, T, false, wait), Resume::NoGap);  // 2 periods: still on time
-  EXPECT_EQ(resumeAfterGap(0.041, T, true, wait), Resume::FromMeasured);
-  EXPECT_EQ(resumeAfterGap(0.041, T, false, wait), Resume::Wait);
-  EXPECT_EQ(resumeAfterGap(0.499, T, false, wait), Resume::Wait);
-  EXPECT_EQ(resumeAfterGap(0.5, T, false, wait), Resume::FromRest);
-  EXPECT_EQ(resumeAfterGap(3.0, T, true, wait), Resume::FromMeasured);  // odometry beats the wait
+  EXPECT_EQ(resumeAfterGap(0.02, T, false, false, wait), Resume::NoGap);
+  EXPECT_EQ(resumeAfterGap(0.04, T, false, false, wait), Resume::NoGap);  // 2 periods: still on time
+  EXPECT_EQ(resumeAfterGap(0.041, T, true, false, wait), Resume::FromMeasured);
+  EXPECT_EQ(resumeAfterGap(0.041, T, false, false, wait), Resume::Wait);
+  EXPECT_EQ(resumeAfterGap(0.499, T, false, false, wait), Resume::Wait);
+  EXPECT_EQ(resumeAfterGap(0.5, T, false, false, wait), Resume::FromRest);
+  EXPECT_EQ(resumeAfterGap(3.0, T, true, false, wait), Resume::FromMeasured);  // odometry beats the wait
+  EXPECT_EQ(resumeAfterGap(0.041, T, false, true, wait), Resume::FromRest);  // it had stopped: the drives stand
+  EXPECT_EQ(resumeAfterGap(0.041, T, true, true, wait), Resume::FromMeasured);
 }

@@ -15,7 +15,8 @@ enum class Resume {
 };
 
 // gap_s: since the last command sent; measured: a fresh odometry velocity exists
-// (BaseInputGate::measuredVelocity), the one to resume from with FromMeasured.
-Resume resumeAfterGap(double gap_s, double period_s, bool measured, double wait_s);
+// (BaseInputGate::measuredVelocity), the one to resume from with FromMeasured; last_at_rest: the
+// last command sent was zero (the drives stand: from rest at once, no odometry needed).
+Resume resumeAfterGap(double gap_s, double period_s, bool measured, bool last_at_rest, double wait_s);
 
 }  // namespace phri::base
