@@ -109,6 +109,12 @@ class BaseControlComponent : public Component {
       return Step::Continue;
     }
     const base::BaseCommand& c = ves_.step(arm, scan, since);
+    // The person-stop rule latched or released: said, as it stops a platform that the VES would drive.
+    if (ves_.state().person_stopped != person_stopped_)
+      logger_->warn(ves_.state().person_stopped ? "the person walked, then stood still (led {:.0f} mm/s): the platform stops"
+                                                : "the person walks again (led {:.0f} mm/s): the platform follows",
+                    arm.led_speed_mm_s);
+    person_stopped_ = ves_.state().person_stopped;
     if (!std::isfinite(c.vx_mm_s) || !std::isfinite(c.vy_mm_s) || !std::isfinite(c.wz_rad_s) || !c.decoupling.allFinite()) {
       logger_->critical("non-finite platform command suppressed");  // an invariant of the VES
       return Step::Continue;
@@ -234,7 +240,8 @@ class BaseControlComponent : public Component {
   phri::msg::ArmStatus arm_status_msg_;
   bool holding_ = false;
   bool inputs_ready_ = false;
-  bool awaiting_odometry_ = false;  // VesState::inputs_ready: phri-sim starts its scenario clock on it
+  bool awaiting_odometry_ = false;
+  bool person_stopped_ = false;  // VesState::inputs_ready: phri-sim starts its scenario clock on it
   bool not_followed_ = false;
   phri::dds::Writer<geometry_msgs::msg::TwistPubSubType> cmd_;
   phri::dds::Writer<geometry_msgs::msg::TwistStampedPubSubType> decoupling_;
