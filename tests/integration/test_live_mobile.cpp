@@ -30,23 +30,26 @@ TEST(LiveMobile, PassageOnTheLeftOverDds) {
   // As in LiveRun: a fault or a deadline miss the host's stalls explain is counted and printed but
   // is the host's; one they do not explain fails, unless a measured host stall spoiled the run:
   // then it runs once more, counted (live_metrics.hpp).
-  nlohmann::json m;
-  for (int attempt = 1; attempt <= 2; ++attempt) {
-    m = liveRun(out, log);
-    ASSERT_FALSE(m.is_null()) << log;
-    const int arm = missesNotFromHostStalls(m, "phri/arm/joint_velocity_command");
-    const int base = missesNotFromHostStalls(m, "cmd_vel");
-    std::printf("attempt %d: faults %d, deadline misses arm %d cmd_vel %d (not from host stalls: faults %d, misses "
-                "arm %d cmd_vel %d), platform x %.0f mm, clearance %.0f mm, path deviation %.1f mm\n",
-                attempt, m["faults"].get<int>(), m["deadline_misses"]["phri/arm/joint_velocity_command"].get<int>(),
-                m["deadline_misses"]["cmd_vel"].get<int>(), faultsNotFromHostStalls(m), arm, base,
-                m["max_platform_x_mm"].get<double>(), m["min_platform_clearance_mm"].get<double>(),
-                m["platform_path_deviation_from_offline_mm"].get<double>());
-    printHostStalls(m);
-    const bool clean = arm == 0 && base == 0 && faultsNotFromHostStalls(m) == 0;
-    if (clean || attempt == 2 || !spoiledByHostStall(m)) break;
-    recordRetry("LiveMobile.PassageOnTheLeftOverDds", hostStallSummary(m));
-  }
+  int attempt = 0;
+  const nlohmann::json m = runWithStallRetry(
+      "LiveMobile.PassageOnTheLeftOverDds",
+      [&] {
+        nlohmann::json r = liveRun(out, log);
+        if (!r.is_null())
+          std::printf("attempt %d: faults %d, deadline misses arm %d cmd_vel %d (not from host stalls: faults %d, misses "
+                      "arm %d cmd_vel %d), platform x %.0f mm, clearance %.0f mm, path deviation %.1f mm\n",
+                      ++attempt, r["faults"].get<int>(), r["deadline_misses"]["phri/arm/joint_velocity_command"].get<int>(),
+                      r["deadline_misses"]["cmd_vel"].get<int>(), faultsNotFromHostStalls(r),
+                      missesNotFromHostStalls(r, "phri/arm/joint_velocity_command"), missesNotFromHostStalls(r, "cmd_vel"),
+                      r["max_platform_x_mm"].get<double>(), r["min_platform_clearance_mm"].get<double>(),
+                      r["platform_path_deviation_from_offline_mm"].get<double>());
+        return r;
+      },
+      [](const nlohmann::json& r) {
+        return missesNotFromHostStalls(r, "phri/arm/joint_velocity_command") == 0 && missesNotFromHostStalls(r, "cmd_vel") == 0 &&
+               faultsNotFromHostStalls(r) == 0;
+      });
+  ASSERT_FALSE(m.is_null()) << log;
   EXPECT_EQ(faultsNotFromHostStalls(m), 0) << log;
   EXPECT_EQ(m["platform_collisions"].get<int>(), 0);
   EXPECT_EQ(missesNotFromHostStalls(m, "phri/arm/joint_velocity_command"), 0) << log;

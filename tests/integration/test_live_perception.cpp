@@ -25,23 +25,24 @@ nlohmann::json cleanRun(const std::string& scenario, int domain) {
   const std::string out = testing::TempDir() + "phri_live_" + scenario;
   const std::string topic = "phri/arm/joint_velocity_command";
   std::string log;
-  nlohmann::json m;
-  for (int attempt = 1; attempt <= 2; ++attempt) {
-    m = liveRun(scenario, out, domain, log);
-    if (m.is_null()) {
-      ADD_FAILURE() << scenario << ": the run failed\n" << log;
-      return m;
-    }
-    std::printf("%s attempt %d: faults %d (not from host stalls %d), command deadline misses %d (not from host stalls %d), "
-                "clearance %.2f mm (offline %.2f mm), hand path deviation from offline %.2f mm\n",
-                scenario.c_str(), attempt, m["faults"].get<int>(), faultsNotFromHostStalls(m), m["deadline_misses"][topic].get<int>(),
-                missesNotFromHostStalls(m, topic),
-                m["min_obstacle_clearance_mm"].get<double>(), m["offline"]["min_obstacle_clearance_mm"].get<double>(),
-                m["hand_path_deviation_from_offline_mm"].get<double>());
-    printHostStalls(m);
-    const bool clean = missesNotFromHostStalls(m, topic) == 0 && faultsNotFromHostStalls(m) == 0;
-    if (clean || attempt == 2 || !spoiledByHostStall(m)) break;
-    recordRetry("LivePerception." + scenario, hostStallSummary(m));
+  int attempt = 0;
+  const nlohmann::json m = runWithStallRetry(
+      "LivePerception." + scenario,
+      [&] {
+        nlohmann::json r = liveRun(scenario, out, domain, log);
+        if (!r.is_null())
+          std::printf("%s attempt %d: faults %d (not from host stalls %d), command deadline misses %d (not from host stalls %d), "
+                      "clearance %.2f mm (offline %.2f mm), hand path deviation from offline %.2f mm\n",
+                      scenario.c_str(), ++attempt, r["faults"].get<int>(), faultsNotFromHostStalls(r),
+                      r["deadline_misses"][topic].get<int>(), missesNotFromHostStalls(r, topic),
+                      r["min_obstacle_clearance_mm"].get<double>(), r["offline"]["min_obstacle_clearance_mm"].get<double>(),
+                      r["hand_path_deviation_from_offline_mm"].get<double>());
+        return r;
+      },
+      [&](const nlohmann::json& r) { return missesNotFromHostStalls(r, topic) == 0 && faultsNotFromHostStalls(r) == 0; });
+  if (m.is_null()) {
+    ADD_FAILURE() << scenario << ": the run failed\n" << log;
+    return m;
   }
   EXPECT_EQ(faultsNotFromHostStalls(m), 0) << scenario << "\n" << log;
   EXPECT_EQ(missesNotFromHostStalls(m, topic), 0) << scenario << "\n" << log;

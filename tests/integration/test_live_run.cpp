@@ -34,20 +34,21 @@ TEST(LiveRun, EllipseWithObstacleMatchesTheOfflineRun) {
   // stall; those are printed and are the host's. One it does not explain fails the test, unless
   // the run was measurably spoiled by a host stall: then it is run once more (live_metrics.hpp).
   const std::string topic = "phri/arm/joint_velocity_command";
-  nlohmann::json m;
-  for (int attempt = 1; attempt <= 2; ++attempt) {
-    m = liveRun(out, log);
-    ASSERT_FALSE(m.is_null()) << log;
-    std::printf("attempt %d: faults %d, command deadline misses %d (not from host stalls: %d and %d), hand path "
-                "deviation %.3f mm, clearance %.1f mm\n",
-                attempt, m["faults"].get<int>(), m["deadline_misses"][topic].get<int>(), faultsNotFromHostStalls(m),
-                missesNotFromHostStalls(m, topic), m["hand_path_deviation_from_offline_mm"].get<double>(),
-                m["min_obstacle_clearance_mm"].get<double>());
-    printHostStalls(m);
-    const bool clean = missesNotFromHostStalls(m, topic) == 0 && faultsNotFromHostStalls(m) == 0;
-    if (clean || attempt == 2 || !spoiledByHostStall(m)) break;
-    recordRetry("LiveRun.EllipseWithObstacleMatchesTheOfflineRun", hostStallSummary(m));
-  }
+  int attempt = 0;
+  const nlohmann::json m = runWithStallRetry(
+      "LiveRun.EllipseWithObstacleMatchesTheOfflineRun",
+      [&] {
+        nlohmann::json r = liveRun(out, log);
+        if (!r.is_null())
+          std::printf("attempt %d: faults %d, command deadline misses %d (not from host stalls: %d and %d), hand path "
+                      "deviation %.3f mm, clearance %.1f mm\n",
+                      ++attempt, r["faults"].get<int>(), r["deadline_misses"][topic].get<int>(), faultsNotFromHostStalls(r),
+                      missesNotFromHostStalls(r, topic), r["hand_path_deviation_from_offline_mm"].get<double>(),
+                      r["min_obstacle_clearance_mm"].get<double>());
+        return r;
+      },
+      [&](const nlohmann::json& r) { return missesNotFromHostStalls(r, topic) == 0 && faultsNotFromHostStalls(r) == 0; });
+  ASSERT_FALSE(m.is_null()) << log;
   EXPECT_EQ(missesNotFromHostStalls(m, topic), 0) << log;
   EXPECT_EQ(faultsNotFromHostStalls(m), 0) << log;
   // 0.1-0.5 mm without a stall; a host stall brakes the drives and leaves up to about 1.2 mm.
