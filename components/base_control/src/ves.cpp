@@ -28,7 +28,7 @@ void VesController::reset() {
   s1_ = s2_ = s3_ = {};
   cmd_ = {};
   follow_ = 1;
-  walked_ = stood_ = false, still_for_s_ = 0, was_led_ = true, beyond_for_s_ = 0, outwalked_until_s_ = -1;
+  walked_ = stood_ = false, still_for_s_ = walking_for_s_ = 0, was_led_ = true, beyond_for_s_ = 0, outwalked_until_s_ = -1;
   motion_.reset();
   memory_.reset();
   last_scan_ = 0;
@@ -57,10 +57,17 @@ bool VesController::personStopped(const ArmPoints& arm, double dt) {
   if (arm.led && !was_led_) walked_ = stood_ = false, still_for_s_ = walking_for_s_ = 0;  // taken by the hand again
   was_led_ = arm.led;
   const double v = arm.led_speed_mm_s;
+  state_.walk_for_s = state_.walk_moved_mm = 0;
   if (!p.enabled || std::isnan(v)) return stood_ = false;
   const bool walks = !(v < p.walk_speed_mm_s);  // +inf too
+  // The hand in the world: the person's own motion, not the platform's under a still person.
+  const double c = std::cos(odo_.yaw_rad), s = std::sin(odo_.yaw_rad);
+  const double hx = odo_.x_mm + c * arm.hand.x() - s * arm.hand.y(), hy = odo_.y_mm + s * arm.hand.x() + c * arm.hand.y();
+  if (walks && walking_for_s_ == 0) walk_from_x_mm_ = hx, walk_from_y_mm_ = hy;
   walking_for_s_ = walks ? walking_for_s_ + std::max(dt, 0.0) : 0.0;
-  walked_ = walked_ || (walks && walking_for_s_ >= p.walk_s);
+  const double moved_mm = std::hypot(hx - walk_from_x_mm_, hy - walk_from_y_mm_);
+  walked_ = walked_ || (walks && walking_for_s_ >= p.walk_s && moved_mm >= p.walk_mm);  // NaN: no walk
+  state_.walk_for_s = walking_for_s_, state_.walk_moved_mm = walks ? moved_mm : 0.0;
   still_for_s_ = v < p.still_speed_mm_s ? still_for_s_ + std::max(dt, 0.0) : 0.0;
   // Standing latches until they walk again: a hand drifting slower than a walk does not restart it.
   stood_ = !walks && (stood_ || (walked_ && still_for_s_ >= p.still_s));

@@ -143,6 +143,7 @@ void PersonStopParams::fields(A& r) {
   r.optional("still_s", still_s);
   r.optional("walk_speed_mm_s", walk_speed_mm_s);
   r.optional("walk_s", walk_s);
+  r.optional("walk_mm", walk_mm);
 }
 
 config::Issues PersonStopParams::validate() const {
@@ -152,6 +153,7 @@ config::Issues PersonStopParams::validate() const {
               "expected > still_speed_mm_s (" + formatNumber(still_speed_mm_s) + "), got " + formatNumber(walk_speed_mm_s));
   requireThat(is, still_s >= 0 && still_s <= 5, "still_s", "expected in [0, 5], got " + formatNumber(still_s));
   requireThat(is, walk_s >= 0 && walk_s <= 5, "walk_s", "expected in [0, 5], got " + formatNumber(walk_s));
+  requireThat(is, walk_mm >= 0 && walk_mm <= 1000, "walk_mm", "expected in [0, 1000], got " + formatNumber(walk_mm));
   return is;
 }
 

@@ -176,22 +176,49 @@ TEST(VesSafety, AnArmThatDoesNotFollowOrAHandNobodyHoldsStopsThePlatform) {
   }
 }
 
-// A short pull of the hand faster than a walk (shorter than walk_s: the person's grip as the
-// platform starts under them during the compact-to-ready recovery, live) is no walk: standing
-// still after it does not stop the platform. A walk of walk_s does.
-TEST(VesSafety, AShortPullIsNoWalkToStopAfter) {
+// The person's hand at a place in the world (x, y mm) as the arm holds it: in frame {0} of a
+// platform at the pose its own commands reached (the dead reckoning the VES keeps).
+struct HeldHand {
+  DeadReckoning pose;
+  double step(VesController& ves, ArmPoints& a, const Scan& scan, double world_x_mm, double world_y_mm, double dt) {
+    const double c = std::cos(pose.yaw_rad), s = std::sin(pose.yaw_rad), dx = world_x_mm - pose.x_mm, dy = world_y_mm - pose.y_mm;
+    a.hand.x() = c * dx + s * dy, a.hand.y() = -s * dx + c * dy;
+    const BaseCommand& cmd = ves.step(a, scan.view(), dt);
+    pose.move(cmd.vx_mm_s, cmd.vy_mm_s, cmd.wz_rad_s, dt);
+    return cmd.vx_mm_s;
+  }
+};
+
+// A pull of the hand faster than a walk while the hand keeps its place in the world (the person's
+// grip as the platform starts under them during the compact-to-ready recovery, live on a loaded
+// host, lasted longer than walk_s) is no walk: standing still after it does not stop the platform.
+// A walk is faster than walk_speed_mm_s for walk_s, the hand moving walk_mm in the world: a
+// shorter one, in time or in distance, is none either.
+TEST(VesSafety, APullUnderAStillPersonIsNoWalkToStopAfter) {
   VesParams p;
   Scan empty;
-  for (const double pull_s : {p.person_stop.walk_s - 0.1, p.person_stop.walk_s + 0.1}) {
+  const double dt = 0.02, speed = 120;
+  struct Case {
+    double pull_s, hand_speed_mm_s;
+    bool walk;
+  };
+  const double for_distance_s = p.person_stop.walk_mm / speed;
+  ASSERT_GT(for_distance_s, p.person_stop.walk_s);
+  for (const Case& c : {Case{2.0, 0, false}, Case{p.person_stop.walk_s - 0.1, speed, false}, Case{for_distance_s - 0.1, speed, false},
+                        Case{for_distance_s + 0.1, speed, true}}) {
     VesController ves(p);
+    HeldHand held;
     ArmPoints a = stretchedAhead();
+    const double x0 = a.hand.x(), y0 = a.hand.y();
     a.led_speed_mm_s = 0;
-    for (int k = 0; k < 10; ++k) ves.step(a, empty.view(), 0.02);
-    a.led_speed_mm_s = 120;
-    for (int k = 0; k < static_cast<int>(std::lround(pull_s / 0.02)); ++k) ves.step(a, empty.view(), 0.02);
+    for (int k = 0; k < 10; ++k) held.step(ves, a, empty, x0, y0, dt);
+    ASSERT_GT(held.pose.x_mm, 0);  // the VES restores the posture: the platform moves under the still hand
+    a.led_speed_mm_s = speed;
+    double x = x0;
+    for (int k = 0; k < static_cast<int>(std::lround(c.pull_s / dt)); ++k) held.step(ves, a, empty, x += c.hand_speed_mm_s * dt, y0, dt);
     a.led_speed_mm_s = 2;
-    for (int k = 0; k < 50; ++k) ves.step(a, empty.view(), 0.02);
-    EXPECT_EQ(ves.state().person_stopped, pull_s > p.person_stop.walk_s) << pull_s;
+    for (int k = 0; k < 50; ++k) held.step(ves, a, empty, x, y0, dt);
+    EXPECT_EQ(ves.state().person_stopped, c.walk) << c.pull_s << " s at " << c.hand_speed_mm_s << " mm/s";
   }
 }
 

@@ -66,6 +66,8 @@ struct VesState {
   bool held_for_arm = false;   // the arm did not follow: the platform decelerates to rest
   bool not_led = false;        // nobody leads the hand: the platform decelerates to rest
   bool person_stopped = false; // the person walked, then stood still: the platform decelerates to rest
+  double walk_for_s = 0;       // how long the hand has been led at walk speed (PersonStopParams), 0: not
+  double walk_moved_mm = 0;    // how far the hand moved in the world over that time
   bool outwalked = false;      // the person out-walks the robot (OutwalkedParams): slow-down advice, top speed
   bool past_limits = false;    // phi1 or L2 outside its limits: the hand's admittance stiffens
   double follow_scale = 1;     // the VES's speeds were multiplied by this (ArmPoints::platform_scale, filtered)
@@ -101,6 +103,7 @@ class VesController {
   // One step: the arm's key points (frame {0}), the scan, dt.
   const BaseCommand& step(const ArmPoints& arm, const Ranges& scan, double dt);
   const VesState& state() const { return state_; }
+  bool walked() const { return walked_; }  // the person walked since they took the hand (PersonStopParams)
   const BaseCommand& command() const { return cmd_; }  // the last one (step or brakeStep)
   void reset();
   // After a disruption (this controller stalled past its command deadline) the drives have braked:
@@ -135,6 +138,7 @@ class VesController {
   double beyond_for_s_ = 0;       // how long the arm has reported the hand beyond its reach
   double outwalked_until_s_ = -1; // VesState::outwalked holds until then (OutwalkedParams::hold_s)
   double walking_for_s_ = 0;      // how long the hand has been commanded at walk_speed_mm_s or faster
+  double walk_from_x_mm_ = 0, walk_from_y_mm_ = 0;  // the hand in the world when that began (odo_)
   double still_for_s_ = 0;        // how long the hand has been commanded slower than still_speed_mm_s
   bool was_led_ = true;
   std::uint64_t last_scan_ = 0;   // the sequence of the last scan given to motion_

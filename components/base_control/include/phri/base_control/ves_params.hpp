@@ -73,9 +73,12 @@ struct PersonStopParams {
   double still_speed_mm_s = 10;
   double still_s = 0.3;
   double walk_speed_mm_s = 40;
-  // A walk counts once it lasted this long: the hand's short pull as the platform starts under a
-  // still person (the compact-to-ready recovery, live) is no walk to stop after.
+  // A walk counts once it lasted this long and the hand moved walk_mm in the world over it (the
+  // platform's dead reckoning applied to the hand in frame {0}): the hand's pull as the platform
+  // starts under a still person (the compact-to-ready recovery, live, on a loaded host) is
+  // commanded fast for as long, but the hand keeps its place in the world, held by the person.
   double walk_s = 0.5;
+  double walk_mm = 100;
   template <class A>
   void fields(A& a);
   config::Issues validate() const;
