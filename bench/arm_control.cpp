@@ -39,17 +39,19 @@ ArmInput makeInput(int points) {
 void BM_ControlStep(benchmark::State& s) {
   ArmController ctl(model(), ControllerParams{});
   ArmInput in = makeInput(static_cast<int>(s.range(0)));
-  long rows = 0, solving = 0, steps = 0;
+  long rows = 0, solving = 0, unmet = 0, steps = 0;
   for (auto _ : s) {
     const ArmCommand& cmd = ctl.step(in, 0.01);
     rows += cmd.clearance_rows;
     solving += cmd.clearance == ClearanceOutcome::Nullspace || cmd.clearance == ClearanceOutcome::TaskYield ||
                cmd.clearance == ClearanceOutcome::Unmet;
+    unmet += cmd.clearance == ClearanceOutcome::Unmet;
     ++steps;
     benchmark::DoNotOptimize(cmd.qdot.data());
   }
   s.counters["clearance_rows"] = steps ? static_cast<double>(rows) / static_cast<double>(steps) : 0.0;
   s.counters["solving_fraction"] = steps ? static_cast<double>(solving) / static_cast<double>(steps) : 0.0;
+  s.counters["unmet_fraction"] = steps ? static_cast<double>(unmet) / static_cast<double>(steps) : 0.0;
 }
 BENCHMARK(BM_ControlStep)->Arg(0)->Arg(10)->Arg(100);
 
@@ -81,7 +83,7 @@ void BM_ControlStepClearanceSolving(benchmark::State& s) {
   const int points = static_cast<int>(s.range(0));
   in.obstacle_count = points;
   const kin::JointVector q0 = in.q;
-  long solved = 0, steps = 0;
+  long solved = 0, yield = 0, unmet = 0, steps = 0;
   for (auto _ : s) {
     if (steps % 100 == 0) {  // restart the approach
       in.q = q0;
@@ -92,12 +94,15 @@ void BM_ControlStepClearanceSolving(benchmark::State& s) {
     const ArmCommand& cmd = ctl.step(in, 0.01);
     solved += cmd.clearance == ClearanceOutcome::Nullspace || cmd.clearance == ClearanceOutcome::TaskYield ||
               cmd.clearance == ClearanceOutcome::Unmet;
+    yield += cmd.clearance == ClearanceOutcome::TaskYield, unmet += cmd.clearance == ClearanceOutcome::Unmet;
     in.q += cmd.qdot * 0.01;
     for (int j = 0; j < points; ++j) in.obstacles[static_cast<std::size_t>(j)].position_mm -= side;  // 100 mm/s
     ++steps;
     benchmark::DoNotOptimize(cmd.qdot.data());
   }
   s.counters["solving_fraction"] = steps ? static_cast<double>(solved) / static_cast<double>(steps) : 0.0;
+  s.counters["task_yield_fraction"] = steps ? static_cast<double>(yield) / static_cast<double>(steps) : 0.0;
+  s.counters["unmet_fraction"] = steps ? static_cast<double>(unmet) / static_cast<double>(steps) : 0.0;
 }
 BENCHMARK(BM_ControlStepClearanceSolving)->Arg(10)->Arg(100);
 

@@ -124,8 +124,7 @@ int ArmController::clearanceRows(const ArmInput& in, double dt) {
       const double t = closest(a, ab, inv_l2, p, n, d);
       if (d <= 1e-6) continue;
       const double gap = d - o.radius_mm - cp.link_radius_mm;
-      J_part_ = (1.0 - t) * Ja + t * Jb;
-      qp_.G.row(rows) = -(n.transpose() * J_part_);
+      clearanceRow(Ja, Jb, t, n, rows);
       // d/dt g = n^T (J_p qdot - v_o): an obstacle coming closer tightens the row by its speed.
       qp_.h[rows] = cp.approach_speed_mm_s * (gap - cp.safety_margin_mm) * inv_span - std::max(0.0, n.dot(tp.velocity_mm_s));
       cmd_.min_link_gap_mm = std::min(cmd_.min_link_gap_mm, gap);
@@ -135,11 +134,29 @@ int ArmController::clearanceRows(const ArmInput& in, double dt) {
   return rows;
 }
 
-NearestPointResult ArmController::nullspaceCorrection(int rows) {
+void ArmController::clearanceRow(const kin::PointJacobian& Ja, const kin::PointJacobian& Jb, double t, const Vec3& n, int row) {
+  // -n^T ((1 - t) J_a + t J_b): fixed-size for the 7 joints of the arm (the common case).
+  if (n_ == 7) {
+    using Jac = Eigen::Map<const Eigen::Matrix<double, 3, 7>>;
+    Eigen::Map<Eigen::Matrix<double, 1, 7>> g(&qp_.G(row, 0));
+    g.noalias() = -(n.transpose() * ((1.0 - t) * Jac(Ja.data()) + t * Jac(Jb.data())));
+    return;
+  }
+  J_part_ = (1.0 - t) * Ja + t * Jb;
+  qp_.G.row(row) = -(n.transpose() * J_part_);
+}
+
+NearestPointResult ArmController::nullspaceCorrection(int rows, int box_from) {
   // x = x0 + N z: rows G N z <= h - G x0, the nearest z (N is the task's nullspace projector).
   qp_null_.rows = rows;
-  qp_null_.G.topRows(rows).noalias() = qp_.G.topRows(rows).lazyProduct(N_);  // small: no GEMM blocking
-  qp_null_.h.head(rows) = qp_.h.head(rows) - qp_.G.topRows(rows) * qp_x0_;
+  const int general = box_from;
+  qp_null_.G.topRows(general).noalias() = qp_.G.topRows(general).lazyProduct(N_);  // small: no GEMM blocking
+  qp_null_.h.head(general) = qp_.h.head(general) - qp_.G.topRows(general) * qp_x0_;
+  // The box's rows +-e_i: their products are N's rows and x0's entries (the same numbers).
+  for (int i = 0, m = box_from; m + 1 < rows; ++i, m += 2) {
+    qp_null_.G.row(m) = N_.row(i), qp_null_.h[m] = qp_.h[m] - qp_x0_[i];
+    qp_null_.G.row(m + 1) = -N_.row(i), qp_null_.h[m + 1] = qp_.h[m + 1] + qp_x0_[i];
+  }
   tmp_.setZero(n_);
   const NearestPointResult r = nearestFeasiblePoint(qp_null_, tmp_, qp_x_, qp_ws_);
   if (r == NearestPointResult::Solved) qp_x_ = qp_x0_ + N_ * qp_x_;
@@ -159,6 +176,23 @@ int ArmController::reachRow(int row) {
   return row + 1;
 }
 
+bool ArmController::boxCannotMeetARow(int rows) {
+  // A row whose least value over the box exceeds its bound (by more than the solver's tolerance
+  // can move it) makes every problem with the box infeasible: those solves are skipped, with the
+  // same outcome (an obstacle faster than the arm can move away: the rows alone, Unmet).
+  if (box_check_rows_ == rows) return box_infeasible_;
+  box_check_rows_ = rows, box_infeasible_ = false;
+  for (int r = 0; r < rows && !box_infeasible_; ++r) {
+    double least = 0, size = 1 + std::abs(qp_.h[r]);
+    for (int i = 0; i < n_; ++i) {
+      const double g = qp_.G(r, i);
+      least += std::min(g * box_lo_[i], g * box_hi_[i]), size += std::abs(g);
+    }
+    box_infeasible_ = least > qp_.h[r] + 1e-6 * size;
+  }
+  return box_infeasible_;
+}
+
 void ArmController::clearanceStage(const ArmInput& in, bool task_mode, double dt) {
   const bool obstacles = params_.clearance.enabled && in.obstacle_count > 0;
   int rows = obstacles ? clearanceRows(in, dt) : 0;
@@ -169,6 +203,7 @@ void ArmController::clearanceStage(const ArmInput& in, bool task_mode, double dt
   cmd_.clearance_rows = rows;
   if (rows == 0) return;
   qp_x0_ = cmd_.qdot;
+  box_check_rows_ = -1;
   constexpr double kTol = 1e-9;
   if (((qp_.G.topRows(rows) * qp_x0_).array() <= qp_.h.head(rows).array() + kTol).all()) {
     cmd_.clearance = ClearanceOutcome::Met;
@@ -180,11 +215,11 @@ void ArmController::clearanceStage(const ArmInput& in, bool task_mode, double dt
     qp_.G.row(m).setZero(), qp_.G(m, i) = 1, qp_.h[m++] = box_hi_[i];
     qp_.G.row(m).setZero(), qp_.G(m, i) = -1, qp_.h[m++] = -box_lo_[i];
   }
-  if (task_mode && nullspaceCorrection(m) == NearestPointResult::Solved) {
+  if (task_mode && !boxCannotMeetARow(rows) && nullspaceCorrection(m, rows) == NearestPointResult::Solved) {
     cmd_.clearance = ClearanceOutcome::Nullspace;
   } else {
     qp_.rows = m;
-    if (nearestFeasiblePoint(qp_, qp_x0_, qp_x_, qp_ws_) == NearestPointResult::Solved) {
+    if (!boxCannotMeetARow(rows) && nearestFeasiblePoint(qp_, qp_x0_, qp_x_, qp_ws_) == NearestPointResult::Solved) {
       cmd_.clearance = task_mode ? ClearanceOutcome::TaskYield : ClearanceOutcome::Nullspace;
     } else {
       // Not within the limits: the rows alone, then the box (moving away as fast as allowed).

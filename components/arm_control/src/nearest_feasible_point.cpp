@@ -1,6 +1,7 @@
 #include "phri/arm_control/nearest_feasible_point.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 namespace phri::arm {
@@ -18,29 +19,48 @@ NearestPointWorkspace::NearestPointWorkspace(int n)
     : u(n), r(n), rhs(n), M(n, n), z(n), llt(n) {}
 
 namespace {
+static_assert(NearestPointProblem::kMaxRows <= 64, "the active rows are a 64-bit mask");
+
 // r = M^-1 G_A g_p and z = g_p - G_A^T r for the active set (z: g_p's part in the active rows' nullspace).
+// M, the active rows' Gram matrix, is kept as rows join and leave (its entries are the same dot products).
 void directions(const NearestPointProblem& p, int row, NearestPointWorkspace& ws) {
   const int k = ws.active_count;
   const auto g = p.G.row(row).transpose();
   ws.z = g;
   if (k == 0) return;
-  ws.M.resize(k, k);
   ws.rhs.resize(k);
-  for (int i = 0; i < k; ++i) {
-    const auto gi = p.G.row(ws.active[static_cast<std::size_t>(i)]);
-    ws.rhs[i] = gi.dot(g.transpose());
-    for (int j = 0; j <= i; ++j) ws.M(i, j) = ws.M(j, i) = gi.dot(p.G.row(ws.active[static_cast<std::size_t>(j)]));
-  }
-  ws.llt.compute(ws.M);
+  for (int i = 0; i < k; ++i) ws.rhs[i] = p.G.row(ws.active[static_cast<std::size_t>(i)]).dot(g.transpose());
+  ws.llt.compute(ws.M.topLeftCorner(k, k));
   ws.r.resize(k);
   ws.r = ws.llt.solve(ws.rhs);
   for (int i = 0; i < k; ++i) ws.z -= ws.r[i] * p.G.row(ws.active[static_cast<std::size_t>(i)]).transpose();
 }
 
+// Row `row` joins the active set at its end: its row and column of M.
+void join(const NearestPointProblem& p, int row, double u, NearestPointWorkspace& ws) {
+  const int k = ws.active_count;
+  const auto gk = p.G.row(row);
+  for (int j = 0; j < k; ++j) ws.M(k, j) = ws.M(j, k) = gk.dot(p.G.row(ws.active[static_cast<std::size_t>(j)]));
+  ws.M(k, k) = gk.dot(gk);
+  ws.active[static_cast<std::size_t>(k)] = row;
+  ws.u[k] = u;
+  ++ws.active_count;
+}
+
 void drop(NearestPointWorkspace& ws, int at) {
-  for (int i = at; i + 1 < ws.active_count; ++i) {
+  const int k = ws.active_count;
+  for (int i = at; i + 1 < k; ++i) {
     ws.active[static_cast<std::size_t>(i)] = ws.active[static_cast<std::size_t>(i + 1)];
     ws.u[i] = ws.u[i + 1];
+  }
+  // M without row and column `at`, the rest in order.
+  for (int i = 0, ri = 0; i < k; ++i) {
+    if (i == at) continue;
+    for (int j = 0, rj = 0; j < k; ++j) {
+      if (j == at) continue;
+      ws.M(ri, rj++) = ws.M(i, j);
+    }
+    ++ri;
   }
   --ws.active_count;
 }
@@ -52,6 +72,8 @@ NearestPointResult nearestFeasiblePoint(const NearestPointProblem& p, const kin:
   x = x0;
   ws.active_count = 0;
   ws.u.resize(n);
+  ws.M.resize(n, n);
+  std::uint64_t active = 0;  // the active rows' mask
   const int max_iterations = 4 * (p.rows + n) + 8;
   for (int it = 0; it < max_iterations;) {
     // The most violated row not active (active rows hold with equality).
@@ -59,11 +81,7 @@ NearestPointResult nearestFeasiblePoint(const NearestPointProblem& p, const kin:
     double worst = tol;
     for (int i = 0; i < p.rows; ++i) {
       const double s = p.G.row(i).dot(x.transpose()) - p.h[i];
-      if (s > worst) {
-        bool is_active = false;
-        for (int a = 0; a < ws.active_count; ++a) is_active |= ws.active[static_cast<std::size_t>(a)] == i;
-        if (!is_active) worst = s, row = i;
-      }
+      if (s > worst && !(active >> i & 1u)) worst = s, row = i;
     }
     if (row < 0) return NearestPointResult::Solved;
     double u_p = 0;
@@ -87,12 +105,12 @@ NearestPointResult nearestFeasiblePoint(const NearestPointProblem& p, const kin:
       u_p += t;
       if (t_full <= t_partial) {  // the row is met: it joins the active set
         if (ws.active_count >= n) return NearestPointResult::Infeasible;  // cannot happen for independent rows
-        ws.active[static_cast<std::size_t>(ws.active_count)] = row;
-        ws.u[ws.active_count] = u_p;
-        ++ws.active_count;
+        join(p, row, u_p, ws);
+        active |= std::uint64_t{1} << row;
         ++it;
         break;
       }
+      active &= ~(std::uint64_t{1} << ws.active[static_cast<std::size_t>(blocking)]);
       drop(ws, blocking);
     }
   }

@@ -32,7 +32,7 @@ struct NearestPointWorkspace {
   std::array<int, kin::kMaxJoints> active{};
   int active_count = 0;
   Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kin::kMaxJoints, 1> u, r, rhs;  // multipliers, dual step
-  kin::JointMatrix M;  // active rows' Gram matrix
+  kin::JointMatrix M;  // the active rows' Gram matrix (top-left active_count square), kept as rows join and leave
   kin::JointVector z;
   Eigen::LLT<kin::JointMatrix> llt;
 };
