@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=RelWithDebInfo
 
-.PHONY: npm-test-deps fault-matrix estop-campaign soak-live all deps build test demo bench soak-base-stall campaigns perception-campaign clean
+.PHONY: npm-test-deps fault-matrix estop-campaign soak-live all deps build test demo bench soak-base-stall soak-arm-stall campaigns perception-campaign clean
 
 all: build
 
@@ -44,9 +44,12 @@ bench: build
 	$(BUILD)/bin/bench_dds
 	$(BUILD)/bin/bench_perception --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 
-# A soak outside `make test`: phri-base-control stalled 0.5 s mid-run, 20 live runs (16 s each).
+# Soaks outside `make test`: phri-base-control or phri-arm-control stalled 0.5 s mid-run, 20 live runs (16 s each).
 soak-base-stall: build
-	bash scripts/soak-base-stall.sh 20 $(BUILD)
+	bash scripts/soak-stall.sh base 20 $(BUILD)
+
+soak-arm-stall: build
+	bash scripts/soak-stall.sh arm 20 $(BUILD)
 
 # The kill/stall matrix (tests/integration/test_fault_matrix.cpp): 4 components x {SIGKILL, SIGSTOP
 # 0.5 s} x {under the launcher, alone}, 3 live runs of 16 s each (about 17 min); one line per cell.

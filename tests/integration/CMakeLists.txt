@@ -9,7 +9,7 @@ phri_target_warnings(integration_tests)
 add_dependencies(integration_tests phri phri-arm-control phri-sim phri-base-control phri-force-sensing phri-perception
                  phri-supervisor phri-speech)
 # Timing-sensitive (deadlines on loopback): run one at a time, never beside another test. The
-# LiveSoak suite is not in ctest: `make soak-base-stall` runs it 20 times; nor is the full fault
+# LiveSoak suite is not in ctest: `make soak-base-stall` and `make soak-arm-stall` run it 20 times each; nor is the full fault
 # matrix (`make fault-matrix`, 16 cells x 3 runs), only its FaultMatrixSmoke cells; nor the
 # emergency-stop campaign (`make estop-campaign`, 50 trials), only EstopSmoke.
 gtest_discover_tests(integration_tests TEST_FILTER "-LiveSoak.*:*/FaultMatrix.*:EstopCampaign.*"

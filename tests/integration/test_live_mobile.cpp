@@ -68,6 +68,39 @@ namespace {
 using namespace phri::testing;
 
 
+// One live passage with `process` stopped for 0.5 s at 10 s (SIGSTOP, then SIGCONT): its metrics,
+// and the log in `log`.
+nlohmann::json stalledRun(const char* process, const std::string& out, int domain, std::string& log) {
+  ChildProcess run({PHRI_BIN, "run", std::string(PHRI_SOURCE_DIR) + "/config/scenarios/live_passage_left.yaml", "--out",
+                    out, "--duration", "16", "--domain", std::to_string(testDomain(domain))});
+  const auto start = std::chrono::steady_clock::now();
+  pid_t pid = 0;
+  bool stopped = false;
+  while (auto line = run.readLine(std::chrono::seconds(120))) {
+    log += *line + "\n";
+    if (!pid) pid = findProcess(process, out);
+    if (!stopped && pid && std::chrono::steady_clock::now() - start > std::chrono::seconds(10)) {
+      kill(pid, SIGSTOP);
+      std::this_thread::sleep_for(std::chrono::milliseconds(500));
+      kill(pid, SIGCONT);
+      stopped = true;
+    }
+  }
+  auto st = run.wait(std::chrono::seconds(30));
+  EXPECT_TRUE(st && WIFEXITED(*st) && WEXITSTATUS(*st) == 0) << log;
+  EXPECT_TRUE(stopped) << log;
+  std::ifstream f(out + "/metrics.json");
+  const nlohmann::json m = nlohmann::json::parse(f);
+  std::printf("faults by kind: %s\n", m["faults_by_kind"].dump().c_str());
+  printHostStalls(m);
+  return m;
+}
+
+void printLines(const std::string& log, const std::string& prefix) {
+  for (std::size_t i = 0, j; (j = log.find('\n', i)) != std::string::npos; i = j + 1)
+    if (log.compare(i, prefix.size(), prefix) == 0) std::printf("%s\n", log.substr(i, j - i).c_str());
+}
+
 // phri-base-control stopped for 0.5 s mid-run (SIGSTOP, then SIGCONT): the simulated drives brake on
 // their command deadline (one platform fault), and the VES resumes from the platform's braking, not
 // from its last command: no wheel fault follows (before: 9-11 wheel-acceleration faults every run).
@@ -75,36 +108,28 @@ using namespace phri::testing;
 // from odometry written within 3 periods (before: 19 of 20, the twentieth resuming from a pose
 // queued while the process stood; docs/architecture.md).
 TEST(LiveSoak, BaseControlStalledHalfASecondResumesWithoutAWheelFault) {
-  const std::string out = testing::TempDir() + "phri_live_base_stall";
-  ChildProcess run({PHRI_BIN, "run", std::string(PHRI_SOURCE_DIR) + "/config/scenarios/live_passage_left.yaml", "--out",
-                    out, "--duration", "16", "--domain", std::to_string(testDomain(12))});
   std::string log;
-  const auto start = std::chrono::steady_clock::now();
-  pid_t base = 0;
-  bool stopped = false;
-  while (auto line = run.readLine(std::chrono::seconds(120))) {
-    log += *line + "\n";
-    if (!base) base = findProcess("phri-base-control", out);
-    if (!stopped && base && std::chrono::steady_clock::now() - start > std::chrono::seconds(10)) {
-      kill(base, SIGSTOP);
-      std::this_thread::sleep_for(std::chrono::milliseconds(500));
-      kill(base, SIGCONT);
-      stopped = true;
-    }
-  }
-  auto st = run.wait(std::chrono::seconds(30));
-  ASSERT_TRUE(st && WIFEXITED(*st) && WEXITSTATUS(*st) == 0) << log;
-  ASSERT_TRUE(stopped) << log;
-  std::ifstream f(out + "/metrics.json");
-  const nlohmann::json m = nlohmann::json::parse(f);
+  const auto m = stalledRun("phri-base-control", testing::TempDir() + "phri_live_base_stall", 12, log);
+  printLines(log, "[base_control]");
   const auto kinds = m["faults_by_kind"];
-  std::printf("faults by kind: %s\n", kinds.dump().c_str());
-  for (std::size_t i = 0, j; (j = log.find('\n', i)) != std::string::npos; i = j + 1)
-    if (log.compare(i, 14, "[base_control]") == 0) std::printf("%s\n", log.substr(i, j - i).c_str());
-  printHostStalls(m);
   EXPECT_EQ(kinds.value("wheel_acceleration", 0), 0) << log;
   EXPECT_EQ(kinds.value("wheel_velocity", 0), 0) << log;
   EXPECT_EQ(kinds.value("platform_collision", 0), 0) << log;
   EXPECT_NE(log.find("the drives braked; resuming from"), std::string::npos) << log;
+}
+
+// The same for phri-arm-control: the simulated joints brake on the arm command's deadline (one
+// command_deadline fault), and the arm controller resumes from their braking: no joint
+// acceleration, velocity or position fault follows (`make soak-arm-stall`, 20 runs).
+TEST(LiveSoak, ArmControlStalledHalfASecondResumesWithoutAJointFault) {
+  std::string log;
+  const auto m = stalledRun("phri-arm-control", testing::TempDir() + "phri_live_arm_stall", 17, log);
+  printLines(log, "[arm_control]");
+  const auto kinds = m["faults_by_kind"];
+  EXPECT_EQ(kinds.value("joint_acceleration", 0), 0) << log;
+  EXPECT_EQ(kinds.value("joint_velocity", 0), 0) << log;
+  EXPECT_EQ(kinds.value("joint_position", 0), 0) << log;
+  EXPECT_GE(kinds.value("command_deadline", 0), 1) << log;  // the stop itself: the joints braked
+  EXPECT_LE(faultsNotFromHostStalls(m), 1) << log;           // and nothing else but what a host stall explains
 }
 }  // namespace
