@@ -176,11 +176,13 @@ class BaseControlComponent : public Component {
     const bool measured = gate_.measuredVelocity(3 * dt, 3 * dt, v);
     const base::BaseCommand& last = ves_.command();
     const bool last_at_rest = last.vx_mm_s == 0 && last.vy_mm_s == 0 && last.wz_rad_s == 0;
-    const base::Resume r = base::resumeAfterGap(gap, dt, measured, last_at_rest, params_.resume_odometry_wait_s);
+    const double waited = awaiting_odometry_ ? age(wait_started_) : 0.0;
+    const base::Resume r = base::resumeAfterGap(gap, waited, dt, measured, last_at_rest, params_.resume_odometry_wait_s);
     if (r == base::Resume::NoGap) return true;
     if (r == base::Resume::Wait) {
       if (!awaiting_odometry_ && (++resumes_ < 10 || resumes_ % 1000 == 0))
         logger_->warn("no command for {:.0f} ms and no fresh odometry: waiting for it (the drives brake meanwhile)", 1000 * gap);
+      if (!awaiting_odometry_) wait_started_ = Clock::now();
       awaiting_odometry_ = true;
       return false;
     }
@@ -250,6 +252,7 @@ class BaseControlComponent : public Component {
   bool holding_ = false;
   bool inputs_ready_ = false;  // VesState::inputs_ready: phri-sim starts its scenario clock on it
   bool awaiting_odometry_ = false;
+  Clock::time_point wait_started_{};  // when it began waiting for fresh odometry after a gap
   bool person_stopped_ = false;  // the person-stop rule's last state (logged when it changes)
   bool pull_said_ = false;       // this pull at walk speed was logged as no walk
   bool not_followed_ = false;

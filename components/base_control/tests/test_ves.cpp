@@ -432,13 +432,17 @@ TEST(ResumeAfterGap, FromTheMeasuredVelocityElseWaitThenFromRest) {
   using phri::base::Resume;
   using phri::base::resumeAfterGap;
   const double T = 0.02, wait = 0.5;
-  EXPECT_EQ(resumeAfterGap(0.02, T, false, false, wait), Resume::NoGap);
-  EXPECT_EQ(resumeAfterGap(0.04, T, false, false, wait), Resume::NoGap);  // 2 periods: still on time
-  EXPECT_EQ(resumeAfterGap(0.041, T, true, false, wait), Resume::FromMeasured);
-  EXPECT_EQ(resumeAfterGap(0.041, T, false, false, wait), Resume::Wait);
-  EXPECT_EQ(resumeAfterGap(0.499, T, false, false, wait), Resume::Wait);
-  EXPECT_EQ(resumeAfterGap(0.5, T, false, false, wait), Resume::FromRest);
-  EXPECT_EQ(resumeAfterGap(3.0, T, true, false, wait), Resume::FromMeasured);  // odometry beats the wait
-  EXPECT_EQ(resumeAfterGap(0.041, T, false, true, wait), Resume::FromRest);  // it had stopped: the drives stand
-  EXPECT_EQ(resumeAfterGap(0.041, T, true, true, wait), Resume::FromMeasured);
+  EXPECT_EQ(resumeAfterGap(0.02, 0, T, false, false, wait), Resume::NoGap);
+  EXPECT_EQ(resumeAfterGap(0.04, 0, T, false, false, wait), Resume::NoGap);  // 2 periods: still on time
+  EXPECT_EQ(resumeAfterGap(0.041, 0, T, true, false, wait), Resume::FromMeasured);
+  EXPECT_EQ(resumeAfterGap(0.041, 0, T, false, false, wait), Resume::Wait);
+  EXPECT_EQ(resumeAfterGap(0.499, 0.458, T, false, false, wait), Resume::Wait);
+  EXPECT_EQ(resumeAfterGap(0.541, 0.5, T, false, false, wait), Resume::FromRest);
+  // A gap longer than the wait (a 0.5 s stop) still waits for the odometry the stop held back: it
+  // resumed from rest at once before, the drives perhaps still braking.
+  EXPECT_EQ(resumeAfterGap(0.517, 0, T, false, false, wait), Resume::Wait);
+  EXPECT_EQ(resumeAfterGap(0.52, 0.003, T, true, false, wait), Resume::FromMeasured);
+  EXPECT_EQ(resumeAfterGap(3.0, 0, T, true, false, wait), Resume::FromMeasured);  // odometry beats the wait
+  EXPECT_EQ(resumeAfterGap(0.041, 0, T, false, true, wait), Resume::FromRest);  // it had stopped: the drives stand
+  EXPECT_EQ(resumeAfterGap(0.041, 0, T, true, true, wait), Resume::FromMeasured);
 }
