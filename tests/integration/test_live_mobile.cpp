@@ -68,8 +68,8 @@ namespace {
 using namespace phri::testing;
 
 
-// One live passage with `process` stopped for 0.5 s at 10 s (SIGSTOP, then SIGCONT): its metrics,
-// and the log in `log`.
+// One live passage with `process` stopped for 0.5 s at 10 s (SIGSTOP, then SIGCONT): its metrics
+// (null: the run failed or the process was never stopped), and the log in `log`.
 nlohmann::json stalledRun(const char* process, const std::string& out, int domain, std::string& log) {
   ChildProcess run({PHRI_BIN, "run", std::string(PHRI_SOURCE_DIR) + "/config/scenarios/live_passage_left.yaml", "--out",
                     out, "--duration", "16", "--domain", std::to_string(testDomain(domain))});
@@ -87,8 +87,7 @@ nlohmann::json stalledRun(const char* process, const std::string& out, int domai
     }
   }
   auto st = run.wait(std::chrono::seconds(30));
-  EXPECT_TRUE(st && WIFEXITED(*st) && WEXITSTATUS(*st) == 0) << log;
-  EXPECT_TRUE(stopped) << log;
+  if (!(st && WIFEXITED(*st) && WEXITSTATUS(*st) == 0) || !stopped) return nlohmann::json();
   std::ifstream f(out + "/metrics.json");
   const nlohmann::json m = nlohmann::json::parse(f);
   std::printf("faults by kind: %s\n", m["faults_by_kind"].dump().c_str());
@@ -110,6 +109,7 @@ void printLines(const std::string& log, const std::string& prefix) {
 TEST(LiveSoak, BaseControlStalledHalfASecondResumesWithoutAWheelFault) {
   std::string log;
   const auto m = stalledRun("phri-base-control", testing::TempDir() + "phri_live_base_stall", 12, log);
+  ASSERT_FALSE(m.is_null()) << "the run failed or the process was not stopped\n" << log;
   printLines(log, "[base_control]");
   const auto kinds = m["faults_by_kind"];
   EXPECT_EQ(kinds.value("wheel_acceleration", 0), 0) << log;
@@ -124,6 +124,7 @@ TEST(LiveSoak, BaseControlStalledHalfASecondResumesWithoutAWheelFault) {
 TEST(LiveSoak, ArmControlStalledHalfASecondResumesWithoutAJointFault) {
   std::string log;
   const auto m = stalledRun("phri-arm-control", testing::TempDir() + "phri_live_arm_stall", 17, log);
+  ASSERT_FALSE(m.is_null()) << "the run failed or the process was not stopped\n" << log;
   printLines(log, "[arm_control]");
   const auto kinds = m["faults_by_kind"];
   EXPECT_EQ(kinds.value("joint_acceleration", 0), 0) << log;

@@ -149,9 +149,8 @@ void ArmController::clearanceRow(const kin::PointJacobian& Ja, const kin::PointJ
 NearestPointResult ArmController::nullspaceCorrection(int rows, int box_from) {
   // x = x0 + N z: rows G N z <= h - G x0, the nearest z (N is the task's nullspace projector).
   qp_null_.rows = rows;
-  const int general = box_from;
-  qp_null_.G.topRows(general).noalias() = qp_.G.topRows(general).lazyProduct(N_);  // small: no GEMM blocking
-  qp_null_.h.head(general) = qp_.h.head(general) - qp_.G.topRows(general) * qp_x0_;
+  qp_null_.G.topRows(box_from).noalias() = qp_.G.topRows(box_from).lazyProduct(N_);  // small: no GEMM blocking
+  qp_null_.h.head(box_from) = qp_.h.head(box_from) - qp_.G.topRows(box_from) * qp_x0_;
   // The box's rows +-e_i: their products are N's rows and x0's entries (the same numbers).
   for (int i = 0, m = box_from; m + 1 < rows; ++i, m += 2) {
     qp_null_.G.row(m) = N_.row(i), qp_null_.h[m] = qp_.h[m] - qp_x0_[i];
@@ -176,21 +175,19 @@ int ArmController::reachRow(int row) {
   return row + 1;
 }
 
-bool ArmController::boxCannotMeetARow(int rows) {
+bool ArmController::boxCannotMeetARow(int rows) const {
   // A row whose least value over the box exceeds its bound (by more than the solver's tolerance
   // can move it) makes every problem with the box infeasible: those solves are skipped, with the
   // same outcome (an obstacle faster than the arm can move away: the rows alone, Unmet).
-  if (box_check_rows_ == rows) return box_infeasible_;
-  box_check_rows_ = rows, box_infeasible_ = false;
-  for (int r = 0; r < rows && !box_infeasible_; ++r) {
+  for (int r = 0; r < rows; ++r) {
     double least = 0, size = 1 + std::abs(qp_.h[r]);
     for (int i = 0; i < n_; ++i) {
       const double g = qp_.G(r, i);
       least += std::min(g * box_lo_[i], g * box_hi_[i]), size += std::abs(g);
     }
-    box_infeasible_ = least > qp_.h[r] + 1e-6 * size;
+    if (least > qp_.h[r] + 1e-6 * size) return true;
   }
-  return box_infeasible_;
+  return false;
 }
 
 void ArmController::clearanceStage(const ArmInput& in, bool task_mode, double dt) {
@@ -203,7 +200,6 @@ void ArmController::clearanceStage(const ArmInput& in, bool task_mode, double dt
   cmd_.clearance_rows = rows;
   if (rows == 0) return;
   qp_x0_ = cmd_.qdot;
-  box_check_rows_ = -1;
   constexpr double kTol = 1e-9;
   if (((qp_.G.topRows(rows) * qp_x0_).array() <= qp_.h.head(rows).array() + kTol).all()) {
     cmd_.clearance = ClearanceOutcome::Met;
@@ -215,11 +211,12 @@ void ArmController::clearanceStage(const ArmInput& in, bool task_mode, double dt
     qp_.G.row(m).setZero(), qp_.G(m, i) = 1, qp_.h[m++] = box_hi_[i];
     qp_.G.row(m).setZero(), qp_.G(m, i) = -1, qp_.h[m++] = -box_lo_[i];
   }
-  if (task_mode && !boxCannotMeetARow(rows) && nullspaceCorrection(m, rows) == NearestPointResult::Solved) {
+  const bool box_infeasible = boxCannotMeetARow(rows);
+  if (task_mode && !box_infeasible && nullspaceCorrection(m, rows) == NearestPointResult::Solved) {
     cmd_.clearance = ClearanceOutcome::Nullspace;
   } else {
     qp_.rows = m;
-    if (!boxCannotMeetARow(rows) && nearestFeasiblePoint(qp_, qp_x0_, qp_x_, qp_ws_) == NearestPointResult::Solved) {
+    if (!box_infeasible && nearestFeasiblePoint(qp_, qp_x0_, qp_x_, qp_ws_) == NearestPointResult::Solved) {
       cmd_.clearance = task_mode ? ClearanceOutcome::TaskYield : ClearanceOutcome::Nullspace;
     } else {
       // Not within the limits: the rows alone, then the box (moving away as fast as allowed).

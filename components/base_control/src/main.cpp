@@ -115,15 +115,12 @@ class BaseControlComponent : public Component {
                                                 : "the person walks again (led {:.0f} mm/s): the platform follows",
                     arm.led_speed_mm_s);
     person_stopped_ = ves_.state().person_stopped;
-    // A pull at walk speed as long as a walk that left the hand where the person holds it (the
-    // platform moving under a still person): said once per pull, as it is no walk to stop after.
-    const auto& ps = params_.ves.person_stop;
-    if (ves_.state().walk_for_s >= ps.walk_s && ves_.state().walk_moved_mm < ps.walk_mm && !pull_said_ && !ves_.walked()) {
+    // A pull as long as a walk that left the hand where the person holds it (the platform moving
+    // under a still person): said once per pull, as it is no walk to stop after.
+    if (ves_.state().pull_in_place && !pull_in_place_)
       logger_->info("the hand led at {:.0f} mm/s for {:.1f} s moved {:.0f} mm in the world (a walk: {:.0f}): no walk yet",
-                    arm.led_speed_mm_s, ves_.state().walk_for_s, ves_.state().walk_moved_mm, ps.walk_mm);
-      pull_said_ = true;
-    }
-    if (ves_.state().walk_for_s == 0) pull_said_ = false;
+                    arm.led_speed_mm_s, ves_.state().pull_s, ves_.state().pull_moved_mm, params_.ves.person_stop.walk_mm);
+    pull_in_place_ = ves_.state().pull_in_place;
     if (!std::isfinite(c.vx_mm_s) || !std::isfinite(c.vy_mm_s) || !std::isfinite(c.wz_rad_s) || !c.decoupling.allFinite()) {
       logger_->critical("non-finite platform command suppressed");  // an invariant of the VES
       return Step::Continue;
@@ -254,7 +251,7 @@ class BaseControlComponent : public Component {
   bool awaiting_odometry_ = false;
   Clock::time_point wait_started_{};  // when it began waiting for fresh odometry after a gap
   bool person_stopped_ = false;  // the person-stop rule's last state (logged when it changes)
-  bool pull_said_ = false;       // this pull at walk speed was logged as no walk
+  bool pull_in_place_ = false;   // VesState::pull_in_place's last state (logged when it begins)
   bool not_followed_ = false;
   phri::dds::Writer<geometry_msgs::msg::TwistPubSubType> cmd_;
   phri::dds::Writer<geometry_msgs::msg::TwistStampedPubSubType> decoupling_;

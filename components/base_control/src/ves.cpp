@@ -57,7 +57,7 @@ bool VesController::personStopped(const ArmPoints& arm, double dt) {
   if (arm.led && !was_led_) walked_ = stood_ = false, still_for_s_ = walking_for_s_ = 0;  // taken by the hand again
   was_led_ = arm.led;
   const double v = arm.led_speed_mm_s;
-  state_.walk_for_s = state_.walk_moved_mm = 0;
+  state_.pull_in_place = false;
   if (!p.enabled || std::isnan(v)) return stood_ = false;
   const bool walks = !(v < p.walk_speed_mm_s);  // +inf too
   // The hand in the world: the person's own motion, not the platform's under a still person.
@@ -66,8 +66,10 @@ bool VesController::personStopped(const ArmPoints& arm, double dt) {
   if (walks && walking_for_s_ == 0) walk_from_x_mm_ = hx, walk_from_y_mm_ = hy;
   walking_for_s_ = walks ? walking_for_s_ + std::max(dt, 0.0) : 0.0;
   const double moved_mm = std::hypot(hx - walk_from_x_mm_, hy - walk_from_y_mm_);
-  walked_ = walked_ || (walks && walking_for_s_ >= p.walk_s && moved_mm >= p.walk_mm);  // NaN: no walk
-  state_.walk_for_s = walking_for_s_, state_.walk_moved_mm = walks ? moved_mm : 0.0;
+  const bool long_enough = walks && walking_for_s_ >= p.walk_s;
+  walked_ = walked_ || (long_enough && moved_mm >= p.walk_mm);  // NaN: no walk
+  state_.pull_in_place = long_enough && !walked_;
+  state_.pull_s = walking_for_s_, state_.pull_moved_mm = moved_mm;
   still_for_s_ = v < p.still_speed_mm_s ? still_for_s_ + std::max(dt, 0.0) : 0.0;
   // Standing latches until they walk again: a hand drifting slower than a walk does not restart it.
   stood_ = !walks && (stood_ || (walked_ && still_for_s_ >= p.still_s));

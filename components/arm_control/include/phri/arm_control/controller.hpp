@@ -184,7 +184,7 @@ class ArmController {
   int clearanceRows(const ArmInput& in, double dt);
   int reachRow(int row);
   NearestPointResult nullspaceCorrection(int rows, int box_from);  // qp_'s rows; the box's from box_from
-  bool boxCannotMeetARow(int rows);  // of qp_'s first rows; computed once per step
+  bool boxCannotMeetARow(int rows) const;  // of qp_'s first rows
   void clearanceRow(const kin::PointJacobian& Ja, const kin::PointJacobian& Jb, double t, const Vec3& n, int row);
   void trackingCorrection(const Twist& v, std::uint8_t mask, Mode mode, double dt, Twist& v_out);
 
@@ -227,8 +227,6 @@ class ArmController {
   NearestPointProblem qp_, qp_null_;
   double reach_max_mm_ = 0;  // ReachParams: max_fraction of the full stretch
   NearestPointWorkspace qp_ws_;
-  int box_check_rows_ = -1;     // boxCannotMeetARow's rows this step (-1: not checked)
-  bool box_infeasible_ = false;
   JointVector qp_x_, qp_x0_;
   kin::PointJacobian J_part_;
   struct TrackedPoint {  // a constrained obstacle point, alpha-beta filtered (ClearanceParams::filter_time_s)

@@ -66,8 +66,10 @@ struct VesState {
   bool held_for_arm = false;   // the arm did not follow: the platform decelerates to rest
   bool not_led = false;        // nobody leads the hand: the platform decelerates to rest
   bool person_stopped = false; // the person walked, then stood still: the platform decelerates to rest
-  double walk_for_s = 0;       // how long the hand has been led at walk speed (PersonStopParams), 0: not
-  double walk_moved_mm = 0;    // how far the hand moved in the world over that time
+  // A pull at walk speed as long as a walk, the hand held in place in the world (no walk yet):
+  // the time and the hand's world motion so far (PersonStopParams).
+  bool pull_in_place = false;
+  double pull_s = 0, pull_moved_mm = 0;
   bool outwalked = false;      // the person out-walks the robot (OutwalkedParams): slow-down advice, top speed
   bool past_limits = false;    // phi1 or L2 outside its limits: the hand's admittance stiffens
   double follow_scale = 1;     // the VES's speeds were multiplied by this (ArmPoints::platform_scale, filtered)
@@ -103,7 +105,6 @@ class VesController {
   // One step: the arm's key points (frame {0}), the scan, dt.
   const BaseCommand& step(const ArmPoints& arm, const Ranges& scan, double dt);
   const VesState& state() const { return state_; }
-  bool walked() const { return walked_; }  // the person walked since they took the hand (PersonStopParams)
   const BaseCommand& command() const { return cmd_; }  // the last one (step or brakeStep)
   void reset();
   // After a disruption (this controller stalled past its command deadline) the drives have braked:
