@@ -25,18 +25,6 @@ const char* toString(ClearanceOutcome c) {
   return "unknown";
 }
 
-namespace {
-
-// The point on segment a + t ab nearest to o: t, and the unit vector from o to it (d = 0: none).
-double closest(const Vec3& a, const Vec3& ab, double inv_l2, const Vec3& o, Vec3& n, double& d) {
-  const Vec3 ao = o - a;
-  const double t = std::clamp(ao.dot(ab) * inv_l2, 0.0, 1.0);
-  const Vec3 e = t * ab - ao;
-  d = e.norm();
-  n = d > 1e-6 ? Vec3(e / d) : Vec3::Zero();
-  return t;
-}
-}  // namespace
 
 void ArmController::nearestToSegment(const ArmInput& in, const Vec3& a, const Vec3& ab, double inv_l2, bool packed,
                                      std::array<ClearanceCandidate, 4>& near) {
@@ -82,11 +70,18 @@ int ArmController::clearanceRows(const ArmInput& in, double dt) {
   const Vec3& W = kin::wrist(model_, data_);
   const Vec3& H = kin::hand(model_, data_);
   const Vec3 ends[4] = {S, E, W, H};
-  int rows = 0;
   const double inv_span = 1.0 / (cp.influence_mm - cp.safety_margin_mm);
   const double alpha = cp.filter_time_s > 0 ? dt / (cp.filter_time_s + dt) : 1.0;
   const double beta = cp.filter_time_s > 0 ? alpha * alpha / (2.0 - alpha) : 0.0;
-  for (auto& seg : tracked_next_) seg = {};
+  const auto& previous_all = tracked_[static_cast<std::size_t>(tracked_current_)];
+  auto& next = tracked_[static_cast<std::size_t>(1 - tracked_current_)];
+  for (auto& seg : next)
+    for (auto& tp : seg) tp.valid = false;
+  const kin::PointJacobian* Ja[3] = {nullptr, nullptr, nullptr};
+  const kin::PointJacobian* Jb[3] = {nullptr, nullptr, nullptr};
+  // Three passes: the candidates and their closest points, the distances (independent square roots
+  // and divisions, which then overlap), the rows in the same order as the candidates.
+  int count = 0;
   for (int k = 0; k < 3; ++k) {
     // The soft stage's nearest skeleton gap rules a segment out cheaply (float kernel: 1 mm slack).
     if (segment_gap_valid_ && segment_gap_[static_cast<std::size_t>(k)] - cp.link_radius_mm > cp.influence_mm + 1.0) continue;
@@ -97,10 +92,10 @@ int ArmController::clearanceRows(const ArmInput& in, double dt) {
     std::array<ClearanceCandidate, 4> near{};
     nearestToSegment(in, a, ab, inv_l2, segment_gap_valid_, near);
     if (!std::isfinite(near[0].gap)) continue;
-    const kin::PointJacobian& Ja = k == 0 ? shoulderJacobian() : k == 1 ? data_.J_elbow : data_.J_wrist;
+    Ja[k] = k == 0 ? &shoulderJacobian() : k == 1 ? &data_.J_elbow : &data_.J_wrist;
     if (k == 2) J_hand_lin_ = data_.J.topRows<3>();
-    const kin::PointJacobian& Jb = k == 0 ? data_.J_elbow : k == 1 ? data_.J_wrist : J_hand_lin_;
-    auto& previous = tracked_[static_cast<std::size_t>(k)];
+    Jb[k] = k == 0 ? &data_.J_elbow : k == 1 ? &data_.J_wrist : &J_hand_lin_;
+    const auto& previous = previous_all[static_cast<std::size_t>(k)];
     const int keep = cp.obstacles_per_segment;
     for (int c = 0; c < keep && std::isfinite(near[static_cast<std::size_t>(c)].gap); ++c) {
       const auto& o = in.obstacles[static_cast<std::size_t>(near[static_cast<std::size_t>(c)].index)];
@@ -117,19 +112,32 @@ int ArmController::clearanceRows(const ArmInput& in, double dt) {
         tp.position_mm = predicted + alpha * residual;
         tp.velocity_mm_s = prev.velocity_mm_s + (beta / dt) * residual;
       }
-      tracked_next_[static_cast<std::size_t>(k)][static_cast<std::size_t>(c)] = tp;
-      const Vec3& p = tp.position_mm;
-      Vec3 n;
-      double d = 0;
-      const double t = closest(a, ab, inv_l2, p, n, d);
-      if (d <= 1e-6) continue;
-      const double gap = d - o.radius_mm - cp.link_radius_mm;
-      clearanceRow(Ja, Jb, t, n, rows);
-      // d/dt g = n^T (J_p qdot - v_o): an obstacle coming closer tightens the row by its speed.
-      qp_.h[rows] = cp.approach_speed_mm_s * (gap - cp.safety_margin_mm) * inv_span - std::max(0.0, n.dot(tp.velocity_mm_s));
-      cmd_.min_link_gap_mm = std::min(cmd_.min_link_gap_mm, gap);
-      ++rows;
+      next[static_cast<std::size_t>(k)][static_cast<std::size_t>(c)] = tp;
+      // The point of the segment nearest to the tracked point: t, and e from the point to it.
+      RowCandidate& rc = row_candidates_[static_cast<std::size_t>(count++)];
+      const Vec3 ao = tp.position_mm - a;
+      rc.t = std::clamp(ao.dot(ab) * inv_l2, 0.0, 1.0);
+      rc.e = rc.t * ab - ao;
+      rc.segment = k;
+      rc.radius_mm = o.radius_mm;
+      rc.velocity_mm_s = tp.velocity_mm_s;
     }
+  }
+  for (int i = 0; i < count; ++i) {
+    RowCandidate& rc = row_candidates_[static_cast<std::size_t>(i)];
+    rc.d = rc.e.norm();
+    rc.n = rc.d > 1e-6 ? Vec3(rc.e / rc.d) : Vec3::Zero();
+  }
+  int rows = 0;
+  for (int i = 0; i < count; ++i) {
+    const RowCandidate& rc = row_candidates_[static_cast<std::size_t>(i)];
+    if (rc.d <= 1e-6) continue;
+    const double gap = rc.d - rc.radius_mm - cp.link_radius_mm;
+    clearanceRow(*Ja[rc.segment], *Jb[rc.segment], rc.t, rc.n, rows);
+    // d/dt g = n^T (J_p qdot - v_o): an obstacle coming closer tightens the row by its speed.
+    qp_.h[rows] = cp.approach_speed_mm_s * (gap - cp.safety_margin_mm) * inv_span - std::max(0.0, rc.n.dot(rc.velocity_mm_s));
+    cmd_.min_link_gap_mm = std::min(cmd_.min_link_gap_mm, gap);
+    ++rows;
   }
   return rows;
 }
@@ -149,8 +157,18 @@ void ArmController::clearanceRow(const kin::PointJacobian& Ja, const kin::PointJ
 NearestPointResult ArmController::nullspaceCorrection(int rows, int box_from) {
   // x = x0 + N z: rows G N z <= h - G x0, the nearest z (N is the task's nullspace projector).
   qp_null_.rows = rows;
-  qp_null_.G.topRows(box_from).noalias() = qp_.G.topRows(box_from).lazyProduct(N_);  // small: no GEMM blocking
-  qp_null_.h.head(box_from) = qp_.h.head(box_from) - qp_.G.topRows(box_from) * qp_x0_;
+  qp_null_.pairs_from = box_from;
+  if (n_ == 7) {
+    // The same numbers as the dynamic-size products below (dot7), without their size tests.
+    for (int r = 0; r < box_from; ++r) {
+      const double* g = &qp_.G(r, 0);
+      for (int c = 0; c < 7; ++c) qp_null_.G(r, c) = dot7(g, &N_(0, c));
+      qp_null_.h[r] = qp_.h[r] - dot7(g, qp_x0_.data());
+    }
+  } else {
+    qp_null_.G.topRows(box_from).noalias() = qp_.G.topRows(box_from).lazyProduct(N_);  // small: no GEMM blocking
+    qp_null_.h.head(box_from) = qp_.h.head(box_from) - qp_.G.topRows(box_from) * qp_x0_;
+  }
   // The box's rows +-e_i: their products are N's rows and x0's entries (the same numbers).
   for (int i = 0, m = box_from; m + 1 < rows; ++i, m += 2) {
     qp_null_.G.row(m) = N_.row(i), qp_null_.h[m] = qp_.h[m] - qp_x0_[i];
@@ -193,15 +211,21 @@ bool ArmController::boxCannotMeetARow(int rows) const {
 void ArmController::clearanceStage(const ArmInput& in, bool task_mode, double dt) {
   const bool obstacles = params_.clearance.enabled && in.obstacle_count > 0;
   int rows = obstacles ? clearanceRows(in, dt) : 0;
-  if (obstacles) tracked_ = tracked_next_;
-  else tracked_ = {};
+  if (obstacles) tracked_current_ = 1 - tracked_current_;  // this step's points are the next step's previous
+  else forgetTracked();
   cmd_.obstacle_rows = rows;
   if (params_.reach.enabled) rows = reachRow(rows);
   cmd_.clearance_rows = rows;
   if (rows == 0) return;
   qp_x0_ = cmd_.qdot;
   constexpr double kTol = 1e-9;
-  if (((qp_.G.topRows(rows) * qp_x0_).array() <= qp_.h.head(rows).array() + kTol).all()) {
+  bool met = true;
+  if (n_ == 7) {
+    for (int r = 0; r < rows && met; ++r) met = dot7(&qp_.G(r, 0), qp_x0_.data()) <= qp_.h[r] + kTol;
+  } else {
+    met = ((qp_.G.topRows(rows) * qp_x0_).array() <= qp_.h.head(rows).array() + kTol).all();
+  }
+  if (met) {
     cmd_.clearance = ClearanceOutcome::Met;
     return;
   }
@@ -216,11 +240,13 @@ void ArmController::clearanceStage(const ArmInput& in, bool task_mode, double dt
     cmd_.clearance = ClearanceOutcome::Nullspace;
   } else {
     qp_.rows = m;
+    qp_.pairs_from = rows;
     if (!box_infeasible && nearestFeasiblePoint(qp_, qp_x0_, qp_x_, qp_ws_) == NearestPointResult::Solved) {
       cmd_.clearance = task_mode ? ClearanceOutcome::TaskYield : ClearanceOutcome::Nullspace;
     } else {
       // Not within the limits: the rows alone, then the box (moving away as fast as allowed).
       qp_.rows = rows;
+      qp_.pairs_from = rows;
       nearestFeasiblePoint(qp_, qp_x0_, qp_x_, qp_ws_);
       cmd_.clearance = ClearanceOutcome::Unmet;
     }

@@ -135,7 +135,7 @@ void ArmController::advanceReference(double extra_s) {
 
 void ArmController::reset() {
   prev_qdot_.setZero(n_);
-  tracked_ = {};
+  forgetTracked();
   ref_valid_ = false;
   for (auto& g : obstacle_grad_filtered_) g.setZero(n_);
 }
@@ -280,7 +280,7 @@ const ArmCommand& ArmController::step(const ArmInput& in, double dt) {
     if (before != StepStatus::Ok && cmd_.status == StepStatus::Infeasible) cmd_.status = before;
     if (!bad && ((params_.clearance.enabled && in.obstacle_count > 0) || params_.reach.enabled))
       clearanceStage(in, task_step, dt);
-    else tracked_ = {};
+    else forgetTracked();
   } else {
     cmd_.qdot = qdot_ + qdot_null_;
   }

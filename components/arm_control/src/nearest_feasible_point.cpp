@@ -1,5 +1,6 @@
 #include "phri/arm_control/nearest_feasible_point.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -21,6 +22,41 @@ NearestPointWorkspace::NearestPointWorkspace(int n)
 namespace {
 static_assert(NearestPointProblem::kMaxRows <= 64, "the active rows are a 64-bit mask");
 
+// The most violated row not active: its index (-1: none above tol) and its violation.
+template <int N>
+int mostViolated(const NearestPointProblem& p, const kin::JointVector& x, std::uint64_t active, double tol, double& worst) {
+  worst = tol;
+  int row = -1;
+  // A last row without its pair is scanned alone.
+  const int pairs = std::max(0, std::min(p.pairs_from, p.rows));
+  const int singles_end = p.rows - (p.rows - pairs) % 2;
+  for (int i = 0; i < pairs; ++i) {
+    const double gx = N == 7 ? dot7(&p.G(i, 0), x.data()) : p.G.row(i).dot(x.transpose());
+    const double s = gx - p.h[i];
+    if (s > worst && !(active >> i & 1u)) worst = s, row = i;
+  }
+  // A pair (g, -g): -g x is -(g x) exactly (rounding is symmetric in sign).
+  for (int i = pairs; i < singles_end; i += 2) {
+    const double gx = N == 7 ? dot7(&p.G(i, 0), x.data()) : p.G.row(i).dot(x.transpose());
+    const double s = gx - p.h[i], s_neg = -gx - p.h[i + 1];
+    if (s > worst && !(active >> i & 1u)) worst = s, row = i;
+    if (s_neg > worst && !(active >> (i + 1) & 1u)) worst = s_neg, row = i + 1;
+  }
+  if (singles_end < p.rows) {
+    const int i = p.rows - 1;
+    const double s = (N == 7 ? dot7(&p.G(i, 0), x.data()) : p.G.row(i).dot(x.transpose())) - p.h[i];
+    if (s > worst && !(active >> i & 1u)) worst = s, row = i;
+  }
+  return row;
+}
+
+// a^T b over the n unknowns (dot7 for the arm's 7: the same number).
+inline double dotN(const double* a, const double* b, int n) {
+  if (n == 7) return dot7(a, b);
+  using V = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, 1>>;
+  return V(a, n).dot(V(b, n));
+}
+
 // r = M^-1 G_A g_p and z = g_p - G_A^T r for the active set (z: g_p's part in the active rows' nullspace).
 // M, the active rows' Gram matrix, is kept as rows join and leave (its entries are the same dot products).
 void directions(const NearestPointProblem& p, int row, NearestPointWorkspace& ws) {
@@ -29,7 +65,8 @@ void directions(const NearestPointProblem& p, int row, NearestPointWorkspace& ws
   ws.z = g;
   if (k == 0) return;
   ws.rhs.resize(k);
-  for (int i = 0; i < k; ++i) ws.rhs[i] = p.G.row(ws.active[static_cast<std::size_t>(i)]).dot(g.transpose());
+  const int n = static_cast<int>(p.G.cols());
+  for (int i = 0; i < k; ++i) ws.rhs[i] = dotN(&p.G(ws.active[static_cast<std::size_t>(i)], 0), &p.G(row, 0), n);
   ws.llt.compute(ws.M.topLeftCorner(k, k));
   ws.r.resize(k);
   ws.r = ws.llt.solve(ws.rhs);
@@ -39,9 +76,9 @@ void directions(const NearestPointProblem& p, int row, NearestPointWorkspace& ws
 // Row `row` joins the active set at its end: its row and column of M.
 void join(const NearestPointProblem& p, int row, double u, NearestPointWorkspace& ws) {
   const int k = ws.active_count;
-  const auto gk = p.G.row(row);
-  for (int j = 0; j < k; ++j) ws.M(k, j) = ws.M(j, k) = gk.dot(p.G.row(ws.active[static_cast<std::size_t>(j)]));
-  ws.M(k, k) = gk.dot(gk);
+  const int n = static_cast<int>(p.G.cols());
+  for (int j = 0; j < k; ++j) ws.M(k, j) = ws.M(j, k) = dotN(&p.G(row, 0), &p.G(ws.active[static_cast<std::size_t>(j)], 0), n);
+  ws.M(k, k) = dotN(&p.G(row, 0), &p.G(row, 0), n);
   ws.active[static_cast<std::size_t>(k)] = row;
   ws.u[k] = u;
   ++ws.active_count;
@@ -77,20 +114,17 @@ NearestPointResult nearestFeasiblePoint(const NearestPointProblem& p, const kin:
   const int max_iterations = 4 * (p.rows + n) + 8;
   for (int it = 0; it < max_iterations;) {
     // The most violated row not active (active rows hold with equality).
-    int row = -1;
     double worst = tol;
-    for (int i = 0; i < p.rows; ++i) {
-      const double s = p.G.row(i).dot(x.transpose()) - p.h[i];
-      if (s > worst && !(active >> i & 1u)) worst = s, row = i;
-    }
+    const int row = n == 7 ? mostViolated<7>(p, x, active, tol, worst) : mostViolated<Eigen::Dynamic>(p, x, active, tol, worst);
     if (row < 0) return NearestPointResult::Solved;
     double u_p = 0;
-    for (;; ++it) {
+    for (bool first = true;; ++it, first = false) {
       if (it >= max_iterations) return NearestPointResult::IterationLimit;
       directions(p, row, ws);
-      const double s = p.G.row(row).dot(x.transpose()) - p.h[row];
-      const double zz = ws.z.squaredNorm();
-      const double g2 = p.G.row(row).squaredNorm();
+      // The row's violation: the scan's number until x moves.
+      const double s = first ? worst : dotN(&p.G(row, 0), x.data(), n) - p.h[row];
+      const double zz = dotN(ws.z.data(), ws.z.data(), n);
+      const double g2 = dotN(&p.G(row, 0), &p.G(row, 0), n);
       // Partial step: the first active multiplier that reaches zero.
       double t_partial = std::numeric_limits<double>::infinity();
       int blocking = -1;

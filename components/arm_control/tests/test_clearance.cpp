@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 namespace {
@@ -57,6 +58,57 @@ TEST(NearestFeasiblePoint, ReportsAnEmptyPolyhedron) {
   kin::JointVector x0 = kin::JointVector::Zero(1), x(1);
   NearestPointWorkspace ws(1);
   EXPECT_EQ(nearestFeasiblePoint(p, x0, x, ws), NearestPointResult::Infeasible);
+}
+
+// dot7 stands in for Eigen's dynamic-size dot product in the solver and the stage: it must be the
+// same number to the bit (the controller's commands would differ otherwise), with random signs
+// and magnitudes that make the order of the sums matter.
+TEST(NearestFeasiblePoint, Dot7IsEigensDynamicDotToTheBit) {
+  std::mt19937 rng(5);
+  std::normal_distribution<double> g(0, 1);
+  std::uniform_int_distribution<int> e(-30, 30);
+  for (int trial = 0; trial < 100000; ++trial) {
+    kin::JointVector a(7), b(7);
+    for (int i = 0; i < 7; ++i) a[i] = std::ldexp(g(rng), e(rng)), b[i] = std::ldexp(g(rng), e(rng));
+    const double want = a.dot(b);
+    ASSERT_EQ(dot7(a.data(), b.data()), want) << "trial " << trial;
+    ASSERT_EQ(dot7(a.data(), a.data()), a.squaredNorm()) << "trial " << trial;
+  }
+}
+
+// Box rows declared as pairs (g, -g) are scanned with one product per pair: the same iterates,
+// to the bit, as the rows scanned one by one.
+TEST(NearestFeasiblePoint, PairedRowsGiveTheSameAnswerToTheBit) {
+  std::mt19937 rng(17);
+  std::normal_distribution<double> g(0, 1);
+  std::uniform_real_distribution<double> u(0, 1);
+  int differing_paths = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    const int n = trial % 2 ? 7 : 1 + trial % 7, m = 1 + static_cast<int>(u(rng) * 12);
+    NearestPointProblem plain;
+    plain.G.setZero(m + 2 * n, n);
+    plain.h.setZero(m + 2 * n);
+    plain.rows = m + 2 * n;
+    kin::JointVector x0(n), x_plain(n), x_pairs(n);
+    for (int i = 0; i < n; ++i) x0[i] = 3 * g(rng);
+    for (int r = 0; r < m; ++r) {
+      for (int i = 0; i < n; ++i) plain.G(r, i) = g(rng);
+      plain.h[r] = g(rng);
+    }
+    for (int i = 0; i < n; ++i) {  // a box, or rows of any matrix with their negatives
+      for (int j = 0; j < n; ++j) plain.G(m + 2 * i, j) = trial % 3 ? (i == j ? 1.0 : 0.0) : g(rng);
+      plain.G.row(m + 2 * i + 1) = -plain.G.row(m + 2 * i);
+      plain.h[m + 2 * i] = 1 + u(rng), plain.h[m + 2 * i + 1] = 1 + u(rng);
+    }
+    NearestPointProblem pairs = plain;
+    pairs.pairs_from = m;
+    NearestPointWorkspace ws_plain(n), ws_pairs(n);
+    const NearestPointResult r_plain = nearestFeasiblePoint(plain, x0, x_plain, ws_plain);
+    ASSERT_EQ(nearestFeasiblePoint(pairs, x0, x_pairs, ws_pairs), r_plain) << "trial " << trial;
+    for (int i = 0; i < n; ++i) ASSERT_EQ(x_pairs[i], x_plain[i]) << "trial " << trial << " joint " << i;
+    differing_paths += ws_plain.active_count > 1;
+  }
+  EXPECT_GT(differing_paths, 300);  // many problems with several active rows
 }
 
 kin::ChainModel lwa() {

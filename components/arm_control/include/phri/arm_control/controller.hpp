@@ -234,7 +234,19 @@ class ArmController {
     Vec3 velocity_mm_s = Vec3::Zero();
     bool valid = false;
   };
-  std::array<std::array<TrackedPoint, 4>, 3> tracked_{}, tracked_next_{};  // per segment
+  // Per segment, this step's and the last step's (double-buffered: only the valid flags are reset).
+  std::array<std::array<std::array<TrackedPoint, 4>, 3>, 2> tracked_{};
+  int tracked_current_ = 0;  // tracked_[tracked_current_]: the last step's points
+  void forgetTracked() {
+    for (auto& seg : tracked_[static_cast<std::size_t>(tracked_current_)])
+      for (auto& tp : seg) tp.valid = false;
+  }
+  struct RowCandidate {  // an obstacle point a row is built for: the segment's closest point to it
+    Vec3 e, n, velocity_mm_s;
+    double t, d, radius_mm;
+    int segment;
+  };
+  std::array<RowCandidate, 12> row_candidates_;  // 3 segments x up to 4 points
   JointVector last_q_;
   bool has_q_ = false;
   ArmCommand cmd_;

@@ -21,7 +21,19 @@ struct NearestPointProblem {
   Rows G;        // m x n
   RowValues h;   // m
   int rows = 0;  // m (G and h hold at least this many)
+  // Rows [pairs_from, rows) come in pairs (g, -g) (a box): one dot product per pair in the scans.
+  int pairs_from = kMaxRows;
 };
+
+// a^T b for 7 entries in the order of Eigen's dynamic-size dot product and lazy product on
+// two-lane packets (lanes (0, 2, 4) and (1, 3, 5), their sum, then the seventh product): the same
+// number to the bit, without the size tests of a dynamic-size reduction (the arm's 7 joints).
+inline double dot7(const double* a, const double* b) {
+  double l0 = a[0] * b[0], l1 = a[1] * b[1];
+  l0 += a[2] * b[2], l1 += a[3] * b[3];
+  l0 += a[4] * b[4], l1 += a[5] * b[5];
+  return (l0 + l1) + a[6] * b[6];
+}
 
 enum class NearestPointResult : std::uint8_t { Solved, Infeasible, IterationLimit };
 const char* toString(NearestPointResult r);
