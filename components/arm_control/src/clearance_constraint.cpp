@@ -26,40 +26,42 @@ const char* toString(ClearanceOutcome c) {
 }
 
 
-void ArmController::nearestToSegment(const ArmInput& in, const Vec3& a, const Vec3& ab, double inv_l2, bool packed,
+void ArmController::keepNearest(double gap, int index, std::array<ClearanceCandidate, 4>& near) const {
+  const int keep = params_.clearance.obstacles_per_segment;
+  if (!(gap < near[static_cast<std::size_t>(keep - 1)].gap)) return;
+  int at = keep - 1;
+  while (at > 0 && near[static_cast<std::size_t>(at - 1)].gap > gap) {
+    near[static_cast<std::size_t>(at)] = near[static_cast<std::size_t>(at - 1)];
+    --at;
+  }
+  near[static_cast<std::size_t>(at)] = {gap, index};
+}
+
+void ArmController::nearestToSegment(const ArmInput& in, const Vec3& a, const Vec3& ab, double inv_l2,
                                      std::array<ClearanceCandidate, 4>& near) {
+  // Without the soft stage's columns: each point in double, its gap rounded to float as the
+  // packed path's.
   const auto& cp = params_.clearance;
-  const int keep = cp.obstacles_per_segment;
-  if (packed) {
-    // The gaps of all points at once on the soft stage's float columns (padded packets; the
-    // padding is far away), then a scalar pass over the real ones.
-    using Col = Eigen::Map<const Eigen::Array<float, Eigen::Dynamic, 1>, Eigen::Aligned64>;
-    const int P = columns_.padded;
-    const Col X(columns_.x_mm.data(), P), Y(columns_.y_mm.data(), P), Z(columns_.z_mm.data(), P), R(columns_.radius_mm.data(), P);
-    const float ax = static_cast<float>(a.x()), ay = static_cast<float>(a.y()), az = static_cast<float>(a.z());
-    const float bx = static_cast<float>(ab.x()), by = static_cast<float>(ab.y()), bz = static_cast<float>(ab.z());
-    const float il2 = static_cast<float>(inv_l2), link = static_cast<float>(cp.link_radius_mm);
-    seg_t_.head(P) = (((X - ax) * bx + (Y - ay) * by + (Z - az) * bz) * il2).max(0.0f).min(1.0f);
-    seg_gap_.head(P) = ((seg_t_.head(P) * bx - (X - ax)).square() + (seg_t_.head(P) * by - (Y - ay)).square() +
-                        (seg_t_.head(P) * bz - (Z - az)).square()).sqrt() - R - link;
-  } else {
-    for (int j = 0; j < in.obstacle_count; ++j) {
-      const auto& o = in.obstacles[static_cast<std::size_t>(j)];
-      const Vec3 ao = o.position_mm - a;
-      const double t = std::clamp(ao.dot(ab) * inv_l2, 0.0, 1.0);
-      seg_gap_[j] = static_cast<float>((t * ab - ao).norm() - o.radius_mm - cp.link_radius_mm);
-    }
+  for (int j = 0; j < in.obstacle_count; ++j) {
+    const auto& o = in.obstacles[static_cast<std::size_t>(j)];
+    const Vec3 ao = o.position_mm - a;
+    const double t = std::clamp(ao.dot(ab) * inv_l2, 0.0, 1.0);
+    seg_gap_[j] = static_cast<float>((t * ab - ao).norm() - o.radius_mm - cp.link_radius_mm);
   }
   const float influence = static_cast<float>(cp.influence_mm);
-  for (int j = 0; j < in.obstacle_count; ++j) {
-    const double gap = seg_gap_[j];
-    if (!(seg_gap_[j] < influence) || !(gap < near[static_cast<std::size_t>(keep - 1)].gap)) continue;
-    int at = keep - 1;
-    while (at > 0 && near[static_cast<std::size_t>(at - 1)].gap > gap) {
-      near[static_cast<std::size_t>(at)] = near[static_cast<std::size_t>(at - 1)];
-      --at;
+  for (int j = 0; j < in.obstacle_count; ++j)
+    if (seg_gap_[j] < influence) keepNearest(seg_gap_[j], j, near);
+}
+
+void ArmController::nearestFromGaps(int segment, std::array<ClearanceCandidate, 4>& near) const {
+  // The points within the influence distance in index order (the bits), as the scan over all.
+  const auto& gaps = segment_gaps_.gap_mm[static_cast<std::size_t>(segment)];
+  const auto& within = segment_gaps_.within[static_cast<std::size_t>(segment)];
+  for (int w = 0; w < SegmentGaps::kWords; ++w) {
+    for (std::uint64_t m = within[static_cast<std::size_t>(w)]; m != 0; m &= m - 1) {
+      const int j = 64 * w + __builtin_ctzll(m);
+      keepNearest(gaps[static_cast<std::size_t>(j)], j, near);
     }
-    near[static_cast<std::size_t>(at)] = {gap, j};
   }
 }
 
@@ -82,15 +84,34 @@ int ArmController::clearanceRows(const ArmInput& in, double dt) {
   // Three passes: the candidates and their closest points, the distances (independent square roots
   // and divisions, which then overlap), the rows in the same order as the candidates.
   int count = 0;
+  bool on[3];
+  double inv_l2s[3];
+  SegmentInputs si{};
   for (int k = 0; k < 3; ++k) {
     // The soft stage's nearest skeleton gap rules a segment out cheaply (float kernel: 1 mm slack).
-    if (segment_gap_valid_ && segment_gap_[static_cast<std::size_t>(k)] - cp.link_radius_mm > cp.influence_mm + 1.0) continue;
+    on[k] = !(segment_gap_valid_ && segment_gap_[static_cast<std::size_t>(k)] - cp.link_radius_mm > cp.influence_mm + 1.0);
     const Vec3& a = ends[k];
     const Vec3 ab = ends[k + 1] - a;
     const double l2 = ab.squaredNorm();
-    const double inv_l2 = l2 > 1e-12 ? 1.0 / l2 : 0.0;
+    inv_l2s[k] = l2 > 1e-12 ? 1.0 / l2 : 0.0;
+    si.ax[k] = static_cast<float>(a.x()), si.ay[k] = static_cast<float>(a.y()), si.az[k] = static_cast<float>(a.z());
+    si.bx[k] = static_cast<float>(ab.x()), si.by[k] = static_cast<float>(ab.y()), si.bz[k] = static_cast<float>(ab.z());
+    si.inv_l2[k] = static_cast<float>(inv_l2s[k]);
+    si.on[k] = on[k];
+  }
+  // With the soft stage's float columns: every point's gap to all three segments in one pass.
+  if (segment_gap_valid_) {
+    si.link_mm = static_cast<float>(cp.link_radius_mm), si.influence_mm = static_cast<float>(cp.influence_mm);
+    segmentGaps(si, columns_, segment_gaps_, kernel_);
+  }
+  for (int k = 0; k < 3; ++k) {
+    if (!on[k]) continue;
+    const Vec3& a = ends[k];
+    const Vec3 ab = ends[k + 1] - a;
+    const double inv_l2 = inv_l2s[k];
     std::array<ClearanceCandidate, 4> near{};
-    nearestToSegment(in, a, ab, inv_l2, segment_gap_valid_, near);
+    if (segment_gap_valid_) nearestFromGaps(k, near);
+    else nearestToSegment(in, a, ab, inv_l2, near);
     if (!std::isfinite(near[0].gap)) continue;
     Ja[k] = k == 0 ? &shoulderJacobian() : k == 1 ? &data_.J_elbow : &data_.J_wrist;
     if (k == 2) J_hand_lin_ = data_.J.topRows<3>();

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <random>
 
 namespace {
@@ -109,6 +110,52 @@ TEST(NearestFeasiblePoint, PairedRowsGiveTheSameAnswerToTheBit) {
     differing_paths += ws_plain.active_count > 1;
   }
   EXPECT_GT(differing_paths, 300);  // many problems with several active rows
+}
+
+// The clearance stage's segment gaps: the AVX2 kernel's floats and bits are the portable kernel's
+// (the same operations, no FMA), and the bits are the gaps below the influence distance.
+TEST(SegmentGaps, BothKernelsGiveTheSameGapsAndBits) {
+  std::mt19937 rng(29);
+  std::uniform_real_distribution<double> u(-1, 1);
+  int within = 0;
+  for (int trial = 0; trial < 500; ++trial) {
+    std::array<Obstacle, kMaxObstacles> obstacles{};
+    const int count = trial % kMaxObstacles;
+    for (int j = 0; j < count; ++j) obstacles[static_cast<std::size_t>(j)] = {Vec3(400 * u(rng), 400 * u(rng), 400 * u(rng)), 20 + 20 * u(rng)};
+    ObstacleColumns cols;
+    cols.assign(obstacles, count);
+    SegmentInputs in{};
+    for (int k = 0; k < 3; ++k) {
+      const Vec3 a(200 * u(rng), 200 * u(rng), 200 * u(rng)), ab = k == 1 && trial % 4 == 0 ? Vec3::Zero() : Vec3(300 * u(rng), 300 * u(rng), 300 * u(rng));
+      in.ax[k] = static_cast<float>(a.x()), in.ay[k] = static_cast<float>(a.y()), in.az[k] = static_cast<float>(a.z());
+      in.bx[k] = static_cast<float>(ab.x()), in.by[k] = static_cast<float>(ab.y()), in.bz[k] = static_cast<float>(ab.z());
+      in.inv_l2[k] = ab.squaredNorm() > 1e-12 ? static_cast<float>(1.0 / ab.squaredNorm()) : 0.0f;
+      in.on[k] = (trial + k) % 5 != 0;
+    }
+    in.link_mm = 50, in.influence_mm = 150;
+    SegmentGaps portable, avx2;
+    segmentGaps(in, cols, portable, ObstacleKernel::Portable);
+    for (int k = 0; k < 3; ++k) {
+      for (int j = 0; j < count && in.on[k]; ++j) {
+        const bool bit = portable.within[static_cast<std::size_t>(k)][static_cast<std::size_t>(j / 64)] >> (j % 64) & 1u;
+        ASSERT_EQ(bit, portable.gap_mm[static_cast<std::size_t>(k)][static_cast<std::size_t>(j)] < in.influence_mm) << "trial " << trial;
+        within += bit;
+      }
+      for (int j = count; j < kMaxObstacles; ++j)
+        ASSERT_FALSE(portable.within[static_cast<std::size_t>(k)][static_cast<std::size_t>(j / 64)] >> (j % 64) & 1u) << "trial " << trial;
+    }
+    if (!obstacleKernelAvailable(ObstacleKernel::Avx2)) continue;
+    segmentGaps(in, cols, avx2, ObstacleKernel::Avx2);
+    for (int k = 0; k < 3; ++k) {
+      if (!in.on[k]) continue;
+      ASSERT_EQ(avx2.within[static_cast<std::size_t>(k)], portable.within[static_cast<std::size_t>(k)]) << "trial " << trial << " segment " << k;
+      for (int j = 0; j < count; ++j)
+        ASSERT_EQ(std::memcmp(&avx2.gap_mm[static_cast<std::size_t>(k)][static_cast<std::size_t>(j)],
+                              &portable.gap_mm[static_cast<std::size_t>(k)][static_cast<std::size_t>(j)], sizeof(float)), 0)
+            << "trial " << trial << " segment " << k << " point " << j;
+    }
+  }
+  EXPECT_GT(within, 1000);
 }
 
 kin::ChainModel lwa() {

@@ -54,6 +54,20 @@ struct PartPull {
   Vec3 on_a = Vec3::Zero(), on_b = Vec3::Zero();
   double nearest_gap_mm = 0;  // smallest gap (inf without obstacles)
 };
+// The clearance stage's candidates: for each segment on (S-E, E-W, W-H), every column point's gap
+// |closest - o| - r - link in single precision, and a bit per point whose gap is below the
+// influence distance. Both kernels do the same float operations in the same order (no FMA): the
+// same gaps, the same bits.
+struct SegmentInputs {
+  float ax[3], ay[3], az[3], bx[3], by[3], bz[3], inv_l2[3];
+  float link_mm, influence_mm;
+  bool on[3];
+};
+struct SegmentGaps {
+  static constexpr int kWords = kMaxObstacles / 64;
+  alignas(64) std::array<std::array<float, kMaxObstacles>, 3> gap_mm;
+  std::array<std::array<std::uint64_t, kWords>, 3> within;
+};
 // Portable: Eigen's float packets (SSE2, NEON). Avx2: 8 lanes with FMA, where the CPU has them.
 enum class ObstacleKernel : std::uint8_t { Portable, Avx2 };
 ObstacleKernel bestObstacleKernel();  // what this CPU runs best, decided once
@@ -63,6 +77,8 @@ const char* toString(ObstacleKernel kernel);
 void obstaclePulls(const std::array<LinkPart, kLinkParts>& parts, const ObstacleParams& params,
                    const ObstacleColumns& obstacles, std::array<PartPull, kLinkParts>& out,
                    ObstacleKernel kernel = bestObstacleKernel());
+void segmentGaps(const SegmentInputs& in, const ObstacleColumns& obstacles, SegmentGaps& out,
+                 ObstacleKernel kernel = bestObstacleKernel());
 
 struct ArmInput {
   JointVector q;                 // measured joint positions, rad
@@ -178,8 +194,10 @@ class ArmController {
     double gap = std::numeric_limits<double>::infinity();
     int index = -1;  // in the input's obstacles
   };
-  void nearestToSegment(const ArmInput& in, const Vec3& a, const Vec3& ab, double inv_l2, bool packed,
+  void nearestToSegment(const ArmInput& in, const Vec3& a, const Vec3& ab, double inv_l2,
                         std::array<ClearanceCandidate, 4>& near);
+  void nearestFromGaps(int segment, std::array<ClearanceCandidate, 4>& near) const;
+  void keepNearest(double gap, int index, std::array<ClearanceCandidate, 4>& near) const;
   void clearanceStage(const ArmInput& in, bool task_mode, double dt);
   int clearanceRows(const ArmInput& in, double dt);
   int reachRow(int row);
@@ -221,7 +239,8 @@ class ArmController {
   int first_obstacle_ = -1;  // the queue's first obstacle column (-1: none queued)
   // The clearance stage: the box the hard stage allows, the rows, the solver's workspace.
   JointArray box_lo_, box_hi_;
-  alignas(64) Eigen::Array<float, kMaxObstacles, 1> seg_t_, seg_gap_;  // per point, one segment at a time
+  alignas(64) Eigen::Array<float, kMaxObstacles, 1> seg_gap_;  // the unpacked path's gaps, one segment at a time
+  SegmentGaps segment_gaps_;  // the packed path's, all segments at once
   std::array<double, 3> segment_gap_{};  // the soft stage's nearest skeleton gap per segment, this step
   bool segment_gap_valid_ = false;
   NearestPointProblem qp_, qp_null_;
