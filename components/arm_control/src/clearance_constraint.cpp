@@ -117,23 +117,32 @@ int ArmController::clearanceRows(const ArmInput& in, double dt) {
     if (k == 2) J_hand_lin_ = data_.J.topRows<3>();
     Jb[k] = k == 0 ? &data_.J_elbow : k == 1 ? &data_.J_wrist : &J_hand_lin_;
     const auto& previous = previous_all[static_cast<std::size_t>(k)];
+    // Last step's points of this segment, predicted to now (once per segment, not per candidate).
+    Vec3 predicted[4];
+    for (int j = 0; j < 4; ++j)
+      predicted[j] = previous[static_cast<std::size_t>(j)].position_mm + previous[static_cast<std::size_t>(j)].velocity_mm_s * dt;
     const int keep = cp.obstacles_per_segment;
     for (int c = 0; c < keep && std::isfinite(near[static_cast<std::size_t>(c)].gap); ++c) {
       const auto& o = in.obstacles[static_cast<std::size_t>(near[static_cast<std::size_t>(c)].index)];
-      // Tracked: the nearest prediction of this segment's points last step (within 60 mm).
-      TrackedPoint tp{o.position_mm, Vec3::Zero(), true};
+      // Tracked: the first nearest prediction within 60 mm, chosen without branches (the order of
+      // the points makes them unpredictable).
       double best = 60.0 * 60.0;
-      for (const auto& prev : previous) {
-        if (!prev.valid) continue;
-        const Vec3 predicted = prev.position_mm + prev.velocity_mm_s * dt;
-        const double e2 = (predicted - o.position_mm).squaredNorm();
-        if (e2 >= best) continue;
-        best = e2;
-        const Vec3 residual = o.position_mm - predicted;
-        tp.position_mm = predicted + alpha * residual;
-        tp.velocity_mm_s = prev.velocity_mm_s + (beta / dt) * residual;
+      int from = -1;
+      for (int j = 0; j < 4; ++j) {
+        const double e2 = (predicted[j] - o.position_mm).squaredNorm();
+        const bool nearer = previous[static_cast<std::size_t>(j)].valid & (e2 < best);
+        best = nearer ? e2 : best;
+        from = nearer ? j : from;
       }
-      next[static_cast<std::size_t>(k)][static_cast<std::size_t>(c)] = tp;
+      TrackedPoint& tp = next[static_cast<std::size_t>(k)][static_cast<std::size_t>(c)];
+      tp.valid = true;
+      if (from < 0) {
+        tp.position_mm = o.position_mm, tp.velocity_mm_s.setZero();
+      } else {
+        const Vec3 residual = o.position_mm - predicted[from];
+        tp.position_mm = predicted[from] + alpha * residual;
+        tp.velocity_mm_s = previous[static_cast<std::size_t>(from)].velocity_mm_s + (beta / dt) * residual;
+      }
       // The point of the segment nearest to the tracked point: t, and e from the point to it.
       RowCandidate& rc = row_candidates_[static_cast<std::size_t>(count++)];
       const Vec3 ao = tp.position_mm - a;

@@ -16,6 +16,65 @@ const char* toString(NearestPointResult r) {
   return "unknown";
 }
 
+namespace {
+// a^T b over L >= 1 entries in the order of Eigen's dynamic-size reduction on two-lane packets
+// (two packet accumulators over blocks of four, a last packet, the lanes' sum, the odd tail).
+inline double eigenDot(const double* a, const double* b, int L) {
+  const int aligned = L / 2 * 2, aligned2 = L / 4 * 4;
+  if (aligned == 0) return a[0] * b[0];
+  double p0 = a[0] * b[0], q0 = a[1] * b[1];
+  if (aligned > 2) {
+    double p1 = a[2] * b[2], q1 = a[3] * b[3];
+    for (int i = 4; i < aligned2; i += 4) {
+      p0 += a[i] * b[i], q0 += a[i + 1] * b[i + 1];
+      p1 += a[i + 2] * b[i + 2], q1 += a[i + 3] * b[i + 3];
+    }
+    p0 += p1, q0 += q1;
+    if (aligned > aligned2) p0 += a[aligned2] * b[aligned2], q0 += a[aligned2 + 1] * b[aligned2 + 1];
+  }
+  double r = p0 + q0;
+  for (int i = aligned; i < L; ++i) r += a[i] * b[i];
+  return r;
+}
+}  // namespace
+
+void smallCholeskySolve(const kin::JointMatrix& M, int k, const double* b, double* x) {
+  double L[7][7];  // by column: L[j][i] is row i, column j (Eigen's column-major factor)
+  for (int j = 0; j < k; ++j)
+    for (int i = j; i < k; ++i) L[j][i] = M(i, j);
+  // llt_inplace::unblocked: stops at the first pivot <= 0, leaving the rest as it was.
+  for (int c = 0; c < k; ++c) {
+    double d = L[c][c];
+    if (c > 0) {
+      double s = L[0][c] * L[0][c];  // the row's squared norm, in order (a strided row)
+      for (int j = 1; j < c; ++j) s += L[j][c] * L[j][c];
+      d -= s;
+    }
+    if (d <= 0) break;
+    L[c][c] = d = std::sqrt(d);
+    if (c > 0)
+      for (int i = c + 1; i < k; ++i) {  // A21 -= A20 A10^T (a column-major gemv: each sum in order from 0)
+        double acc = 0;
+        for (int j = 0; j < c; ++j) acc += L[j][i] * L[j][c];
+        L[c][i] = L[c][i] + acc * -1.0;
+      }
+    for (int i = c + 1; i < k; ++i) L[c][i] /= d;
+  }
+  for (int i = 0; i < k; ++i) x[i] = b[i];
+  // L y = b (column-major, one panel): a zero entry neither divides nor updates.
+  for (int i = 0; i < k; ++i) {
+    if (x[i] == 0) continue;
+    x[i] /= L[i][i];
+    for (int t = i + 1; t < k; ++t) x[t] -= x[i] * L[i][t];
+  }
+  // L^T x = y (row-major view, one panel): each row's dot product with what is solved below it.
+  for (int m = 0; m < k; ++m) {
+    const int i = k - 1 - m;
+    if (m > 0) x[i] -= eigenDot(&L[i][i + 1], &x[i + 1], m);
+    if (x[i] != 0) x[i] /= L[i][i];
+  }
+}
+
 NearestPointWorkspace::NearestPointWorkspace(int n)
     : u(n), r(n), rhs(n), M(n, n), z(n), llt(n) {}
 
@@ -67,9 +126,13 @@ void directions(const NearestPointProblem& p, int row, NearestPointWorkspace& ws
   ws.rhs.resize(k);
   const int n = static_cast<int>(p.G.cols());
   for (int i = 0; i < k; ++i) ws.rhs[i] = dotN(&p.G(ws.active[static_cast<std::size_t>(i)], 0), &p.G(row, 0), n);
-  ws.llt.compute(ws.M.topLeftCorner(k, k));
   ws.r.resize(k);
-  ws.r = ws.llt.solve(ws.rhs);
+  if (k <= 7) {
+    smallCholeskySolve(ws.M, k, ws.rhs.data(), ws.r.data());
+  } else {
+    ws.llt.compute(ws.M.topLeftCorner(k, k));
+    ws.r = ws.llt.solve(ws.rhs);
+  }
   for (int i = 0; i < k; ++i) ws.z -= ws.r[i] * p.G.row(ws.active[static_cast<std::size_t>(i)]).transpose();
 }
 

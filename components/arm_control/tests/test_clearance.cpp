@@ -77,6 +77,36 @@ TEST(NearestFeasiblePoint, Dot7IsEigensDynamicDotToTheBit) {
   }
 }
 
+TEST(NearestFeasiblePoint, SmallCholeskySolveIsEigensLltToTheBit) {
+  std::mt19937 rng(23);
+  std::normal_distribution<double> g(0, 1);
+  int indefinite = 0, zeros = 0;
+  for (int trial = 0; trial < 30000; ++trial) {
+    const int k = 1 + trial % 7;
+    Eigen::Matrix<double, 7, 7> A;
+    for (int i = 0; i < 7; ++i)
+      for (int j = 0; j < 7; ++j) A(i, j) = std::ldexp(g(rng), static_cast<int>(g(rng) * 4));
+    kin::JointMatrix M(k, k);
+    // Gram matrices (as the solver's), nearly singular ones, and symmetric indefinite ones.
+    const Eigen::Matrix<double, 7, 7> S = trial % 5 == 0 ? Eigen::Matrix<double, 7, 7>(A + A.transpose())
+                                          : trial % 5 == 1 ? Eigen::Matrix<double, 7, 7>(A.leftCols(2) * A.leftCols(2).transpose())
+                                                           : Eigen::Matrix<double, 7, 7>(A * A.transpose());
+    M = S.topLeftCorner(k, k);
+    kin::JointVector b(k);
+    for (int i = 0; i < k; ++i) b[i] = trial % 3 == 0 && i % 2 == 0 ? 0.0 : g(rng);  // the solves skip zeros
+    Eigen::LLT<kin::JointMatrix> llt(M);
+    indefinite += llt.info() != Eigen::Success;
+    const kin::JointVector want = llt.solve(b);
+    double x[7];
+    smallCholeskySolve(M, k, b.data(), x);
+    for (int i = 0; i < k; ++i) {
+      zeros += want[i] == 0;
+      ASSERT_EQ(std::memcmp(&x[i], &want[i], sizeof(double)), 0) << "trial " << trial << " k " << k << " entry " << i << ": " << x[i] << " against " << want[i];
+    }
+  }
+  EXPECT_GT(indefinite, 3000);  // where Eigen's factorisation stops early, its solve goes on
+}
+
 // Box rows declared as pairs (g, -g) are scanned with one product per pair: the same iterates,
 // to the bit, as the rows scanned one by one.
 TEST(NearestFeasiblePoint, PairedRowsGiveTheSameAnswerToTheBit) {

@@ -35,6 +35,12 @@ inline double dot7(const double* a, const double* b) {
   return (l0 + l1) + a[6] * b[6];
 }
 
+// x = M^-1 b for k <= 7 (M: the top-left k x k), as Eigen's LLT computes and solves it, operation
+// for operation (its unblocked factorisation, its triangular solves with their zero tests and
+// dot products), without its dynamic-size set-up: the same numbers, also where M is not
+// positive definite (Eigen then solves with the factor as far as it got).
+void smallCholeskySolve(const kin::JointMatrix& M, int k, const double* b, double* x);
+
 enum class NearestPointResult : std::uint8_t { Solved, Infeasible, IterationLimit };
 const char* toString(NearestPointResult r);
 
