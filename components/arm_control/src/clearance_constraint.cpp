@@ -25,7 +25,6 @@ const char* toString(ClearanceOutcome c) {
   return "unknown";
 }
 
-
 void ArmController::keepNearest(double gap, int index, std::array<ClearanceCandidate, 4>& near) const {
   const int keep = params_.clearance.obstacles_per_segment;
   if (!(gap < near[static_cast<std::size_t>(keep - 1)].gap)) return;
