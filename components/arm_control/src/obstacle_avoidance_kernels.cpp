@@ -210,8 +210,8 @@ __attribute__((target("avx2,fma"))) void pullsAvx2(const KernelInputs& in, const
 }
 #endif
 
-// The clearance stage's segment gaps (SegmentGaps), portable: the Eigen expressions the stage used
-// per segment, then a bit per point below the influence distance.
+// The clearance stage's segment gaps (SegmentGaps), portable: Eigen's packets, an exact square
+// root, then a bit per point below the influence distance.
 void segmentGapsPortable(const SegmentInputs& in, const ObstacleColumns& o, SegmentGaps& out) {
   using Col = Eigen::Map<const Eigen::Array<float, Eigen::Dynamic, 1>, Eigen::Aligned64>;
   using Out = Eigen::Map<Eigen::Array<float, Eigen::Dynamic, 1>, Eigen::Aligned64>;
@@ -225,24 +225,17 @@ void segmentGapsPortable(const SegmentInputs& in, const ObstacleColumns& o, Segm
     const float ax = in.ax[k], ay = in.ay[k], az = in.az[k], bx = in.bx[k], by = in.by[k], bz = in.bz[k];
     Out G(out.gap_mm[k].data(), P);
     T = (((X - ax) * bx + (Y - ay) * by + (Z - az) * bz) * in.inv_l2[k]).max(0.0f).min(1.0f);
-    G = ((T * bx - (X - ax)).square() + (T * by - (Y - ay)).square() + (T * bz - (Z - az)).square()).sqrt() - R - in.link_mm;
+    G = (T * bx - (X - ax)).square() + (T * by - (Y - ay)).square() + (T * bz - (Z - az)).square();
+    // The exact square root (Eigen's packet sqrt is an approximation whose last bits differ between
+    // CPU makers), so that which points are candidates does not depend on the CPU.
+    for (int j = 0; j < P; ++j) t_buf[static_cast<std::size_t>(j)] = std::sqrt(G[j]);
+    G = T - R - in.link_mm;
     for (int j = 0; j < o.count; ++j)
       if (out.gap_mm[k][static_cast<std::size_t>(j)] < in.influence_mm) out.within[k][static_cast<std::size_t>(j >> 6)] |= std::uint64_t{1} << (j & 63);
   }
 }
 
 #ifdef PHRI_OBSTACLE_KERNEL_AVX2
-// Eigen's float sqrt on packets (EIGEN_FAST_MATH, its default): an approximate reciprocal square
-// root, one Newton step, denormals flushed to zero; the same operations on 8 lanes.
-__attribute__((target("avx2"))) inline __m256 eigenFastSqrt8(__m256 x) {
-  const __m256 minus_half_x = _mm256_mul_ps(x, _mm256_set1_ps(-0.5f));
-  const __m256 denormal = _mm256_andnot_ps(_mm256_cmp_ps(x, _mm256_setzero_ps(), _CMP_LT_OS),
-                                           _mm256_cmp_ps(x, _mm256_set1_ps(std::numeric_limits<float>::min()), _CMP_LT_OS));
-  __m256 r = _mm256_rsqrt_ps(x);
-  r = _mm256_mul_ps(r, _mm256_add_ps(_mm256_mul_ps(minus_half_x, _mm256_mul_ps(r, r)), _mm256_set1_ps(1.5f)));
-  return _mm256_andnot_ps(denormal, _mm256_mul_ps(x, r));
-}
-
 // The same operations, 8 points per packet, no FMA (so the same floats); the bits from a compare.
 __attribute__((target("avx2"))) void segmentGapsAvx2(const SegmentInputs& in, const ObstacleColumns& o, SegmentGaps& out) {
   const __m256 zero = _mm256_setzero_ps(), one = _mm256_set1_ps(1.0f);
@@ -261,7 +254,7 @@ __attribute__((target("avx2"))) void segmentGapsAvx2(const SegmentInputs& in, co
       t = _mm256_min_ps(_mm256_max_ps(t, zero), one);
       const __m256 dx = _mm256_sub_ps(_mm256_mul_ps(t, bx), rx), dy = _mm256_sub_ps(_mm256_mul_ps(t, by), ry);
       const __m256 dz = _mm256_sub_ps(_mm256_mul_ps(t, bz), rz);
-      const __m256 d = eigenFastSqrt8(_mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(dx, dx), _mm256_mul_ps(dy, dy)), _mm256_mul_ps(dz, dz)));
+      const __m256 d = _mm256_sqrt_ps(_mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(dx, dx), _mm256_mul_ps(dy, dy)), _mm256_mul_ps(dz, dz)));
       const __m256 gap = _mm256_sub_ps(_mm256_sub_ps(d, _mm256_load_ps(o.radius_mm.data() + j)), link);
       _mm256_store_ps(out.gap_mm[k].data() + j, gap);
       std::uint64_t bits = static_cast<std::uint32_t>(_mm256_movemask_ps(_mm256_cmp_ps(gap, influence, _CMP_LT_OQ)));
