@@ -80,33 +80,33 @@ int ArmController::clearanceRows(const ArmInput& in, double dt) {
     for (auto& tp : seg) tp.valid = false;
   const kin::PointJacobian* Ja[3] = {nullptr, nullptr, nullptr};
   const kin::PointJacobian* Jb[3] = {nullptr, nullptr, nullptr};
-  // Three passes: the candidates and their closest points, the distances (independent square roots
-  // and divisions, which then overlap), the rows in the same order as the candidates.
-  int count = 0;
-  bool on[3];
+  Vec3 abs[3];
   double inv_l2s[3];
   SegmentInputs si{};
   for (int k = 0; k < 3; ++k) {
     // The soft stage's nearest skeleton gap rules a segment out cheaply (float kernel: 1 mm slack).
-    on[k] = !(segment_gap_valid_ && segment_gap_[static_cast<std::size_t>(k)] - cp.link_radius_mm > cp.influence_mm + 1.0);
+    si.on[k] = !(segment_gap_valid_ && segment_gap_[static_cast<std::size_t>(k)] - cp.link_radius_mm > cp.influence_mm + 1.0);
     const Vec3& a = ends[k];
-    const Vec3 ab = ends[k + 1] - a;
+    abs[k] = ends[k + 1] - a;
+    const Vec3& ab = abs[k];
     const double l2 = ab.squaredNorm();
     inv_l2s[k] = l2 > 1e-12 ? 1.0 / l2 : 0.0;
     si.ax[k] = static_cast<float>(a.x()), si.ay[k] = static_cast<float>(a.y()), si.az[k] = static_cast<float>(a.z());
     si.bx[k] = static_cast<float>(ab.x()), si.by[k] = static_cast<float>(ab.y()), si.bz[k] = static_cast<float>(ab.z());
     si.inv_l2[k] = static_cast<float>(inv_l2s[k]);
-    si.on[k] = on[k];
   }
   // With the soft stage's float columns: every point's gap to all three segments in one pass.
   if (segment_gap_valid_) {
     si.link_mm = static_cast<float>(cp.link_radius_mm), si.influence_mm = static_cast<float>(cp.influence_mm);
     segmentGaps(si, columns_, segment_gaps_, kernel_);
   }
+  // Three passes: the candidates and their closest points, the distances (independent square roots
+  // and divisions, which then overlap), the rows in the same order as the candidates.
+  int count = 0;
   for (int k = 0; k < 3; ++k) {
-    if (!on[k]) continue;
+    if (!si.on[k]) continue;
     const Vec3& a = ends[k];
-    const Vec3 ab = ends[k + 1] - a;
+    const Vec3& ab = abs[k];
     const double inv_l2 = inv_l2s[k];
     std::array<ClearanceCandidate, 4> near{};
     if (segment_gap_valid_) nearestFromGaps(k, near);

@@ -86,26 +86,21 @@ template <int N>
 int mostViolated(const NearestPointProblem& p, const kin::JointVector& x, std::uint64_t active, double tol, double& worst) {
   worst = tol;
   int row = -1;
+  const auto gx = [&](int i) { return N == 7 ? dot7(&p.G(i, 0), x.data()) : p.G.row(i).dot(x.transpose()); };
+  const auto consider = [&](int i, double s) {
+    if (s > worst && !(active >> i & 1u)) worst = s, row = i;
+  };
   // A last row without its pair is scanned alone.
   const int pairs = std::max(0, std::min(p.pairs_from, p.rows));
   const int singles_end = p.rows - (p.rows - pairs) % 2;
-  for (int i = 0; i < pairs; ++i) {
-    const double gx = N == 7 ? dot7(&p.G(i, 0), x.data()) : p.G.row(i).dot(x.transpose());
-    const double s = gx - p.h[i];
-    if (s > worst && !(active >> i & 1u)) worst = s, row = i;
-  }
+  for (int i = 0; i < pairs; ++i) consider(i, gx(i) - p.h[i]);
   // A pair (g, -g): -g x is -(g x) exactly (rounding is symmetric in sign).
   for (int i = pairs; i < singles_end; i += 2) {
-    const double gx = N == 7 ? dot7(&p.G(i, 0), x.data()) : p.G.row(i).dot(x.transpose());
-    const double s = gx - p.h[i], s_neg = -gx - p.h[i + 1];
-    if (s > worst && !(active >> i & 1u)) worst = s, row = i;
-    if (s_neg > worst && !(active >> (i + 1) & 1u)) worst = s_neg, row = i + 1;
+    const double g = gx(i);
+    consider(i, g - p.h[i]);
+    consider(i + 1, -g - p.h[i + 1]);
   }
-  if (singles_end < p.rows) {
-    const int i = p.rows - 1;
-    const double s = (N == 7 ? dot7(&p.G(i, 0), x.data()) : p.G.row(i).dot(x.transpose())) - p.h[i];
-    if (s > worst && !(active >> i & 1u)) worst = s, row = i;
-  }
+  if (singles_end < p.rows) consider(p.rows - 1, gx(p.rows - 1) - p.h[p.rows - 1]);
   return row;
 }
 
