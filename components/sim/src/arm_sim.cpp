@@ -75,6 +75,7 @@ void ArmSim::commandDeadlineMissed(double t, double deadline_s) {
   // stale: braking then would fight the command just applied.
   if (!commanded_ || braking_ || t - last_cmd_t_ <= 1.5 * params_.command_period_s) return;
   braking_ = true;
+  brake_at_ = last_cmd_t_ + deadline_s;  // may lie inside the next (late) step: see step()
   fault(FaultKind::CommandDeadline, -1, t - last_cmd_t_, deadline_s, t, "braking at the acceleration limits (DDS deadline)");
 }
 
@@ -82,13 +83,20 @@ void ArmSim::step(double dt, double t) {
   const int n = model_.nq();
   if (commanded_ && !braking_ && t - last_cmd_t_ > params_.command_deadline_s) {
     braking_ = true;
+    brake_at_ = last_cmd_t_ + params_.command_deadline_s;
     fault(FaultKind::CommandDeadline, -1, t - last_cmd_t_, params_.command_deadline_s, t, "braking at the acceleration limits");
   }
+  // The part of this step before the watchdog fired (only a late step has one: the host held this
+  // simulator up) still at the commanded speeds, as the drives were then; braking after it.
+  const double before = braking_ ? std::clamp(brake_at_ - (t - dt), 0.0, dt) : 0.0;
+  if (before > 0)
+    for (int i = 0; i < n; ++i) q_[i] += v_[i] * before;
+  const double h = dt - before;
   if (braking_ || ramping_) {
     // Toward rest, or back to the last command, at the acceleration limits.
     bool caught_up = true;
     for (int i = 0; i < n; ++i) {
-      const double dv = model_.limits()[static_cast<std::size_t>(i)].max_acceleration_rad_s2 * dt;
+      const double dv = model_.limits()[static_cast<std::size_t>(i)].max_acceleration_rad_s2 * h;
       const double target = braking_ ? 0.0 : last_cmd_[i];
       v_[i] = std::abs(target - v_[i]) <= dv ? target : v_[i] + std::copysign(dv, target - v_[i]);
       caught_up = caught_up && v_[i] == target;
@@ -97,7 +105,7 @@ void ArmSim::step(double dt, double t) {
   }
   for (int i = 0; i < n; ++i) {
     const auto& l = model_.limits()[static_cast<std::size_t>(i)];
-    double next = q_[i] + v_[i] * dt;
+    double next = q_[i] + v_[i] * h;
     const double hi = l.max_rad + params_.tolerance, lo = l.min_rad - params_.tolerance;
     // Out while it would pass a limit, or sits at one still commanded outward (one excursion).
     const bool out = next > hi || next < lo || (q_[i] >= hi && last_cmd_[i] > 0) || (q_[i] <= lo && last_cmd_[i] < 0);

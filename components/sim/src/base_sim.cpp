@@ -71,7 +71,7 @@ void BaseSim::fault(FaultKind k, int axis, double value, double limit, double t,
 
 std::vector<Fault> BaseSim::takeFaults() { return std::exchange(faults_, {}); }
 
-bool BaseSim::command(const PlatformTwist& v, double t) {
+bool BaseSim::command(const PlatformTwist& v, double t, double written_s) {
   if (!std::isfinite(v.vx_mm_s) || !std::isfinite(v.vy_mm_s) || !std::isfinite(v.wz_rad_s)) {
     fault(FaultKind::BadCommand, -1, 0, 0, t, "non-finite platform command");
     return false;
@@ -84,7 +84,8 @@ bool BaseSim::command(const PlatformTwist& v, double t) {
   const int axes = p_.holonomic() ? 3 : 2;
   // Judged over the time since the last command; the first command after braking on a deadline is
   // not judged: the drives ramp back to it at their limits (as they always follow their setpoint).
-  const double period = commanded_ ? std::max(p_.command_period_s, t - last_cmd_t_) : p_.command_period_s;
+  double period = commanded_ ? std::max(p_.command_period_s, t - last_cmd_t_) : p_.command_period_s;
+  if (commanded_ && written_s - last_written_s_ > period) period = written_s - last_written_s_;  // false for NaN
   for (int i = 0; i < axes; ++i) {
     const double tol = 1e-6 * speed_limit_[i];
     if (std::abs(w[i]) > speed_limit_[i] + tol) {
@@ -96,6 +97,7 @@ bool BaseSim::command(const PlatformTwist& v, double t) {
   }
   setpoint_ = w;
   last_cmd_t_ = t;
+  last_written_s_ = written_s;
   commanded_ = true;
   braking_ = false;
   return true;
@@ -104,15 +106,18 @@ bool BaseSim::command(const PlatformTwist& v, double t) {
 void BaseSim::commandDeadlineMissed(double t, double deadline_s) {
   if (braking_ || (commanded_ && t - last_cmd_t_ <= 1.5 * p_.command_period_s)) return;  // stale (see ArmSim)
   braking_ = true;
+  // The drives' watchdog fired deadline_s after the last command; a late step of this simulator
+  // (the host held it up) may span that instant, and step() keeps the setpoint until it.
+  brake_at_ = last_cmd_t_ + deadline_s;
+  held_ = setpoint_;
   setpoint_.setZero();
   fault(FaultKind::CommandDeadline, -1, t - last_cmd_t_, deadline_s, t, "platform command stream silent");
 }
 
-void BaseSim::step(double dt, double t, const Primitives& world) {
-  if (commanded_ && !braking_ && t - last_cmd_t_ > p_.command_deadline_s) commandDeadlineMissed(t, p_.command_deadline_s);
+void BaseSim::advance(const Eigen::Vector3d& setpoint, double dt) {
   // The drives follow their setpoint within the acceleration limit.
   for (int i = 0; i < 3; ++i) {
-    const double dv = std::clamp(setpoint_[i] - actuators_[i], -accel_limit_[i] * dt, accel_limit_[i] * dt);
+    const double dv = std::clamp(setpoint[i] - actuators_[i], -accel_limit_[i] * dt, accel_limit_[i] * dt);
     actuators_[i] += dv;
   }
   v_ = fromActuators(actuators_);
@@ -136,6 +141,18 @@ void BaseSim::step(double dt, double t, const Primitives& world) {
   if (p_.odometry_slip > 0)
     for (int i = 0; i < 3; ++i) w[i] *= 1 + p_.odometry_slip * slip_(rng_);
   integrate(odom_, fromActuators(w));
+}
+
+void BaseSim::step(double dt, double t, const Primitives& world) {
+  if (commanded_ && !braking_ && t - last_cmd_t_ > p_.command_deadline_s) commandDeadlineMissed(t, p_.command_deadline_s);
+  // The part of this step before the watchdog fired (only a late step has one) at the old setpoint.
+  const double before = braking_ ? std::clamp(brake_at_ - (t - dt), 0.0, dt) : 0.0;
+  if (before > 0) {
+    advance(held_, before);
+    advance(setpoint_, dt - before);
+  } else {
+    advance(setpoint_, dt);
+  }
   int id = -1;
   clearance_ = signedDistance(world, pose_.position(), &id) - p_.footprint_radius_mm;
   const bool hit = clearance_ < 0;

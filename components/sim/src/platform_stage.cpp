@@ -43,8 +43,7 @@ class PlatformStage : public Stage {
         object_(ctx.participant, "phri/perception/tracked_object", sc_.sim.obstacle_rate_hz),
         twist_(ctx.participant, "phri/arm/hand_twist", sc_.sim.task_rate_hz),
         truth_(ctx.participant, "sim/ground_truth", sc_.sim.joint_state_rate_hz),
-        base_cmd_(ctx.participant, "cmd_vel", sc_.platform->control_rate_hz,
-                  [this](const geometry_msgs::msg::Twist& m) { onBase(m); }),
+        base_cmd_(ctx.participant, "cmd_vel", sc_.platform->control_rate_hz, {}, [this] { onBase(); }),
         heard_(ctx.participant, "phri/speech/utterance", 0, [this](const phri::msg::SpeechUtterance& u) { onHeard(u); }),
         ves_(ctx.participant, "phri/base/ves_state", 0,
              [this](const phri::msg::VesState& m) { base_inputs_ready_.store(m.inputs_ready()); }),
@@ -89,7 +88,7 @@ class PlatformStage : public Stage {
       std::lock_guard<std::mutex> lock(mutex_);
       if (base_pending_) {
         if (base_.braking()) logger_->info("platform commands resumed at t = {:.3f} s", t_);
-        base_.command(base_cmd_v_, t_);
+        base_.command(base_cmd_v_, t_, base_written_s_);
         base_pending_ = false;
         base_rest_reported_ = false;
       }
@@ -124,9 +123,15 @@ class PlatformStage : public Stage {
   kin::Vec3 handWorld() const {
     return base_.pose().pointToWorld(kin::hand(model_, data_), sc_.platform->arm_base_height_mm);
   }
-  void onBase(const geometry_msgs::msg::Twist& m) {
+  // After each sample became the reader's newest: the command with its writer's time, which
+  // judges its step when this simulator applies it late (BaseSim::command).
+  void onBase() {
     std::lock_guard<std::mutex> lock(mutex_);
+    std::int64_t written_ns = 0;
+    if (!base_cmd_.latest(base_msg_, nullptr, &written_ns)) return;
+    const auto& m = base_msg_;
     base_cmd_v_ = {m.linear().x() * 1e3, m.linear().y() * 1e3, m.angular().z()};  // ROS units in, mm inside
+    base_written_s_ = 1e-9 * static_cast<double>(written_ns);
     base_pending_ = true;
   }
   void publishTruth() {    const auto& p = base_.pose();
@@ -295,6 +300,8 @@ class PlatformStage : public Stage {
   phri::dds::Writer<phri::msg::GroundTruthPubSubType> truth_;
   std::mutex mutex_;
   sim::PlatformTwist base_cmd_v_;
+  geometry_msgs::msg::Twist base_msg_;
+  double base_written_s_ = 0;
   bool base_pending_ = false;
   std::atomic<bool> base_deadline_{false};
   phri::dds::Reader<geometry_msgs::msg::TwistPubSubType> base_cmd_;

@@ -170,3 +170,36 @@ TEST(WriterWatch, ReportsASecondWriterOncePerRise) {
   EXPECT_TRUE(w.check(2, 0.6));   // and a second again
 }
 }  // namespace
+
+// As the platform's drives: a step that a host stall made late spans the watchdog's instant; the
+// modules kept their speed until it and braked after it, as in small steps.
+TEST(ArmSim, ALateStepBrakesOnlyFromTheWatchdogsInstant) {
+  const auto m = lwa();
+  for (const bool dds_event : {false, true}) {
+    ArmSim fine(m, kin::JointVector::Zero(7), {0.01, 0.02, 1e-6}), late(m, kin::JointVector::Zero(7), {0.01, 0.02, 1e-6});
+    kin::JointVector v = kin::JointVector::Zero(7);
+    const double step = 0.5 * m.limits()[0].max_acceleration_rad_s2 * 0.01;
+    double t = 0;
+    for (int k = 0; k < 20; ++k) {
+      v[0] += step;
+      for (ArmSim* a : {&fine, &late}) {
+        a->command(v, t);
+        for (int s = 1; s <= 10; ++s) a->step(0.001, t + s * 0.001);
+      }
+      t += 0.01;
+    }
+    t -= 0.01;  // the last command's time; both stepped 10 ms past it
+    for (int s = 11; s <= 16; ++s) fine.step(0.001, t + s * 0.001), late.step(0.001, t + s * 0.001);
+    if (dds_event) late.commandDeadlineMissed(t + 0.016, 0.018);
+    for (int s = 17; s <= 40; ++s) {
+      if (dds_event && s == 19) fine.commandDeadlineMissed(t + 0.018, 0.018);
+      fine.step(0.001, t + s * 0.001);
+    }
+    late.step(0.024, t + 0.040);
+    ASSERT_TRUE(late.braking());
+    const double a = m.limits()[0].max_acceleration_rad_s2, braked_for = dds_event ? 0.022 : 0.020;
+    EXPECT_NEAR(late.qdot()[0], v[0] - a * braked_for, 1e-12) << (dds_event ? "DDS event" : "own watchdog");
+    EXPECT_NEAR(late.qdot()[0], fine.qdot()[0], 1e-12);
+    EXPECT_NEAR(late.q()[0], fine.q()[0], 1e-3);  // one step at its end speed: a h^2 / 2 = 7e-4 rad
+  }
+}

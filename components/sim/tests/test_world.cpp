@@ -303,3 +303,59 @@ TEST(Pose2, FramesRoundTripAndTurnWithTheYaw) {
   EXPECT_NEAR((quarter.pointToWorld(Eigen::Vector3d(1, 0, 0), 1000) - Eigen::Vector3d(0, 1, 1000)).norm(), 0, 1e-12);
 }
 }  // namespace
+
+// A host stall holds the simulator up and its next step spans the drives' watchdog: they kept the
+// setpoint until the watchdog fired and braked only after it, as in small steps (found in a soak
+// beside a build: braking over the whole late step made the drives slower than any odometry said,
+// and the controller's resumption from the measured speed then asked more than 12 rad/s^2).
+TEST(BaseSim, ALateStepBrakesOnlyFromTheWatchdogsInstant) {
+  for (const bool dds_event : {false, true}) {
+    BaseSim fine(BaseParams{}, {0, 0, 0}), late(BaseParams{}, {0, 0, 0});
+    Primitives none;
+    double t = 0;
+    for (int k = 1; k <= 30; ++k) {  // up to 300 mm/s within the limits
+      t = k * 0.02;
+      for (BaseSim* b : {&fine, &late}) {
+        b->command({10.0 * k, 0, 0}, t);
+        for (int s = 1; s <= 20; ++s) b->step(0.001, t + s * 0.001, none);
+      }
+    }
+    // Silent from t: 31 ms in small steps for both, then 29 ms in one step for one of them.
+    for (int s = 1; s <= 31; ++s) fine.step(0.001, t + s * 0.001, none), late.step(0.001, t + s * 0.001, none);
+    if (dds_event) late.commandDeadlineMissed(t + 0.031, 0.035);  // the event fired while it was held
+    for (int s = 32; s <= 60; ++s) {
+      if (dds_event && s == 36) fine.commandDeadlineMissed(t + 0.035, 0.035);
+      fine.step(0.001, t + s * 0.001, none);
+    }
+    late.step(0.029, t + 0.060, none);
+    ASSERT_TRUE(late.braking());
+    const double braked_for = dds_event ? 0.025 : 0.020;
+    EXPECT_NEAR(late.twist().vx_mm_s, 300 - 1200 * braked_for, 1e-9) << (dds_event ? "DDS event" : "own watchdog");
+    EXPECT_NEAR(late.twist().vx_mm_s, fine.twist().vx_mm_s, 1e-9);
+    // The pose: one step integrates at its end speed (semi-implicit): a h^2 / 2 short (0.24-0.38 mm).
+    EXPECT_NEAR(late.pose().x_mm, fine.pose().x_mm, 0.55 * 1200 * braked_for * braked_for);
+  }
+}
+
+// A late simulator applies its commands later than they were sent, and may skip some: the step
+// between two it applies is judged over the time between their writing when that is longer (seen
+// in a soak: the simulator starved 100 ms while base control braked smoothly at its limits; the
+// commands it then applied 17 ms apart were 60 ms apart when written).
+TEST(BaseSim, JudgesACommandsStepOverTheTimeBetweenItsWritingWhenLonger) {
+  for (const bool excess : {false, true}) {
+    BaseSim base(BaseParams{}, {0, 0, 0});
+    Primitives none;
+    const double a = 1200;  // mm/s^2: 12 rad/s^2 on 100 mm wheels
+    double t = 0;
+    for (int k = 1; k <= 25; ++k) {  // up to 200 mm/s, on time
+      t = k * 0.02;
+      base.command({std::min(200.0, 10.0 * k), 0, 0}, t, 100 + t);
+      for (int s = 1; s <= 20; ++s) base.step(0.001, t + s * 0.001, none);
+    }
+    ASSERT_EQ(base.faultCount(), 0u);
+    // Applied 20 ms after the last, three 20 ms steps of 0.9 a lower: written 60 ms after it (the
+    // two between were skipped), or 20 ms after it (an excess).
+    base.command({200 - 3 * 0.9 * a * 0.02, 0, 0}, t + 0.02, 100 + t + (excess ? 0.02 : 0.06));
+    EXPECT_EQ(base.faultCount(), excess ? 2u : 0u) << (excess ? "three steps in 20 ms" : "three steps in 60 ms");
+  }
+}

@@ -50,7 +50,7 @@ class ArmSim {
   // period); after braking on a deadline the drives ramp back to the commands at their limits.
   bool command(const JointVector& qdot, double t);
   // The command stream missed its deadline (the DDS event, deadline_s: the limit the fault reports):
-  // brake now.
+  // brake from the watchdog's instant, deadline_s after the last command.
   void commandDeadlineMissed(double t, double deadline_s);
   // Advances the arm by dt ending at sim time t.
   void step(double dt, double t);
@@ -73,6 +73,7 @@ class ArmSim {
   ArmSimParams params_;
   JointVector q_, v_, last_cmd_;
   double last_cmd_t_ = 0;
+  double brake_at_ = 0;  // sim time the watchdog fired (braking)
   bool commanded_ = false, braking_ = false, ramping_ = false;
   std::vector<bool> position_fault_active_;
   std::vector<Fault> faults_;

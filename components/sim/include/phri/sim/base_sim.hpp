@@ -7,6 +7,7 @@
 #include "phri/sim/world.hpp"
 
 #include <array>
+#include <limits>
 #include <random>
 
 namespace phri::sim {
@@ -43,8 +44,11 @@ class BaseSim {
   BaseSim(const BaseParams& p, const Pose2& start, unsigned seed = 1);
   // A velocity command at time t. Non-finite commands are refused; a lateral speed on a
   // differential drive is a bad command; excess speed or acceleration is recorded, and the drive
-  // saturates at its limit as real drives do.
-  bool command(const PlatformTwist& v, double t);
+  // saturates at its limit as real drives do. `written_s` (optional): when its writer wrote it,
+  // on any clock of that writer; its step is judged over the longer of the two intervals since the
+  // last command, so that a late simulator, which applies a command later than it was sent, does
+  // not count the controller's steps over its own lateness.
+  bool command(const PlatformTwist& v, double t, double written_s = std::numeric_limits<double>::quiet_NaN());
   void commandDeadlineMissed(double t, double deadline_s);  // the DDS event; deadline_s: the limit reported
   // Advances by dt ending at t; checks the footprint against `world`.
   void step(double dt, double t, const Primitives& world);
@@ -68,13 +72,17 @@ class BaseSim {
   // Wheel (or axis) speeds of a platform twist and back.
   Eigen::Vector3d toActuators(const PlatformTwist& v) const;
   PlatformTwist fromActuators(const Eigen::Vector3d& w) const;
+  // The drives toward a setpoint for dt, and the pose and odometry over it.
+  void advance(const Eigen::Vector3d& setpoint, double dt);
 
   BaseParams p_;
   Pose2 pose_, odom_;
   PlatformTwist v_;
   Eigen::Vector3d actuators_ = Eigen::Vector3d::Zero(), setpoint_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d held_ = Eigen::Vector3d::Zero();  // the setpoint when the watchdog fired
+  double brake_at_ = 0;                             // sim time the watchdog fired (braking)
   Eigen::Vector3d speed_limit_, accel_limit_;
-  double last_cmd_t_ = 0, clearance_ = std::numeric_limits<double>::infinity(), contact_approach_mm_s_ = 0;
+  double last_cmd_t_ = 0, last_written_s_ = std::numeric_limits<double>::quiet_NaN(), clearance_ = std::numeric_limits<double>::infinity(), contact_approach_mm_s_ = 0;
   bool commanded_ = false, braking_ = false, in_collision_ = false;
   std::mt19937 rng_;
   std::normal_distribution<double> slip_{0.0, 1.0};
