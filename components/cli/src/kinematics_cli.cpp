@@ -1,10 +1,11 @@
-// phri kinematics fk|jacobian|ik|psi|singularity --robot FILE ...: JSON on stdout,
+// phri kinematics fk|jacobian|ik|psi|singularity|singularities --robot FILE ...: JSON on stdout,
 // lengths in mm, angles in rad (or degrees with --deg).
 #include "exit_codes.hpp"
 #include "list_option.hpp"
 #include "phri/core/config.hpp"
 #include "phri/kinematics/kinematics.hpp"
 #include "phri/kinematics/singularity.hpp"
+#include "phri/kinematics/singularity_search.hpp"
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -28,6 +29,9 @@ struct Args {
   bool deg = false;
   std::vector<int> branch{-1, -1, -1};
   double threshold = 5.0;  // degrees
+  int starts = 1500;
+  unsigned seed = 1;
+  bool check = false;
 };
 
 kin::JointVector parseQ(const Args& a, const kin::ChainModel& m) {
@@ -110,6 +114,42 @@ int run(const std::string& cmd, const Args& a) {
     json near = json::array();
     for (const auto& n : r.near) near.push_back({{"condition", n.name}, {"distance", outAngle(a, n.distance_rad)}});
     out["near"] = near;
+  } else if (cmd == "singularities") {
+    if (a.starts < 1) throw std::invalid_argument("--starts: expected at least 1, got " + std::to_string(a.starts));
+    kin::SingularitySearchSettings s;
+    s.starts = a.starts, s.seed = a.seed;
+    const auto r = kin::searchSingularities(model, s);
+    out["descents"] = r.descents, out["converged"] = r.converged, out["unidentified"] = r.unidentified;
+    json fams = json::array();
+    int unlisted = 0;
+    for (const auto& f : r.families) {
+      json joints = json::array();
+      // Values to 1e-6 rad (the descents end within about 1e-10 of the set).
+      for (const auto& [j, v] : f.joints) joints.push_back({{"joint", j + 1}, {"value", outAngle(a, std::round(v * 1e6) / 1e6)}});
+      json fam = {{"joints", joints}, {"points", f.points}, {"listed_as", f.listed_as.empty() ? json() : json(f.listed_as)}};
+      if (!f.related.empty()) {
+        json rel = json::array();
+        for (int j : f.related) rel.push_back(j + 1);
+        fam["related"] = rel;  // singular only in combination
+        if (f.relation_sign != 0) {
+          char buf[96];
+          std::snprintf(buf, sizeof buf, "q%d %c q%d = %.3f %s (mod %s)", f.related[0] + 1, f.relation_sign > 0 ? '+' : '-',
+                        f.related[1] + 1, outAngle(a, f.relation_rad), a.deg ? "deg" : "rad", a.deg ? "180" : "pi");
+          fam["relation"] = buf;
+        }
+      }
+      fams.push_back(fam);
+      unlisted += f.listed_as.empty();
+    }
+    out["families"] = fams;
+    out["not_found"] = r.not_found;
+    std::cout << out.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+    if (a.check && (unlisted > 0 || !r.not_found.empty())) {
+      std::cerr << "phri kinematics singularities: the robot file's list differs from the search: " << r.not_found.size()
+                << " listed not found, " << unlisted << " found not listed\n";
+      return cli::kExitFailure;
+    }
+    return 0;
   }
   std::cout << out.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
   return 0;
@@ -125,7 +165,8 @@ void addCommands(CLI::App& app, int& rc) {
       {"jacobian", "geometric Jacobian 6xN at the hand (Eq 3.50)"},
       {"ik", "closed-form IK with the arm angle psi (S-R-S 7-DOF only)"},
       {"psi", "arm angle psi of a configuration"},
-      {"singularity", "manipulability, sigma_min and the singular families near q"}};
+      {"singularity", "manipulability, sigma_min and the singular families near q"},
+      {"singularities", "search the joint space for the singular families and compare with the robot file's list"}};
   for (const auto& [name, help] : cmds) {
     auto* s = k->add_subcommand(name, help);
     s->add_option("--robot", args.robot, "robot YAML (config/robots/...)")->required()->check(CLI::ExistingFile);
@@ -136,6 +177,10 @@ void addCommands(CLI::App& app, int& rc) {
       cli::addList(s, "--rpy", args.rpy, "roll,pitch,yaw: R = Rz(yaw) Ry(pitch) Rx(roll)", 3)->required();
       s->add_option("--psi", args.psi, "arm angle psi")->required();
       cli::addList(s, "--branch", args.branch, "signs of theta2,theta4,theta6 (default -1,-1,-1, the thesis's)", 3);
+    } else if (cmd == "singularities") {
+      s->add_option("--starts", args.starts, "random configurations to descend from (default 1500)");
+      s->add_option("--seed", args.seed, "seed of the random configurations (default 1)");
+      s->add_flag("--check", args.check, "exit 1 when the search and the robot file's list differ");
     } else {
       cli::addList(s, "--q", args.q, "joint values v1,...,vN")->required();
     }

@@ -15,6 +15,8 @@ check fk-bad-number "--q: expected a finite number, got 'x'" "$phri" kinematics 
 check jacobian-shape '{"J":[[' "$phri" kinematics jacobian --robot "$robot" --q 0.1,0.2,0.3,0.4,0.5,0.6,0.7
 check psi '{"psi":' "$phri" kinematics psi --robot "$robot" --q 0,-10,100,-90,-60,120,40 --deg
 check singularity '"near":[{"condition":"shoulder_theta2_0_theta3_90","distance":0.0}' "$phri" kinematics singularity --robot "$robot" --q 0,0,90,-50,20,30,40 --deg
+check singularities '"listed_as":"elbow_stretched"' "$phri" kinematics singularities --robot "$robot" --starts 300 --check
+check singularities-starts 'phri kinematics singularities: --starts: expected at least 1, got 0' "$phri" kinematics singularities --robot "$robot" --starts 0
 check ik-unreachable 'phri kinematics ik: ik: pose unreachable' "$phri" kinematics ik --robot "$robot" --position 3000,0,0 --rpy 0,0,0 --psi 0
 # ik then fk returns the pose it was given.
 q=$("$phri" kinematics ik --robot "$robot" --position 300,-900,-200 --rpy 0.3,-0.4,1.1 --psi 0.5 | sed 's/.*\[\(.*\)\].*/\1/')
