@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=RelWithDebInfo
 
-.PHONY: npm-test-deps fault-matrix estop-campaign soak-live all deps build test demo bench soak-base-stall soak-arm-stall campaigns perception-campaign clean
+.PHONY: reproduce npm-test-deps fault-matrix estop-campaign soak-live all deps build test demo bench soak-base-stall soak-arm-stall campaigns perception-campaign clean
 
 all: build
 
@@ -78,6 +78,11 @@ campaigns: build
 perception-campaign: build
 	mkdir -p $(BUILD)/runs
 	$(BUILD)/bin/phri perception evaluate --sequences 200 --seed 1000 --out $(BUILD)/runs/perception_campaign.md
+
+# docs/reproduction.md: every figure row of config/reproduction.yaml run offline under each
+# constant set (docs/reproduction.md says how); the test reproduction_current checks it is current.
+reproduce: build
+	python3 scripts/reproduce.py $(BUILD)/bin/phri docs/reproduction.md --work $(BUILD)/runs/reproduce
 
 clean:
 	rm -rf $(BUILD)

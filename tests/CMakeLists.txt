@@ -8,6 +8,11 @@ add_test(NAME golden_metrics
          COMMAND bash ${PHRI_SOURCE_DIR}/tests/golden/check.sh $<TARGET_FILE:phri> ${CMAKE_BINARY_DIR}/runs/golden)
 add_test(NAME golden_metrics_diff_selftest COMMAND python3 ${PHRI_SOURCE_DIR}/tests/golden/selftest.py)
 set_tests_properties(golden_metrics golden_metrics_diff_selftest PROPERTIES LABELS unit)
+# docs/reproduction.md is what `make reproduce` writes now (scripts/reproduce.py --check).
+add_test(NAME reproduction_current
+         COMMAND python3 ${PHRI_SOURCE_DIR}/scripts/reproduce.py $<TARGET_FILE:phri> --check ${PHRI_SOURCE_DIR}/docs/reproduction.md
+                 --work ${CMAKE_BINARY_DIR}/runs/reproduce_check --jobs 2)
+set_tests_properties(reproduction_current PROPERTIES LABELS unit)
 add_test(NAME cli_exit_codes COMMAND bash ${PHRI_SOURCE_DIR}/tests/cli/test_exit_codes.sh $<TARGET_FILE:phri> ${PHRI_SOURCE_DIR})
 set_tests_properties(cli_exit_codes PROPERTIES LABELS unit)
 add_test(NAME supervisor_bad_input COMMAND bash ${PHRI_SOURCE_DIR}/tests/cli/test_supervisor_bad_input.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} 227)

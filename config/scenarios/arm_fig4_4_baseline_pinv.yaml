@@ -1,7 +1,8 @@
 # Fig 4.4 (A, B), baseline: the thesis's plain pseudo-inverse (Eq 3.52), no behaviour, no hard stage.
 # The arm passes within 1 deg of theta2 = 0 ^ theta3 = 90 deg (t = 3.5 s) and the joint velocities
 # spike: measured peak 32.7 deg/s from a cruise of ~5 deg/s, accelerations 3x their limit.
-# (The errata reports > 1000 deg/s; with this arm and start the path misses the singularity by ~1 deg.)
+# (From this start the path misses the singularity by ~1 deg; arm_fig4_4_baseline_pinv_crossing
+# starts 0.145 deg away in joint 1 and passes through it: 1514 deg/s.)
 name: arm_fig4_4_baseline_pinv
 description: plain Moore-Penrose pseudo-inverse through the singularity (velocity spike)
 robot: ../robots/aros.yaml

@@ -66,7 +66,9 @@ void calibrateContact(const Scenario& sc, ContactRig& rig) {
 
 // The contact's and the pulls' metrics (Fig 5.5, 5.6), accumulated step by step.
 struct ContactMetrics {
+  static constexpr double kLevelRad = 5 * kDeg;  // "level": the tool axis within 5 deg of its start
   double contact_min = kInf, contact_max = 0, max_tilt = 0, max_idle_speed = 0;
+  double level_min = kInf, level_max = -kInf, tilted_min = kInf, tilted_max = -kInf;
   std::vector<std::optional<Vec3>> pull_start;
   std::vector<Vec3> pull_end;
   Vec3 last_hand = Vec3::Zero();
@@ -77,6 +79,12 @@ struct ContactMetrics {
     if (c.surface_z_mm) {
       m["contact_force_min_n"] = contact_min;
       m["contact_force_max_n"] = contact_max;
+      // While the hand is level and while it is tilted (null: never).
+      auto orNull = [](double v) { return std::isfinite(v) ? std::optional<double>(v) : std::nullopt; };
+      m["contact_force_level_min_n"] = orNull(level_min);
+      m["contact_force_level_max_n"] = orNull(level_max);
+      m["contact_force_tilted_min_n"] = orNull(tilted_min);
+      m["contact_force_tilted_max_n"] = orNull(tilted_max);
     }
     if (!c.pulls.empty()) {
       // Each pull moves the hand along it: the cosine between its displacement and the force.
@@ -125,12 +133,16 @@ arm::Twist contactStep(const Scenario& sc, int k, double t, const kin::ChainMode
   const kin::Mat3& R = kin::handRotation(model, truth);
   const force::Wrench comp = rig.compensator->compensate(rig.sensor->read(R, ext, sc.dt_s), R);
   const arm::Twist v = rig.admittance->step(comp, true, sc.dt_s);
+  // Tilt: the tool axis against its start (a spin about it is no tilt).
+  const double tilt = std::acos(std::clamp(R.col(2).dot(cm.R_start.col(2)), -1.0, 1.0));
   if (t >= c.settle_s) {
     cm.contact_min = std::min(cm.contact_min, contact_n);
     cm.contact_max = std::max(cm.contact_max, contact_n);
+    double& lo = tilt <= ContactMetrics::kLevelRad ? cm.level_min : cm.tilted_min;
+    double& hi = tilt <= ContactMetrics::kLevelRad ? cm.level_max : cm.tilted_max;
+    lo = std::min(lo, contact_n), hi = std::max(hi, contact_n);
   }
-  // Tilt: the tool axis against its start (a spin about it is no tilt).
-  cm.max_tilt = std::max(cm.max_tilt, std::acos(std::clamp(R.col(2).dot(cm.R_start.col(2)), -1.0, 1.0)));
+  cm.max_tilt = std::max(cm.max_tilt, tilt);
   res.contact_trace.push_back({t, contact_n, comp[2]});
   return v;
 }
@@ -284,6 +296,8 @@ void compareUncompensated(const Scenario& sc, const std::string& out_dir, Scenar
   auto& m = res.metrics.values;
   m["uncompensated_contact_force_min_n"] = r.metrics.values.at("contact_force_min_n");
   m["uncompensated_contact_force_max_n"] = r.metrics.values.at("contact_force_max_n");
+  for (const char* k : {"level_min_n", "level_max_n", "tilted_min_n", "tilted_max_n"})
+    m[std::string("uncompensated_contact_force_") + k] = r.metrics.values.at(std::string("contact_force_") + k);
   if (out_dir.empty()) return;
   std::vector<double> tt;
   std::vector<std::vector<double>> series(2);
@@ -340,6 +354,11 @@ ScenarioResult runArmScenario(const Scenario& sc, const std::string& out_dir) {
   cm.pull_end.assign(cm.pull_start.size(), Vec3::Zero());
   cm.last_hand = kin::hand(model, truth);
   cm.R_start = kin::handRotation(model, truth);
+  if (sc.contact && sc.contact->zero_at_start) {
+    force::Wrench mean = force::Wrench::Zero();
+    for (int k = 0; k < 50; ++k) mean += rig.sensor->read(cm.R_start, force::Wrench::Zero(), sc.dt_s) / 50.0;
+    rig.compensator->rezero(mean, cm.R_start);
+  }
   ScenarioResult res;
   res.hand_path.reserve(static_cast<std::size_t>(std::llround(sc.duration_s / sc.dt_s)) + 1);
   res.hand_path.push_back(kin::hand(model, truth));

@@ -127,7 +127,10 @@ const std::set<std::string>& armMetricNames() {
       "peak_joint_velocity_deg_s", "hard_stage_clip_steps", "hard_stage_max_clip_deg_s", "max_orientation_error_rad",
       "final_target_distance_mm", "min_manipulability", "steps", "max_joint_position_excess_deg",
       "contact_force_min_n", "contact_force_max_n", "uncompensated_contact_force_min_n",
-      "uncompensated_contact_force_max_n", "max_tilt_deg", "force_residual_max_n", "torque_residual_max_nm",
+      "uncompensated_contact_force_max_n", "contact_force_level_min_n", "contact_force_level_max_n",
+      "contact_force_tilted_min_n", "contact_force_tilted_max_n", "uncompensated_contact_force_level_min_n",
+      "uncompensated_contact_force_level_max_n", "uncompensated_contact_force_tilted_min_n",
+      "uncompensated_contact_force_tilted_max_n", "max_tilt_deg", "force_residual_max_n", "torque_residual_max_nm",
       "min_pull_direction_cos", "min_pull_displacement_mm", "max_idle_hand_speed_mm_s", "input_rejected_steps",
       "clearance_nullspace_steps", "task_yield_steps", "clearance_unmet_steps",
       "first_clearance_unmet_s", "first_contact_s"};
@@ -171,6 +174,7 @@ void ContactSpec::fields(A& r) {
   r.required("admittance", admittance);
   r.optional("settle_s", settle_s);
   r.optional("compare_uncompensated", compare_uncompensated);
+  r.optional("zero_at_start", zero_at_start);
 }
 config::Issues ContactSpec::validate() const {
   config::Issues is;

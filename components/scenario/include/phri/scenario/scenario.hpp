@@ -170,6 +170,9 @@ struct ContactSpec {
   force::AdmittanceParams admittance;  // force_axis fz with its setpoint
   double settle_s = 2;                 // contact metrics from then on
   bool compare_uncompensated = true;   // also run without compensation; both force traces in one plot
+  // Zero the sensor at the start pose before the contact (the mean of 50 readings with nothing
+  // touching becomes the zero, on top of the compensation or alone), as one tares a sensor.
+  bool zero_at_start = false;
   template <class A>
   void fields(A& a);  // the one field list: read, write and list (config::Reader, Writer, Lister)
   config::Issues validate() const;

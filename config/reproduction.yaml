@@ -1,0 +1,223 @@
+# What `make reproduce` (scripts/reproduce.py) runs to write docs/reproduction.md: for each figure
+# of chapters 4-6, the dissertation's claim, the offline scenarios that reproduce it under each
+# constant set, the metrics reported and why they differ. A run's controller section is built as
+# set < scenario < run: a set brings constants, the scenario's own switches win (a baseline keeps
+# its behaviours off), a run's `controller` changes one thing (the hard stage off, the filter off).
+# Expectations are dropped: the generator reports numbers, it judges nothing.
+sets:
+  thesis:
+    description: >-
+      Table C.1's constants and the printed method with the errata applied: no hard stage, no
+      closed-loop tracking term, the plain pseudo-inverse, no clearance stage, behaviours summed
+      as Eq 4.1 sums them (Eq 4.6's centring term at full weight, no obstacle priority), K_off = 70,
+      Eq 4.7's K_j4 = 0.2 for the obstacles' per-segment scaling too. K_s1 as a speed (0.3 rad/s:
+      the errata; 1e-5 is negligible with lengths in mm). In mobile scenarios also Table C.1's
+      dynamical system (κ = 200, D = 20 cm) without phri's person-stop and out-walked rules; the
+      platform's braking guard has no switch and stays.
+    controller:
+      damped_pseudo_inverse: false
+      hard_limits: {enabled: false}
+      task: {tracking_gain_1_s: 0}
+      clearance: {enabled: false}
+      joint_limits: {k_j1: 0.4, k_j2: 0.05, k_j3_rad_s: 0.3, k_j4: 0.2, mid_range_weight: 1}
+      singularity: {k_s1_rad_s: 0.3, k_s2: 0.2}
+      obstacles: {k_off_mm: 70, k_r1: 2, k_r2_mm: 6, k_o3_rad_s: 0.3, k_o4: 0.2, priority: false}
+      obstacle_filter: {k_f1_s: 3, k_f2: 0.1}
+    # Chapter 6 (mobile scenarios): Table C.1's dynamical system (κ = 200, D = 20 cm; the rest of
+    # the VES's constants are the table's already) and none of phri's additions that can be
+    # switched off: the person-stop and out-walked rules. The platform's hard stage (its braking
+    # guard) stays: it has no switch.
+    platform:
+      ves:
+        ds: {kappa: 200, d_mm: 200}
+        person_stop: {enabled: false}
+        outwalked: {enabled: false}
+  phri:
+    description: >-
+      phri's defaults (config/arm_control/default.yaml, docs/parameters.md): the hard stage, the
+      clearance stage, the tracking term, the damped pseudo-inverse, obstacle priority, K_off = 200.
+    controller: {}
+
+figures:
+  - figure: "4.4 A, B"
+    claim: >-
+      "Without any behaviors, the arm crosses the singularity {θ2 = 0 ∧ θ3 = 90°} with spikes in
+      joint velocities."
+    runs:
+      - {label: "the thesis's start q0", scenario: arm_fig4_4_baseline_pinv.yaml, sets: [thesis]}
+      - {label: "q0 with θ1 = −0.145°", scenario: arm_fig4_4_baseline_pinv_crossing.yaml, sets: [thesis]}
+    metrics: [peak_joint_velocity_deg_s, max_joint_acceleration_ratio, min_manipulability]
+    differences: >-
+      From the thesis's start phri's path misses the singularity by about 1° (the dissertation does
+      not give its integration step or how its arm was started), so the spike is moderate. The
+      closest start found whose path crosses it (bisection on θ1; the self-motion of q0's hand
+      pose leaves θ6's limit first) shows the unbounded spike the figure shows; its height depends
+      on how close the 10 ms steps come to the singular point.
+
+  - figure: "4.4 D, E, F"
+    claim: >-
+      "By using the singularities avoidance behavior, the manipulator passes the singularity
+      successfully but Joint 5, θ5, exceeds its lower limit (−165°)."
+    runs:
+      - {label: singularity avoidance alone, scenario: arm_fig4_4_baseline_singularity.yaml, sets: [thesis, phri]}
+    metrics: [peak_joint_velocity_deg_s, joint_position_violations, max_joint_position_excess_deg]
+    differences: >-
+      The same under both sets: the scenario itself turns off the hard stage, joint-limit
+      avoidance and the tracking term, and the damped pseudo-inverse makes no difference on this
+      path.
+
+  - figure: "4.4 G, H, I"
+    claim: >-
+      "The robotic arm overcomes the singularity successfully and also keeps its joints in their
+      limits by integrating the two behaviors."
+    runs:
+      - {label: both behaviours, scenario: arm_fig4_4_both.yaml, sets: [thesis, phri]}
+    metrics: [peak_joint_velocity_deg_s, max_joint_velocity_ratio, max_joint_acceleration_ratio, joint_position_violations, max_tracking_error_mm]
+    differences: >-
+      Under the thesis's set the joints stay inside their position limits, but nothing bounds the
+      accelerations (no hard stage): the ratio is above 1 where phri's hard stage keeps it at 1.
+
+  - figure: "4.8"
+    claim: >-
+      The arm tracks the ellipse while avoiding an obstacle that appears at t = 10 s and vanishes
+      at t = 20 s; without the dynamic filter the joint velocities jump when it appears and
+      vanishes (Fig 4.8 D), with it they change smoothly (E).
+    runs:
+      - {label: with the filter, scenario: arm_fig4_8_ellipse_avoid.yaml, sets: [thesis, phri]}
+      - {label: without the filter, scenario: arm_fig4_8_ellipse_no_filter.yaml, sets: [thesis, phri]}
+      - label: with the filter, hard stage off
+        scenario: arm_fig4_8_ellipse_avoid.yaml
+        sets: [phri]
+        controller: {hard_limits: {enabled: false}}
+      - label: without the filter, hard stage off
+        scenario: arm_fig4_8_ellipse_no_filter.yaml
+        sets: [phri]
+        controller: {hard_limits: {enabled: false}}
+      - {label: no avoidance (baseline), scenario: arm_fig4_8_ellipse_baseline_no_avoidance.yaml, sets: [phri]}
+    window_s: [9.5, 21]
+    metrics: [min_obstacle_clearance_mm, max_joint_acceleration_ratio, window_max_joint_acceleration_ratio, peak_joint_velocity_deg_s, max_tracking_error_mm]
+    differences: >-
+      The obstacle is phri's own (the thesis's (300, −800, −100) mm never meets the arm: errata).
+      With the hard stage on, the filter's effect is hidden: the hard stage clips every jump to the
+      acceleration limits (ratio 1.00 with and without the filter); with it off the ratio shows
+      what the filter does (the window excludes the start-up, where the behaviours' first step is
+      the largest: `max_joint_acceleration_ratio`). Under the thesis's set the avoidance is
+      negligible: Eq 4.7's K_j4 = 0.2 as the obstacles' per-segment scaling keeps gradients of
+      about 1e-3 per rad at a few per cent of their speed, and the forearm passes through the
+      obstacle as without avoidance. Measured beside this table (the thesis's set with one
+      change): with phri's K_o4 = 0.001 and K_off = 70 the forearm still touches it (-3.8 mm at
+      t = 15.1 s); with K_o4 = 0.001 and K_off = 200 it keeps 21.1 mm; phri's obstacle priority
+      and clearance stage then keep 25.8 mm.
+
+  - figure: "4.9"
+    claim: Tracking a mobile target while avoiding an obstacle that appears suddenly.
+    runs:
+      - {label: tracking a moving target, scenario: arm_track_moving_target.yaml, sets: [phri]}
+    metrics: [final_target_distance_mm, min_obstacle_clearance_mm, max_joint_velocity_ratio, joint_position_violations]
+    differences: >-
+      The tracking part offline; the grasp and drop run live (`live_track_grasp_drop`, issue 17).
+
+  - figure: "4.10"
+    status: no offline scenario yet (drawing with obstacle avoidance runs live in `live_fragile_drawing`).
+
+  - figure: "5.2"
+    status: >-
+      no scenario yet: the calibration grid's fit quality off-grid for the 4 × 4 and 6 × 4 models
+      is measured by unit tests (docs/thesis-notes.md, chapter 5), not by a generated row.
+
+  - figure: "5.3-5.5"
+    claim: >-
+      Drawing on a fragile sheet: with the compensation the force stays at the setpoint; without
+      it the force drifts as the end effector's orientation changes (Fig 5.5 B).
+    runs:
+      - {label: "fragile surface, not zeroed", scenario: arm_fig5_5_fragile_surface.yaml, sets: [phri]}
+      - {label: "zeroed, the hand tilting", scenario: arm_fig5_4_zeroed_tilting.yaml, sets: [phri]}
+      - {label: "zeroed, the hand level", scenario: arm_fig5_4_zeroed_level.yaml, sets: [phri]}
+    metrics: [contact_force_min_n, contact_force_max_n, uncompensated_contact_force_min_n, uncompensated_contact_force_max_n, max_tilt_deg]
+    differences: >-
+      The band is 2 N ± 1 N. Not zeroed, the uncompensated reading is off even while level; zeroed
+      at the start pose before the contact, it reads right while the hand stays level (the level
+      run holds the tool axis, on a half-size ellipse the arm can follow so) and wrong once it
+      tilts, as the thesis's uncompensated run; the compensated force stays in the band in all
+      three.
+
+  - figure: "5.6"
+    claim: The robot reacts sensitively to a person's forces on its hand.
+    runs:
+      - {label: level hand, scenario: arm_fig5_6_human_pull.yaml, sets: [phri]}
+      - {label: tilted hand, scenario: arm_fig5_6_human_pull_tilted.yaml, sets: [phri]}
+    metrics: [max_tracking_error_mm, max_joint_velocity_ratio, joint_position_violations]
+
+  - figure: "6.6"
+    status: no scenario yet (the stiffness of the virtual system).
+
+  - figure: "6.7"
+    claim: The VES brings the mobile manipulator from its compact configuration to the ready one without high accelerations.
+    runs:
+      - {label: compact to ready, scenario: mobile_compact_recovery.yaml, sets: [thesis, phri]}
+    metrics: [final_phi1_deg, final_l2_mm, max_platform_speed_mm_s, max_joint_acceleration_ratio, platform_collisions]
+    differences: >-
+      Both sets reach the ready pose; under the thesis's set the arm has no hard stage, and its
+      joint accelerations go past their limits (the VES keeps the platform's, as the figure says).
+
+  - figure: "6.10"
+    status: no scenario yet (an obstacle appearing above the arm during a transportation).
+
+  - figure: "6.11-6.12"
+    claim: The mobile manipulator passes obstacles while a person leads it by the hand.
+    runs:
+      - {label: walk, scenario: mobile_walk_straight.yaml, sets: [thesis, phri]}
+      - {label: narrow passage, scenario: mobile_narrow_passage.yaml, sets: [thesis, phri]}
+    metrics: [min_platform_clearance_mm, min_obstacle_clearance_mm, platform_collisions, ves_limit_violations, hand_disturbance_rms_mm_s]
+    differences: >-
+      The narrow passage does not end as in Fig 6.12 under either set: the platform's braking guard
+      stops it and the advice asks the person to move (the jam recovery of the safety issue is
+      open). The hand's disturbance differs widely (phri's larger while the guard holds the
+      platform and the person keeps leading); not analysed here.
+
+  - figure: "6.13"
+    claim: The passage on the right is too small; the robot knows its limits and says "Move to my right".
+    runs:
+      - {label: move right, scenario: mobile_fig6_13_move_right.yaml, sets: [thesis, phri]}
+    metrics: [first_direction_advice_s, said_move_right, passed_s, min_platform_clearance_mm, platform_collisions]
+    differences: >-
+      Under the thesis's set the advice comes later and the robot has not passed by the end of the
+      run; under phri's it passes after the simulated person steps aside. The sets differ here in
+      κ and D (a weaker, shorter repulsion in the thesis's), the person-stop and out-walked rules
+      and the arm's stages; which of them makes the difference is not isolated yet.
+
+  - figure: "6.14"
+    status: >-
+      no scenario yet that ends as the figure does (the robot passing on its left after "Move to my
+      left"); see the supervisor issue.
+
+  - figure: "6.15 A, B, C"
+    claim: The robot tells the person to adjust (pulling too hard, pushing too hard, moving too fast).
+    runs:
+      - {label: "A: pull hard", scenario: mobile_fig6_15a_pull_hard.yaml, sets: [thesis, phri]}
+      - {label: "B: push hard", scenario: mobile_fig6_15b_push_hard.yaml, sets: [thesis, phri]}
+      - {label: "C: too fast", scenario: mobile_fig6_15c_too_fast.yaml, sets: [thesis, phri]}
+    metrics: [said_pull_hard, said_push_hard, said_too_fast, platform_collisions]
+
+  - figure: "6.17"
+    status: no offline scenario (the joint transportation; live work of the supervisor issue).
+
+  - figure: "6.19-6.20"
+    status: no scenario yet (φ3 restored by forward motion).
+
+  - figure: "6.22"
+    claim: A 7-DOF arm on a holonomic platform passes obstacles through the VES.
+    runs:
+      - {label: passage left, scenario: mobile_holonomic_passage_left.yaml, sets: [thesis, phri]}
+      - {label: passage right, scenario: mobile_holonomic_passage_right.yaml, sets: [thesis, phri]}
+    metrics: [min_platform_clearance_mm, platform_collisions, ves_limit_violations, hand_disturbance_rms_mm_s]
+
+  - figure: "6.24"
+    claim: An 11-DOF arm on a nonholonomic platform passes obstacles through the VES.
+    runs:
+      - {label: passage left, scenario: mobile_chain11_passage_left.yaml, sets: [thesis, phri]}
+      - {label: passage right, scenario: mobile_chain11_passage_right.yaml, sets: [thesis, phri]}
+    metrics: [min_platform_clearance_mm, platform_collisions, ves_limit_violations, hand_disturbance_rms_mm_s]
+
+  - figure: "6.25"
+    status: no scenario yet (the 11-DOF arm on a holonomic platform).
