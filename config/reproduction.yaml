@@ -149,7 +149,36 @@ figures:
     metrics: [max_tracking_error_mm, max_joint_velocity_ratio, joint_position_violations]
 
   - figure: "6.6"
-    status: no scenario yet (the stiffness of the virtual system).
+    claim: >-
+      "A high stiffness makes the mobile platform to respond quickly for supporting the
+      manipulator (A, B, C) while a low stiffness allows the mobile platform loosed" (D, E, F): φ1
+      and L2 stay close to their rest values (130°, 630 mm) with a stiff VES.
+    runs:
+      - {label: "the default stiffness (λ_e1 10, λ_e2 30)", scenario: mobile_walk_straight.yaml, sets: [phri]}
+      - label: "stiff (λ_e1 50, λ_e2 150)"
+        scenario: mobile_walk_straight.yaml
+        sets: [phri]
+        platform:
+          ves:
+            phi1: {min: 1.7453292519943295, max: 3.839724354387525, rest: 2.2689280275926285, sigma_f: 0.05235987755982988,
+                   lambda_e: 50, kappa_e: 40, sigma_e: 0.03490658503988659, lambda_m: 1, sigma_m: 0.17453292519943295,
+                   low: 1.9198621771937625, high: 3.490658503988659}
+            l2: {min: 580, max: 700, rest: 630, sigma_f: 3, lambda_e: 150, kappa_e: 70, sigma_e: 3, lambda_m: 1, sigma_m: 600, low: 590, high: 690}
+      - label: "soft (λ_e1 2, λ_e2 6)"
+        scenario: mobile_walk_straight.yaml
+        sets: [phri]
+        platform:
+          ves:
+            phi1: {min: 1.7453292519943295, max: 3.839724354387525, rest: 2.2689280275926285, sigma_f: 0.05235987755982988,
+                   lambda_e: 2, kappa_e: 40, sigma_e: 0.03490658503988659, lambda_m: 1, sigma_m: 0.17453292519943295,
+                   low: 1.9198621771937625, high: 3.490658503988659}
+            l2: {min: 580, max: 700, rest: 630, sigma_f: 3, lambda_e: 6, kappa_e: 70, sigma_e: 3, lambda_m: 1, sigma_m: 600, low: 590, high: 690}
+    metrics: [min_phi1_deg, max_phi1_deg, min_l2_mm, max_l2_mm, hand_disturbance_rms_mm_s]
+    differences: >-
+      A walk at 250 mm/s, only the base stiffness λ_e changed (the limit terms κ_e as Table C.1);
+      the angles in radians because the schema's φ1 block is complete or absent. The thesis shows
+      it in pictures; here the stiff VES keeps L2 within 627-669 mm where the soft one lets it
+      reach 616-696 mm, and the soft one disturbs the hand more.
 
   - figure: "6.7"
     claim: The VES brings the mobile manipulator from its compact configuration to the ready one without high accelerations.
@@ -220,4 +249,11 @@ figures:
     metrics: [min_platform_clearance_mm, platform_collisions, ves_limit_violations, hand_disturbance_rms_mm_s]
 
   - figure: "6.25"
-    status: no scenario yet (the 11-DOF arm on a holonomic platform).
+    claim: An 11-DOF arm on a holonomic platform passes obstacles through the VES.
+    runs:
+      - {label: passage left, scenario: mobile_fig6_25_chain11_holonomic_left.yaml, sets: [thesis, phri]}
+      - {label: passage right, scenario: mobile_fig6_25_chain11_holonomic_right.yaml, sets: [thesis, phri]}
+    metrics: [min_platform_clearance_mm, platform_collisions, ves_limit_violations, hand_disturbance_rms_mm_s, max_platform_x_mm]
+    differences: >-
+      phri's own 11-DOF chain (the thesis gives none), the hand's orientation held while led as
+      in the 7-DOF holonomic passages (Fig 6.22).
