@@ -118,7 +118,17 @@ figures:
       The tracking part offline; the grasp and drop run live (`live_track_grasp_drop`, issue 17).
 
   - figure: "4.10"
-    status: no offline scenario yet (drawing with obstacle avoidance runs live in `live_fragile_drawing`).
+    claim: >-
+      Drawing an ellipse on a paper sheet by controlling the end effector's velocity: with no
+      obstacle (A), and the same ellipse kept while the arm avoids an obstacle (B, C).
+    runs:
+      - {label: "A: no obstacle", scenario: arm_fig4_8_ellipse_no_obstacle.yaml, sets: [thesis, phri]}
+      - {label: "B, C: the obstacle", scenario: arm_fig4_8_ellipse_avoid.yaml, sets: [thesis, phri]}
+    metrics: [max_tracking_error_mm, rms_tracking_error_mm, min_obstacle_clearance_mm, max_joint_velocity_ratio]
+    differences: >-
+      The drawing's path is Fig 4.8's ellipse (Eq 4.33), without the pen's contact (the contact
+      with a force setpoint is Fig 5.3-5.5's row, and live `live_fragile_drawing`). The ellipse is
+      kept under both sets; only phri's avoids the obstacle (Fig 4.8's row says why).
 
   - figure: "5.2"
     status: >-
