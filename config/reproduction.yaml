@@ -242,7 +242,16 @@ figures:
     status: no offline scenario (the joint transportation; live work of the supervisor issue).
 
   - figure: "6.19-6.20"
-    status: no scenario yet (φ3 restored by forward motion).
+    claim: >-
+      "Whenever the end effector moves forward, the angle φ3 converges to a value in the middle of
+      its range regardless of whether φ3 is near its upper limit (C) or lower limit (E)."
+    runs:
+      - {label: "C: φ3 starts at 260°", scenario: mobile_fig6_19_phi3_high.yaml, sets: [thesis, phri]}
+      - {label: "E: φ3 starts at 160°", scenario: mobile_fig6_19_phi3_low.yaml, sets: [thesis, phri]}
+    metrics: [min_phi3_deg, max_phi3_deg, final_phi3_deg, ves_limit_violations, platform_collisions]
+    differences: >-
+      A straight 2.5 m walk on a differential platform (whose VES does not control φ3, range
+      150-270°), the arm started with joint 6 at −80° or 20° in the default pose.
 
   - figure: "6.22"
     claim: A 7-DOF arm on a holonomic platform passes obstacles through the VES.

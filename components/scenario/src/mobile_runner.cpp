@@ -251,6 +251,7 @@ struct MobileMetrics {
   double dist_sq = 0, max_lag = 0, travel = 0;
   long dist_n = 0;
   double min_phi1 = 1e9, max_phi1 = -1e9, min_l2 = 1e9, max_l2 = -1e9;
+  double min_phi3 = 1e9, max_phi3 = -1e9;  // the wrist angle (controlled only on a holonomic platform)
   double minx = 1e18, maxx = -1e18, miny = 1e18, maxy = -1e18;
   std::size_t collisions = 0, platform_faults = 0;
   kin::JointVector prev_qdot;
@@ -354,6 +355,7 @@ struct MobileMetrics {
     if (k > 0) {
       min_phi1 = std::min(min_phi1, vst.phi1), max_phi1 = std::max(max_phi1, vst.phi1);
       min_l2 = std::min(min_l2, vst.l2), max_l2 = std::max(max_l2, vst.l2);
+      min_phi3 = std::min(min_phi3, vst.phi3), max_phi3 = std::max(max_phi3, vst.phi3);
     }
     minx = std::min(minx, s.pose.x_mm), maxx = std::max(maxx, s.pose.x_mm);
     miny = std::min(miny, s.pose.y_mm), maxy = std::max(maxy, s.pose.y_mm);
@@ -415,6 +417,7 @@ struct MobileMetrics {
     m["min_phi1_deg"] = min_phi1 / kDeg, m["max_phi1_deg"] = max_phi1 / kDeg;
     m["min_l2_mm"] = min_l2, m["max_l2_mm"] = max_l2;
     m["final_phi1_deg"] = final_state.phi1 / kDeg, m["final_l2_mm"] = final_state.l2;
+    m["min_phi3_deg"] = min_phi3 / kDeg, m["max_phi3_deg"] = max_phi3 / kDeg, m["final_phi3_deg"] = final_state.phi3 / kDeg;
     m["max_platform_x_mm"] = maxx, m["min_platform_x_mm"] = minx, m["max_platform_y_mm"] = maxy, m["min_platform_y_mm"] = miny;
   }
 };

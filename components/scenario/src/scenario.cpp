@@ -302,7 +302,7 @@ const std::set<std::string>& mobileMetricNames() {
       "ves_limit_violations", "hand_disturbance_rms_mm_s", "platform_faults", "advice_move_right_steps",
       "advice_move_left_steps", "advice_slow_down_steps", "said_move_right", "said_move_left", "said_proceed",
       "said_pull_hard", "said_push_hard", "said_too_fast", "first_direction_advice_s", "advice_after_blocking_s",
-      "person_stepped_aside_s", "passed_s", "passed_after_stepping_aside_s", "max_hand_lag_mm", "platform_travel_mm", "min_phi1_deg", "max_phi1_deg", "min_l2_mm",
+      "person_stepped_aside_s", "passed_s", "passed_after_stepping_aside_s", "max_hand_lag_mm", "platform_travel_mm", "min_phi1_deg", "max_phi1_deg", "min_phi3_deg", "max_phi3_deg", "final_phi3_deg", "min_l2_mm",
       "max_l2_mm", "final_phi1_deg", "final_l2_mm", "max_platform_x_mm", "min_platform_x_mm", "max_platform_y_mm", "min_platform_y_mm",
       "platform_travel_after_person_stopped_mm", "input_rejected_steps", "task_yield_steps",
       "min_arm_ground_clearance_mm", "person_let_go_s", "platform_held_for_arm_steps",
