@@ -200,7 +200,19 @@ figures:
       joint accelerations go past their limits (the VES keeps the platform's, as the figure says).
 
   - figure: "6.10"
-    status: no scenario yet (an obstacle appearing above the arm during a transportation).
+    claim: >-
+      "When an obstacle appears below the robotic arm (A), the arm is lifted up (B). When an
+      obstacle appears above the arm (C), the robot keeps lowering its arm when the obstacle
+      approaches the arm (D)", the end effector doing its transportation task without disturbance.
+    runs:
+      - {label: below then above, scenario: arm_fig6_10_obstacles_below_and_above.yaml, sets: [thesis, phri]}
+    metrics: [min_obstacle_clearance_mm, max_tracking_error_mm, max_joint_velocity_ratio, max_joint_acceleration_ratio]
+    differences: >-
+      Offline, the arm alone with the hand moving on at 5 mm/s (the platform's part of the
+      transport is not simulated here). Under phri's set the elbow rises about 120 mm and is then
+      lowered about 270 mm (the scenario file's measurement) with no contact; under the thesis's
+      set the avoidance is as weak as in Fig 4.8's row (the joints at 8 % of their speed limits)
+      and the obstacles come within 10 mm of the links.
 
   - figure: "6.11-6.12"
     claim: The mobile manipulator passes obstacles while a person leads it by the hand.
