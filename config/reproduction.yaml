@@ -131,9 +131,28 @@ figures:
       kept under both sets; only phri's avoids the obstacle (Fig 4.8's row says why).
 
   - figure: "5.2"
-    status: >-
-      no scenario yet: the calibration grid's fit quality off-grid for the 4 × 4 and 6 × 4 models
-      is measured by unit tests (docs/thesis-notes.md, chapter 5), not by a generated row.
+    claim: >-
+      The interpolation function of degree 4 in roll and pitch, fitted over samples at
+      α = −π, −1.2, 0, 1, π and β = −π/2, −π/6, 0, π/4, π/2, compensates the z force component over
+      the orientations.
+    runs:
+      - {label: "4 × 4 over the thesis's 5 × 5", scenario: arm_fig5_2_grid_5x5_quartic.yaml, sets: [phri]}
+      - label: "4 × 4 over a uniform 9 × 7"
+        scenario: arm_fig5_2_grid_5x5_quartic.yaml
+        sets: [phri]
+        contact: {grid: [9, 7], grid_roll_deg: [], grid_pitch_deg: []}
+      - label: "6 × 4 over a uniform 9 × 7 (phri's default)"
+        scenario: arm_fig5_2_grid_5x5_quartic.yaml
+        sets: [phri]
+        contact: {degree: [6, 4], grid: [9, 7], grid_roll_deg: [], grid_pitch_deg: []}
+    metrics: [force_residual_max_n, force_offgrid_max_n, torque_residual_max_nm, torque_offgrid_max_nm]
+    differences: >-
+      On phri-sim's sensor (its errors trigonometric in the angles), the 4 × 4 model has as many
+      coefficients as the thesis's grid has samples: it interpolates them exactly and swings
+      between them (the largest error off the samples is the table's second column). Fitted by
+      least squares over a uniform 9 × 7 grid the same model stays close everywhere, and degree 6
+      in roll closer still (docs/thesis-notes.md, chapter 5). The thesis's FCT50 readings are not
+      available, so its curve is not compared point by point.
 
   - figure: "5.3-5.5"
     claim: >-

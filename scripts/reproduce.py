@@ -61,7 +61,7 @@ def load_config():
         if ("status" in fig) == ("runs" in fig):
             raise ConfigError(f"{where}: expected either runs (with claim and metrics) or status, got {'both' if 'status' in fig else 'neither'}")
         for j, run in enumerate(fig.get("runs", [])):
-            bad = set(run) - {"label", "scenario", "sets", "controller", "platform"}
+            bad = set(run) - {"label", "scenario", "sets", "controller", "platform", "contact"}
             if bad:
                 raise ConfigError(f"{where}.runs[{j}]: {sorted(bad)[0]}: unknown key")
             for s in run.get("sets", []):
@@ -83,6 +83,8 @@ def variant(cfg, run, set_name):
     sc["controller"] = merge(controller, run.get("controller", {}))
     if "platform" in sc:  # a mobile scenario: the set's VES constants under its own
         sc["platform"] = merge(merge(st.get("platform", {}), sc["platform"]), run.get("platform", {}))
+    if "contact" in run:  # a run's change of the contact section (Fig 5.2's grids and models)
+        sc["contact"] = merge(sc.get("contact", {}), run["contact"])
     sc.pop("expect", None)
     return sc
 

@@ -34,6 +34,9 @@ struct ContactRig {
   std::optional<force::Compensator> compensator;
   std::optional<force::Admittance> admittance;
   force::FitReport fit;
+  // The model's error away from its samples: the largest force and torque component it leaves on
+  // the sensor's noise-free reading at 200 random orientations, nothing touching (Fig 5.2).
+  double offgrid_force_max = 0, offgrid_torque_max = 0;
 };
 
 // The calibration on `sensor`, which goes on from there (its drift and noise).
@@ -42,7 +45,11 @@ force::Calibration calibrate(const Scenario& sc, sim::FtSensorSim& sensor) {
   std::vector<force::Sample> samples;
   std::mt19937 yaw_rng(sc.noise.seed + 6);
   std::uniform_real_distribution<double> yaw(-M_PI, M_PI);
-  for (const auto& [a, b] : force::sampleGrid(c.grid[0], c.grid[1])) {
+  std::vector<std::pair<double, double>> grid;
+  for (double a : c.grid_roll_deg)
+    for (double b : c.grid_pitch_deg) grid.emplace_back(a * kDeg, b * kDeg);
+  if (grid.empty()) grid = force::sampleGrid(c.grid[0], c.grid[1]);
+  for (const auto& [a, b] : grid) {
     force::Sample smp;
     smp.R = kin::rotationFromRpy(a, b, yaw(yaw_rng));
     for (int k = 0; k < 50; ++k) smp.reading += sensor.read(smp.R, force::Wrench::Zero(), 0.01) / 50.0;
@@ -62,6 +69,14 @@ void calibrateContact(const Scenario& sc, ContactRig& rig) {
   rig.fit = cal.report;
   rig.compensator.emplace(cal);
   rig.admittance.emplace(c.admittance);
+  std::mt19937 rng(sc.noise.seed + 7);
+  std::uniform_real_distribution<double> unit(0, 1);
+  for (int k = 0; k < 200; ++k) {
+    const kin::Mat3 R = kin::rotationFromRpy(-M_PI + 2 * M_PI * unit(rng), -0.5 * M_PI + M_PI * unit(rng), -M_PI + 2 * M_PI * unit(rng));
+    const force::Wrench e = rig.compensator->compensate(rig.sensor->mean(R, force::Wrench::Zero()), R);
+    rig.offgrid_force_max = std::max(rig.offgrid_force_max, e.head<3>().cwiseAbs().maxCoeff());
+    rig.offgrid_torque_max = std::max(rig.offgrid_torque_max, e.tail<3>().cwiseAbs().maxCoeff());
+  }
 }
 
 // The contact's and the pulls' metrics (Fig 5.5, 5.6), accumulated step by step.
@@ -74,7 +89,8 @@ struct ContactMetrics {
   Vec3 last_hand = Vec3::Zero();
   kin::Mat3 R_start = kin::Mat3::Identity();
 
-  void write(const ContactSpec& c, const force::FitReport& fit, Metrics& metrics) const {
+  void write(const ContactSpec& c, const ContactRig& rig, Metrics& metrics) const {
+    const force::FitReport& fit = rig.fit;
     auto& m = metrics.values;
     if (c.surface_z_mm) {
       m["contact_force_min_n"] = contact_min;
@@ -102,6 +118,8 @@ struct ContactMetrics {
     m["max_tilt_deg"] = max_tilt / kDeg;
     m["force_residual_max_n"] = std::max({fit.residual_max[0], fit.residual_max[1], fit.residual_max[2]});
     m["torque_residual_max_nm"] = std::max({fit.residual_max[3], fit.residual_max[4], fit.residual_max[5]});
+    m["force_offgrid_max_n"] = rig.offgrid_force_max;
+    m["torque_offgrid_max_nm"] = rig.offgrid_torque_max;
   }
 };
 
@@ -425,7 +443,7 @@ ScenarioResult runArmScenario(const Scenario& sc, const std::string& out_dir) {
 
   am.write(steps, in.mode == Mode::TargetTracking, ang_mask, res.metrics);
   if (sc.contact) {
-    cm.write(*sc.contact, rig.fit, res.metrics);
+    cm.write(*sc.contact, rig, res.metrics);
     if (sc.contact->compare_uncompensated && sc.contact->compensation != force::ModelKind::None && sc.contact->surface_z_mm)
       compareUncompensated(sc, out_dir, res);
   }

@@ -130,7 +130,7 @@ const std::set<std::string>& armMetricNames() {
       "uncompensated_contact_force_max_n", "contact_force_level_min_n", "contact_force_level_max_n",
       "contact_force_tilted_min_n", "contact_force_tilted_max_n", "uncompensated_contact_force_level_min_n",
       "uncompensated_contact_force_level_max_n", "uncompensated_contact_force_tilted_min_n",
-      "uncompensated_contact_force_tilted_max_n", "max_tilt_deg", "force_residual_max_n", "torque_residual_max_nm",
+      "uncompensated_contact_force_tilted_max_n", "force_offgrid_max_n", "torque_offgrid_max_nm", "max_tilt_deg", "force_residual_max_n", "torque_residual_max_nm",
       "min_pull_direction_cos", "min_pull_displacement_mm", "max_idle_hand_speed_mm_s", "input_rejected_steps",
       "clearance_nullspace_steps", "task_yield_steps", "clearance_unmet_steps",
       "first_clearance_unmet_s", "first_contact_s"};
@@ -170,6 +170,8 @@ void ContactSpec::fields(A& r) {
   r.optional("compensation", compensation);
   r.optional("degree", degree);
   r.optional("grid", grid);
+  r.optional("grid_roll_deg", grid_roll_deg);
+  r.optional("grid_pitch_deg", grid_pitch_deg);
   r.optional("sensor", sensor);
   r.required("admittance", admittance);
   r.optional("settle_s", settle_s);
@@ -180,6 +182,17 @@ config::Issues ContactSpec::validate() const {
   config::Issues is;
   requireThat(is, stiffness_n_mm > 0, "stiffness_n_mm", "expected > 0, got " + formatNumber(stiffness_n_mm));
   requireThat(is, grid[0] >= 2 && grid[1] >= 2, "grid", "expected at least 2 x 2");
+  requireThat(is, grid_roll_deg.empty() == grid_pitch_deg.empty(), grid_roll_deg.empty() ? "grid_roll_deg" : "grid_pitch_deg",
+              "expected both grid_roll_deg and grid_pitch_deg, or neither");
+  if (!grid_roll_deg.empty() && !grid_pitch_deg.empty()) {
+    requireThat(is, grid_roll_deg.size() >= 2 && grid_pitch_deg.size() >= 2, "grid_roll_deg",
+                "expected at least 2 roll and 2 pitch angles, got " + std::to_string(grid_roll_deg.size()) + " and " +
+                    std::to_string(grid_pitch_deg.size()));
+    for (double a : grid_roll_deg)
+      requireThat(is, a >= -180 && a <= 180, "grid_roll_deg", "expected angles in [-180, 180], got " + formatNumber(a));
+    for (double b : grid_pitch_deg)
+      requireThat(is, b >= -90 && b <= 90, "grid_pitch_deg", "expected angles in [-90, 90], got " + formatNumber(b));
+  }
   if (surface_z_mm)
     requireThat(is, admittance.force_axis == "fz", "admittance.force_axis",
                 "expected fz (the surface is horizontal), got '" + admittance.force_axis + "'");

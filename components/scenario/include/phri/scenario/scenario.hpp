@@ -166,6 +166,9 @@ struct ContactSpec {
   force::ModelKind compensation = force::ModelKind::Polynomial;  // polynomial | mass_com | none
   std::array<int, 2> degree{6, 4};
   std::array<int, 2> grid{9, 7};
+  // Sample angles instead of the uniform grid (Fig 5.2's asymmetric 5 x 5: roll -180, -68.8, 0,
+  // 57.3, 180; pitch -90, -30, 0, 45, 90); both or neither.
+  std::vector<double> grid_roll_deg, grid_pitch_deg;
   sim::FtSensorParams sensor;
   force::AdmittanceParams admittance;  // force_axis fz with its setpoint
   double settle_s = 2;                 // contact metrics from then on
