@@ -128,3 +128,16 @@ TEST(ScenarioFile, AGraspNeedsTrackGraspDropWithItsGoal) {
   EXPECT_EQ(errorOfFile(std::string(kHead) + tracking + "grasp: {}\n"),
             "5: task.supervisor.parameters: expected goal_z_mm (where the object goes: the run judges it)");
 }
+
+// Fig 5.2's sample angles: both lists or neither, within the angles' ranges.
+namespace {
+const char* kContact = "contact:\n  admittance: {axes: [vx]}\n";
+TEST(ScenarioFile, CalibrationAnglesComeInPairsWithinTheirRanges) {
+  EXPECT_EQ(errorOf(std::string(kContact) + "  grid_roll_deg: [-180, 0, 180]\n"),
+            "6: contact.grid_pitch_deg: expected both grid_roll_deg and grid_pitch_deg, or neither");
+  EXPECT_EQ(errorOf(std::string(kContact) + "  grid_roll_deg: [-180, 0, 190]\n  grid_pitch_deg: [-90, 90]\n"),
+            "8: contact.grid_roll_deg: expected angles in [-180, 180], got 190");
+  EXPECT_EQ(errorOf(std::string(kContact) + "  grid_roll_deg: [0]\n  grid_pitch_deg: [-90, 90]\n"),
+            "8: contact.grid_roll_deg: expected at least 2 roll and 2 pitch angles, got 1 and 2");
+}
+}  // namespace
