@@ -13,6 +13,8 @@ import copy
 import difflib
 import json
 import os
+import re
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -36,10 +38,10 @@ def merge(base, over):
     return out
 
 
-def load_config():
-    with open(CONFIG) as f:
+def load_config(path=CONFIG):
+    with open(path) as f:
         cfg = yaml.safe_load(f)
-    rel = os.path.relpath(CONFIG, SRC)
+    rel = os.path.relpath(path, SRC) if path == CONFIG else path
     for key in ("sets", "figures"):
         if key not in cfg:
             raise ConfigError(f"{rel}: {key}: missing required key")
@@ -55,7 +57,7 @@ def load_config():
         allowed = {"figure", "claim", "runs", "metrics", "differences", "status", "window_s"}
         bad = set(fig) - allowed
         if bad:
-            raise ConfigError(f"{where}: {sorted(bad)[0]}: unknown key")
+            raise ConfigError(f"{where}.{sorted(bad)[0]}: unknown key")
         if "figure" not in fig:
             raise ConfigError(f"{where}: figure: missing required key")
         if ("status" in fig) == ("runs" in fig):
@@ -63,7 +65,7 @@ def load_config():
         for j, run in enumerate(fig.get("runs", [])):
             bad = set(run) - {"label", "scenario", "sets", "controller", "platform", "contact"}
             if bad:
-                raise ConfigError(f"{where}.runs[{j}]: {sorted(bad)[0]}: unknown key")
+                raise ConfigError(f"{where}.runs[{j}].{sorted(bad)[0]}: unknown key")
             for s in run.get("sets", []):
                 if s not in cfg["sets"]:
                     raise ConfigError(f"{where}.runs[{j}].sets: expected one of {', '.join(cfg['sets'])}, got '{s}'")
@@ -144,13 +146,18 @@ def fmt(v):
     return f"{v:.1e}"
 
 
-def generate(phri, work, jobs):
-    cfg = load_config()
+def generate(phri, work, jobs, config=CONFIG):
+    cfg = load_config(config)
     tasks = {}
     for i, fig in enumerate(cfg["figures"]):
         for j, run in enumerate(fig.get("runs", [])):
             for s in run.get("sets", ["phri"]):
                 tasks[f"f{i:02d}_r{j}_{s}"] = (variant(cfg, run, s), fig.get("window_s"))
+    # Run folders of an earlier configuration would be left beside the new ones: removed.
+    if os.path.isdir(work):
+        for name in os.listdir(work):
+            if re.fullmatch(r"f\d\d_r\d+_\w+", name) and name not in tasks:
+                shutil.rmtree(os.path.join(work, name))
     results = {}
     with concurrent.futures.ThreadPoolExecutor(max_workers=jobs) as ex:
         futs = {ex.submit(run_one, phri, work, k, sc, win): k for k, (sc, win) in tasks.items()}
@@ -190,7 +197,7 @@ def generate(phri, work, jobs):
                 m = results[f"f{i:02d}_r{j}_{s}"]
                 for k in metrics:
                     if k not in m:
-                        raise ConfigError(f"config/reproduction.yaml: figures[{i}].metrics: '{k}' is not a metric of {run['scenario']}")
+                        raise ConfigError(f"{os.path.relpath(config, SRC) if config == CONFIG else config}: figures[{i}].metrics: '{k}' is not a metric of {run['scenario']}")
                 w(f"| {run['label']} (`{run['scenario'][:-5]}`) | {s} | " + " | ".join(fmt(m[k]) for k in metrics) + " |")
         if fig.get("differences"):
             w("")
@@ -205,12 +212,13 @@ def main():
     ap.add_argument("--check", metavar="FILE")
     ap.add_argument("--work", default=None)
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
+    ap.add_argument("--config", default=CONFIG, help="the figure rows (default config/reproduction.yaml)")
     a = ap.parse_args()
     if bool(a.out) == bool(a.check):
         ap.error("expected OUT.md or --check FILE")
     work = a.work or tempfile.mkdtemp(prefix="phri-reproduce-")
     try:
-        text = generate(a.phri, work, a.jobs)
+        text = generate(a.phri, work, a.jobs, a.config)
     except ConfigError as e:
         print(f"reproduce: {e}", file=sys.stderr)
         return 2

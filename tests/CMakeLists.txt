@@ -13,6 +13,8 @@ add_test(NAME reproduction_current
          COMMAND python3 ${PHRI_SOURCE_DIR}/scripts/reproduce.py $<TARGET_FILE:phri> --check ${PHRI_SOURCE_DIR}/docs/reproduction.md
                  --work ${CMAKE_BINARY_DIR}/runs/reproduce_check --jobs 2)
 set_tests_properties(reproduction_current PROPERTIES LABELS unit)
+add_test(NAME reproduction_bad_config COMMAND bash ${PHRI_SOURCE_DIR}/tests/cli/test_reproduce_config.sh $<TARGET_FILE:phri> ${PHRI_SOURCE_DIR})
+set_tests_properties(reproduction_bad_config PROPERTIES LABELS unit)
 add_test(NAME cli_exit_codes COMMAND bash ${PHRI_SOURCE_DIR}/tests/cli/test_exit_codes.sh $<TARGET_FILE:phri> ${PHRI_SOURCE_DIR})
 set_tests_properties(cli_exit_codes PROPERTIES LABELS unit)
 add_test(NAME supervisor_bad_input COMMAND bash ${PHRI_SOURCE_DIR}/tests/cli/test_supervisor_bad_input.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} 227)
