@@ -93,6 +93,14 @@ figures:
         scenario: arm_fig4_8_ellipse_no_filter.yaml
         sets: [phri]
         controller: {hard_limits: {enabled: false}}
+      - label: with the filter, distances to the infinite line (Eq 4.19-4.22 as printed)
+        scenario: arm_fig4_8_ellipse_avoid.yaml
+        sets: [thesis, phri]
+        controller: {obstacles: {infinite_line: true}}
+      - label: with the filter, Eq 4.32 as printed
+        scenario: arm_fig4_8_ellipse_avoid.yaml
+        sets: [thesis, phri]
+        controller: {obstacles: {printed_eq_4_32: true}}
       - {label: no avoidance (baseline), scenario: arm_fig4_8_ellipse_baseline_no_avoidance.yaml, sets: [phri]}
     window_s: [9.5, 21]
     metrics: [min_obstacle_clearance_mm, max_joint_acceleration_ratio, window_max_joint_acceleration_ratio, peak_joint_velocity_deg_s, max_tracking_error_mm]
@@ -107,7 +115,13 @@ figures:
       obstacle as without avoidance. Measured beside this table (the thesis's set with one
       change): with phri's K_o4 = 0.001 and K_off = 70 the forearm still touches it (-3.8 mm at
       t = 15.1 s); with K_o4 = 0.001 and K_off = 200 it keeps 21.1 mm; phri's obstacle priority
-      and clearance stage then keep 25.8 mm.
+      and clearance stage then keep 25.8 mm. Both sets use Fig 4.7's reading of Eq 4.32 and the
+      distance to each part itself; the thesis's own definitions are the two runs that name them.
+      As printed, Eq 4.32's modifier is about 0 unless the obstacle is deep inside a link
+      (exp(70/6) ≈ 1e5 at contact), so the avoidance is gone; what keeps phri's run clear then is
+      its clearance stage, at the cost of the hand's path (the task yields). Distances to the
+      infinite line let the upper arm's line "see" the obstacle past the elbow: phri's run keeps
+      its clearance with faster joints.
 
   - figure: "4.9"
     claim: Tracking a mobile target while avoiding an obstacle that appears suddenly.

@@ -34,6 +34,10 @@ struct KernelInputs {
   float ax[kLinkParts], ay[kLinkParts], az[kLinkParts], bx[kLinkParts], by[kLinkParts], bz[kLinkParts];
   float inv_l2[kLinkParts];
   float k_off_mm, inv_k_r2_mm, k_r1;
+  // The closest point's parameter along a part is clamped to [t_lo, t_hi]: [0, 1] on the part,
+  // unbounded on its infinite line. Eq 4.32's exponent is (gap + k_off_exp) / K_r2: -K_off in
+  // Fig 4.7's reading, +K_off as printed (gap - K_off and gap + (-K_off) are the same float).
+  float t_lo, t_hi, k_off_exp;
 };
 
 KernelInputs kernelInputs(const std::array<LinkPart, kLinkParts>& parts, const ObstacleParams& op) {
@@ -49,6 +53,9 @@ KernelInputs kernelInputs(const std::array<LinkPart, kLinkParts>& parts, const O
   in.k_off_mm = static_cast<float>(op.k_off_mm);
   in.inv_k_r2_mm = static_cast<float>(1.0 / op.k_r2_mm);
   in.k_r1 = static_cast<float>(op.k_r1);
+  in.t_lo = op.infinite_line ? -std::numeric_limits<float>::infinity() : 0.0f;
+  in.t_hi = op.infinite_line ? std::numeric_limits<float>::infinity() : 1.0f;
+  in.k_off_exp = op.printed_eq_4_32 ? in.k_off_mm : -in.k_off_mm;
   return in;
 }
 
@@ -69,6 +76,7 @@ void pullsPortable(const KernelInputs& in, const ObstacleColumns& o, std::array<
     bx[k] = f(in.bx[k]), by[k] = f(in.by[k]), bz[k] = f(in.bz[k]), inv_l2[k] = f(in.inv_l2[k]);
   }
   const Packet k_off = f(in.k_off_mm), inv_k_r2 = f(in.inv_k_r2_mm), k_r1 = f(in.k_r1);
+  const Packet t_lo = f(in.t_lo), t_hi = f(in.t_hi), k_off_exp = f(in.k_off_exp);
   const Packet zero = f(0.0f), one = f(1.0f), x_max = f(kXMax), e_40 = f(kE40), d_min = f(kDMin);
   Packet fax[K], fay[K], faz[K], fbx[K], fby[K], fbz[K], nearest[K];
 #pragma GCC unroll 5
@@ -84,14 +92,14 @@ void pullsPortable(const KernelInputs& in, const ObstacleColumns& o, std::array<
       const Packet rx = ei::psub(X, ax[k]), ry = ei::psub(Y, ay[k]), rz = ei::psub(Z, az[k]);
       // Closest point (the thesis uses the infinite line, Eq 4.19-4.22), clamped to the part.
       Packet t = ei::pmul(ei::padd(ei::pmul(rx, bx[k]), ei::padd(ei::pmul(ry, by[k]), ei::pmul(rz, bz[k]))), inv_l2[k]);
-      t = ei::pmin(ei::pmax(t, zero), one);
+      t = ei::pmin(ei::pmax(t, t_lo), t_hi);
       const Packet ex = ei::psub(rx, ei::pmul(t, bx[k]));
       const Packet ey = ei::psub(ry, ei::pmul(t, by[k]));
       const Packet ez = ei::psub(rz, ei::pmul(t, bz[k]));
       const Packet d = ei::psqrt(ei::padd(ei::pmul(ex, ex), ei::padd(ei::pmul(ey, ey), ei::pmul(ez, ez))));
       const Packet gap = ei::psub(d, R);
       nearest[k] = ei::pmin(nearest[k], gap);
-      const Packet e = ei::pexp(ei::pmin(ei::pmul(ei::psub(gap, k_off), inv_k_r2), x_max));
+      const Packet e = ei::pexp(ei::pmin(ei::pmul(ei::padd(gap, k_off_exp), inv_k_r2), x_max));
       const Packet s = ei::pmax(ei::padd(k_off, gap), one);  // Eq 4.16's denominator, at least 1
       Packet c = ei::pdiv(k_r1, ei::pmul(ei::pmul(ei::padd(one, e), ei::pmul(s, s)), ei::pmax(d, d_min)));
       c = ei::pand(c, ei::pand(ei::pcmp_lt(e, e_40), ei::pcmp_le(d_min, d)));
@@ -156,6 +164,7 @@ __attribute__((target("avx2,fma"))) void pullsAvx2(const KernelInputs& in, const
   }
   const __m256 k_off = _mm256_set1_ps(in.k_off_mm), inv_k_r2 = _mm256_set1_ps(in.inv_k_r2_mm);
   const __m256 k_r1 = _mm256_set1_ps(in.k_r1);
+  const __m256 t_lo = _mm256_set1_ps(in.t_lo), t_hi = _mm256_set1_ps(in.t_hi), k_off_exp = _mm256_set1_ps(in.k_off_exp);
   const __m256 zero = _mm256_setzero_ps(), one = _mm256_set1_ps(1.0f);
   const __m256 x_max = _mm256_set1_ps(kXMax), e_40 = _mm256_set1_ps(kE40), d_min = _mm256_set1_ps(kDMin);
   __m256 fax[K], fay[K], faz[K], fbx[K], fby[K], fbz[K], nearest[K];
@@ -171,13 +180,13 @@ __attribute__((target("avx2,fma"))) void pullsAvx2(const KernelInputs& in, const
     for (int k = 0; k < K; ++k) {
       const __m256 rx = _mm256_sub_ps(X, ax[k]), ry = _mm256_sub_ps(Y, ay[k]), rz = _mm256_sub_ps(Z, az[k]);
       __m256 t = _mm256_mul_ps(_mm256_fmadd_ps(rx, bx[k], _mm256_fmadd_ps(ry, by[k], _mm256_mul_ps(rz, bz[k]))), inv_l2[k]);
-      t = _mm256_min_ps(_mm256_max_ps(t, zero), one);
+      t = _mm256_min_ps(_mm256_max_ps(t, t_lo), t_hi);
       const __m256 ex = _mm256_fnmadd_ps(t, bx[k], rx), ey = _mm256_fnmadd_ps(t, by[k], ry);
       const __m256 ez = _mm256_fnmadd_ps(t, bz[k], rz);
       const __m256 d = _mm256_sqrt_ps(_mm256_fmadd_ps(ex, ex, _mm256_fmadd_ps(ey, ey, _mm256_mul_ps(ez, ez))));
       const __m256 gap = _mm256_sub_ps(d, R);
       nearest[k] = _mm256_min_ps(nearest[k], gap);
-      const __m256 e = exp8(_mm256_min_ps(_mm256_mul_ps(_mm256_sub_ps(gap, k_off), inv_k_r2), x_max));
+      const __m256 e = exp8(_mm256_min_ps(_mm256_mul_ps(_mm256_add_ps(gap, k_off_exp), inv_k_r2), x_max));
       const __m256 s = _mm256_max_ps(_mm256_add_ps(k_off, gap), one);
       __m256 c = _mm256_div_ps(k_r1, _mm256_mul_ps(_mm256_mul_ps(_mm256_add_ps(one, e), _mm256_mul_ps(s, s)),
                                                    _mm256_max_ps(d, d_min)));

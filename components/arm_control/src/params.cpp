@@ -70,6 +70,8 @@ void ObstacleParams::fields(A& r) {
   r.optional("point_e", point_e);
   r.optional("point_w", point_w);
   r.optional("priority", priority);
+  r.optional("infinite_line", infinite_line);
+  r.optional("printed_eq_4_32", printed_eq_4_32);
 }
 config::Issues ObstacleParams::validate() const {
   config::Issues is;

@@ -23,19 +23,23 @@ PartPull reference(const LinkPart& part, const ObstacleParams& p, const std::arr
   for (int j = 0; j < count; ++j) {
     const Obstacle& o = obs[static_cast<std::size_t>(j)];
     const Vec3 ab = part.b - part.a;
-    const double t = ab.squaredNorm() > 1e-12 ? std::clamp((o.position_mm - part.a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
+    double t = ab.squaredNorm() > 1e-12 ? (o.position_mm - part.a).dot(ab) / ab.squaredNorm() : 0.0;
+    if (!p.infinite_line) t = std::clamp(t, 0.0, 1.0);  // the part's closest point, or the line's
     const Vec3 e = o.position_mm - (part.a + t * ab);
     const double d = e.norm(), gap = d - o.radius_mm;
     r.nearest_gap_mm = std::min(r.nearest_gap_mm, gap);
-    if (gap > p.k_off_mm + 40 * p.k_r2_mm) continue;  // out of range
-    const double modifier = p.k_r1 / (1 + std::exp((gap - p.k_off_mm) / p.k_r2_mm));
+    const double x = (gap + (p.printed_eq_4_32 ? p.k_off_mm : -p.k_off_mm)) / p.k_r2_mm;  // Eq 4.32's exponent
+    if (x > 40) continue;  // out of range
+    const double modifier = p.k_r1 / (1 + std::exp(x));
     const double s = std::max(p.k_off_mm + gap, 1.0);
     const double size = modifier / (s * s);
     if (d < 1e-3) {  // on the skeleton: no direction; the kernel may pull either way or not at all
       tol += size;
       continue;
     }
-    tol += size * (1e-5 + 3e-4 / d);
+    // On the infinite line the closest point may lie far past the part's ends (|t| > 1): the ends'
+    // shares c (1 - t) and c t then cancel, and their rounding grows with |t|.
+    tol += size * (1e-5 + 3e-4 / d) * std::max({1.0, std::abs(t), std::abs(1 - t)});
     const Vec3 pull = size * e / d;  // -grad of the potential along the closest point's motion
     r.on_a += (1 - t) * pull;
     r.on_b += t * pull;
@@ -51,10 +55,16 @@ class ObstaclePull : public ::testing::TestWithParam<ObstacleKernel> {
   }
 };
 
+// Both definitions of each: the part's closest point or the infinite line's, Fig 4.7's reading of
+// Eq 4.32 or the printed one (the thesis's definitions as options).
 TEST_P(ObstaclePull, PacketKernelMatchesThePlainFormulation) {
+  for (int variant = 0; variant < 4; ++variant) {
   std::mt19937 rng(77);
   std::uniform_real_distribution<double> u(-1, 1), u01(0, 1);
-  const ObstacleParams params;
+  ObstacleParams params;
+  params.infinite_line = (variant & 1) != 0;
+  params.printed_eq_4_32 = (variant & 2) != 0;
+  SCOPED_TRACE(std::string(params.infinite_line ? "infinite line" : "part") + ", Eq 4.32 " + (params.printed_eq_4_32 ? "as printed" : "as Fig 4.7"));
   int compared = 0, pulling = 0;
   for (int trial = 0; trial < 500; ++trial) {
     std::array<LinkPart, kLinkParts> parts;
@@ -98,7 +108,10 @@ TEST_P(ObstaclePull, PacketKernelMatchesThePlainFormulation) {
     }
   }
   EXPECT_EQ(compared, 2500);
-  EXPECT_GT(pulling, 2000);  // most cases exercise a real pull
+  // Most cases exercise a real pull; as printed, Eq 4.32 pulls only within 40 K_r2 - K_off of a
+  // part (the obstacle inside it): fewer, but some.
+  EXPECT_GT(pulling, params.printed_eq_4_32 ? 50 : 2000);
+  }
 }
 
 // The far padding never pulls and never counts as nearest, whatever the count's remainder.

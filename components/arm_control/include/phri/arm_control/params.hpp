@@ -61,6 +61,11 @@ struct ObstacleParams {  // Eq 4.13-4.32
   // Above joint-limit and singularity avoidance: their parts that oppose the obstacles' combined
   // motion are removed. false: all behaviours summed with equal caps (the thesis).
   bool priority = true;
+  // The thesis's definitions as options (docs/thesis-notes.md): the distance to the infinite line
+  // through each part (Eq 4.19-4.22 as printed) instead of to the part itself, and Eq 4.32 as
+  // printed, K_r1 / (1 + exp((K_off + d - R) / K_r2)), instead of Fig 4.7's reading.
+  bool infinite_line = false;
+  bool printed_eq_4_32 = false;
 };
 
 // Clearance as a hard constraint (a velocity damper, after the task and the soft behaviours): for
