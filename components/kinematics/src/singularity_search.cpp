@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <random>
 
 namespace phri::kin {
@@ -181,7 +180,7 @@ SingularitySearchResult searchSingularities(const ChainModel& model, const Singu
       ++it->points;
       continue;
     }
-    r.families.push_back({joints, related, sign, rad, 1, q, ""});
+    r.families.push_back({joints, related, sign, rad, 1, ""});
   }
   std::sort(r.families.begin(), r.families.end(), [](const FoundFamily& a, const FoundFamily& b) {
     if (a.joints.size() != b.joints.size()) return a.joints.size() < b.joints.size();

@@ -39,6 +39,13 @@ struct ContactRig {
   double offgrid_force_max = 0, offgrid_torque_max = 0;
 };
 
+// The mean of 50 readings at R with nothing touching, as `phri calibrate force` takes each sample.
+force::Wrench meanReading(sim::FtSensorSim& sensor, const kin::Mat3& R, double dt) {
+  force::Wrench mean = force::Wrench::Zero();
+  for (int k = 0; k < 50; ++k) mean += sensor.read(R, force::Wrench::Zero(), dt) / 50.0;
+  return mean;
+}
+
 // The calibration on `sensor`, which goes on from there (its drift and noise).
 force::Calibration calibrate(const Scenario& sc, sim::FtSensorSim& sensor) {
   const auto& c = *sc.contact;
@@ -52,7 +59,7 @@ force::Calibration calibrate(const Scenario& sc, sim::FtSensorSim& sensor) {
   for (const auto& [a, b] : grid) {
     force::Sample smp;
     smp.R = kin::rotationFromRpy(a, b, yaw(yaw_rng));
-    for (int k = 0; k < 50; ++k) smp.reading += sensor.read(smp.R, force::Wrench::Zero(), 0.01) / 50.0;
+    smp.reading = meanReading(sensor, smp.R, 0.01);
     samples.push_back(smp);
   }
   force::Calibration cal;
@@ -372,11 +379,7 @@ ScenarioResult runArmScenario(const Scenario& sc, const std::string& out_dir) {
   cm.pull_end.assign(cm.pull_start.size(), Vec3::Zero());
   cm.last_hand = kin::hand(model, truth);
   cm.R_start = kin::handRotation(model, truth);
-  if (sc.contact && sc.contact->zero_at_start) {
-    force::Wrench mean = force::Wrench::Zero();
-    for (int k = 0; k < 50; ++k) mean += rig.sensor->read(cm.R_start, force::Wrench::Zero(), sc.dt_s) / 50.0;
-    rig.compensator->rezero(mean, cm.R_start);
-  }
+  if (sc.contact && sc.contact->zero_at_start) rig.compensator->rezero(meanReading(*rig.sensor, cm.R_start, sc.dt_s), cm.R_start);
   ScenarioResult res;
   res.hand_path.reserve(static_cast<std::size_t>(std::llround(sc.duration_s / sc.dt_s)) + 1);
   res.hand_path.push_back(kin::hand(model, truth));

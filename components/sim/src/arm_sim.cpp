@@ -88,7 +88,7 @@ void ArmSim::step(double dt, double t) {
   }
   // The part of this step before the watchdog fired (only a late step has one: the host held this
   // simulator up) still at the commanded speeds, as the drives were then; braking after it.
-  const double before = braking_ ? std::clamp(brake_at_ - (t - dt), 0.0, dt) : 0.0;
+  const double before = braking_ ? beforeWatchdog(brake_at_, t, dt) : 0.0;
   if (before > 0)
     for (int i = 0; i < n; ++i) q_[i] += v_[i] * before;
   const double h = dt - before;

@@ -146,7 +146,7 @@ void BaseSim::advance(const Eigen::Vector3d& setpoint, double dt) {
 void BaseSim::step(double dt, double t, const Primitives& world) {
   if (commanded_ && !braking_ && t - last_cmd_t_ > p_.command_deadline_s) commandDeadlineMissed(t, p_.command_deadline_s);
   // The part of this step before the watchdog fired (only a late step has one) at the old setpoint.
-  const double before = braking_ ? std::clamp(brake_at_ - (t - dt), 0.0, dt) : 0.0;
+  const double before = braking_ ? beforeWatchdog(brake_at_, t, dt) : 0.0;
   if (before > 0) {
     advance(held_, before);
     advance(setpoint_, dt - before);

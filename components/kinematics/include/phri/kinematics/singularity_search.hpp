@@ -32,7 +32,6 @@ struct FoundFamily {
   int relation_sign = 0;
   double relation_rad = 0;
   int points = 0;        // descents that ended on it
-  JointVector example;   // one of them
   std::string listed_as; // the robot file's condition it is, "" if none
 };
 

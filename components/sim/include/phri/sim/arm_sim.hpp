@@ -5,6 +5,7 @@
 
 #include "phri/kinematics/kinematics.hpp"
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,10 @@ enum class FaultKind {
   WheelAcceleration
 };
 const char* toString(FaultKind k);
+
+// The part of a step (dt, ending at t) before the drives' watchdog fired at brake_at: non-zero
+// only for a late step, one the host held the simulator up for, spanning that instant.
+inline double beforeWatchdog(double brake_at, double t, double dt) { return std::clamp(brake_at - (t - dt), 0.0, dt); }
 
 struct Fault {
   FaultKind kind = FaultKind::BadCommand;
