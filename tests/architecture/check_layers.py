@@ -13,6 +13,9 @@ sources' includes:
 - phri-sim reaches no controller; only executables reach the DDS layer.
 - Perception (phri_camera, phri_perception) reaches no DDS, JSON, simulator, scenario layer or
   controller; the simulator's camera (phri_sim_camera) reaches no perception pipeline.
+- The drivers' libraries (phri_can, phri_protocols, phri_drivers, phri_emulators) reach no DDS,
+  JSON, OpenCV, simulator, scenario layer or controller; the emulators never reach the drivers'
+  logic (phri_drivers), nor the drivers the emulators: they meet only in the protocols.
 
   check_layers.py LINK_GRAPH.tsv SOURCE_DIR            exit 1 with one line per violation
   check_layers.py --self-test LINK_GRAPH.tsv SOURCE_DIR the checker fails on planted violations
@@ -27,6 +30,7 @@ PURE = CONTROLLERS | PARAMS | {"phri_kinematics", "phri_core_config"}
 DDS = {"phri_core", "phri_msgs", "fastrtps", "fastcdr", "fastdds"}
 SCENARIO = {"phri_scenario", "phri_scenario_schema"}
 PERCEPTION = {"phri_camera", "phri_perception"}
+DRIVERS = {"phri_can", "phri_protocols", "phri_drivers", "phri_emulators"}
 
 
 def is_opencv(name):
@@ -121,6 +125,17 @@ def check(graph, root):
                        "a controller" if d in CONTROLLERS | PARAMS else None)
                 if why:
                     v.append(f"{name} links {d} ({why}; perception is pure of it)")
+        if name in DRIVERS:
+            for d in sorted(c):
+                why = ("OpenCV" if is_opencv(d) else "JSON" if is_json(d) else "DDS" if d in DDS else
+                       "the simulator" if d.startswith("phri_sim") else "the scenario layer" if d in SCENARIO else
+                       "a controller" if d in CONTROLLERS | PARAMS else None)
+                if why:
+                    v.append(f"{name} links {d} ({why}; the drivers' libraries are pure of it)")
+        if name == "phri_emulators" and "phri_drivers" in c:
+            v.append("phri_emulators links phri_drivers (an emulator never uses the driver it tests)")
+        if name == "phri_drivers" and "phri_emulators" in c:
+            v.append("phri_drivers links phri_emulators (a driver never reaches its emulator)")
         if name == "phri_sim_camera" and "phri_perception" in c:
             v.append("phri_sim_camera links phri_perception (the renderer never uses the pipeline it tests)")
         if name in SCENARIO:
@@ -149,6 +164,8 @@ def self_test(graph, root):
         "perception links the simulator": ("phri_perception", "phri_sim_camera"),
         "perception links DDS": ("phri_camera", "phri_msgs"),
         "the renderer links the pipeline": ("phri_sim_camera", "phri_perception"),
+        "a driver links DDS": ("phri_drivers", "phri_core"),
+        "the emulator links the driver": ("phri_emulators", "phri_drivers"),
     }
     bad = 0
     for what, (target, dep) in cases.items():
@@ -169,7 +186,7 @@ def main(argv):
     if len(argv) >= 1 and argv[0] == "--self-test":
         return self_test(load(argv[1]), argv[2])
     graph = load(argv[0])
-    missing = sorted((PURE | {"phri_sim", "phri-sim", "phri_sim_camera"} | SCENARIO | PERCEPTION) - set(graph))
+    missing = sorted((PURE | {"phri_sim", "phri-sim", "phri_sim_camera"} | SCENARIO | PERCEPTION | DRIVERS) - set(graph))
     if missing:
         print(f"check_layers: expected targets {', '.join(missing)} in {argv[0]}")
         return 1

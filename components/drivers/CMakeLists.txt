@@ -1,0 +1,24 @@
+# The hardware drivers (issue: drivers). phri_can: the CAN port (SocketCAN, the socketpair test bus).
+# phri_protocols: the devices' wire protocols, encoders and never-throwing decoders (std only: the
+# fuzz targets build them alone with clang). phri_drivers: the drivers' logic over a port, pure of DDS.
+# phri_emulators: the device emulators; they speak the protocols, never the drivers' logic.
+add_library(phri_can STATIC src/can_port.cpp)
+target_include_directories(phri_can PUBLIC include)
+phri_target_warnings(phri_can)
+
+add_library(phri_protocols STATIC src/powercube_protocol.cpp)
+target_include_directories(phri_protocols PUBLIC include)
+target_link_libraries(phri_protocols PUBLIC phri_can)
+phri_target_warnings(phri_protocols)
+
+add_library(phri_drivers STATIC src/lwa_driver.cpp)
+target_include_directories(phri_drivers PUBLIC include)
+target_link_libraries(phri_drivers PUBLIC phri_protocols phri_kinematics)
+phri_target_warnings(phri_drivers)
+
+add_library(phri_emulators STATIC src/powercube_emulator.cpp)
+target_include_directories(phri_emulators PUBLIC include)
+target_link_libraries(phri_emulators PUBLIC phri_protocols)
+phri_target_warnings(phri_emulators)
+
+add_subdirectory(tests)
