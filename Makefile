@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=RelWithDebInfo
 
-.PHONY: reproduce npm-test-deps fault-matrix estop-campaign soak-live all deps build test demo bench soak-base-stall soak-arm-stall campaigns perception-campaign clean
+.PHONY: fuzz vcan-vm reproduce npm-test-deps fault-matrix estop-campaign soak-live all deps build test demo bench soak-base-stall soak-arm-stall campaigns perception-campaign clean
 
 all: build
 
@@ -83,6 +83,15 @@ perception-campaign: build
 # constant set (docs/reproduction.md says how); the test reproduction_current checks it is current.
 reproduce: build
 	python3 scripts/reproduce.py $(BUILD)/bin/phri docs/reproduction.md --work $(BUILD)/runs/reproduce
+
+# Every driver decoder under libFuzzer for 10 million executions (docs/drivers.md); `make test`
+# runs 200 000 each. A crash leaves its input in $(BUILD)/fuzz: make it a regression input.
+fuzz: deps
+	bash scripts/fuzz.sh $(BUILD)/fuzz 10000000
+
+# The LWA driver on vcan0 in a VM (qemu, Debian's kernel); also in `make test` (label vm).
+vcan-vm: deps
+	bash tests/vm/run_vcan_test.sh $(BUILD) .
 
 clean:
 	rm -rf $(BUILD)

@@ -19,6 +19,8 @@ packages=(
   fastdds-tools                               # tests: fast-discovery-server; fastdds shm clean
   cyclonedds-dev cyclonedds-tools             # tests: ROS 2 interoperability with a second DDS (Cyclone DDS, idlc)
   libssl-dev openssl                          # phri security init (certificates, S/MIME); tests verify with openssl
+  clang libclang-rt-14-dev                    # tests: libFuzzer targets of the drivers' decoders (scripts/fuzz.sh)
+  qemu-system-x86 busybox-static cpio binutils # tests: the LWA driver on a real kernel CAN stack in a VM (tests/vm)
 )
 
 # Node.js runs the MCAP reference reader in a test (npm packages into the build tree); Debian's

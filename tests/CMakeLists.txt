@@ -59,3 +59,11 @@ add_test(NAME mobile_campaign_smoke
                  ${CMAKE_BINARY_DIR}/runs/campaign_mobile_smoke
          WORKING_DIRECTORY ${PHRI_SOURCE_DIR})
 set_tests_properties(mobile_campaign_smoke PROPERTIES LABELS unit)
+
+# The drivers: a libFuzzer smoke of every decoder (200 000 executions each; `make fuzz` runs 10
+# million), and the LWA driver against its emulator on a real kernel CAN stack (vcan0) in a VM
+# booted from Debian's kernel package under qemu (docs/drivers.md).
+add_test(NAME fuzz_decoders_smoke COMMAND bash ${PHRI_SOURCE_DIR}/scripts/fuzz.sh ${CMAKE_BINARY_DIR}/fuzz 200000)
+set_tests_properties(fuzz_decoders_smoke PROPERTIES LABELS fuzz TIMEOUT 300)
+add_test(NAME lwa_driver_vcan_vm COMMAND bash ${PHRI_SOURCE_DIR}/tests/vm/run_vcan_test.sh ${CMAKE_BINARY_DIR} ${PHRI_SOURCE_DIR})
+set_tests_properties(lwa_driver_vcan_vm PROPERTIES LABELS vm TIMEOUT 900)

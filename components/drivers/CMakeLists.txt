@@ -2,6 +2,8 @@
 # phri_protocols: the devices' wire protocols, encoders and never-throwing decoders (std only: the
 # fuzz targets build them alone with clang). phri_drivers: the drivers' logic over a port, pure of DDS.
 # phri_emulators: the device emulators; they speak the protocols, never the drivers' logic.
+# All four use the standard library and Linux headers only: the fuzz targets and the static
+# binary of the kernel-CAN test build them alone.
 add_library(phri_can STATIC src/can_port.cpp)
 target_include_directories(phri_can PUBLIC include)
 phri_target_warnings(phri_can)
@@ -13,7 +15,7 @@ phri_target_warnings(phri_protocols)
 
 add_library(phri_drivers STATIC src/lwa_driver.cpp)
 target_include_directories(phri_drivers PUBLIC include)
-target_link_libraries(phri_drivers PUBLIC phri_protocols phri_kinematics)
+target_link_libraries(phri_drivers PUBLIC phri_protocols)
 phri_target_warnings(phri_drivers)
 
 add_library(phri_emulators STATIC src/powercube_emulator.cpp)

@@ -43,8 +43,8 @@ std::string fmt(const char* f, double a, double b = 0, double c = 0) {
 LwaDriver::LwaDriver(CanPort& port, LwaDriverConfig config, std::function<double()> clock)
     : port_(port), cfg_(std::move(config)), clock_(std::move(clock)) {
   const std::size_t n = cfg_.addresses.size();
-  if (n == 0 || n > static_cast<std::size_t>(kin::kMaxJoints))
-    throw std::invalid_argument("LWA driver: expected 1.." + std::to_string(kin::kMaxJoints) + " module addresses, got " +
+  if (n == 0 || n > 12)
+    throw std::invalid_argument("LWA driver: expected 1..12 module addresses, got " +
                                 std::to_string(n));
   if (cfg_.limits.size() != n)
     throw std::invalid_argument("LWA driver: expected " + std::to_string(n) + " joint limits (one per module), got " +
@@ -65,8 +65,8 @@ LwaDriver::LwaDriver(CanPort& port, LwaDriverConfig config, std::function<double
   if (!(cfg_.command_period_s > 0) || !(cfg_.command_deadline_s > 0) || !(cfg_.reply_timeout_s > 0) ||
       !(cfg_.module_silent_s > 0))
     throw std::invalid_argument("LWA driver: expected positive periods, deadlines and timeouts");
-  out_ = kin::JointVector::Zero(static_cast<int>(n));
-  rb_.q = rb_.qdot = rb_.commanded = kin::JointVector::Zero(static_cast<int>(n));
+  out_.assign(n, 0.0);
+  rb_.q = rb_.qdot = rb_.commanded = out_;
   rb_.state_word.assign(n, 0);
   last_reply_s_.assign(n, -1);
 }
@@ -151,7 +151,7 @@ void LwaDriver::start() {
       need(pc::setParamUInt32(a, pc::Param::Config, r.value_u | pc::kConfigWatchdogEnable), "Config (watchdog)");
     }
     need(pc::getParam(a, pc::Param::ActPos), "ActPos request");
-    rb_.q[j] = r.value_f;
+    rb_.q[static_cast<std::size_t>(j)] = r.value_f;
   }
   state_ = LwaState::Ready;
   message_.clear();
@@ -187,7 +187,7 @@ void LwaDriver::home() {
 
 void LwaDriver::haltAll(const std::string& why, int joint) {
   port_.send(pc::haltAll());
-  out_.setZero();
+  std::fill(out_.begin(), out_.end(), 0.0);
   if (state_ != LwaState::Halted) {
     message_ = why;
     halted_joint_ = joint;
@@ -215,35 +215,41 @@ bool LwaDriver::checkCommand(const JointCommandIn& cmd, double dt) {
     }
     // The step is judged from what the modules were told and from what they do (after braking,
     // the controller continues from the measured velocities); the nearer one counts.
-    const double step = std::min(std::fabs(v - out_[j]), std::fabs(v - rb_.qdot[j]));
+    const double step = std::min(std::fabs(v - out_[static_cast<std::size_t>(j)]), std::fabs(v - rb_.qdot[static_cast<std::size_t>(j)]));
     if (step > lim.max_acceleration_rad_s2 * dt * slack + 1e-9) {
       message_ = cfg_.joint_names[static_cast<std::size_t>(j)] +
                  fmt(": acceleration %.3f rad/s^2 beyond its limit %.3f rad/s^2", step / dt, lim.max_acceleration_rad_s2);
       return false;
     }
-    const double next = rb_.q[j] + v * cfg_.command_period_s;
+    const double next = rb_.q[static_cast<std::size_t>(j)] + v * cfg_.command_period_s;
     if ((v > 0 && next > lim.max_rad + cfg_.tolerance * std::fabs(lim.max_rad)) ||
         (v < 0 && next < lim.min_rad - cfg_.tolerance * std::fabs(lim.min_rad))) {
       message_ = cfg_.joint_names[static_cast<std::size_t>(j)] +
                  fmt(": would pass its position limit %.2f deg (at %.2f deg, %.4f rad/s)",
-                     (v > 0 ? lim.max_rad : lim.min_rad) * 180 / M_PI, rb_.q[j] * 180 / M_PI, v);
+                     (v > 0 ? lim.max_rad : lim.min_rad) * 180 / M_PI, rb_.q[static_cast<std::size_t>(j)] * 180 / M_PI, v);
       return false;
     }
   }
   return true;
 }
 
+double LwaDriver::maxAbsOut() const {
+  double m = 0;
+  for (double v : out_) m = std::max(m, std::fabs(v));
+  return m;
+}
+
 void LwaDriver::brake(double dt) {
   for (int j = 0; j < nq(); ++j) {
     const double a = cfg_.limits[static_cast<std::size_t>(j)].max_acceleration_rad_s2 * dt;
-    out_[j] = std::clamp(0.0, out_[j] - a, out_[j] + a);
+    out_[static_cast<std::size_t>(j)] = std::clamp(0.0, out_[static_cast<std::size_t>(j)] - a, out_[static_cast<std::size_t>(j)] + a);
   }
 }
 
 void LwaDriver::exchange(double now_s) {
   const int n = nq();
   for (int j = 0; j < n; ++j) {
-    const CanResult s = port_.send(pc::velocityAck(cfg_.addresses[static_cast<std::size_t>(j)], static_cast<float>(out_[j])));
+    const CanResult s = port_.send(pc::velocityAck(cfg_.addresses[static_cast<std::size_t>(j)], static_cast<float>(out_[static_cast<std::size_t>(j)])));
     if (s == CanResult::BusOff) return haltAll("CAN bus off on " + port_.name() + " (sending): the modules' watchdogs halt them", -1);
     if (s != CanResult::Ok) ++counters_.send_failures;
   }
@@ -282,7 +288,7 @@ void LwaDriver::exchange(double now_s) {
     if (rep.kind == pc::Reply::Kind::MotionAck && !got_ack[uj]) {
       got_ack[uj] = 1;
       --missing;
-      rb_.q[j] = rep.position_rad;
+      rb_.q[static_cast<std::size_t>(j)] = rep.position_rad;
       last_reply_s_[uj] = now_s;
       rb_.stamp_ns = std::max(rb_.stamp_ns, in.stamp_ns);
       if ((rep.short_state & pc::short_state::kNotOk) && state_ != LwaState::Halted) {
@@ -299,7 +305,7 @@ void LwaDriver::exchange(double now_s) {
     } else if (rep.kind == pc::Reply::Kind::Param && rep.param == pc::Param::ActVel && !got_vel[uj]) {
       got_vel[uj] = 1;
       --missing;
-      rb_.qdot[j] = rep.value_f;
+      rb_.qdot[static_cast<std::size_t>(j)] = rep.value_f;
       last_reply_s_[uj] = now_s;
     }
   }
@@ -335,9 +341,9 @@ CycleResult LwaDriver::cycle(const JointCommandIn& cmd, double now_s) {
     ++counters_.refused_commands;
     result = CycleResult::Refused;
   } else {
-    for (int j = 0; j < nq(); ++j) out_[j] = cmd.velocity_rad_s[j];
+    for (int j = 0; j < nq(); ++j) out_[static_cast<std::size_t>(j)] = cmd.velocity_rad_s[j];
   }
-  state_ = result == CycleResult::Ok ? LwaState::Running : (out_.cwiseAbs().maxCoeff() > 0 ? LwaState::Braking : LwaState::Ready);
+  state_ = result == CycleResult::Ok ? LwaState::Running : (maxAbsOut() > 0 ? LwaState::Braking : LwaState::Ready);
   exchange(now_s);
   if (state_ == LwaState::Halted) return CycleResult::Halted;
   return result;
@@ -346,7 +352,7 @@ CycleResult LwaDriver::cycle(const JointCommandIn& cmd, double now_s) {
 void LwaDriver::stop() {
   if (state_ == LwaState::Off) return;
   // Ramps down at the limits over real cycles, then halts (the brakes hold).
-  for (int k = 0; k < 200 && state_ != LwaState::Halted && out_.cwiseAbs().maxCoeff() > 0; ++k) {
+  for (int k = 0; k < 200 && state_ != LwaState::Halted && maxAbsOut() > 0; ++k) {
     const double t = clock_();
     cycle(JointCommandIn{}, t);
     std::this_thread::sleep_for(std::chrono::duration<double>(cfg_.command_period_s));
@@ -374,7 +380,7 @@ bool LwaDriver::reset(std::string& why) {
   state_ = LwaState::Ready;
   message_.clear();
   halted_joint_ = -1;
-  out_.setZero();
+  std::fill(out_.begin(), out_.end(), 0.0);
   last_cycle_s_ = -1;
   for (auto& t : last_reply_s_) t = clock_();
   return true;

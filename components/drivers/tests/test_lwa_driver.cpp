@@ -3,6 +3,7 @@
 // error, a module that stops answering, bus-off, and the modules' own watchdog.
 #include "phri/drivers/lwa_driver.hpp"
 #include "phri/drivers/powercube_emulator.hpp"
+#include "phri/kinematics/model.hpp"
 
 #include <gtest/gtest.h>
 
@@ -15,6 +16,12 @@ using namespace phri::drivers;
 namespace pc = phri::drivers::powercube;
 
 namespace {
+
+double maxAbs(const std::vector<double>& v) {
+  double m = 0;
+  for (double x : v) m = std::max(m, std::fabs(x));
+  return m;
+}
 
 double steadyNow() {
   using namespace std::chrono;
@@ -52,7 +59,7 @@ class LwaOverTheTestBus : public ::testing::Test {
   LwaDriverConfig config() const {
     LwaDriverConfig c;
     for (int j = 0; j < 7; ++j) c.addresses.push_back(j + 1);
-    c.limits = model_->limits();
+    for (const auto& l : model_->limits()) c.limits.push_back({l.min_rad, l.max_rad, l.max_velocity_rad_s, l.max_acceleration_rad_s2});
     c.joint_names = model_->jointNames();
     c.reply_timeout_s = 0.02;   // generous on a loaded test host; the silent-module test uses the default
     c.module_silent_s = 0.25;
@@ -90,7 +97,7 @@ TEST_F(LwaOverTheTestBus, StartsHomesAndFollowsVelocityCommands) {
   LwaDriver d(bus_.a, config(), steadyNow);
   d.start();
   EXPECT_EQ(d.state(), LwaState::Ready);
-  for (int j = 0; j < 7; ++j) EXPECT_NEAR(d.readback().q[j], 0.1 * (j + 1) * (j % 2 ? -1 : 1), 1e-6);
+  for (int j = 0; j < 7; ++j) EXPECT_NEAR(d.readback().q[static_cast<std::size_t>(j)], 0.1 * (j + 1) * (j % 2 ? -1 : 1), 1e-6);
   d.home();
   std::vector<double> v(7, 0.0);
   double received = -1;
@@ -109,7 +116,7 @@ TEST_F(LwaOverTheTestBus, StartsHomesAndFollowsVelocityCommands) {
     // The module moved by the integral of the commands (0.4/pi rad over the half sine), within the
     // ramp and cycle timing of a real-time loop.
     EXPECT_NEAR(s.position_rad - 0.1 * (j + 1) * (j % 2 ? -1 : 1), 0.4 / M_PI, 0.02) << "joint " << j + 1;
-    EXPECT_NEAR(d.readback().q[j], s.position_rad, 0.01);
+    EXPECT_NEAR(d.readback().q[static_cast<std::size_t>(j)], s.position_rad, 0.01);
   }
   EXPECT_GT(d.counters().cycles, 80u);
 }
@@ -130,8 +137,8 @@ TEST_F(LwaOverTheTestBus, AStaleCommandStreamBrakesToRestAtTheLimits) {
   const CycleResult r = run(d, 0.6, [](double, std::vector<double>&) { return false; }, v, received);
   EXPECT_EQ(r, CycleResult::Stale);
   EXPECT_GT(d.counters().stale_cycles, 10u);
-  EXPECT_EQ(d.readback().commanded.cwiseAbs().maxCoeff(), 0.0);  // at rest, not holding the last command
-  EXPECT_NEAR(d.readback().qdot.cwiseAbs().maxCoeff(), 0.0, 1e-6);
+  EXPECT_EQ(maxAbs(d.readback().commanded), 0.0);  // at rest, not holding the last command
+  EXPECT_NEAR(maxAbs(d.readback().qdot), 0.0, 1e-6);
   EXPECT_EQ(d.state(), LwaState::Ready);
 }
 
@@ -156,7 +163,7 @@ TEST_F(LwaOverTheTestBus, RefusesACommandPastEachLimitAndBrakes) {
   EXPECT_EQ(d.cycle(JointCommandIn{v.data(), 7, t + 0.03}, t + 0.03), CycleResult::Refused);
   EXPECT_EQ(d.message(), "joint1: velocity not finite");
   EXPECT_EQ(d.counters().refused_commands, 4u);
-  EXPECT_EQ(d.readback().commanded.cwiseAbs().maxCoeff(), 0.0);  // nothing refused reached a module
+  EXPECT_EQ(maxAbs(d.readback().commanded), 0.0);  // nothing refused reached a module
 }
 
 TEST_F(LwaOverTheTestBus, RefusesAVelocityThatWouldPassAPositionLimit) {
@@ -312,7 +319,7 @@ TEST_F(LwaOverTheTestBus, GarbageOnTheBusIsCountedNeverFollowed) {
   const CycleResult r = run(d, 0.3, [](double, std::vector<double>&) { return true; }, v, received);
   EXPECT_EQ(r, CycleResult::Ok) << d.message();
   EXPECT_GE(d.counters().bad_frames, 10u);
-  for (int j = 0; j < 7; ++j) EXPECT_TRUE(std::isfinite(d.readback().qdot[j]));
+  for (int j = 0; j < 7; ++j) EXPECT_TRUE(std::isfinite(d.readback().qdot[static_cast<std::size_t>(j)]));
 }
 
 TEST(LwaDriverConfig, ExpectedCountsAreStated) {

@@ -8,7 +8,6 @@
 
 #include "phri/drivers/can_port.hpp"
 #include "phri/drivers/powercube_protocol.hpp"
-#include "phri/kinematics/model.hpp"
 
 #include <cstdint>
 #include <functional>
@@ -17,9 +16,16 @@
 
 namespace phri::drivers {
 
+// A joint's limits in SI units, as the robot file gives them (phri-lwa-driver copies
+// kin::JointLimits in): the drivers' libraries use the standard library only.
+struct JointLimit {
+  double min_rad = 0, max_rad = 0;
+  double max_velocity_rad_s = 0, max_acceleration_rad_s2 = 0;
+};
+
 struct LwaDriverConfig {
   std::vector<int> addresses;                 // the module's bus address of each joint, base first
-  std::vector<kin::JointLimits> limits;       // the robot file's (Table 2.2 for the LWA)
+  std::vector<JointLimit> limits;             // the robot file's (Table 2.2 for the LWA)
   std::vector<std::string> joint_names;
   double command_period_s = 0.01;             // the controller's period: accelerations judged over at least this
   double command_deadline_s = 0.03;           // silence longer than this: brake to rest (phri-sim's deadline)
@@ -50,8 +56,8 @@ struct JointCommandIn {
 };
 
 struct LwaReadback {
-  kin::JointVector q, qdot;            // from the modules' acknowledges and ActVel replies
-  kin::JointVector commanded;          // what the driver sent this cycle
+  std::vector<double> q, qdot;         // from the modules' acknowledges and ActVel replies
+  std::vector<double> commanded;       // what the driver sent this cycle
   std::vector<std::uint32_t> state_word;
   std::int64_t stamp_ns = 0;           // the newest reply's reception time
   bool complete = false;               // every module answered this cycle
@@ -101,7 +107,8 @@ class LwaDriver {
   LwaState state_ = LwaState::Off;
   std::string message_;
   int halted_joint_ = -1;
-  kin::JointVector out_;         // the velocity the modules were last told
+  std::vector<double> out_;      // the velocity the modules were last told
+  double maxAbsOut() const;
   std::vector<double> last_reply_s_;
   double last_cycle_s_ = -1;
   LwaReadback rb_;
