@@ -4,21 +4,21 @@
 # phri_emulators: the device emulators; they speak the protocols, never the drivers' logic.
 # All four use the standard library and Linux headers only: the fuzz targets and the static
 # binary of the kernel-CAN test build them alone.
-add_library(phri_can STATIC src/can_port.cpp)
+add_library(phri_can STATIC src/can_port.cpp src/serial_port.cpp)
 target_include_directories(phri_can PUBLIC include)
 phri_target_warnings(phri_can)
 
-add_library(phri_protocols STATIC src/powercube_protocol.cpp)
+add_library(phri_protocols STATIC src/powercube_protocol.cpp src/scip_protocol.cpp)
 target_include_directories(phri_protocols PUBLIC include)
 target_link_libraries(phri_protocols PUBLIC phri_can)
 phri_target_warnings(phri_protocols)
 
-add_library(phri_drivers STATIC src/lwa_driver.cpp)
+add_library(phri_drivers STATIC src/lwa_driver.cpp src/urg_driver.cpp)
 target_include_directories(phri_drivers PUBLIC include)
 target_link_libraries(phri_drivers PUBLIC phri_protocols)
 phri_target_warnings(phri_drivers)
 
-add_library(phri_emulators STATIC src/powercube_emulator.cpp)
+add_library(phri_emulators STATIC src/powercube_emulator.cpp src/urg_emulator.cpp)
 target_include_directories(phri_emulators PUBLIC include)
 target_link_libraries(phri_emulators PUBLIC phri_protocols)
 phri_target_warnings(phri_emulators)

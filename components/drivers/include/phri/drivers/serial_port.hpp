@@ -1,0 +1,47 @@
+// A serial port for the drivers of serial devices (the URG-04LX, the BarrettHand): bytes in and out
+// with a timeout, a closed or unplugged port reported as a result. The port is a file descriptor:
+// a tty device (/dev/ttyACM0, set raw at a baud rate) or one end of a pseudo-terminal (the test
+// line for the emulators: the emulator holds the master, the driver opens the slave by its path,
+// as it opens a real device).
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <string_view>
+
+namespace phri::drivers {
+
+enum class SerialResult { Ok, Timeout, Closed };
+const char* toString(SerialResult r);
+
+class SerialPort {
+ public:
+  // Opens a tty device raw (8N1, no flow control) at baud. Throws std::runtime_error naming the
+  // path and the reason.
+  SerialPort(const std::string& path, int baud);
+  // Takes ownership of fd (a pty master or an already set-up tty).
+  SerialPort(int fd, std::string name);
+  ~SerialPort();
+  SerialPort(const SerialPort&) = delete;
+  SerialPort& operator=(const SerialPort&) = delete;
+
+  SerialResult write(std::string_view bytes);
+  // Up to cap bytes into buf (n of them) within timeout_us.
+  SerialResult read(char* buf, std::size_t cap, std::size_t& n, int timeout_us);
+  const std::string& name() const { return name_; }
+  void close();
+  bool open() const { return fd_ >= 0; }
+
+ private:
+  int fd_ = -1;
+  std::string name_;
+};
+
+// A pseudo-terminal: the master's fd (raw) and the slave's path.
+struct Pty {
+  int master = -1;
+  std::string slave_path;
+};
+Pty openPty();  // throws std::runtime_error
+
+}  // namespace phri::drivers

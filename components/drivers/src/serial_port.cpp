@@ -1,0 +1,131 @@
+#include "phri/drivers/serial_port.hpp"
+
+#include <fcntl.h>
+#include <poll.h>
+#include <termios.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <stdexcept>
+
+namespace phri::drivers {
+
+const char* toString(SerialResult r) {
+  switch (r) {
+    case SerialResult::Ok: return "ok";
+    case SerialResult::Timeout: return "timeout";
+    case SerialResult::Closed: return "closed";
+  }
+  return "?";
+}
+
+namespace {
+speed_t speedOf(int baud) {
+  switch (baud) {
+    case 9600: return B9600;
+    case 19200: return B19200;
+    case 38400: return B38400;
+    case 57600: return B57600;
+    case 115200: return B115200;
+    case 230400: return B230400;
+    case 500000: return B500000;
+    case 750000: return B500000;  // not a termios constant; the URG over USB ignores the rate
+    default: return 0;
+  }
+}
+void makeRaw(int fd) {
+  struct termios t {};
+  if (tcgetattr(fd, &t) == 0) {
+    cfmakeraw(&t);
+    t.c_cc[VMIN] = 0;
+    t.c_cc[VTIME] = 0;
+    tcsetattr(fd, TCSANOW, &t);
+  }
+}
+}  // namespace
+
+SerialPort::SerialPort(const std::string& path, int baud) : name_(path) {
+  const speed_t sp = speedOf(baud);
+  if (sp == 0) throw std::runtime_error("serial port " + path + ": baud " + std::to_string(baud) + " not supported");
+  fd_ = ::open(path.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
+  if (fd_ < 0) throw std::runtime_error("serial port " + path + ": " + std::strerror(errno));
+  struct termios t {};
+  if (tcgetattr(fd_, &t) != 0) {
+    const std::string e = std::strerror(errno);
+    ::close(fd_);
+    throw std::runtime_error("serial port " + path + ": not a terminal: " + e);
+  }
+  cfmakeraw(&t);
+  t.c_cflag |= CLOCAL | CREAD;
+  t.c_cflag &= ~static_cast<tcflag_t>(CRTSCTS | CSTOPB | PARENB);
+  t.c_cc[VMIN] = 0;
+  t.c_cc[VTIME] = 0;
+  cfsetispeed(&t, sp);
+  cfsetospeed(&t, sp);
+  tcsetattr(fd_, TCSANOW, &t);
+  tcflush(fd_, TCIOFLUSH);
+}
+
+SerialPort::SerialPort(int fd, std::string name) : fd_(fd), name_(std::move(name)) {}
+
+SerialPort::~SerialPort() { close(); }
+
+void SerialPort::close() {
+  if (fd_ >= 0) ::close(fd_);
+  fd_ = -1;
+}
+
+SerialResult SerialPort::write(std::string_view bytes) {
+  if (fd_ < 0) return SerialResult::Closed;
+  std::size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ::write(fd_, bytes.data() + done, bytes.size() - done);
+    if (n > 0) {
+      done += static_cast<std::size_t>(n);
+      continue;
+    }
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0 && errno == EAGAIN) {
+      struct pollfd p {fd_, POLLOUT, 0};
+      if (::poll(&p, 1, 100) <= 0) return SerialResult::Timeout;
+      continue;
+    }
+    return SerialResult::Closed;
+  }
+  return SerialResult::Ok;
+}
+
+SerialResult SerialPort::read(char* buf, std::size_t cap, std::size_t& n, int timeout_us) {
+  n = 0;
+  if (fd_ < 0) return SerialResult::Closed;
+  struct pollfd p {fd_, POLLIN, 0};
+  int r;
+  do r = ::poll(&p, 1, timeout_us <= 0 ? 0 : (timeout_us + 999) / 1000);
+  while (r < 0 && errno == EINTR);
+  if (r == 0) return SerialResult::Timeout;
+  if (r < 0 || (p.revents & (POLLERR | POLLNVAL))) return SerialResult::Closed;
+  if (!(p.revents & POLLIN) && (p.revents & POLLHUP)) return SerialResult::Closed;  // the other end is gone
+  const ssize_t got = ::read(fd_, buf, cap);
+  if (got > 0) {
+    n = static_cast<std::size_t>(got);
+    return SerialResult::Ok;
+  }
+  if (got < 0 && (errno == EAGAIN || errno == EINTR)) return SerialResult::Timeout;
+  return SerialResult::Closed;  // 0 bytes after readiness, or EIO: a pty whose master closed, a device unplugged
+}
+
+Pty openPty() {
+  Pty p;
+  p.master = ::posix_openpt(O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
+  if (p.master < 0 || ::grantpt(p.master) != 0 || ::unlockpt(p.master) != 0)
+    throw std::runtime_error(std::string("pseudo-terminal: ") + std::strerror(errno));
+  char name[128];
+  if (::ptsname_r(p.master, name, sizeof name) != 0) throw std::runtime_error(std::string("ptsname: ") + std::strerror(errno));
+  p.slave_path = name;
+  makeRaw(p.master);
+  return p;
+}
+
+}  // namespace phri::drivers
