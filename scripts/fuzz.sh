@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Builds the drivers' libFuzzer targets with clang and runs each for a fixed number of executions.
-#   scripts/fuzz.sh OUT_DIR RUNS [TARGET...]     (targets: powercube, scip, bh8, canopen; default all)
+#   scripts/fuzz.sh OUT_DIR RUNS [TARGET...]     (targets: powercube, scip, bh8, canopen, ati; default all)
 # Exit 0 when no target crashed; the executions and the time of each are printed, and every
 # regression input under components/drivers/fuzz/regressions/<target>/ is replayed first.
 set -euo pipefail
@@ -9,7 +9,7 @@ runs=$2
 shift 2
 src=$(cd "$(dirname "$0")/.." && pwd)
 targets=("$@")
-[ ${#targets[@]} -eq 0 ] && targets=(powercube scip bh8 canopen)
+[ ${#targets[@]} -eq 0 ] && targets=(powercube scip bh8 canopen ati)
 command -v clang++ >/dev/null || { echo "fuzz: clang++ not found (Debian: clang, libclang-rt-14-dev)" >&2; exit 2; }
 mkdir -p "$out"
 declare -A sources=(
@@ -17,6 +17,7 @@ declare -A sources=(
   [scip]="components/drivers/src/scip_protocol.cpp components/drivers/src/urg_emulator.cpp components/drivers/src/serial_port.cpp"
   [bh8]="components/drivers/src/bh8_protocol.cpp components/drivers/src/bh8_emulator.cpp components/drivers/src/serial_port.cpp"
   [canopen]="components/drivers/src/canopen.cpp components/drivers/src/ds402_emulator.cpp components/drivers/src/can_port.cpp"
+  [ati]="components/drivers/src/ati_can.cpp components/drivers/src/ft_emulator.cpp components/drivers/src/can_port.cpp"
 )
 status=0
 for t in "${targets[@]}"; do

@@ -1,4 +1,4 @@
-add_executable(drivers_tests test_can_port.cpp test_powercube_protocol.cpp test_lwa_driver.cpp test_scip_protocol.cpp test_urg_driver.cpp test_bh8.cpp test_canopen.cpp)
+add_executable(drivers_tests test_can_port.cpp test_powercube_protocol.cpp test_lwa_driver.cpp test_scip_protocol.cpp test_urg_driver.cpp test_bh8.cpp test_canopen.cpp test_ft.cpp)
 target_link_libraries(drivers_tests PRIVATE phri_drivers phri_emulators phri_kinematics GTest::gtest_main Threads::Threads)
 target_compile_definitions(drivers_tests PRIVATE PHRI_SOURCE_DIR="${PHRI_SOURCE_DIR}")
 phri_target_warnings(drivers_tests)
