@@ -87,7 +87,7 @@ reproduce: build
 # Every driver decoder under libFuzzer for 10 million executions (docs/drivers.md); `make test`
 # runs 200 000 each. A crash leaves its input in $(BUILD)/fuzz: make it a regression input.
 fuzz: deps
-	bash scripts/fuzz.sh $(BUILD)/fuzz 10000000
+	bash scripts/fuzz.sh $(BUILD)/fuzz-long 10000000
 
 # The LWA driver on vcan0 in a VM (qemu, Debian's kernel); also in `make test` (label vm).
 vcan-vm: deps

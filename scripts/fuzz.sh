@@ -39,12 +39,12 @@ for t in "${targets[@]}"; do
   start=$(date +%s.%N)
   if "$bin" -runs="$runs" -seed=1 -max_len=260 "$corpus" -artifact_prefix="$out/crash_${t}_" > "$out/$t.log" 2>&1; then
     end=$(date +%s.%N)
-    done_line=$(grep -E "^Done [0-9]+ runs" "$out/$t.log" | tail -1)
+    done_line=$(grep -aE "^Done [0-9]+ runs" "$out/$t.log" | tail -1)
     printf 'fuzz %s: %s (%.0f s)\n' "$t" "${done_line:-no Done line}" "$(awk -v a="$start" -v b="$end" 'BEGIN{print b-a}')"
-    grep -q "^Done $runs runs" "$out/$t.log" || { echo "fuzz $t: expected $runs runs"; status=1; }
+    grep -aq "^Done $runs runs" "$out/$t.log" || { echo "fuzz $t: expected $runs runs"; status=1; }
   else
     echo "fuzz $t: crashed; the input is in $out (crash_${t}_*); make it a regression input"
-    grep -E "ERROR|SUMMARY|crash-|deadly" "$out/$t.log" | head -10
+    grep -aE "ERROR|SUMMARY|crash-|deadly" "$out/$t.log" | head -10
     status=1
   fi
 done

@@ -29,7 +29,7 @@ mods=kernel/lib/modules/$kver/kernel
 
 # The check, static (the initramfs has no libraries).
 g++ -std=c++17 -O2 -static -pthread -I"$src/components/drivers/include" \
-  "$src"/components/drivers/src/{can_port,powercube_protocol,lwa_driver,powercube_emulator}.cpp \
+  "$src"/components/drivers/src/{can_port,powercube_protocol,lwa_driver,powercube_emulator,canopen,wheel_driver,ds402_emulator,ati_can,ft_driver,ft_emulator}.cpp \
   "$src/tests/vm/vcan_check.cpp" -o vcan_check 2> >(grep -v "statically linked" >&2)
 
 # The arm's limits from the robot file (Table 2.2), as the driver process reads them.
@@ -66,9 +66,9 @@ mount -t proc proc /proc
 mount -t sysfs sys /sys
 mount -t devtmpfs dev /dev
 for m in $(cat /mod/order); do insmod /mod/$m.ko || echo "VM: insmod $m failed"; done
-ip link add dev vcan0 type vcan && ip link set vcan0 up || echo "VM: vcan0 not created"
-echo "VM: kernel $(uname -r), $(grep -c ^processor /proc/cpuinfo) CPU(s), $(ip link show vcan0 | grep -o 'vcan0.*' | head -1)"
-/vcan_check vcan0 "$(cat /limits)"
+for i in vcan0 vcan1; do ip link add dev $i type vcan && ip link set $i up || echo "VM: $i not created"; done
+echo "VM: kernel $(uname -r), $(grep -c ^processor /proc/cpuinfo) CPU(s), $(ip -o link show type vcan | grep -o 'vcan[0-9]' | tr '\n' ' ')"
+/vcan_check vcan0 vcan1 "$(cat /limits)"
 echo "VM-EXIT $?"
 poweroff -f
 INIT

@@ -1,10 +1,17 @@
-// Runs inside the test VM (tests/vm/run_vcan_test.sh): the LWA driver and the PowerCube emulator
-// on a real kernel CAN interface (vcan0), each on its own SocketCAN socket. Homing, 10 s of
-// velocity commands, a stale stream, an emulated module error, a module that stops answering.
-// Prints one "VCAN-CHECK" line per step and "VCAN-CHECK PASS" or "VCAN-CHECK FAIL: why" last.
-//   vcan_check IFACE "name:min,max,vel,acc;..."   (limits in rad, rad/s, rad/s^2, base first)
+// Runs inside the test VM (tests/vm/run_vcan_test.sh): each CAN driver and its emulator on a real
+// kernel CAN interface, each on its own SocketCAN socket with the kernel's filters. The arm's bus
+// (IFACE) carries the LWA's PowerCube modules (0x0A0..0x100) and the wrist F/T sensor (0x200..0x20F);
+// the platform's bus (PLATFORM_IFACE) the wheel drives (CANopen). The LWA: homing, 10 s of
+// velocity commands, a stale stream, an emulated module error, a module that stops answering. The
+// wheels: enabled, 2 s of cmd_vel, a stale stream, a drive fault. The F/T sensor: 100 readings,
+// an error status. Prints one "VCAN-CHECK" line per step and "VCAN-CHECK PASS" or "FAIL" last.
+//   vcan_check IFACE PLATFORM_IFACE "name:min,max,vel,acc;..."   (rad, rad/s, rad/s^2, base first)
+#include "phri/drivers/ds402_emulator.hpp"
+#include "phri/drivers/ft_driver.hpp"
+#include "phri/drivers/ft_emulator.hpp"
 #include "phri/drivers/lwa_driver.hpp"
 #include "phri/drivers/powercube_emulator.hpp"
+#include "phri/drivers/wheel_driver.hpp"
 
 #include <atomic>
 #include <chrono>
@@ -66,14 +73,14 @@ Run cycleFor(LwaDriver& d, double duration_s, Fresh fresh, Vel vel, std::vector<
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 3) {
-    std::fprintf(stderr, "usage: vcan_check IFACE \"name:min,max,vel,acc;...\"\n");
+  if (argc != 4) {
+    std::fprintf(stderr, "usage: vcan_check IFACE PLATFORM_IFACE \"name:min,max,vel,acc;...\"\n");
     return 2;
   }
   LwaDriverConfig cfg;
   std::vector<pc::EmulatedModule> mods;
   {
-    std::stringstream ss(argv[2]);
+    std::stringstream ss(argv[3]);
     std::string item;
     int a = 1;
     while (std::getline(ss, item, ';')) {
@@ -176,6 +183,106 @@ int main(int argc, char** argv) {
     expect(r.last == CycleResult::Halted && d.message().rfind("joint3 (module 3): no reply for ", 0) == 0 &&
                now() - silenced_at < 0.1,
            b);
+    stop = true;
+    server.join();
+  } catch (const std::exception& e) {
+    expect(false, std::string("exception: ") + e.what());
+  }
+
+  // The wheel drives on the platform's bus.
+  try {
+    namespace co = phri::drivers::canopen;
+    SocketCanPort driver_port(argv[2]), emulator_port(argv[2]);
+    driver_port.setFilters({{co::kTpdo1, 0x780}, {co::kTpdo2, 0x780}, {co::kSdoTx, 0x780}, {co::kHeartbeat, 0x780},
+                            {co::kEmcy, 0x780}});
+    emulator_port.setFilters({{co::kNmt, 0x7FF}, {co::kSync, 0x7FF}, {co::kRpdo1, 0x780}, {co::kSdoRx, 0x780}});
+    co::Ds402Emulator emu({1, 2});
+    std::atomic<bool> stop{false};
+    std::thread server([&] { co::serve(emu, emulator_port, now, stop); });
+    WheelDriver d(driver_port, WheelDriverConfig{}, now);
+    d.start();
+    expect(emu.drive(1).state == co::DriveState::OperationEnabled && emu.drive(2).state == co::DriveState::OperationEnabled,
+           std::string("wheels: both drives in 'operation enabled' on ") + argv[2]);
+    auto drive = [&](double seconds, bool fresh, double v) {
+      TwistIn in{true, 0, 0, -1};
+      WheelResult last = WheelResult::Ok;
+      int ok = 0, n = 0;
+      const double t0 = now();
+      auto next = std::chrono::steady_clock::now();
+      static double received = -1;
+      while (now() - t0 < seconds) {
+        const double t = now();
+        if (fresh) received = t;
+        in.v_mm_s = std::min(v, 1000.0 * (t - t0));
+        in.received_s = received;
+        last = d.cycle(in, t);
+        ok += last == WheelResult::Ok;
+        ++n;
+        if (last == WheelResult::Halted) break;
+        next += std::chrono::milliseconds(10);
+        std::this_thread::sleep_until(next);
+      }
+      return std::make_pair(last, std::to_string(ok) + " of " + std::to_string(n) + " cycles ok");
+    };
+    auto [r1, c1] = drive(2.0, true, 200);
+    char b[200];
+    std::snprintf(b, sizeof b, "wheels: 2 s of cmd_vel at 200 mm/s: %s, odometry %.0f mm ahead, %.1f mm/s", c1.c_str(),
+                  d.odometry().x_mm, d.odometry().v_mm_s);
+    expect(r1 == WheelResult::Ok && std::fabs(d.odometry().v_mm_s - 200) < 2 && d.odometry().x_mm > 300, b);
+    auto [r2, c2] = drive(0.6, false, 200);
+    expect(r2 == WheelResult::Stale && emu.drive(1).velocity == 0 && emu.drive(2).velocity == 0,
+           "wheels: stale cmd_vel: at rest (" + c2 + ")");
+    drive(0.5, true, 150);
+    emu.injectFault(2, 0x2310);
+    auto [r3, c3] = drive(0.5, true, 150);
+    expect(r3 == WheelResult::Halted && d.message() == "right wheel (node 2): emergency 0x2310 (error register 0x01)",
+           "wheels: drive fault: \"" + d.message() + "\"");
+    stop = true;
+    server.join();
+  } catch (const std::exception& e) {
+    expect(false, std::string("exception: ") + e.what());
+  }
+
+  // The wrist F/T sensor on the arm's bus.
+  try {
+    SocketCanPort driver_port(argv[1]), emulator_port(argv[1]);
+    driver_port.setFilters({{0x200, 0x7F0}});
+    emulator_port.setFilters({{0x200, 0x7F0}});
+    ati::Calibration cal;
+    for (std::size_t i = 0; i < 6; ++i)
+      for (std::size_t k = 0; k < 6; ++k) cal.matrix[i][k] = i == k ? 10.0 : 0.3;
+    cal.counts_per_force = cal.counts_per_torque = 1000;
+    const std::array<double, 6> truth{12, -4, 30, 0.8, -0.3, 0.05};
+    FtEmulator emu(0x20, cal, [&](double) { return truth; });
+    std::atomic<bool> stop{false};
+    std::thread server([&] { serve(emu, emulator_port, now, stop); });
+    FtDriver d(driver_port, FtDriverConfig{}, now);
+    d.start();
+    int ok = 0, no_answer = 0, stale = 0;
+    double worst = 0;
+    for (int k = 0; k < 100; ++k) {
+      WrenchOut w;
+      const FtResult r = d.read(w, now());
+      if (r == FtResult::Ok) {
+        ++ok;
+        for (std::size_t i = 0; i < 6; ++i) worst = std::max(worst, std::fabs(w.wrench[i] - truth[i]));
+      }
+      no_answer += r == FtResult::NoAnswer;
+      stale += r == FtResult::Stale;
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    char b[200];
+    std::snprintf(b, sizeof b,
+                  "F/T: %d of 100 readings at 100 Hz (%d answers later than the 4 ms window, %d stale), within %.4f N (N m) "
+                  "of the applied wrench",
+                  ok, no_answer, stale, worst);
+    // Under TCG a reply misses the window now and then (counted); never for a whole deadline.
+    expect(ok >= 80 && stale == 0 && worst < 0.02, b);
+    emu.setStatus(0x8040);
+    WrenchOut w;
+    const FtResult r = d.read(w, now());
+    expect(r == FtResult::SensorError && d.message() == "sensor status 0x8040: bad active calibration",
+           "F/T: the sensor's error reported: \"" + d.message() + "\"");
     stop = true;
     server.join();
   } catch (const std::exception& e) {

@@ -13,6 +13,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <algorithm>
 #include <stdexcept>
 
 namespace phri::drivers {
@@ -144,6 +145,12 @@ CanResult classify(const struct can_frame& raw, CanFrame& f, CanErrorFrame& erro
   return fromRaw(raw, f) ? CanResult::Ok : CanResult::Invalid;
 }
 
+std::int64_t nowMonotonicNs() {
+  struct timespec ts {};
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return static_cast<std::int64_t>(ts.tv_sec) * 1000000000LL + ts.tv_nsec;
+}
+
 std::int64_t nowRealtimeNs() {
   struct timespec ts {};
   clock_gettime(CLOCK_REALTIME, &ts);
@@ -260,8 +267,10 @@ CanResult SocketPairCanPort::sendErrorFrame(const CanErrorFrame& e) {
 
 CanResult SocketPairCanPort::receive(CanFrame& f, CanErrorFrame& error, int timeout_us) {
   // Frames the filters drop are consumed within the same timeout, as the kernel would never deliver them.
-  for (;;) {
-    const int w = waitReadable(fd_, timeout_us);
+  const std::int64_t until = nowMonotonicNs() + static_cast<std::int64_t>(timeout_us) * 1000;
+  for (bool first = true;; first = false) {
+    const int left_us = first ? timeout_us : static_cast<int>(std::max<std::int64_t>(0, (until - nowMonotonicNs()) / 1000));
+    const int w = waitReadable(fd_, left_us);
     if (w == 0) return CanResult::Timeout;
     if (w < 0) return CanResult::Closed;
     struct can_frame raw {};
