@@ -24,3 +24,16 @@ target_link_libraries(phri_emulators PUBLIC phri_protocols)
 phri_target_warnings(phri_emulators)
 
 add_subdirectory(tests)
+
+# The driver processes' configuration (strict YAML) and the processes: thin adapters.
+add_library(phri_drivers_params INTERFACE)
+target_include_directories(phri_drivers_params INTERFACE include)
+target_link_libraries(phri_drivers_params INTERFACE phri_core_config)
+
+add_executable(phri-lwa-driver src/lwa_driver_main.cpp)
+target_link_libraries(phri-lwa-driver PRIVATE phri_drivers phri_drivers_params phri_kinematics phri_core)
+phri_target_warnings(phri-lwa-driver)
+
+add_executable(phri-lwa-emulator src/lwa_emulator_main.cpp)
+target_link_libraries(phri-lwa-emulator PRIVATE phri_emulators phri_drivers_params phri_kinematics phri_core)
+phri_target_warnings(phri-lwa-emulator)

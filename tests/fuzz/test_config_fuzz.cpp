@@ -8,6 +8,7 @@
 #include "launch.hpp"
 #include "phri/arm_control/process_params.hpp"
 #include "phri/base_control/process_params.hpp"
+#include "phri/drivers/process_params.hpp"
 #include "phri/core/config.hpp"
 #include "phri/force_sensing/compensation.hpp"
 #include "phri/force_sensing/process_params.hpp"
@@ -54,7 +55,9 @@ std::vector<Corpus> corpus() {
       add(fs::path("scenarios") / e.path().filename(), [](const std::string& f) { (void)scenario::loadScenario(f); });
   for (const char* r : {"arm_control/default.yaml", "arm_control/calibration.yaml"})
     add(r, [](const std::string& f) { (void)config::loadFile<arm::ArmProcessParams>(f); });
-  for (const char* r : {"systems/demo.yaml", "systems/calibration.yaml"})
+  add("drivers/lwa.yaml", [](const std::string& f) { (void)config::loadFile<drivers::LwaDriverProcessParams>(f); });
+  add("drivers/lwa_emulator.yaml", [](const std::string& f) { (void)config::loadFile<drivers::LwaEmulatorProcessParams>(f); });
+  for (const char* r : {"systems/demo.yaml", "systems/calibration.yaml", "systems/emulated_robot.yaml"})
     add(r, [](const std::string& f) { (void)config::loadFile<launch::SystemConfig>(f); });
   // Configs phri run writes (base control, force sensing): from their defaults, beside the robots.
   base::BaseProcessParams b;

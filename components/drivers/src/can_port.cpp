@@ -7,13 +7,15 @@
 #include <sys/ioctl.h>
 #include <sys/socket.h>
 #include <sys/time.h>
+#include <sys/un.h>
 #include <time.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstdio>
-#include <cstring>
 #include <algorithm>
+#include <cstddef>
+#include <cstring>
 #include <stdexcept>
 
 namespace phri::drivers {
@@ -286,6 +288,64 @@ CanResult SocketPairCanPort::receive(CanFrame& f, CanErrorFrame& error, int time
     f.stamp_ns = nowRealtimeNs();
     return CanResult::Ok;
   }
+}
+
+namespace {
+socklen_t unixAddress(const std::string& name, struct sockaddr_un& addr) {
+  const std::string path = "phri-can/" + name;
+  if (name.empty() || path.size() + 1 > sizeof addr.sun_path)
+    throw std::runtime_error("test CAN bus '" + name + "': expected a name of 1 to " +
+                             std::to_string(sizeof addr.sun_path - 10) + " characters");
+  addr = {};
+  addr.sun_family = AF_UNIX;
+  std::memcpy(addr.sun_path + 1, path.data(), path.size());  // abstract: a leading NUL
+  return static_cast<socklen_t>(offsetof(struct sockaddr_un, sun_path) + 1 + path.size());
+}
+}  // namespace
+
+UnixBusListener::UnixBusListener(const std::string& name) : name_(name) {
+  struct sockaddr_un addr;
+  const socklen_t len = unixAddress(name, addr);
+  fd_ = ::socket(AF_UNIX, SOCK_SEQPACKET | SOCK_CLOEXEC, 0);
+  if (fd_ < 0) throw std::runtime_error(errnoText("test CAN bus '" + name + "': socket"));
+  if (::bind(fd_, reinterpret_cast<struct sockaddr*>(&addr), len) < 0 || ::listen(fd_, 1) < 0) {
+    const std::string msg = errnoText("test CAN bus '" + name + "': listen");
+    ::close(fd_);
+    throw std::runtime_error(msg);
+  }
+}
+
+UnixBusListener::~UnixBusListener() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+std::unique_ptr<SocketPairCanPort> UnixBusListener::accept(int timeout_us) {
+  if (waitReadable(fd_, timeout_us) <= 0) return nullptr;
+  const int c = ::accept4(fd_, nullptr, nullptr, SOCK_CLOEXEC);
+  if (c < 0) return nullptr;
+  return std::make_unique<SocketPairCanPort>(c, "unix:" + name_);
+}
+
+std::unique_ptr<SocketPairCanPort> connectUnixBus(const std::string& name, double timeout_s) {
+  struct sockaddr_un addr;
+  const socklen_t len = unixAddress(name, addr);
+  const std::int64_t until = nowMonotonicNs() + static_cast<std::int64_t>(timeout_s * 1e9);
+  for (;;) {
+    const int fd = ::socket(AF_UNIX, SOCK_SEQPACKET | SOCK_CLOEXEC, 0);
+    if (fd < 0) throw std::runtime_error(errnoText("test CAN bus '" + name + "': socket"));
+    if (::connect(fd, reinterpret_cast<struct sockaddr*>(&addr), len) == 0)
+      return std::make_unique<SocketPairCanPort>(fd, "unix:" + name);
+    const std::string msg = errnoText("test CAN bus '" + name + "': connect");
+    ::close(fd);
+    if (nowMonotonicNs() >= until) throw std::runtime_error(msg + " (nobody listening within " + std::to_string(timeout_s) + " s)");
+    struct timespec ts {0, 20000000};
+    nanosleep(&ts, nullptr);
+  }
+}
+
+std::unique_ptr<CanPort> openCanPort(const std::string& spec, double timeout_s) {
+  if (spec.rfind("unix:", 0) == 0) return connectUnixBus(spec.substr(5), timeout_s);
+  return std::make_unique<SocketCanPort>(spec);
 }
 
 SocketPairBus makeSocketPairBus() {

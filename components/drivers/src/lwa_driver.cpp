@@ -69,6 +69,7 @@ LwaDriver::LwaDriver(CanPort& port, LwaDriverConfig config, std::function<double
   rb_.q = rb_.qdot = rb_.commanded = out_;
   rb_.state_word.assign(n, 0);
   last_reply_s_.assign(n, -1);
+  config_.assign(n, 0);
 }
 
 std::string LwaDriver::jointName(int j) const {
@@ -148,7 +149,7 @@ void LwaDriver::start() {
     need(pc::setParamFloat(a, pc::Param::MaxAcc, static_cast<float>(lim.max_acceleration_rad_s2)), "MaxAcc");
     if (cfg_.enable_module_watchdog) {
       need(pc::getParam(a, pc::Param::Config), "Config request");
-      need(pc::setParamUInt32(a, pc::Param::Config, r.value_u | pc::kConfigWatchdogEnable), "Config (watchdog)");
+      config_[static_cast<std::size_t>(j)] = r.value_u;
     }
     need(pc::getParam(a, pc::Param::ActPos), "ActPos request");
     rb_.q[static_cast<std::size_t>(j)] = r.value_f;
@@ -319,8 +320,28 @@ void LwaDriver::exchange(double now_s) {
   }
 }
 
+void LwaDriver::armWatchdogs() {
+  // Armed when the loop starts, not in set-up: a module's watchdog halts it after 50 ms without a
+  // frame for it, and set-up, homing and the process's start leave modules unaddressed longer.
+  for (int j = 0; j < nq(); ++j) {
+    const int a = cfg_.addresses[static_cast<std::size_t>(j)];
+    pc::Reply r;
+    std::string why;
+    if (!request(pc::setParamUInt32(a, pc::Param::Config, config_[static_cast<std::size_t>(j)] | pc::kConfigWatchdogEnable), j, r,
+                 0.05, why)) {
+      if (why.rfind("CAN bus off", 0) == 0) return haltAll(why + " while arming the modules' watchdogs", -1);
+      return haltAll(jointName(j) + ": arming its watchdog: " + why, j);
+    }
+  }
+  port_.send(pc::watchdogRefreshAll());
+}
+
 CycleResult LwaDriver::cycle(const JointCommandIn& cmd, double now_s) {
   if (state_ == LwaState::Off) throw std::logic_error("LWA driver: cycle() before start()");
+  if (cfg_.enable_module_watchdog && !watchdogs_armed_) {
+    watchdogs_armed_ = true;
+    armWatchdogs();
+  }
   ++counters_.cycles;
   if (state_ == LwaState::Halted) {
     port_.send(pc::watchdogRefreshAll());  // keeps reading nothing, the modules stay halted

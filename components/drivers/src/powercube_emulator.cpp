@@ -50,10 +50,14 @@ void PowerCubeEmulator::halt(int i, std::uint32_t why) {
 void PowerCubeEmulator::advance(double now_s) {
   const double dt = now_s - now_s_;
   if (dt <= 0) return;
+  // A real module watches the bus all the time; the emulator only while it runs. After a gap of
+  // its own (its process held up: frames then arrive in a burst) it cannot tell a silent bus from
+  // its own lateness, so the watchdog judges only silence it watched.
+  const bool watched = dt <= kWatchedGapS;
   for (std::size_t i = 0; i < modules_.size(); ++i) {
     const auto& m = modules_[i];
     auto& s = st_[i];
-    if ((m.config & kConfigWatchdogEnable) && s.last_rx_s >= 0 && now_s - s.last_rx_s > kWatchdogS &&
+    if (watched && (m.config & kConfigWatchdogEnable) && s.last_rx_s >= 0 && now_s - s.last_rx_s > kWatchdogS &&
         !(s.state & state::kHalted))
       halt(static_cast<int>(i), state::kCommError | state::kError);
     if (s.homing_until_s >= 0 && now_s >= s.homing_until_s) {

@@ -251,11 +251,13 @@ TEST_F(LwaOverTheTestBus, BusOffHaltsAndSaysSo) {
   LwaDriver d(bus_.a, config(), steadyNow);
   d.start();
   d.home();
+  std::vector<double> v(7, 0.0);
+  double t = steadyNow();
+  ASSERT_EQ(d.cycle(JointCommandIn{v.data(), 7, t}, t), CycleResult::Ok) << d.message();  // running, watchdogs armed
   CanErrorFrame off;
   off.bus_off = true;
   ASSERT_EQ(bus_.b.sendErrorFrame(off), CanResult::Ok);
-  std::vector<double> v(7, 0.0);
-  const double t = steadyNow();
+  t = steadyNow();
   EXPECT_EQ(d.cycle(JointCommandIn{v.data(), 7, t}, t), CycleResult::Halted);
   EXPECT_EQ(d.message(), "CAN bus off on test-bus:a: the modules' watchdogs halt them");
   EXPECT_EQ(d.haltedJoint(), -1);

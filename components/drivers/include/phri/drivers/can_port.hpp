@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -118,6 +119,28 @@ struct SocketPairBus {
   SocketPairCanPort b;
 };
 SocketPairBus makeSocketPairBus();
+
+// The test bus between two processes: an abstract AF_UNIX SOCK_SEQPACKET socket "phri-can/NAME"
+// (no file; per network namespace). The emulator listens, the driver connects. Throws
+// std::runtime_error naming the bus.
+class UnixBusListener {
+ public:
+  explicit UnixBusListener(const std::string& name);
+  ~UnixBusListener();
+  UnixBusListener(const UnixBusListener&) = delete;
+  UnixBusListener& operator=(const UnixBusListener&) = delete;
+  // A connected driver's end, or null when none connected within timeout_us.
+  std::unique_ptr<SocketPairCanPort> accept(int timeout_us);
+  const std::string& name() const { return name_; }
+
+ private:
+  std::string name_;
+  int fd_ = -1;
+};
+// Connects to a listening bus, retrying until timeout_s (the emulator may start after the driver).
+std::unique_ptr<SocketPairCanPort> connectUnixBus(const std::string& name, double timeout_s);
+// "unix:NAME" (the test bus, connecting) or a kernel interface name (SocketCAN).
+std::unique_ptr<CanPort> openCanPort(const std::string& spec, double timeout_s);
 
 // True when a data frame passes the filters (empty filters pass everything).
 bool passes(const std::vector<CanFilter>& filters, const CanFrame& f);

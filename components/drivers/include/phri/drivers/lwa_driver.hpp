@@ -74,7 +74,8 @@ class LwaDriver {
   LwaDriver(CanPort& port, LwaDriverConfig config, std::function<double()> clock);
 
   // Set-up, blocking (not in the loop): finds each module, checks its state (a module in error is
-  // reset once), writes the robot file's limits into it, enables its watchdog, reads its position.
+  // reset once), writes the robot file's limits into it, reads its position. The modules'
+  // watchdogs are armed by the first cycle (then refreshed every cycle).
   // Throws std::runtime_error naming the joint and what failed.
   void start();
   // Homes every module that is not homed yet, one after the other. Throws on a timeout or an error.
@@ -100,6 +101,7 @@ class LwaDriver {
   bool checkCommand(const JointCommandIn& cmd, double dt);
   void brake(double dt);
   void exchange(double now_s);
+  void armWatchdogs();
 
   CanPort& port_;
   LwaDriverConfig cfg_;
@@ -110,6 +112,8 @@ class LwaDriver {
   std::vector<double> out_;      // the velocity the modules were last told
   double maxAbsOut() const;
   std::vector<double> last_reply_s_;
+  std::vector<std::uint32_t> config_;  // each module's Config word, read at start
+  bool watchdogs_armed_ = false;
   double last_cycle_s_ = -1;
   LwaReadback rb_;
   LwaCounters counters_;

@@ -32,6 +32,7 @@ struct EmulatorStats {
 class PowerCubeEmulator {
  public:
   static constexpr double kWatchdogS = 0.05;
+  static constexpr double kWatchedGapS = 0.01;  // advance() calls further apart: the emulator was held up
 
   explicit PowerCubeEmulator(std::vector<EmulatedModule> modules);
 

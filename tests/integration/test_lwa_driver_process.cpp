@@ -1,0 +1,88 @@
+// phri-lwa-driver as a process: the closed loop of config/systems/emulated_robot.yaml (arm control
+// -> driver -> emulated PowerCube modules -> joint states -> arm control), and the arm's bus
+// unplugged mid-run (the emulator killed): the driver halts and says why, the arm controller
+// holds for its stale joint state, nothing crashes.
+#include "process_util.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <gtest/gtest.h>
+
+#include <csignal>
+#include <sstream>
+#include <sys/wait.h>
+#include <thread>
+
+namespace {
+using namespace phri::testing;
+using nlohmann::json;
+
+std::string bin(const std::string& name) { return std::string(PHRI_BIN_DIR) + "/" + name; }
+
+std::vector<double> exitPositions(const std::string& out) {
+  const std::string key = "modules at exit (rad): ";
+  const auto pos = out.find(key);
+  std::vector<double> q;
+  if (pos == std::string::npos) return q;
+  std::istringstream in(out.substr(pos + key.size(), out.find('\n', pos) - pos - key.size()));
+  for (double v; in >> v;) q.push_back(v);
+  return q;
+}
+}  // namespace
+
+TEST(LwaDriverProcess, ClosesTheLoopThroughTheEmulatedModules) {
+  const int domain = testDomain(97);
+  ChildProcess launch({PHRI_BIN, "launch", std::string(PHRI_SOURCE_DIR) + "/config/systems/emulated_robot.yaml", "--duration", "6",
+                       "--domain", std::to_string(domain)});
+  std::string out;
+  while (auto line = launch.readLine(std::chrono::seconds(30))) out += *line + "\n";
+  const auto st = launch.wait(std::chrono::seconds(10));
+  ASSERT_TRUE(st && WIFEXITED(*st) && WEXITSTATUS(*st) == 0) << out;
+  EXPECT_NE(out.find("[lwa_driver] "), std::string::npos);
+  EXPECT_NE(out.find("7 modules on unix:lwa-" + std::to_string(domain) + ": ready"), std::string::npos) << out;
+  // The command stream: about 100 Hz from the first command to the end, none non-finite.
+  const auto pos = out.find("[command_watch] {\"deadline_missed\"");
+  ASSERT_NE(pos, std::string::npos) << out;
+  const json watch = json::parse(out.substr(pos + 16, out.find('\n', pos) - pos - 16));
+  EXPECT_EQ(watch.value("non_finite_samples", -1), 0);
+  EXPECT_GT(watch.value("samples", 0), 250) << out;
+  // The driver passed every command on: none refused, never halted while running.
+  EXPECT_NE(out.find(" 0 refused, 0 stale,"), std::string::npos) << out;
+  EXPECT_EQ(out.find("halted:"), std::string::npos) << out;
+  // The modules moved: the hand went +y at 30 mm/s for seconds (from the demo's start pose).
+  const std::vector<double> q = exitPositions(out);
+  ASSERT_EQ(q.size(), 7u) << out;
+  const double start_deg[7] = {-20, -50, 0, -70, 0, -30, 0};
+  double moved = 0;
+  for (std::size_t j = 0; j < 7; ++j) moved = std::max(moved, std::abs(q[j] - start_deg[j] * M_PI / 180));
+  EXPECT_GT(moved, 0.05) << out;
+}
+
+TEST(LwaDriverProcess, AnUnpluggedBusHaltsTheDriverAndTheArmHolds) {
+  const int domain = testDomain(98);
+  const std::vector<std::string> dds{"--domain", std::to_string(domain), "--profiles", loopbackProfilesFile(),
+                                     "--profile", "phri_loopback"};
+  auto with = [&](std::vector<std::string> v) { v.insert(v.end(), dds.begin(), dds.end()); return v; };
+  const std::string cfg = std::string(PHRI_SOURCE_DIR) + "/config/";
+  ChildProcess emulator(with({bin("phri-lwa-emulator"), "--config", cfg + "drivers/lwa_emulator.yaml"}));
+  ChildProcess driver(with({bin("phri-lwa-driver"), "--config", cfg + "drivers/lwa.yaml"}));
+  ChildProcess arm(with({bin("phri-arm-control"), "--config", cfg + "arm_control/default.yaml"}));
+  ChildProcess mode(with({PHRI_BIN, "topic", "pub", "phri/arm/mode", "--mode", "hand_velocity"}));
+  ChildProcess task(with({PHRI_BIN, "topic", "pub", "phri/arm/hand_twist", "--rate", "50", "--twist", "0,30,0,0,0,0", "--mask", "7"}));
+  std::string log;
+  ASSERT_TRUE(waitForLine(driver, "] ok", log, std::chrono::seconds(30))) << log;  // commands are passing
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  const auto t = steadyNowNs();
+  emulator.signal(SIGKILL);
+  ASSERT_TRUE(waitForLine(driver, "halted: CAN port unix:lwa-" + std::to_string(domain) + ": closed", log, std::chrono::seconds(5))) << log;
+  EXPECT_LT(steadyNowNs() - t, 200'000'000) << "detected within 0.2 s";
+  std::string arm_log;
+  EXPECT_TRUE(waitForLine(arm, "joint_states stale", arm_log, std::chrono::seconds(5))) << arm_log;
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  EXPECT_FALSE(driver.wait(std::chrono::milliseconds(0)).has_value()) << "the driver still runs (halted, reporting)";
+  driver.signal(SIGTERM);
+  const auto st = driver.wait(std::chrono::seconds(5));
+  ASSERT_TRUE(st.has_value());
+  EXPECT_TRUE(WIFEXITED(*st) && WEXITSTATUS(*st) == 0) << log;
+  for (auto* p : {&arm, &mode, &task}) p->signal(SIGTERM);
+}
