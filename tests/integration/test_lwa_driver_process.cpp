@@ -2,6 +2,7 @@
 // -> driver -> emulated PowerCube modules -> joint states -> arm control), and the arm's bus
 // unplugged mid-run (the emulator killed): the driver halts and says why, the arm controller
 // holds for its stale joint state, nothing crashes.
+#include "live_metrics.hpp"
 #include "process_util.hpp"
 
 #include <nlohmann/json.hpp>
@@ -85,4 +86,35 @@ TEST(LwaDriverProcess, AnUnpluggedBusHaltsTheDriverAndTheArmHolds) {
   ASSERT_TRUE(st.has_value());
   EXPECT_TRUE(WIFEXITED(*st) && WEXITSTATUS(*st) == 0) << log;
   for (auto* p : {&arm, &mode, &task}) p->signal(SIGTERM);
+}
+
+// The live Fig 4.8 scenario (the ellipse past the obstacle) with the arm through phri-lwa-driver on
+// phri-lwa-emulator instead of phri-sim's drives: the same metrics as with phri-sim within the
+// live tolerances of LiveRun.EllipseWithObstacleMatchesTheOfflineRun.
+TEST(LwaDriverProcess, LiveFig48ThroughTheDriverMatchesTheOfflineRun) {
+  const std::string out = testing::TempDir() + "phri_live_fig4_8_lwa_driver";
+  const std::string topic = "phri/arm/joint_velocity_command";
+  std::string log;
+  const json m = runWithStallRetry(
+      "LwaDriverProcess.LiveFig48ThroughTheDriverMatchesTheOfflineRun",
+      [&] {
+        json r = phriRunCommand({PHRI_BIN, "run", std::string(PHRI_SOURCE_DIR) + "/config/scenarios/arm_fig4_8_ellipse_avoid.yaml",
+                                 "--out", out, "--domain", std::to_string(testDomain(99)), "--arm-device", "emulated"},
+                                out, log);
+        if (!r.is_null())
+          std::printf("through the driver: faults %d, command deadline misses %d, hand path deviation %.3f mm, end gap %.2f mm, "
+                      "clearance %.1f mm\n",
+                      r["faults"].get<int>(), r["deadline_misses"][topic].get<int>(), r["hand_path_deviation_from_offline_mm"].get<double>(),
+                      r["hand_end_gap_from_offline_mm"].get<double>(), r["min_obstacle_clearance_mm"].get<double>());
+        return r;
+      },
+      [&](const json& r) { return missesNotFromHostStalls(r, topic) == 0 && faultsNotFromHostStalls(r) == 0; });
+  ASSERT_FALSE(m.is_null()) << log;
+  EXPECT_EQ(missesNotFromHostStalls(m, topic), 0) << log;
+  EXPECT_EQ(faultsNotFromHostStalls(m), 0) << log;
+  EXPECT_LE(m["hand_path_deviation_from_offline_mm"].get<double>(), 2.0);
+  EXPECT_LE(m["hand_end_gap_from_offline_mm"].get<double>(), 10.0);
+  EXPECT_GT(m["min_obstacle_clearance_mm"].get<double>(), 0.0);
+  // The joint states are the driver's: recorded in scenario time over the whole run.
+  EXPECT_GT(m["samples"]["joint_states"].get<int>(), 2500);
 }

@@ -109,8 +109,15 @@ LiveRecorder::LiveRecorder(const LivePlan& plan, const scenario::Scenario& sc)
   }
   const double js_rate = sc.sim.joint_state_rate_hz;
   js_ = std::make_unique<dds::Reader<sensor_msgs::msg::JointStatePubSubType>>(
-      participant_, "joint_states", js_rate, [this, js_rate](const sensor_msgs::msg::JointState& m) {
-        const double t = seconds(m.header().stamp());
+      participant_, "joint_states", js_rate, [this, js_rate, external = plan.external_arm](const sensor_msgs::msg::JointState& m) {
+        double t = seconds(m.header().stamp());
+        if (external) {
+          // A driver's wall-clock stamp, in scenario time by the newest ground truth's offset
+          // (its scenario stamp against its arrival here); none before the first truth sample.
+          const std::int64_t off = truth_offset_ns_.load();
+          if (off == 0) return;
+          t = (static_cast<double>(m.header().stamp().sec()) * 1e9 + m.header().stamp().nanosec() - static_cast<double>(off)) * 1e-9;
+        }
         auto cdr = record_cli::cdrPayload<sensor_msgs::msg::JointStatePubSubType>(m);
         {
           std::lock_guard<std::mutex> lock(mutex_);
@@ -125,6 +132,7 @@ LiveRecorder::LiveRecorder(const LivePlan& plan, const scenario::Scenario& sc)
   js_misses_ = std::make_unique<MissLedger>(*js_, playing_);
   gt_ = std::make_unique<dds::Reader<phri::msg::GroundTruthPubSubType>>(
       participant_, "sim/ground_truth", js_rate, [this](const phri::msg::GroundTruth& m) {
+        truth_offset_ns_.store(wallNs() - static_cast<std::int64_t>(seconds(m.header().stamp()) * 1e9));
         std::lock_guard<std::mutex> lock(mutex_);
         truth_.push_back(m);
       });

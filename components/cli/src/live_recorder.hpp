@@ -53,6 +53,9 @@ struct LivePlan {
   launch::LaunchOptions launch;
   // Components run as on other hosts: component name -> network namespace (phri run --netns).
   std::map<std::string, std::string> netns;
+  // The arm is driven by phri-lwa-driver (phri run --arm-device emulated): its joint_states carry
+  // wall-clock stamps, mapped to scenario time through phri-sim's ground truth.
+  bool external_arm = false;
 };
 LivePlan planLiveRun(const scenario::Scenario& sc, const std::string& out, double duration, int domain,
                      const std::string& log_level);
@@ -110,6 +113,7 @@ class LiveRecorder {
   std::vector<phri::msg::GroundTruth> truth_;
   std::vector<phri::msg::SimFault> faults_;
   std::atomic<double> t_{0};
+  std::atomic<std::int64_t> truth_offset_ns_{0};  // wall - scenario time (external arm), 0: none yet
   dds::Reader<phri::msg::JointVelocityCommandPubSubType> arm_cmd_;
   std::unique_ptr<MissLedger> arm_misses_;
   std::unique_ptr<dds::Reader<geometry_msgs::msg::TwistPubSubType>> base_cmd_;

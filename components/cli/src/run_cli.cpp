@@ -5,6 +5,7 @@
 #include "exit_codes.hpp"
 #include "list_option.hpp"
 #include "live_recorder.hpp"
+#include "phri/drivers/process_params.hpp"
 #include "phri/perception/params.hpp"
 #include "run_mobile.hpp"
 #include "task_log.hpp"
@@ -198,7 +199,33 @@ struct Args {
   std::string profile = "phri_loopback";
   std::vector<std::string> netns;  // COMPONENT=NAMESPACE
   std::string security;            // a `phri security init` directory: DDS Security for every participant
+  std::string arm_device = "simulated";  // simulated | emulated: phri-lwa-driver on phri-lwa-emulator
 };
+
+// The arm through its driver (--arm-device emulated): phri-lwa-emulator's modules powered on in the
+// scenario's start pose, phri-lwa-driver on them, phri-sim following the driver's joint_states.
+void planEmulatedArm(const scenario::Scenario& sc, LivePlan& plan) {
+  plan.external_arm = true;
+  const fs::path played = plan.out / "scenario.yaml";
+  YAML::Node node = YAML::LoadFile(played.string());
+  node["sim"]["arm_device"] = "external";
+  std::ostringstream text;
+  text << "# played by phri run from " << sc.file << ", the arm through phri-lwa-driver\n" << node << "\n";
+  writeFileAtomically(played.string(), text.str());
+  const kin::ChainModel model = scenario::scenarioRobot(sc);
+  const kin::JointVector q0 = scenario::initialConfiguration(sc, model);
+  drivers::LwaEmulatorProcessParams e;
+  e.robot = plan.robot;
+  e.can = "unix:lwa-run";
+  for (int i = 0; i < model.nq(); ++i) e.start_deg.push_back(q0[i] * 180 / M_PI);
+  writeFileAtomically((plan.out / "lwa_emulator.yaml").string(), config::toYaml(e));
+  drivers::LwaDriverProcessParams d;
+  d.robot = plan.robot;
+  d.can = e.can;
+  d.rate_hz = sc.sim.controller_rate_hz;
+  d.command_deadline_s = 3.0 / sc.sim.controller_rate_hz;  // phri-sim's drives' deadline
+  writeFileAtomically((plan.out / "lwa.yaml").string(), config::toYaml(d));
+}
 
 int run(const Args& a) {
   const scenario::Scenario sc = scenario::loadScenario(a.file);
@@ -218,10 +245,21 @@ int run(const Args& a) {
       throw std::invalid_argument("--netns: expected COMPONENT=NAMESPACE, got '" + kv + "'");
     plan.netns[kv.substr(0, eq)] = kv.substr(eq + 1);
   }
-  if (sc.mobile()) return runMobile(sc, plan);
+  if (a.arm_device != "simulated" && a.arm_device != "emulated")
+    throw std::invalid_argument("--arm-device: expected simulated or emulated, got '" + a.arm_device + "'");
+  if (sc.mobile()) {
+    if (a.arm_device != "simulated") throw std::invalid_argument("--arm-device emulated: only arm scenarios so far (not '" + sc.name + "')");
+    return runMobile(sc, plan);
+  }
   writeArmControlConfig(sc, plan);
   plan.system.components = {liveComponent(plan, "sim", "phri-sim", "scenario.yaml", 91, /*ends_run*/ true, /*stops_last*/ true),
                             liveComponent(plan, "arm_control", "phri-arm-control", "arm_control.yaml", 80)};
+  if (a.arm_device == "emulated") {
+    planEmulatedArm(sc, plan);
+    plan.system.components.insert(plan.system.components.begin() + 1,
+                                  {liveComponent(plan, "lwa_emulator", "phri-lwa-emulator", "lwa_emulator.yaml", 89, false, /*stops_last*/ true),
+                                   liveComponent(plan, "lwa_driver", "phri-lwa-driver", "lwa.yaml", 88)});
+  }
   if (sc.sim.arm_obstacles_from == scenario::ObstacleSource::Images) {  // started before the arm controller
     writePerceptionConfig(sc, plan);
     // Normal scheduling: its 30 Hz frames of 7 ms, carried by the tracker's persistence, must not
@@ -305,6 +343,9 @@ void addCommands(CLI::App& app, int& rc) {
                 "what starts an arm control step: timer (its own clock) or joint_state (each sample's arrival)")
       ->transform(CLI::CheckedTransformer(std::map<std::string, arm::StepTrigger>{
           {"timer", arm::StepTrigger::Timer}, {"joint_state", arm::StepTrigger::JointState}}));
+  r->add_option("--arm-device", args.arm_device,
+                 "simulated (phri-sim's drives) or emulated (phri-lwa-driver on phri-lwa-emulator's PowerCube modules; arm scenarios)")
+      ->check(CLI::IsMember({"simulated", "emulated"}));
   r->add_flag("--keep-going", args.keep_going,
               "a component that fails does not stop the others: each one's own supervision decides (as under systemd)");
   r->add_option("--profile", args.profile,

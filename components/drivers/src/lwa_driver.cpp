@@ -130,7 +130,15 @@ void LwaDriver::start() {
     auto need = [&](const CanFrame& f, const char* what) {
       if (!request(f, j, r, t, why)) throw std::runtime_error("LWA driver: " + jointName(j) + ": " + what + ": " + why);
     };
-    need(pc::getParam(a, pc::Param::DefAddress), "DefAddress request");
+    if (j == 0) {
+      // The modules may still be booting when the bus is up (an emulator process starting beside
+      // the driver, an arm just powered on): the first one gets startup_timeout_s to answer.
+      const double until = clock_() + cfg_.startup_timeout_s;
+      while (!request(pc::getParam(a, pc::Param::DefAddress), j, r, t, why))
+        if (clock_() > until) throw std::runtime_error("LWA driver: " + jointName(j) + ": DefAddress request: " + why);
+    } else {
+      need(pc::getParam(a, pc::Param::DefAddress), "DefAddress request");
+    }
     if (static_cast<int>(r.value_u) != a)
       throw std::runtime_error("LWA driver: " + jointName(j) + ": expected address " + std::to_string(a) + ", got " +
                                std::to_string(r.value_u));

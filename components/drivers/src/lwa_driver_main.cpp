@@ -103,6 +103,7 @@ class LwaDriverComponent : public Component {
     c.command_deadline_s = params_.command_deadline_s;
     c.reply_timeout_s = params_.reply_timeout_s;
     c.module_silent_s = params_.module_silent_s;
+    c.startup_timeout_s = params_.connect_timeout_s;
     if (!params_.addresses.empty() && static_cast<int>(params_.addresses.size()) != model_.nq())
       throw config::Error("addresses: expected " + std::to_string(model_.nq()) + " (one per joint of " + model_.name() +
                           "), got " + std::to_string(params_.addresses.size()));

@@ -103,6 +103,7 @@ void SimSpec::fields(A& r) {
   r.optional("ft_sensor", ft_sensor);
   r.optional("arm_obstacles_from", arm_obstacles_from);
   r.optional("start_waits_for_inputs", start_waits_for_inputs);
+  r.optional("arm_device", arm_device);
 }
 config::Issues SimSpec::validate() const {
   config::Issues is;

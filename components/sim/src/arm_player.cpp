@@ -14,7 +14,6 @@ ArmPlayer::ArmPlayer(ProcessContext& ctx, const scenario::Scenario& sc, const ki
       arm_(model_, scenario::initialConfiguration(sc, model_),
            // The DDS deadline (3 periods) triggers braking; the sim's own clock is the fallback at 4.
            sim::ArmSimParams{1.0 / sc.sim.controller_rate_hz, 4.0 / sc.sim.controller_rate_hz, 1e-6}),
-      joint_states_(ctx.participant, "joint_states", sc.sim.joint_state_rate_hz),
       mode_(ctx.participant, "phri/arm/mode"),
       faults_(ctx.participant, "sim/faults"),
       commands_(ctx.participant, "phri/arm/joint_velocity_command", sc.sim.controller_rate_hz,
@@ -29,6 +28,8 @@ ArmPlayer::ArmPlayer(ProcessContext& ctx, const scenario::Scenario& sc, const ki
   js_.position().assign(n, 0.0);
   js_.velocity().assign(n, 0.0);
   js_.header().frame_id("arm_base");
+  if (sc.sim.arm_device == scenario::ArmDevice::Simulated) joint_states_.emplace(ctx.participant, "joint_states", sc.sim.joint_state_rate_hz);
+  else measured_.emplace(ctx.participant, "joint_states", sc.sim.joint_state_rate_hz);
 }
 
 ArmPlayer::~ArmPlayer() { participant_.removeLatency(&chain_); }
@@ -94,6 +95,17 @@ double ArmPlayer::advance(Clock::time_point now, const char* stage_wait) {
   const double dt = std::max(0.0, clock_.started() ? clock_.since(now) - t_ : elapsed);
   if (clock_.started()) t_ += dt;
   arm_.step(dt, t_);
+  // An external arm: the driver's measurement is the arm (its commands were still judged above).
+  if (measured_ && measured_->latest(measured_msg_) &&
+      measured_msg_.position().size() == static_cast<std::size_t>(model_.nq()) &&
+      measured_msg_.velocity().size() == static_cast<std::size_t>(model_.nq())) {
+    kin::JointVector q(model_.nq()), v(model_.nq());
+    for (int i = 0; i < model_.nq(); ++i) {
+      q[i] = measured_msg_.position()[static_cast<std::size_t>(i)];
+      v[i] = measured_msg_.velocity()[static_cast<std::size_t>(i)];
+    }
+    arm_.track(q, v);
+  }
   if (arm_.braking() && arm_.atRest() && !rest_reported_) {
     rest_reported_ = true;
     logger_->info("at rest at t = {:.3f} s, {:.3f} s after the last command", t_, t_ - arm_.lastCommandTime());
@@ -102,12 +114,13 @@ double ArmPlayer::advance(Clock::time_point now, const char* stage_wait) {
 }
 
 void ArmPlayer::publishJointState() {
+  if (!joint_states_) return;  // an external arm: its driver publishes them
   for (int i = 0; i < model_.nq(); ++i) {
     js_.position()[static_cast<std::size_t>(i)] = arm_.q()[i];
     js_.velocity()[static_cast<std::size_t>(i)] = arm_.qdot()[i];
   }
   setTime(js_.header().stamp(), t_);
-  joint_states_.write(js_);
+  joint_states_->write(js_);
 }
 
 void ArmPlayer::publishFaults(std::vector<sim::Fault> more) {

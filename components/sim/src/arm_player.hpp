@@ -72,7 +72,10 @@ class ArmPlayer {
   const kin::ChainModel& model_;
   sim::ArmSim arm_;
   std::unique_ptr<StallWatch> stall_watch_;
-  phri::dds::Writer<sensor_msgs::msg::JointStatePubSubType> joint_states_;
+  // Simulated arm: phri-sim publishes joint_states; external: it follows the driver's.
+  std::optional<phri::dds::Writer<sensor_msgs::msg::JointStatePubSubType>> joint_states_;
+  std::optional<phri::dds::Reader<sensor_msgs::msg::JointStatePubSubType>> measured_;
+  sensor_msgs::msg::JointState measured_msg_;
   phri::dds::Writer<phri::msg::ArmModeRequestPubSubType> mode_;
   phri::dds::Writer<phri::msg::SimFaultPubSubType> faults_;
   std::mutex mutex_;

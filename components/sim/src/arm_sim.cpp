@@ -55,7 +55,8 @@ bool ArmSim::command(const JointVector& qdot, double t) {
       fault(FaultKind::JointVelocity, i, qdot[i], l.max_velocity_rad_s, t);
       applied[i] = std::copysign(l.max_velocity_rad_s, qdot[i]);
     }
-    const double accel = std::abs(applied[i] - v_[i]) / period;  // the step the drive can be asked for
+    const double from = tracking_ ? last_cmd_[i] : v_[i];
+    const double accel = std::abs(applied[i] - from) / period;  // the step the drive can be asked for
     if (!ramping_ && accel > l.max_acceleration_rad_s2 * slack) {
       fault(FaultKind::JointAcceleration, i, accel, l.max_acceleration_rad_s2, t);
       over_acceleration = true;

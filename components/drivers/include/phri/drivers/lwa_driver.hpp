@@ -32,6 +32,7 @@ struct LwaDriverConfig {
   double reply_timeout_s = 0.004;             // each cycle waits this long at most for the modules' replies
   double module_silent_s = 0.03;              // a module unanswered this long: halt (one deadline)
   double homing_timeout_s = 10.0;
+  double startup_timeout_s = 0.0;             // the first module's first answer may take this long (booting)
   double tolerance = 1e-6;                    // relative slack on the limits, as phri-sim's
   bool enable_module_watchdog = true;         // the modules halt on their own when the driver falls silent
 };

@@ -131,6 +131,14 @@ constexpr auto enumNames(ObstacleSource) {
                     config::EnumName<ObstacleSource>{"images", ObstacleSource::Images}};
 }
 
+// Who drives the arm in a live run: phri-sim's drive model, or a driver (phri-lwa-driver, on its
+// emulated or real modules) whose joint_states phri-sim then follows for its world and truth.
+enum class ArmDevice { Simulated, External };
+constexpr auto enumNames(ArmDevice) {
+  return std::array{config::EnumName<ArmDevice>{"simulated", ArmDevice::Simulated},
+                    config::EnumName<ArmDevice>{"external", ArmDevice::External}};
+}
+
 struct SimSpec {
   double rate_hz = 1000;             // the simulator's loop: integration of arm and platform
   double joint_state_rate_hz = 100;  // joint_states (and sim/ground_truth) publication
@@ -144,6 +152,7 @@ struct SimSpec {
   // every input fresh. false for a partial system whose chain never completes (another base
   // controller, no decoupling twist): the clock starts at the controller's first command in mode.
   bool start_waits_for_inputs = true;
+  ArmDevice arm_device = ArmDevice::Simulated;  // live: simulated | external (phri run --arm-device)
   template <class A>
   void fields(A& a);  // the one field list: read, write and list (config::Reader, Writer, Lister)
   config::Issues validate() const;

@@ -59,6 +59,14 @@ class ArmSim {
   void commandDeadlineMissed(double t, double deadline_s);
   // Advances the arm by dt ending at sim time t.
   void step(double dt, double t);
+  // The arm as a driver measured it (an external arm device): the state the next step starts from.
+  // Its commands are then judged against the last setpoint, not against the measured velocity
+  // (which lags the setpoint by the driver's cycle: a step judged against it reads up to twice).
+  void track(const JointVector& q, const JointVector& qdot) {
+    q_ = q;
+    v_ = qdot;
+    tracking_ = true;
+  }
 
   const JointVector& q() const { return q_; }
   const JointVector& qdot() const { return v_; }
@@ -79,7 +87,7 @@ class ArmSim {
   JointVector q_, v_, last_cmd_;
   double last_cmd_t_ = 0;
   double brake_at_ = 0;  // sim time the watchdog fired (braking)
-  bool commanded_ = false, braking_ = false, ramping_ = false;
+  bool commanded_ = false, braking_ = false, ramping_ = false, tracking_ = false;
   std::vector<bool> position_fault_active_;
   std::vector<Fault> faults_;
   std::size_t fault_count_ = 0;
