@@ -66,4 +66,5 @@ set_tests_properties(mobile_campaign_smoke PROPERTIES LABELS unit)
 add_test(NAME fuzz_decoders_smoke COMMAND bash ${PHRI_SOURCE_DIR}/scripts/fuzz.sh ${CMAKE_BINARY_DIR}/fuzz 200000)
 set_tests_properties(fuzz_decoders_smoke PROPERTIES LABELS fuzz TIMEOUT 300)
 add_test(NAME lwa_driver_vcan_vm COMMAND bash ${PHRI_SOURCE_DIR}/tests/vm/run_vcan_test.sh ${CMAKE_BINARY_DIR} ${PHRI_SOURCE_DIR})
-set_tests_properties(lwa_driver_vcan_vm PROPERTIES LABELS vm TIMEOUT 900)
+# Alone: qemu's TCG timing on a 2-core host loaded by other tests makes replies late (counted).
+set_tests_properties(lwa_driver_vcan_vm PROPERTIES LABELS vm TIMEOUT 900 RUN_SERIAL TRUE)

@@ -335,6 +335,9 @@ void LwaDriver::armWatchdogs() {
     const int a = cfg_.addresses[static_cast<std::size_t>(j)];
     pc::Reply r;
     std::string why;
+    // The modules armed so far hear a frame before each request: on a slow bus the seven requests
+    // together may take longer than one watchdog.
+    port_.send(pc::watchdogRefreshAll());
     if (!request(pc::setParamUInt32(a, pc::Param::Config, config_[static_cast<std::size_t>(j)] | pc::kConfigWatchdogEnable), j, r,
                  0.05, why)) {
       if (why.rfind("CAN bus off", 0) == 0) return haltAll(why + " while arming the modules' watchdogs", -1);
