@@ -4,6 +4,7 @@
 
 #include <linux/can/error.h>
 #include <sys/socket.h>
+#include <unistd.h>
 
 using namespace phri::drivers;
 
@@ -92,4 +93,28 @@ TEST(SocketCanPort, AMissingInterfaceIsAClearError) {
     EXPECT_TRUE(m.rfind("CAN interface 'phrinocan0': ", 0) == 0) << m;
   }
   EXPECT_THROW(SocketCanPort("this-name-is-far-too-long"), std::runtime_error);
+}
+
+TEST(UnixBus, ConnectsTwoProcessesEndsAndSaysWhoIsMissing) {
+  UnixBusListener listener("phri-test-" + std::to_string(::getpid()));
+  auto driver = connectUnixBus(listener.name(), 1.0);
+  auto emulator = listener.accept(100000);
+  ASSERT_TRUE(emulator);
+  CanFrame f;
+  f.id = 0x0C1;
+  f.dlc = 2;
+  f.data = {0x0A, 0x20};
+  ASSERT_EQ(driver->send(f), CanResult::Ok);
+  CanFrame g;
+  CanErrorFrame e;
+  ASSERT_EQ(emulator->receive(g, e, 100000), CanResult::Ok);
+  EXPECT_EQ(g.id, 0x0C1u);
+  EXPECT_EQ(driver->name(), "unix:" + listener.name());
+  try {
+    connectUnixBus("phri-nobody-" + std::to_string(::getpid()), 0.05);
+    FAIL();
+  } catch (const std::runtime_error& ex) {
+    EXPECT_EQ(std::string(ex.what()).rfind("test CAN bus 'phri-nobody-", 0), 0u) << ex.what();
+  }
+  EXPECT_THROW(UnixBusListener(""), std::runtime_error);
 }

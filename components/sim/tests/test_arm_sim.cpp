@@ -203,3 +203,32 @@ TEST(ArmSim, ALateStepBrakesOnlyFromTheWatchdogsInstant) {
     EXPECT_NEAR(late.q()[0], fine.q()[0], 1e-3);  // one step at its end speed: a h^2 / 2 = 7e-4 rad
   }
 }
+
+// Following a driver (an external arm): the measured velocity lags the setpoint by the driver's
+// cycle; a command stream within the limits is no fault although each step against the lagging
+// measurement reads about twice its size (judged against the measurement, as before, it faulted).
+TEST(ArmSim, FollowingADriverJudgesCommandsAgainstTheLastSetpoint) {
+  const auto m = lwa();
+  ArmSim arm(m, kin::JointVector::Zero(7), {});
+  const double a = m.limits()[3].max_acceleration_rad_s2;  // joint 4: 2.876 rad/s^2
+  kin::JointVector cmd = kin::JointVector::Zero(7), measured = kin::JointVector::Zero(7);
+  for (int k = 1; k <= 20; ++k) {
+    cmd[3] = 0.9 * a * 0.01 * k;  // a ramp at 90 % of the limit
+    arm.command(cmd, k * 0.01);
+    // As phri-sim's player: each tick steps, then follows the driver, whose modules read back the
+    // setpoint before this one.
+    for (int s = 1; s <= 10; ++s) {
+      arm.step(0.001, k * 0.01 + s * 0.001);
+      arm.track(kin::JointVector::Zero(7), measured);
+    }
+    measured[3] = cmd[3];
+  }
+  EXPECT_EQ(arm.faultCount(), 0u);
+  // A step past the limit is still a fault against the setpoint.
+  cmd[3] += 2.0 * a * 0.01;
+  arm.command(cmd, 0.21);
+  const auto faults = arm.takeFaults();
+  ASSERT_EQ(faults.size(), 1u);
+  EXPECT_EQ(faults[0].kind, FaultKind::JointAcceleration);
+  EXPECT_NEAR(faults[0].value, 2.0 * a, 1e-9);
+}
