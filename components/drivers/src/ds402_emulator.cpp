@@ -134,7 +134,14 @@ void Ds402Emulator::handle(const CanFrame& f, double now_s, std::vector<CanFrame
   }
   if (f.id == kSync) {
     for (auto& d : drives_) {
-      if (d.nmt != NmtState::Operational || d.silent) continue;
+      if (d.nmt != NmtState::Operational) continue;
+      // Synchronous RPDOs take effect at the SYNC: both wheels start their ramps at one instant.
+      if (d.rpdo_pending) {
+        d.rpdo_pending = false;
+        onControlword(d, d.pending_controlword);
+        d.target = d.pending_target;
+      }
+      if (d.silent) continue;
       out.push_back(tpdo1(d.node, statusword(d), static_cast<std::int32_t>(std::lround(d.velocity))));
       out.push_back(tpdo2(d.node, static_cast<std::int32_t>(std::lround(d.position))));
     }
@@ -162,8 +169,16 @@ void Ds402Emulator::handle(const CanFrame& f, double now_s, std::vector<CanFrame
     Drive* d = find(r.node);
     if (!d || d->nmt != NmtState::Operational) return;
     d->last_rpdo_s = now_s;
-    onControlword(*d, r.controlword);
-    d->target = r.target_velocity;
+    // Transmission type (0x1400 sub 2): 0..240 synchronous (applied at the next SYNC), else at once.
+    const auto type = get(d->od, obj::kRpdo1Comm, 2, 255);
+    if (type <= 240) {
+      d->rpdo_pending = true;
+      d->pending_controlword = r.controlword;
+      d->pending_target = r.target_velocity;
+    } else {
+      onControlword(*d, r.controlword);
+      d->target = r.target_velocity;
+    }
   }
 }
 

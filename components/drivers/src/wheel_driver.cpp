@@ -110,6 +110,7 @@ void WheelDriver::start() {
     sdoWrite(w, co::obj::kRpdo1Map, 1, 0x60400010u, 4, "RPDO1 controlword");
     sdoWrite(w, co::obj::kRpdo1Map, 2, 0x60FF0020u, 4, "RPDO1 target velocity");
     sdoWrite(w, co::obj::kRpdo1Map, 0, 2, 1, "RPDO1 mapping count");
+    sdoWrite(w, co::obj::kRpdo1Comm, 2, 1, 1, "RPDO1 synchronous (applied at the SYNC)");
     sdoWrite(w, co::obj::kRpdo1Comm, 5, static_cast<std::uint32_t>(cfg_.drive_rpdo_deadline_ms), 2, "RPDO1 deadline");
     sdoWrite(w, co::obj::kRpdo1Comm, 1, co::kRpdo1 + node, 4, "RPDO1 on");
     sdoWrite(w, co::obj::kTpdo1Comm, 1, 0x80000000u | (co::kTpdo1 + node), 4, "TPDO1 off");

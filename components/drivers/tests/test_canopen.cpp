@@ -144,9 +144,10 @@ TEST_F(WheelsOverTheTestBus, EnablesTheDrivesAndDrivesStraightWithOdometry) {
   });
   EXPECT_EQ(r, WheelResult::Ok) << d.message();
   EXPECT_NEAR(d.odometry().v_mm_s, 200, 1.0);
-  // The two drives take their RPDOs microseconds apart: straight within that.
-  EXPECT_NEAR(d.odometry().theta_rad, 0, 1e-4);
-  EXPECT_NEAR(d.odometry().y_mm, 0, 0.01);
+  // The RPDOs are synchronous: both drives apply their targets at the same SYNC, however far apart
+  // the two frames arrived (before, a loaded host drifted the heading: y 0.015 mm in 1.5 s).
+  EXPECT_NEAR(d.odometry().theta_rad, 0, 1e-9);
+  EXPECT_NEAR(d.odometry().y_mm, 0, 1e-6);
   EXPECT_GT(d.odometry().x_mm, 200 * 1.2);
   EXPECT_LT(d.odometry().x_mm, 200 * 1.5);
 }

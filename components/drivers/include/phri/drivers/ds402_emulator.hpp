@@ -1,7 +1,7 @@
 // Emulated CiA 402 wheel drives on a CAN port: NMT with the boot-up and the heartbeat, an expedited
 // SDO server over the objects the wheel driver uses, the drive state machine on the controlword,
 // profile velocity mode ramping at the profile acceleration / deceleration (quick stop at its own),
-// TPDOs on SYNC, the RPDO deadline (a silent master: quick stop and EMCY 0x8250), and faults
+// synchronous RPDOs applied at the SYNC (transmission type 0..240), TPDOs on SYNC, the RPDO deadline (a silent master: quick stop and EMCY 0x8250), and faults
 // injected by the tests (EMCY with its code, the drive in fault; a drive that stops answering).
 #pragma once
 
@@ -32,6 +32,9 @@ class Ds402Emulator {
     std::map<std::uint32_t, std::uint32_t> od;      // (index << 8 | sub) -> value
     double last_rpdo_s = -1, next_heartbeat_s = 0;
     bool silent = false, boot_pending = false;
+    bool rpdo_pending = false;  // a synchronous RPDO waiting for the SYNC
+    std::uint16_t pending_controlword = 0;
+    std::int32_t pending_target = 0;
   };
   const Drive& drive(int node) const;
 
