@@ -245,8 +245,6 @@ int run(const Args& a) {
       throw std::invalid_argument("--netns: expected COMPONENT=NAMESPACE, got '" + kv + "'");
     plan.netns[kv.substr(0, eq)] = kv.substr(eq + 1);
   }
-  if (a.arm_device != "simulated" && a.arm_device != "emulated")
-    throw std::invalid_argument("--arm-device: expected simulated or emulated, got '" + a.arm_device + "'");
   if (sc.mobile()) {
     if (a.arm_device != "simulated") throw std::invalid_argument("--arm-device emulated: only arm scenarios so far (not '" + sc.name + "')");
     return runMobile(sc, plan);

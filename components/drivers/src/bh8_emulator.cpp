@@ -1,10 +1,10 @@
+#include "phri/drivers/serial_serve.hpp"
 #include "phri/drivers/bh8_emulator.hpp"
 
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
-#include <ctime>
 
 namespace phri::drivers {
 
@@ -40,7 +40,7 @@ void Bh8Emulator::handle(const std::string& raw, std::string& out) {
   for (; i < line.size(); ++i) {
     const char c = line[i];
     if (c >= '1' && c <= '4') m[static_cast<std::size_t>(c - '1')] = any = true;
-    else if (c == 'G' && i + 1 < line.size() && line.compare(i, 4, "GET ") != 0) m[0] = m[1] = m[2] = any = true;
+    else if (c == 'G' && i + 1 < line.size()) m[0] = m[1] = m[2] = any = true;
     else if (c == 'S' && i + 1 < line.size()) m[3] = any = true;
     else break;
   }
@@ -120,24 +120,7 @@ void Bh8Emulator::advance(double now_s, std::string& out) {
 }
 
 void serve(Bh8Emulator& emu, SerialPort& port, const std::function<double()>& clock, const std::atomic<bool>& stop) {
-  char buf[256];
-  std::string out;
-  out = "BarrettHand BH8-262 (phri emulator)\r\n" + std::string(bh8::kPrompt);
-  port.write(out);
-  while (!stop.load(std::memory_order_relaxed)) {
-    std::size_t n = 0;
-    const SerialResult r = port.read(buf, sizeof buf, n, 2000);
-    out.clear();
-    const double now = clock();
-    if (r == SerialResult::Ok) emu.receive(std::string_view(buf, n), now, out);
-    if (r == SerialResult::Closed) {
-      if (!port.open()) return;
-      struct timespec ts {0, 5000000};
-      nanosleep(&ts, nullptr);
-    }
-    emu.advance(now, out);
-    if (!out.empty()) port.write(out);
-  }
+  serveSerial(emu, port, clock, stop, "BarrettHand BH8-262 (phri emulator)\r\n" + std::string(bh8::kPrompt));
 }
 
 }  // namespace phri::drivers

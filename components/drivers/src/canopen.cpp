@@ -44,44 +44,30 @@ CanFrame heartbeat(int node, NmtState s) {
   return f;
 }
 
+namespace {
+// Every expedited SDO frame: [command specifier][index LE][sub][data LE].
+CanFrame sdo(std::uint32_t base, int node, std::uint8_t command, std::uint16_t index, std::uint8_t sub, std::uint32_t data) {
+  CanFrame f = frame(base + static_cast<std::uint32_t>(node), 8);
+  f.data[0] = command;
+  put16(f, 1, index);
+  f.data[3] = sub;
+  put32(f, 4, data);
+  return f;
+}
+std::uint32_t lowBytes(std::uint32_t value, int bytes) { return bytes == 4 ? value : value & ((1u << (8 * bytes)) - 1); }
+}  // namespace
+
 CanFrame sdoWrite(int node, std::uint16_t index, std::uint8_t sub, std::uint32_t value, int bytes) {
-  CanFrame f = frame(kSdoRx + static_cast<std::uint32_t>(node), 8);
   // ccs = 1 (download), expedited, size indicated: 0x23 4 bytes, 0x27 3, 0x2B 2, 0x2F 1.
-  f.data[0] = static_cast<std::uint8_t>(0x23 | ((4 - bytes) << 2));
-  put16(f, 1, index);
-  f.data[3] = sub;
-  put32(f, 4, bytes == 4 ? value : value & ((1u << (8 * bytes)) - 1));
-  return f;
+  return sdo(kSdoRx, node, static_cast<std::uint8_t>(0x23 | ((4 - bytes) << 2)), index, sub, lowBytes(value, bytes));
 }
-CanFrame sdoRead(int node, std::uint16_t index, std::uint8_t sub) {
-  CanFrame f = frame(kSdoRx + static_cast<std::uint32_t>(node), 8);
-  f.data[0] = 0x40;
-  put16(f, 1, index);
-  f.data[3] = sub;
-  return f;
-}
-CanFrame sdoWriteAck(int node, std::uint16_t index, std::uint8_t sub) {
-  CanFrame f = frame(kSdoTx + static_cast<std::uint32_t>(node), 8);
-  f.data[0] = 0x60;
-  put16(f, 1, index);
-  f.data[3] = sub;
-  return f;
-}
+CanFrame sdoRead(int node, std::uint16_t index, std::uint8_t sub) { return sdo(kSdoRx, node, 0x40, index, sub, 0); }
+CanFrame sdoWriteAck(int node, std::uint16_t index, std::uint8_t sub) { return sdo(kSdoTx, node, 0x60, index, sub, 0); }
 CanFrame sdoReadReply(int node, std::uint16_t index, std::uint8_t sub, std::uint32_t value, int bytes) {
-  CanFrame f = frame(kSdoTx + static_cast<std::uint32_t>(node), 8);
-  f.data[0] = static_cast<std::uint8_t>(0x43 | ((4 - bytes) << 2));
-  put16(f, 1, index);
-  f.data[3] = sub;
-  put32(f, 4, bytes == 4 ? value : value & ((1u << (8 * bytes)) - 1));
-  return f;
+  return sdo(kSdoTx, node, static_cast<std::uint8_t>(0x43 | ((4 - bytes) << 2)), index, sub, lowBytes(value, bytes));
 }
 CanFrame sdoAbort(int node, std::uint16_t index, std::uint8_t sub, std::uint32_t code) {
-  CanFrame f = frame(kSdoTx + static_cast<std::uint32_t>(node), 8);
-  f.data[0] = 0x80;
-  put16(f, 1, index);
-  f.data[3] = sub;
-  put32(f, 4, code);
-  return f;
+  return sdo(kSdoTx, node, 0x80, index, sub, code);
 }
 
 const char* toString(DecodeResult r) {

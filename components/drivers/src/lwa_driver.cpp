@@ -70,6 +70,8 @@ LwaDriver::LwaDriver(CanPort& port, LwaDriverConfig config, std::function<double
   rb_.state_word.assign(n, 0);
   last_reply_s_.assign(n, -1);
   config_.assign(n, 0);
+  got_ack_.assign(n, 0);
+  got_vel_.assign(n, 0);
 }
 
 std::string LwaDriver::jointName(int j) const {
@@ -266,7 +268,10 @@ void LwaDriver::exchange(double now_s) {
   for (int j = 0; j < n; ++j) port_.send(pc::getParam(cfg_.addresses[static_cast<std::size_t>(j)], pc::Param::ActVel));
   rb_.commanded = out_;
 
-  std::vector<char> got_ack(static_cast<std::size_t>(n), 0), got_vel(static_cast<std::size_t>(n), 0);
+  std::fill(got_ack_.begin(), got_ack_.end(), 0);
+  std::fill(got_vel_.begin(), got_vel_.end(), 0);
+  auto& got_ack = got_ack_;
+  auto& got_vel = got_vel_;
   int missing = 2 * n;
   const double until = clock_() + cfg_.reply_timeout_s;
   while (missing > 0) {

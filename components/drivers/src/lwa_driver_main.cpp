@@ -92,6 +92,9 @@ class LwaDriverComponent : public Component {
 
  private:
   drivers::LwaDriverConfig driverConfig() const {
+    if (!params_.addresses.empty() && static_cast<int>(params_.addresses.size()) != model_.nq())
+      throw config::Error("addresses: expected " + std::to_string(model_.nq()) + " (one per joint of " + model_.name() +
+                          "), got " + std::to_string(params_.addresses.size()));
     drivers::LwaDriverConfig c;
     for (int j = 0; j < model_.nq(); ++j) {
       c.addresses.push_back(params_.addresses.empty() ? j + 1 : params_.addresses[static_cast<std::size_t>(j)]);
@@ -104,9 +107,6 @@ class LwaDriverComponent : public Component {
     c.reply_timeout_s = params_.reply_timeout_s;
     c.module_silent_s = params_.module_silent_s;
     c.startup_timeout_s = params_.connect_timeout_s;
-    if (!params_.addresses.empty() && static_cast<int>(params_.addresses.size()) != model_.nq())
-      throw config::Error("addresses: expected " + std::to_string(model_.nq()) + " (one per joint of " + model_.name() +
-                          "), got " + std::to_string(params_.addresses.size()));
     return c;
   }
 

@@ -1,9 +1,9 @@
+#include "phri/drivers/serial_serve.hpp"
 #include "phri/drivers/urg_emulator.hpp"
 
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
-#include <ctime>
 
 namespace phri::drivers {
 
@@ -103,23 +103,7 @@ void UrgEmulator::advance(double now_s, std::string& out) {
 }
 
 void serve(UrgEmulator& emu, SerialPort& port, const std::function<double()>& clock, const std::atomic<bool>& stop) {
-  char buf[512];
-  std::string out;
-  while (!stop.load(std::memory_order_relaxed)) {
-    std::size_t n = 0;
-    const SerialResult r = port.read(buf, sizeof buf, n, 2000);
-    const double now = clock();
-    out.clear();
-    if (r == SerialResult::Ok) emu.receive(std::string_view(buf, n), now, out);
-    // A pty master reads "closed" while no one has the slave open: wait for the driver to open it.
-    if (r == SerialResult::Closed) {
-      if (!port.open()) return;
-      struct timespec ts {0, 5000000};
-      nanosleep(&ts, nullptr);
-    }
-    emu.advance(now, out);
-    if (!out.empty()) port.write(out);
-  }
+  serveSerial(emu, port, clock, stop);
 }
 
 }  // namespace phri::drivers

@@ -133,11 +133,15 @@ void WheelDriver::start() {
   const std::array<co::DriveState, 4> expect{co::DriveState::SwitchOnDisabled, co::DriveState::ReadyToSwitchOn,
                                              co::DriveState::SwitchedOn, co::DriveState::OperationEnabled};
   for (std::size_t k = 0; k < steps.size(); ++k) {
+    // A drive changes state within its own cycle; each SYNC's TPDO1 says whether it has. The
+    // controlword is sent every 5 ms until both say so, for at most 200 ms (a protocol wait,
+    // not a retry of something that failed).
     bool reached = false;
-    for (int tries = 0; tries < 20 && !reached; ++tries) {
+    const double give_up = clock_() + 0.2;
+    while (!reached && clock_() < give_up) {
       exchange(steps[k], {0, 0}, clock_());
       reached = co::driveState(status_[0]) == expect[k] && co::driveState(status_[1]) == expect[k];
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      if (!reached) std::this_thread::sleep_for(std::chrono::milliseconds(5));
     }
     if (!reached) {
       const int w = co::driveState(status_[0]) == expect[k] ? 1 : 0;

@@ -30,6 +30,13 @@ std::vector<std::uint32_t> room(double) {
   return r;
 }
 
+// Polls until the first scan (or 4 s): the stream is running.
+UrgPoll firstScan(UrgDriver& d, LaserScanOut& s) {
+  UrgPoll p = UrgPoll::Nothing;
+  for (int k = 0; k < 20 && p != UrgPoll::Scan; ++k) p = d.poll(0.2, s);
+  return p;
+}
+
 class UrgOverAPty : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -85,8 +92,7 @@ TEST_F(UrgOverAPty, AGarbledChecksumDropsTheScanAndSaysWhere) {
   UrgDriver d(port, UrgDriverConfig{}, now);
   d.start();
   LaserScanOut s;
-  UrgPoll p = UrgPoll::Nothing;
-  for (int k = 0; k < 20 && p != UrgPoll::Scan; ++k) p = d.poll(0.2, s);
+  UrgPoll p = firstScan(d, s);
   ASSERT_EQ(p, UrgPoll::Scan);
   emu_->garbleNextScans(1);
   bool dropped = false, recovered = false;
@@ -109,8 +115,7 @@ TEST_F(UrgOverAPty, ALineThatStaysGarbledIsStaleWithinOneDeadline) {
   UrgDriver d(port, UrgDriverConfig{}, now);
   d.start();
   LaserScanOut s;
-  UrgPoll p = UrgPoll::Nothing;
-  for (int k = 0; k < 20 && p != UrgPoll::Scan; ++k) p = d.poll(0.2, s);
+  UrgPoll p = firstScan(d, s);
   ASSERT_EQ(p, UrgPoll::Scan);
   const double last_good = s.received_s;
   emu_->garbleNextScans(1000);
@@ -129,8 +134,7 @@ TEST_F(UrgOverAPty, AnUnpluggedPortIsReportedAtOnce) {
   UrgDriver d(port, UrgDriverConfig{}, now);
   d.start();
   LaserScanOut s;
-  UrgPoll p = UrgPoll::Nothing;
-  for (int k = 0; k < 20 && p != UrgPoll::Scan; ++k) p = d.poll(0.2, s);
+  UrgPoll p = firstScan(d, s);
   ASSERT_EQ(p, UrgPoll::Scan);
   stopServer();
   const double t = now();

@@ -29,7 +29,19 @@ ArmPlayer::ArmPlayer(ProcessContext& ctx, const scenario::Scenario& sc, const ki
   js_.velocity().assign(n, 0.0);
   js_.header().frame_id("arm_base");
   if (sc.sim.arm_device == scenario::ArmDevice::Simulated) joint_states_.emplace(ctx.participant, "joint_states", sc.sim.joint_state_rate_hz);
-  else measured_.emplace(ctx.participant, "joint_states", sc.sim.joint_state_rate_hz);
+  else {
+    measured_q_ = measured_v_ = kin::JointVector::Zero(model_.nq());
+    measured_.emplace(ctx.participant, "joint_states", sc.sim.joint_state_rate_hz, [this](const sensor_msgs::msg::JointState& m) {
+      const auto nq = static_cast<std::size_t>(model_.nq());
+      if (m.position().size() != nq || m.velocity().size() != nq) return;
+      std::lock_guard<std::mutex> lock(mutex_);
+      for (std::size_t i = 0; i < nq; ++i) {
+        measured_q_[static_cast<int>(i)] = m.position()[i];
+        measured_v_[static_cast<int>(i)] = m.velocity()[i];
+      }
+      have_measured_ = true;
+    });
+  }
 }
 
 ArmPlayer::~ArmPlayer() { participant_.removeLatency(&chain_); }
@@ -96,15 +108,9 @@ double ArmPlayer::advance(Clock::time_point now, const char* stage_wait) {
   if (clock_.started()) t_ += dt;
   arm_.step(dt, t_);
   // An external arm: the driver's measurement is the arm (its commands were still judged above).
-  if (measured_ && measured_->latest(measured_msg_) &&
-      measured_msg_.position().size() == static_cast<std::size_t>(model_.nq()) &&
-      measured_msg_.velocity().size() == static_cast<std::size_t>(model_.nq())) {
-    kin::JointVector q(model_.nq()), v(model_.nq());
-    for (int i = 0; i < model_.nq(); ++i) {
-      q[i] = measured_msg_.position()[static_cast<std::size_t>(i)];
-      v[i] = measured_msg_.velocity()[static_cast<std::size_t>(i)];
-    }
-    arm_.track(q, v);
+  if (measured_) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (have_measured_) arm_.track(measured_q_, measured_v_);
   }
   if (arm_.braking() && arm_.atRest() && !rest_reported_) {
     rest_reported_ = true;

@@ -74,8 +74,8 @@ class ArmPlayer {
   std::unique_ptr<StallWatch> stall_watch_;
   // Simulated arm: phri-sim publishes joint_states; external: it follows the driver's.
   std::optional<phri::dds::Writer<sensor_msgs::msg::JointStatePubSubType>> joint_states_;
-  std::optional<phri::dds::Reader<sensor_msgs::msg::JointStatePubSubType>> measured_;
-  sensor_msgs::msg::JointState measured_msg_;
+  kin::JointVector measured_q_, measured_v_;  // an external arm's newest measurement (guarded by mutex_)
+  bool have_measured_ = false;
   phri::dds::Writer<phri::msg::ArmModeRequestPubSubType> mode_;
   phri::dds::Writer<phri::msg::SimFaultPubSubType> faults_;
   std::mutex mutex_;
@@ -96,6 +96,8 @@ class ArmPlayer {
   std::uint64_t last_sequence_ = 0, lost_commands_ = 0, command_gaps_ = 0;  // on the listener thread
   sim::WriterWatch writers_{"phri/arm/joint_velocity_command"};
   std::vector<sim::Fault> own_faults_;
+  // Last: destroyed first, so its listener never outlives what it writes to.
+  std::optional<phri::dds::Reader<sensor_msgs::msg::JointStatePubSubType>> measured_;
 };
 
 }  // namespace phri::sim_process

@@ -115,6 +115,7 @@ class LwaDriver {
   std::vector<double> last_reply_s_;
   std::vector<std::uint32_t> config_;  // each module's Config word, read at start
   bool watchdogs_armed_ = false;
+  std::vector<char> got_ack_, got_vel_;  // the cycle's replies per module (preallocated: no allocation in the loop)
   double last_cycle_s_ = -1;
   LwaReadback rb_;
   LwaCounters counters_;
