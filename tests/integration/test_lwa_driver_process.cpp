@@ -102,10 +102,11 @@ TEST(LwaDriverProcess, LiveFig48ThroughTheDriverMatchesTheOfflineRun) {
                                  "--out", out, "--domain", std::to_string(testDomain(99)), "--arm-device", "emulated"},
                                 out, log);
         if (!r.is_null())
-          std::printf("through the driver: faults %d, command deadline misses %d, hand path deviation %.3f mm, end gap %.2f mm, "
+          std::printf("through the driver: faults %d %s, command deadline misses %d, hand path deviation %.3f mm, end gap %.2f mm, "
                       "clearance %.1f mm\n",
-                      r["faults"].get<int>(), r["deadline_misses"][topic].get<int>(), r["hand_path_deviation_from_offline_mm"].get<double>(),
-                      r["hand_end_gap_from_offline_mm"].get<double>(), r["min_obstacle_clearance_mm"].get<double>());
+                      r["faults"].get<int>(), r["faults_by_kind"].dump().c_str(), r["deadline_misses"][topic].get<int>(),
+                      r["hand_path_deviation_from_offline_mm"].get<double>(), r["hand_end_gap_from_offline_mm"].get<double>(),
+                      r["min_obstacle_clearance_mm"].get<double>());
         return r;
       },
       [&](const json& r) { return missesNotFromHostStalls(r, topic) == 0 && faultsNotFromHostStalls(r) == 0; });

@@ -65,6 +65,8 @@ LwaDriver::LwaDriver(CanPort& port, LwaDriverConfig config, std::function<double
   if (!(cfg_.command_period_s > 0) || !(cfg_.command_deadline_s > 0) || !(cfg_.reply_timeout_s > 0) ||
       !(cfg_.module_silent_s > 0))
     throw std::invalid_argument("LWA driver: expected positive periods, deadlines and timeouts");
+  if (cfg_.max_skipped_commands < 0)
+    throw std::invalid_argument("LWA driver: max_skipped_commands: expected >= 0, got " + std::to_string(cfg_.max_skipped_commands));
   out_.assign(n, 0.0);
   rb_.q = rb_.qdot = rb_.commanded = out_;
   rb_.state_word.assign(n, 0);
@@ -204,6 +206,16 @@ void LwaDriver::haltAll(const std::string& why, int joint) {
     halted_joint_ = joint;
   }
   state_ = LwaState::Halted;
+}
+
+// Two loops at one rate alias: a late command and its successor can arrive within one cycle, and
+// the cycle then passes a step the controller took over two periods. The step is judged over the
+// periods the controller's sequence numbers say it spans (a few at most: beyond them the stream
+// is stale anyway), and only right after a command passed on (after braking, over the cycle).
+double LwaDriver::judgedOver(const JointCommandIn& cmd, double cycle_dt) const {
+  if (applied_sequence_ == 0 || cmd.sequence <= applied_sequence_) return cycle_dt;
+  const auto periods = std::min<std::uint64_t>(cmd.sequence - applied_sequence_, static_cast<std::uint64_t>(cfg_.max_skipped_commands) + 1);
+  return std::max(cycle_dt, static_cast<double>(periods) * cfg_.command_period_s);
 }
 
 bool LwaDriver::checkCommand(const JointCommandIn& cmd, double dt) {
@@ -373,13 +385,14 @@ CycleResult LwaDriver::cycle(const JointCommandIn& cmd, double now_s) {
     brake(dt);
     ++counters_.stale_cycles;
     result = CycleResult::Stale;
-  } else if (!checkCommand(cmd, dt)) {
+  } else if (!checkCommand(cmd, judgedOver(cmd, dt))) {
     brake(dt);
     ++counters_.refused_commands;
     result = CycleResult::Refused;
   } else {
     for (int j = 0; j < nq(); ++j) out_[static_cast<std::size_t>(j)] = cmd.velocity_rad_s[j];
   }
+  applied_sequence_ = result == CycleResult::Ok ? cmd.sequence : 0;
   state_ = result == CycleResult::Ok ? LwaState::Running : (maxAbsOut() > 0 ? LwaState::Braking : LwaState::Ready);
   exchange(now_s);
   if (state_ == LwaState::Halted) return CycleResult::Halted;
@@ -419,6 +432,7 @@ bool LwaDriver::reset(std::string& why) {
   halted_joint_ = -1;
   std::fill(out_.begin(), out_.end(), 0.0);
   last_cycle_s_ = -1;
+  applied_sequence_ = 0;
   for (auto& t : last_reply_s_) t = clock_();
   return true;
 }

@@ -65,12 +65,14 @@ class LwaDriverComponent : public Component {
     {
       std::lock_guard<std::mutex> lock(mutex_);
       // The emergency stop: no command passes; the driver brakes to rest as on a stale stream.
-      if (have_cmd_ && !estop_.latched()) in = {cmd_.data(), static_cast<int>(cmd_.size()), received_s_};
+      if (have_cmd_ && !estop_.latched()) in = {cmd_.data(), static_cast<int>(cmd_.size()), received_s_, cmd_sequence_};
     }
     const auto r = driver_.cycle(in, now);
     if (r != last_result_) {
       if (r == drivers::CycleResult::Halted) logger_->error("halted: {}", driver_.message());
       else if (r == drivers::CycleResult::Refused) logger_->warn("command refused: {}", driver_.message());
+      else if (r == drivers::CycleResult::Stale && driver_.state() == drivers::LwaState::Braking)  // moving: worth a warning
+        logger_->warn("no command for {:.0f} ms: braking to rest", 1000 * params_.command_deadline_s);
       else logger_->info("{}", drivers::toString(r));
       last_result_ = r;
     }
@@ -119,6 +121,7 @@ class LwaDriverComponent : public Component {
     }
     for (std::size_t i = 0; i < v.size(); ++i) cmd_[i] = v[i];
     received_s_ = steadyS();
+    cmd_sequence_ = m.sequence_number();
     have_cmd_ = true;
   }
 
@@ -144,6 +147,7 @@ class LwaDriverComponent : public Component {
   std::mutex mutex_;
   std::vector<double> cmd_;
   double received_s_ = -1;
+  std::uint64_t cmd_sequence_ = 0;
   bool have_cmd_ = false;
   std::uint32_t bad_commands_ = 0;
   drivers::CycleResult last_result_ = drivers::CycleResult::Ok;

@@ -166,6 +166,66 @@ TEST_F(LwaOverTheTestBus, RefusesACommandPastEachLimitAndBrakes) {
   EXPECT_EQ(maxAbs(d.readback().commanded), 0.0);  // nothing refused reached a module
 }
 
+// Two 100 Hz loops alias: a late command and its successor arrive within one driver cycle, which
+// then passes on a step the controller took over two periods. Judged over the periods its sequence
+// numbers span (two skipped at most), it passes; the same step with no command skipped, or a step
+// of many periods' worth behind a large gap, is refused.
+TEST_F(LwaOverTheTestBus, AStepOverSkippedCommandsIsJudgedOverTheirPeriods) {
+  startEmulator();
+  LwaDriver d(bus_.a, config(), steadyNow);
+  d.start();
+  d.home();
+  const double a = model_->limits()[3].max_acceleration_rad_s2;  // joint4: 2.876 rad/s^2
+  const double t = steadyNow();
+  std::vector<double> v(7, 0.0);
+  std::uint64_t seq = 10;
+  ASSERT_EQ(d.cycle(JointCommandIn{v.data(), 7, t, seq}, t), CycleResult::Ok) << d.message();
+  v[3] = 1.9 * a * 0.01;  // command 12 after 10: two periods' steps in one cycle
+  seq += 2;
+  EXPECT_EQ(d.cycle(JointCommandIn{v.data(), 7, t + 0.01, seq}, t + 0.01), CycleResult::Ok) << d.message();
+  v[3] += 1.9 * a * 0.01;  // the next one in sequence with the same step: refused
+  ++seq;
+  EXPECT_EQ(d.cycle(JointCommandIn{v.data(), 7, t + 0.02, seq}, t + 0.02), CycleResult::Refused);
+  EXPECT_EQ(d.message(), "joint4: acceleration 5.465 rad/s^2 beyond its limit 2.876 rad/s^2");
+  // After a refusal (braking) the step is judged over the cycle again, whatever the gap.
+  const double braking = d.readback().commanded[3];
+  ASSERT_GT(braking, 0.0);
+  v[3] = braking + 1.5 * a * 0.01;
+  seq += 2;
+  EXPECT_EQ(d.cycle(JointCommandIn{v.data(), 7, t + 0.03, seq}, t + 0.03), CycleResult::Refused);
+  EXPECT_EQ(d.message(), "joint4: acceleration 4.314 rad/s^2 beyond its limit 2.876 rad/s^2");
+  // At rest, then a gap of 10 commands carrying 5 periods' step: 3 periods count at most.
+  v.assign(7, 0.0);
+  double now = t + 0.04;
+  for (int k = 0; k < 10; ++k, now += 0.01) {  // in real time: the modules' own ramp to rest
+    d.cycle(JointCommandIn{v.data(), 7, now, ++seq}, now);
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  ASSERT_EQ(d.cycle(JointCommandIn{v.data(), 7, now, ++seq}, now), CycleResult::Ok) << d.message();
+  ASSERT_LT(maxAbs(d.readback().qdot), 1e-9);
+  v[3] = 5 * a * 0.01;
+  seq += 10;
+  now += 0.01;
+  EXPECT_EQ(d.cycle(JointCommandIn{v.data(), 7, now, seq}, now), CycleResult::Refused);
+  EXPECT_EQ(d.message(), "joint4: acceleration 4.794 rad/s^2 beyond its limit 2.876 rad/s^2");
+  // A command without a sequence number (0) is judged over the cycle.
+  v[3] = 0;
+  for (int k = 0; k < 10; ++k) now += 0.01, d.cycle(JointCommandIn{v.data(), 7, now, ++seq}, now);
+  ASSERT_EQ(d.state(), LwaState::Running) << d.message();
+  v[3] = 1.5 * a * 0.01;
+  now += 0.01;
+  EXPECT_EQ(d.cycle(JointCommandIn{v.data(), 7, now, 0}, now), CycleResult::Refused);
+  EXPECT_EQ(d.message(), "joint4: acceleration 4.314 rad/s^2 beyond its limit 2.876 rad/s^2");
+  LwaDriverConfig bad = config();
+  bad.max_skipped_commands = -1;
+  try {
+    LwaDriver x(bus_.a, bad, steadyNow);
+    ADD_FAILURE() << "accepted max_skipped_commands -1";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "LWA driver: max_skipped_commands: expected >= 0, got -1");
+  }
+}
+
 TEST_F(LwaOverTheTestBus, RefusesAVelocityThatWouldPassAPositionLimit) {
   // joint2 stands 0.0002 rad short of its upper limit.
   std::vector<pc::EmulatedModule> mods;

@@ -55,8 +55,12 @@ bool ArmSim::command(const JointVector& qdot, double t) {
       fault(FaultKind::JointVelocity, i, qdot[i], l.max_velocity_rad_s, t);
       applied[i] = std::copysign(l.max_velocity_rad_s, qdot[i]);
     }
-    const double from = tracking_ ? last_cmd_[i] : v_[i];
-    const double accel = std::abs(applied[i] - from) / period;  // the step the drive can be asked for
+    // Tracking a driver, the step counts from the last setpoint or from the measured velocity,
+    // the nearer: after the driver braked (on a refusal or a stale stream) the controller
+    // continues from the measurement, which the drives then hold.
+    const double step = tracking_ ? std::min(std::abs(applied[i] - last_cmd_[i]), std::abs(applied[i] - v_[i]))
+                                  : std::abs(applied[i] - v_[i]);
+    const double accel = step / period;  // the step the drive can be asked for
     if (!ramping_ && accel > l.max_acceleration_rad_s2 * slack) {
       fault(FaultKind::JointAcceleration, i, accel, l.max_acceleration_rad_s2, t);
       over_acceleration = true;

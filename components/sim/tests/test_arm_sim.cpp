@@ -207,6 +207,36 @@ TEST(ArmSim, ALateStepBrakesOnlyFromTheWatchdogsInstant) {
 // Following a driver (an external arm): the measured velocity lags the setpoint by the driver's
 // cycle; a command stream within the limits is no fault although each step against the lagging
 // measurement reads about twice its size (judged against the measurement, as before, it faulted).
+// The driver braked (it refused a command): its modules slow down while the last setpoint stays
+// high. The controller continues from the measurement; that step is judged from the nearer of the
+// two, a step far from both is still a fault.
+TEST(ArmSim, FollowingADriverThatBrakedJudgesFromTheMeasurementToo) {
+  const auto m = lwa();
+  ArmSim arm(m, kin::JointVector::Zero(7), {});
+  const double a = m.limits()[3].max_acceleration_rad_s2;
+  kin::JointVector cmd = kin::JointVector::Zero(7), measured = kin::JointVector::Zero(7);
+  for (int k = 1; k <= 10; ++k) {
+    cmd[3] = 0.9 * a * 0.01 * k;
+    arm.command(cmd, k * 0.01);
+    arm.step(0.01, k * 0.01);
+    arm.track(kin::JointVector::Zero(7), measured);
+    measured[3] = cmd[3];
+  }
+  ASSERT_EQ(arm.faultCount(), 0u);
+  measured[3] = cmd[3] - 3 * a * 0.01;  // three braking cycles later
+  arm.step(0.03, 0.13);
+  arm.track(kin::JointVector::Zero(7), measured);
+  cmd[3] = measured[3] + 0.9 * a * 0.01;  // resuming from the measurement
+  arm.command(cmd, 0.14);
+  EXPECT_EQ(arm.faultCount(), 0u);
+  cmd[3] += 2.0 * a * 0.01;  // far from the setpoint and the measurement
+  arm.command(cmd, 0.15);
+  const auto faults = arm.takeFaults();
+  ASSERT_EQ(faults.size(), 1u);
+  EXPECT_EQ(faults[0].kind, FaultKind::JointAcceleration);
+  EXPECT_NEAR(faults[0].value, 2.0 * a, 1e-9);
+}
+
 TEST(ArmSim, FollowingADriverJudgesCommandsAgainstTheLastSetpoint) {
   const auto m = lwa();
   ArmSim arm(m, kin::JointVector::Zero(7), {});

@@ -28,6 +28,7 @@ struct LwaDriverConfig {
   std::vector<JointLimit> limits;             // the robot file's (Table 2.2 for the LWA)
   std::vector<std::string> joint_names;
   double command_period_s = 0.01;             // the controller's period: accelerations judged over at least this
+  int max_skipped_commands = 2;               // a step that skipped commands is judged over their periods, up to this many
   double command_deadline_s = 0.03;           // silence longer than this: brake to rest (phri-sim's deadline)
   double reply_timeout_s = 0.004;             // each cycle waits this long at most for the modules' replies
   double module_silent_s = 0.03;              // a module unanswered this long: halt (one deadline)
@@ -54,6 +55,7 @@ struct JointCommandIn {
   const double* velocity_rad_s = nullptr;  // nq values; null: no command yet
   int size = 0;
   double received_s = -1;                  // when it arrived (the driver's clock)
+  std::uint64_t sequence = 0;              // the controller's sequence number; 0: none
 };
 
 struct LwaReadback {
@@ -100,6 +102,7 @@ class LwaDriver {
   void haltAll(const std::string& why, int joint);
   std::string jointName(int j) const;
   bool checkCommand(const JointCommandIn& cmd, double dt);
+  double judgedOver(const JointCommandIn& cmd, double cycle_dt) const;
   void brake(double dt);
   void exchange(double now_s);
   void armWatchdogs();
@@ -117,6 +120,7 @@ class LwaDriver {
   bool watchdogs_armed_ = false;
   std::vector<char> got_ack_, got_vel_;  // the cycle's replies per module (preallocated: no allocation in the loop)
   double last_cycle_s_ = -1;
+  std::uint64_t applied_sequence_ = 0;  // the last command passed on, if the cycle before passed one (0: none)
   LwaReadback rb_;
   LwaCounters counters_;
 };
