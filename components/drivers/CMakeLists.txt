@@ -37,3 +37,11 @@ phri_target_warnings(phri-lwa-driver)
 add_executable(phri-lwa-emulator src/lwa_emulator_main.cpp)
 target_link_libraries(phri-lwa-emulator PRIVATE phri_emulators phri_drivers_params phri_kinematics phri_core)
 phri_target_warnings(phri-lwa-emulator)
+
+add_executable(phri-urg-driver src/urg_driver_main.cpp)
+target_link_libraries(phri-urg-driver PRIVATE phri_drivers phri_drivers_params phri_core)
+phri_target_warnings(phri-urg-driver)
+
+add_executable(phri-urg-emulator src/urg_emulator_main.cpp)
+target_link_libraries(phri-urg-emulator PRIVATE phri_emulators phri_drivers_params phri_core)
+phri_target_warnings(phri-urg-emulator)

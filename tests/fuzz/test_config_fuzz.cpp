@@ -57,6 +57,8 @@ std::vector<Corpus> corpus() {
     add(r, [](const std::string& f) { (void)config::loadFile<arm::ArmProcessParams>(f); });
   add("drivers/lwa.yaml", [](const std::string& f) { (void)config::loadFile<drivers::LwaDriverProcessParams>(f); });
   add("drivers/lwa_emulator.yaml", [](const std::string& f) { (void)config::loadFile<drivers::LwaEmulatorProcessParams>(f); });
+  add("drivers/urg.yaml", [](const std::string& f) { (void)config::loadFile<drivers::UrgDriverProcessParams>(f); });
+  add("drivers/urg_emulator.yaml", [](const std::string& f) { (void)config::loadFile<drivers::UrgEmulatorProcessParams>(f); });
   for (const char* r : {"systems/demo.yaml", "systems/calibration.yaml", "systems/emulated_robot.yaml"})
     add(r, [](const std::string& f) { (void)config::loadFile<launch::SystemConfig>(f); });
   // Configs phri run writes (base control, force sensing): from their defaults, beside the robots.

@@ -8,6 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <gtest/gtest.h>
+
 #include <sys/wait.h>
 
 #include <cstdio>
@@ -93,6 +95,26 @@ inline nlohmann::json phriRunWithStallRetry(const std::string& test, const std::
   return runWithStallRetry(
       test, [&] { return phriRun(scenario_file, out, domain, log); },
       [](const nlohmann::json& m) { return faultsNotFromHostStalls(m) == 0; });
+}
+
+// The live passage (live_passage_left): clean under the retry rule means no fault and no deadline
+// miss of the arm's or the platform's command stream that no host stall explains.
+inline bool passageClean(const nlohmann::json& r) {
+  return missesNotFromHostStalls(r, "phri/arm/joint_velocity_command") == 0 && missesNotFromHostStalls(r, "cmd_vel") == 0 &&
+         faultsNotFromHostStalls(r) == 0;
+}
+
+// What every live passage must show, whatever carries its topics: clean, no collision, through
+// the passage (the wall is at 2300 mm), clear of the obstacles, on the offline run's path to its end.
+inline void expectPassageMetrics(const nlohmann::json& m, const std::string& log) {
+  EXPECT_EQ(faultsNotFromHostStalls(m), 0) << log;
+  EXPECT_EQ(m["platform_collisions"].get<int>(), 0);
+  EXPECT_EQ(missesNotFromHostStalls(m, "phri/arm/joint_velocity_command"), 0) << log;
+  EXPECT_EQ(missesNotFromHostStalls(m, "cmd_vel"), 0) << log;
+  EXPECT_GT(m["max_platform_x_mm"].get<double>(), 3000.0);
+  EXPECT_GT(m["min_platform_clearance_mm"].get<double>(), 20.0);
+  EXPECT_LT(m["platform_path_deviation_from_offline_mm"].get<double>(), 100.0);
+  EXPECT_LT(m["platform_end_gap_from_offline_mm"].get<double>(), 100.0);  // it did not stop short (3.7 mm measured)
 }
 
 }  // namespace phri::testing

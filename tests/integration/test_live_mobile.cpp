@@ -45,19 +45,9 @@ TEST(LiveMobile, PassageOnTheLeftOverDds) {
                       r["platform_path_deviation_from_offline_mm"].get<double>());
         return r;
       },
-      [](const nlohmann::json& r) {
-        return missesNotFromHostStalls(r, "phri/arm/joint_velocity_command") == 0 && missesNotFromHostStalls(r, "cmd_vel") == 0 &&
-               faultsNotFromHostStalls(r) == 0;
-      });
+      passageClean);
   ASSERT_FALSE(m.is_null()) << log;
-  EXPECT_EQ(faultsNotFromHostStalls(m), 0) << log;
-  EXPECT_EQ(m["platform_collisions"].get<int>(), 0);
-  EXPECT_EQ(missesNotFromHostStalls(m, "phri/arm/joint_velocity_command"), 0) << log;
-  EXPECT_EQ(missesNotFromHostStalls(m, "cmd_vel"), 0) << log;
-  EXPECT_GT(m["max_platform_x_mm"].get<double>(), 3000.0);  // through the passage (the wall is at 2300)
-  EXPECT_GT(m["min_platform_clearance_mm"].get<double>(), 20.0);
-  EXPECT_LT(m["platform_path_deviation_from_offline_mm"].get<double>(), 100.0);
-  EXPECT_LT(m["platform_end_gap_from_offline_mm"].get<double>(), 100.0);  // it did not stop short (3.7 mm measured)
+  expectPassageMetrics(m, log);
   for (const char* file : {"/scenario.yaml", "/base_control.yaml", "/force_sensing.yaml", "/recording/ground_truth.csv",
                            "/recording/faults.csv", "/top_view.png", "/offline/metrics.json"})
     EXPECT_TRUE(std::ifstream(out + file).good()) << file;

@@ -56,6 +56,9 @@ struct LivePlan {
   // The arm is driven by phri-lwa-driver (phri run --arm-device emulated): its joint_states carry
   // wall-clock stamps, mapped to scenario time through phri-sim's ground truth.
   bool external_arm = false;
+  // `scan` comes from phri-urg-driver on phri-urg-emulator, fed by phri-sim's ray cast
+  // (phri run --laser-device emulated).
+  bool emulated_laser = false;
 };
 LivePlan planLiveRun(const scenario::Scenario& sc, const std::string& out, double duration, int domain,
                      const std::string& log_level);

@@ -4,6 +4,7 @@
 #include "exit_codes.hpp"
 #include "phri/arm_control/process_params.hpp"
 #include "phri/base_control/process_params.hpp"
+#include "phri/drivers/process_params.hpp"
 #include "phri/force_sensing/process_params.hpp"
 #include "phri/perception/params.hpp"
 #include "phri/scenario/scenario.hpp"
@@ -43,6 +44,10 @@ std::string reference() {
   section<arm::ArmProcessParams>(os, "phri-arm-control", "`phri-arm-control --config` (written by `phri run` from the scenario).");
   section<base::BaseProcessParams>(os, "phri-base-control", "`phri-base-control --config` (written by `phri run` from the scenario).");
   section<force::ForceProcessParams>(os, "phri-force-sensing", "`phri-force-sensing --config` (written by `phri run` from the scenario).");
+  section<drivers::LwaDriverProcessParams>(os, "phri-lwa-driver", "`config/drivers/lwa.yaml`: `phri-lwa-driver --config` (docs/drivers.md).");
+  section<drivers::LwaEmulatorProcessParams>(os, "phri-lwa-emulator", "`config/drivers/lwa_emulator.yaml`: `phri-lwa-emulator --config`.");
+  section<drivers::UrgDriverProcessParams>(os, "phri-urg-driver", "`config/drivers/urg.yaml`: `phri-urg-driver --config` (docs/drivers.md).");
+  section<drivers::UrgEmulatorProcessParams>(os, "phri-urg-emulator", "`config/drivers/urg_emulator.yaml`: `phri-urg-emulator --config`.");
   section<perception::PerceptionParams>(os, "Perception", "`config/perception/perception.yaml`: `phri perception evaluate --config` (docs/perception.md).");
   return os.str();
 }

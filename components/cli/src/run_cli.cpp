@@ -200,18 +200,24 @@ struct Args {
   std::vector<std::string> netns;  // COMPONENT=NAMESPACE
   std::string security;            // a `phri security init` directory: DDS Security for every participant
   std::string arm_device = "simulated";  // simulated | emulated: phri-lwa-driver on phri-lwa-emulator
+  std::string laser_device = "simulated";  // simulated | emulated: phri-urg-driver on phri-urg-emulator
 };
+
+// The played scenario (scenario.yaml in the run folder) with sim.<key>: external.
+void leaveDeviceToDriver(const scenario::Scenario& sc, const LivePlan& plan, const char* key, const char* why) {
+  const fs::path played = plan.out / "scenario.yaml";
+  YAML::Node node = YAML::LoadFile(played.string());
+  node["sim"][key] = "external";
+  std::ostringstream text;
+  text << "# played by phri run from " << sc.file << ", " << why << "\n" << node << "\n";
+  writeFileAtomically(played.string(), text.str());
+}
 
 // The arm through its driver (--arm-device emulated): phri-lwa-emulator's modules powered on in the
 // scenario's start pose, phri-lwa-driver on them, phri-sim following the driver's joint_states.
 void planEmulatedArm(const scenario::Scenario& sc, LivePlan& plan) {
   plan.external_arm = true;
-  const fs::path played = plan.out / "scenario.yaml";
-  YAML::Node node = YAML::LoadFile(played.string());
-  node["sim"]["arm_device"] = "external";
-  std::ostringstream text;
-  text << "# played by phri run from " << sc.file << ", the arm through phri-lwa-driver\n" << node << "\n";
-  writeFileAtomically(played.string(), text.str());
+  leaveDeviceToDriver(sc, plan, "arm_device", "the arm through phri-lwa-driver");
   const kin::ChainModel model = scenario::scenarioRobot(sc);
   const kin::JointVector q0 = scenario::initialConfiguration(sc, model);
   drivers::LwaEmulatorProcessParams e;
@@ -225,6 +231,13 @@ void planEmulatedArm(const scenario::Scenario& sc, LivePlan& plan) {
   d.rate_hz = sc.sim.controller_rate_hz;
   d.command_deadline_s = 3.0 / sc.sim.controller_rate_hz;  // phri-sim's drives' deadline
   writeFileAtomically((plan.out / "lwa.yaml").string(), config::toYaml(d));
+}
+
+// The laser through its driver (--laser-device emulated): phri-sim's ray cast goes to
+// sim/laser_truth, phri-urg-emulator serves it over SCIP, phri-urg-driver publishes `scan`.
+void planEmulatedLaser(const scenario::Scenario& sc, LivePlan& plan) {
+  plan.emulated_laser = true;
+  leaveDeviceToDriver(sc, plan, "laser_device", "the laser through phri-urg-driver");
 }
 
 int run(const Args& a) {
@@ -247,8 +260,10 @@ int run(const Args& a) {
   }
   if (sc.mobile()) {
     if (a.arm_device != "simulated") throw std::invalid_argument("--arm-device emulated: only arm scenarios so far (not '" + sc.name + "')");
+    if (a.laser_device == "emulated") planEmulatedLaser(sc, plan);
     return runMobile(sc, plan);
   }
+  if (a.laser_device != "simulated") throw std::invalid_argument("--laser-device emulated: a mobile scenario has the laser (not '" + sc.name + "')");
   writeArmControlConfig(sc, plan);
   plan.system.components = {liveComponent(plan, "sim", "phri-sim", "scenario.yaml", 91, /*ends_run*/ true, /*stops_last*/ true),
                             liveComponent(plan, "arm_control", "phri-arm-control", "arm_control.yaml", 80)};
@@ -341,6 +356,9 @@ void addCommands(CLI::App& app, int& rc) {
                 "what starts an arm control step: timer (its own clock) or joint_state (each sample's arrival)")
       ->transform(CLI::CheckedTransformer(std::map<std::string, arm::StepTrigger>{
           {"timer", arm::StepTrigger::Timer}, {"joint_state", arm::StepTrigger::JointState}}));
+  r->add_option("--laser-device", args.laser_device,
+                 "simulated (phri-sim's laser) or emulated (phri-urg-driver on phri-urg-emulator, fed by phri-sim's ray cast; mobile scenarios)")
+      ->check(CLI::IsMember({"simulated", "emulated"}));
   r->add_option("--arm-device", args.arm_device,
                  "simulated (phri-sim's drives) or emulated (phri-lwa-driver on phri-lwa-emulator's PowerCube modules; arm scenarios)")
       ->check(CLI::IsMember({"simulated", "emulated"}));

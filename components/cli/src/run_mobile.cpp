@@ -8,7 +8,8 @@
 #include "task_log.hpp"
 
 #include "phri/core/atomic_file.hpp"
-#include "phri//base_control/process_params.hpp"
+#include "phri/base_control/process_params.hpp"
+#include "phri/drivers/process_params.hpp"
 #include "phri/force_sensing/process_params.hpp"
 #include "phri/supervisor/process_params.hpp"
 
@@ -189,6 +190,17 @@ int runMobile(const scenario::Scenario& sc, LivePlan& plan) {
                             // Normal scheduling: speech rules at the VES's rate and synthesis are no control loop.
                             liveComponent(plan, "supervisor", "phri-supervisor", "supervisor.yaml", 0),
                             liveComponent(plan, "speech", "phri-speech", "speech.yaml", 0)};
+  if (plan.emulated_laser) {  // the laser's driver and its emulator, before the base controller
+    drivers::UrgEmulatorProcessParams e;
+    e.serial = "pty:urg-run";
+    writeFileAtomically((plan.out / "urg_emulator.yaml").string(), config::toYaml(e));
+    drivers::UrgDriverProcessParams d;
+    d.serial = e.serial;
+    writeFileAtomically((plan.out / "urg.yaml").string(), config::toYaml(d));
+    plan.system.components.insert(plan.system.components.begin() + 1,
+                                  {liveComponent(plan, "urg_emulator", "phri-urg-emulator", "urg_emulator.yaml", 0, false, /*stops_last*/ true),
+                                   liveComponent(plan, "urg_driver", "phri-urg-driver", "urg.yaml", 70)});
+  }
   LiveRecorder rec(plan, sc);
   SpeechLog speech(rec.participant());
   TaskLog tasks(rec.participant());

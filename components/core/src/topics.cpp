@@ -68,7 +68,7 @@ const std::vector<TopicSpec> kTable = {
      "platform velocity command (m/s, rad/s as in ROS); a missed deadline stops the platform"},
     {"odom_pose", "geometry_msgs::msg::PoseStamped", "phri-sim, base driver", "phri-base-control", 50,
      R::BestEffort, D::Volatile, 1, 2, 0, "odometry; newest only"},
-    {"scan", "sensor_msgs::msg::LaserScan", "phri-sim, laser driver", "phri-base-control", 10,
+    {"scan", "sensor_msgs::msg::LaserScan", "phri-sim, phri-urg-driver", "phri-base-control", 10,
      R::BestEffort, D::Volatile, 1, 2, 0, "URG-04LX ranges; a stale scan stops the platform"},
     {"phri/base/decoupling_twist", "geometry_msgs::msg::TwistStamped", "phri-base-control",
      "phri-arm-control", 50, R::BestEffort, D::Volatile, 1, 2, 0,
@@ -91,6 +91,8 @@ const std::vector<TopicSpec> kTable = {
      "keyed by component; deadline and liveliness tell which component went silent"},
     {"sim/ground_truth", "phri::msg::GroundTruth", "phri-sim", "tests, recorders (never controllers)",
      100, R::BestEffort, D::Volatile, 1, 0, 0, "exact world state for tests and rendering"},
+    {"sim/laser_truth", "sensor_msgs::msg::LaserScan", "phri-sim (sim.laser_device: external)", "phri-urg-emulator", 10,
+     R::BestEffort, D::Volatile, 1, 0, 0, "the ray cast a laser emulator serves in place of the room (never controllers)"},
     {"sim/faults", "phri::msg::SimFault", "phri-sim", "tests, recorders, monitors", 0, R::Reliable,
      D::Volatile, 0, 0, 0, "every fault is kept (KEEP_ALL): nothing is lost silently"},
 };

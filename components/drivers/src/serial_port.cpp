@@ -8,6 +8,8 @@
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
+#include <string>
 #include <stdexcept>
 
 namespace phri::drivers {
@@ -126,6 +128,33 @@ Pty openPty() {
   p.slave_path = name;
   makeRaw(p.master);
   return p;
+}
+
+std::string ptyLinkPath(const std::string& name) {
+  namespace fs = std::filesystem;
+  const char* run = std::getenv("XDG_RUNTIME_DIR");
+  const fs::path dir = run && *run ? fs::path(run) / "phri-serial" : fs::temp_directory_path() / ("phri-serial-" + std::to_string(::getuid()));
+  return (dir / name).string();
+}
+
+std::string serialDevicePath(const std::string& spec, int domain) {
+  return spec.rfind("pty:", 0) == 0 ? ptyLinkPath(spec.substr(4) + "-" + std::to_string(domain)) : spec;
+}
+
+PtyLink::PtyLink(const std::string& link_path, const std::string& slave_path) : path_(link_path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(fs::path(path_).parent_path(), ec);
+  if (ec) throw std::runtime_error("pty link " + path_ + ": " + ec.message());
+  const std::string tmp = path_ + ".new." + std::to_string(::getpid());
+  fs::remove(tmp, ec);
+  if (::symlink(slave_path.c_str(), tmp.c_str()) != 0 || ::rename(tmp.c_str(), path_.c_str()) != 0)
+    throw std::runtime_error("pty link " + path_ + ": " + std::strerror(errno));
+}
+
+PtyLink::~PtyLink() {
+  std::error_code ec;
+  std::filesystem::remove(path_, ec);
 }
 
 }  // namespace phri::drivers

@@ -165,6 +165,7 @@ UrgPoll UrgDriver::poll(double timeout_s, LaserScanOut& out) {
   const double until = clock_() + timeout_s;
   char buf[4096];
   UrgPoll result = UrgPoll::Nothing;
+  bool looked = false;
   for (;;) {
     std::string block;
     while (split_.next(block)) {
@@ -180,9 +181,10 @@ UrgPoll UrgDriver::poll(double timeout_s, LaserScanOut& out) {
     }
     if (result == UrgPoll::Dropped) return result;
     const double left = until - clock_();
-    if (left <= 0) return UrgPoll::Nothing;
+    if (left <= 0 && looked) return UrgPoll::Nothing;
+    looked = true;  // a zero timeout still takes what the line holds
     std::size_t n = 0;
-    const SerialResult s = port_.read(buf, sizeof buf, n, static_cast<int>(left * 1e6) + 1);
+    const SerialResult s = port_.read(buf, sizeof buf, n, left > 0 ? static_cast<int>(left * 1e6) + 1 : 0);
     if (s == SerialResult::Closed) {
       message_ = "serial port " + port_.name() + " closed";
       return UrgPoll::Closed;

@@ -2,6 +2,7 @@
 #include "phri/drivers/urg_emulator.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 
@@ -104,6 +105,22 @@ void UrgEmulator::advance(double now_s, std::string& out) {
 
 void serve(UrgEmulator& emu, SerialPort& port, const std::function<double()>& clock, const std::atomic<bool>& stop) {
   serveSerial(emu, port, clock, stop);
+}
+
+void rangesAtSteps(double angle_min_rad, double increment_rad, const float* ranges_m, std::size_t count,
+                   const UrgEmulatorConfig& cfg, std::vector<std::uint32_t>& out) {
+  out.assign(static_cast<std::size_t>(cfg.amax - cfg.amin + 1), 0u);
+  if (count == 0 || !(increment_rad > 0) || !std::isfinite(angle_min_rad)) return;
+  for (int s = cfg.amin; s <= cfg.amax; ++s) {
+    const double a = (s - cfg.afrt) * 2 * M_PI / cfg.ares;
+    const double k = std::round((a - angle_min_rad) / increment_rad);
+    if (!(k >= 0) || k >= static_cast<double>(count)) continue;
+    const float m = ranges_m[static_cast<std::size_t>(k)];
+    std::uint32_t mm = 1;  // no return
+    if (std::isnan(m)) mm = 0;
+    else if (std::isfinite(m)) mm = static_cast<std::uint32_t>(std::clamp(std::round(static_cast<double>(m) * 1e3), 20.0, static_cast<double>(cfg.dmax)));
+    out[static_cast<std::size_t>(s - cfg.amin)] = mm;
+  }
 }
 
 }  // namespace phri::drivers

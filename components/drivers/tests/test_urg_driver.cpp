@@ -11,6 +11,11 @@
 #include <cmath>
 #include <thread>
 
+#include <algorithm>
+#include <filesystem>
+#include <limits>
+#include <unistd.h>
+
 using namespace phri::drivers;
 
 namespace {
@@ -169,4 +174,84 @@ TEST(SerialPortOpen, AMissingDeviceIsAClearError) {
     EXPECT_STREQ(e.what(), "serial port /dev/phri-no-such-tty: No such file or directory");
   }
   EXPECT_THROW(SerialPort("/dev/null", 12345), std::runtime_error);
+}
+
+// A zero timeout still takes what the line holds (the process polls at 200 Hz without waiting).
+TEST_F(UrgOverAPty, AZeroTimeoutPollTakesWhatTheLineHolds) {
+  startServer();
+  SerialPort port(pty_.slave_path, 115200);
+  UrgDriver d(port, {}, now);
+  d.start();
+  LaserScanOut s;
+  int scans = 0;
+  const double t0 = now();
+  while (now() - t0 < 0.55) {
+    if (d.poll(0.0, s) == UrgPoll::Scan) ++scans;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  EXPECT_GE(scans, 4);
+  EXPECT_LE(scans, 6);
+  EXPECT_EQ(s.ranges_m.size(), 682u);
+}
+
+// phri-sim's ray cast (682 rays over 239.77 deg, sim.laser's defaults) at the URG's 682 steps
+// (239.41 deg): each step takes the nearest ray; inf is the URG's "no return" (code 1, which the
+// driver turns back into +inf), NaN its error code 0, a range clamped to [20, dmax] mm; steps
+// outside the cast are code 0.
+TEST(UrgEmulatorRays, TheRayCastIsServedAtTheSensorsSteps) {
+  const UrgEmulatorConfig c;
+  const int rays = 682;
+  const double fov = 239.77 * M_PI / 180, a0 = -fov / 2, inc = fov / (rays - 1);
+  std::vector<float> r(rays);
+  for (int i = 0; i < rays; ++i) r[static_cast<std::size_t>(i)] = 1.0f + 0.001f * static_cast<float>(i);
+  const int front = static_cast<int>(std::lround(-a0 / inc));  // the ray straight ahead
+  r[static_cast<std::size_t>(front)] = std::numeric_limits<float>::infinity();
+  r[static_cast<std::size_t>(front + 1)] = std::nanf("");
+  r[0] = 0.005f;    // nearer than the sensor's 20 mm
+  r[rays - 1] = 9.0f;  // beyond its 5600 mm
+  std::vector<std::uint32_t> out;
+  rangesAtSteps(a0, inc, r.data(), r.size(), c, out);
+  ASSERT_EQ(out.size(), 682u);
+  for (int s = c.amin; s <= c.amax; ++s) {
+    const double a = (s - c.afrt) * 2 * M_PI / c.ares;
+    const auto k = static_cast<std::size_t>(std::lround((a - a0) / inc));
+    const std::uint32_t v = out[static_cast<std::size_t>(s - c.amin)];
+    if (k == static_cast<std::size_t>(front)) EXPECT_EQ(v, 1u) << "step " << s;
+    else if (k == static_cast<std::size_t>(front + 1)) EXPECT_EQ(v, 0u) << "step " << s;
+    else if (k == 0) EXPECT_EQ(v, 20u);
+    else if (k == static_cast<std::size_t>(rays - 1)) EXPECT_EQ(v, 5600u);
+    else EXPECT_EQ(v, static_cast<std::uint32_t>(std::lround(1000.0 * r[k]))) << "step " << s;
+  }
+  EXPECT_EQ(out[static_cast<std::size_t>(c.afrt - c.amin)], 1u);  // step 384 is straight ahead
+  // A narrower cast: the steps outside it are code 0.
+  rangesAtSteps(-0.5, 0.01, r.data(), 101, c, out);
+  EXPECT_EQ(out.front(), 0u);
+  EXPECT_EQ(out.back(), 0u);
+  EXPECT_EQ(out[static_cast<std::size_t>(c.afrt - c.amin)], 1050u);  // ray 50 of the narrow cast
+  rangesAtSteps(0, 0, r.data(), r.size(), c, out);  // no increment: nothing usable
+  EXPECT_EQ(std::count(out.begin(), out.end(), 0u), 682);
+}
+
+// The emulator's line by name: pty:NAME links the slave per domain; a stale link (a killed
+// emulator's) is replaced, and the link goes with its owner.
+TEST(PtyLinks, ALinkPerDomainReplacesAStaleOneAndGoesWithItsOwner) {
+  EXPECT_EQ(serialDevicePath("/dev/ttyACM0", 7), "/dev/ttyACM0");
+  const std::string path = serialDevicePath("pty:urg-test", 7);
+  EXPECT_EQ(path, ptyLinkPath("urg-test-7"));
+  Pty a = openPty(), b = openPty();
+  {
+    PtyLink first(path, a.slave_path);
+    char target[256] = {};
+    ASSERT_GT(::readlink(path.c_str(), target, sizeof target - 1), 0);
+    EXPECT_EQ(std::string(target), a.slave_path);
+    PtyLink second(path, b.slave_path);  // as a new emulator after a SIGKILL
+    const ssize_t n = ::readlink(path.c_str(), target, sizeof target - 1);
+    ASSERT_GT(n, 0);
+    EXPECT_EQ(std::string(target, static_cast<std::size_t>(n)), b.slave_path);
+    SerialPort opened(path, 115200);  // a driver opens it as a device
+    EXPECT_TRUE(opened.open());
+  }
+  EXPECT_FALSE(std::filesystem::exists(path));
+  ::close(a.master);
+  ::close(b.master);
 }

@@ -104,6 +104,7 @@ void SimSpec::fields(A& r) {
   r.optional("arm_obstacles_from", arm_obstacles_from);
   r.optional("start_waits_for_inputs", start_waits_for_inputs);
   r.optional("arm_device", arm_device);
+  r.optional("laser_device", laser_device);
 }
 config::Issues SimSpec::validate() const {
   config::Issues is;

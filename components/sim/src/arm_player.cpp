@@ -28,7 +28,7 @@ ArmPlayer::ArmPlayer(ProcessContext& ctx, const scenario::Scenario& sc, const ki
   js_.position().assign(n, 0.0);
   js_.velocity().assign(n, 0.0);
   js_.header().frame_id("arm_base");
-  if (sc.sim.arm_device == scenario::ArmDevice::Simulated) joint_states_.emplace(ctx.participant, "joint_states", sc.sim.joint_state_rate_hz);
+  if (sc.sim.arm_device == scenario::DeviceSource::Simulated) joint_states_.emplace(ctx.participant, "joint_states", sc.sim.joint_state_rate_hz);
   else {
     measured_q_ = measured_v_ = kin::JointVector::Zero(model_.nq());
     measured_.emplace(ctx.participant, "joint_states", sc.sim.joint_state_rate_hz, [this](const sensor_msgs::msg::JointState& m) {

@@ -36,7 +36,9 @@ class PlatformStage : public Stage {
         ft_(sc_.platform->ft_sensor, sc_.platform->seed + 2),
         world_(sc_.platform->ground_obstacles),
         data_(model_),
-        scan_(ctx.participant, "scan", sc_.platform->laser.rate_hz),
+        // An external laser: the ray cast is the truth its emulator serves; `scan` is its driver's.
+        scan_(ctx.participant, sc_.sim.laser_device == scenario::DeviceSource::External ? "sim/laser_truth" : "scan",
+              sc_.platform->laser.rate_hz),
         odom_(ctx.participant, "odom_pose", sc_.sim.odom_rate_hz),
         wrench_(ctx.participant, "force/raw", sc_.platform->ft_sensor.rate_hz),
         obstacles_(ctx.participant, "phri/perception/arm_obstacles", sc_.sim.obstacle_rate_hz),

@@ -1,5 +1,5 @@
-// The driver processes' configuration files (strict YAML, one field list each): phri-lwa-driver
-// and phri-lwa-emulator. Paths are relative to the file.
+// The driver processes' configuration files (strict YAML, one field list each): phri-lwa-driver,
+// phri-lwa-emulator, phri-urg-driver and phri-urg-emulator. Paths are relative to the file.
 #pragma once
 
 #include "phri/core/config.hpp"
@@ -63,6 +63,57 @@ struct LwaEmulatorProcessParams {
     config::requireThat(is, can.rfind("unix:", 0) == 0 && can.size() > 5, "can", "expected unix:NAME, got '" + can + "'");
     config::requireThat(is, homing_time_s >= 0, "homing_time_s", "expected >= 0, got " + config::formatNumber(homing_time_s));
     config::requireThat(is, rate_hz > 0 && rate_hz <= 10000, "rate_hz", "expected a value in (0, 10000], got " + config::formatNumber(rate_hz));
+    return is;
+  }
+};
+
+// A serial device: a tty path (/dev/ttyACM0), or pty:NAME, the pseudo-terminal an emulator made
+// (its slave linked at ptyLinkPath(NAME-<domain>), serial_port.hpp).
+inline void requireSerialSpec(config::Issues& is, const std::string& key, const std::string& spec) {
+  const bool pty = spec.rfind("pty:", 0) == 0;
+  config::requireThat(is, pty ? spec.size() > 4 && spec.find('/') == std::string::npos : !spec.empty() && spec[0] == '/', key,
+                      "expected a device path (/dev/ttyACM0) or pty:NAME, got '" + spec + "'");
+}
+
+struct UrgDriverProcessParams {
+  std::string serial = "/dev/ttyACM0";  // the URG-04LX's USB port, or pty:NAME (its emulator's line; "-<domain>" is appended)
+  int baud = 115200;                    // ignored by the USB CDC port and a pty
+  std::string frame_id = "laser";
+  double scan_deadline_s = 0.3;         // three scan periods without a good scan: stale
+  double connect_timeout_s = 10;        // the port may appear later (an emulator starting, a USB device enumerating)
+  template <class A>
+  void fields(A& r) {
+    r.optional("serial", serial);
+    r.optional("baud", baud);
+    r.optional("frame_id", frame_id);
+    r.optional("scan_deadline_s", scan_deadline_s);
+    r.optional("connect_timeout_s", connect_timeout_s);
+  }
+  config::Issues validate() const {
+    config::Issues is;
+    requireSerialSpec(is, "serial", serial);
+    config::requireThat(is, baud == 19200 || baud == 57600 || baud == 115200 || baud == 500000 || baud == 750000, "baud",
+                        "expected one of the URG's rates 19200, 57600, 115200, 500000, 750000, got " + std::to_string(baud));
+    config::requireThat(is, !frame_id.empty(), "frame_id", "expected a frame name");
+    config::requireThat(is, scan_deadline_s > 0.1, "scan_deadline_s", "expected more than one scan period (0.1 s), got " + config::formatNumber(scan_deadline_s));
+    config::requireThat(is, connect_timeout_s >= 0, "connect_timeout_s", "expected >= 0, got " + config::formatNumber(connect_timeout_s));
+    return is;
+  }
+};
+
+struct UrgEmulatorProcessParams {
+  std::string serial = "pty:urg";  // the pty it makes ("-<domain>" is appended)
+  double rate_hz = 200;            // how often it reads the line and sends the scans due
+  template <class A>
+  void fields(A& r) {
+    r.optional("serial", serial);
+    r.optional("rate_hz", rate_hz);
+  }
+  config::Issues validate() const {
+    config::Issues is;
+    config::requireThat(is, serial.rfind("pty:", 0) == 0 && serial.size() > 4 && serial.find('/') == std::string::npos, "serial",
+                        "expected pty:NAME, got '" + serial + "'");
+    config::requireThat(is, rate_hz >= 20 && rate_hz <= 10000, "rate_hz", "expected a value in [20, 10000], got " + config::formatNumber(rate_hz));
     return is;
   }
 };

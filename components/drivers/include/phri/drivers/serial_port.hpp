@@ -44,4 +44,25 @@ struct Pty {
 };
 Pty openPty();  // throws std::runtime_error
 
+// Where an emulator links its pty's slave for a driver to open by name: pty:NAME in both
+// processes' files. In $XDG_RUNTIME_DIR/phri-serial, else in the temp directory's phri-serial-<uid>.
+std::string ptyLinkPath(const std::string& name);
+// A serial spec as the process files give it: a device path stays; pty:NAME becomes the link of
+// NAME-<domain> (parallel systems on one host keep their lines apart).
+std::string serialDevicePath(const std::string& spec, int domain);
+
+// The link to a pty's slave, made atomically (a stale link from a killed emulator is replaced)
+// and removed when destroyed.
+class PtyLink {
+ public:
+  PtyLink(const std::string& link_path, const std::string& slave_path);  // throws std::runtime_error
+  ~PtyLink();
+  PtyLink(const PtyLink&) = delete;
+  PtyLink& operator=(const PtyLink&) = delete;
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
+
 }  // namespace phri::drivers

@@ -46,6 +46,12 @@ class UrgEmulator {
   int garble_ = 0, scans_sent_ = 0;
 };
 
+// A ray cast (REP 117: angle_min, increment, ranges in m; +inf no return, NaN erroneous) at each
+// of the sensor's steps amin..amax, the nearest ray: in mm within [20, dmax]; no return as the
+// URG's code 1, an erroneous ray or a step the cast does not cover as code 0. Fills `out`.
+void rangesAtSteps(double angle_min_rad, double increment_rad, const float* ranges_m, std::size_t count,
+                   const UrgEmulatorConfig& cfg, std::vector<std::uint32_t>& out);
+
 // Serves the emulator on a port (a pty master) until stop: answers commands, streams the scans.
 // Returns when stop is set or the line fails for good.
 void serve(UrgEmulator& emu, SerialPort& port, const std::function<double()>& clock, const std::atomic<bool>& stop);

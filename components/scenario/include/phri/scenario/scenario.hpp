@@ -131,12 +131,13 @@ constexpr auto enumNames(ObstacleSource) {
                     config::EnumName<ObstacleSource>{"images", ObstacleSource::Images}};
 }
 
-// Who drives the arm in a live run: phri-sim's drive model, or a driver (phri-lwa-driver, on its
-// emulated or real modules) whose joint_states phri-sim then follows for its world and truth.
-enum class ArmDevice { Simulated, External };
-constexpr auto enumNames(ArmDevice) {
-  return std::array{config::EnumName<ArmDevice>{"simulated", ArmDevice::Simulated},
-                    config::EnumName<ArmDevice>{"external", ArmDevice::External}};
+// Who stands for a device in a live run: phri-sim's model, or a driver (phri-lwa-driver on its
+// emulated or real modules, whose joint_states phri-sim then follows for its world and truth;
+// phri-urg-driver on the URG emulator that phri-sim's ray cast feeds).
+enum class DeviceSource { Simulated, External };
+constexpr auto enumNames(DeviceSource) {
+  return std::array{config::EnumName<DeviceSource>{"simulated", DeviceSource::Simulated},
+                    config::EnumName<DeviceSource>{"external", DeviceSource::External}};
 }
 
 struct SimSpec {
@@ -152,7 +153,10 @@ struct SimSpec {
   // every input fresh. false for a partial system whose chain never completes (another base
   // controller, no decoupling twist): the clock starts at the controller's first command in mode.
   bool start_waits_for_inputs = true;
-  ArmDevice arm_device = ArmDevice::Simulated;  // live: simulated | external (phri run --arm-device)
+  DeviceSource arm_device = DeviceSource::Simulated;    // live: simulated | external (phri run --arm-device)
+  // live, mobile: external: phri-sim's ray cast goes to phri/sim/laser_truth for a laser emulator,
+  // and `scan` comes from the laser's driver (phri run --laser-device)
+  DeviceSource laser_device = DeviceSource::Simulated;
   template <class A>
   void fields(A& a);  // the one field list: read, write and list (config::Reader, Writer, Lister)
   config::Issues validate() const;
