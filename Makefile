@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=RelWithDebInfo
 
-.PHONY: fuzz vcan-vm reproduce npm-test-deps fault-matrix estop-campaign soak-live all deps build test demo bench soak-base-stall soak-arm-stall campaigns perception-campaign clean
+.PHONY: drivers-live fuzz vcan-vm reproduce npm-test-deps fault-matrix estop-campaign soak-live all deps build test demo bench soak-base-stall soak-arm-stall campaigns perception-campaign clean
 
 all: build
 
@@ -61,6 +61,11 @@ fault-matrix: build
 estop-campaign: build
 	$(BUILD)/bin/integration_tests --gtest_filter='EstopCampaign.*' 2>&1 | tee $(BUILD)/estop-campaign.log | \
 	  grep -E '^(ESTOP|estop seed|\[  FAILED|\[  PASSED)'; grep -q '^\[  PASSED  \] 1 test' $(BUILD)/estop-campaign.log
+
+# The live passage through the laser's and the F/T sensor's drivers and emulators, 5 runs (docs/drivers.md).
+drivers-live: build
+	$(BUILD)/bin/integration_tests --gtest_filter='DriversLive.*' --gtest_repeat=5 2>&1 | tee $(BUILD)/drivers-live.log | \
+	  grep -E '^(through|RETRY|\[  FAILED|\[       OK)'; ! grep -q '^\[  FAILED' $(BUILD)/drivers-live.log
 
 # Live soaks of the demo (docs/live-timing.md): 20 runs of 60 s with each step trigger.
 soak-live: build

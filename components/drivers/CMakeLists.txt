@@ -45,3 +45,11 @@ phri_target_warnings(phri-urg-driver)
 add_executable(phri-urg-emulator src/urg_emulator_main.cpp)
 target_link_libraries(phri-urg-emulator PRIVATE phri_emulators phri_drivers_params phri_core)
 phri_target_warnings(phri-urg-emulator)
+
+add_executable(phri-ft-driver src/ft_driver_main.cpp)
+target_link_libraries(phri-ft-driver PRIVATE phri_drivers phri_drivers_params phri_core)
+phri_target_warnings(phri-ft-driver)
+
+add_executable(phri-ft-emulator src/ft_emulator_main.cpp)
+target_link_libraries(phri-ft-emulator PRIVATE phri_emulators phri_drivers_params phri_core)
+phri_target_warnings(phri-ft-emulator)

@@ -59,6 +59,9 @@ std::vector<Corpus> corpus() {
   add("drivers/lwa_emulator.yaml", [](const std::string& f) { (void)config::loadFile<drivers::LwaEmulatorProcessParams>(f); });
   add("drivers/urg.yaml", [](const std::string& f) { (void)config::loadFile<drivers::UrgDriverProcessParams>(f); });
   add("drivers/urg_emulator.yaml", [](const std::string& f) { (void)config::loadFile<drivers::UrgEmulatorProcessParams>(f); });
+  add("drivers/ft.yaml", [](const std::string& f) { (void)config::loadFile<drivers::FtDriverProcessParams>(f); });
+  add("drivers/ft_emulator.yaml", [](const std::string& f) { (void)config::loadFile<drivers::FtEmulatorProcessParams>(f); });
+  add("drivers/ftc50_calibration.yaml", [](const std::string& f) { (void)config::loadFile<drivers::FtCalibrationFile>(f); });
   for (const char* r : {"systems/demo.yaml", "systems/calibration.yaml", "systems/emulated_robot.yaml"})
     add(r, [](const std::string& f) { (void)config::loadFile<launch::SystemConfig>(f); });
   // Configs phri run writes (base control, force sensing): from their defaults, beside the robots.
@@ -203,3 +206,43 @@ TEST(ConfigFuzz, EveryMutationIsAcceptedOrRejectedWithFileAndLine) {
   EXPECT_GE(cases, 5000);
 }
 }  // namespace
+
+namespace {
+// The driver processes' files: what is wrong, said with the file, line and key.
+std::string loadError(const std::string& name, const std::string& text, const std::function<void(const std::string&)>& load) {
+  const fs::path p = fs::temp_directory_path() / name;
+  std::ofstream(p) << text;
+  try {
+    load(p.string());
+  } catch (const phri::config::Error& e) {
+    const std::string m = e.what();
+    return m.substr(m.find(name));
+  }
+  return "accepted";
+}
+}  // namespace
+
+TEST(DriverConfigs, ErrorsSayFileLineAndKey) {
+  const std::string row = "  - [1, 0, 0, 0, 0, 0]\n";
+  auto cal = [](const std::string& f) { (void)config::loadFile<drivers::FtCalibrationFile>(f); };
+  EXPECT_EQ(loadError("cal_short_row.yaml", "counts_per_force: 400\ncounts_per_torque: 8000\nmatrix:\n" + row + row +
+                                                "  - [1, 0, 0, 0, 0]\n" + row + row + row,
+                      cal),
+            "cal_short_row.yaml:6: matrix[2]: expected 6 values, got 5");
+  EXPECT_EQ(loadError("cal_counts.yaml", "counts_per_force: 0\ncounts_per_torque: 8000\nmatrix:\n" + row + row + row + row + row + row, cal),
+            "cal_counts.yaml:1: counts_per_force: expected > 0, got 0");
+  EXPECT_EQ(loadError("cal_missing.yaml", "counts_per_force: 400\nmatrix:\n" + row + row + row + row + row + row, cal),
+            "cal_missing.yaml:1: counts_per_torque: missing required key");
+  auto ft = [](const std::string& f) { (void)config::loadFile<drivers::FtDriverProcessParams>(f); };
+  EXPECT_EQ(loadError("ft_timeout.yaml", "can: unix:ft\nrate_hz: 200\nreply_timeout_s: 0.008\n", ft),
+            "ft_timeout.yaml:3: reply_timeout_s: expected a value in (0, one period), got 0.008");
+  EXPECT_EQ(loadError("ft_base.yaml", "base: 200\n", ft), "ft_base.yaml:1: base: expected a base identifier 0..127, got 200");
+  auto urg = [](const std::string& f) { (void)config::loadFile<drivers::UrgDriverProcessParams>(f); };
+  EXPECT_EQ(loadError("urg_serial.yaml", "serial: ttyACM0\n", urg),
+            "urg_serial.yaml:1: serial: expected a device path (/dev/ttyACM0) or pty:NAME, got 'ttyACM0'");
+  EXPECT_EQ(loadError("urg_baud.yaml", "baud: 9600\n", urg),
+            "urg_baud.yaml:1: baud: expected one of the URG's rates 19200, 57600, 115200, 500000, 750000, got 9600");
+  auto urge = [](const std::string& f) { (void)config::loadFile<drivers::UrgEmulatorProcessParams>(f); };
+  EXPECT_EQ(loadError("urge_serial.yaml", "serial: /dev/ttyS0\n", urge), "urge_serial.yaml:1: serial: expected pty:NAME, got '/dev/ttyS0'");
+  EXPECT_EQ(loadError("urg_ok.yaml", "serial: pty:urg\n", urg), "accepted");
+}

@@ -104,6 +104,16 @@ inline bool passageClean(const nlohmann::json& r) {
          faultsNotFromHostStalls(r) == 0;
 }
 
+// One line per live passage attempt: what it measured, for the log.
+inline void printPassage(const char* through, const nlohmann::json& r) {
+  std::printf("%s: faults %d %s, deadline misses arm %d cmd_vel %d, platform x %.0f mm, clearance %.0f mm (offline %.0f), "
+              "path deviation %.1f mm\n",
+              through, r["faults"].get<int>(), r["faults_by_kind"].dump().c_str(),
+              r["deadline_misses"]["phri/arm/joint_velocity_command"].get<int>(), r["deadline_misses"]["cmd_vel"].get<int>(),
+              r["max_platform_x_mm"].get<double>(), r["min_platform_clearance_mm"].get<double>(),
+              r["offline"]["min_platform_clearance_mm"].get<double>(), r["platform_path_deviation_from_offline_mm"].get<double>());
+}
+
 // What every live passage must show, whatever carries its topics: clean, no collision, through
 // the passage (the wall is at 2300 mm), clear of the obstacles, on the offline run's path to its end.
 inline void expectPassageMetrics(const nlohmann::json& m, const std::string& log) {

@@ -75,13 +75,7 @@ TEST(UrgDriverProcess, LivePassageThroughTheLaserDriverMatchesTheOfflineRun) {
         json r = phriRunCommand({PHRI_BIN, "run", std::string(PHRI_SOURCE_DIR) + "/config/scenarios/live_passage_left.yaml",
                                  "--out", out, "--domain", std::to_string(testDomain(95)), "--laser-device", "emulated"},
                                 out, log);
-        if (!r.is_null())
-          std::printf("through the laser driver: faults %d %s, deadline misses arm %d cmd_vel %d, platform x %.0f mm, clearance "
-                      "%.0f mm (offline %.0f), path deviation %.1f mm\n",
-                      r["faults"].get<int>(), r["faults_by_kind"].dump().c_str(),
-                      r["deadline_misses"]["phri/arm/joint_velocity_command"].get<int>(), r["deadline_misses"]["cmd_vel"].get<int>(),
-                      r["max_platform_x_mm"].get<double>(), r["min_platform_clearance_mm"].get<double>(),
-                      r["offline"]["min_platform_clearance_mm"].get<double>(), r["platform_path_deviation_from_offline_mm"].get<double>());
+        if (!r.is_null()) printPassage("through the laser driver", r);
         return r;
       },
       passageClean);

@@ -59,6 +59,9 @@ struct LivePlan {
   // `scan` comes from phri-urg-driver on phri-urg-emulator, fed by phri-sim's ray cast
   // (phri run --laser-device emulated).
   bool emulated_laser = false;
+  // force/raw comes from phri-ft-driver on phri-ft-emulator, loaded by phri-sim's sensor reading
+  // (phri run --ft-device emulated).
+  bool emulated_ft = false;
 };
 LivePlan planLiveRun(const scenario::Scenario& sc, const std::string& out, double duration, int domain,
                      const std::string& log_level);

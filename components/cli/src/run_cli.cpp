@@ -201,6 +201,7 @@ struct Args {
   std::string security;            // a `phri security init` directory: DDS Security for every participant
   std::string arm_device = "simulated";  // simulated | emulated: phri-lwa-driver on phri-lwa-emulator
   std::string laser_device = "simulated";  // simulated | emulated: phri-urg-driver on phri-urg-emulator
+  std::string ft_device = "simulated";     // simulated | emulated: phri-ft-driver on phri-ft-emulator
 };
 
 // The played scenario (scenario.yaml in the run folder) with sim.<key>: external.
@@ -240,6 +241,13 @@ void planEmulatedLaser(const scenario::Scenario& sc, LivePlan& plan) {
   leaveDeviceToDriver(sc, plan, "laser_device", "the laser through phri-urg-driver");
 }
 
+// The wrist sensor through its driver (--ft-device emulated): phri-sim's reading goes to
+// sim/ft_truth, phri-ft-emulator turns it into gauge counts, phri-ft-driver publishes force/raw.
+void planEmulatedFt(const scenario::Scenario& sc, LivePlan& plan) {
+  plan.emulated_ft = true;
+  leaveDeviceToDriver(sc, plan, "ft_device", "the wrist sensor through phri-ft-driver");
+}
+
 int run(const Args& a) {
   const scenario::Scenario sc = scenario::loadScenario(a.file);
   LivePlan plan = planLiveRun(sc, a.out, a.duration, a.domain, a.log_level);
@@ -261,6 +269,7 @@ int run(const Args& a) {
   if (sc.mobile()) {
     if (a.arm_device != "simulated") throw std::invalid_argument("--arm-device emulated: only arm scenarios so far (not '" + sc.name + "')");
     if (a.laser_device == "emulated") planEmulatedLaser(sc, plan);
+    if (a.ft_device == "emulated") planEmulatedFt(sc, plan);
     return runMobile(sc, plan);
   }
   if (a.laser_device != "simulated") throw std::invalid_argument("--laser-device emulated: a mobile scenario has the laser (not '" + sc.name + "')");
@@ -273,6 +282,12 @@ int run(const Args& a) {
                                   {liveComponent(plan, "lwa_emulator", "phri-lwa-emulator", "lwa_emulator.yaml", 89, false, /*stops_last*/ true),
                                    liveComponent(plan, "lwa_driver", "phri-lwa-driver", "lwa.yaml", 88)});
   }
+  if (a.ft_device == "emulated") {
+    if (!sc.contact && !sc.sim.ft_sensor)
+      throw std::invalid_argument("--ft-device emulated: '" + sc.name + "' has no wrist sensor (contact: or sim.ft_sensor:)");
+    planEmulatedFt(sc, plan);
+  }
+  insertEmulatedDevices(sc, plan);
   if (sc.sim.arm_obstacles_from == scenario::ObstacleSource::Images) {  // started before the arm controller
     writePerceptionConfig(sc, plan);
     // Normal scheduling: its 30 Hz frames of 7 ms, carried by the tracker's persistence, must not
@@ -358,6 +373,9 @@ void addCommands(CLI::App& app, int& rc) {
           {"timer", arm::StepTrigger::Timer}, {"joint_state", arm::StepTrigger::JointState}}));
   r->add_option("--laser-device", args.laser_device,
                  "simulated (phri-sim's laser) or emulated (phri-urg-driver on phri-urg-emulator, fed by phri-sim's ray cast; mobile scenarios)")
+      ->check(CLI::IsMember({"simulated", "emulated"}));
+  r->add_option("--ft-device", args.ft_device,
+                 "simulated (phri-sim's wrist sensor) or emulated (phri-ft-driver on phri-ft-emulator, loaded by phri-sim's reading)")
       ->check(CLI::IsMember({"simulated", "emulated"}));
   r->add_option("--arm-device", args.arm_device,
                  "simulated (phri-sim's drives) or emulated (phri-lwa-driver on phri-lwa-emulator's PowerCube modules; arm scenarios)")

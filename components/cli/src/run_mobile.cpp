@@ -181,6 +181,43 @@ double platformPathDeviation(const std::vector<TruthSample>& live, const std::ve
 }
 }  // namespace
 
+void insertEmulatedDevices(const scenario::Scenario& sc, LivePlan& plan) {
+  std::vector<launch::ComponentEntry> added;
+  if (plan.emulated_laser) {
+    drivers::UrgEmulatorProcessParams e;
+    e.serial = "pty:urg-run";
+    writeFileAtomically((plan.out / "urg_emulator.yaml").string(), config::toYaml(e));
+    drivers::UrgDriverProcessParams d;
+    d.serial = e.serial;
+    writeFileAtomically((plan.out / "urg.yaml").string(), config::toYaml(d));
+    // Normal scheduling: at a real-time priority above their drivers the emulators' loops starved
+    // every control loop of the two cores (the passage froze at 0.45 s).
+    added.push_back(liveComponent(plan, "urg_emulator", "phri-urg-emulator", "urg_emulator.yaml", 0, false, /*stops_last*/ true));
+    added.push_back(liveComponent(plan, "urg_driver", "phri-urg-driver", "urg.yaml", 70));
+  }
+  if (plan.emulated_ft) {
+    // The emulated sensor's own calibration (config/drivers beside the robots), kept in the run
+    // folder; the driver reads it from the sensor, as on the robot.
+    const fs::path cal = fs::path(plan.robot).parent_path().parent_path() / "drivers" / "ftc50_calibration.yaml";
+    writeFileAtomically((plan.out / "ft_sensor_calibration.yaml").string(),
+                        config::toYaml(config::loadFile<drivers::FtCalibrationFile>(cal.string())));
+    drivers::FtEmulatorProcessParams e;
+    e.can = "unix:ft-run";
+    e.calibration = "ft_sensor_calibration.yaml";
+    writeFileAtomically((plan.out / "ft_emulator.yaml").string(), config::toYaml(e));
+    drivers::FtDriverProcessParams d;
+    d.can = e.can;
+    // At the sensor model's rate, its deadline three periods as phri-sim's.
+    d.rate_hz = sc.platform ? sc.platform->ft_sensor.rate_hz : sc.contact ? sc.contact->sensor.rate_hz : sc.sim.ft_sensor->rate_hz;
+    d.stale_s = 3.0 / d.rate_hz;
+    d.reply_timeout_s = std::min(0.008, 0.8 / d.rate_hz);
+    writeFileAtomically((plan.out / "ft.yaml").string(), config::toYaml(d));
+    added.push_back(liveComponent(plan, "ft_emulator", "phri-ft-emulator", "ft_emulator.yaml", 0, false, /*stops_last*/ true));
+    added.push_back(liveComponent(plan, "ft_driver", "phri-ft-driver", "ft.yaml", 79));
+  }
+  plan.system.components.insert(plan.system.components.begin() + 1, added.begin(), added.end());
+}
+
 int runMobile(const scenario::Scenario& sc, LivePlan& plan) {
   writeComponentConfigs(sc, plan);
   plan.system.components = {liveComponent(plan, "sim", "phri-sim", "scenario.yaml", 91, /*ends_run*/ true, /*stops_last*/ true),
@@ -190,17 +227,7 @@ int runMobile(const scenario::Scenario& sc, LivePlan& plan) {
                             // Normal scheduling: speech rules at the VES's rate and synthesis are no control loop.
                             liveComponent(plan, "supervisor", "phri-supervisor", "supervisor.yaml", 0),
                             liveComponent(plan, "speech", "phri-speech", "speech.yaml", 0)};
-  if (plan.emulated_laser) {  // the laser's driver and its emulator, before the base controller
-    drivers::UrgEmulatorProcessParams e;
-    e.serial = "pty:urg-run";
-    writeFileAtomically((plan.out / "urg_emulator.yaml").string(), config::toYaml(e));
-    drivers::UrgDriverProcessParams d;
-    d.serial = e.serial;
-    writeFileAtomically((plan.out / "urg.yaml").string(), config::toYaml(d));
-    plan.system.components.insert(plan.system.components.begin() + 1,
-                                  {liveComponent(plan, "urg_emulator", "phri-urg-emulator", "urg_emulator.yaml", 0, false, /*stops_last*/ true),
-                                   liveComponent(plan, "urg_driver", "phri-urg-driver", "urg.yaml", 70)});
-  }
+  insertEmulatedDevices(sc, plan);
   LiveRecorder rec(plan, sc);
   SpeechLog speech(rec.participant());
   TaskLog tasks(rec.participant());

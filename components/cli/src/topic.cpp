@@ -424,7 +424,7 @@ void addCommands(CLI::App& app, int& rc) {
   cli::addList(p, "--target", pub.target, "phri/arm/target: x,y,z (mm, arm base frame)", 3);
   p->add_flag("--no-velocity", pub.no_velocity, "joint_states: positions only (a consumer cannot tell whether the drives follow)");
   p->add_option("--mode", pub.mode, "phri/arm/mode: hold, hand_velocity, target_tracking, joint_move");
-  cli::addList(p, "--wrench", pub.wrench, "force/raw: fx,fy,fz (N),tx,ty,tz (N.m), sensor frame", 6);
+  cli::addList(p, "--wrench", pub.wrench, "force/raw, sim/ft_truth: fx,fy,fz (N),tx,ty,tz (N.m), sensor frame", 6);
   p->add_option("--points", pub.points, "phri/perception/arm_obstacles: number of points")->check(CLI::Range(0, 128));
   p->add_option("--corrupt-every", pub.corrupt_every, "every Nth sample carries NaN, Inf, an absurd value or a wrong length (robustness tests)");
   p->add_option("--config", "ignored: accepted for the launcher's uniform command line");
@@ -433,7 +433,7 @@ void addCommands(CLI::App& app, int& rc) {
     rc = cli::guarded("phri topic pub", [] {
       const auto& spec = dds::topicSpec(pub.topic);
       if (spec.type == "sensor_msgs::msg::JointState") return pubJointStates(pub);
-      if (pub.topic == "force/raw") return pubWrench(pub);
+      if (pub.topic == "force/raw" || pub.topic == "sim/ft_truth") return pubWrench(pub);
       if (pub.topic == "cmd_vel") return pubCmdVel(pub);
       if (pub.topic == "phri/arm/hand_twist" || pub.topic == "phri/arm/mode" || pub.topic == "phri/arm/target" ||
           pub.topic == "phri/perception/arm_obstacles")

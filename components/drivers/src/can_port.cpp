@@ -348,6 +348,10 @@ std::unique_ptr<CanPort> openCanPort(const std::string& spec, double timeout_s) 
   return std::make_unique<SocketCanPort>(spec);
 }
 
+std::string busForDomain(const std::string& spec, int domain) {
+  return spec.rfind("unix:", 0) == 0 ? spec + "-" + std::to_string(domain) : spec;
+}
+
 SocketPairBus makeSocketPairBus() {
   int fds[2];
   if (::socketpair(AF_UNIX, SOCK_SEQPACKET | SOCK_CLOEXEC, 0, fds) < 0)

@@ -63,8 +63,7 @@ void FtEmulator::handle(const CanFrame& f, double now_s, std::vector<CanFrame>& 
     }
     case ati::Opcode::SerialNumber: {
       if (f.dlc != 0) return;
-      const std::uint8_t s[8] = {'F', 'T', '0', '4', '2', '4', '2', ' '};
-      out.push_back(ati::bytes(base_, op, s, 8));
+      out.push_back(ati::bytes(base_, op, serial_.data(), 8));
       break;
     }
     case ati::Opcode::SetActiveCalibration: {

@@ -20,10 +20,6 @@ using Clock = std::chrono::steady_clock;
 
 double steadyS() { return std::chrono::duration<double>(Clock::now().time_since_epoch()).count(); }
 
-// "unix:NAME" becomes "unix:NAME-<domain>": parallel systems on one host keep their buses apart.
-std::string busSpec(const std::string& can, int domain) {
-  return can.rfind("unix:", 0) == 0 ? can + "-" + std::to_string(domain) : can;
-}
 
 class LwaDriverComponent : public Component {
  public:
@@ -32,7 +28,7 @@ class LwaDriverComponent : public Component {
         params_(config::loadFile<drivers::LwaDriverProcessParams>(ctx.options.config_file)),
         model_(kin::ChainModel::fromYamlFile(
             (std::filesystem::path(ctx.options.config_file).parent_path() / params_.robot).string())),
-        port_(drivers::openCanPort(busSpec(params_.can, ctx.options.domain_id), params_.connect_timeout_s)),
+        port_(drivers::openCanPort(drivers::busForDomain(params_.can, ctx.options.domain_id), params_.connect_timeout_s)),
         driver_(*port_, driverConfig(), steadyS),
         commands_(ctx.participant, "phri/arm/joint_velocity_command", params_.rate_hz,
                   [this](const phri::msg::JointVelocityCommand& m) { onCommand(m); }),

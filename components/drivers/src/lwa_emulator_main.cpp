@@ -2,6 +2,7 @@
 // bus (an abstract Unix socket), for phri-lwa-driver when no arm is connected. It listens, takes
 // one driver at a time, and answers it as the modules would (docs/drivers.md).
 #include "phri/core/process.hpp"
+#include "phri/drivers/can_serve.hpp"
 #include "phri/drivers/powercube_emulator.hpp"
 #include "phri/drivers/process_params.hpp"
 #include "phri/kinematics/model.hpp"
@@ -21,7 +22,7 @@ class LwaEmulatorComponent : public Component {
         model_(kin::ChainModel::fromYamlFile(
             (std::filesystem::path(ctx.options.config_file).parent_path() / params_.robot).string())),
         emu_(modules()),
-        listener_(params_.can.substr(5) + "-" + std::to_string(ctx.options.domain_id)) {
+        listener_(drivers::busForDomain(params_.can, ctx.options.domain_id).substr(5)) {
     logger_->info("{} PowerCube modules on unix:{}", model_.nq(), listener_.name());
   }
 
@@ -35,19 +36,9 @@ class LwaEmulatorComponent : public Component {
       return Step::Continue;
     }
     // Every frame waiting now, answered at once; then the modules advance to now.
-    for (int k = 0; k < 64; ++k) {
-      drivers::CanFrame f;
-      drivers::CanErrorFrame e;
-      const auto r = port_->receive(f, e, 0);
-      if (r == drivers::CanResult::Closed) {
-        logger_->warn("the driver disconnected; the modules' watchdogs halt them");
-        port_.reset();
-        break;
-      }
-      if (r != drivers::CanResult::Ok) break;
-      out_.clear();
-      emu_.handle(f, steadyS(), out_);
-      for (const auto& o : out_) port_->send(o);
+    if (drivers::answerWaitingFrames(emu_, *port_, steadyS, out_) == drivers::ServeTick::Disconnected) {
+      logger_->warn("the driver disconnected; the modules' watchdogs halt them");
+      port_.reset();
     }
     emu_.advance(steadyS());
     return Step::Continue;

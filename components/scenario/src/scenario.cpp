@@ -105,6 +105,7 @@ void SimSpec::fields(A& r) {
   r.optional("start_waits_for_inputs", start_waits_for_inputs);
   r.optional("arm_device", arm_device);
   r.optional("laser_device", laser_device);
+  r.optional("ft_device", ft_device);
 }
 config::Issues SimSpec::validate() const {
   config::Issues is;

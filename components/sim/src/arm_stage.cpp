@@ -162,7 +162,7 @@ class ArmStage : public Stage {
         truth_(ctx.participant, "sim/ground_truth", sc.sim.joint_state_rate_hz),
         sensor_(sc.contact ? std::optional(sc.contact->sensor) : sc.sim.ft_sensor),
         ft_(sensor_.value_or(sim::FtSensorParams{}), sc.noise.seed + 3),
-        wrench_(ctx.participant, "force/raw", sensor_ ? sensor_->rate_hz : 0.0),
+        wrench_(ctx.participant, scenario::wrenchTopic(sc), sensor_ ? sensor_->rate_hz : 0.0),
         neck_cmd_(ctx.participant, "phri/perception/neck_command"),
         neck_state_(ctx.participant, "phri/perception/neck_state", sc.sim.obstacle_rate_hz) {
     if (sc.sim.arm_obstacles_from == scenario::ObstacleSource::Images) seen_.emplace(ctx.participant, "phri/perception/arm_obstacles");

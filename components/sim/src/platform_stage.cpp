@@ -40,7 +40,7 @@ class PlatformStage : public Stage {
         scan_(ctx.participant, sc_.sim.laser_device == scenario::DeviceSource::External ? "sim/laser_truth" : "scan",
               sc_.platform->laser.rate_hz),
         odom_(ctx.participant, "odom_pose", sc_.sim.odom_rate_hz),
-        wrench_(ctx.participant, "force/raw", sc_.platform->ft_sensor.rate_hz),
+        wrench_(ctx.participant, scenario::wrenchTopic(sc_), sc_.platform->ft_sensor.rate_hz),
         obstacles_(ctx.participant, "phri/perception/arm_obstacles", sc_.sim.obstacle_rate_hz),
         object_(ctx.participant, "phri/perception/tracked_object", sc_.sim.obstacle_rate_hz),
         twist_(ctx.participant, "phri/arm/hand_twist", sc_.sim.task_rate_hz),

@@ -141,6 +141,9 @@ class UnixBusListener {
 std::unique_ptr<SocketPairCanPort> connectUnixBus(const std::string& name, double timeout_s);
 // "unix:NAME" (the test bus, connecting) or a kernel interface name (SocketCAN).
 std::unique_ptr<CanPort> openCanPort(const std::string& spec, double timeout_s);
+// A bus spec as the process files give it: a kernel interface stays; "unix:NAME" becomes
+// "unix:NAME-<domain>" (parallel systems on one host keep their test buses apart).
+std::string busForDomain(const std::string& spec, int domain);
 
 // True when a data frame passes the filters (empty filters pass everything).
 bool passes(const std::vector<CanFilter>& filters, const CanFrame& f);

@@ -8,6 +8,7 @@
 #include <array>
 #include <atomic>
 #include <functional>
+#include <string>
 #include <vector>
 
 namespace phri::drivers {
@@ -20,6 +21,11 @@ class FtEmulator {
   void handle(const CanFrame& f, double now_s, std::vector<CanFrame>& out);
   void setStatus(std::uint16_t s) { status_ = s; }
   void setSilent(bool s) { silent_ = s; }
+  // The serial number it reports (8 characters at most, padded with blanks).
+  void setSerial(const std::string& s) {
+    serial_.fill(' ');
+    for (std::size_t i = 0; i < s.size() && i < serial_.size(); ++i) serial_[i] = static_cast<std::uint8_t>(s[i]);
+  }
   void setOffset(const std::array<double, 6>& g) { offset_ = g; }
 
  private:
@@ -30,6 +36,7 @@ class FtEmulator {
   std::array<double, 6> offset_{};
   std::uint16_t status_ = 0;
   bool silent_ = false;
+  std::array<std::uint8_t, 8> serial_{'F', 'T', '0', '4', '2', '4', '2', ' '};
   std::uint8_t active_ = 0;
 };
 

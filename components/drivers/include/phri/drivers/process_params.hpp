@@ -1,9 +1,13 @@
 // The driver processes' configuration files (strict YAML, one field list each): phri-lwa-driver,
-// phri-lwa-emulator, phri-urg-driver and phri-urg-emulator. Paths are relative to the file.
+// phri-lwa-emulator, phri-urg-driver, phri-urg-emulator, phri-ft-driver, phri-ft-emulator, and
+// the F/T sensor's calibration file. Paths are relative to the file.
 #pragma once
 
 #include "phri/core/config.hpp"
+#include "phri/drivers/ati_can.hpp"
 
+#include <array>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -114,6 +118,90 @@ struct UrgEmulatorProcessParams {
     config::requireThat(is, serial.rfind("pty:", 0) == 0 && serial.size() > 4 && serial.find('/') == std::string::npos, "serial",
                         "expected pty:NAME, got '" + serial + "'");
     config::requireThat(is, rate_hz >= 20 && rate_hz <= 10000, "rate_hz", "expected a value in [20, 10000], got " + config::formatNumber(rate_hz));
+    return is;
+  }
+};
+
+// The wrist sensor's counts-to-SI calibration (ATI's calibration file, as the sensor itself holds
+// it): wrench = matrix (gauges - bias) / counts per unit, force rows first.
+struct FtCalibrationFile {
+  std::string serial;                              // the sensor it belongs to (said in the log)
+  double counts_per_force = 1, counts_per_torque = 1;  // counts per N, per N m
+  std::array<std::array<double, 6>, 6> matrix{};
+  template <class A>
+  void fields(A& r) {
+    r.optional("serial", serial);
+    r.required("counts_per_force", counts_per_force);
+    r.required("counts_per_torque", counts_per_torque);
+    r.required("matrix", matrix);
+  }
+  config::Issues validate() const {
+    config::Issues is;
+    config::requireThat(is, serial.size() <= 8, "serial", "expected 8 characters at most (the sensor's), got '" + serial + "'");
+    config::requireThat(is, counts_per_force > 0, "counts_per_force", "expected > 0, got " + config::formatNumber(counts_per_force));
+    config::requireThat(is, counts_per_torque > 0, "counts_per_torque", "expected > 0, got " + config::formatNumber(counts_per_torque));
+    for (std::size_t i = 0; i < 6; ++i)
+      for (std::size_t k = 0; k < 6; ++k)
+        config::requireThat(is, std::isfinite(matrix[i][k]), "matrix", "expected finite entries, got " + config::formatNumber(matrix[i][k]) +
+                                                                          " in row " + std::to_string(i + 1));
+    return is;
+  }
+  ati::Calibration calibration() const { return {matrix, counts_per_force, counts_per_torque}; }
+};
+
+struct FtDriverProcessParams {
+  std::string can = "can0";          // a kernel interface, or unix:NAME (the test bus; "-<domain>" is appended)
+  int base = 0x20;                   // the sensor's base identifier (7 bits)
+  std::string calibration;           // a calibration file (relative to this one); empty: the sensor's own
+  double rate_hz = 100;              // one gauge read per period, published on force/raw
+  double stale_s = 0.03;
+  double reply_timeout_s = 0.008;    // each read waits this long at most for its two frames (< one period)
+  int tare_samples = 0;              // > 0: tare over this many readings at start (the sensor unloaded)
+  std::string frame_id = "ft_sensor";
+  double connect_timeout_s = 10;
+  template <class A>
+  void fields(A& r) {
+    r.optional("can", can);
+    r.optional("base", base);
+    r.optional("calibration", calibration);
+    r.optional("rate_hz", rate_hz);
+    r.optional("stale_s", stale_s);
+    r.optional("reply_timeout_s", reply_timeout_s);
+    r.optional("tare_samples", tare_samples);
+    r.optional("frame_id", frame_id);
+    r.optional("connect_timeout_s", connect_timeout_s);
+  }
+  config::Issues validate() const {
+    config::Issues is;
+    config::requireThat(is, !can.empty(), "can", "expected an interface name or unix:NAME");
+    config::requireThat(is, base >= 0 && base <= 0x7F, "base", "expected a base identifier 0..127, got " + std::to_string(base));
+    config::requireThat(is, rate_hz > 0 && rate_hz <= 1000, "rate_hz", "expected a value in (0, 1000], got " + config::formatNumber(rate_hz));
+    config::requireThat(is, stale_s > 1.0 / rate_hz, "stale_s", "expected more than one period, got " + config::formatNumber(stale_s));
+    config::requireThat(is, reply_timeout_s > 0 && reply_timeout_s < 1.0 / rate_hz, "reply_timeout_s",
+                        "expected a value in (0, one period), got " + config::formatNumber(reply_timeout_s));
+    config::requireThat(is, tare_samples >= 0, "tare_samples", "expected >= 0, got " + std::to_string(tare_samples));
+    config::requireThat(is, !frame_id.empty(), "frame_id", "expected a frame name");
+    return is;
+  }
+};
+
+struct FtEmulatorProcessParams {
+  std::string can = "unix:ft";  // the test bus it listens on ("-<domain>" is appended)
+  int base = 0x20;
+  std::string calibration;      // the emulated sensor's own calibration file (relative to this one)
+  double rate_hz = 1000;
+  template <class A>
+  void fields(A& r) {
+    r.optional("can", can);
+    r.optional("base", base);
+    r.required("calibration", calibration);
+    r.optional("rate_hz", rate_hz);
+  }
+  config::Issues validate() const {
+    config::Issues is;
+    config::requireThat(is, can.rfind("unix:", 0) == 0 && can.size() > 5, "can", "expected unix:NAME, got '" + can + "'");
+    config::requireThat(is, base >= 0 && base <= 0x7F, "base", "expected a base identifier 0..127, got " + std::to_string(base));
+    config::requireThat(is, rate_hz > 0 && rate_hz <= 10000, "rate_hz", "expected a value in (0, 10000], got " + config::formatNumber(rate_hz));
     return is;
   }
 };

@@ -133,7 +133,8 @@ constexpr auto enumNames(ObstacleSource) {
 
 // Who stands for a device in a live run: phri-sim's model, or a driver (phri-lwa-driver on its
 // emulated or real modules, whose joint_states phri-sim then follows for its world and truth;
-// phri-urg-driver on the URG emulator that phri-sim's ray cast feeds).
+// phri-urg-driver on the URG emulator that phri-sim's ray cast feeds; phri-ft-driver on the F/T
+// emulator that phri-sim's sensor reading feeds).
 enum class DeviceSource { Simulated, External };
 constexpr auto enumNames(DeviceSource) {
   return std::array{config::EnumName<DeviceSource>{"simulated", DeviceSource::Simulated},
@@ -157,10 +158,14 @@ struct SimSpec {
   // live, mobile: external: phri-sim's ray cast goes to phri/sim/laser_truth for a laser emulator,
   // and `scan` comes from the laser's driver (phri run --laser-device)
   DeviceSource laser_device = DeviceSource::Simulated;
+  // live: external: phri-sim's wrist sensor reading goes to sim/ft_truth for an F/T emulator, and
+  // force/raw comes from the sensor's driver (phri run --ft-device)
+  DeviceSource ft_device = DeviceSource::Simulated;
   template <class A>
   void fields(A& a);  // the one field list: read, write and list (config::Reader, Writer, Lister)
   config::Issues validate() const;
 };
+
 
 // Contact with a fragile horizontal surface (Fig 5.3-5.5): the wrist sensor (the simulator's error
 // model), calibrated first as `phri calibrate force` would (over the sample grid, sensor means), its
@@ -281,6 +286,12 @@ struct Scenario {
 };
 
 Scenario loadScenario(const std::string& file);
+
+// Where phri-sim publishes its wrist sensor's reading: force/raw, or sim/ft_truth for an F/T
+// emulator when the sensor's driver publishes force/raw (sim.ft_device: external).
+inline const char* wrenchTopic(const Scenario& sc) {
+  return sc.sim.ft_device == DeviceSource::External ? "sim/ft_truth" : "force/raw";
+}
 
 // The metrics an `expect:` may bound, per kind of scenario.
 const std::set<std::string>& armMetricNames();

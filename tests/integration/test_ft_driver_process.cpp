@@ -1,0 +1,110 @@
+// phri-ft-driver as a process, on phri-ft-emulator loaded through sim/ft_truth: force/raw at the
+// sensor's rate; a load past the gauges' range is said saturated and never published; the sensor
+// unplugged (the emulator killed) is said within one deadline, nothing published after, no crash.
+// The live passage through it (with the laser's driver too) is DriversLive, below.
+#include "live_metrics.hpp"
+#include "process_util.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <gtest/gtest.h>
+
+#include <csignal>
+#include <fstream>
+#include <sys/wait.h>
+
+namespace {
+using namespace phri::testing;
+using nlohmann::json;
+
+std::string bin(const std::string& name) { return std::string(PHRI_BIN_DIR) + "/" + name; }
+
+// Watches `topic` for seconds; the samples it saw.
+int samplesOn(const std::vector<std::string>& dds, const std::string& topic, double seconds) {
+  std::vector<std::string> argv{PHRI_BIN, "topic", "watch", topic, "--duration", std::to_string(seconds)};
+  argv.insert(argv.end(), dds.begin(), dds.end());
+  ChildProcess watch(argv);
+  std::string log;
+  if (!waitForLine(watch, "\"event\":\"stopped\"", log, std::chrono::seconds(10))) return -1;
+  const auto at = log.find("\"samples\":");
+  return at == std::string::npos ? -1 : std::stoi(log.substr(at + 10));
+}
+
+}  // namespace
+
+TEST(FtDriverProcess, PublishesAtItsRateWithholdsASaturatedLoadAndSaysAnUnpluggedSensor) {
+  const int domain = testDomain(94);
+  const std::vector<std::string> dds{"--domain", std::to_string(domain), "--profiles", loopbackProfilesFile(),
+                                     "--profile", "phri_loopback"};
+  auto with = [&](std::vector<std::string> v) {
+    v.insert(v.end(), dds.begin(), dds.end());
+    v.insert(v.end(), {"--log-level", "info"});
+    return v;
+  };
+  const std::string cfg = std::string(PHRI_SOURCE_DIR) + "/config/drivers/";
+  ChildProcess emulator(with({bin("phri-ft-emulator"), "--config", cfg + "ft_emulator.yaml"}));
+  ChildProcess driver(with({bin("phri-ft-driver"), "--config", cfg + "ft.yaml"}));
+  std::string log;
+  ASSERT_TRUE(waitForLine(driver, "F/T sensor FT-EMU1 on unix:ft-" + std::to_string(domain) + ": its own calibration, 400 counts/N, 8000 counts/N m",
+                          log, std::chrono::seconds(30)))
+      << log;
+  ASSERT_TRUE(waitForLine(driver, "] active", log, std::chrono::seconds(10))) << log;
+  const int n = samplesOn(dds, "force/raw", 1.5);
+  EXPECT_GE(n, 130) << "100 Hz";
+  EXPECT_LE(n, 160);
+  {
+    // 90 N along x: past the 80 N the int16 gauges hold at 400 counts/N.
+    std::vector<std::string> pub{PHRI_BIN, "topic", "pub", "sim/ft_truth", "--rate", "100", "--wrench", "90,0,0,0,0,0"};
+    pub.insert(pub.end(), dds.begin(), dds.end());
+    ChildProcess load(pub);
+    ASSERT_TRUE(waitForLine(driver, "saturated: gauge 0 saturated (", log, std::chrono::seconds(10))) << log;
+    EXPECT_EQ(samplesOn(dds, "force/raw", 1.0), 0) << "a saturated reading is never published";
+    load.signal(SIGTERM);
+    load.wait(std::chrono::seconds(5));
+  }
+  // Unloaded again (the emulator keeps the last load: 10 N now), readings again.
+  {
+    std::vector<std::string> pub{PHRI_BIN, "topic", "pub", "sim/ft_truth", "--rate", "100", "--wrench", "10,0,0,0,0,0", "--count", "50"};
+    pub.insert(pub.end(), dds.begin(), dds.end());
+    ChildProcess load(pub);
+    ASSERT_TRUE(waitForLine(driver, "readings again", log, std::chrono::seconds(10))) << log;
+    load.wait(std::chrono::seconds(5));
+  }
+  const auto t = steadyNowNs();
+  emulator.signal(SIGKILL);
+  ASSERT_TRUE(waitForLine(driver, ", publishing nothing", log, std::chrono::seconds(5))) << log;
+  EXPECT_LT(steadyNowNs() - t, 100'000'000) << "said within one deadline (30 ms) and a cycle";
+  EXPECT_EQ(samplesOn(dds, "force/raw", 1.0), 0);
+  EXPECT_FALSE(driver.wait(std::chrono::milliseconds(0)).has_value()) << "the driver still runs (reporting)";
+  driver.signal(SIGTERM);
+  const auto st = driver.wait(std::chrono::seconds(5));
+  ASSERT_TRUE(st.has_value());
+  EXPECT_TRUE(WIFEXITED(*st) && WEXITSTATUS(*st) == 0) << log;
+}
+
+// The live passage (Fig 6.11, left) with `scan` through phri-urg-driver and force/raw through
+// phri-ft-driver, each on its emulator: the metrics of LiveMobile.PassageOnTheLeftOverDds. Not in
+// ctest (`make drivers-live` repeats it): with the twelve processes on two cores, half the runs
+// here saw one or two command deadline misses 0.2-0.6 s after the clock started that no measured
+// host stall explains (docs/drivers.md); the laser's passage alone is in ctest.
+TEST(DriversLive, PassageThroughTheLaserAndForceDriversMatchesTheOfflineRun) {
+  const std::string out = testing::TempDir() + "phri_live_passage_urg_ft_drivers";
+  std::string log;
+  const json m = runWithStallRetry(
+      "DriversLive.PassageThroughTheLaserAndForceDriversMatchesTheOfflineRun",
+      [&] {
+        json r = phriRunCommand({PHRI_BIN, "run", std::string(PHRI_SOURCE_DIR) + "/config/scenarios/live_passage_left.yaml", "--out",
+                                 out, "--domain", std::to_string(testDomain(93)), "--laser-device", "emulated", "--ft-device", "emulated"},
+                                out, log);
+        if (!r.is_null()) printPassage("through the laser and force drivers", r);
+        return r;
+      },
+      passageClean);
+  ASSERT_FALSE(m.is_null()) << log;
+  expectPassageMetrics(m, log);
+  for (const char* p : {"[run]   urg-driver ", "[run]   ft-driver ", "[run]   ft-emulator "}) EXPECT_NE(log.find(p), std::string::npos) << p;
+  std::ifstream played(out + "/scenario.yaml");
+  const std::string text((std::istreambuf_iterator<char>(played)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("ft_device: external"), std::string::npos);
+  EXPECT_NE(text.find("laser_device: external"), std::string::npos);
+}
