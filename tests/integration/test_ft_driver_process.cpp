@@ -1,5 +1,5 @@
-// phri-ft-driver as a process, on phri-ft-emulator loaded through sim/ft_truth: force/raw at the
-// sensor's rate; a load past the gauges' range is said saturated and never published; the sensor
+// phri-ft-driver as a process, on phri-ft-emulator loaded through sim/ft_truth: nothing published
+// before a load is known, then force/raw at the sensor's rate; a load past the gauges' range is said saturated and never published; the sensor
 // unplugged (the emulator killed) is said within one deadline, nothing published after, no crash.
 // The live passage through it (with the laser's driver too) is DriversLive, below.
 #include "live_metrics.hpp"
@@ -49,9 +49,21 @@ TEST(FtDriverProcess, PublishesAtItsRateWithholdsASaturatedLoadAndSaysAnUnplugge
                           log, std::chrono::seconds(30)))
       << log;
   ASSERT_TRUE(waitForLine(driver, "] active", log, std::chrono::seconds(10))) << log;
-  const int n = samplesOn(dds, "force/raw", 1.5);
-  EXPECT_GE(n, 130) << "100 Hz";
-  EXPECT_LE(n, 160);
+  // No load known yet (nothing on sim/ft_truth): the sensor is silent, nothing published.
+  ASSERT_TRUE(waitForLine(driver, "stale: 0 of 2 answer frames within 8 ms on unix:ft-" + std::to_string(domain), log, std::chrono::seconds(5))) << log;
+  EXPECT_EQ(samplesOn(dds, "force/raw", 0.5), 0);
+  {
+    // 5 N along z from phri-sim's place: readings at 100 Hz.
+    std::vector<std::string> pub{PHRI_BIN, "topic", "pub", "sim/ft_truth", "--rate", "100", "--wrench", "0,0,5,0,0,0", "--count", "500"};
+    pub.insert(pub.end(), dds.begin(), dds.end());
+    ChildProcess load(pub);
+    ASSERT_TRUE(waitForLine(driver, "readings again", log, std::chrono::seconds(10))) << log;
+    // 3 s of watching, the watcher's own discovery (0.1-0.5 s here) included.
+    const int n = samplesOn(dds, "force/raw", 3.0);
+    EXPECT_GE(n, 230) << "100 Hz";
+    EXPECT_LE(n, 310);
+    load.wait(std::chrono::seconds(10));
+  }
   {
     // 90 N along x: past the 80 N the int16 gauges hold at 400 counts/N.
     std::vector<std::string> pub{PHRI_BIN, "topic", "pub", "sim/ft_truth", "--rate", "100", "--wrench", "90,0,0,0,0,0"};
@@ -62,7 +74,7 @@ TEST(FtDriverProcess, PublishesAtItsRateWithholdsASaturatedLoadAndSaysAnUnplugge
     load.signal(SIGTERM);
     load.wait(std::chrono::seconds(5));
   }
-  // Unloaded again (the emulator keeps the last load: 10 N now), readings again.
+  // 10 N again (the emulator keeps the last load): readings again.
   {
     std::vector<std::string> pub{PHRI_BIN, "topic", "pub", "sim/ft_truth", "--rate", "100", "--wrench", "10,0,0,0,0,0", "--count", "50"};
     pub.insert(pub.end(), dds.begin(), dds.end());

@@ -40,15 +40,15 @@ TEST(UrgDriverProcess, AnUnpluggedSensorIsReportedAtOnceAndNothingIsPublished) {
   std::string log;
   ASSERT_TRUE(waitForLine(driver, "URG-04LX (phri emulator) on ", log, std::chrono::seconds(30))) << log;
   ASSERT_TRUE(waitForLine(driver, "] active", log, std::chrono::seconds(10))) << log;
-  // Scans arrive at the sensor's 10 Hz.
-  ChildProcess watch(with({PHRI_BIN, "topic", "watch", "scan", "--duration", "1.5"}));
+  // Scans arrive at the sensor's 10 Hz (3 s of watching, the watcher's own discovery included).
+  ChildProcess watch(with({PHRI_BIN, "topic", "watch", "scan", "--duration", "3"}));
   std::string wlog;
   ASSERT_TRUE(waitForLine(watch, "\"event\":\"stopped\"", wlog, std::chrono::seconds(10))) << wlog;
   const auto at = wlog.find("\"samples\":");
   ASSERT_NE(at, std::string::npos) << wlog;
   const int samples = std::stoi(wlog.substr(at + 10));
-  EXPECT_GE(samples, 12) << wlog;
-  EXPECT_LE(samples, 17) << wlog;
+  EXPECT_GE(samples, 23) << wlog;
+  EXPECT_LE(samples, 31) << wlog;
   const auto t = steadyNowNs();
   emulator.signal(SIGKILL);
   ASSERT_TRUE(waitForLine(driver, "closed (unplugged?): publishing nothing", log, std::chrono::seconds(5))) << log;

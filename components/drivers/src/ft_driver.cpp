@@ -26,13 +26,13 @@ FtDriver::FtDriver(CanPort& port, FtDriverConfig cfg, std::function<double()> cl
     throw std::invalid_argument("F/T driver: expected a calibration index 0..15, got " + std::to_string(cfg_.calibration_index));
 }
 
-bool FtDriver::ask(const CanFrame& req, ati::Opcode first, int frames, ati::Reply* replies, std::string& why) {
+bool FtDriver::ask(const CanFrame& req, ati::Opcode first, int frames, ati::Reply* replies, std::string& why, double timeout_s) {
   if (port_.send(req) != CanResult::Ok) {
     why = "sending failed on " + port_.name();
     return false;
   }
   int got = 0;
-  const double timeout = std::max(cfg_.reply_timeout_s, 0.001);
+  const double timeout = std::max(timeout_s, 0.001);
   const double until = clock_() + timeout;
   while (got < frames) {
     const double left = until - clock_();
@@ -68,16 +68,16 @@ void FtDriver::start(const ati::Calibration* from_file) {
   auto need = [&](bool ok, const char* what) {
     if (!ok) throw std::runtime_error("F/T driver (base 0x" + [&] { char b[8]; std::snprintf(b, sizeof b, "%02X", cfg_.base); return std::string(b); }() + "): " + what + ": " + why);
   };
-  need(ask(ati::request(cfg_.base, ati::Opcode::SerialNumber), ati::Opcode::SerialNumber, 1, r, why), "serial number");
+  need(ask(ati::request(cfg_.base, ati::Opcode::SerialNumber), ati::Opcode::SerialNumber, 1, r, why, cfg_.setup_timeout_s), "serial number");
   serial_.assign(reinterpret_cast<const char*>(r[0].data.data()), 8);
   while (!serial_.empty() && (serial_.back() == ' ' || serial_.back() == '\0')) serial_.pop_back();
   need(ask(ati::request(cfg_.base, ati::Opcode::SetActiveCalibration, static_cast<std::uint8_t>(cfg_.calibration_index)),
-           ati::Opcode::SetActiveCalibration, 1, r, why), "active calibration");
+           ati::Opcode::SetActiveCalibration, 1, r, why, cfg_.setup_timeout_s), "active calibration");
   if (r[0].data[0] != cfg_.calibration_index) {
     why = "expected calibration " + std::to_string(cfg_.calibration_index) + ", got " + std::to_string(r[0].data[0]);
     need(false, "active calibration");
   }
-  need(ask(ati::request(cfg_.base, ati::Opcode::UnitCodes), ati::Opcode::UnitCodes, 1, r, why), "unit codes");
+  need(ask(ati::request(cfg_.base, ati::Opcode::UnitCodes), ati::Opcode::UnitCodes, 1, r, why, cfg_.setup_timeout_s), "unit codes");
   if (r[0].data[0] != ati::kNewton || r[0].data[1] != ati::kNewtonMetre) {
     why = "expected N and N m (codes 2 and 3), got " + std::to_string(r[0].data[0]) + " and " + std::to_string(r[0].data[1]);
     need(false, "unit codes");
@@ -86,14 +86,14 @@ void FtDriver::start(const ati::Calibration* from_file) {
     cal_ = *from_file;
   } else {
     for (int row = 0; row < 6; ++row) {
-      need(ask(ati::request(cfg_.base, ati::Opcode::MatrixRowA, static_cast<std::uint8_t>(row)), ati::Opcode::MatrixRowA, 3, r, why),
+      need(ask(ati::request(cfg_.base, ati::Opcode::MatrixRowA, static_cast<std::uint8_t>(row)), ati::Opcode::MatrixRowA, 3, r, why, cfg_.setup_timeout_s),
            "calibration matrix");
       for (int k = 0; k < 3; ++k) {
         cal_.matrix[static_cast<std::size_t>(row)][static_cast<std::size_t>(2 * k)] = ati::f32(r[k], 0);
         cal_.matrix[static_cast<std::size_t>(row)][static_cast<std::size_t>(2 * k + 1)] = ati::f32(r[k], 4);
       }
     }
-    need(ask(ati::request(cfg_.base, ati::Opcode::CountsPerUnit), ati::Opcode::CountsPerUnit, 1, r, why), "counts per unit");
+    need(ask(ati::request(cfg_.base, ati::Opcode::CountsPerUnit), ati::Opcode::CountsPerUnit, 1, r, why, cfg_.setup_timeout_s), "counts per unit");
     cal_.counts_per_force = ati::u32(r[0], 0);
     cal_.counts_per_torque = ati::u32(r[0], 4);
   }
@@ -113,7 +113,7 @@ void FtDriver::start(const ati::Calibration* from_file) {
 FtResult FtDriver::read(WrenchOut& out, double now_s) {
   ati::Reply r[2];
   std::string why;
-  const bool ok = ask(ati::request(cfg_.base, ati::Opcode::ReadGaugesA), ati::Opcode::ReadGaugesA, 2, r, why);
+  const bool ok = ask(ati::request(cfg_.base, ati::Opcode::ReadGaugesA), ati::Opcode::ReadGaugesA, 2, r, why, cfg_.reply_timeout_s);
   if (!ok) {
     message_ = why;
     if (why.rfind("CAN bus off", 0) == 0) return FtResult::BusOff;

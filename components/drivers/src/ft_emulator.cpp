@@ -39,7 +39,7 @@ void FtEmulator::handle(const CanFrame& f, double now_s, std::vector<CanFrame>& 
   const auto op = static_cast<ati::Opcode>(f.id & 0xF);
   switch (op) {
     case ati::Opcode::ReadGaugesA: {
-      if (f.dlc != 0) return;  // an answer on the bus (our own), not a request
+      if (f.dlc != 0 || hold_gauges_) return;  // dlc: an answer on the bus (our own), not a request
       const auto w = wrench_(now_s);
       std::array<double, 6> counts{};
       for (std::size_t i = 0; i < 6; ++i) counts[i] = w[i] * (i < 3 ? cal_.counts_per_force : cal_.counts_per_torque);

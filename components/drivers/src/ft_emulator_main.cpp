@@ -10,6 +10,7 @@
 
 #include <phri_msgs/commonPubSubTypes.h>
 
+#include <atomic>
 #include <filesystem>
 #include <mutex>
 
@@ -38,6 +39,7 @@ class FtEmulatorComponent : public Component {
                  std::lock_guard<std::mutex> lock(mutex_);
                  load_ = {f.x(), f.y(), f.z(), t.x(), t.y(), t.z()};
                  ++readings_;
+                 loaded_ = true;
                }) {
     if (!cal_.serial.empty()) emu_.setSerial(cal_.serial);
     logger_->info("F/T sensor {} (base 0x{:02X}) on unix:{}", cal_.serial, params_.base, listener_.name());
@@ -46,6 +48,7 @@ class FtEmulatorComponent : public Component {
   double rateHz() const override { return params_.rate_hz; }
 
   Step step() override {
+    emu_.holdGauges(!loaded_.load());  // until phri-sim's first reading: silent, not zero
     if (!port_) {
       port_ = listener_.accept(0);
       if (port_) logger_->info("a driver connected");
@@ -73,6 +76,7 @@ class FtEmulatorComponent : public Component {
   std::mutex mutex_;
   std::array<double, 6> load_{};
   std::uint64_t readings_ = 0;
+  std::atomic<bool> loaded_{false};
   drivers::FtEmulator emu_;
   drivers::UnixBusListener listener_;
   std::unique_ptr<drivers::SocketPairCanPort> port_;

@@ -81,6 +81,7 @@ class FtOverTheTestBus : public ::testing::Test {
   FtDriverConfig config() const {
     FtDriverConfig c;
     c.reply_timeout_s = 0.02;
+    c.setup_timeout_s = 0.05;
     return c;
   }
   std::array<double, 6> wrench_{10, -5, 20, 0.5, -0.2, 0.1};
@@ -158,6 +159,26 @@ TEST_F(FtOverTheTestBus, AMissingSensorIsNamedAtStart) {
     d.start();
     FAIL();
   } catch (const std::runtime_error& e) {
-    EXPECT_STREQ(e.what(), "F/T driver (base 0x20): serial number: 0 of 1 answer frames within 20 ms on test-bus:a");
+    EXPECT_STREQ(e.what(), "F/T driver (base 0x20): serial number: 0 of 1 answer frames within 50 ms on test-bus:a");
   }
+}
+
+// An emulated sensor whose load is not known yet (no reading of phri-sim's yet) is silent to gauge
+// reads, never reading zero; it answers the set-up and reports its serial number as configured.
+TEST_F(FtOverTheTestBus, HeldGaugesAreSilentNotZero) {
+  emu_->holdGauges(true);
+  emu_->setSerial("FT-EMU1");
+  startEmulator();
+  FtDriverConfig c = config();
+  c.stale_s = 0.05;
+  FtDriver d(bus_.a, c, now);
+  d.start();
+  EXPECT_EQ(d.serial(), "FT-EMU1");
+  WrenchOut w;
+  EXPECT_EQ(d.read(w, now()), FtResult::NoAnswer);
+  std::this_thread::sleep_for(std::chrono::milliseconds(60));
+  EXPECT_EQ(d.read(w, now()), FtResult::Stale);
+  emu_->holdGauges(false);
+  ASSERT_EQ(d.read(w, now()), FtResult::Ok) << d.message();
+  EXPECT_NEAR(w.wrench[2], wrench_[2], 0.02);
 }

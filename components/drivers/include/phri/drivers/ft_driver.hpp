@@ -19,7 +19,8 @@ namespace phri::drivers {
 struct FtDriverConfig {
   int base = 0x20;                // the sensor's base identifier (7 bits): frames 0x200..0x20F
   int calibration_index = 0;
-  double reply_timeout_s = 0.004;
+  double reply_timeout_s = 0.004;  // in the loop (a gauge read)
+  double setup_timeout_s = 0.2;    // in start(): not the loop, a busy host may take longer
   double stale_s = 0.03;          // no good reading for this long: stale
   int saturation_counts = 32000;  // a gauge at or beyond this magnitude: saturated (int16 ADC)
 };
@@ -46,7 +47,7 @@ class FtDriver {
   const std::string& message() const { return message_; }
 
  private:
-  bool ask(const CanFrame& req, ati::Opcode first, int frames, ati::Reply* replies, std::string& why);
+  bool ask(const CanFrame& req, ati::Opcode first, int frames, ati::Reply* replies, std::string& why, double timeout_s);
   CanPort& port_;
   FtDriverConfig cfg_;
   std::function<double()> clock_;

@@ -21,6 +21,9 @@ class FtEmulator {
   void handle(const CanFrame& f, double now_s, std::vector<CanFrame>& out);
   void setStatus(std::uint16_t s) { status_ = s; }
   void setSilent(bool s) { silent_ = s; }
+  // Gauge reads unanswered (the rest answered) while held: a sensor whose load is not known yet
+  // reads as silent, never as zero.
+  void holdGauges(bool h) { hold_gauges_ = h; }
   // The serial number it reports (8 characters at most, padded with blanks).
   void setSerial(const std::string& s) {
     serial_.fill(' ');
@@ -35,7 +38,7 @@ class FtEmulator {
   std::function<std::array<double, 6>(double)> wrench_;
   std::array<double, 6> offset_{};
   std::uint16_t status_ = 0;
-  bool silent_ = false;
+  bool silent_ = false, hold_gauges_ = false;
   std::array<std::uint8_t, 8> serial_{'F', 'T', '0', '4', '2', '4', '2', ' '};
   std::uint8_t active_ = 0;
 };
