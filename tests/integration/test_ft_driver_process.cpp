@@ -95,10 +95,8 @@ TEST(FtDriverProcess, PublishesAtItsRateWithholdsASaturatedLoadAndSaysAnUnplugge
 }
 
 // The live passage (Fig 6.11, left) with `scan` through phri-urg-driver and force/raw through
-// phri-ft-driver, each on its emulator: the metrics of LiveMobile.PassageOnTheLeftOverDds. Not in
-// ctest (`make drivers-live` repeats it): with the twelve processes on two cores, half the runs
-// here saw one or two command deadline misses 0.2-0.6 s after the clock started that no measured
-// host stall explains (docs/drivers.md); the laser's passage alone is in ctest.
+// phri-ft-driver, each on its emulator: the metrics of LiveMobile.PassageOnTheLeftOverDds
+// (`make drivers-live` repeats it 5 times).
 TEST(DriversLive, PassageThroughTheLaserAndForceDriversMatchesTheOfflineRun) {
   const std::string out = testing::TempDir() + "phri_live_passage_urg_ft_drivers";
   std::string log;

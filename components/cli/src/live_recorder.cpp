@@ -133,6 +133,10 @@ LiveRecorder::LiveRecorder(const LivePlan& plan, const scenario::Scenario& sc)
   gt_ = std::make_unique<dds::Reader<phri::msg::GroundTruthPubSubType>>(
       participant_, "sim/ground_truth", js_rate, [this](const phri::msg::GroundTruth& m) {
         truth_offset_ns_.store(wallNs() - static_cast<std::int64_t>(seconds(m.header().stamp()) * 1e9));
+        if (!started_.load() && seconds(m.header().stamp()) > 0) {
+          started_ = true;
+          playing_ = true;
+        }
         std::lock_guard<std::mutex> lock(mutex_);
         truth_.push_back(m);
       });

@@ -105,7 +105,9 @@ class LiveRecorder {
   dds::Participant participant_;
   StallWatch stall_watch_;
   double watch_t0_ = StallWatch::nowSeconds();
-  std::atomic<bool> playing_{true};
+  // Deadline misses count while the scenario plays: from t = 0 (the first ground truth past it;
+  // before, the system is coming up and the arm holds) to the last joint state.
+  std::atomic<bool> playing_{false}, started_{false};
   double duration_s_;
   std::mutex mutex_;
   std::vector<JointRecord> joints_;
