@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <chrono>
 #include <cstdio>
 #include <algorithm>
 #include <cstddef>
@@ -347,6 +348,8 @@ std::unique_ptr<CanPort> openCanPort(const std::string& spec, double timeout_s) 
   if (spec.rfind("unix:", 0) == 0) return connectUnixBus(spec.substr(5), timeout_s);
   return std::make_unique<SocketCanPort>(spec);
 }
+
+double steadySeconds() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
 std::string busForDomain(const std::string& spec, int domain) {
   return spec.rfind("unix:", 0) == 0 ? spec + "-" + std::to_string(domain) : spec;

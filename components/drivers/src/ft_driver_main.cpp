@@ -16,15 +16,13 @@
 namespace {
 using namespace phri;
 
-double steadyS() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
-
 class FtDriverComponent : public Component {
  public:
   explicit FtDriverComponent(ProcessContext& ctx)
       : logger_(ctx.logger),
         params_(config::loadFile<drivers::FtDriverProcessParams>(ctx.options.config_file)),
         port_(drivers::openCanPort(drivers::busForDomain(params_.can, ctx.options.domain_id), params_.connect_timeout_s)),
-        driver_(*port_, driverConfig(), steadyS),
+        driver_(*port_, driverConfig(), drivers::steadySeconds),
         wrench_(ctx.participant, "force/raw", params_.rate_hz) {
     std::optional<drivers::FtCalibrationFile> file;
     if (!params_.calibration.empty())
@@ -49,7 +47,7 @@ class FtDriverComponent : public Component {
   std::string healthMessage() const override { return last_ == drivers::FtResult::Ok ? "" : driver_.message(); }
 
   Step step() override {
-    const auto r = driver_.read(out_, steadyS());
+    const auto r = driver_.read(out_, drivers::steadySeconds());
     if (r == drivers::FtResult::Ok) publish();
     else if (r != drivers::FtResult::NoAnswer) ++withheld_;
     if (r != last_) {

@@ -17,8 +17,6 @@
 namespace {
 using namespace phri;
 
-double steadyS() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
-
 class FtEmulatorComponent : public Component {
  public:
   explicit FtEmulatorComponent(ProcessContext& ctx)
@@ -54,7 +52,7 @@ class FtEmulatorComponent : public Component {
       if (port_) logger_->info("a driver connected");
       return Step::Continue;
     }
-    if (drivers::answerWaitingFrames(emu_, *port_, steadyS, out_) == drivers::ServeTick::Disconnected) {
+    if (drivers::answerWaitingFrames(emu_, *port_, drivers::steadySeconds, out_) == drivers::ServeTick::Disconnected) {
       logger_->warn("the driver disconnected");
       port_.reset();
     }

@@ -16,9 +16,6 @@
 
 namespace {
 using namespace phri;
-using Clock = std::chrono::steady_clock;
-
-double steadyS() { return std::chrono::duration<double>(Clock::now().time_since_epoch()).count(); }
 
 
 class LwaDriverComponent : public Component {
@@ -29,7 +26,7 @@ class LwaDriverComponent : public Component {
         model_(kin::ChainModel::fromYamlFile(
             (std::filesystem::path(ctx.options.config_file).parent_path() / params_.robot).string())),
         port_(drivers::openCanPort(drivers::busForDomain(params_.can, ctx.options.domain_id), params_.connect_timeout_s)),
-        driver_(*port_, driverConfig(), steadyS),
+        driver_(*port_, driverConfig(), drivers::steadySeconds),
         commands_(ctx.participant, "phri/arm/joint_velocity_command", params_.rate_hz,
                   [this](const phri::msg::JointVelocityCommand& m) { onCommand(m); }),
         joint_states_(ctx.participant, "joint_states", params_.rate_hz),
@@ -56,7 +53,7 @@ class LwaDriverComponent : public Component {
   }
 
   Step step() override {
-    const double now = steadyS();
+    const double now = drivers::steadySeconds();
     drivers::JointCommandIn in;
     {
       std::lock_guard<std::mutex> lock(mutex_);
@@ -116,7 +113,7 @@ class LwaDriverComponent : public Component {
       return;
     }
     for (std::size_t i = 0; i < v.size(); ++i) cmd_[i] = v[i];
-    received_s_ = steadyS();
+    received_s_ = drivers::steadySeconds();
     cmd_sequence_ = m.sequence_number();
     have_cmd_ = true;
   }

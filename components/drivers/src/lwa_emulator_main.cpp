@@ -12,8 +12,6 @@
 namespace {
 using namespace phri;
 
-double steadyS() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
-
 class LwaEmulatorComponent : public Component {
  public:
   explicit LwaEmulatorComponent(ProcessContext& ctx)
@@ -32,15 +30,15 @@ class LwaEmulatorComponent : public Component {
     if (!port_) {
       port_ = listener_.accept(0);
       if (port_) logger_->info("a driver connected");
-      emu_.advance(steadyS());
+      emu_.advance(drivers::steadySeconds());
       return Step::Continue;
     }
     // Every frame waiting now, answered at once; then the modules advance to now.
-    if (drivers::answerWaitingFrames(emu_, *port_, steadyS, out_) == drivers::ServeTick::Disconnected) {
+    if (drivers::answerWaitingFrames(emu_, *port_, drivers::steadySeconds, out_) == drivers::ServeTick::Disconnected) {
       logger_->warn("the driver disconnected; the modules' watchdogs halt them");
       port_.reset();
     }
-    emu_.advance(steadyS());
+    emu_.advance(drivers::steadySeconds());
     return Step::Continue;
   }
 

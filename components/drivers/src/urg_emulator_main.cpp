@@ -15,8 +15,6 @@
 namespace {
 using namespace phri;
 
-double steadyS() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
-
 class UrgEmulatorComponent : public Component {
  public:
   explicit UrgEmulatorComponent(ProcessContext& ctx)
@@ -45,7 +43,7 @@ class UrgEmulatorComponent : public Component {
     char buf[512];
     std::size_t n = 0;
     const auto r = port_.read(buf, sizeof buf, n, 0);
-    const double now = steadyS();
+    const double now = drivers::steadySeconds();
     out_.clear();
     if (r == drivers::SerialResult::Ok) emu_.receive(std::string_view(buf, n), now, out_);
     // Closed: no driver holds the slave (yet, or any more); the sensor keeps scanning for the next.

@@ -145,6 +145,9 @@ std::unique_ptr<CanPort> openCanPort(const std::string& spec, double timeout_s);
 // "unix:NAME-<domain>" (parallel systems on one host keep their test buses apart).
 std::string busForDomain(const std::string& spec, int domain);
 
+// The drivers' and emulators' clock: steady seconds (what their `clock` arguments take).
+double steadySeconds();
+
 // True when a data frame passes the filters (empty filters pass everything).
 bool passes(const std::vector<CanFilter>& filters, const CanFrame& f);
 
