@@ -53,3 +53,11 @@ phri_target_warnings(phri-ft-driver)
 add_executable(phri-ft-emulator src/ft_emulator_main.cpp)
 target_link_libraries(phri-ft-emulator PRIVATE phri_emulators phri_drivers_params phri_core)
 phri_target_warnings(phri-ft-emulator)
+
+add_executable(phri-wheel-driver src/wheel_driver_main.cpp)
+target_link_libraries(phri-wheel-driver PRIVATE phri_drivers phri_drivers_params phri_core)
+phri_target_warnings(phri-wheel-driver)
+
+add_executable(phri-wheel-emulator src/wheel_emulator_main.cpp)
+target_link_libraries(phri-wheel-emulator PRIVATE phri_emulators phri_drivers_params phri_core)
+phri_target_warnings(phri-wheel-emulator)

@@ -61,6 +61,8 @@ std::vector<Corpus> corpus() {
   add("drivers/urg_emulator.yaml", [](const std::string& f) { (void)config::loadFile<drivers::UrgEmulatorProcessParams>(f); });
   add("drivers/ft.yaml", [](const std::string& f) { (void)config::loadFile<drivers::FtDriverProcessParams>(f); });
   add("drivers/ft_emulator.yaml", [](const std::string& f) { (void)config::loadFile<drivers::FtEmulatorProcessParams>(f); });
+  add("drivers/wheels.yaml", [](const std::string& f) { (void)config::loadFile<drivers::WheelDriverProcessParams>(f); });
+  add("drivers/wheel_emulator.yaml", [](const std::string& f) { (void)config::loadFile<drivers::WheelEmulatorProcessParams>(f); });
   add("drivers/ftc50_calibration.yaml", [](const std::string& f) { (void)config::loadFile<drivers::FtCalibrationFile>(f); });
   for (const char* r : {"systems/demo.yaml", "systems/calibration.yaml", "systems/emulated_robot.yaml"})
     add(r, [](const std::string& f) { (void)config::loadFile<launch::SystemConfig>(f); });
@@ -245,4 +247,11 @@ TEST(DriverConfigs, ErrorsSayFileLineAndKey) {
   auto urge = [](const std::string& f) { (void)config::loadFile<drivers::UrgEmulatorProcessParams>(f); };
   EXPECT_EQ(loadError("urge_serial.yaml", "serial: /dev/ttyS0\n", urge), "urge_serial.yaml:1: serial: expected pty:NAME, got '/dev/ttyS0'");
   EXPECT_EQ(loadError("urg_ok.yaml", "serial: pty:urg\n", urg), "accepted");
+  auto wheels = [](const std::string& f) { (void)config::loadFile<drivers::WheelDriverProcessParams>(f); };
+  EXPECT_EQ(loadError("wheels_nodes.yaml", "can: unix:wheels\nnodes: [3, 3]\n", wheels),
+            "wheels_nodes.yaml:2: nodes: expected two different node ids, got 3 twice");
+  EXPECT_EQ(loadError("wheels_deadline.yaml", "rate_hz: 50\ncommand_deadline_s: 0.02\n", wheels),
+            "wheels_deadline.yaml:2: command_deadline_s: expected more than one period, got 0.02");
+  EXPECT_EQ(loadError("wheels_three.yaml", "nodes: [1, 2, 3]\n", wheels), "wheels_three.yaml:1: nodes: expected 2 values, got 3");
+  EXPECT_EQ(loadError("wheels_ok.yaml", "can: vcan1\n", wheels), "accepted");
 }

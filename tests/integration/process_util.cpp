@@ -95,6 +95,16 @@ int testDomain(int offset) {
 
 std::string loopbackProfilesFile() { return std::string(PHRI_SOURCE_DIR) + "/deploy/fastdds/phri_profiles.xml"; }
 
+int samplesOnTopic(const std::vector<std::string>& dds, const std::string& topic, double seconds) {
+  std::vector<std::string> argv{PHRI_BIN, "topic", "watch", topic, "--duration", std::to_string(seconds)};
+  argv.insert(argv.end(), dds.begin(), dds.end());
+  ChildProcess watch(argv);
+  std::string log;
+  if (!waitForLine(watch, "\"event\":\"stopped\"", log, std::chrono::seconds(10))) return -1;
+  const auto at = log.find("\"samples\":");
+  return at == std::string::npos ? -1 : std::stoi(log.substr(at + 10));
+}
+
 pid_t findProcess(const std::string& exe, const std::string& tag) {
   DIR* d = opendir("/proc");
   pid_t found = 0;

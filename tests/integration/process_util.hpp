@@ -41,5 +41,8 @@ int testDomain(int offset);
 std::string loopbackProfilesFile();
 // The newest process whose command line holds both `exe` and `tag` (0: none).
 pid_t findProcess(const std::string& exe, const std::string& tag);
+// `phri topic watch TOPIC` for `seconds` with the DDS options `dds`: the samples it saw (-1: no
+// answer).
+int samplesOnTopic(const std::vector<std::string>& dds, const std::string& topic, double seconds);
 
 }  // namespace phri::testing

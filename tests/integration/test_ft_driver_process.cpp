@@ -19,16 +19,6 @@ using nlohmann::json;
 
 std::string bin(const std::string& name) { return std::string(PHRI_BIN_DIR) + "/" + name; }
 
-// Watches `topic` for seconds; the samples it saw.
-int samplesOn(const std::vector<std::string>& dds, const std::string& topic, double seconds) {
-  std::vector<std::string> argv{PHRI_BIN, "topic", "watch", topic, "--duration", std::to_string(seconds)};
-  argv.insert(argv.end(), dds.begin(), dds.end());
-  ChildProcess watch(argv);
-  std::string log;
-  if (!waitForLine(watch, "\"event\":\"stopped\"", log, std::chrono::seconds(10))) return -1;
-  const auto at = log.find("\"samples\":");
-  return at == std::string::npos ? -1 : std::stoi(log.substr(at + 10));
-}
 
 }  // namespace
 
@@ -51,7 +41,7 @@ TEST(FtDriverProcess, PublishesAtItsRateWithholdsASaturatedLoadAndSaysAnUnplugge
   ASSERT_TRUE(waitForLine(driver, "] active", log, std::chrono::seconds(10))) << log;
   // No load known yet (nothing on sim/ft_truth): the sensor is silent, nothing published.
   ASSERT_TRUE(waitForLine(driver, "stale: 0 of 2 answer frames within 8 ms on unix:ft-" + std::to_string(domain), log, std::chrono::seconds(5))) << log;
-  EXPECT_EQ(samplesOn(dds, "force/raw", 0.5), 0);
+  EXPECT_EQ(samplesOnTopic(dds, "force/raw", 0.5), 0);
   {
     // 5 N along z from phri-sim's place: readings at 100 Hz.
     std::vector<std::string> pub{PHRI_BIN, "topic", "pub", "sim/ft_truth", "--rate", "100", "--wrench", "0,0,5,0,0,0", "--count", "500"};
@@ -59,7 +49,7 @@ TEST(FtDriverProcess, PublishesAtItsRateWithholdsASaturatedLoadAndSaysAnUnplugge
     ChildProcess load(pub);
     ASSERT_TRUE(waitForLine(driver, "readings again", log, std::chrono::seconds(10))) << log;
     // 3 s of watching, the watcher's own discovery (0.1-0.5 s here) included.
-    const int n = samplesOn(dds, "force/raw", 3.0);
+    const int n = samplesOnTopic(dds, "force/raw", 3.0);
     EXPECT_GE(n, 230) << "100 Hz";
     EXPECT_LE(n, 310);
     load.wait(std::chrono::seconds(10));
@@ -70,7 +60,7 @@ TEST(FtDriverProcess, PublishesAtItsRateWithholdsASaturatedLoadAndSaysAnUnplugge
     pub.insert(pub.end(), dds.begin(), dds.end());
     ChildProcess load(pub);
     ASSERT_TRUE(waitForLine(driver, "saturated: gauge 0 saturated (", log, std::chrono::seconds(10))) << log;
-    EXPECT_EQ(samplesOn(dds, "force/raw", 1.0), 0) << "a saturated reading is never published";
+    EXPECT_EQ(samplesOnTopic(dds, "force/raw", 1.0), 0) << "a saturated reading is never published";
     load.signal(SIGTERM);
     load.wait(std::chrono::seconds(5));
   }
@@ -86,7 +76,7 @@ TEST(FtDriverProcess, PublishesAtItsRateWithholdsASaturatedLoadAndSaysAnUnplugge
   emulator.signal(SIGKILL);
   ASSERT_TRUE(waitForLine(driver, ", publishing nothing", log, std::chrono::seconds(5))) << log;
   EXPECT_LT(steadyNowNs() - t, 100'000'000) << "said within one deadline (30 ms) and a cycle";
-  EXPECT_EQ(samplesOn(dds, "force/raw", 1.0), 0);
+  EXPECT_EQ(samplesOnTopic(dds, "force/raw", 1.0), 0);
   EXPECT_FALSE(driver.wait(std::chrono::milliseconds(0)).has_value()) << "the driver still runs (reporting)";
   driver.signal(SIGTERM);
   const auto st = driver.wait(std::chrono::seconds(5));
@@ -94,27 +84,33 @@ TEST(FtDriverProcess, PublishesAtItsRateWithholdsASaturatedLoadAndSaysAnUnplugge
   EXPECT_TRUE(WIFEXITED(*st) && WEXITSTATUS(*st) == 0) << log;
 }
 
-// The live passage (Fig 6.11, left) with `scan` through phri-urg-driver and force/raw through
-// phri-ft-driver, each on its emulator: the metrics of LiveMobile.PassageOnTheLeftOverDds
-// (`make drivers-live` repeats it 5 times).
-TEST(DriversLive, PassageThroughTheLaserAndForceDriversMatchesTheOfflineRun) {
-  const std::string out = testing::TempDir() + "phri_live_passage_urg_ft_drivers";
+// The live passage (Fig 6.11, left) with `scan` through phri-urg-driver, force/raw through
+// phri-ft-driver and the platform through phri-wheel-driver, each on its emulator (14 processes):
+// the metrics of LiveMobile.PassageOnTheLeftOverDds (`make drivers-live` repeats it 5 times).
+// phri-sim follows the wheel driver's odometry and, without it, holds the platform where it last
+// was: a driver that halts shows as a platform that stops short, never as the model's motion.
+TEST(DriversLive, PassageThroughTheLaserForceAndWheelDriversMatchesTheOfflineRun) {
+  const std::string out = testing::TempDir() + "phri_live_passage_urg_ft_wheel_drivers";
   std::string log;
   const json m = runWithStallRetry(
-      "DriversLive.PassageThroughTheLaserAndForceDriversMatchesTheOfflineRun",
+      "DriversLive.PassageThroughTheLaserForceAndWheelDriversMatchesTheOfflineRun",
       [&] {
         json r = phriRunCommand({PHRI_BIN, "run", std::string(PHRI_SOURCE_DIR) + "/config/scenarios/live_passage_left.yaml", "--out",
-                                 out, "--domain", std::to_string(testDomain(93)), "--laser-device", "emulated", "--ft-device", "emulated"},
+                                 out, "--domain", std::to_string(testDomain(93)), "--laser-device", "emulated", "--ft-device", "emulated",
+                                 "--base-device", "emulated"},
                                 out, log);
-        if (!r.is_null()) printPassage("through the laser and force drivers", r);
+        if (!r.is_null()) printPassage("through the laser, force and wheel drivers", r);
         return r;
       },
       passageClean);
   ASSERT_FALSE(m.is_null()) << log;
   expectPassageMetrics(m, log);
-  for (const char* p : {"[run]   urg-driver ", "[run]   ft-driver ", "[run]   ft-emulator "}) EXPECT_NE(log.find(p), std::string::npos) << p;
+  for (const char* p : {"[run]   urg-driver ", "[run]   ft-driver ", "[run]   ft-emulator ", "[run]   wheel-driver ", "[run]   wheel-emulator "})
+    EXPECT_NE(log.find(p), std::string::npos) << p;
+  EXPECT_EQ(log.find("[wheel-driver] halted"), std::string::npos) << log;
   std::ifstream played(out + "/scenario.yaml");
   const std::string text((std::istreambuf_iterator<char>(played)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find("ft_device: external"), std::string::npos);
+  EXPECT_NE(text.find("base_device: external"), std::string::npos);
   EXPECT_NE(text.find("laser_device: external"), std::string::npos);
 }

@@ -62,6 +62,9 @@ struct LivePlan {
   // force/raw comes from phri-ft-driver on phri-ft-emulator, loaded by phri-sim's sensor reading
   // (phri run --ft-device emulated).
   bool emulated_ft = false;
+  // cmd_vel goes to phri-wheel-driver on phri-wheel-emulator's drives, whose odometry phri-sim
+  // follows (phri run --base-device emulated).
+  bool emulated_base = false;
 };
 LivePlan planLiveRun(const scenario::Scenario& sc, const std::string& out, double duration, int domain,
                      const std::string& log_level);

@@ -202,6 +202,7 @@ struct Args {
   std::string arm_device = "simulated";  // simulated | emulated: phri-lwa-driver on phri-lwa-emulator
   std::string laser_device = "simulated";  // simulated | emulated: phri-urg-driver on phri-urg-emulator
   std::string ft_device = "simulated";     // simulated | emulated: phri-ft-driver on phri-ft-emulator
+  std::string base_device = "simulated";   // simulated | emulated: phri-wheel-driver on phri-wheel-emulator
 };
 
 // The played scenario (scenario.yaml in the run folder) with sim.<key>: external.
@@ -248,6 +249,16 @@ void planEmulatedFt(const scenario::Scenario& sc, LivePlan& plan) {
   leaveDeviceToDriver(sc, plan, "ft_device", "the wrist sensor through phri-ft-driver");
 }
 
+// The platform through its wheel drives (--base-device emulated): phri-wheel-driver obeys cmd_vel
+// on phri-wheel-emulator's CiA 402 drives and publishes odom_pose; phri-sim judges the commands and
+// follows the odometry.
+void planEmulatedBase(const scenario::Scenario& sc, LivePlan& plan) {
+  if (sc.platform->base.holonomic())
+    throw std::invalid_argument("--base-device emulated: the wheel driver drives a differential platform, '" + sc.name + "' has a holonomic one");
+  plan.emulated_base = true;
+  leaveDeviceToDriver(sc, plan, "base_device", "the platform through phri-wheel-driver");
+}
+
 int run(const Args& a) {
   const scenario::Scenario sc = scenario::loadScenario(a.file);
   LivePlan plan = planLiveRun(sc, a.out, a.duration, a.domain, a.log_level);
@@ -270,8 +281,10 @@ int run(const Args& a) {
     if (a.arm_device != "simulated") throw std::invalid_argument("--arm-device emulated: only arm scenarios so far (not '" + sc.name + "')");
     if (a.laser_device == "emulated") planEmulatedLaser(sc, plan);
     if (a.ft_device == "emulated") planEmulatedFt(sc, plan);
+    if (a.base_device == "emulated") planEmulatedBase(sc, plan);
     return runMobile(sc, plan);
   }
+  if (a.base_device != "simulated") throw std::invalid_argument("--base-device emulated: a mobile scenario has the platform (not '" + sc.name + "')");
   if (a.laser_device != "simulated") throw std::invalid_argument("--laser-device emulated: a mobile scenario has the laser (not '" + sc.name + "')");
   writeArmControlConfig(sc, plan);
   plan.system.components = {liveComponent(plan, "sim", "phri-sim", "scenario.yaml", 91, /*ends_run*/ true, /*stops_last*/ true),
@@ -376,6 +389,9 @@ void addCommands(CLI::App& app, int& rc) {
       ->check(CLI::IsMember({"simulated", "emulated"}));
   r->add_option("--ft-device", args.ft_device,
                  "simulated (phri-sim's wrist sensor) or emulated (phri-ft-driver on phri-ft-emulator, loaded by phri-sim's reading)")
+      ->check(CLI::IsMember({"simulated", "emulated"}));
+  r->add_option("--base-device", args.base_device,
+                 "simulated (phri-sim's platform) or emulated (phri-wheel-driver on phri-wheel-emulator's CiA 402 drives; mobile scenarios)")
       ->check(CLI::IsMember({"simulated", "emulated"}));
   r->add_option("--arm-device", args.arm_device,
                  "simulated (phri-sim's drives) or emulated (phri-lwa-driver on phri-lwa-emulator's PowerCube modules; arm scenarios)")

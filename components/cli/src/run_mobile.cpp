@@ -215,6 +215,24 @@ void insertEmulatedDevices(const scenario::Scenario& sc, LivePlan& plan) {
     added.push_back(liveComponent(plan, "ft_emulator", "phri-ft-emulator", "ft_emulator.yaml", 0, false, /*stops_last*/ true));
     added.push_back(liveComponent(plan, "ft_driver", "phri-ft-driver", "ft.yaml", 79));
   }
+  if (plan.emulated_base) {
+    const auto& b = sc.platform->base;
+    drivers::WheelEmulatorProcessParams e;
+    e.can = "unix:wheels-run";
+    writeFileAtomically((plan.out / "wheel_emulator.yaml").string(), config::toYaml(e));
+    drivers::WheelDriverProcessParams d;
+    d.can = e.can;
+    // The platform model's geometry, limits and deadline; one exchange per VES period.
+    d.rate_hz = sc.platform->control_rate_hz;
+    d.wheel_radius_mm = b.wheel_radius_mm, d.track_mm = b.track_mm;
+    d.max_wheel_speed_rad_s = b.max_wheel_speed_rad_s, d.max_wheel_acceleration_rad_s2 = b.max_wheel_acceleration_rad_s2;
+    d.command_deadline_s = b.command_deadline_s;
+    d.drive_silent_s = b.command_deadline_s;
+    d.start_x_mm = sc.platform->start.x_mm, d.start_y_mm = sc.platform->start.y_mm, d.start_yaw_deg = sc.platform->start.yaw_deg;
+    writeFileAtomically((plan.out / "wheels.yaml").string(), config::toYaml(d));
+    added.push_back(liveComponent(plan, "wheel_emulator", "phri-wheel-emulator", "wheel_emulator.yaml", 0, false, /*stops_last*/ true));
+    added.push_back(liveComponent(plan, "wheel_driver", "phri-wheel-driver", "wheels.yaml", 76));
+  }
   plan.system.components.insert(plan.system.components.begin() + 1, added.begin(), added.end());
 }
 

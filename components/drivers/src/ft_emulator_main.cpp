@@ -47,15 +47,9 @@ class FtEmulatorComponent : public Component {
 
   Step step() override {
     emu_.holdGauges(!loaded_.load());  // until phri-sim's first reading: silent, not zero
-    if (!port_) {
-      port_ = listener_.accept(0);
-      if (port_) logger_->info("a driver connected");
-      return Step::Continue;
-    }
-    if (drivers::answerWaitingFrames(emu_, *port_, drivers::steadySeconds, out_) == drivers::ServeTick::Disconnected) {
-      logger_->warn("the driver disconnected");
-      port_.reset();
-    }
+    const auto link = drivers::serveTick(listener_, port_, emu_, drivers::steadySeconds, out_);
+    if (link == drivers::Link::JustConnected) logger_->info("a driver connected");
+    if (link == drivers::Link::JustDisconnected) logger_->warn("the driver disconnected");
     return Step::Continue;
   }
 

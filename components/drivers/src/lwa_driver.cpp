@@ -211,10 +211,14 @@ void LwaDriver::haltAll(const std::string& why, int joint) {
 // Two loops at one rate alias: a late command and its successor can arrive within one cycle, and
 // the cycle then passes a step the controller took over two periods. The step is judged over the
 // periods the controller's sequence numbers say it spans (a few at most: beyond them the stream
-// is stale anyway), and only right after a command passed on (after braking, over the cycle).
+// is stale anyway), and only right after a command passed on (after braking, over the cycle), or
+// from rest at the start of a stream (its first commands can arrive within one cycle too).
 double LwaDriver::judgedOver(const JointCommandIn& cmd, double cycle_dt) const {
-  if (applied_sequence_ == 0 || cmd.sequence <= applied_sequence_) return cycle_dt;
-  const auto periods = std::min<std::uint64_t>(cmd.sequence - applied_sequence_, static_cast<std::uint64_t>(cfg_.max_skipped_commands) + 1);
+  std::uint64_t since = applied_sequence_;
+  if (since == 0 && maxAbsOut() == 0 && cmd.stream_start_sequence > 0 && cmd.sequence >= cmd.stream_start_sequence)
+    since = cmd.stream_start_sequence - 1;  // the step from rest began with the stream's first command
+  if (since == 0 || cmd.sequence <= since) return cycle_dt;
+  const auto periods = std::min<std::uint64_t>(cmd.sequence - since, static_cast<std::uint64_t>(cfg_.max_skipped_commands) + 1);
   return std::max(cycle_dt, static_cast<double>(periods) * cfg_.command_period_s);
 }
 

@@ -58,7 +58,7 @@ class LwaDriverComponent : public Component {
     {
       std::lock_guard<std::mutex> lock(mutex_);
       // The emergency stop: no command passes; the driver brakes to rest as on a stale stream.
-      if (have_cmd_ && !estop_.latched()) in = {cmd_.data(), static_cast<int>(cmd_.size()), received_s_, cmd_sequence_};
+      if (have_cmd_ && !estop_.latched()) in = {cmd_.data(), static_cast<int>(cmd_.size()), received_s_, cmd_sequence_, stream_start_};
     }
     const auto r = driver_.cycle(in, now);
     if (r != last_result_) {
@@ -113,7 +113,9 @@ class LwaDriverComponent : public Component {
       return;
     }
     for (std::size_t i = 0; i < v.size(); ++i) cmd_[i] = v[i];
-    received_s_ = drivers::steadySeconds();
+    const double now = drivers::steadySeconds();
+    if (!have_cmd_ || now - received_s_ > params_.command_deadline_s) stream_start_ = m.sequence_number();  // after a silence
+    received_s_ = now;
     cmd_sequence_ = m.sequence_number();
     have_cmd_ = true;
   }
@@ -140,7 +142,7 @@ class LwaDriverComponent : public Component {
   std::mutex mutex_;
   std::vector<double> cmd_;
   double received_s_ = -1;
-  std::uint64_t cmd_sequence_ = 0;
+  std::uint64_t cmd_sequence_ = 0, stream_start_ = 0;
   bool have_cmd_ = false;
   std::uint32_t bad_commands_ = 0;
   drivers::CycleResult last_result_ = drivers::CycleResult::Ok;

@@ -27,17 +27,10 @@ class LwaEmulatorComponent : public Component {
   double rateHz() const override { return params_.rate_hz; }
 
   Step step() override {
-    if (!port_) {
-      port_ = listener_.accept(0);
-      if (port_) logger_->info("a driver connected");
-      emu_.advance(drivers::steadySeconds());
-      return Step::Continue;
-    }
     // Every frame waiting now, answered at once; then the modules advance to now.
-    if (drivers::answerWaitingFrames(emu_, *port_, drivers::steadySeconds, out_) == drivers::ServeTick::Disconnected) {
-      logger_->warn("the driver disconnected; the modules' watchdogs halt them");
-      port_.reset();
-    }
+    const auto link = drivers::serveTick(listener_, port_, emu_, drivers::steadySeconds, out_);
+    if (link == drivers::Link::JustConnected) logger_->info("a driver connected");
+    if (link == drivers::Link::JustDisconnected) logger_->warn("the driver disconnected; the modules' watchdogs halt them");
     emu_.advance(drivers::steadySeconds());
     return Step::Continue;
   }

@@ -77,7 +77,7 @@ void WheelDriver::sdoWrite(int wheel, std::uint16_t index, std::uint8_t sub, std
   }
 }
 
-void WheelDriver::start() {
+void WheelDriver::configure() {
   port_.send(co::nmt(co::NmtCommand::ResetCommunication, 0));
   // Each node announces itself with a boot-up heartbeat.
   std::array<bool, 2> booted{};
@@ -127,6 +127,9 @@ void WheelDriver::start() {
     sdoWrite(w, co::obj::kTpdo2Comm, 2, 1, 1, "TPDO2 on every SYNC");
     sdoWrite(w, co::obj::kTpdo2Comm, 1, co::kTpdo2 + node, 4, "TPDO2 on");
   }
+}
+
+void WheelDriver::enable() {
   port_.send(co::nmt(co::NmtCommand::Start, 0));
   // The CiA 402 state machine: (fault reset,) shutdown, switch on, enable operation.
   const std::array<std::uint16_t, 4> steps{co::cw::kFaultReset, co::cw::kShutdown, co::cw::kSwitchOn, co::cw::kEnableOperation};
@@ -155,14 +158,57 @@ void WheelDriver::start() {
   for (auto& t : last_seen_s_) t = clock_();
 }
 
+void WheelDriver::take(const CanFrame& in, double now_s, std::array<bool, 2>& got1, std::array<bool, 2>& got2) {
+  co::Emergency em;
+  if (co::decodeEmergency(in, em) == co::DecodeResult::Ok) {
+    for (int w = 0; w < 2; ++w)
+      if (em.node == cfg_.nodes[static_cast<std::size_t>(w)] && em.error_code != 0) {
+        char b[64];
+        std::snprintf(b, sizeof b, ": emergency 0x%04X (error register 0x%02X)", em.error_code, em.error_register);
+        halt(wheelName(w) + b, w);
+      }
+    return;
+  }
+  co::Tpdo t;
+  if (co::decodeTpdo(in, t) != co::DecodeResult::Ok) return;
+  for (int w = 0; w < 2; ++w) {
+    const auto uw = static_cast<std::size_t>(w);
+    if (t.node != cfg_.nodes[uw]) continue;
+    last_seen_s_[uw] = now_s;
+    if (t.which == 1) {
+      got1[uw] = true;
+      status_[uw] = t.statusword;
+      odom_.wheel_rad_s[uw] = t.velocity / cfg_.counts_per_rad;
+    } else {
+      got2[uw] = true;
+      position_[uw] = t.position;
+    }
+  }
+}
+
 bool WheelDriver::exchange(std::uint16_t controlword, const std::array<std::int32_t, 2>& target, double now_s) {
+  // Frames still queued from before (a TPDO that came after the last cycle gave up on it, an EMCY
+  // between cycles): taken first, so that this cycle's answers are this SYNC's, never one behind.
+  std::array<bool, 2> got1{}, got2{};
+  for (int k = 0; k < 64; ++k) {
+    CanFrame in;
+    CanErrorFrame e;
+    const CanResult r = port_.receive(in, e, 0);
+    if (r == CanResult::ErrorFrame && e.bus_off) {
+      halt("CAN bus off on " + port_.name() + ": the drives' RPDO deadline stops them", -1);
+      return false;
+    }
+    if (r == CanResult::Ok) take(in, now_s, got1, got2);
+    else if (r != CanResult::ErrorFrame) break;
+  }
+  got1 = {}, got2 = {};
   for (int w = 0; w < 2; ++w)
     if (port_.send(co::rpdo1(cfg_.nodes[static_cast<std::size_t>(w)], controlword, target[static_cast<std::size_t>(w)])) == CanResult::BusOff) {
       halt("CAN bus off on " + port_.name() + " (sending): the drives' RPDO deadline stops them", -1);
       return false;
     }
+  sync_s_ = clock_();  // the drives sample their positions at the SYNC
   port_.send(co::sync());
-  std::array<bool, 2> got1{}, got2{};
   const double until = clock_() + cfg_.reply_timeout_s;
   while (!(got1[0] && got1[1] && got2[0] && got2[1])) {
     const double left = until - clock_();
@@ -178,32 +224,7 @@ bool WheelDriver::exchange(std::uint16_t controlword, const std::array<std::int3
       }
       continue;
     }
-    if (r != CanResult::Ok) continue;
-    co::Emergency em;
-    if (co::decodeEmergency(in, em) == co::DecodeResult::Ok) {
-      for (int w = 0; w < 2; ++w)
-        if (em.node == cfg_.nodes[static_cast<std::size_t>(w)] && em.error_code != 0) {
-          char b[64];
-          std::snprintf(b, sizeof b, ": emergency 0x%04X (error register 0x%02X)", em.error_code, em.error_register);
-          halt(wheelName(w) + b, w);
-        }
-      continue;
-    }
-    co::Tpdo t;
-    if (co::decodeTpdo(in, t) != co::DecodeResult::Ok) continue;
-    for (int w = 0; w < 2; ++w) {
-      const auto uw = static_cast<std::size_t>(w);
-      if (t.node != cfg_.nodes[uw]) continue;
-      last_seen_s_[uw] = now_s;
-      if (t.which == 1) {
-        got1[uw] = true;
-        status_[uw] = t.statusword;
-        odom_.wheel_rad_s[uw] = t.velocity / cfg_.counts_per_rad;
-      } else {
-        got2[uw] = true;
-        position_[uw] = t.position;
-      }
-    }
+    if (r == CanResult::Ok) take(in, now_s, got1, got2);
   }
   return got1[0] && got1[1] && got2[0] && got2[1];
 }
@@ -237,6 +258,8 @@ WheelResult WheelDriver::cycle(const TwistIn& cmd, double now_s) {
     result = WheelResult::Refused;
   } else {
     const double half = 0.5 * cfg_.track_mm * cmd.w_rad_s;
+    const double span = std::isfinite(cmd.written_s) && std::isfinite(last_written_s_) ? cmd.written_s - last_written_s_ : 0.0;
+    const double judge_dt = std::max(dt, std::min(span, cfg_.command_deadline_s));
     want = {(cmd.v_mm_s - half) / cfg_.wheel_radius_mm, (cmd.v_mm_s + half) / cfg_.wheel_radius_mm};
     for (int w = 0; w < 2 && result == WheelResult::Ok; ++w) {
       const auto uw = static_cast<std::size_t>(w);
@@ -248,20 +271,21 @@ WheelResult WheelDriver::cycle(const TwistIn& cmd, double now_s) {
         result = WheelResult::Refused;
       } else {
         const double step = std::min(std::fabs(want[uw] - out_rad_s_[uw]), std::fabs(want[uw] - odom_.wheel_rad_s[uw]));
-        if (step > cfg_.max_wheel_acceleration_rad_s2 * dt * slack + 1e-9) {
-          std::snprintf(b, sizeof b, ": %.2f rad/s^2 beyond its limit %.2f rad/s^2", step / dt, cfg_.max_wheel_acceleration_rad_s2);
+        if (step > cfg_.max_wheel_acceleration_rad_s2 * judge_dt * slack + 1e-9) {
+          std::snprintf(b, sizeof b, ": %.2f rad/s^2 beyond its limit %.2f rad/s^2", step / judge_dt, cfg_.max_wheel_acceleration_rad_s2);
           message_ = wheelName(w) + b;
           result = WheelResult::Refused;
         }
       }
     }
     if (result != WheelResult::Ok) want = {0, 0};
+    else last_written_s_ = cmd.written_s;
   }
   // Zero lets the drives decelerate at their profile deceleration (the wheels' limit): a controlled stop.
   out_rad_s_ = want;
   const std::array<std::int32_t, 2> target{static_cast<std::int32_t>(std::lround(want[0] * cfg_.counts_per_rad)),
                                            static_cast<std::int32_t>(std::lround(want[1] * cfg_.counts_per_rad))};
-  exchange(co::cw::kEnableOperation, target, now_s);
+  const bool fresh = exchange(co::cw::kEnableOperation, target, now_s);
   if (halted_) return WheelResult::Halted;
   for (int w = 0; w < 2; ++w) {
     const auto uw = static_cast<std::size_t>(w);
@@ -277,7 +301,11 @@ WheelResult WheelDriver::cycle(const TwistIn& cmd, double now_s) {
       return WheelResult::Halted;
     }
   }
-  // Odometry from the wheels' positions (midpoint rule).
+  // Odometry from the wheels' positions (midpoint rule), when both answered this SYNC: a cycle
+  // without them adds nothing, the next one the whole way since, stamped at its own SYNC.
+  odom_.fresh = fresh;
+  if (!fresh) return result;
+  odom_.measured_s = sync_s_;
   if (have_position_[0] && have_position_[1]) {
     const double dl = (position_[0] - last_position_[0]) / cfg_.counts_per_rad * cfg_.wheel_radius_mm;
     const double dr = (position_[1] - last_position_[1]) / cfg_.counts_per_rad * cfg_.wheel_radius_mm;

@@ -194,6 +194,22 @@ TEST_F(WheelsOverTheTestBus, RefusesACommandPastTheWheelLimits) {
   EXPECT_EQ(d.message(), "left wheel (node 1): 500.00 rad/s^2 beyond its limit 12.00 rad/s^2");
 }
 
+// A late command and its successor read in one driver cycle: the step its writer took over two
+// periods (the writer's stamps say so) is judged over them, not over the driver's one cycle.
+TEST_F(WheelsOverTheTestBus, JudgesAStepOverTheIntervalItsWriterTookIt) {
+  startEmulator();
+  WheelDriver d(bus_.a, config(), now);
+  d.start();
+  const double t = now();
+  TwistIn in{true, 0, 0, t, 100.0};
+  EXPECT_EQ(d.cycle(in, t), WheelResult::Ok) << d.message();
+  in = {true, 20, 0, t + 0.01, 100.02};  // 0.2 rad/s: 20 rad/s^2 over the cycle, 10 over the writer's 20 ms
+  EXPECT_EQ(d.cycle(in, t + 0.01), WheelResult::Ok) << d.message();
+  in = {true, 40, 0, t + 0.02, 100.03};  // the same step, its stamps 10 ms apart
+  EXPECT_EQ(d.cycle(in, t + 0.02), WheelResult::Refused);
+  EXPECT_EQ(d.message(), "left wheel (node 1): 20.00 rad/s^2 beyond its limit 12.00 rad/s^2");
+}
+
 TEST_F(WheelsOverTheTestBus, ADriveFaultQuickStopsBothNamingTheWheel) {
   startEmulator();
   WheelDriver d(bus_.a, config(), now);

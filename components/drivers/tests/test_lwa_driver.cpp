@@ -226,6 +226,32 @@ TEST_F(LwaOverTheTestBus, AStepOverSkippedCommandsIsJudgedOverTheirPeriods) {
   }
 }
 
+
+// The same aliasing at a stream's start: the controller's first two commands (from rest) arrive
+// within the driver's first cycle with one. Judged from the stream's first sequence number, the
+// second one's step (two periods' worth from zero) passes; without it, over the cycle, it is refused.
+TEST_F(LwaOverTheTestBus, AStreamsFirstStepFromRestIsJudgedFromItsFirstCommand) {
+  startEmulator();
+  LwaDriver d(bus_.a, config(), steadyNow);
+  d.start();
+  d.home();
+  const double a = model_->limits()[3].max_acceleration_rad_s2;
+  const double t = steadyNow();
+  std::vector<double> v(7, 0.0);
+  v[3] = 1.9 * a * 0.01;  // command 21 of a stream that began at 20
+  JointCommandIn in{v.data(), 7, t, 21};
+  EXPECT_EQ(d.cycle(in, t), CycleResult::Refused) << "no stream start known: over the cycle";
+  EXPECT_EQ(d.message(), "joint4: acceleration 5.465 rad/s^2 beyond its limit 2.876 rad/s^2");
+  for (int k = 0; k < 20 && maxAbs(d.readback().qdot) > 0; ++k) {  // back at rest
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    d.cycle(JointCommandIn{}, steadyNow());
+  }
+  ASSERT_EQ(maxAbs(d.readback().commanded), 0.0);
+  in.stream_start_sequence = 20;
+  const double t2 = steadyNow();
+  in.received_s = t2;
+  EXPECT_EQ(d.cycle(in, t2), CycleResult::Ok) << d.message();
+}
 TEST_F(LwaOverTheTestBus, RefusesAVelocityThatWouldPassAPositionLimit) {
   // joint2 stands 0.0002 rad short of its upper limit.
   std::vector<pc::EmulatedModule> mods;

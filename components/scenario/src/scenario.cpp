@@ -106,6 +106,7 @@ void SimSpec::fields(A& r) {
   r.optional("arm_device", arm_device);
   r.optional("laser_device", laser_device);
   r.optional("ft_device", ft_device);
+  r.optional("base_device", base_device);
 }
 config::Issues SimSpec::validate() const {
   config::Issues is;

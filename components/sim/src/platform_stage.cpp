@@ -18,7 +18,9 @@
 #include <phri_msgs/basePubSubTypes.h>
 #include <phri_msgs/supervisorPubSubTypes.h>
 
+#include <cmath>
 #include <limits>
+#include <optional>
 
 namespace phri::sim_process {
 namespace {
@@ -39,7 +41,6 @@ class PlatformStage : public Stage {
         // An external laser: the ray cast is the truth its emulator serves; `scan` is its driver's.
         scan_(ctx.participant, sc_.sim.laser_device == scenario::DeviceSource::External ? "sim/laser_truth" : "scan",
               sc_.platform->laser.rate_hz),
-        odom_(ctx.participant, "odom_pose", sc_.sim.odom_rate_hz),
         wrench_(ctx.participant, scenario::wrenchTopic(sc_), sc_.platform->ft_sensor.rate_hz),
         obstacles_(ctx.participant, "phri/perception/arm_obstacles", sc_.sim.obstacle_rate_hz),
         object_(ctx.participant, "phri/perception/tracked_object", sc_.sim.obstacle_rate_hz),
@@ -53,6 +54,16 @@ class PlatformStage : public Stage {
     if (sc_.platform->arm_mount_rpy_deg != std::array<double, 3>{})
       throw config::Error(sc_.file + ": platform.arm_mount_rpy_deg: the live system needs the chain's base frame to be {0}");
     base_cmd_.onDeadlineMissed([this](std::uint64_t) { base_deadline_ = true; });
+    // An external base: the wheel driver publishes odom_pose, and the platform is where it says.
+    measured_pose_ = base_.pose();
+    if (sc_.sim.base_device == scenario::DeviceSource::External)
+      measured_odom_.emplace(ctx.participant, "odom_pose", sc_.sim.odom_rate_hz, [this](const geometry_msgs::msg::PoseStamped& m) {
+        const auto& p = m.pose();
+        std::lock_guard<std::mutex> lock(mutex_);
+        measured_pose_ = {p.position().x() * 1e3, p.position().y() * 1e3, 2 * std::atan2(p.orientation().z(), p.orientation().w())};
+      });
+    else
+      odom_.emplace(ctx.participant, "odom_pose", sc_.sim.odom_rate_hz);
     const auto& lp = sc_.platform->laser;
     scan_msg_.header().frame_id("laser");
     scan_msg_.angle_min(static_cast<float>(lp.angleMin()));
@@ -98,6 +109,10 @@ class PlatformStage : public Stage {
     if (base_deadline_.exchange(false) && started_) base_.commandDeadlineMissed(t_, base_cmd_.qos().deadline_s);
     world_.primitivesAt(t_, prims_);
     if (started_) base_.step(dt, t_, prims_);
+    if (measured_odom_) {  // no odometry yet, or none since: where it was (the start), never the model's own motion
+      std::lock_guard<std::mutex> lock(mutex_);
+      base_.track(measured_pose_);
+    }
     stepPerson();
     const auto& v = base_.twist();
     if (base_.braking() && !base_rest_reported_ && v.vx_mm_s == 0 && v.vy_mm_s == 0 && v.wz_rad_s == 0) {
@@ -199,11 +214,13 @@ class PlatformStage : public Stage {
     heard_pending_.push_back(*h);
   }
   void publishOdomAndTask() {
-    const auto& o = base_.odometry();
-    odom_msg_.pose().position().x(o.x_mm * 1e-3), odom_msg_.pose().position().y(o.y_mm * 1e-3);
-    odom_msg_.pose().orientation().z(std::sin(0.5 * o.yaw_rad)), odom_msg_.pose().orientation().w(std::cos(0.5 * o.yaw_rad));
-    setTime(odom_msg_.header().stamp(), t_);
-    odom_.write(odom_msg_);
+    if (odom_) {  // a simulated base (an external one's driver publishes them)
+      const auto& o = base_.odometry();
+      odom_msg_.pose().position().x(o.x_mm * 1e-3), odom_msg_.pose().position().y(o.y_mm * 1e-3);
+      odom_msg_.pose().orientation().z(std::sin(0.5 * o.yaw_rad)), odom_msg_.pose().orientation().w(std::cos(0.5 * o.yaw_rad));
+      setTime(odom_msg_.header().stamp(), t_);
+      odom_->write(odom_msg_);
+    }
     // The supervisor's share of the hand task: hold the hand (zero twist, linear axes); the motion
     // comes from the person through force sensing.
     tw_.axis_mask(0x7);
@@ -294,7 +311,7 @@ class PlatformStage : public Stage {
   std::mutex heard_mutex_;
   std::vector<sim::Heard> heard_pending_;
   phri::dds::Writer<sensor_msgs::msg::LaserScanPubSubType> scan_;
-  phri::dds::Writer<geometry_msgs::msg::PoseStampedPubSubType> odom_;
+  std::optional<phri::dds::Writer<geometry_msgs::msg::PoseStampedPubSubType>> odom_;  // a simulated base
   phri::dds::Writer<geometry_msgs::msg::WrenchStampedPubSubType> wrench_;
   phri::dds::Writer<phri::msg::ObstacleArrayPubSubType> obstacles_;
   phri::dds::Writer<phri::msg::TrackedObjectPubSubType> object_;
@@ -307,6 +324,8 @@ class PlatformStage : public Stage {
   bool base_pending_ = false;
   std::atomic<bool> base_deadline_{false};
   phri::dds::Reader<geometry_msgs::msg::TwistPubSubType> base_cmd_;
+  sim::Pose2 measured_pose_;  // an external base's newest odometry (guarded by mutex_)
+  std::optional<phri::dds::Reader<geometry_msgs::msg::PoseStampedPubSubType>> measured_odom_;
   phri::dds::Reader<phri::msg::SpeechUtterancePubSubType> heard_;
   std::atomic<bool> base_inputs_ready_{false};
   phri::dds::Reader<phri::msg::VesStatePubSubType> ves_;  // base control's inputs, to start

@@ -4,6 +4,7 @@
 
 #include "phri/drivers/can_port.hpp"
 
+#include <memory>
 #include <vector>
 
 namespace phri::drivers {
@@ -25,6 +26,24 @@ ServeTick answerWaitingFrames(Emu& emu, CanPort& port, Clock&& clock, std::vecto
     for (const auto& o : out) port.send(o);
   }
   return ServeTick::Answered;
+}
+
+enum class Link { Waiting, JustConnected, Connected, JustDisconnected };
+
+// One tick of the emulator's end of the test bus: a driver accepted while none is connected, else
+// every frame waiting answered. Says what happened to the connection, for the emulator to log.
+template <class Emu, class Clock>
+Link serveTick(UnixBusListener& listener, std::unique_ptr<SocketPairCanPort>& port, Emu& emu, Clock&& clock,
+               std::vector<CanFrame>& out) {
+  if (!port) {
+    port = listener.accept(0);
+    return port ? Link::JustConnected : Link::Waiting;
+  }
+  if (answerWaitingFrames(emu, *port, clock, out) == ServeTick::Disconnected) {
+    port.reset();
+    return Link::JustDisconnected;
+  }
+  return Link::Connected;
 }
 
 }  // namespace phri::drivers

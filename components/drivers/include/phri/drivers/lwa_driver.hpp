@@ -56,6 +56,9 @@ struct JointCommandIn {
   int size = 0;
   double received_s = -1;                  // when it arrived (the driver's clock)
   std::uint64_t sequence = 0;              // the controller's sequence number; 0: none
+  // The sequence number of the first command after a silence (the stream's start; 0: unknown): a
+  // controller that starts from rest takes its k-th command's step from zero over k periods.
+  std::uint64_t stream_start_sequence = 0;
 };
 
 struct LwaReadback {

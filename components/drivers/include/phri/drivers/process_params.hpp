@@ -1,6 +1,7 @@
 // The driver processes' configuration files (strict YAML, one field list each): phri-lwa-driver,
-// phri-lwa-emulator, phri-urg-driver, phri-urg-emulator, phri-ft-driver, phri-ft-emulator, and
-// the F/T sensor's calibration file. Paths are relative to the file.
+// phri-lwa-emulator, phri-urg-driver, phri-urg-emulator, phri-ft-driver, phri-ft-emulator,
+// phri-wheel-driver, phri-wheel-emulator, and the F/T sensor's calibration file. Paths are
+// relative to the file.
 #pragma once
 
 #include "phri/core/config.hpp"
@@ -201,6 +202,95 @@ struct FtEmulatorProcessParams {
     config::Issues is;
     config::requireThat(is, can.rfind("unix:", 0) == 0 && can.size() > 5, "can", "expected unix:NAME, got '" + can + "'");
     config::requireThat(is, base >= 0 && base <= 0x7F, "base", "expected a base identifier 0..127, got " + std::to_string(base));
+    config::requireThat(is, rate_hz > 0 && rate_hz <= 10000, "rate_hz", "expected a value in (0, 10000], got " + config::formatNumber(rate_hz));
+    return is;
+  }
+};
+
+// The platform's two wheel drives (CANopen CiA 402), publishing odom_pose and obeying cmd_vel as
+// phri-sim's platform does. Geometry and limits as the platform's (the scenario's platform.base).
+struct WheelDriverProcessParams {
+  std::string can = "can1";           // a kernel interface, or unix:NAME (the test bus; "-<domain>" is appended)
+  std::array<int, 2> nodes{1, 2};     // left, right
+  double rate_hz = 50;                // one exchange per period (RPDO, SYNC, TPDOs), odom_pose published
+  int encoder_counts_per_rev = 4096;
+  double gear_ratio = 50;
+  double wheel_radius_mm = 100, track_mm = 500;
+  double max_wheel_speed_rad_s = 8, max_wheel_acceleration_rad_s2 = 12;
+  double command_deadline_s = 0.04;   // phri-sim's platform's deadline: then to rest
+  double reply_timeout_s = 0.004;
+  double drive_silent_s = 0.04;       // a drive without a PDO for this long: both quick-stop
+  int heartbeat_ms = 20;
+  int drive_rpdo_deadline_ms = 100;   // the drives stop on their own when this driver falls silent
+  double start_x_mm = 0, start_y_mm = 0, start_yaw_deg = 0;  // the odometry's origin (odom frame: the start pose)
+  std::string frame_id = "odom";
+  double connect_timeout_s = 10;
+  template <class A>
+  void fields(A& r) {
+    r.optional("can", can);
+    r.optional("nodes", nodes);
+    r.optional("rate_hz", rate_hz);
+    r.optional("encoder_counts_per_rev", encoder_counts_per_rev);
+    r.optional("gear_ratio", gear_ratio);
+    r.optional("wheel_radius_mm", wheel_radius_mm);
+    r.optional("track_mm", track_mm);
+    r.optional("max_wheel_speed_rad_s", max_wheel_speed_rad_s);
+    r.optional("max_wheel_acceleration_rad_s2", max_wheel_acceleration_rad_s2);
+    r.optional("command_deadline_s", command_deadline_s);
+    r.optional("reply_timeout_s", reply_timeout_s);
+    r.optional("drive_silent_s", drive_silent_s);
+    r.optional("heartbeat_ms", heartbeat_ms);
+    r.optional("drive_rpdo_deadline_ms", drive_rpdo_deadline_ms);
+    r.optional("start_x_mm", start_x_mm);
+    r.optional("start_y_mm", start_y_mm);
+    r.optional("start_yaw_deg", start_yaw_deg);
+    r.optional("frame_id", frame_id);
+    r.optional("connect_timeout_s", connect_timeout_s);
+  }
+  config::Issues validate() const {
+    config::Issues is;
+    config::requireThat(is, !can.empty(), "can", "expected an interface name or unix:NAME");
+    for (int n : nodes) config::requireThat(is, n >= 1 && n <= 127, "nodes", "expected CANopen node ids 1..127, got " + std::to_string(n));
+    config::requireThat(is, nodes[0] != nodes[1], "nodes", "expected two different node ids, got " + std::to_string(nodes[0]) + " twice");
+    config::requireThat(is, rate_hz > 0 && rate_hz <= 1000, "rate_hz", "expected a value in (0, 1000], got " + config::formatNumber(rate_hz));
+    config::requireThat(is, encoder_counts_per_rev > 0, "encoder_counts_per_rev", "expected > 0, got " + std::to_string(encoder_counts_per_rev));
+    config::requireThat(is, gear_ratio > 0, "gear_ratio", "expected > 0, got " + config::formatNumber(gear_ratio));
+    config::requireThat(is, wheel_radius_mm > 0, "wheel_radius_mm", "expected > 0, got " + config::formatNumber(wheel_radius_mm));
+    config::requireThat(is, track_mm > 0, "track_mm", "expected > 0, got " + config::formatNumber(track_mm));
+    config::requireThat(is, max_wheel_speed_rad_s > 0, "max_wheel_speed_rad_s", "expected > 0, got " + config::formatNumber(max_wheel_speed_rad_s));
+    config::requireThat(is, max_wheel_acceleration_rad_s2 > 0, "max_wheel_acceleration_rad_s2",
+                        "expected > 0, got " + config::formatNumber(max_wheel_acceleration_rad_s2));
+    config::requireThat(is, command_deadline_s > 1.0 / rate_hz, "command_deadline_s",
+                        "expected more than one period, got " + config::formatNumber(command_deadline_s));
+    config::requireThat(is, reply_timeout_s > 0 && reply_timeout_s < 1.0 / rate_hz, "reply_timeout_s",
+                        "expected a value in (0, one period), got " + config::formatNumber(reply_timeout_s));
+    config::requireThat(is, drive_silent_s > 1.0 / rate_hz, "drive_silent_s", "expected more than one period, got " + config::formatNumber(drive_silent_s));
+    config::requireThat(is, heartbeat_ms > 0 && heartbeat_ms <= 65535, "heartbeat_ms", "expected 1..65535, got " + std::to_string(heartbeat_ms));
+    config::requireThat(is, drive_rpdo_deadline_ms > 1000.0 / rate_hz && drive_rpdo_deadline_ms <= 65535, "drive_rpdo_deadline_ms",
+                        "expected more than one period (ms) and at most 65535, got " + std::to_string(drive_rpdo_deadline_ms));
+    config::requireThat(is, std::isfinite(start_x_mm) && std::isfinite(start_y_mm) && std::isfinite(start_yaw_deg), "start_x_mm",
+                        "expected a finite start pose");
+    config::requireThat(is, !frame_id.empty(), "frame_id", "expected a frame name");
+    config::requireThat(is, connect_timeout_s >= 0, "connect_timeout_s", "expected >= 0, got " + config::formatNumber(connect_timeout_s));
+    return is;
+  }
+  double countsPerRad() const { return encoder_counts_per_rev * gear_ratio / (2 * M_PI); }
+};
+
+struct WheelEmulatorProcessParams {
+  std::string can = "unix:wheels";    // the test bus it listens on ("-<domain>" is appended)
+  std::array<int, 2> nodes{1, 2};
+  double rate_hz = 1000;              // how often the drives advance (ramps, heartbeats, deadlines) between frames
+  template <class A>
+  void fields(A& r) {
+    r.optional("can", can);
+    r.optional("nodes", nodes);
+    r.optional("rate_hz", rate_hz);
+  }
+  config::Issues validate() const {
+    config::Issues is;
+    config::requireThat(is, can.rfind("unix:", 0) == 0 && can.size() > 5, "can", "expected unix:NAME, got '" + can + "'");
+    for (int n : nodes) config::requireThat(is, n >= 1 && n <= 127, "nodes", "expected CANopen node ids 1..127, got " + std::to_string(n));
     config::requireThat(is, rate_hz > 0 && rate_hz <= 10000, "rate_hz", "expected a value in (0, 10000], got " + config::formatNumber(rate_hz));
     return is;
   }

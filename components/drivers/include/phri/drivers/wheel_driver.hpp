@@ -13,6 +13,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <string>
 
 namespace phri::drivers {
@@ -37,18 +38,33 @@ struct Odometry {
   double x_mm = 0, y_mm = 0, theta_rad = 0;
   double v_mm_s = 0, w_rad_s = 0;
   std::array<double, 2> wheel_rad_s{};
+  bool fresh = false;     // both drives answered this cycle's SYNC (else the pose is the last one)
+  double measured_s = -1; // the SYNC the pose was measured at (the driver's clock)
 };
 
 struct TwistIn {
   bool present = false;
   double v_mm_s = 0, w_rad_s = 0;
   double received_s = -1;
+  // When its writer wrote it (any clock of the writer; NaN: unknown). A step is judged over the
+  // longer of the driver's cycle and the interval between the writer's stamps, so that two
+  // commands arriving within one cycle (a late one and its successor) are not read as one step
+  // taken in one period.
+  double written_s = std::numeric_limits<double>::quiet_NaN();
 };
 
 class WheelDriver {
  public:
   WheelDriver(CanPort& port, WheelDriverConfig cfg, std::function<double()> clock);
-  void start();  // throws std::runtime_error naming the wheel and the step
+  // Throw std::runtime_error naming the wheel and the step. configure(): NMT reset, boot-up, the
+  // SDO set-up; enable(): NMT start and the CiA 402 state machine to "operation enabled", after
+  // which the drives' RPDO deadline runs (call cycle() from then on); start(): both.
+  void configure();
+  void enable();
+  void start() {
+    configure();
+    enable();
+  }
   WheelResult cycle(const TwistIn& cmd, double now_s);
   void stop();   // quick stop, then disable
   const Odometry& odometry() const { return odom_; }
@@ -59,7 +75,9 @@ class WheelDriver {
  private:
   bool sdo(int wheel, const CanFrame& req, canopen::SdoReply& rep, std::string& why);
   void sdoWrite(int wheel, std::uint16_t index, std::uint8_t sub, std::uint32_t value, int bytes, const char* what);
+  // RPDOs, SYNC, and the TPDOs back within reply_timeout_s; true when all four came.
   bool exchange(std::uint16_t controlword, const std::array<std::int32_t, 2>& target, double now_s);
+  void take(const CanFrame& in, double now_s, std::array<bool, 2>& got1, std::array<bool, 2>& got2);
   void halt(const std::string& why, int wheel);
   std::string wheelName(int w) const;
 
@@ -72,7 +90,8 @@ class WheelDriver {
   std::array<bool, 2> have_position_{};
   std::array<double, 2> last_seen_s_{-1, -1};
   std::array<double, 2> out_rad_s_{};
-  double last_cycle_s_ = -1;
+  double last_cycle_s_ = -1, sync_s_ = -1;
+  double last_written_s_ = std::numeric_limits<double>::quiet_NaN();
   bool halted_ = false;
   int halted_wheel_ = -1;
   std::string message_;

@@ -161,6 +161,9 @@ struct SimSpec {
   // live: external: phri-sim's wrist sensor reading goes to sim/ft_truth for an F/T emulator, and
   // force/raw comes from the sensor's driver (phri run --ft-device)
   DeviceSource ft_device = DeviceSource::Simulated;
+  // live, mobile: external: the wheel driver obeys cmd_vel and publishes odom_pose; phri-sim still
+  // judges the commands and follows the driver's odometry (phri run --base-device)
+  DeviceSource base_device = DeviceSource::Simulated;
   template <class A>
   void fields(A& a);  // the one field list: read, write and list (config::Reader, Writer, Lister)
   config::Issues validate() const;

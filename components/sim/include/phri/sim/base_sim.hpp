@@ -53,6 +53,10 @@ class BaseSim {
   // Advances by dt ending at t; checks the footprint against `world`.
   void step(double dt, double t, const Primitives& world);
 
+  // The platform as its wheel driver's odometry measured it (an external base device): the pose
+  // the next step starts from. Its commands are still judged here, against the last setpoint.
+  void track(const Pose2& measured) { pose_ = odom_ = measured; }
+
   const Pose2& pose() const { return pose_; }      // ground truth
   const Pose2& odometry() const { return odom_; }  // what the wheels say
   const PlatformTwist& twist() const { return v_; }
