@@ -41,7 +41,7 @@ add_subdirectory(bench)
 # the units' ExecStart names), the shipped configs to share/phri/.
 install(TARGETS phri phri-sim phri-arm-control phri-base-control phri-force-sensing phri-supervisor phri-speech
                 phri-perception phri-lwa-driver phri-lwa-emulator phri-urg-driver phri-urg-emulator phri-ft-driver phri-ft-emulator
-                phri-wheel-driver phri-wheel-emulator RUNTIME DESTINATION bin)
+                phri-wheel-driver phri-wheel-emulator phri-bh8-driver phri-bh8-emulator RUNTIME DESTINATION bin)
 install(FILES deploy/systemd/phri@.service deploy/systemd/phri.target DESTINATION lib/systemd/system)
 install(FILES deploy/systemd/phri.sysusers.conf DESTINATION lib/sysusers.d RENAME phri.conf)
 install(FILES deploy/sysctl/60-phri-network.conf DESTINATION lib/sysctl.d)

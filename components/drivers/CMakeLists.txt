@@ -61,3 +61,11 @@ phri_target_warnings(phri-wheel-driver)
 add_executable(phri-wheel-emulator src/wheel_emulator_main.cpp)
 target_link_libraries(phri-wheel-emulator PRIVATE phri_emulators phri_drivers_params phri_core)
 phri_target_warnings(phri-wheel-emulator)
+
+add_executable(phri-bh8-driver src/bh8_driver_main.cpp)
+target_link_libraries(phri-bh8-driver PRIVATE phri_drivers phri_drivers_params phri_core)
+phri_target_warnings(phri-bh8-driver)
+
+add_executable(phri-bh8-emulator src/bh8_emulator_main.cpp)
+target_link_libraries(phri-bh8-emulator PRIVATE phri_emulators phri_drivers_params phri_core)
+phri_target_warnings(phri-bh8-emulator)

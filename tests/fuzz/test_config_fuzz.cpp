@@ -63,6 +63,8 @@ std::vector<Corpus> corpus() {
   add("drivers/ft_emulator.yaml", [](const std::string& f) { (void)config::loadFile<drivers::FtEmulatorProcessParams>(f); });
   add("drivers/wheels.yaml", [](const std::string& f) { (void)config::loadFile<drivers::WheelDriverProcessParams>(f); });
   add("drivers/wheel_emulator.yaml", [](const std::string& f) { (void)config::loadFile<drivers::WheelEmulatorProcessParams>(f); });
+  add("drivers/bh8.yaml", [](const std::string& f) { (void)config::loadFile<drivers::Bh8DriverProcessParams>(f); });
+  add("drivers/bh8_emulator.yaml", [](const std::string& f) { (void)config::loadFile<drivers::Bh8EmulatorProcessParams>(f); });
   add("drivers/ftc50_calibration.yaml", [](const std::string& f) { (void)config::loadFile<drivers::FtCalibrationFile>(f); });
   for (const char* r : {"systems/demo.yaml", "systems/calibration.yaml", "systems/emulated_robot.yaml"})
     add(r, [](const std::string& f) { (void)config::loadFile<launch::SystemConfig>(f); });
@@ -254,4 +256,10 @@ TEST(DriverConfigs, ErrorsSayFileLineAndKey) {
             "wheels_deadline.yaml:2: command_deadline_s: expected more than one period, got 0.02");
   EXPECT_EQ(loadError("wheels_three.yaml", "nodes: [1, 2, 3]\n", wheels), "wheels_three.yaml:1: nodes: expected 2 values, got 3");
   EXPECT_EQ(loadError("wheels_ok.yaml", "can: vcan1\n", wheels), "accepted");
+  auto bh8 = [](const std::string& f) { (void)config::loadFile<drivers::Bh8DriverProcessParams>(f); };
+  EXPECT_EQ(loadError("bh8_baud.yaml", "serial: pty:bh8\nbaud: 115200\n", bh8),
+            "bh8_baud.yaml:2: baud: expected one of the hand's rates 9600, 19200, 38400, got 115200");
+  auto bh8e = [](const std::string& f) { (void)config::loadFile<drivers::Bh8EmulatorProcessParams>(f); };
+  EXPECT_EQ(loadError("bh8e_object.yaml", "object_counts: [9000, 20000, -1]\n", bh8e),
+            "bh8e_object.yaml:1: object_counts: expected -1 (none) or 1..17800, got 20000");
 }

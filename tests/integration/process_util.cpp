@@ -95,6 +95,16 @@ int testDomain(int offset) {
 
 std::string loopbackProfilesFile() { return std::string(PHRI_SOURCE_DIR) + "/deploy/fastdds/phri_profiles.xml"; }
 
+std::vector<std::string> loopbackDds(int domain) {
+  return {"--domain", std::to_string(domain), "--profiles", loopbackProfilesFile(), "--profile", "phri_loopback"};
+}
+
+std::vector<std::string> withDds(std::vector<std::string> argv, const std::vector<std::string>& dds) {
+  argv.insert(argv.end(), dds.begin(), dds.end());
+  argv.insert(argv.end(), {"--log-level", "info"});
+  return argv;
+}
+
 int samplesOnTopic(const std::vector<std::string>& dds, const std::string& topic, double seconds) {
   std::vector<std::string> argv{PHRI_BIN, "topic", "watch", topic, "--duration", std::to_string(seconds)};
   argv.insert(argv.end(), dds.begin(), dds.end());

@@ -41,6 +41,10 @@ int testDomain(int offset);
 std::string loopbackProfilesFile();
 // The newest process whose command line holds both `exe` and `tag` (0: none).
 pid_t findProcess(const std::string& exe, const std::string& tag);
+// The DDS options of a test's processes on loopback: --domain, --profiles, --profile.
+std::vector<std::string> loopbackDds(int domain);
+// argv with `dds` and "--log-level info" appended (a component's command line).
+std::vector<std::string> withDds(std::vector<std::string> argv, const std::vector<std::string>& dds);
 // `phri topic watch TOPIC` for `seconds` with the DDS options `dds`: the samples it saw (-1: no
 // answer).
 int samplesOnTopic(const std::vector<std::string>& dds, const std::string& topic, double seconds);

@@ -22,13 +22,8 @@ std::string bin(const std::string& name) { return std::string(PHRI_BIN_DIR) + "/
 
 TEST(WheelDriverProcess, DrivesOnCmdVelRestsOnAStaleStreamAndHaltsWhenTheDrivesAreUnplugged) {
   const int domain = testDomain(100);
-  const std::vector<std::string> dds{"--domain", std::to_string(domain), "--profiles", loopbackProfilesFile(),
-                                     "--profile", "phri_loopback"};
-  auto with = [&](std::vector<std::string> v) {
-    v.insert(v.end(), dds.begin(), dds.end());
-    v.insert(v.end(), {"--log-level", "info"});
-    return v;
-  };
+  const std::vector<std::string> dds = loopbackDds(domain);
+  auto with = [&](std::vector<std::string> v) { return withDds(std::move(v), dds); };
   const std::string cfg = std::string(PHRI_SOURCE_DIR) + "/config/drivers/";
   ChildProcess emulator(with({bin("phri-wheel-emulator"), "--config", cfg + "wheel_emulator.yaml"}));
   ChildProcess driver(with({bin("phri-wheel-driver"), "--config", cfg + "wheels.yaml"}));

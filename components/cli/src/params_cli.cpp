@@ -52,6 +52,8 @@ std::string reference() {
   section<drivers::FtEmulatorProcessParams>(os, "phri-ft-emulator", "`config/drivers/ft_emulator.yaml`: `phri-ft-emulator --config`.");
   section<drivers::WheelDriverProcessParams>(os, "phri-wheel-driver", "`config/drivers/wheels.yaml`: `phri-wheel-driver --config` (docs/drivers.md).");
   section<drivers::WheelEmulatorProcessParams>(os, "phri-wheel-emulator", "`config/drivers/wheel_emulator.yaml`: `phri-wheel-emulator --config`.");
+  section<drivers::Bh8DriverProcessParams>(os, "phri-bh8-driver", "`config/drivers/bh8.yaml`: `phri-bh8-driver --config` (docs/drivers.md).");
+  section<drivers::Bh8EmulatorProcessParams>(os, "phri-bh8-emulator", "`config/drivers/bh8_emulator.yaml`: `phri-bh8-emulator --config`.");
   section<drivers::FtCalibrationFile>(os, "F/T calibration files", "`config/drivers/ftc50_calibration.yaml`: the wrist sensor's counts-to-SI calibration (`calibration:` of phri-ft-driver and phri-ft-emulator).");
   section<perception::PerceptionParams>(os, "Perception", "`config/perception/perception.yaml`: `phri perception evaluate --config` (docs/perception.md).");
   return os.str();

@@ -138,6 +138,8 @@ struct PubArgs {
   int points = 10;
   std::vector<double> target{400, -500, 0};  // phri/arm/target: mm, arm base frame
   bool no_velocity = false;                    // joint_states: positions only
+  std::string gripper = "close";               // phri/gripper/command: stop, open, close, spread
+  double spread_rad = 0;                       // phri/gripper/command with spread
 };
 
 struct WatchArgs {
@@ -242,6 +244,35 @@ int pubWrench(const PubArgs& a) {
     loop.waitNext();
   }
   return 0;
+}
+
+// Gripper commands (reliable, event-like): after a reader matched, `count` of them (default one),
+// each acknowledged; sequence numbers from 1.
+int pubGripper(const PubArgs& a) {
+  static const std::map<std::string, phri::msg::GripperAction> actions{
+      {"stop", phri::msg::GRIPPER_STOP}, {"open", phri::msg::GRIPPER_OPEN}, {"close", phri::msg::GRIPPER_CLOSE}, {"spread", phri::msg::GRIPPER_SPREAD}};
+  const auto it = actions.find(a.gripper);
+  if (it == actions.end()) throw std::invalid_argument("--gripper: expected stop, open, close or spread, got '" + a.gripper + "'");
+  auto logger = makeLogger("topic-pub", a.dds.log_level);
+  dds::Participant participant(a.dds.participant("phri-topic-pub"), logger);
+  dds::Writer<phri::msg::GripperCommandPubSubType> writer(participant, a.topic);
+  installStopHandlers();
+  emit({{"event", "started"}, {"topic", a.topic}, {"pid", ::getpid()}, {"t_ns", steadyNs()}});
+  const int readers = writer.waitForReaders(1, 0.2, 10.0);
+  phri::msg::GripperCommand m;
+  m.action(it->second);
+  m.spread_rad(a.spread_rad);
+  FixedRateLoop loop(a.rate_hz);
+  const long count = a.count == 0 ? 1 : a.count;
+  for (long n = 0; !stopRequested() && n < count; ++n) {
+    m.sequence_number(static_cast<std::uint32_t>(n + 1));
+    setTimeNow(m.header().stamp());
+    writer.write(m);
+    if (n + 1 < count) loop.waitNext();
+  }
+  const bool acked = writer.waitForAcknowledgments(5.0);
+  emit({{"event", "stopped"}, {"readers_matched", readers}, {"samples", count}, {"acknowledged", acked}});
+  return readers > 0 && acked ? 0 : 1;
 }
 
 // A platform velocity command at a fixed rate (ROS units: m/s, rad/s), as a base controller or a
@@ -427,6 +458,8 @@ void addCommands(CLI::App& app, int& rc) {
   cli::addList(p, "--wrench", pub.wrench, "force/raw, sim/ft_truth: fx,fy,fz (N),tx,ty,tz (N.m), sensor frame", 6);
   p->add_option("--points", pub.points, "phri/perception/arm_obstacles: number of points")->check(CLI::Range(0, 128));
   p->add_option("--corrupt-every", pub.corrupt_every, "every Nth sample carries NaN, Inf, an absurd value or a wrong length (robustness tests)");
+  p->add_option("--gripper", pub.gripper, "phri/gripper/command: stop, open, close or spread (one command unless --count)");
+  p->add_option("--spread", pub.spread_rad, "phri/gripper/command with --gripper spread: the spread (rad, 0..pi)");
   p->add_option("--config", "ignored: accepted for the launcher's uniform command line");
   pub.dds.add(p);
   p->callback([&rc] {
@@ -435,11 +468,12 @@ void addCommands(CLI::App& app, int& rc) {
       if (spec.type == "sensor_msgs::msg::JointState") return pubJointStates(pub);
       if (pub.topic == "force/raw" || pub.topic == "sim/ft_truth") return pubWrench(pub);
       if (pub.topic == "cmd_vel") return pubCmdVel(pub);
+      if (pub.topic == "phri/gripper/command") return pubGripper(pub);
       if (pub.topic == "phri/arm/hand_twist" || pub.topic == "phri/arm/mode" || pub.topic == "phri/arm/target" ||
           pub.topic == "phri/perception/arm_obstacles")
         return pubArm(pub);
-      throw std::invalid_argument("supports joint_states, force/raw, cmd_vel, phri/arm/hand_twist, phri/arm/mode, phri/arm/target and "
-                                  "phri/perception/arm_obstacles, got " + pub.topic);
+      throw std::invalid_argument("supports joint_states, force/raw, cmd_vel, phri/gripper/command, phri/arm/hand_twist, phri/arm/mode, "
+                                  "phri/arm/target and phri/perception/arm_obstacles, got " + pub.topic);
     });
   });
 

@@ -6,11 +6,13 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <chrono>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <string>
 #include <stdexcept>
+#include <thread>
 
 namespace phri::drivers {
 
@@ -155,6 +157,14 @@ PtyLink::PtyLink(const std::string& link_path, const std::string& slave_path) : 
 PtyLink::~PtyLink() {
   std::error_code ec;
   std::filesystem::remove(path_, ec);
+}
+
+std::unique_ptr<SerialPort> openSerialWhenPresent(const std::string& path, int baud, double timeout_s) {
+  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  std::error_code ec;
+  while (!std::filesystem::exists(path, ec) && std::chrono::steady_clock::now() < until)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  return std::make_unique<SerialPort>(path, baud);
 }
 
 }  // namespace phri::drivers

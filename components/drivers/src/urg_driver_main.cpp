@@ -11,27 +11,17 @@
 
 #include <phri_msgs/commonPubSubTypes.h>
 
-#include <filesystem>
-#include <thread>
 
 namespace {
 using namespace phri;
 
-// The device may appear later than the driver starts (the emulator starting, a USB device
-// enumerating): waits for its path up to the timeout, then opens it.
-std::unique_ptr<drivers::SerialPort> openWhenPresent(const std::string& path, int baud, double timeout_s) {
-  const double until = drivers::steadySeconds() + timeout_s;
-  std::error_code ec;
-  while (!std::filesystem::exists(path, ec) && drivers::steadySeconds() < until) std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  return std::make_unique<drivers::SerialPort>(path, baud);  // throws naming the path and why
-}
 
 class UrgDriverComponent : public Component {
  public:
   explicit UrgDriverComponent(ProcessContext& ctx)
       : logger_(ctx.logger),
         params_(config::loadFile<drivers::UrgDriverProcessParams>(ctx.options.config_file)),
-        port_(openWhenPresent(drivers::serialDevicePath(params_.serial, ctx.options.domain_id), params_.baud,
+        port_(drivers::openSerialWhenPresent(drivers::serialDevicePath(params_.serial, ctx.options.domain_id), params_.baud,
                               params_.connect_timeout_s)),
         driver_(*port_, driverConfig(), drivers::steadySeconds),
         scan_(ctx.participant, "scan", 10) {

@@ -6,6 +6,7 @@
 #include "phri/core/process.hpp"
 #include "phri/drivers/process_params.hpp"
 #include "phri/drivers/serial_port.hpp"
+#include "phri/drivers/serial_serve.hpp"
 #include "phri/drivers/urg_emulator.hpp"
 
 #include <phri_msgs/commonPubSubTypes.h>
@@ -40,15 +41,7 @@ class UrgEmulatorComponent : public Component {
   double rateHz() const override { return params_.rate_hz; }
 
   Step step() override {
-    char buf[512];
-    std::size_t n = 0;
-    const auto r = port_.read(buf, sizeof buf, n, 0);
-    const double now = drivers::steadySeconds();
-    out_.clear();
-    if (r == drivers::SerialResult::Ok) emu_.receive(std::string_view(buf, n), now, out_);
-    // Closed: no driver holds the slave (yet, or any more); the sensor keeps scanning for the next.
-    emu_.advance(now, out_);
-    if (!out_.empty() && r != drivers::SerialResult::Closed) port_.write(out_);
+    drivers::serveSerialTick(emu_, port_, drivers::steadySeconds(), out_);  // the sensor scans on without a driver
     return Step::Continue;
   }
 

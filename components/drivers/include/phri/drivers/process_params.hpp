@@ -1,7 +1,7 @@
 // The driver processes' configuration files (strict YAML, one field list each): phri-lwa-driver,
 // phri-lwa-emulator, phri-urg-driver, phri-urg-emulator, phri-ft-driver, phri-ft-emulator,
-// phri-wheel-driver, phri-wheel-emulator, and the F/T sensor's calibration file. Paths are
-// relative to the file.
+// phri-wheel-driver, phri-wheel-emulator, phri-bh8-driver, phri-bh8-emulator, and the F/T
+// sensor's calibration file. Paths are relative to the file.
 #pragma once
 
 #include "phri/core/config.hpp"
@@ -292,6 +292,58 @@ struct WheelEmulatorProcessParams {
     config::requireThat(is, can.rfind("unix:", 0) == 0 && can.size() > 5, "can", "expected unix:NAME, got '" + can + "'");
     for (int n : nodes) config::requireThat(is, n >= 1 && n <= 127, "nodes", "expected CANopen node ids 1..127, got " + std::to_string(n));
     config::requireThat(is, rate_hz > 0 && rate_hz <= 10000, "rate_hz", "expected a value in (0, 10000], got " + config::formatNumber(rate_hz));
+    return is;
+  }
+};
+
+// The BarrettHand on its serial port (supervisory mode), on the gripper topics as phri-sim's hand.
+struct Bh8DriverProcessParams {
+  std::string serial = "/dev/ttyUSB0";  // the hand's RS-232 (through a USB adapter), or pty:NAME (its emulator's)
+  int baud = 9600;                      // the hand's default; ignored by a pty
+  double rate_hz = 30;                  // phri/gripper/state, the positions read between commands
+  double prompt_timeout_s = 2.0;        // a command without motion
+  double motion_timeout_s = 10.0;       // HI, C, O, M: the hand's own motion takes 1-3 s
+  double connect_timeout_s = 10;
+  template <class A>
+  void fields(A& r) {
+    r.optional("serial", serial);
+    r.optional("baud", baud);
+    r.optional("rate_hz", rate_hz);
+    r.optional("prompt_timeout_s", prompt_timeout_s);
+    r.optional("motion_timeout_s", motion_timeout_s);
+    r.optional("connect_timeout_s", connect_timeout_s);
+  }
+  config::Issues validate() const {
+    config::Issues is;
+    requireSerialSpec(is, "serial", serial);
+    config::requireThat(is, baud == 9600 || baud == 19200 || baud == 38400, "baud",
+                        "expected one of the hand's rates 9600, 19200, 38400, got " + std::to_string(baud));
+    config::requireThat(is, rate_hz > 0 && rate_hz <= 100, "rate_hz", "expected a value in (0, 100], got " + config::formatNumber(rate_hz));
+    config::requireThat(is, prompt_timeout_s > 0, "prompt_timeout_s", "expected > 0, got " + config::formatNumber(prompt_timeout_s));
+    config::requireThat(is, motion_timeout_s >= prompt_timeout_s, "motion_timeout_s",
+                        "expected >= prompt_timeout_s, got " + config::formatNumber(motion_timeout_s));
+    config::requireThat(is, connect_timeout_s >= 0, "connect_timeout_s", "expected >= 0, got " + config::formatNumber(connect_timeout_s));
+    return is;
+  }
+};
+
+struct Bh8EmulatorProcessParams {
+  std::string serial = "pty:bh8";          // the pty it makes ("-<domain>" is appended)
+  double rate_hz = 200;                    // how often it reads the line and advances the fingers
+  std::array<int, 3> object_counts{-1, -1, -1};  // where each finger meets the object (encoder counts; -1: none)
+  template <class A>
+  void fields(A& r) {
+    r.optional("serial", serial);
+    r.optional("rate_hz", rate_hz);
+    r.optional("object_counts", object_counts);
+  }
+  config::Issues validate() const {
+    config::Issues is;
+    config::requireThat(is, serial.rfind("pty:", 0) == 0 && serial.size() > 4 && serial.find('/') == std::string::npos, "serial",
+                        "expected pty:NAME, got '" + serial + "'");
+    config::requireThat(is, rate_hz >= 20 && rate_hz <= 10000, "rate_hz", "expected a value in [20, 10000], got " + config::formatNumber(rate_hz));
+    for (int c : object_counts)
+      config::requireThat(is, c == -1 || (c > 0 && c <= 17800), "object_counts", "expected -1 (none) or 1..17800, got " + std::to_string(c));
     return is;
   }
 };

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstddef>
+#include <memory>
 #include <string>
 #include <string_view>
 
@@ -36,6 +37,10 @@ class SerialPort {
   int fd_ = -1;
   std::string name_;
 };
+
+// The device may appear later than its driver starts (an emulator starting, a USB device
+// enumerating): waits for its path up to timeout_s, then opens it (throws naming the path and why).
+std::unique_ptr<SerialPort> openSerialWhenPresent(const std::string& path, int baud, double timeout_s);
 
 // A pseudo-terminal: the master's fd (raw) and the slave's path.
 struct Pty {

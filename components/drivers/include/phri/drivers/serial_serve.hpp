@@ -36,4 +36,18 @@ void serveSerial(Emu& emu, SerialPort& port, const std::function<double()>& cloc
   }
 }
 
+// One tick of a serial emulator's process: the bytes waiting on the line to receive(), the device's
+// own output from advance(), written back while a driver holds the slave (`out`: the caller's).
+template <class Emu>
+void serveSerialTick(Emu& emu, SerialPort& port, double now_s, std::string& out) {
+  char buf[512];
+  std::size_t n = 0;
+  const SerialResult r = port.read(buf, sizeof buf, n, 0);
+  out.clear();
+  if (r == SerialResult::Ok) emu.receive(std::string_view(buf, n), now_s, out);
+  // Closed: no driver holds the slave (yet, or any more); the device goes on for the next one.
+  emu.advance(now_s, out);
+  if (!out.empty() && r != SerialResult::Closed) port.write(out);
+}
+
 }  // namespace phri::drivers
