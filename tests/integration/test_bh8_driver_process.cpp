@@ -1,8 +1,12 @@
 // phri-bh8-driver as a process, on phri-bh8-emulator's hand (a pty): phri/gripper/state at its
 // rate; close grasps the emulated object (every finger stalled on it, strain read), spread and
 // open move; a spread outside 0..pi is refused, never sent; the hand unplugged (the emulator
-// killed, its pty closed) is said at once, nothing published after, no crash.
+// killed, its pty closed) is said at once, nothing published after, no crash. Then the live
+// track-grasp-drop task through them.
+#include "live_metrics.hpp"
 #include "process_util.hpp"
+
+#include <nlohmann/json.hpp>
 
 #include <gtest/gtest.h>
 
@@ -66,4 +70,32 @@ TEST(Bh8DriverProcess, GraspsSpreadsOpensRefusesABadSpreadAndSaysAnUnpluggedHand
   const auto st = driver.wait(std::chrono::seconds(5));
   ASSERT_TRUE(st.has_value());
   EXPECT_TRUE(WIFEXITED(*st) && WEXITSTATUS(*st) == 0) << log;
+}
+
+// Track, grasp and drop (section 4.5) with the hand through phri-bh8-driver on phri-bh8-emulator,
+// which closes on the object phri-sim hands it (sim/hand_object): the task succeeds as with
+// phri-sim's hand (LiveGrasp), within its tolerance, the object at the goal, no fault.
+TEST(DriversLive, TrackGraspDropThroughTheHandDriverSucceedsAsWithPhriSimsHand) {
+  const std::string out = testing::TempDir() + "phri_live_grasp_bh8_driver";
+  std::string log;
+  const nlohmann::json m = runWithStallRetry(
+      "DriversLive.TrackGraspDropThroughTheHandDriverSucceedsAsWithPhriSimsHand",
+      [&] {
+        return phriRunCommand({PHRI_BIN, "run", std::string(PHRI_SOURCE_DIR) + "/config/scenarios/live_track_grasp_drop.yaml", "--out", out,
+                               "--domain", std::to_string(testDomain(102)), "--hand-device", "emulated"},
+                              out, log);
+      },
+      [](const nlohmann::json& r) { return faultsNotFromHostStalls(r) == 0; });
+  ASSERT_FALSE(m.is_null()) << log;
+  ASSERT_TRUE(m["task_state"].is_string()) << log;
+  EXPECT_EQ(m["task_state"].get<std::string>(), "succeeded") << m["task_detail"] << "\n" << log;
+  ASSERT_TRUE(m["object_grasp_error_mm"].is_number()) << log;
+  EXPECT_LE(m["object_grasp_error_mm"].get<double>(), 20.0);  // the task's tolerance_mm
+  ASSERT_TRUE(m["object_final_to_goal_mm"].is_number());
+  EXPECT_LE(m["object_final_to_goal_mm"].get<double>(), 30.0);
+  EXPECT_EQ(faultsNotFromHostStalls(m), 0) << log;
+  EXPECT_NE(log.find("[run]   bh8-driver     phri/gripper/command"), std::string::npos) << log;
+  std::printf("through the hand driver: grasped at t = %.2f s, %.1f mm from the hand; released at t = %.2f s, %.1f mm from the goal\n",
+              m["object_grasped_s"].get<double>(), m["object_grasp_error_mm"].get<double>(), m["object_released_s"].get<double>(),
+              m["object_final_to_goal_mm"].get<double>());
 }

@@ -203,6 +203,7 @@ struct Args {
   std::string laser_device = "simulated";  // simulated | emulated: phri-urg-driver on phri-urg-emulator
   std::string ft_device = "simulated";     // simulated | emulated: phri-ft-driver on phri-ft-emulator
   std::string base_device = "simulated";   // simulated | emulated: phri-wheel-driver on phri-wheel-emulator
+  std::string hand_device = "simulated";   // simulated | emulated: phri-bh8-driver on phri-bh8-emulator
 };
 
 // The played scenario (scenario.yaml in the run folder) with sim.<key>: external.
@@ -259,6 +260,23 @@ void planEmulatedBase(const scenario::Scenario& sc, LivePlan& plan) {
   leaveDeviceToDriver(sc, plan, "base_device", "the platform through phri-wheel-driver");
 }
 
+// The hand through its driver (--hand-device emulated): phri-bh8-driver on phri-bh8-emulator's
+// hand, which closes on the object phri-sim hands it on sim/hand_object.
+void planEmulatedHand(const scenario::Scenario& sc, LivePlan& plan) {
+  if (!sc.grasp) throw std::invalid_argument("--hand-device emulated: '" + sc.name + "' has no hand (grasp:)");
+  leaveDeviceToDriver(sc, plan, "hand_device", "the hand through phri-bh8-driver");
+  drivers::Bh8EmulatorProcessParams e;
+  e.serial = "pty:bh8-run";
+  writeFileAtomically((plan.out / "bh8_emulator.yaml").string(), config::toYaml(e));
+  drivers::Bh8DriverProcessParams d;
+  d.serial = e.serial;
+  writeFileAtomically((plan.out / "bh8.yaml").string(), config::toYaml(d));
+  // Normal scheduling: the hand's commands take seconds; no control loop waits on them.
+  plan.system.components.insert(plan.system.components.begin() + 1,
+                                {liveComponent(plan, "bh8_emulator", "phri-bh8-emulator", "bh8_emulator.yaml", 0, false, /*stops_last*/ true),
+                                 liveComponent(plan, "bh8_driver", "phri-bh8-driver", "bh8.yaml", 0)});
+}
+
 int run(const Args& a) {
   const scenario::Scenario sc = scenario::loadScenario(a.file);
   LivePlan plan = planLiveRun(sc, a.out, a.duration, a.domain, a.log_level);
@@ -279,12 +297,14 @@ int run(const Args& a) {
   }
   if (sc.mobile()) {
     if (a.arm_device != "simulated") throw std::invalid_argument("--arm-device emulated: only arm scenarios so far (not '" + sc.name + "')");
+    if (a.hand_device != "simulated") throw std::invalid_argument("--hand-device emulated: only arm scenarios with grasp: (not '" + sc.name + "')");
     if (a.laser_device == "emulated") planEmulatedLaser(sc, plan);
     if (a.ft_device == "emulated") planEmulatedFt(sc, plan);
     if (a.base_device == "emulated") planEmulatedBase(sc, plan);
     return runMobile(sc, plan);
   }
   if (a.base_device != "simulated") throw std::invalid_argument("--base-device emulated: a mobile scenario has the platform (not '" + sc.name + "')");
+  if (a.hand_device != "simulated" && !sc.grasp) throw std::invalid_argument("--hand-device emulated: '" + sc.name + "' has no hand (grasp:)");
   if (a.laser_device != "simulated") throw std::invalid_argument("--laser-device emulated: a mobile scenario has the laser (not '" + sc.name + "')");
   writeArmControlConfig(sc, plan);
   plan.system.components = {liveComponent(plan, "sim", "phri-sim", "scenario.yaml", 91, /*ends_run*/ true, /*stops_last*/ true),
@@ -301,6 +321,7 @@ int run(const Args& a) {
     planEmulatedFt(sc, plan);
   }
   insertEmulatedDevices(sc, plan);
+  if (a.hand_device == "emulated") planEmulatedHand(sc, plan);
   if (sc.sim.arm_obstacles_from == scenario::ObstacleSource::Images) {  // started before the arm controller
     writePerceptionConfig(sc, plan);
     // Normal scheduling: its 30 Hz frames of 7 ms, carried by the tracker's persistence, must not
@@ -392,6 +413,9 @@ void addCommands(CLI::App& app, int& rc) {
       ->check(CLI::IsMember({"simulated", "emulated"}));
   r->add_option("--base-device", args.base_device,
                  "simulated (phri-sim's platform) or emulated (phri-wheel-driver on phri-wheel-emulator's CiA 402 drives; mobile scenarios)")
+      ->check(CLI::IsMember({"simulated", "emulated"}));
+  r->add_option("--hand-device", args.hand_device,
+                 "simulated (phri-sim's hand) or emulated (phri-bh8-driver on phri-bh8-emulator's BarrettHand; scenarios with grasp:)")
       ->check(CLI::IsMember({"simulated", "emulated"}));
   r->add_option("--arm-device", args.arm_device,
                  "simulated (phri-sim's drives) or emulated (phri-lwa-driver on phri-lwa-emulator's PowerCube modules; arm scenarios)")

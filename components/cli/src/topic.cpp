@@ -107,6 +107,7 @@ const std::map<std::string, ReaderFactory>& readerFactories() {
       entry<phri::msg::TargetCommandPubSubType>("phri::msg::TargetCommand"),
       entry<phri::msg::GripperCommandPubSubType>("phri::msg::GripperCommand"),
       entry<phri::msg::GripperStatePubSubType>("phri::msg::GripperState"),
+      entry<phri::msg::HandObjectPubSubType>("phri::msg::HandObject"),
       entry<phri::msg::ObstacleArrayPubSubType>("phri::msg::ObstacleArray"),
       entry<phri::msg::TrackedObjectPubSubType>("phri::msg::TrackedObject"),
       entry<phri::msg::NeckJointsPubSubType>("phri::msg::NeckJoints"),

@@ -93,6 +93,8 @@ const std::vector<TopicSpec> kTable = {
      100, R::BestEffort, D::Volatile, 1, 0, 0, "exact world state for tests and rendering"},
     {"sim/ft_truth", "geometry_msgs::msg::WrenchStamped", "phri-sim (sim.ft_device: external)", "phri-ft-emulator", 100,
      R::BestEffort, D::Volatile, 1, 0, 0, "the wrist sensor's reading an F/T emulator serves in place of the person's pull (never controllers)"},
+    {"sim/hand_object", "phri::msg::HandObject", "phri-sim (sim.hand_device: external)", "phri-bh8-emulator", 30,
+     R::BestEffort, D::Volatile, 1, 0, 0, "the object between the fingers a hand emulator closes on (never controllers)"},
     {"sim/laser_truth", "sensor_msgs::msg::LaserScan", "phri-sim (sim.laser_device: external)", "phri-urg-emulator", 10,
      R::BestEffort, D::Volatile, 1, 0, 0, "the ray cast a laser emulator serves in place of the room (never controllers)"},
     {"sim/faults", "phri::msg::SimFault", "phri-sim", "tests, recorders, monitors", 0, R::Reliable,

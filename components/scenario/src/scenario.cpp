@@ -107,6 +107,7 @@ void SimSpec::fields(A& r) {
   r.optional("laser_device", laser_device);
   r.optional("ft_device", ft_device);
   r.optional("base_device", base_device);
+  r.optional("hand_device", hand_device);
 }
 config::Issues SimSpec::validate() const {
   config::Issues is;

@@ -10,6 +10,7 @@
 
 #include <phri_msgs/gripperPubSubTypes.h>
 #include <phri_msgs/perceptionPubSubTypes.h>
+#include <phri_msgs/simPubSubTypes.h>
 #include <phri_msgs/supervisorPubSubTypes.h>
 
 #include <mutex>
@@ -24,11 +25,14 @@ namespace {
 // the hand grasps it, then with the hand; opened, the hand leaves it where it is. The hand obeys
 // phri/gripper/command (nothing during an emergency stop: the fingers halt where they are and wait
 // for a new command after the reset) and reports phri/gripper/state; the object is published on
-// phri/perception/tracked_object as perception would (ground truth).
+// phri/perception/tracked_object as perception would (ground truth). An external hand
+// (sim.hand_device: external): its driver obeys the commands and reports the state; phri-sim
+// publishes the object between the fingers on sim/hand_object for the hand's emulator, and holds
+// the object while the driver says grasped.
 class GraspStage {
  public:
   GraspStage(ProcessContext& ctx, const scenario::GraspSpec& g, const scenario::TargetPath& path,
-             const kin::ChainModel& model, double period_s)
+             const kin::ChainModel& model, double period_s, bool external)
       : logger_(ctx.logger),
         g_(g),
         path_(path),
@@ -36,11 +40,19 @@ class GraspStage {
         data_(model),
         hand_(g.gripper),
         period_s_(period_s),
-        command_(ctx.participant, "phri/gripper/command", 0,
-                 [this](const phri::msg::GripperCommand& m) { onCommand(m); }),
-        state_(ctx.participant, "phri/gripper/state"),
         object_msg_writer_(ctx.participant, "phri/perception/tracked_object"),
-        estop_(ctx.participant, "phri-sim (the gripper)") {}
+        estop_(ctx.participant, "phri-sim (the gripper)") {
+    if (external) {
+      hand_object_.emplace(ctx.participant, "sim/hand_object");
+      measured_.emplace(ctx.participant, "phri/gripper/state", 0, [this](const phri::msg::GripperState& m) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        driver_grasped_ = m.grasped();
+      });
+    } else {
+      command_.emplace(ctx.participant, "phri/gripper/command", 0, [this](const phri::msg::GripperCommand& m) { onCommand(m); });
+      state_.emplace(ctx.participant, "phri/gripper/state");
+    }
+  }
 
   bool held() const { return held_; }
   const kin::Vec3& object() const { return object_; }
@@ -57,6 +69,17 @@ class GraspStage {
     else if (released_at_ < 0) object_ = scenario::targetAt(path_, arm.t());
     // The handle is between the fingers while held or when the hand is close enough.
     const bool between = held_ || (hand - object_).norm() <= g_.capture_mm;
+    if (measured_) {  // an external hand: grasped when its driver says so
+      bool grasped;
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        grasped = driver_grasped_;
+      }
+      between_ = between;
+      hold(grasped, hand, arm.t());
+      if (publish_due) publish();
+      return;
+    }
     // Commands, in arrival order; none while the emergency stop holds.
     std::vector<phri::msg::GripperCommand> cmds;
     {
@@ -82,29 +105,47 @@ class GraspStage {
       }
     }
     hand_.step(period_s_, between ? std::optional<double>(g_.object_diameter_mm) : std::nullopt);
-    const auto& st = hand_.state();
-    if (st.grasped && !held_) {
-      held_ = true;
-      hold_offset_ = object_ - hand;
-      grasp_error_mm_ = hold_offset_.norm();
-      grasped_at_ = arm.t();
-      logger_->info("the hand grasped the object at t = {:.3f} s, {:.1f} mm from the hand", arm.t(), grasp_error_mm_);
-    } else if (held_ && !st.grasped) {
-      held_ = false;
-      released_at_ = arm.t();
-      logger_->info("the hand released the object at t = {:.3f} s at ({:.0f}, {:.0f}, {:.0f}) mm", arm.t(), object_.x(),
-                    object_.y(), object_.z());
-    }
+    hold(hand_.state().grasped, hand, arm.t());
     if (publish_due) publish();
   }
 
  private:
+  void hold(bool grasped, const kin::Vec3& hand, double t) {
+    if (grasped && !held_) {
+      held_ = true;
+      hold_offset_ = object_ - hand;
+      grasp_error_mm_ = hold_offset_.norm();
+      grasped_at_ = t;
+      logger_->info("the hand grasped the object at t = {:.3f} s, {:.1f} mm from the hand", t, grasp_error_mm_);
+    } else if (held_ && !grasped) {
+      held_ = false;
+      released_at_ = t;
+      logger_->info("the hand released the object at t = {:.3f} s at ({:.0f}, {:.0f}, {:.0f}) mm", t, object_.x(), object_.y(), object_.z());
+    }
+  }
+
   void onCommand(const phri::msg::GripperCommand& m) {
     std::lock_guard<std::mutex> lock(mutex_);
     pending_.push_back(m);
   }
 
   void publish() {
+    if (state_) publishState();
+    if (hand_object_) {
+      setTimeNow(hand_msg_.header().stamp());
+      hand_msg_.between(between_);
+      hand_msg_.contact_rad(hand_.contactAngle(g_.object_diameter_mm));
+      hand_object_->write(hand_msg_);
+    }
+    setTimeNow(obj_.header().stamp());
+    obj_.id(1);
+    obj_.visible(true);
+    obj_.handle_mm().x(object_.x()), obj_.handle_mm().y(object_.y()), obj_.handle_mm().z(object_.z());
+    obj_.latency_ms(0);
+    object_msg_writer_.write(obj_);
+  }
+
+  void publishState() {
     const auto& st = hand_.state();
     setTimeNow(state_msg_.header().stamp());
     for (std::size_t i = 0; i < 3; ++i) {
@@ -118,13 +159,7 @@ class GraspStage {
     state_msg_.action(last_action_);
     state_msg_.sequence_number(last_seq_);
     state_msg_.halted(halted_);
-    state_.write(state_msg_);
-    setTimeNow(obj_.header().stamp());
-    obj_.id(1);
-    obj_.visible(true);
-    obj_.handle_mm().x(object_.x()), obj_.handle_mm().y(object_.y()), obj_.handle_mm().z(object_.z());
-    obj_.latency_ms(0);
-    object_msg_writer_.write(obj_);
+    state_->write(state_msg_);
   }
 
   Logger logger_;
@@ -136,8 +171,12 @@ class GraspStage {
   const double period_s_;  // the hand moves on the loop's clock, before the scenario clock too
   std::mutex mutex_;
   std::vector<phri::msg::GripperCommand> pending_;
-  phri::dds::Reader<phri::msg::GripperCommandPubSubType> command_;
-  phri::dds::Writer<phri::msg::GripperStatePubSubType> state_;
+  bool driver_grasped_ = false, between_ = false;  // an external hand's (driver_grasped_ guarded by mutex_)
+  std::optional<phri::dds::Reader<phri::msg::GripperCommandPubSubType>> command_;  // a simulated hand
+  std::optional<phri::dds::Writer<phri::msg::GripperStatePubSubType>> state_;
+  std::optional<phri::dds::Reader<phri::msg::GripperStatePubSubType>> measured_;  // an external hand
+  std::optional<phri::dds::Writer<phri::msg::HandObjectPubSubType>> hand_object_;
+  phri::msg::HandObject hand_msg_;
   phri::dds::Writer<phri::msg::TrackedObjectPubSubType> object_msg_writer_;
   phri::EstopWatch estop_;
   phri::msg::GripperState state_msg_;
@@ -166,7 +205,8 @@ class ArmStage : public Stage {
         neck_cmd_(ctx.participant, "phri/perception/neck_command"),
         neck_state_(ctx.participant, "phri/perception/neck_state", sc.sim.obstacle_rate_hz) {
     if (sc.sim.arm_obstacles_from == scenario::ObstacleSource::Images) seen_.emplace(ctx.participant, "phri/perception/arm_obstacles");
-    if (sc.grasp) grasp_.emplace(ctx, *sc.grasp, sc.task.target, model, 1.0 / sc.sim.rate_hz);
+    if (sc.grasp)
+      grasp_.emplace(ctx, *sc.grasp, sc.task.target, model, 1.0 / sc.sim.rate_hz, sc.sim.hand_device == scenario::DeviceSource::External);
     if (sc.task.supervisor) asker_.emplace(ctx.participant, *sc.task.supervisor, ctx.logger);
   }
 

@@ -164,6 +164,10 @@ struct SimSpec {
   // live, mobile: external: the wheel driver obeys cmd_vel and publishes odom_pose; phri-sim still
   // judges the commands and follows the driver's odometry (phri run --base-device)
   DeviceSource base_device = DeviceSource::Simulated;
+  // live, grasp: external: the BH8's driver obeys phri/gripper/command and publishes
+  // phri/gripper/state; phri-sim hands the object to the hand's emulator on sim/hand_object and
+  // holds it while the driver says grasped (phri run --hand-device)
+  DeviceSource hand_device = DeviceSource::Simulated;
   template <class A>
   void fields(A& a);  // the one field list: read, write and list (config::Reader, Writer, Lister)
   config::Issues validate() const;
