@@ -127,4 +127,17 @@ inline void expectPassageMetrics(const nlohmann::json& m, const std::string& log
   EXPECT_LT(m["platform_end_gap_from_offline_mm"].get<double>(), 100.0);  // it did not stop short (3.7 mm measured)
 }
 
+// What every live track-grasp-drop run must show, whatever carries the hand: the task succeeded,
+// the hand closed within its tolerance, the object ended at the goal, no fault.
+inline void expectGraspTask(const nlohmann::json& m, const std::string& log) {
+  ASSERT_TRUE(m["task_state"].is_string()) << log;
+  EXPECT_EQ(m["task_state"].get<std::string>(), "succeeded") << m["task_detail"] << "\n" << log;
+  ASSERT_TRUE(m["object_grasp_error_mm"].is_number()) << log;
+  EXPECT_LE(m["object_grasp_error_mm"].get<double>(), 20.0);  // the task's tolerance_mm
+  ASSERT_TRUE(m["object_final_to_goal_mm"].is_number());
+  EXPECT_LE(m["object_final_to_goal_mm"].get<double>(), 30.0);
+  EXPECT_TRUE(m["object_released_s"].is_number());
+  EXPECT_EQ(faultsNotFromHostStalls(m), 0) << log;
+}
+
 }  // namespace phri::testing

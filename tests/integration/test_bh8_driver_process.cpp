@@ -87,13 +87,7 @@ TEST(DriversLive, TrackGraspDropThroughTheHandDriverSucceedsAsWithPhriSimsHand) 
       },
       [](const nlohmann::json& r) { return faultsNotFromHostStalls(r) == 0; });
   ASSERT_FALSE(m.is_null()) << log;
-  ASSERT_TRUE(m["task_state"].is_string()) << log;
-  EXPECT_EQ(m["task_state"].get<std::string>(), "succeeded") << m["task_detail"] << "\n" << log;
-  ASSERT_TRUE(m["object_grasp_error_mm"].is_number()) << log;
-  EXPECT_LE(m["object_grasp_error_mm"].get<double>(), 20.0);  // the task's tolerance_mm
-  ASSERT_TRUE(m["object_final_to_goal_mm"].is_number());
-  EXPECT_LE(m["object_final_to_goal_mm"].get<double>(), 30.0);
-  EXPECT_EQ(faultsNotFromHostStalls(m), 0) << log;
+  expectGraspTask(m, log);
   EXPECT_NE(log.find("[run]   bh8-driver     phri/gripper/command"), std::string::npos) << log;
   std::printf("through the hand driver: grasped at t = %.2f s, %.1f mm from the hand; released at t = %.2f s, %.1f mm from the goal\n",
               m["object_grasped_s"].get<double>(), m["object_grasp_error_mm"].get<double>(), m["object_released_s"].get<double>(),

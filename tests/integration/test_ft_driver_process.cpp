@@ -80,32 +80,37 @@ TEST(FtDriverProcess, PublishesAtItsRateWithholdsASaturatedLoadAndSaysAnUnplugge
 }
 
 // The live passage (Fig 6.11, left) with `scan` through phri-urg-driver, force/raw through
-// phri-ft-driver and the platform through phri-wheel-driver, each on its emulator (14 processes):
+// phri-ft-driver, the platform through phri-wheel-driver and the arm through phri-lwa-driver, each
+// on its emulator (15 processes, every device of the mobile scenario through its driver):
 // the metrics of LiveMobile.PassageOnTheLeftOverDds (`make drivers-live` repeats it 5 times).
 // phri-sim follows the wheel driver's odometry and, without it, holds the platform where it last
 // was: a driver that halts shows as a platform that stops short, never as the model's motion.
-TEST(DriversLive, PassageThroughTheLaserForceAndWheelDriversMatchesTheOfflineRun) {
+TEST(DriversLive, PassageThroughEveryDriverMatchesTheOfflineRun) {
   const std::string out = testing::TempDir() + "phri_live_passage_urg_ft_wheel_drivers";
   std::string log;
   const json m = runWithStallRetry(
-      "DriversLive.PassageThroughTheLaserForceAndWheelDriversMatchesTheOfflineRun",
+      "DriversLive.PassageThroughEveryDriverMatchesTheOfflineRun",
       [&] {
         json r = phriRunCommand({PHRI_BIN, "run", std::string(PHRI_SOURCE_DIR) + "/config/scenarios/live_passage_left.yaml", "--out",
                                  out, "--domain", std::to_string(testDomain(93)), "--laser-device", "emulated", "--ft-device", "emulated",
-                                 "--base-device", "emulated"},
+                                 "--base-device", "emulated", "--arm-device", "emulated"},
                                 out, log);
-        if (!r.is_null()) printPassage("through the laser, force and wheel drivers", r);
+        if (!r.is_null()) printPassage("through the laser, force, wheel and arm drivers", r);
         return r;
       },
       passageClean);
   ASSERT_FALSE(m.is_null()) << log;
   expectPassageMetrics(m, log);
-  for (const char* p : {"[run]   urg-driver ", "[run]   ft-driver ", "[run]   ft-emulator ", "[run]   wheel-driver ", "[run]   wheel-emulator "})
+  // Every component's health reached the recorder (14 instances on phri/health).
+  for (const char* p : {"[run]   urg-driver ", "[run]   ft-driver ", "[run]   ft-emulator ", "[run]   wheel-driver ", "[run]   wheel-emulator ",
+                        "[run]   lwa-driver ", "[run]   lwa-emulator "})
     EXPECT_NE(log.find(p), std::string::npos) << p;
   EXPECT_EQ(log.find("[wheel-driver] halted"), std::string::npos) << log;
+  EXPECT_EQ(log.find("[lwa-driver] halted"), std::string::npos) << log;
   std::ifstream played(out + "/scenario.yaml");
   const std::string text((std::istreambuf_iterator<char>(played)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find("ft_device: external"), std::string::npos);
   EXPECT_NE(text.find("base_device: external"), std::string::npos);
+  EXPECT_NE(text.find("arm_device: external"), std::string::npos);
   EXPECT_NE(text.find("laser_device: external"), std::string::npos);
 }

@@ -24,14 +24,7 @@ TEST(LiveGrasp, AMovingHandleIsGraspedWithinToleranceAndDroppedAtTheGoal) {
   const auto m = phriRunWithStallRetry("LiveGrasp", std::string(PHRI_SOURCE_DIR) + "/config/scenarios/live_track_grasp_drop.yaml", out,
                                        testDomain(81), log);
   ASSERT_FALSE(m.is_null()) << log;
-  ASSERT_TRUE(m["task_state"].is_string()) << log;
-  EXPECT_EQ(m["task_state"].get<std::string>(), "succeeded") << m["task_detail"] << "\n" << log;
-  ASSERT_TRUE(m["object_grasp_error_mm"].is_number()) << log;
-  EXPECT_LE(m["object_grasp_error_mm"].get<double>(), 20.0);  // the task's tolerance_mm
-  ASSERT_TRUE(m["object_final_to_goal_mm"].is_number());
-  EXPECT_LE(m["object_final_to_goal_mm"].get<double>(), 30.0);
-  EXPECT_TRUE(m["object_released_s"].is_number());
-  EXPECT_EQ(faultsNotFromHostStalls(m), 0) << log;
+  expectGraspTask(m, log);
   // The object's weight on the wrist sensor: 0.3 kg x g across the grasp.
   ASSERT_TRUE(m["object_weight_step_n"].is_number());
   EXPECT_NEAR(m["object_weight_step_n"].get<double>(), 0.3 * 9.80665, 0.3);

@@ -296,7 +296,7 @@ int run(const Args& a) {
     plan.netns[kv.substr(0, eq)] = kv.substr(eq + 1);
   }
   if (sc.mobile()) {
-    if (a.arm_device != "simulated") throw std::invalid_argument("--arm-device emulated: only arm scenarios so far (not '" + sc.name + "')");
+    if (a.arm_device == "emulated") planEmulatedArm(sc, plan);
     if (a.hand_device != "simulated") throw std::invalid_argument("--hand-device emulated: only arm scenarios with grasp: (not '" + sc.name + "')");
     if (a.laser_device == "emulated") planEmulatedLaser(sc, plan);
     if (a.ft_device == "emulated") planEmulatedFt(sc, plan);
@@ -309,12 +309,7 @@ int run(const Args& a) {
   writeArmControlConfig(sc, plan);
   plan.system.components = {liveComponent(plan, "sim", "phri-sim", "scenario.yaml", 91, /*ends_run*/ true, /*stops_last*/ true),
                             liveComponent(plan, "arm_control", "phri-arm-control", "arm_control.yaml", 80)};
-  if (a.arm_device == "emulated") {
-    planEmulatedArm(sc, plan);
-    plan.system.components.insert(plan.system.components.begin() + 1,
-                                  {liveComponent(plan, "lwa_emulator", "phri-lwa-emulator", "lwa_emulator.yaml", 89, false, /*stops_last*/ true),
-                                   liveComponent(plan, "lwa_driver", "phri-lwa-driver", "lwa.yaml", 88)});
-  }
+  if (a.arm_device == "emulated") planEmulatedArm(sc, plan);
   if (a.ft_device == "emulated") {
     if (!sc.contact && !sc.sim.ft_sensor)
       throw std::invalid_argument("--ft-device emulated: '" + sc.name + "' has no wrist sensor (contact: or sim.ft_sensor:)");
@@ -418,7 +413,7 @@ void addCommands(CLI::App& app, int& rc) {
                  "simulated (phri-sim's hand) or emulated (phri-bh8-driver on phri-bh8-emulator's BarrettHand; scenarios with grasp:)")
       ->check(CLI::IsMember({"simulated", "emulated"}));
   r->add_option("--arm-device", args.arm_device,
-                 "simulated (phri-sim's drives) or emulated (phri-lwa-driver on phri-lwa-emulator's PowerCube modules; arm scenarios)")
+                 "simulated (phri-sim's drives) or emulated (phri-lwa-driver on phri-lwa-emulator's PowerCube modules)")
       ->check(CLI::IsMember({"simulated", "emulated"}));
   r->add_flag("--keep-going", args.keep_going,
               "a component that fails does not stop the others: each one's own supervision decides (as under systemd)");

@@ -183,6 +183,10 @@ double platformPathDeviation(const std::vector<TruthSample>& live, const std::ve
 
 void insertEmulatedDevices(const scenario::Scenario& sc, LivePlan& plan) {
   std::vector<launch::ComponentEntry> added;
+  if (plan.external_arm) {  // planEmulatedArm wrote their configs
+    added.push_back(liveComponent(plan, "lwa_emulator", "phri-lwa-emulator", "lwa_emulator.yaml", 89, false, /*stops_last*/ true));
+    added.push_back(liveComponent(plan, "lwa_driver", "phri-lwa-driver", "lwa.yaml", 88));
+  }
   if (plan.emulated_laser) {
     drivers::UrgEmulatorProcessParams e;
     e.serial = "pty:urg-run";

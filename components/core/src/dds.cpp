@@ -180,6 +180,8 @@ fdds::Topic* Participant::topic(const TopicSpec& spec, fdds::TypeSupport type) {
 }
 
 namespace {
+// Instances a keyed topic's endpoint keeps (components on phri/health, writers of the e-stop).
+constexpr int kMaxInstances = 256;
 template <class Qos>
 void applyCommon(const ResolvedQos& q, Qos& qos) {
   // No data sharing: its segments in /dev/shm outlive a killed process (12 after one run of the
@@ -193,6 +195,13 @@ void applyCommon(const ResolvedQos& q, Qos& qos) {
   if (q.history_depth > 0) {
     qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
     qos.history().depth = q.history_depth;
+    // Keyed topics (phri/health: one instance per component): Fast DDS keeps 10 instances by
+    // default, and a reader then rejects the 11th component's samples (a 14-component run lost
+    // two components' health). Up to kMaxInstances, each keeping its last `depth`.
+    qos.resource_limits().max_instances = kMaxInstances;
+    qos.resource_limits().max_samples_per_instance = q.history_depth;
+    qos.resource_limits().max_samples = kMaxInstances * q.history_depth;
+    qos.resource_limits().allocated_samples = std::min(qos.resource_limits().allocated_samples, qos.resource_limits().max_samples);
   } else {
     qos.history().kind = fdds::KEEP_ALL_HISTORY_QOS;
   }

@@ -1,4 +1,4 @@
-add_executable(core_tests test_config.cpp test_topics.cpp test_rate_loop.cpp test_host_stall.cpp test_latency_histogram.cpp test_writer_switches.cpp test_atomic_file.cpp test_estop.cpp test_security.cpp ${PHRI_SECURITY_INIT_SOURCES})
+add_executable(core_tests test_config.cpp test_topics.cpp test_rate_loop.cpp test_host_stall.cpp test_latency_histogram.cpp test_writer_switches.cpp test_atomic_file.cpp test_estop.cpp test_security.cpp test_dds_keyed.cpp ${PHRI_SECURITY_INIT_SOURCES})
 target_link_libraries(core_tests PRIVATE phri_core OpenSSL::Crypto GTest::gtest_main)
 target_compile_definitions(core_tests PRIVATE PHRI_SOURCE_DIR="${PHRI_SOURCE_DIR}")
 phri_target_warnings(core_tests)

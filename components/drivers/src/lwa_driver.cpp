@@ -63,7 +63,7 @@ LwaDriver::LwaDriver(CanPort& port, LwaDriverConfig config, std::function<double
                                     " already used by " + cfg_.joint_names[k]);
   }
   if (!(cfg_.command_period_s > 0) || !(cfg_.command_deadline_s > 0) || !(cfg_.reply_timeout_s > 0) ||
-      !(cfg_.module_silent_s > 0))
+      !(cfg_.module_silent_s > 0) || !(cfg_.setup_reply_timeout_s > 0))
     throw std::invalid_argument("LWA driver: expected positive periods, deadlines and timeouts");
   if (cfg_.max_skipped_commands < 0)
     throw std::invalid_argument("LWA driver: max_skipped_commands: expected >= 0, got " + std::to_string(cfg_.max_skipped_commands));
@@ -125,7 +125,7 @@ bool LwaDriver::request(const CanFrame& f, int joint, pc::Reply& reply, double t
 }
 
 void LwaDriver::start() {
-  const double t = std::max(0.05, cfg_.reply_timeout_s);
+  const double t = std::max(cfg_.setup_reply_timeout_s, cfg_.reply_timeout_s);
   for (int j = 0; j < nq(); ++j) {
     const int a = cfg_.addresses[static_cast<std::size_t>(j)];
     const auto& lim = cfg_.limits[static_cast<std::size_t>(j)];
@@ -177,15 +177,15 @@ void LwaDriver::home() {
     const int a = cfg_.addresses[static_cast<std::size_t>(j)];
     pc::Reply r;
     std::string why;
-    if (!request(pc::getParam(a, pc::Param::CubeState), j, r, 0.05, why))
+    if (!request(pc::getParam(a, pc::Param::CubeState), j, r, cfg_.setup_reply_timeout_s, why))
       throw std::runtime_error("LWA driver: homing " + jointName(j) + ": " + why);
     if (r.value_u & pc::state::kHomeOk) continue;
-    if (!request(pc::home(a), j, r, 0.05, why)) throw std::runtime_error("LWA driver: homing " + jointName(j) + ": " + why);
+    if (!request(pc::home(a), j, r, cfg_.setup_reply_timeout_s, why)) throw std::runtime_error("LWA driver: homing " + jointName(j) + ": " + why);
     const double until = clock_() + cfg_.homing_timeout_s;
     for (;;) {
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
       port_.send(pc::watchdogRefreshAll());
-      if (!request(pc::getParam(a, pc::Param::CubeState), j, r, 0.05, why))
+      if (!request(pc::getParam(a, pc::Param::CubeState), j, r, cfg_.setup_reply_timeout_s, why))
         throw std::runtime_error("LWA driver: homing " + jointName(j) + ": " + why);
       if (r.value_u & pc::state::kStopping)
         throw std::runtime_error("LWA driver: homing " + jointName(j) + ": " + pc::describeState(r.value_u));
@@ -422,7 +422,7 @@ bool LwaDriver::reset(std::string& why) {
   for (int j = 0; j < nq(); ++j) {
     const int a = cfg_.addresses[static_cast<std::size_t>(j)];
     pc::Reply r;
-    if (!request(pc::reset(a), j, r, 0.05, why) || !request(pc::getParam(a, pc::Param::CubeState), j, r, 0.05, why)) {
+    if (!request(pc::reset(a), j, r, cfg_.setup_reply_timeout_s, why) || !request(pc::getParam(a, pc::Param::CubeState), j, r, cfg_.setup_reply_timeout_s, why)) {
       why = jointName(j) + ": " + why;
       return false;
     }

@@ -385,7 +385,7 @@ TEST_F(LwaOverTheTestBus, StartNamesTheModuleThatIsMissing) {
     d.start();
     FAIL() << "expected an error";
   } catch (const std::runtime_error& e) {
-    EXPECT_STREQ(e.what(), "LWA driver: joint7 (module 7): DefAddress request: no reply within 50 ms on test-bus:a");
+    EXPECT_STREQ(e.what(), "LWA driver: joint7 (module 7): DefAddress request: no reply within 500 ms on test-bus:a");
   }
 }
 

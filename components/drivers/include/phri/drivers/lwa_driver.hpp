@@ -34,6 +34,9 @@ struct LwaDriverConfig {
   double module_silent_s = 0.03;              // a module unanswered this long: halt (one deadline)
   double homing_timeout_s = 10.0;
   double startup_timeout_s = 0.0;             // the first module's first answer may take this long (booting)
+  // Set-up's requests (start, home, reset; not the loop's) wait this long for each reply: a busy
+  // host delays them (15 processes starting on two cores: a homing reply took more than 50 ms).
+  double setup_reply_timeout_s = 0.5;
   double tolerance = 1e-6;                    // relative slack on the limits, as phri-sim's
   bool enable_module_watchdog = true;         // the modules halt on their own when the driver falls silent
 };
