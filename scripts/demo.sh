@@ -12,3 +12,7 @@ done
 echo "== live: the human-guided walk (config/scenarios/demo.yaml): phri-sim, phri-arm-control,"
 echo "   phri-base-control and phri-force-sensing over loopback DDS"
 "$phri" run config/scenarios/demo.yaml --out "$out/live"
+echo "== live through the drivers: the passage of Fig 6.11 with the laser, the wrist sensor, the"
+echo "   wheels and the arm each through its driver on its device emulator (docs/drivers.md)"
+"$phri" run config/scenarios/live_passage_left.yaml --out "$out/live_drivers" \
+  --laser-device emulated --ft-device emulated --base-device emulated --arm-device emulated
