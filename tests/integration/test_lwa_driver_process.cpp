@@ -1,5 +1,6 @@
 // phri-lwa-driver as a process: the closed loop of config/systems/emulated_robot.yaml (arm control
-// -> driver -> emulated PowerCube modules -> joint states -> arm control), and the arm's bus
+// -> driver -> emulated PowerCube modules -> joint states -> arm control; the wheels' and the hand's
+// drivers beside it), and the arm's bus
 // unplugged mid-run (the emulator killed): the driver halts and says why, the arm controller
 // holds for its stale joint state, nothing crashes.
 #include "live_metrics.hpp"
@@ -10,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <csignal>
+#include <regex>
 #include <sstream>
 #include <sys/wait.h>
 #include <thread>
@@ -57,6 +59,13 @@ TEST(LwaDriverProcess, ClosesTheLoopThroughTheEmulatedModules) {
   double moved = 0;
   for (std::size_t j = 0; j < 7; ++j) moved = std::max(moved, std::abs(q[j] - start_deg[j] * M_PI / 180));
   EXPECT_GT(moved, 0.05) << out;
+  // The platform crept ahead through the wheel driver (20 mm/s for seconds), and the hand closed
+  // on its emulated object through the BH8 driver.
+  std::smatch mx;
+  ASSERT_TRUE(std::regex_search(out, mx, std::regex(R"(\[wheel-driver\] stopped: odometry x ([0-9.]+) mm)"))) << out;
+  EXPECT_GT(std::stod(mx[1]), 40.0) << out;
+  EXPECT_NE(out.find("[bh8-driver] close (sequence 1) done: "), std::string::npos) << out;
+  EXPECT_NE(out.find(", grasped"), std::string::npos) << out;
 }
 
 TEST(LwaDriverProcess, AnUnpluggedBusHaltsTheDriverAndTheArmHolds) {
