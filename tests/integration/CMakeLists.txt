@@ -4,7 +4,8 @@ add_executable(integration_tests test_deadline_after_sigkill.cpp test_launcher.c
 target_link_libraries(integration_tests PRIVATE phri_core_config nlohmann_json::nlohmann_json phri_camera opencv_imgcodecs GTest::gtest_main)
 target_compile_definitions(integration_tests PRIVATE
   PHRI_SOURCE_DIR="${PHRI_SOURCE_DIR}" PHRI_BIN="$<TARGET_FILE:phri>"
-  PHRI_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}" PHRI_RETRY_LOG="${CMAKE_BINARY_DIR}/test-retries.log")
+  PHRI_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}" PHRI_RETRY_LOG="${CMAKE_BINARY_DIR}/test-retries.log"
+  PHRI_NPM_DIR="${CMAKE_BINARY_DIR}/npm")
 phri_target_warnings(integration_tests)
 add_dependencies(integration_tests phri phri-arm-control phri-sim phri-base-control phri-force-sensing phri-perception
                  phri-supervisor phri-speech phri-lwa-driver phri-lwa-emulator phri-urg-driver phri-urg-emulator phri-ft-driver phri-ft-emulator

@@ -96,6 +96,8 @@ const std::map<std::string, TypeOps>& typeOps() {
   static const std::map<std::string, TypeOps> m = {
       {"sensor_msgs::msg::JointState", ops<sensor_msgs::msg::JointStatePubSubType>()},
       {"sensor_msgs::msg::LaserScan", ops<sensor_msgs::msg::LaserScanPubSubType>()},
+      {"sensor_msgs::msg::Image", ops<sensor_msgs::msg::ImagePubSubType>()},
+      {"sensor_msgs::msg::CameraInfo", ops<sensor_msgs::msg::CameraInfoPubSubType>()},
       {"geometry_msgs::msg::Twist", ops<geometry_msgs::msg::TwistPubSubType>()},
       {"geometry_msgs::msg::TwistStamped", ops<geometry_msgs::msg::TwistStampedPubSubType>()},
       {"geometry_msgs::msg::WrenchStamped", ops<geometry_msgs::msg::WrenchStampedPubSubType>()},

@@ -34,6 +34,16 @@ inline const std::map<std::string, RosType>& rosTypes() {
         "std_msgs/Header header\nfloat32 angle_min\nfloat32 angle_max\nfloat32 angle_increment\nfloat32 time_increment\n"
         "float32 scan_time\nfloat32 range_min\nfloat32 range_max\nfloat32[] ranges\nfloat32[] intensities" +
             kSep + kHeader + kSep + kTime}},
+      {"sensor_msgs::msg::Image",
+       {"sensor_msgs/msg/Image",
+        "std_msgs/Header header\nuint32 height\nuint32 width\nstring encoding\nuint8 is_bigendian\nuint32 step\nuint8[] data" +
+            kSep + kHeader + kSep + kTime}},
+      {"sensor_msgs::msg::CameraInfo",
+       {"sensor_msgs/msg/CameraInfo",
+        "std_msgs/Header header\nuint32 height\nuint32 width\nstring distortion_model\nfloat64[] d\nfloat64[9] k\n"
+        "float64[9] r\nfloat64[12] p\nuint32 binning_x\nuint32 binning_y\nRegionOfInterest roi" +
+            kSep + kHeader + kSep + kTime + kSep +
+            "MSG: sensor_msgs/RegionOfInterest\nuint32 x_offset\nuint32 y_offset\nuint32 height\nuint32 width\nbool do_rectify"}},
       {"geometry_msgs::msg::Twist", {"geometry_msgs/msg/Twist", "Vector3 linear\nVector3 angular" + kSep + kVector3}},
       {"geometry_msgs::msg::TwistStamped",
        {"geometry_msgs/msg/TwistStamped",

@@ -95,6 +95,8 @@ const std::map<std::string, ReaderFactory>& readerFactories() {
   static const std::map<std::string, ReaderFactory> m = {
       entry<sensor_msgs::msg::JointStatePubSubType>("sensor_msgs::msg::JointState"),
       entry<sensor_msgs::msg::LaserScanPubSubType>("sensor_msgs::msg::LaserScan"),
+      entry<sensor_msgs::msg::ImagePubSubType>("sensor_msgs::msg::Image"),
+      entry<sensor_msgs::msg::CameraInfoPubSubType>("sensor_msgs::msg::CameraInfo"),
       entry<geometry_msgs::msg::TwistPubSubType>("geometry_msgs::msg::Twist"),
       entry<geometry_msgs::msg::TwistStampedPubSubType>("geometry_msgs::msg::TwistStamped"),
       entry<geometry_msgs::msg::WrenchStampedPubSubType>("geometry_msgs::msg::WrenchStamped"),

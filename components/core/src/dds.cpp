@@ -219,6 +219,10 @@ fdds::DataWriterQos writerQos(const ResolvedQos& q, const fdds::DataWriterQos& b
   if (q.lease_s > 0) qos.liveliness().announcement_period = eprosima::fastrtps::Duration_t(q.lease_s / 3);
   // Control topics reuse preallocated sample memory.
   qos.endpoint().history_memory_policy = eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
+  if (q.large_samples) {
+    qos.publish_mode().kind = fdds::ASYNCHRONOUS_PUBLISH_MODE;
+    qos.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0.02);
+  }
   return qos;
 }
 

@@ -43,6 +43,15 @@ const std::vector<TopicSpec> kTable = {
      R::BestEffort, D::Volatile, 1, 5, 0, "look_at: pan and tilt, speed-limited by the sender; newest only"},
     {"phri/perception/neck_state", "phri::msg::NeckJoints", "phri-sim, neck driver", "phri-perception", 30,
      R::BestEffort, D::Volatile, 1, 5, 0, "the neck's measured angles: where the cameras look, for every frame"},
+    {"phri/perception/left/image_raw", "sensor_msgs::msg::Image", "phri-perception", "monitors (ROS 2 image viewers)", 0,
+     R::Reliable, D::Volatile, 1, 0, 0,
+     "the left camera's raw image at perception's monitor_images_hz (off by default); no controller reads it", true},
+    {"phri/perception/left/camera_info", "sensor_msgs::msg::CameraInfo", "phri-perception", "monitors (ROS 2 image viewers)", 0,
+     R::Reliable, D::Volatile, 1, 0, 0, "the left camera's calibration and rectification, with each left image", true},
+    {"phri/perception/right/image_raw", "sensor_msgs::msg::Image", "phri-perception", "monitors (ROS 2 image viewers)", 0,
+     R::Reliable, D::Volatile, 1, 0, 0, "the right camera's raw image, with the left one", true},
+    {"phri/perception/right/camera_info", "sensor_msgs::msg::CameraInfo", "phri-perception", "monitors (ROS 2 image viewers)", 0,
+     R::Reliable, D::Volatile, 1, 0, 0, "the right camera's calibration and rectification (P: -fx baseline in m)", true},
     {"phri/perception/status", "phri::msg::PerceptionStatus", "phri-perception", "phri-supervisor, monitors", 2,
      R::Reliable, D::Volatile, 1, 3, 0, "frames processed, skipped and why, latency: nothing lost silently"},
     {"phri/gripper/command", "phri::msg::GripperCommand", "phri-supervisor", "phri-sim, phri-bh8-driver", 0,
@@ -119,6 +128,7 @@ ResolvedQos resolveQos(const TopicSpec& spec, double rate_hz) {
   q.reliability = spec.reliability;
   q.durability = spec.durability;
   q.history_depth = spec.history_depth;
+  q.large_samples = spec.large_samples;
   if (rate > 0) {
     q.deadline_s = spec.deadline_periods / rate;
     q.lease_s = spec.lease_periods / rate;

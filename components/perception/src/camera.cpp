@@ -121,4 +121,22 @@ Rectification rectify(const StereoCalibration& c) {
   return r;
 }
 
+CameraInfoData cameraInfo(const StereoCalibration& c, const Rectification& rect, bool right) {
+  const CameraIntrinsics& cam = right ? c.right : c.left;
+  const cv::Matx33d& R = right ? rect.R2 : rect.R1;
+  const cv::Matx34d& P = right ? rect.P2 : rect.P1;
+  CameraInfoData i;
+  i.width_px = cam.width_px, i.height_px = cam.height_px;
+  for (int j = 0; j < 5; ++j) i.d[static_cast<std::size_t>(j)] = cam.distortion[j];
+  for (int row = 0; row < 3; ++row)
+    for (int col = 0; col < 3; ++col) {
+      i.k[static_cast<std::size_t>(3 * row + col)] = cam.K(row, col);
+      i.r[static_cast<std::size_t>(3 * row + col)] = R(row, col);
+    }
+  for (int row = 0; row < 3; ++row)
+    for (int col = 0; col < 4; ++col) i.p[static_cast<std::size_t>(4 * row + col)] = P(row, col);
+  i.p[3] /= 1000.0, i.p[7] /= 1000.0;  // mm -> m, as ROS
+  return i;
+}
+
 }  // namespace phri::perception

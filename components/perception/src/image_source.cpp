@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <tuple>
 
 namespace phri::perception {
 
@@ -91,7 +92,49 @@ class FileSource : public ImageSource {
   long frame_ = 0;
 };
 
+class VideoSource : public ImageSource {
+ public:
+  VideoSource(const std::string& lf, const std::string& rf, bool loop, double rate_hz) : lf_(lf), rf_(rf), loop_(loop), period_(1.0 / rate_hz) {
+    for (auto [cap, f, side] : {std::tuple{&left_, lf, "left"}, std::tuple{&right_, rf, "right"}}) {
+      if (!std::filesystem::is_regular_file(f)) throw CameraError(f + ": no such video file (" + side + ")");
+      if (!cap->open(f, cv::CAP_ANY)) throw CameraError(f + ": cannot be opened as a video (" + side + ")");
+    }
+    auto sizeOf = [](cv::VideoCapture& c) {
+      return cv::Size(static_cast<int>(c.get(cv::CAP_PROP_FRAME_WIDTH)), static_cast<int>(c.get(cv::CAP_PROP_FRAME_HEIGHT)));
+    };
+    size_ = sizeOf(left_);
+    if (sizeOf(right_) != size_)
+      throw CameraError(rf + ": expected " + std::to_string(size_.width) + "x" + std::to_string(size_.height) + " frames as " + lf +
+                        ", got " + std::to_string(sizeOf(right_).width) + "x" + std::to_string(sizeOf(right_).height));
+  }
+  cv::Size size() const override { return size_; }
+  GrabStatus grab(cv::Mat& l, cv::Mat& r, double& exposure_s) override {
+    bool gl = left_.grab(), gr = right_.grab();
+    if ((!gl || !gr) && loop_ && frame_ > 0) {
+      left_.set(cv::CAP_PROP_POS_FRAMES, 0), right_.set(cv::CAP_PROP_POS_FRAMES, 0);
+      gl = left_.grab(), gr = right_.grab();
+    }
+    if (!gl || !gr) return GrabStatus::EndOfStream;
+    exposure_s = static_cast<double>(frame_++) * period_;
+    if (!left_.retrieve(l) || !right_.retrieve(r) || l.empty() || r.empty()) return GrabStatus::Corrupt;
+    return GrabStatus::Ok;
+  }
+  std::string describe() const override { return "videos " + lf_ + " + " + rf_; }
+
+ private:
+  std::string lf_, rf_;
+  bool loop_;
+  double period_;
+  cv::VideoCapture left_, right_;
+  cv::Size size_;
+  long frame_ = 0;
+};
+
 }  // namespace
+
+std::unique_ptr<ImageSource> openVideo(const std::string& left_file, const std::string& right_file, bool loop, double rate_hz) {
+  return std::make_unique<VideoSource>(left_file, right_file, loop, rate_hz);
+}
 
 std::unique_ptr<ImageSource> openV4l2(int left_device, int right_device, int width_px, int height_px) {
   return std::make_unique<V4l2Source>(left_device, right_device, width_px, height_px);

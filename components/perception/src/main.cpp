@@ -14,7 +14,12 @@
 #include <phri_msgs/commonPubSubTypes.h>
 #include <phri_msgs/simPubSubTypes.h>
 
+#include <optional>
+#include <tuple>
+
 #include <opencv2/imgproc.hpp>
+
+#include <cstring>
 
 namespace {
 using namespace phri;
@@ -95,6 +100,63 @@ cv::Vec3b colourOf(const perception::ColorClass& c) {
   return bgr.at<cv::Vec3b>(0, 0);
 }
 
+// The cameras' raw images and calibrations as ROS 2's sensor_msgs for monitoring, at a low rate
+// (monitor_images_hz; none by default): one copy of each image per publication, off the obstacles'
+// path (written after them).
+class ImageMonitor {
+ public:
+  ImageMonitor(phri::dds::Participant& p, const perception::StereoCalibration& c, double rate_hz)
+      : period_(1.0 / rate_hz),
+        image_l_(p, "phri/perception/left/image_raw"),
+        image_r_(p, "phri/perception/right/image_raw"),
+        info_l_(p, "phri/perception/left/camera_info"),
+        info_r_(p, "phri/perception/right/camera_info") {
+    const perception::Rectification rect = perception::rectify(c);
+    fill(info_lm_, perception::cameraInfo(c, rect, false), "left_camera_optical");
+    fill(info_rm_, perception::cameraInfo(c, rect, true), "right_camera_optical");
+    img_lm_.header().frame_id("left_camera_optical"), img_rm_.header().frame_id("right_camera_optical");
+  }
+  // Publishes the pair when due; false for an image that is not 8-bit BGR (skipped, said by the caller).
+  bool offer(const cv::Mat& l, const cv::Mat& r, double exposure_s, double now_s) {
+    if (now_s < next_s_) return true;
+    next_s_ = std::max(next_s_ + period_, now_s);
+    if (l.type() != CV_8UC3 || r.type() != CV_8UC3) return false;
+    for (auto [img, m, info, w, wi] : {std::tuple{&l, &img_lm_, &info_lm_, &image_l_, &info_l_}, std::tuple{&r, &img_rm_, &info_rm_, &image_r_, &info_r_}}) {
+      copy(*img, *m);
+      setTime(m->header().stamp(), exposure_s), setTime(info->header().stamp(), exposure_s);
+      w->write(*m), wi->write(*info);
+    }
+    ++published_;
+    return true;
+  }
+  std::uint32_t published() const { return published_; }
+
+ private:
+  static void fill(sensor_msgs::msg::CameraInfo& m, const perception::CameraInfoData& i, const char* frame) {
+    m.header().frame_id(frame);
+    m.width(static_cast<std::uint32_t>(i.width_px)), m.height(static_cast<std::uint32_t>(i.height_px));
+    m.distortion_model("plumb_bob");
+    m.d().assign(i.d.begin(), i.d.end());
+    std::copy(i.k.begin(), i.k.end(), m.k().begin());
+    std::copy(i.r.begin(), i.r.end(), m.r().begin());
+    std::copy(i.p.begin(), i.p.end(), m.p().begin());
+  }
+  static void copy(const cv::Mat& img, sensor_msgs::msg::Image& m) {
+    m.width(static_cast<std::uint32_t>(img.cols)), m.height(static_cast<std::uint32_t>(img.rows));
+    m.encoding("bgr8"), m.is_bigendian(0);
+    const std::size_t row = static_cast<std::size_t>(img.cols) * 3;
+    m.step(static_cast<std::uint32_t>(row));
+    m.data().resize(row * static_cast<std::size_t>(img.rows));
+    for (int y = 0; y < img.rows; ++y) std::memcpy(m.data().data() + row * static_cast<std::size_t>(y), img.ptr(y), row);
+  }
+  double period_, next_s_ = 0;
+  std::uint32_t published_ = 0;
+  phri::dds::Writer<sensor_msgs::msg::ImagePubSubType> image_l_, image_r_;
+  phri::dds::Writer<sensor_msgs::msg::CameraInfoPubSubType> info_l_, info_r_;
+  sensor_msgs::msg::Image img_lm_, img_rm_;
+  sensor_msgs::msg::CameraInfo info_lm_, info_rm_;
+};
+
 class PerceptionComponent : public Component {
  public:
   explicit PerceptionComponent(ProcessContext& ctx)
@@ -130,6 +192,9 @@ class PerceptionComponent : public Component {
       case perception::SourceKind::Files:
         source_ = perception::openFiles(params_.source.folder, params_.source.loop, params_.rate_hz);
         break;
+      case perception::SourceKind::Video:
+        source_ = perception::openVideo(params_.source.left_video, params_.source.right_video, params_.source.loop, params_.rate_hz);
+        break;
     }
     if (source_->size().area() > 0) perception::checkResolution(calib_, source_->size().width, source_->size().height);
     logger_->info("source: {}; calibration: {} ({:.2f} px reprojection error)", source_->describe(), calib_.source,
@@ -137,6 +202,11 @@ class PerceptionComponent : public Component {
     obs_.header().frame_id("arm_base"), obj_.header().frame_id("arm_base"), per_.header().frame_id("arm_base");
     dets_.reserve(64), points_.reserve(128);
     cmd_ = perception::lookAtAngles(params_.neck, restGaze());
+    if (params_.monitor_images_hz > 0) {
+      monitor_.emplace(ctx.participant, calib_, params_.monitor_images_hz);
+      logger_->info("monitoring: both cameras' images and calibrations on phri/perception/{{left,right}}/{{image_raw,camera_info}} at {} Hz",
+                    params_.monitor_images_hz);
+    }
   }
 
   double rateHz() const override { return params_.rate_hz; }
@@ -194,6 +264,11 @@ class PerceptionComponent : public Component {
       if (!seeing) logger_->warn("no usable frame for {:.2f} s: phri/perception/arm_obstacles silent until one comes", params_.tracking.persistence_s);
       else if (frames_ > 1) logger_->info("frames usable again: publishing");
       seeing_ = seeing;
+    }
+    if (monitor_ && g == perception::GrabStatus::Ok && fs == perception::FrameStatus::Ok &&
+        !monitor_->offer(left_, right_, exposure_s, now_s) && !monitor_said_) {
+      logger_->warn("monitoring: images of type {} not sent (expected 8-bit BGR)", left_.type());
+      monitor_said_ = true;
     }
     steerNeck(q);
     if (++ticks_ % std::max(1, static_cast<int>(params_.rate_hz / 2)) == 0) publishStatus();
@@ -287,6 +362,8 @@ class PerceptionComponent : public Component {
   perception::Tracker tracker_;
   std::unique_ptr<perception::ImageSource> source_;
   SimulatorSource* sim_ = nullptr;
+  std::optional<ImageMonitor> monitor_;
+  bool monitor_said_ = false;
   int obstacle_cls_ = -1, look_cls_ = -1;
   std::optional<perception::Track> look_;
   phri::dds::Reader<phri::msg::NeckJointsPubSubType> neck_state_;

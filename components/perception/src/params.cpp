@@ -1,5 +1,6 @@
 #include "phri/perception/params.hpp"
 
+#include <algorithm>
 #include <filesystem>
 
 namespace phri::perception {
@@ -90,6 +91,8 @@ void SourceParams::fields(A& a) {
   a.optional("left_device", left_device);
   a.optional("right_device", right_device);
   a.optional("folder", folder);
+  a.optional("left_video", left_video);
+  a.optional("right_video", right_video);
   a.optional("loop", loop);
   a.optional("robot", robot);
   a.optional("link_radius_mm", link_radius_mm);
@@ -108,6 +111,7 @@ void PerceptionParams::fields(A& a) {
   a.optional("look_at", look_at);
   a.optional("rest_gaze_mm", rest_gaze_mm);
   a.optional("source", source);
+  a.optional("monitor_images_hz", monitor_images_hz);
 }
 PHRI_CONFIG_FIELDS(PerceptionParams)
 
@@ -128,6 +132,11 @@ config::Issues PerceptionParams::validate() const {
   for (const auto& c : classes) found = found || c.name == look_at;
   requireThat(is, found, "look_at", "expected \"\" or a class name, got '" + look_at + "'");
   requireThat(is, source.kind != SourceKind::Files || !source.folder.empty(), "source.folder", "expected a folder for kind files");
+  requireThat(is, source.kind != SourceKind::Video || !source.left_video.empty(), "source.left_video", "expected a video file for kind video");
+  requireThat(is, source.kind != SourceKind::Video || !source.right_video.empty(), "source.right_video", "expected a video file for kind video");
+  requireThat(is, monitor_images_hz >= 0 && monitor_images_hz <= std::min(10.0, rate_hz), "monitor_images_hz",
+              "expected a value in [0, " + formatNumber(std::min(10.0, rate_hz)) + "] (at most rate_hz and 10), got " +
+                  formatNumber(monitor_images_hz));
   return is;
 }
 
@@ -136,6 +145,8 @@ PerceptionParams loadPerceptionParams(const std::string& file) {
   p.file = file;
   if (!p.calibration.empty() && std::filesystem::path(p.calibration).is_relative())
     p.calibration = (std::filesystem::path(file).parent_path() / p.calibration).string();
+  for (std::string* v : {&p.source.left_video, &p.source.right_video})
+    if (!v->empty() && std::filesystem::path(*v).is_relative()) *v = (std::filesystem::path(file).parent_path() / *v).string();
   if (!p.source.robot.empty() && std::filesystem::path(p.source.robot).is_relative())
     p.source.robot = (std::filesystem::path(file).parent_path() / p.source.robot).string();
   if (!p.source.folder.empty() && std::filesystem::path(p.source.folder).is_relative())

@@ -105,6 +105,48 @@ TEST(Rectification, TriangulationInvertsProjection) {
   }
 }
 
+// ROS's CameraInfo of the pair: P projects rectified points (metres) so that the disparity is
+// fx * baseline / Z, the rows agree with cv::undistortPoints, and K, D are the raw cameras'.
+TEST(Rectification, CameraInfoFollowsRosConventions) {
+  const StereoCalibration c = idealStereo(640, 480, 50, 150, {-0.08, 0.015, 0, 0, 0});
+  const Rectification r = rectify(c);
+  const CameraInfoData L = cameraInfo(c, r, false), R = cameraInfo(c, r, true);
+  EXPECT_EQ(L.width_px, 640);
+  EXPECT_EQ(L.height_px, 480);
+  EXPECT_EQ(L.k[0], c.left.K(0, 0));
+  EXPECT_EQ(L.k[2], c.left.K(0, 2));
+  EXPECT_EQ(L.k[8], 1.0);
+  EXPECT_EQ(L.d[0], -0.08);
+  EXPECT_EQ(L.d[1], 0.015);
+  EXPECT_EQ(L.p[3], 0.0);
+  EXPECT_NEAR(R.p[3], -R.p[0] * 0.150, 1e-9);  // Tx = -fx' B, B in metres
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> U(-1, 1);
+  for (int i = 0; i < 50; ++i) {
+    const double z = 800 + 600 * (U(rng) + 1);
+    const cv::Point3d p(U(rng) * 0.3 * z, U(rng) * 0.2 * z, z);
+    std::vector<cv::Point2d> pl, pr, ql, qr;
+    cv::projectPoints(std::vector<cv::Point3d>{p}, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0), c.left.K, c.left.distortion, pl);
+    cv::Vec3d rvec;
+    cv::Rodrigues(c.R, rvec);
+    cv::projectPoints(std::vector<cv::Point3d>{p}, rvec, c.T, c.right.K, c.right.distortion, pr);
+    cv::undistortPoints(pl, ql, c.left.K, c.left.distortion, r.R1, r.P1);
+    cv::undistortPoints(pr, qr, c.right.K, c.right.distortion, r.R2, r.P2);
+    // The point in the rectified left frame, metres; through each P as a ROS stereo tool would.
+    const cv::Vec3d x = r.R1 * cv::Vec3d(p.x, p.y, p.z) / 1000.0;
+    auto project = [&](const CameraInfoData& ci) {
+      const double u = ci.p[0] * x[0] + ci.p[1] * x[1] + ci.p[2] * x[2] + ci.p[3];
+      const double v = ci.p[4] * x[0] + ci.p[5] * x[1] + ci.p[6] * x[2] + ci.p[7];
+      const double w = ci.p[8] * x[0] + ci.p[9] * x[1] + ci.p[10] * x[2] + ci.p[11];
+      return cv::Point2d(u / w, v / w);
+    };
+    EXPECT_NEAR(project(L).x, ql[0].x, 1e-3);
+    EXPECT_NEAR(project(L).y, ql[0].y, 1e-3);
+    EXPECT_NEAR(project(R).x, qr[0].x, 1e-3);
+    EXPECT_NEAR(project(R).y, qr[0].y, 1e-3);
+  }
+}
+
 // Property: for random targets in front of the neck, look_at puts them on the optical axis.
 TEST(Neck, LookAtCentresTheTarget) {
   NeckParams p;
@@ -183,4 +225,6 @@ TEST(ShippedConfig, UnknownKeysAndBadValuesNameFileLineAndKey) {
             "p.yaml:2: classes[0].role: expected target, obstacle, person or handle, got 'wall'");
   EXPECT_EQ(err(cls + "look_at: target\n"), "p.yaml:3: look_at: expected \"\" or a class name, got 'target'");
   EXPECT_EQ(err(cls + "morphology_px: 4\n"), "p.yaml:3: morphology_px: expected an odd number in 1..15, got 4");
+  EXPECT_EQ(err(cls + "look_at: \"\"\nrate_hz: 5\nmonitor_images_hz: 6\n"),
+            "p.yaml:5: monitor_images_hz: expected a value in [0, 5] (at most rate_hz and 10), got 6");
 }

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
 
 #include <filesystem>
 #include <fstream>
@@ -54,6 +55,37 @@ TEST(ImageSources, FilesGiveCorruptFramesAndTheEnd) {
   EXPECT_NEAR(t, 2.0 / 30, 1e-12);
   EXPECT_EQ(src->grab(l, r, t), GrabStatus::EndOfStream);
   EXPECT_STREQ(toString(GrabStatus::Corrupt), "corrupt frame");
+}
+
+// Two videos (MJPEG in AVI: OpenCV's own codec, no external library) play frame by frame, end, and
+// loop; a missing file, one that is no video, and videos of two sizes are set-up errors.
+TEST(ImageSources, VideosPlayFrameByFrameEndAndLoop) {
+  const std::string d = tmpDir("video");
+  for (auto [name, size] : {std::pair{"/l.avi", cv::Size(640, 480)}, std::pair{"/r.avi", cv::Size(640, 480)},
+                            std::pair{"/small.avi", cv::Size(320, 240)}}) {
+    cv::VideoWriter w(d + name, cv::CAP_OPENCV_MJPEG, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 30, size);
+    ASSERT_TRUE(w.isOpened()) << name;
+    for (int i = 0; i < 5; ++i) w.write(cv::Mat(size, CV_8UC3, cv::Scalar(40 * i, 90, 200 - 30 * i)));
+  }
+  auto src = openVideo(d + "/l.avi", d + "/r.avi", false, 30);
+  EXPECT_EQ(src->size(), cv::Size(640, 480));
+  cv::Mat l, r;
+  double t = -1;
+  for (int i = 0; i < 5; ++i) {
+    ASSERT_EQ(src->grab(l, r, t), GrabStatus::Ok) << i;
+    EXPECT_NEAR(t, i / 30.0, 1e-12);
+    EXPECT_EQ(l.size(), cv::Size(640, 480));
+    EXPECT_NEAR(l.at<cv::Vec3b>(240, 320)[0], 40 * i, 4) << i;  // JPEG: a few levels off
+  }
+  EXPECT_EQ(src->grab(l, r, t), GrabStatus::EndOfStream);
+  auto looped = openVideo(d + "/l.avi", d + "/r.avi", true, 30);
+  for (int i = 0; i < 12; ++i) ASSERT_EQ(looped->grab(l, r, t), GrabStatus::Ok) << i;
+  EXPECT_NEAR(l.at<cv::Vec3b>(240, 320)[0], 40, 4);  // frame 1 of the third pass
+  EXPECT_EQ(errorOf([&] { openVideo(d + "/none.avi", d + "/r.avi", false, 30); }), d + "/none.avi: no such video file (left)");
+  std::ofstream(d + "/junk.avi") << "not a video";
+  EXPECT_EQ(errorOf([&] { openVideo(d + "/l.avi", d + "/junk.avi", false, 30); }), d + "/junk.avi: cannot be opened as a video (right)");
+  EXPECT_EQ(errorOf([&] { openVideo(d + "/l.avi", d + "/small.avi", false, 30); }),
+            d + "/small.avi: expected 640x480 frames as " + d + "/l.avi, got 320x240");
 }
 
 // A long track becomes points spaced by at most their radius along its axis, each covering its part.

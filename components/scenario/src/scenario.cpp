@@ -108,6 +108,7 @@ void SimSpec::fields(A& r) {
   r.optional("ft_device", ft_device);
   r.optional("base_device", base_device);
   r.optional("hand_device", hand_device);
+  r.optional("neck", neck);
 }
 config::Issues SimSpec::validate() const {
   config::Issues is;

@@ -203,7 +203,9 @@ class ArmStage : public Stage {
         ft_(sensor_.value_or(sim::FtSensorParams{}), sc.noise.seed + 3),
         wrench_(ctx.participant, scenario::wrenchTopic(sc), sensor_ ? sensor_->rate_hz : 0.0),
         neck_cmd_(ctx.participant, "phri/perception/neck_command"),
-        neck_state_(ctx.participant, "phri/perception/neck_state", sc.sim.obstacle_rate_hz) {
+        neck_state_(ctx.participant, "phri/perception/neck_state", sc.sim.obstacle_rate_hz),
+        neck_sim_(sc.sim.neck),
+        logger_(ctx.logger) {
     if (sc.sim.arm_obstacles_from == scenario::ObstacleSource::Images) seen_.emplace(ctx.participant, "phri/perception/arm_obstacles");
     if (sc.grasp)
       grasp_.emplace(ctx, *sc.grasp, sc.task.target, model, 1.0 / sc.sim.rate_hz, sc.sim.hand_device == scenario::DeviceSource::External);
@@ -227,13 +229,13 @@ class ArmStage : public Stage {
     return m;
   }
 
-  void step(const ArmPlayer& arm, double /*dt*/, long tick) override {
+  void step(const ArmPlayer& arm, double dt, long tick) override {
     if (asker_) asker_->step();
     if (truth_due_(tick)) publishTruth(arm);
     if (task_due_(tick)) publishTask(arm);
     // From images, phri-perception sees them: phri-sim publishes only the truth and the neck.
     if (obstacles_due_(tick) && sc_.sim.arm_obstacles_from == scenario::ObstacleSource::Truth) publishObstacles(arm);
-    if (obstacles_due_(tick)) echoNeck();
+    stepNeck(obstacles_due_(tick), dt);
     if (grasp_) grasp_->step(arm, grasp_due_(tick));
     if (wrench_due_(tick) && sensor_) publishWrench(arm);
   }
@@ -299,9 +301,25 @@ class ArmStage : public Stage {
     wrench_.write(wr_);
   }
 
-  // The neck reaches what phri-perception commands (it limits the speed itself) and reports it.
-  void echoNeck() {
-    if (!neck_cmd_.latest(neck_)) return;
+  // The neck follows phri-perception's newest command within its limits and reports its angles
+  // at the obstacle rate; before the first command nobody looks, and it starts where it is first
+  // pointed.
+  void stepNeck(bool due, double dt) {
+    if (due && neck_cmd_.latest(neck_)) {
+      if (!neck_started_) neck_sim_.reset(neck_.pan_rad(), neck_.tilt_rad()), neck_started_ = true;
+      const auto before = neck_sim_.state();
+      neck_sim_.command(neck_.pan_rad(), neck_.tilt_rad());
+      const auto& s = neck_sim_.state();
+      if (s.ignored_commands != before.ignored_commands && s.ignored_commands <= 10)
+        logger_->warn("phri/perception/neck_command: non-finite pan_rad or tilt_rad ignored, the neck brakes ({} so far)", s.ignored_commands);
+      if (s.clamped_commands != before.clamped_commands && s.clamped_commands <= 10)
+        logger_->warn("phri/perception/neck_command: pan {:.3f} tilt {:.3f} rad outside the neck's range, clamped ({} so far)",
+                      neck_.pan_rad(), neck_.tilt_rad(), s.clamped_commands);
+    }
+    if (!neck_started_) return;
+    neck_sim_.step(dt);
+    if (!due) return;
+    neck_.pan_rad(neck_sim_.state().pan.angle_rad), neck_.tilt_rad(neck_sim_.state().tilt.angle_rad);
     setTimeNow(neck_.header().stamp());
     neck_state_.write(neck_);
   }
@@ -340,6 +358,9 @@ class ArmStage : public Stage {
   phri::dds::Reader<phri::msg::NeckJointsPubSubType> neck_cmd_;
   phri::dds::Writer<phri::msg::NeckJointsPubSubType> neck_state_;
   phri::msg::NeckJoints neck_;
+  sim::NeckSim neck_sim_;
+  bool neck_started_ = false;
+  Logger logger_;
   std::optional<phri::dds::Reader<phri::msg::ObstacleArrayPubSubType>> seen_;  // images only: phri-perception's, to start
   std::optional<GraspStage> grasp_;
   std::optional<TaskAsker> asker_;

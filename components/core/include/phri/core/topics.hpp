@@ -23,6 +23,10 @@ struct TopicSpec {
   double deadline_periods = 0;   // 0: no deadline
   double lease_periods = 0;      // automatic liveliness lease; 0: infinite
   std::string_view why;
+  // Samples of hundreds of kB (images): sent by Fast DDS's own thread (asynchronous publication,
+  // the writer's loop does not wait for the fragments), lost fragments repaired at once (20 ms
+  // heartbeats instead of 3 s, before the next sample replaces the one in repair).
+  bool large_samples = false;
 };
 
 // QoS with the rate resolved: deadline and lease in seconds (0 = none).
@@ -32,6 +36,7 @@ struct ResolvedQos {
   int history_depth = 1;
   double deadline_s = 0;
   double lease_s = 0;
+  bool large_samples = false;
 };
 
 const std::vector<TopicSpec>& topicTable();

@@ -3,6 +3,8 @@
 // OpenCV's FileStorage YAML (the layout stereoCalibrate's users know). Units: px, mm.
 #pragma once
 
+#include <array>
+
 #include <opencv2/core.hpp>
 
 #include <Eigen/Core>
@@ -51,6 +53,17 @@ struct Rectification {
   double f_px = 0, cx_px = 0, cy_px = 0, baseline_mm = 0;
 };
 Rectification rectify(const StereoCalibration& c);
+
+// One camera of the pair as ROS 2's sensor_msgs/CameraInfo describes it (row-major; "plumb_bob"
+// k1 k2 t1 t2 k3): K and D raw, R the rectifying rotation, P the rectified projection. As in ROS
+// the right camera's P(0,3) is -fx * baseline in metres, so stereo tools read the pair directly.
+struct CameraInfoData {
+  int width_px = 0, height_px = 0;
+  std::array<double, 5> d{};
+  std::array<double, 9> k{}, r{};
+  std::array<double, 12> p{};
+};
+CameraInfoData cameraInfo(const StereoCalibration& c, const Rectification& rect, bool right);
 
 // A point of the rectified left camera from rectified left (x, y) and disparity x_l - x_r (px).
 inline Eigen::Vector3d triangulateRectified(const Rectification& r, double x_l, double y_l, double disparity_px) {

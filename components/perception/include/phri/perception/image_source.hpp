@@ -1,4 +1,5 @@
 // Stereo pairs behind one interface: two V4L2 cameras (cv::VideoCapture), a folder of image pairs,
+// two video files,
 // or (in the process) the simulator. A source never throws in the loop: it says what happened.
 #pragma once
 
@@ -37,5 +38,9 @@ std::unique_ptr<ImageSource> openV4l2(int left_device, int right_device, int wid
 // Throws CameraError for a missing folder or one without left_*.png. A file that cannot be read is
 // a Corrupt grab (counted and skipped), not an exception.
 std::unique_ptr<ImageSource> openFiles(const std::string& folder, bool loop, double rate_hz);
+// Two video files (any container and codec OpenCV's videoio reads), one per camera, frame by frame
+// (exposure: frame / rate_hz). Throws CameraError for a file that cannot be opened, or videos of
+// different sizes. A frame that cannot be decoded is Corrupt; the end of either is the end.
+std::unique_ptr<ImageSource> openVideo(const std::string& left_file, const std::string& right_file, bool loop, double rate_hz);
 
 }  // namespace phri::perception

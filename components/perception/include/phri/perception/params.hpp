@@ -57,17 +57,19 @@ struct TrackingParams {
 };
 
 // Where the stereo pairs come from.
-enum class SourceKind { Simulator, V4l2, Files };
+enum class SourceKind { Simulator, V4l2, Files, Video };
 constexpr auto enumNames(SourceKind) {
   return std::array{config::EnumName<SourceKind>{"simulator", SourceKind::Simulator},
                     config::EnumName<SourceKind>{"v4l2", SourceKind::V4l2},
-                    config::EnumName<SourceKind>{"files", SourceKind::Files}};
+                    config::EnumName<SourceKind>{"files", SourceKind::Files},
+                    config::EnumName<SourceKind>{"video", SourceKind::Video}};
 }
 struct SourceParams {
   SourceKind kind = SourceKind::Simulator;  // simulator: rendered from phri-sim's ground truth
   int left_device = 0, right_device = 1;    // v4l2: /dev/videoN
   std::string folder;                       // files: left_*.png with right_*.png, in name order
-  bool loop = false;                        // files: start again at the end
+  std::string left_video, right_video;      // video: one file per camera (relative to this file), frame by frame
+  bool loop = false;                        // files, video: start again at the end
   std::string robot;                        // simulator: the arm drawn grey from joint_states, hiding what is behind it
   double link_radius_mm = 40;               // simulator: the links' radius when drawn
   template <class A>
@@ -85,6 +87,8 @@ struct PerceptionParams {
   std::string look_at = "target";  // class whose track the neck keeps centred ("" = the rest gaze)
   std::array<double, 3> rest_gaze_mm{500, -400, -400};  // {0}: where the neck looks with no such track
   SourceParams source;
+  // sensor_msgs Image + CameraInfo of both cameras for monitoring, this often (0: none)
+  double monitor_images_hz = 0;
   template <class A>
   void fields(A& a);  // the one field list: read, write and list (config::Reader, Writer, Lister)
   config::Issues validate() const;

@@ -15,6 +15,7 @@
 #include "phri/sim/bh8.hpp"
 #include "phri/supervisor/speech_params.hpp"
 #include "phri/sim/ft_sensor.hpp"
+#include "phri/sim/neck_sim.hpp"
 #include "phri/sim/laser.hpp"
 #include "phri/sim/world.hpp"
 
@@ -168,6 +169,9 @@ struct SimSpec {
   // phri/gripper/state; phri-sim hands the object to the hand's emulator on sim/hand_object and
   // holds it while the driver says grasped (phri run --hand-device)
   DeviceSource hand_device = DeviceSource::Simulated;
+  // live: the pan-tilt neck that phri-perception's look_at commands on phri/perception/neck_command
+  // (speed and acceleration limited, clamped to its range; it starts where it is first pointed)
+  sim::NeckSimParams neck;
   template <class A>
   void fields(A& a);  // the one field list: read, write and list (config::Reader, Writer, Lister)
   config::Issues validate() const;
