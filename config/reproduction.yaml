@@ -271,9 +271,18 @@ figures:
       and the arm's stages; which of them makes the difference is not isolated yet.
 
   - figure: "6.14"
-    status: >-
-      no scenario yet that ends as the figure does (the robot passing on its left after "Move to my
-      left"); see the supervisor issue.
+    claim: The passage on the left is too small and the obstacle long; the arm opens and stretches and the robot says "Move to my left", then passes.
+    runs:
+      - {label: move left, scenario: mobile_fig6_14_move_left.yaml, sets: [thesis, phri]}
+    metrics: [first_direction_advice_s, said_move_left, max_phi1_deg, passed_s, min_platform_clearance_mm, platform_collisions]
+    differences: >-
+      Both sets give the advice at the same moment (Eq 6.28 holds about 32 s in); under the thesis's
+      set the arm opens on past the VES's 220° limit of φ1 and the robot has not passed by the end of
+      the run; under phri's it passes after the simulated person steps left. As for Fig 6.13, which
+      of the sets' differences (κ and D of the repulsion, the person-stop rules, the arm's stages)
+      decides it is not isolated. The geometry is phri's (the dissertation gives none): found by a
+      search of 27 variants of the person's speed, the gap's offset and the left boxes' length, 13
+      of which pass (docs/supervisor.md).
 
   - figure: "6.15 A, B, C"
     claim: The robot tells the person to adjust (pulling too hard, pushing too hard, moving too fast).
