@@ -15,6 +15,9 @@ void NeckParams::fields(A& a) {
   a.optional("tilt_min_deg", tilt_min_deg);
   a.optional("tilt_max_deg", tilt_max_deg);
   a.optional("max_speed_deg_s", max_speed_deg_s);
+  a.optional("on_platform", on_platform);
+  a.optional("arm_base_in_platform_mm", arm_base_in_platform_mm);
+  a.optional("arm_base_in_platform_rpy_deg", arm_base_in_platform_rpy_deg);
 }
 PHRI_CONFIG_FIELDS(NeckParams)
 
@@ -45,6 +48,19 @@ Eigen::Matrix3d opticalFromNeck() {
 }
 }  // namespace
 
+Eigen::Isometry3d neckMountInBase(const NeckParams& p) {
+  if (!p.on_platform) return Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d base_in_platform = Eigen::Isometry3d::Identity();
+  const auto& t = p.arm_base_in_platform_mm;
+  const auto& r = p.arm_base_in_platform_rpy_deg;
+  base_in_platform.translation() = Eigen::Vector3d(t[0], t[1], t[2]);
+  base_in_platform.linear() = (Eigen::AngleAxisd(r[2] * kDeg, Eigen::Vector3d::UnitZ()) *
+                               Eigen::AngleAxisd(r[1] * kDeg, Eigen::Vector3d::UnitY()) *
+                               Eigen::AngleAxisd(r[0] * kDeg, Eigen::Vector3d::UnitX()))
+                                  .toRotationMatrix();
+  return base_in_platform.inverse();
+}
+
 Eigen::Isometry3d cameraInBase(const NeckParams& p, const NeckState& q) {
   Eigen::Isometry3d pan = Eigen::Isometry3d::Identity();
   pan.translation() = Eigen::Vector3d(p.pan_axis_in_base_mm[0], p.pan_axis_in_base_mm[1], p.pan_axis_in_base_mm[2]);
@@ -55,7 +71,7 @@ Eigen::Isometry3d cameraInBase(const NeckParams& p, const NeckState& q) {
   Eigen::Isometry3d cam = Eigen::Isometry3d::Identity();
   cam.translation() = Eigen::Vector3d(p.camera_in_tilt_mm[0], p.camera_in_tilt_mm[1], p.camera_in_tilt_mm[2]);
   cam.linear() = opticalFromNeck().transpose();  // columns: optical axes in the tilt frame
-  return pan * tilt * cam;
+  return neckMountInBase(p) * pan * tilt * cam;
 }
 
 NeckState lookAtAngles(const NeckParams& p, const Eigen::Vector3d& target) {
@@ -64,7 +80,8 @@ NeckState lookAtAngles(const NeckParams& p, const Eigen::Vector3d& target) {
     // The target in the camera frame; turn each joint by the angle it is off the optical axis.
     const Eigen::Vector3d c = cameraInBase(p, q).inverse() * target;
     if (c.z() <= 1e-6) {  // behind: aim the pan straight at it first
-      const Eigen::Vector3d d = target - Eigen::Vector3d(p.pan_axis_in_base_mm[0], p.pan_axis_in_base_mm[1], 0);
+      const Eigen::Vector3d t = neckMountInBase(p).inverse() * target;  // in the frame the neck stands on
+      const Eigen::Vector3d d = t - Eigen::Vector3d(p.pan_axis_in_base_mm[0], p.pan_axis_in_base_mm[1], 0);
       q.pan_rad = std::atan2(d.y(), d.x());
       continue;
     }

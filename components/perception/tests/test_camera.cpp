@@ -163,6 +163,39 @@ TEST(Neck, LookAtCentresTheTarget) {
   }
 }
 
+// Dumbo: the neck on the platform. The camera in {0} is the same neck in {P} seen from {0}, and
+// look_at still centres targets given in {0}.
+TEST(Neck, OnThePlatformTheCameraGoesThroughThePlatformFrame) {
+  NeckParams on;
+  on.on_platform = true;
+  on.pan_axis_in_base_mm = {150, 0, 900};  // in {P}: above the platform's centre
+  on.arm_base_in_platform_mm = {50, -280, 620};
+  on.arm_base_in_platform_rpy_deg = {0, 0, -90};  // side-mounted: the arm's x points to the platform's right
+  NeckParams plain = on;
+  plain.on_platform = false;
+  Eigen::Isometry3d base_in_platform = Eigen::Isometry3d::Identity();
+  base_in_platform.translation() = Eigen::Vector3d(50, -280, 620);
+  base_in_platform.linear() = Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> U(-1, 1);
+  for (int i = 0; i < 50; ++i) {
+    const NeckState q{U(rng), 0.5 * U(rng)};
+    // cameraInBase of the plain neck is then the camera in {P}.
+    const Eigen::Isometry3d expected = base_in_platform.inverse() * cameraInBase(plain, q);
+    EXPECT_LT((cameraInBase(on, q).matrix() - expected.matrix()).norm(), 1e-9) << i;
+  }
+  // Targets ahead of the platform, given in {0}: look_at centres them.
+  for (int i = 0; i < 100; ++i) {
+    const Eigen::Vector3d in_p(1500 + 500 * U(rng), 700 * U(rng), 600 + 400 * U(rng));
+    const Eigen::Vector3d target = base_in_platform.inverse() * in_p;
+    const NeckState q = lookAtAngles(on, target);
+    const Eigen::Vector3d c = cameraInBase(on, q).inverse() * target;
+    if (q.tilt_rad <= on.tilt_min_deg * M_PI / 180 + 1e-9 || q.tilt_rad >= on.tilt_max_deg * M_PI / 180 - 1e-9) continue;
+    EXPECT_GT(c.z(), 0);
+    EXPECT_LT(std::hypot(c.x(), c.y()) / c.z(), 1e-4) << in_p.transpose();
+  }
+}
+
 TEST(Neck, StepsAtTheSpeedLimitWithinTheLimits) {
   NeckParams p;
   NeckState q;

@@ -19,6 +19,11 @@ struct NeckParams {
   double pan_min_deg = -150, pan_max_deg = 150;
   double tilt_min_deg = -30, tilt_max_deg = 60;
   double max_speed_deg_s = 90;  // each joint
+  // Dumbo: the neck stands on the platform, not on the arm's base. pan_axis_in_base_mm is then
+  // in the platform frame {P} (x forward, y left, z up), and {0} is placed in {P} by these.
+  bool on_platform = false;
+  std::array<double, 3> arm_base_in_platform_mm{0, -250, 600};
+  std::array<double, 3> arm_base_in_platform_rpy_deg{0, 0, 0};  // roll about x, pitch y, yaw z
   template <class A>
   void fields(A& a);  // the one field list: read, write and list (config::Reader, Writer, Lister)
   config::Issues validate() const;
@@ -28,8 +33,10 @@ struct NeckState {
   double pan_rad = 0, tilt_rad = 0;
 };
 
-// The left camera's optical frame in {0}.
+// The left camera's optical frame in {0} (through {P} when the neck is on the platform).
 Eigen::Isometry3d cameraInBase(const NeckParams& p, const NeckState& q);
+// The frame the neck stands on (its pan axis given there) in {0}: {P}, or {0} itself.
+Eigen::Isometry3d neckMountInBase(const NeckParams& p);
 
 // look_at: the joint angles that put `target_base_mm` on the left camera's optical axis, within
 // the limits (a fixed-point solve that accounts for the camera's offset from the axes).
