@@ -55,6 +55,21 @@ void BM_ControlStep(benchmark::State& s) {
 }
 BENCHMARK(BM_ControlStep)->Arg(0)->Arg(10)->Arg(100);
 
+// BM_ControlStep with the tracking reference unbounded (before the anti-windup): its inputs never
+// move the arm, so the reference runs away from the hand and the step works on a windup state.
+// Kept to show what the bound changed in BM_ControlStep's own workload, in the same binary.
+void BM_ControlStepUnboundedReference(benchmark::State& s) {
+  ControllerParams p;
+  p.task.tracking_max_error_mm = 1e12, p.task.tracking_max_error_rad = 3.14159;
+  ArmController ctl(model(), p);
+  ArmInput in = makeInput(static_cast<int>(s.range(0)));
+  for (auto _ : s) {
+    const ArmCommand& cmd = ctl.step(in, 0.01);
+    benchmark::DoNotOptimize(cmd.qdot.data());
+  }
+}
+BENCHMARK(BM_ControlStepUnboundedReference)->Arg(10);
+
 // The step as before the clearance stage (the baseline of issue 13): no clearance stage, behaviours
 // summed with equal caps, Eq 4.6's centring everywhere. Same inputs as BM_ControlStep.
 void BM_ControlStepWithoutClearanceStage(benchmark::State& s) {

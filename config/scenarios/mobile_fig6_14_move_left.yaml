@@ -1,7 +1,7 @@
 # Issue 17, Fig 6.14: the advice "Move to my left", the person following it, "proceed", and the
 # robot passing. Found by a search over the person's speed (70-90 mm/s), the gap's side offset and
-# the left boxes' length (27 variants, docs/supervisor.md): 13 pass like this one; at 90 mm/s the
-# person walks off through the gap, lets go, and phi1 passes its 220 deg limit (left for later).
+# the left boxes' length (27 variants, docs/supervisor.md): 13 pass like this one; at 90 mm/s Eq 6.28
+# never holds before the person walks off through the gap and lets go (left for later).
 name: mobile_fig6_14_move_left
 description: >
   Fig 6.14: the person leads the robot to a 0.5 m gap between low boxes (0.4 m high) on its left,

@@ -81,6 +81,7 @@ ArmController::ArmController(const kin::ChainModel& model, const ControllerParam
   if (!params_.damped_pseudo_inverse) pinv_.max_damping = 0;
   pinv_.report_sigma_min = false;  // the step reads only log(mu)
   log_length_scale_ = std::log(pinv_.length_scale_mm);
+  track_trace_min_ = 1.0 + 2.0 * std::cos(params_.task.tracking_max_error_rad);  // trace(R) = 1 + 2 cos(angle)
   qdot_.setZero(n_);
   qdot_null_.setZero(n_);
   prev_qdot_.setZero(n_);
@@ -186,6 +187,20 @@ PHRI_MULTIVERSION void ArmController::trackingCorrection(const Twist& v, std::ui
   const Vec3 w = v.tail<3>();
   const double wn = w.norm();
   if (wn > 0) ref_rotation_ = Eigen::AngleAxisd(wn * dt, w / wn).toRotationMatrix() * ref_rotation_;
+  limitReference(p, R);
+}
+
+// Anti-windup: the reference no farther from the hand than the tracking's bounds (the catch-up of
+// a few scaled steps stays; seconds of a hand that cannot follow do not pile up). The tests are a
+// squared norm and a trace; the corrections run only when a bound is passed.
+void ArmController::limitReference(const Vec3& p, const kin::Mat3& R) {
+  const double max_mm = params_.task.tracking_max_error_mm;
+  const Vec3 d = ref_position_ - p;
+  if (d.squaredNorm() > max_mm * max_mm) ref_position_ = p + d * (max_mm / d.norm());
+  if ((ref_rotation_.array() * R.array()).sum() >= track_trace_min_) return;  // trace(ref R^T) = 1 + 2 cos(angle)
+  const Vec3 e = kin::rotationLog(ref_rotation_ * R.transpose());
+  const double en = e.norm(), max_rad = params_.task.tracking_max_error_rad;
+  if (en > max_rad) ref_rotation_ = Eigen::AngleAxisd(max_rad, e / en).toRotationMatrix() * R;
 }
 
 const ArmCommand& ArmController::step(const ArmInput& in, double dt) {

@@ -161,6 +161,8 @@ void TaskParams::fields(A& r) {
   r.optional("joint_move_gain_1_s", joint_move_gain_1_s);
   r.optional("joint_move_speed_fraction", joint_move_speed_fraction);
   r.optional("tracking_gain_1_s", tracking_gain_1_s);
+  r.optional("tracking_max_error_mm", tracking_max_error_mm);
+  r.optional("tracking_max_error_rad", tracking_max_error_rad);
   r.optional("hand_max_speed_mm_s", hand_max_speed_mm_s);
   r.optional("hand_max_rate_rad_s", hand_max_rate_rad_s);
   r.optional("absurd_speed_mm_s", absurd_speed_mm_s);
@@ -174,6 +176,9 @@ config::Issues TaskParams::validate() const {
   requireThat(is, joint_move_speed_fraction > 0 && joint_move_speed_fraction <= 1, "joint_move_speed_fraction",
               "expected a value in (0, 1], got " + formatNumber(joint_move_speed_fraction));
   requireThat(is, tracking_gain_1_s >= 0, "tracking_gain_1_s", "expected >= 0, got " + formatNumber(tracking_gain_1_s));
+  requireThat(is, tracking_max_error_mm > 0, "tracking_max_error_mm", "expected > 0, got " + formatNumber(tracking_max_error_mm));
+  requireThat(is, tracking_max_error_rad > 0 && tracking_max_error_rad <= 3.14159, "tracking_max_error_rad",
+              "expected a value in (0, pi], got " + formatNumber(tracking_max_error_rad));
   positive(is, hand_max_speed_mm_s, "hand_max_speed_mm_s");
   positive(is, hand_max_rate_rad_s, "hand_max_rate_rad_s");
   requireThat(is, absurd_speed_mm_s > hand_max_speed_mm_s, "absurd_speed_mm_s",

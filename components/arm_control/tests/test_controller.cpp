@@ -302,6 +302,36 @@ TEST(ArmController, SkippedTicksDoNotShiftTheHandsPath) {
   EXPECT_GT(counted, 3.0);  // each skip leaves up to 0.4 mm behind
 }
 
+// Anti-windup: a hand that could not follow the task for 2 s (its joints never moved: the task
+// yielding, the arm at its reach) is not flown to where the twist's integral went once the twist
+// stops; without the bound it travels the whole 200 mm of it.
+TEST(ArmController, AHandThatCouldNotFollowIsNotPulledToAFarReference) {
+  const auto model = lwa();
+  const double dt = 0.01;
+  auto travelAfter = [&](double max_error_mm) {
+    ControllerParams p;
+    p.task.tracking_max_error_mm = max_error_mm;
+    ArmController ctl(model, p);
+    kin::ChainData d(model);
+    ArmInput in;
+    in.q = (kin::JointVector(7) << 0, -0.7, 0.2, -1.2, 0.3, 0.8, 0).finished();
+    in.mode = Mode::HandVelocity;
+    in.axis_mask = kin::kAll6;
+    in.hand_twist << 0, 0, 100, 0, 0, 0;  // up, 100 mm/s
+    for (int k = 0; k < 200; ++k) ctl.step(in, dt);  // the joints stay where they are
+    kin::forwardKinematics(model, d, in.q);
+    const Vec3 start = kin::hand(model, d);
+    in.hand_twist.setZero();  // the person lets go
+    for (int k = 0; k < 500; ++k) in.q += ctl.step(in, dt).qdot * dt;
+    kin::forwardKinematics(model, d, in.q);
+    return (kin::hand(model, d) - start).norm();
+  };
+  const double bounded = travelAfter(20), unbounded = travelAfter(1e9);
+  std::printf("hand travel after the twist stopped: %.1f mm with the 20 mm bound, %.1f mm without\n", bounded, unbounded);
+  EXPECT_LT(bounded, 21.0);
+  EXPECT_GT(unbounded, 150.0);
+}
+
 // The joint state crosses our commands on the wire: a sample one or two commands behind is the
 // drives following; braking, or NaN, is not.
 TEST(ArmController, DrivesFollowRecentCommandsToleratesASampleTwoCommandsBehind) {

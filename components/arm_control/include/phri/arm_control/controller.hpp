@@ -204,11 +204,13 @@ class ArmController {
   NearestPointResult nullspaceCorrection(int rows, int box_from);  // qp_'s rows; the box's from box_from
   bool boxCannotMeetARow(int rows) const;  // of qp_'s first rows
   void clearanceRow(const kin::PointJacobian& Ja, const kin::PointJacobian& Jb, double t, const Vec3& n, int row);
+  void limitReference(const Vec3& p, const kin::Mat3& R);
   void trackingCorrection(const Twist& v, std::uint8_t mask, Mode mode, double dt, Twist& v_out);
 
   const kin::ChainModel& model_;
   ControllerParams params_;
   kin::PinvSettings pinv_;
+  double track_trace_min_ = 3;  // trace(ref R^T) below it: the reference is too far turned
   double log_length_scale_ = 0;
   int n_;
   kin::ChainData data_;

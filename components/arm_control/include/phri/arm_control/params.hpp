@@ -139,6 +139,11 @@ struct TaskParams {
   // Closed-loop correction toward the integral of the commanded twist (CLIK): recovers the drift of
   // explicit integration and of steps where the hard stage had to scale the task. 0 = the thesis's open loop.
   double tracking_gain_1_s = 5.0;
+  // Anti-windup: the reference stays within this of the hand. A hand that cannot follow for
+  // seconds (the task yielding to clearance, at its reach) otherwise left the reference metres
+  // away, and the hand flew to it once the person let go (1.2 m up, mobile_fig6_14 at 90 mm/s).
+  double tracking_max_error_mm = 20.0;
+  double tracking_max_error_rad = 0.1;
   // The hand twist the controller follows (task + force - platform share) is saturated to these
   // norms, direction kept: a person walking faster than the arm can follow makes the hand lag,
   // never freezes it.
