@@ -84,16 +84,26 @@ void SerialPort::close() {
 SerialResult SerialPort::write(std::string_view bytes) {
   if (fd_ < 0) return SerialResult::Closed;
   std::size_t done = 0;
+  int waits = 0;  // EAGAIN waits since the last byte went out
   while (done < bytes.size()) {
     const ssize_t n = ::write(fd_, bytes.data() + done, bytes.size() - done);
     if (n > 0) {
       done += static_cast<std::size_t>(n);
+      waits = 0;
       continue;
     }
     if (n < 0 && errno == EINTR) continue;
     if (n < 0 && errno == EAGAIN) {
+      // Wait for room, at most 100 ms. A line whose reader left answers poll() at once with a
+      // hang-up, not room: retrying on any answer spun for ever (an emulator stuck in one tick).
       struct pollfd p {fd_, POLLOUT, 0};
-      if (::poll(&p, 1, 100) <= 0) return SerialResult::Timeout;
+      int r;
+      do r = ::poll(&p, 1, 100);
+      while (r < 0 && errno == EINTR);
+      if (r == 0) return SerialResult::Timeout;
+      if (r < 0 || (p.revents & (POLLERR | POLLNVAL))) return SerialResult::Closed;
+      if (!(p.revents & POLLOUT)) return (p.revents & POLLHUP) ? SerialResult::Closed : SerialResult::Timeout;
+      if (++waits > 10) return SerialResult::Timeout;  // room reported but none taken: give up, never spin
       continue;
     }
     return SerialResult::Closed;

@@ -10,6 +10,9 @@
 #include <chrono>
 #include <cmath>
 #include <thread>
+#include <future>
+#include <cstdio>
+#include <cstdlib>
 
 #include <algorithm>
 #include <filesystem>
@@ -254,4 +257,32 @@ TEST(PtyLinks, ALinkPerDomainReplacesAStaleOneAndGoesWithItsOwner) {
   EXPECT_FALSE(std::filesystem::exists(path));
   ::close(a.master);
   ::close(b.master);
+}
+
+// An emulator's write to a pty whose driver closed its end (or never read): the line fills, and
+// poll() then reports the hang-up, not room to write. SerialPort::write took any poll answer for
+// room and retried for ever: phri-urg-emulator spun in one tick (16517 loop overruns in a
+// make demo run), served no scan and ignored SIGTERM. It now returns within its time bound.
+TEST(SerialPortWrite, AFullLineWhoseReaderLeftReturnsInsteadOfSpinning) {
+  for (const bool slave_opened_then_closed : {false, true}) {
+    Pty pty = openPty();
+    SerialPort master(pty.master, "pty master");
+    if (slave_opened_then_closed) {
+      SerialPort slave(pty.slave_path, 115200);
+      slave.write("hello");
+    }  // the driver's end closed again
+    const std::string chunk(4096, 'x');
+    auto writer = std::async(std::launch::async, [&] {
+      SerialResult last = SerialResult::Ok;
+      for (int i = 0; i < 64 && last == SerialResult::Ok; ++i) last = master.write(chunk);  // 256 kB: more than a pty holds
+      return last;
+    });
+    const bool done = writer.wait_for(std::chrono::seconds(3)) == std::future_status::ready;
+    if (!done) {
+      ADD_FAILURE() << "SerialPort::write still spinning after 3 s (slave opened then closed: " << slave_opened_then_closed << ")";
+      std::fflush(stdout);
+      std::_Exit(1);  // the writer thread cannot be joined
+    }
+    EXPECT_NE(writer.get(), SerialResult::Ok) << slave_opened_then_closed;
+  }
 }
