@@ -126,10 +126,8 @@ class ImageMonitor {
       setTime(m->header().stamp(), exposure_s), setTime(info->header().stamp(), exposure_s);
       w->write(*m), wi->write(*info);
     }
-    ++published_;
     return true;
   }
-  std::uint32_t published() const { return published_; }
 
  private:
   static void fill(sensor_msgs::msg::CameraInfo& m, const perception::CameraInfoData& i, const char* frame) {
@@ -150,7 +148,6 @@ class ImageMonitor {
     for (int y = 0; y < img.rows; ++y) std::memcpy(m.data().data() + row * static_cast<std::size_t>(y), img.ptr(y), row);
   }
   double period_, next_s_ = 0;
-  std::uint32_t published_ = 0;
   phri::dds::Writer<sensor_msgs::msg::ImagePubSubType> image_l_, image_r_;
   phri::dds::Writer<sensor_msgs::msg::CameraInfoPubSubType> info_l_, info_r_;
   sensor_msgs::msg::Image img_lm_, img_rm_;

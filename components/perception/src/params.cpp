@@ -143,14 +143,9 @@ config::Issues PerceptionParams::validate() const {
 PerceptionParams loadPerceptionParams(const std::string& file) {
   PerceptionParams p = config::loadFile<PerceptionParams>(file);
   p.file = file;
-  if (!p.calibration.empty() && std::filesystem::path(p.calibration).is_relative())
-    p.calibration = (std::filesystem::path(file).parent_path() / p.calibration).string();
-  for (std::string* v : {&p.source.left_video, &p.source.right_video})
+  // Paths in the file are relative to it.
+  for (std::string* v : {&p.calibration, &p.source.left_video, &p.source.right_video, &p.source.robot, &p.source.folder})
     if (!v->empty() && std::filesystem::path(*v).is_relative()) *v = (std::filesystem::path(file).parent_path() / *v).string();
-  if (!p.source.robot.empty() && std::filesystem::path(p.source.robot).is_relative())
-    p.source.robot = (std::filesystem::path(file).parent_path() / p.source.robot).string();
-  if (!p.source.folder.empty() && std::filesystem::path(p.source.folder).is_relative())
-    p.source.folder = (std::filesystem::path(file).parent_path() / p.source.folder).string();
   return p;
 }
 

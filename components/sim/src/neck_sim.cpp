@@ -45,24 +45,25 @@ NeckJointState stepNeckJoint(const NeckJointState& s, double goal_rad, double ma
   double want = adt * (std::sqrt(0.25 + 2.0 * std::abs(e) / (adt * dt)) - 0.5);
   want = std::min({want, max_speed_rad_s, std::abs(e) / dt});
   want = std::copysign(want, e);
-  const double dv = max_accel_rad_s2 * dt;
   NeckJointState n;
-  n.speed_rad_s = std::clamp(want, s.speed_rad_s - dv, s.speed_rad_s + dv);
+  n.speed_rad_s = std::clamp(want, s.speed_rad_s - adt, s.speed_rad_s + adt);
   n.angle_rad = s.angle_rad + n.speed_rad_s * dt;
   return n;
 }
 
-NeckSim::NeckSim(const NeckSimParams& p) : p_(p) {
-  // At rest, looking straight ahead where the range allows.
-  s_.pan.angle_rad = std::clamp(0.0, p_.pan_min_deg * kDeg, p_.pan_max_deg * kDeg);
-  s_.tilt.angle_rad = std::clamp(0.0, p_.tilt_min_deg * kDeg, p_.tilt_max_deg * kDeg);
-  goal_pan_ = s_.pan.angle_rad, goal_tilt_ = s_.tilt.angle_rad;
+NeckSim::NeckSim(const NeckSimParams& p)
+    : p_(p),
+      pan_lo_(p.pan_min_deg * kDeg),
+      pan_hi_(p.pan_max_deg * kDeg),
+      tilt_lo_(p.tilt_min_deg * kDeg),
+      tilt_hi_(p.tilt_max_deg * kDeg) {
+  reset(0, 0);  // at rest, looking straight ahead where the range allows
 }
 
 void NeckSim::reset(double pan_rad, double tilt_rad) {
   if (!std::isfinite(pan_rad) || !std::isfinite(tilt_rad)) return;
-  s_.pan = {std::clamp(pan_rad, p_.pan_min_deg * kDeg, p_.pan_max_deg * kDeg), 0};
-  s_.tilt = {std::clamp(tilt_rad, p_.tilt_min_deg * kDeg, p_.tilt_max_deg * kDeg), 0};
+  s_.pan = {std::clamp(pan_rad, pan_lo_, pan_hi_), 0};
+  s_.tilt = {std::clamp(tilt_rad, tilt_lo_, tilt_hi_), 0};
   goal_pan_ = s_.pan.angle_rad, goal_tilt_ = s_.tilt.angle_rad;
 }
 
@@ -72,14 +73,13 @@ void NeckSim::command(double pan_rad, double tilt_rad) {
     // Brake at the acceleration limit: the goal becomes where each joint comes to rest.
     const double a = p_.max_accel_deg_s2 * kDeg;
     auto stop = [a](const NeckJointState& j) { return j.angle_rad + j.speed_rad_s * std::abs(j.speed_rad_s) / (2 * a); };
-    goal_pan_ = std::clamp(stop(s_.pan), p_.pan_min_deg * kDeg, p_.pan_max_deg * kDeg);
-    goal_tilt_ = std::clamp(stop(s_.tilt), p_.tilt_min_deg * kDeg, p_.tilt_max_deg * kDeg);
+    goal_pan_ = std::clamp(stop(s_.pan), pan_lo_, pan_hi_);
+    goal_tilt_ = std::clamp(stop(s_.tilt), tilt_lo_, tilt_hi_);
     return;
   }
-  const double pan = std::clamp(pan_rad, p_.pan_min_deg * kDeg, p_.pan_max_deg * kDeg);
-  const double tilt = std::clamp(tilt_rad, p_.tilt_min_deg * kDeg, p_.tilt_max_deg * kDeg);
-  if (pan != pan_rad || tilt != tilt_rad) ++s_.clamped_commands;
-  goal_pan_ = pan, goal_tilt_ = tilt;
+  goal_pan_ = std::clamp(pan_rad, pan_lo_, pan_hi_);
+  goal_tilt_ = std::clamp(tilt_rad, tilt_lo_, tilt_hi_);
+  if (goal_pan_ != pan_rad || goal_tilt_ != tilt_rad) ++s_.clamped_commands;
 }
 
 void NeckSim::step(double dt) {

@@ -47,6 +47,7 @@ class NeckSim {
 
  private:
   NeckSimParams p_;
+  double pan_lo_, pan_hi_, tilt_lo_, tilt_hi_;  // the range in rad
   double goal_pan_ = 0, goal_tilt_ = 0;
   NeckSimState s_;
 };
