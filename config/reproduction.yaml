@@ -293,7 +293,21 @@ figures:
     metrics: [said_pull_hard, said_push_hard, said_too_fast, platform_collisions]
 
   - figure: "6.17"
-    status: no offline scenario (the joint transportation; live work of the supervisor issue).
+    claim: >-
+      The person leads the robot to the object (the robot tells them to move to its left round a
+      long obstacle), lowers its hand at the object; the robot grasps the handle, lifts it, carries
+      it with the person round the obstacles and releases it when the person lowers the load.
+    runs:
+      - {label: joint transportation, scenario: mobile_fig6_17_joint_transportation.yaml, sets: [thesis, phri]}
+    metrics: [said_move_left, said_proceed, passed_s, object_lifted_s, object_released_s, object_to_destination_mm, transport_done, platform_collisions]
+    differences: >-
+      The scenario is phri's (the dissertation shows the sequence, not its geometry): Fig 6.14's
+      boxes on the way to the object, then a carry of 1 m past a bin; the other pedestrian of
+      Fig 6.17-G/Q and the obstacle above the arm are not in it. Eq 6.28's φ1,high is 196° here,
+      4° inside the VES's 200° (docs/supervisor.md). Under the thesis's set the robot does not
+      pass the boxes by the end of the run (as in Fig 6.14), so it never reaches the object; under
+      phri's the whole sequence runs. The sequence is the supervisor's joint_transportation task,
+      played offline by the mobile runner and live by phri-supervisor (LiveTransport).
 
   - figure: "6.19-6.20"
     claim: >-

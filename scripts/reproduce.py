@@ -175,7 +175,8 @@ def generate(phri, work, jobs, config=CONFIG):
         w(f"- **{name}**: {' '.join(s['description'].split())}")
     w("")
     missing = [f["figure"] for f in cfg["figures"] if "status" in f]
-    w(f"{len(cfg['figures'])} figure rows, {len(cfg['figures']) - len(missing)} with runs; without a run yet: {', '.join(missing)}.")
+    w(f"{len(cfg['figures'])} figure rows, {len(cfg['figures']) - len(missing)} with runs"
+      + (f"; without a run yet: {', '.join(missing)}." if missing else "."))
     for i, fig in enumerate(cfg["figures"]):
         w("")
         w(f"## Fig {fig['figure']}")

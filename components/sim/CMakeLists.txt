@@ -1,5 +1,5 @@
 # phri_sim: the simulated robot and world (pure: arm, platform, laser, F/T sensor, human). phri-sim: the simulator process on the real topics.
-add_library(phri_sim STATIC src/arm_sim.cpp src/world.cpp src/laser.cpp src/base_sim.cpp src/ft_sensor.cpp src/bh8.cpp src/neck_sim.cpp)
+add_library(phri_sim STATIC src/arm_sim.cpp src/world.cpp src/laser.cpp src/base_sim.cpp src/ft_sensor.cpp src/bh8.cpp src/neck_sim.cpp src/transport_person.cpp)
 target_include_directories(phri_sim PUBLIC include)
 target_link_libraries(phri_sim PUBLIC phri_kinematics phri_core_config)
 phri_target_warnings(phri_sim)

@@ -7,7 +7,7 @@ target_include_directories(phri_supervisor_params PUBLIC include)
 target_link_libraries(phri_supervisor_params PUBLIC phri_core_config)
 phri_target_warnings(phri_supervisor_params)
 
-add_library(phri_supervisor STATIC src/speech_rules.cpp src/task_manager.cpp src/track_grasp_drop.cpp src/fragile_drawing.cpp src/ready_from_compact.cpp)
+add_library(phri_supervisor STATIC src/speech_rules.cpp src/task_manager.cpp src/track_grasp_drop.cpp src/joint_transportation.cpp src/fragile_drawing.cpp src/ready_from_compact.cpp)
 target_include_directories(phri_supervisor PUBLIC include)
 target_link_libraries(phri_supervisor PUBLIC phri_supervisor_params phri_core_config)
 phri_target_warnings(phri_supervisor)

@@ -36,6 +36,9 @@ const ArmPoints& BaseInputGate::armStatus(const ArmStatusSample* s) {
   points_.platform_scale = points_.following && std::isfinite(s->platform_scale) ? std::clamp(s->platform_scale, 0.0, 1.0) : 0.0;
   points_.beyond_reach = points_.following && s->beyond_reach;
   // NaN: the arm is not led by velocity (no stop to detect); Inf or an old status: a hand at rest.
+  // An arm outside hand-velocity mode (target tracking, holding) is led by nobody: a platform does
+  // not drive on to relax its springs while the robot moves its own hand (a grasp) or holds it.
+  points_.led = !(s && std::isnan(s->led_speed_mm_s));
   if (!s) {
     points_.led_speed_mm_s = std::numeric_limits<double>::quiet_NaN();
   } else if (std::isnan(s->led_speed_mm_s)) {

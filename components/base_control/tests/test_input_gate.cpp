@@ -210,4 +210,17 @@ TEST_F(BaseGate, TheArmsStatusGivesTheSpeedThePersonLeadsAtZeroWhenOld) {
   s.led_speed_mm_s = std::numeric_limits<double>::quiet_NaN();  // not in hand-velocity mode
   EXPECT_TRUE(std::isnan(gate_->armStatus(&s).led_speed_mm_s));
 }
+
+// An arm outside hand-velocity mode (a grasp's target tracking, a hold) is led by nobody: the VES
+// brings the platform to rest (found live in the joint transportation: the platform turned 0.4 rad
+// while the arm grasped the handle, and drove off after the release, the arm holding).
+TEST_F(BaseGate, AnArmNotInHandVelocityModeIsNotLed) {
+  base::ArmStatusSample s{true, 1, 0.05, false, 50};
+  EXPECT_TRUE(gate_->armStatus(&s).led);
+  s.led_speed_mm_s = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(gate_->armStatus(&s).led);
+  s.led_speed_mm_s = 0;  // in hand-velocity mode with the hand still: led (the person-stop rule's case)
+  EXPECT_TRUE(gate_->armStatus(&s).led);
+  EXPECT_TRUE(gate_->armStatus(nullptr).led);  // no status: not following, the platform holds anyway
+}
 }  // namespace

@@ -181,6 +181,29 @@ double platformPathDeviation(const std::vector<TruthSample>& live, const std::ve
 }
 }  // namespace
 
+// The joint transportation from the ground truth (world frame): when the object was lifted off its
+// rest (take_lift_mm), released, and how far from the person's destination it ended (x, y).
+void transportMetrics(const LiveRecorder& rec, const scenario::Scenario& sc, json& m) {
+  const auto& tr = *sc.platform->transport;
+  const double rest_z = sc.platform->objects.front().handle_mm[2];
+  std::optional<double> lifted, released, grasped;
+  kin::Vec3 last = kin::Vec3::Zero();
+  bool any = false;
+  for (const auto& s : rec.truth()) {  // the run is over: nothing writes it now
+    const double t = seconds(s.header().stamp());
+    const kin::Vec3 o(s.object_mm().x(), s.object_mm().y(), s.object_mm().z());
+    if (s.object_held() && !grasped) grasped = t;
+    if (s.object_held() && !lifted && o.z() - rest_z >= tr.take_lift_mm) lifted = t;
+    if (!s.object_held() && grasped && !released) released = t;
+    last = o, any = true;
+  }
+  m["object_grasped_s"] = grasped ? json(*grasped) : json(nullptr);
+  m["object_lifted_s"] = lifted ? json(*lifted) : json(nullptr);
+  m["object_released_s"] = released ? json(*released) : json(nullptr);
+  m["object_to_destination_mm"] = any ? json(std::hypot(last.x() - tr.destination_mm[0], last.y() - tr.destination_mm[1])) : json(nullptr);
+  m["transport_done"] = m.value("task_state", json(nullptr)) == json("succeeded") ? 1 : 0;
+}
+
 void insertEmulatedDevices(const scenario::Scenario& sc, LivePlan& plan) {
   std::vector<launch::ComponentEntry> added;
   if (plan.external_arm) {  // planEmulatedArm wrote their configs
@@ -294,6 +317,7 @@ int runMobile(const scenario::Scenario& sc, LivePlan& plan) {
   m["max_platform_x_mm"] = pt.max_x_mm;
   speech.write(plan.out, m);
   tasks.write(plan.out, m);
+  if (sc.platform->transport) transportMetrics(rec, sc, m);
   m["offline"] = scenario::metricsJson(off.metrics);
   scenario::writeMetrics(plan.out, m);  // atomically
   scenario::renderFigures(plan.out.string());

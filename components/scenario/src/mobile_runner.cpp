@@ -5,7 +5,10 @@
 #include "phri//arm_control/controller.hpp"
 #include "phri/base_control/ves.hpp"
 #include "phri/force_sensing/admittance.hpp"
+#include "phri/supervisor/joint_transportation.hpp"
 #include "phri/supervisor/speech_rules.hpp"
+#include "phri/sim/bh8.hpp"
+#include "phri/sim/transport_person.hpp"
 #include "phri/scenario/plot.hpp"
 #include "phri/scenario/run_folder.hpp"
 #include "phri/scenario/runner.hpp"
@@ -43,6 +46,95 @@ void writeMobilePlots(const std::string& out_dir, const std::string& name, const
 }  // namespace
 
 namespace {
+// The joint transportation offline (platform.transport): the supervisor's state machine at the
+// control rate, the BH8 and the object (world frame: on its rest until grasped, then with the
+// hand; where the hand opened after). The wrist sensor is ideal offline (the pull reaches the
+// admittance directly), so its bias re-zeroing takes the time its samples would and changes nothing.
+struct TransportRig {
+  TransportRig(const Scenario& sc, const supervisor::JointTransportationParams& p)
+      : machine(p),
+        hand(sc.grasp->gripper),
+        grasp(*sc.grasp),
+        object(sc.platform->objects.front().handle_mm[0], sc.platform->objects.front().handle_mm[1],
+               sc.platform->objects.front().handle_mm[2]),
+        rest_z(object.z()),
+        zero_s(50.0 / sc.platform->ft_sensor.rate_hz),
+        take_lift_mm(sc.platform->transport->take_lift_mm) {}
+
+  // One supervisor step (hand and handle in {0}).
+  void control(double t, const Vec3& hand0, const Vec3& handle0, bool following) {
+    supervisor::TransportInput in;
+    in.t_s = t;
+    in.hand_valid = true, in.hand_mm = {hand0.x(), hand0.y(), hand0.z()};
+    in.following = following;
+    in.object_seen = true, in.handle_mm = {handle0.x(), handle0.y(), handle0.z()};
+    const auto& g = hand.state();
+    in.gripper_valid = true, in.grasped = g.grasped, in.fingers_moving = g.moving;
+    in.fingers_open = true;
+    for (double f : g.finger_rad) in.fingers_open &= f < 0.05;
+    if (zero_due >= 0 && t >= zero_due) bias_at = t, zero_due = -1;
+    in.bias_valid = true, in.bias_age_s = t - bias_at;
+    const supervisor::TransportOutput& o = started ? machine.step(in) : machine.start(t);
+    started = true;
+    switch (o.gripper) {
+      case supervisor::GripperOrder::None: break;
+      case supervisor::GripperOrder::Open: hand.command(sim::GripperAction::Open); break;
+      case supervisor::GripperOrder::Close: hand.command(sim::GripperAction::Close); break;
+      case supervisor::GripperOrder::Stop: hand.command(sim::GripperAction::Stop); break;
+    }
+    if (o.mode != supervisor::ArmOrder::None) {
+      mode = o.mode == supervisor::ArmOrder::Hold           ? arm::Mode::Hold
+             : o.mode == supervisor::ArmOrder::HandVelocity ? arm::Mode::HandVelocity
+                                                            : arm::Mode::TargetTracking;
+      if (mode == arm::Mode::TargetTracking) target0 = o.target_mm ? Vec3((*o.target_mm)[0], (*o.target_mm)[1], (*o.target_mm)[2]) : hand0;
+    }
+    if (o.target_mm) target0 = Vec3((*o.target_mm)[0], (*o.target_mm)[1], (*o.target_mm)[2]);
+    if (o.zero_bias) zero_due = t + zero_s;
+    if (o.step_changed) {
+      steps.push_back({t, o.step, o.detail});
+    }
+  }
+  // The BH8 and the object over dt (the hand in the world).
+  void step(double t, double dt, const Vec3& hand_world) {
+    const bool between = held || (hand_world - object).norm() <= grasp.capture_mm;
+    hand.step(dt, between ? std::optional<double>(grasp.object_diameter_mm) : std::nullopt);
+    if (hand.state().grasped && !held) held = true, offset = object - hand_world, grasp_error_mm = offset.norm();
+    else if (held && !hand.state().grasped) held = false, released_s = t;
+    if (held) object = hand_world + offset;
+    // As the live run's metric: off its rest by the person's take_lift_mm.
+    if (held && !lifted_s && object.z() - rest_z >= take_lift_mm) lifted_s = t;
+  }
+  bool done() const { return machine.current() == supervisor::TransportStep::Done; }
+
+  struct StepAt {
+    double t_s;
+    supervisor::TransportStep step;
+    std::string detail;
+  };
+  supervisor::JointTransportation machine;
+  sim::Bh8Sim hand;
+  const GraspSpec& grasp;
+  Vec3 object, offset = Vec3::Zero(), target0 = Vec3::Zero();
+  const double rest_z, zero_s, take_lift_mm;
+  double bias_at = -1e9, zero_due = -1, grasp_error_mm = -1;
+  bool started = false, held = false;
+  arm::Mode mode = arm::Mode::HandVelocity;
+  std::optional<double> lifted_s, released_s;
+  std::vector<StepAt> steps;
+};
+
+supervisor::JointTransportationParams transportParams(const Scenario& sc) {
+  supervisor::JointTransportationParams p;
+  const auto& q = sc.platform->supervisor_task->parameters;
+  const auto get = [&](const char* k, double& v) {
+    if (auto it = q.find(k); it != q.end()) v = it->second;
+  };
+  get("arrive_drop_mm", p.arrive_drop_mm), get("arrive_hold_s", p.arrive_hold_s), get("reach_mm", p.reach_mm);
+  get("tolerance_mm", p.tolerance_mm), get("lift_mm", p.lift_mm), get("release_drop_mm", p.release_drop_mm);
+  get("release_hold_s", p.release_hold_s), get("min_carry_s", p.min_carry_s), get("timeout_s", p.timeout_s);
+  return p;
+}
+
 // The simulated world and the controllers of a mobile scenario: the arm controller, the VES, the
 // platform, the laser and the admittance turning the person's pull into the hand twist. step(k)
 // advances them by dt and leaves what the step produced in its public fields.
@@ -70,7 +162,12 @@ class MobileSimulation {
     kin::forwardKinematics(model, data_, q);
     hand_world = toWorld(base.pose(), M_ * kin::hand(model, data_));
     grip_ = hand_world;  // the person holds the hand where it is at the start: the path is relative to that grip
-    if (ps_.human) person.emplace(*ps_.human, grip_);
+    if (ps_.transport) {
+      transport.emplace(sc, transportParams(sc));
+      carrier.emplace(*ps_.human, *ps_.transport, grip_);
+    } else if (ps_.human) {
+      person.emplace(*ps_.human, grip_);
+    }
   }
 
   void step(int k) {
@@ -88,7 +185,13 @@ class MobileSimulation {
     Vec3 pull = Vec3::Zero();
     human = hand_world;
     lag_mm.reset();
-    if (person) {
+    if (carrier) {
+      carrier->step(t, hand_world, transport->held, transport->object.z() - transport->rest_z);
+      human = carrier->hand();
+      pull = carrier->pull(hand_world, hand_v);
+      if (carrier->holds()) lag_mm = (human - hand_world).norm();
+      if (transport->held && !carrier->holds()) lag_mm.reset();
+    } else if (person) {
       person->step(t, hand_world);
       human = person->hand();
       const Vec3 vh = person->velocity();
@@ -113,7 +216,9 @@ class MobileSimulation {
     pts.platform_scale = cmd ? cmd->platform_scale : 1.0;
     pts.beyond_reach = cmd && cmd->beyond_reach;
     // Led while the person holds the hand (the simulated person knows; a robot needs a grip sensor).
-    pts.led = !ps_.ves.stop_when_not_led || (ps_.human && !released);
+    // Outside hand-velocity mode nobody leads (phri-base-control's input gate: a NaN led speed).
+    const bool velocity_mode = !transport || transport->mode == arm::Mode::HandVelocity;
+    pts.led = !ps_.ves.stop_when_not_led || (velocity_mode && (carrier ? carrier->holds() : ps_.human && !released));
     pts.led_speed_mm_s = v_task.head<3>().norm();  // what the person commands the hand at
     if (k % control_every_ == 0) {
       base::Ranges scan{ranges_.data(), static_cast<int>(ranges_.size()), ps_.laser.angleMin(), ps_.laser.angleIncrement(),
@@ -123,19 +228,28 @@ class MobileSimulation {
       base.command({bc.vx_mm_s, bc.vy_mm_s, bc.wz_rad_s}, t);
       // The supervisor's speech rules on the VES state; the person hears what is said.
       const base::VesState& vs = ves_.state();
-      if ((said = rules_.step({t, vs.phi1, vs.l2, vs.f2, std::isfinite(vs.phi1) && std::isfinite(vs.l2)}))) {
+      const bool speaks = !transport || transport->machine.personLeads();  // as phri-supervisor
+      if ((said = rules_.step({t, vs.phi1, vs.l2, vs.f2, speaks && std::isfinite(vs.phi1) && std::isfinite(vs.l2)}))) {
         using supervisor::Phrase;
         if (person && said->phrase == Phrase::MoveRight) person->hear(sim::Heard::MoveRight, t);
         if (person && said->phrase == Phrase::MoveLeft) person->hear(sim::Heard::MoveLeft, t);
         if (person && said->phrase == Phrase::Proceed) person->hear(sim::Heard::Proceed, t);
+        if (carrier && said->phrase == Phrase::MoveRight) carrier->hear(sim::Heard::MoveRight, t);
+        if (carrier && said->phrase == Phrase::MoveLeft) carrier->hear(sim::Heard::MoveLeft, t);
+        if (carrier && said->phrase == Phrase::Proceed) carrier->hear(sim::Heard::Proceed, t);
       }
+      if (transport)  // as phri-arm-control's status reports the last step
+        transport->control(t, hand0, pose.pointToBase(transport->object, ps_.arm_base_height_mm),
+                           !cmd || (arm::followedTask(*cmd) && cmd->status != arm::StepStatus::Infeasible));
     }
     // The arm: the task in {0}, minus the platform's share (Eq 6.21).
     arm::ArmInput in;
     in.q = q;
-    in.mode = arm::Mode::HandVelocity;
+    in.mode = transport ? transport->mode : arm::Mode::HandVelocity;
     in.axis_mask = hand_mask_;
-    in.hand_twist = twistToChain(v_task);
+    if (in.mode == arm::Mode::HandVelocity) in.hand_twist = twistToChain(v_task);
+    else in.force_twist = twistToChain(v_task);  // as phri-arm-control adds phri/force/twist
+    if (transport) in.target_mm = M_.transpose() * transport->target0;
     in.decoupling_twist = twistToChain(bc.decoupling);
     in.task_fresh = true;
     in.joint_target = q;
@@ -157,6 +271,10 @@ class MobileSimulation {
     // The platform, in sub-steps.
     const int sub = 10;
     for (int s = 1; s <= sub; ++s) base.step(dt_ / sub, t + s * dt_ / sub, prims);
+    if (transport) {
+      kin::forwardKinematics(model, data_, q);
+      transport->step(t + dt_, dt_, toWorld(base.pose(), M_ * kin::hand(model, data_)));
+    }
   }
 
   const base::VesState& ves() const { return ves_.state(); }
@@ -235,6 +353,8 @@ class MobileSimulation {
   Vec3 hand_world = Vec3::Zero(), hand_v = Vec3::Zero(), asked_world_v = Vec3::Zero(), human = Vec3::Zero();
   std::optional<double> lag_mm, min_clearance_mm;
   std::optional<sim::Person> person;
+  std::optional<TransportRig> transport;         // platform.transport
+  std::optional<sim::TransportPerson> carrier;   // platform.transport's person (instead of `person`)
   std::optional<supervisor::Utterance> said;  // what the robot said this step
   bool released = false;             // the person let go of the hand (HumanSpec::release_distance_mm)
   std::optional<double> released_s;
@@ -366,6 +486,7 @@ struct MobileMetrics {
       utterances.push_back(*s.said);
     }
     if (s.person && s.person->steppedAsideAt()) stepped_aside_s = *s.person->steppedAsideAt();
+    if (s.carrier && s.carrier->steppedAsideAt()) stepped_aside_s = *s.carrier->steppedAsideAt();
     if (ps.pass_x_mm && !passed_s && s.pose.x_mm > *ps.pass_x_mm) passed_s = k * dt;
     right_steps += vst.advice == Advice::MoveRight;
     left_steps += vst.advice == Advice::MoveLeft;
@@ -471,6 +592,16 @@ struct MobileRecording {
 };
 }  // namespace
 
+// The joint transportation's outcome: where the object ended against where the person wanted it.
+void transportMetrics(const TransportRig& t, const sim::TransportPerson& p, const sim::TransportPersonSpec& spec, Metrics& metrics) {
+  auto& m = metrics.values;
+  m["object_to_destination_mm"] = std::hypot(t.object.x() - spec.destination_mm[0], t.object.y() - spec.destination_mm[1]);
+  m["object_lifted_s"] = t.lifted_s;
+  m["object_released_s"] = t.released_s;
+  m["transport_done"] = t.done() ? 1.0 : 0.0;
+  m["person_took_object_s"] = p.tookS();
+}
+
 ScenarioResult runMobileScenario(const Scenario& sc, const std::string& out_dir) {
   const PlatformSpec& ps = *sc.platform;
   MobileSimulation sim(sc);
@@ -487,6 +618,7 @@ ScenarioResult runMobileScenario(const Scenario& sc, const std::string& out_dir)
   res.platform_yaw_rad = std::move(rec.platform_yaw);
   metrics.endContact();  // a contact still on at the end
   metrics.write(sc, sim.ves(), res.metrics);
+  if (sim.transport) transportMetrics(*sim.transport, *sim.carrier, *ps.transport, res.metrics);
   checkExpectations(res.metrics, sc.expect, res.failures);
   if (!sc.baseline) {
     // The arm obstacles' clearance is checked through `expect:` here, as before.
@@ -506,6 +638,12 @@ ScenarioResult runMobileScenario(const Scenario& sc, const std::string& out_dir)
       speech << u.t_s << "," << supervisor::ruleName(u.phrase) << ",\"" << phrases.text(u.phrase) << "\"," << u.cause.phi1_rad / kDeg << ","
              << u.cause.l2_mm << "," << u.cause.f2 << "," << u.condition_s << "\n";
     speech.commit();
+    if (sim.transport) {  // the task's steps (the task_status a live run records)
+      AtomicOfstream task((fs::path(out_dir) / "task.csv").string());
+      task << "t_s,step,detail\n";
+      for (const auto& st : sim.transport->steps) task << st.t_s << "," << supervisor::toString(st.step) << ",\"" << st.detail << "\"\n";
+      task.commit();
+    }
     writeMetrics(out_dir, metricsDocument(sc, res));
     writeMobilePlots(out_dir, sc.name, sim.model, rec.view, rec.ts, rec.qs, rec.vs);
   }

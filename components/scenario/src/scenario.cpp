@@ -241,6 +241,7 @@ void PlatformSpec::fields(A& r) {
   r.optional("speech", speech);
   r.optional("pass_x_mm", pass_x_mm);
   r.optional("supervisor_task", supervisor_task);
+  r.optional("transport", transport);
   r.optional("seed", seed);
 }
 
@@ -273,6 +274,7 @@ void Scenario::fields(A& r) {
     r.optional("arm_obstacles", arm_obstacles);
     r.required("platform", platform);
     r.optional("sim", sim);
+    r.optional("grasp", grasp);  // platform.transport's handle and BH8
   }
   if (!with_platform || config::listsAll(r)) {
     r.required("task", task);
@@ -280,7 +282,7 @@ void Scenario::fields(A& r) {
     r.optional("noise", noise);
     r.optional("sim", sim);
     r.optional("contact", contact);
-    r.optional("grasp", grasp);
+    if (!config::listsAll(r)) r.optional("grasp", grasp);
   }
   r.optional("expect", expect);
 }
@@ -304,6 +306,16 @@ config::Issues Scenario::validate() const {
         requireThat(is, task.supervisor->parameters.count(k) == 1, "task.supervisor.parameters",
                     std::string("expected ") + k + " (where the object goes: the run judges it)");
   }
+  if (mobile() && platform->transport) {
+    requireThat(is, platform->human.has_value(), "platform.transport", "expected platform.human (who leads the robot to the object)");
+    requireThat(is, platform->objects.size() == 1, "platform.objects",
+                "expected 1 object (what is carried), got " + std::to_string(platform->objects.size()));
+    requireThat(is, grasp.has_value(), "platform.transport", "expected grasp (the handle and the BH8)");
+    requireThat(is, platform->supervisor_task && platform->supervisor_task->task == "joint_transportation", "platform.supervisor_task",
+                "expected task joint_transportation (what the robot does with the object)");
+  }
+  if (grasp && mobile())
+    requireThat(is, platform->transport.has_value(), "grasp", "expected platform.transport (a mobile scenario grasps only to carry)");
   const auto& names = mobile() ? mobileMetricNames() : armMetricNames();
   for (const auto& [k, b] : expect) {
     requireThat(is, names.count(k) == 1, "expect." + k, "unknown metric");
@@ -327,7 +339,8 @@ const std::set<std::string>& mobileMetricNames() {
       "min_arm_ground_clearance_mm", "person_let_go_s", "platform_held_for_arm_steps",
       "ves_limit_steps_without_advice", "platform_collisions_driving", "platform_collisions_struck",
       "max_collision_approach_mm_s", "platform_speed_at_person_stop_mm_s", "platform_rest_gap_at_person_stop_mm",
-      "final_platform_speed_mm_s", "max_platform_speed_mm_s"};
+      "final_platform_speed_mm_s", "max_platform_speed_mm_s", "object_to_destination_mm", "object_lifted_s",
+      "object_released_s", "transport_done", "person_took_object_s"};
   return names;
 }
 

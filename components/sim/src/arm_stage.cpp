@@ -1,5 +1,6 @@
 // The stage of an arm scenario: the task (mode once, the hand twist of the scenario's profile), the
 // obstacles as perception would see them, the ground truth, and the wrist sensor.
+#include "grasp_stage.hpp"
 #include "player.hpp"
 #include "task_asker.hpp"
 
@@ -21,173 +22,6 @@
 namespace phri::sim_process {
 namespace {
 
-// The object to grasp and the BH8 (scenario `grasp:`): the object moves on task.target's path until
-// the hand grasps it, then with the hand; opened, the hand leaves it where it is. The hand obeys
-// phri/gripper/command (nothing during an emergency stop: the fingers halt where they are and wait
-// for a new command after the reset) and reports phri/gripper/state; the object is published on
-// phri/perception/tracked_object as perception would (ground truth). An external hand
-// (sim.hand_device: external): its driver obeys the commands and reports the state; phri-sim
-// publishes the object between the fingers on sim/hand_object for the hand's emulator, and holds
-// the object while the driver says grasped.
-class GraspStage {
- public:
-  GraspStage(ProcessContext& ctx, const scenario::GraspSpec& g, const scenario::TargetPath& path,
-             const kin::ChainModel& model, double period_s, bool external)
-      : logger_(ctx.logger),
-        g_(g),
-        path_(path),
-        model_(model),
-        data_(model),
-        hand_(g.gripper),
-        period_s_(period_s),
-        object_msg_writer_(ctx.participant, "phri/perception/tracked_object"),
-        estop_(ctx.participant, "phri-sim (the gripper)") {
-    if (external) {
-      hand_object_.emplace(ctx.participant, "sim/hand_object");
-      measured_.emplace(ctx.participant, "phri/gripper/state", 0, [this](const phri::msg::GripperState& m) {
-        std::lock_guard<std::mutex> lock(mutex_);
-        driver_grasped_ = m.grasped();
-      });
-    } else {
-      command_.emplace(ctx.participant, "phri/gripper/command", 0, [this](const phri::msg::GripperCommand& m) { onCommand(m); });
-      state_.emplace(ctx.participant, "phri/gripper/state");
-    }
-  }
-
-  bool held() const { return held_; }
-  const kin::Vec3& object() const { return object_; }
-  std::string summary() const {
-    if (grasped_at_ < 0) return "the object was not grasped";
-    return fmt::format("the object grasped at t = {:.2f} s ({:.1f} mm from the hand), {}", grasped_at_, grasp_error_mm_,
-                       released_at_ >= 0 ? fmt::format("released at t = {:.2f} s", released_at_) : std::string("still held"));
-  }
-
-  void step(const ArmPlayer& arm, bool publish_due) {
-    kin::forwardKinematics(model_, data_, arm.arm().q());
-    const kin::Vec3 hand = kin::hand(model_, data_);
-    if (held_) object_ = hand + hold_offset_;
-    else if (released_at_ < 0) object_ = scenario::targetAt(path_, arm.t());
-    // The handle is between the fingers while held or when the hand is close enough.
-    const bool between = held_ || (hand - object_).norm() <= g_.capture_mm;
-    if (measured_) {  // an external hand: grasped when its driver says so
-      bool grasped;
-      {
-        std::lock_guard<std::mutex> lock(mutex_);
-        grasped = driver_grasped_;
-      }
-      between_ = between;
-      hold(grasped, hand, arm.t());
-      if (publish_due) publish();
-      return;
-    }
-    // Commands, in arrival order; none while the emergency stop holds.
-    std::vector<phri::msg::GripperCommand> cmds;
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      cmds.swap(pending_);
-    }
-    const bool latched = estop_.latched();
-    if (latched != halted_)
-      logger_->warn("emergency stop {} at t = {:.3f} s: the fingers {}", latched ? "latched" : "released", arm.t(),
-                    latched ? "halt where they are" : "wait for a new command");
-    halted_ = latched;
-    if (latched) {
-      hand_.halt();
-    } else {
-      for (const auto& c : cmds) {
-        last_action_ = c.action(), last_seq_ = c.sequence_number();
-        switch (c.action()) {
-          case phri::msg::GRIPPER_STOP: hand_.command(sim::GripperAction::Stop); break;
-          case phri::msg::GRIPPER_OPEN: hand_.command(sim::GripperAction::Open); break;
-          case phri::msg::GRIPPER_CLOSE: hand_.command(sim::GripperAction::Close); break;
-          case phri::msg::GRIPPER_SPREAD: hand_.command(sim::GripperAction::Spread, c.spread_rad()); break;
-        }
-      }
-    }
-    hand_.step(period_s_, between ? std::optional<double>(g_.object_diameter_mm) : std::nullopt);
-    hold(hand_.state().grasped, hand, arm.t());
-    if (publish_due) publish();
-  }
-
- private:
-  void hold(bool grasped, const kin::Vec3& hand, double t) {
-    if (grasped && !held_) {
-      held_ = true;
-      hold_offset_ = object_ - hand;
-      grasp_error_mm_ = hold_offset_.norm();
-      grasped_at_ = t;
-      logger_->info("the hand grasped the object at t = {:.3f} s, {:.1f} mm from the hand", t, grasp_error_mm_);
-    } else if (held_ && !grasped) {
-      held_ = false;
-      released_at_ = t;
-      logger_->info("the hand released the object at t = {:.3f} s at ({:.0f}, {:.0f}, {:.0f}) mm", t, object_.x(), object_.y(), object_.z());
-    }
-  }
-
-  void onCommand(const phri::msg::GripperCommand& m) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    pending_.push_back(m);
-  }
-
-  void publish() {
-    if (state_) publishState();
-    if (hand_object_) {
-      setTimeNow(hand_msg_.header().stamp());
-      hand_msg_.between(between_);
-      hand_msg_.contact_rad(hand_.contactAngle(g_.object_diameter_mm));
-      hand_object_->write(hand_msg_);
-    }
-    setTimeNow(obj_.header().stamp());
-    obj_.id(1);
-    obj_.visible(true);
-    obj_.handle_mm().x(object_.x()), obj_.handle_mm().y(object_.y()), obj_.handle_mm().z(object_.z());
-    obj_.latency_ms(0);
-    object_msg_writer_.write(obj_);
-  }
-
-  void publishState() {
-    const auto& st = hand_.state();
-    setTimeNow(state_msg_.header().stamp());
-    for (std::size_t i = 0; i < 3; ++i) {
-      state_msg_.finger_rad()[i] = st.finger_rad[i];
-      state_msg_.strain()[i] = st.strain[i];
-      state_msg_.stalled()[i] = st.stalled[i];
-    }
-    state_msg_.spread_rad(st.spread_rad);
-    state_msg_.grasped(st.grasped);
-    state_msg_.moving(st.moving);
-    state_msg_.action(last_action_);
-    state_msg_.sequence_number(last_seq_);
-    state_msg_.halted(halted_);
-    state_->write(state_msg_);
-  }
-
-  Logger logger_;
-  const scenario::GraspSpec& g_;
-  const scenario::TargetPath& path_;
-  const kin::ChainModel& model_;
-  kin::ChainData data_;
-  sim::Bh8Sim hand_;
-  const double period_s_;  // the hand moves on the loop's clock, before the scenario clock too
-  std::mutex mutex_;
-  std::vector<phri::msg::GripperCommand> pending_;
-  bool driver_grasped_ = false, between_ = false;  // an external hand's (driver_grasped_ guarded by mutex_)
-  std::optional<phri::dds::Reader<phri::msg::GripperCommandPubSubType>> command_;  // a simulated hand
-  std::optional<phri::dds::Writer<phri::msg::GripperStatePubSubType>> state_;
-  std::optional<phri::dds::Reader<phri::msg::GripperStatePubSubType>> measured_;  // an external hand
-  std::optional<phri::dds::Writer<phri::msg::HandObjectPubSubType>> hand_object_;
-  phri::msg::HandObject hand_msg_;
-  phri::dds::Writer<phri::msg::TrackedObjectPubSubType> object_msg_writer_;
-  phri::EstopWatch estop_;
-  phri::msg::GripperState state_msg_;
-  phri::msg::TrackedObject obj_;
-  phri::msg::GripperAction last_action_ = phri::msg::GRIPPER_STOP;
-  std::uint32_t last_seq_ = 0;
-  bool held_ = false, halted_ = false;
-  kin::Vec3 object_ = kin::Vec3::Zero(), hold_offset_ = kin::Vec3::Zero();
-  double grasp_error_mm_ = 0, grasped_at_ = -1, released_at_ = -1;
-};
-
 class ArmStage : public Stage {
  public:
   ArmStage(ProcessContext& ctx, const scenario::Scenario& sc, const kin::ChainModel& model)
@@ -208,7 +42,7 @@ class ArmStage : public Stage {
         logger_(ctx.logger) {
     if (sc.sim.arm_obstacles_from == scenario::ObstacleSource::Images) seen_.emplace(ctx.participant, "phri/perception/arm_obstacles");
     if (sc.grasp)
-      grasp_.emplace(ctx, *sc.grasp, sc.task.target, model, 1.0 / sc.sim.rate_hz, sc.sim.hand_device == scenario::DeviceSource::External);
+      grasp_.emplace(ctx, *sc.grasp, 1.0 / sc.sim.rate_hz, sc.sim.hand_device == scenario::DeviceSource::External);
     if (sc.task.supervisor) asker_.emplace(ctx.participant, *sc.task.supervisor, ctx.logger);
   }
 
@@ -236,7 +70,10 @@ class ArmStage : public Stage {
     // From images, phri-perception sees them: phri-sim publishes only the truth and the neck.
     if (obstacles_due_(tick) && sc_.sim.arm_obstacles_from == scenario::ObstacleSource::Truth) publishObstacles(arm);
     stepNeck(obstacles_due_(tick), dt);
-    if (grasp_) grasp_->step(arm, grasp_due_(tick));
+    if (grasp_) {  // the object on task.target's path until grasped (arm base frame)
+      kin::forwardKinematics(model_, truth_data_, arm.arm().q());
+      grasp_->step(arm.t(), kin::hand(model_, truth_data_), scenario::targetAt(sc_.task.target, arm.t()), grasp_due_(tick));
+    }
     if (wrench_due_(tick) && sensor_) publishWrench(arm);
   }
 

@@ -2,6 +2,7 @@
 // sensor and the person who walks the path holding the hand, on the hardware topics (scan,
 // odom_pose, force/raw; cmd_vel in), the arm obstacles and objects as perception would report them,
 // and the ground truth.
+#include "grasp_stage.hpp"
 #include "player.hpp"
 #include "task_asker.hpp"
 
@@ -12,6 +13,7 @@
 #include "phri/sim/base_sim.hpp"
 #include "phri/sim/ft_sensor.hpp"
 #include "phri/sim/laser.hpp"
+#include "phri/sim/transport_person.hpp"
 #include "phri/sim/world.hpp"
 
 #include <phri_msgs/perceptionPubSubTypes.h>
@@ -43,7 +45,6 @@ class PlatformStage : public Stage {
               sc_.platform->laser.rate_hz),
         wrench_(ctx.participant, scenario::wrenchTopic(sc_), sc_.platform->ft_sensor.rate_hz),
         obstacles_(ctx.participant, "phri/perception/arm_obstacles", sc_.sim.obstacle_rate_hz),
-        object_(ctx.participant, "phri/perception/tracked_object", sc_.sim.obstacle_rate_hz),
         twist_(ctx.participant, "phri/arm/hand_twist", sc_.sim.task_rate_hz),
         truth_(ctx.participant, "sim/ground_truth", sc_.sim.joint_state_rate_hz),
         base_cmd_(ctx.participant, "cmd_vel", sc_.platform->control_rate_hz, {}, [this] { onBase(); }),
@@ -74,7 +75,15 @@ class PlatformStage : public Stage {
     scan_msg_.range_max(static_cast<float>(lp.range_max_mm * 1e-3));
     kin::forwardKinematics(model_, data_, scenario::initialConfiguration(sc_, model_));
     grip_ = handWorld();
-    if (sc_.platform->human) person_.emplace(*sc_.platform->human, grip_);
+    if (sc_.platform->transport) {  // the joint transportation: its person, the BH8 and the object
+      carrier_.emplace(*sc_.platform->human, *sc_.platform->transport, grip_);
+      grasp_.emplace(ctx, *sc_.grasp, 1.0 / sc_.sim.rate_hz, sc_.sim.hand_device == scenario::DeviceSource::External);
+      const auto& h = sc_.platform->objects.front().handle_mm;
+      rest_ = kin::Vec3(h[0], h[1], h[2]);
+    } else if (sc_.platform->human) {
+      person_.emplace(*sc_.platform->human, grip_);
+    }
+    if (!grasp_ && !sc_.platform->objects.empty()) object_.emplace(ctx.participant, "phri/perception/tracked_object", sc_.sim.obstacle_rate_hz);
     logger_->info("mobile scenario '{}': {} s, waiting for the arm controller in hand-velocity mode", sc_.name, sc_.duration_s);
     if (sc_.platform->supervisor_task) asker_.emplace(ctx.participant, *sc_.platform->supervisor_task, ctx.logger);
   }
@@ -120,10 +129,12 @@ class PlatformStage : public Stage {
       logger_->info("platform at rest at t = {:.3f} s, {:.3f} s after the last command", t_, t_ - base_.lastCommandTime());
     }
     kin::forwardKinematics(model_, data_, arm.arm().q());
+    const bool object_due = object_due_(tick);
+    if (grasp_) grasp_->step(t_, handWorld(), rest_, object_due, &base_.pose(), sc_.platform->arm_base_height_mm);
     if (truth_due_(tick)) publishTruth();
     if (task_due_(tick)) publishOdomAndTask();
     if (obstacles_due_(tick)) publishArmObstacles();
-    if (object_due_(tick) && !sc_.platform->objects.empty()) publishObject();
+    if (object_due && object_) publishObject();
     if (scan_due_(tick)) publishScan();
     if (wrench_due_(tick)) publishWrench();
   }
@@ -133,7 +144,9 @@ class PlatformStage : public Stage {
     if (auto w = writers_.check(base_cmd_.counters().active_writers.load(), t_)) f.push_back(std::move(*w));
     return f;
   }
-  std::string summary() const override { return std::to_string(base_.faultCount()) + " platform fault(s)"; }
+  std::string summary() const override {
+    return std::to_string(base_.faultCount()) + " platform fault(s)" + (grasp_ ? "; " + grasp_->summary() : std::string());
+  }
 
  private:
   long every(double rate_hz) const { return std::max(1L, std::lround(sc_.sim.rate_hz / rate_hz)); }
@@ -158,6 +171,11 @@ class PlatformStage : public Stage {
     gt_.hand_mm().x(h.x()), gt_.hand_mm().y(h.y()), gt_.hand_mm().z(h.z());
     const kin::Vec3 hh = human();
     gt_.human_hand_mm().x(hh.x()), gt_.human_hand_mm().y(hh.y()), gt_.human_hand_mm().z(hh.z());
+    if (grasp_) {  // the carried object, in the world
+      const kin::Vec3& o = grasp_->object();
+      gt_.object_mm().x(o.x()), gt_.object_mm().y(o.y()), gt_.object_mm().z(o.z());
+      gt_.object_held(grasp_->held());
+    }
     gt_.ground_obstacles().clear();
     for (std::size_t j = 0; j < sc_.platform->ground_obstacles.size() && j < 128; ++j) {
       const auto& o = sc_.platform->ground_obstacles[j];
@@ -180,6 +198,10 @@ class PlatformStage : public Stage {
     truth_.write(gt_);
   }
   kin::Vec3 human(kin::Vec3* v = nullptr) const {
+    if (carrier_) {
+      if (v) *v = carrier_->velocity();
+      return carrier_->hand();
+    }
     if (!person_) return handWorld();
     if (v) *v = person_->velocity();
     return person_->hand();
@@ -187,18 +209,28 @@ class PlatformStage : public Stage {
   // The person: their path, what they heard phri-speech say (they react to the advice), and an
   // emergency stop, on which they stand and wait for the robot.
   void stepPerson() {
-    if (!person_) return;
+    if (!person_ && !carrier_) return;
     std::vector<sim::Heard> heard;
     {
       std::lock_guard<std::mutex> lock(heard_mutex_);
       heard.swap(heard_pending_);
     }
-    for (const auto h : heard) person_->hear(h, t_);
+    for (const auto h : heard) person_ ? person_->hear(h, t_) : carrier_->hear(h, t_);
     const bool latched = estop_.latched();
     if (latched != estop_seen_) {
       estop_seen_ = latched;
       logger_->warn("emergency stop {} at t = {:.3f} s: the person {}", latched ? "latched" : "released", t_,
                     latched ? "stands and waits" : "goes on");
+    }
+    if (carrier_) {
+      const auto before = carrier_->phase();
+      carrier_->step(started_ ? t_ : 0, handWorld(), grasp_->held(), grasp_->object().z() - rest_.z(), latched);
+      if (carrier_->phase() != before)
+        logger_->info("the person at t = {:.3f} s: {}", t_,
+                      carrier_->phase() == sim::TransportPhase::LetGo   ? "lowered the robot's hand and let go"
+                      : carrier_->phase() == sim::TransportPhase::Carry ? "took the object's other handle"
+                                                                         : "has the object (the robot let go)");
+      return;
     }
     person_->step(started_ ? t_ : 0, handWorld(), latched);
   }
@@ -262,7 +294,7 @@ class PlatformStage : public Stage {
       obj_.handle_mm().x(local.x()), obj_.handle_mm().y(local.y()), obj_.handle_mm().z(local.z());
     }
     setTime(obj_.header().stamp(), t_);
-    object_.write(obj_);
+    object_->write(obj_);
   }
   void publishScan() {
     laser_.scan(prims_, base_.pose(), ranges_);
@@ -281,7 +313,11 @@ class PlatformStage : public Stage {
     const kin::Vec3 hand_v = last_hand_valid_ && since > 0 ? kin::Vec3((hand - last_hand_) / std::max(since, 1e-3)) : kin::Vec3::Zero();
     last_hand_ = hand, last_hand_t_ = t_, last_hand_valid_ = true;
     sim::Wrench ext = sim::Wrench::Zero();
-    if (sc_.platform->human && started_) {
+    if (carrier_ && started_) {
+      kin::Vec3 f = carrier_->pull(hand, hand_v);
+      if (grasp_->held()) f.z() -= sc_.grasp->object_mass_kg * 9.80665;  // the load weighs on the wrist
+      ext.head<3>() = base_.pose().vectorToBase(f);
+    } else if (sc_.platform->human && started_) {
       ext.head<3>() = base_.pose().vectorToBase(sc_.platform->human->pull(target, vh, hand, hand_v, released_) *
                                                   person_->pullFactor());
     }
@@ -307,6 +343,9 @@ class PlatformStage : public Stage {
   bool last_hand_valid_ = false, started_ = false, base_rest_reported_ = false;
   bool released_ = false;  // the simulated person let go of the hand (HumanSpec::release_distance_mm)
   std::optional<sim::Person> person_;
+  std::optional<sim::TransportPerson> carrier_;  // platform.transport's person, instead of person_
+  std::optional<GraspStage> grasp_;              // platform.transport: the BH8 and the object
+  kin::Vec3 rest_ = kin::Vec3::Zero();           // where the object rests until grasped (world)
   bool estop_seen_ = false;
   std::mutex heard_mutex_;
   std::vector<sim::Heard> heard_pending_;
@@ -314,7 +353,7 @@ class PlatformStage : public Stage {
   std::optional<phri::dds::Writer<geometry_msgs::msg::PoseStampedPubSubType>> odom_;  // a simulated base
   phri::dds::Writer<geometry_msgs::msg::WrenchStampedPubSubType> wrench_;
   phri::dds::Writer<phri::msg::ObstacleArrayPubSubType> obstacles_;
-  phri::dds::Writer<phri::msg::TrackedObjectPubSubType> object_;
+  std::optional<phri::dds::Writer<phri::msg::TrackedObjectPubSubType>> object_;  // objects without a grasp
   phri::dds::Writer<phri::msg::HandTwistCommandPubSubType> twist_;
   phri::dds::Writer<phri::msg::GroundTruthPubSubType> truth_;
   std::mutex mutex_;

@@ -1,4 +1,4 @@
-add_executable(sim_tests test_arm_sim.cpp test_world.cpp test_person.cpp test_bh8.cpp test_neck_sim.cpp test_scenario_clock.cpp)
+add_executable(sim_tests test_arm_sim.cpp test_world.cpp test_person.cpp test_bh8.cpp test_neck_sim.cpp test_transport_person.cpp test_scenario_clock.cpp)
 target_include_directories(sim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../src)  # scenario_clock.hpp (std only)
 target_link_libraries(sim_tests PRIVATE phri_sim phri_core_config GTest::gtest_main)
 target_compile_definitions(sim_tests PRIVATE PHRI_SOURCE_DIR="${PHRI_SOURCE_DIR}")

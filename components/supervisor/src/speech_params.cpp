@@ -114,6 +114,7 @@ void SupervisorParams::fields(A& r) {
   r.optional("ves_timeout_s", ves_timeout_s);
   r.optional("input_timeout_s", input_timeout_s);
   r.optional("target_timeout_s", target_timeout_s);
+  r.optional("zero_bias_samples", zero_bias_samples);
   r.optional("speech", speech);
   r.optional("phrases", phrases);
   r.optional("phrases_file", phrases_file);
@@ -126,6 +127,8 @@ config::Issues SupervisorParams::validate() const {
                       "expected a value in (0, 5], got " + config::formatNumber(ves_timeout_s));
   config::requireThat(is, input_timeout_s > 0 && input_timeout_s <= 5, "input_timeout_s",
                       "expected a value in (0, 5], got " + config::formatNumber(input_timeout_s));
+  config::requireThat(is, zero_bias_samples >= 1 && zero_bias_samples <= 10000, "zero_bias_samples",
+                      "expected a value in [1, 10000], got " + std::to_string(zero_bias_samples));
   config::requireThat(is, target_timeout_s > 0 && target_timeout_s <= 2, "target_timeout_s",
                       "expected a value in (0, 2], got " + config::formatNumber(target_timeout_s));
   return is;

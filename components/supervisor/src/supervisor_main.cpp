@@ -6,6 +6,7 @@
 #include "phri/core/msg_time.hpp"
 #include "phri/core/process.hpp"
 #include "phri/supervisor/fragile_drawing.hpp"
+#include "phri/supervisor/joint_transportation.hpp"
 #include "phri/supervisor/process_params.hpp"
 #include "phri/supervisor/ready_from_compact.hpp"
 #include "phri/supervisor/speech_rules.hpp"
@@ -15,6 +16,7 @@
 #include <phri_msgs/armPubSubTypes.h>
 #include <phri_msgs/basePubSubTypes.h>
 #include <phri_msgs/commonPubSubTypes.h>
+#include <phri_msgs/forcePubSubTypes.h>
 #include <phri_msgs/gripperPubSubTypes.h>
 #include <phri_msgs/perceptionPubSubTypes.h>
 #include <phri_msgs/supervisorPubSubTypes.h>
@@ -52,6 +54,7 @@ class SupervisorComponent : public Component {
         arm_status_(ctx.participant, "phri/arm/status"),
         participant_(ctx.participant),
         hand_twist_(ctx.participant, "phri/arm/hand_twist"),
+        zero_bias_(ctx.participant, "phri/force/zero_bias"),
         estop_(ctx.participant, "phri-supervisor", ctx.logger) {}
 
   double rateHz() const override { return params_.rate_hz; }
@@ -105,7 +108,12 @@ class SupervisorComponent : public Component {
       if (grasp_wait_until_ > 0) waitToStartGrasp(now);
       else if (grasp_) stepGrasp(now);
     }
-    // The speech rules on the VES state.
+    if (tasks_.running() && tasks_.current().task == "joint_transportation") {
+      if (transport_wait_until_ > 0) waitToStartTransport(now);
+      else if (transport_) stepTransport(now);
+    }
+    // The speech rules on the VES state (none while a task moves the hand itself: no reading).
+    if (transport_ && !transport_->personLeads()) v.valid = false;
     if (!latched)
       if (auto u = rules_.step(v)) say(u->phrase, *u);
     return Step::Continue;
@@ -139,10 +147,11 @@ class SupervisorComponent : public Component {
       if (v.task == "track_grasp_drop") return startGrasp(v);
       if (v.task == "fragile_drawing") return startDrawing(v);
       if (v.task == "ready_from_compact") return startReady(v);
+      if (v.task == "joint_transportation") return startTransport(v);
     }
     if (v.state == supervisor::TaskState::Cancelled) {
       sendMode(phri::msg::ARM_HOLD);
-      if (grasp_) sendGripper(phri::msg::GRIPPER_STOP);
+      if (grasp_ || transport_) sendGripper(phri::msg::GRIPPER_STOP);
       dropTask();
     }
     publishStatus(v);
@@ -165,6 +174,23 @@ class SupervisorComponent : public Component {
     c.action(a);
     c.sequence_number(++gripper_seq_);
     gripper_cmd_.write(c);
+  }
+
+  void sendGripper(supervisor::GripperOrder o) {
+    switch (o) {
+      case supervisor::GripperOrder::None: break;
+      case supervisor::GripperOrder::Open: sendGripper(phri::msg::GRIPPER_OPEN); break;
+      case supervisor::GripperOrder::Close: sendGripper(phri::msg::GRIPPER_CLOSE); break;
+      case supervisor::GripperOrder::Stop: sendGripper(phri::msg::GRIPPER_STOP); break;
+    }
+  }
+
+  void sendTarget(const supervisor::Point3& p) {
+    phri::msg::TargetCommand t;
+    setTimeNow(t.header().stamp());
+    t.target_mm().x(p[0]), t.target_mm().y(p[1]), t.target_mm().z(p[2]);
+    t.timeout_s(params_.target_timeout_s);
+    target_.write(t);
   }
 
   template <class Reader, class Msg>
@@ -289,9 +315,72 @@ class SupervisorComponent : public Component {
   }
 
   void dropTask() {
-    grasp_.reset(), drawing_.reset(), ready_.reset();
-    grasp_wait_until_ = drawing_wait_until_ = 0;
-    object_.reset(), gripper_state_.reset(), wrench_.reset();
+    grasp_.reset(), drawing_.reset(), ready_.reset(), transport_.reset();
+    grasp_wait_until_ = drawing_wait_until_ = transport_wait_until_ = 0;
+    object_.reset(), gripper_state_.reset(), wrench_.reset(), force_status_.reset();
+  }
+
+  // The joint transportation (Fig 6.17): the grasp's streams and the force sensing's status.
+  void startTransport(const supervisor::TaskVerdict& v) {
+    supervisor::JointTransportationParams p;
+    const auto& q = v.parameters;
+    p.arrive_drop_mm = q.at("arrive_drop_mm"), p.arrive_hold_s = q.at("arrive_hold_s"), p.reach_mm = q.at("reach_mm");
+    p.tolerance_mm = q.at("tolerance_mm"), p.lift_mm = q.at("lift_mm");
+    p.release_drop_mm = q.at("release_drop_mm"), p.release_hold_s = q.at("release_hold_s");
+    p.min_carry_s = q.at("min_carry_s"), p.timeout_s = q.at("timeout_s");
+    transport_params_ = p;
+    object_.emplace(participant_, "phri/perception/tracked_object");
+    gripper_state_.emplace(participant_, "phri/gripper/state");
+    force_status_.emplace(participant_, "phri/force/status");
+    transport_wait_until_ = wallSeconds() + kStartWait_s;
+    tasks_.setStep("waiting for the arm and the gripper");
+    publishStatus(tasks_.current());
+  }
+
+  void waitToStartTransport(double now) {
+    const supervisor::GraspInput in = graspInput(now);
+    if (in.hand_valid && in.gripper_valid) {
+      transport_wait_until_ = 0;
+      transport_.emplace(transport_params_);
+      applyTransport(transport_->start(now), in.hand_mm);
+      return;
+    }
+    if (now < transport_wait_until_) return;
+    endTask(false, !in.hand_valid ? "the arm's status is missing (phri/arm/status): where the hand is is unknown"
+                                  : "the gripper's state is missing (phri/gripper/state)");
+  }
+
+  void stepTransport(double now) {
+    const supervisor::GraspInput g = graspInput(now);
+    supervisor::TransportInput in;
+    in.t_s = g.t_s, in.hand_valid = g.hand_valid, in.hand_mm = g.hand_mm;
+    in.following = g.hand_valid && arm_msg_.following_task() && arm_msg_.task_feasible();
+    in.object_seen = g.object_seen, in.handle_mm = g.handle_mm;
+    in.gripper_valid = g.gripper_valid, in.grasped = g.grasped, in.fingers_open = g.fingers_open, in.fingers_moving = g.fingers_moving;
+    if ((in.bias_valid = fresh(*force_status_, force_msg_, params_.input_timeout_s))) in.bias_age_s = force_msg_.bias_age_s();
+    applyTransport(transport_->step(in), g.hand_mm);
+  }
+
+  void applyTransport(const supervisor::TransportOutput& o, const supervisor::Point3& hand) {
+    sendGripper(o.gripper);
+    switch (o.mode) {
+      case supervisor::ArmOrder::None: break;
+      case supervisor::ArmOrder::Hold: sendMode(phri::msg::ARM_HOLD); break;
+      case supervisor::ArmOrder::HandVelocity: sendMode(phri::msg::ARM_HAND_VELOCITY); break;
+      case supervisor::ArmOrder::TargetTracking: sendMode(phri::msg::ARM_TARGET_TRACKING, o.target_mm ? &*o.target_mm : &hand); break;
+    }
+    if (o.zero_bias) {
+      phri::msg::ZeroBiasRequest z;
+      setTimeNow(z.header().stamp());
+      z.samples(params_.zero_bias_samples);
+      zero_bias_.write(z);
+      logger_->info("joint_transportation: re-zeroing the wrist sensor's bias ({} samples)", params_.zero_bias_samples);
+    }
+    if (o.target_mm && o.mode == supervisor::ArmOrder::None) sendTarget(*o.target_mm);  // a mode request carries its own
+    if (o.step_changed)
+      stepChanged("joint_transportation", supervisor::toString(o.step), o.detail,
+                  o.step == supervisor::TransportStep::Done || o.step == supervisor::TransportStep::Failed,
+                  o.step == supervisor::TransportStep::Done);
   }
 
   // A task's end: the arm holds, the task's streams are no longer read.
@@ -329,19 +418,8 @@ class SupervisorComponent : public Component {
   void stepGrasp(double now) { applyGrasp(grasp_->step(graspInput(now))); }
 
   void applyGrasp(const supervisor::GraspOutput& o) {
-    switch (o.gripper) {
-      case supervisor::GripperOrder::None: break;
-      case supervisor::GripperOrder::Open: sendGripper(phri::msg::GRIPPER_OPEN); break;
-      case supervisor::GripperOrder::Close: sendGripper(phri::msg::GRIPPER_CLOSE); break;
-      case supervisor::GripperOrder::Stop: sendGripper(phri::msg::GRIPPER_STOP); break;
-    }
-    if (o.target_mm) {
-      phri::msg::TargetCommand t;
-      setTimeNow(t.header().stamp());
-      t.target_mm().x((*o.target_mm)[0]), t.target_mm().y((*o.target_mm)[1]), t.target_mm().z((*o.target_mm)[2]);
-      t.timeout_s(params_.target_timeout_s);
-      target_.write(t);
-    }
+    sendGripper(o.gripper);
+    if (o.target_mm) sendTarget(*o.target_mm);
     if (o.step_changed)
       stepChanged("track_grasp_drop", supervisor::toString(o.step), o.detail,
                   o.step == supervisor::GraspStep::Done || o.step == supervisor::GraspStep::Failed,
@@ -394,6 +472,12 @@ class SupervisorComponent : public Component {
   std::optional<phri::dds::Reader<phri::msg::GripperStatePubSubType>> gripper_state_;
   std::optional<phri::dds::Reader<geometry_msgs::msg::WrenchStampedPubSubType>> wrench_;
   phri::dds::Writer<phri::msg::HandTwistCommandPubSubType> hand_twist_;
+  phri::dds::Writer<phri::msg::ZeroBiasRequestPubSubType> zero_bias_;
+  std::optional<phri::dds::Reader<phri::msg::ForceSensingStatusPubSubType>> force_status_;
+  phri::msg::ForceSensingStatus force_msg_;
+  std::optional<supervisor::JointTransportation> transport_;
+  supervisor::JointTransportationParams transport_params_;
+  double transport_wait_until_ = 0;
   geometry_msgs::msg::WrenchStamped wrench_msg_;
   std::optional<supervisor::FragileDrawing> drawing_;
   std::optional<supervisor::ReadyFromCompact> ready_;

@@ -4,16 +4,17 @@
 #include <cstdio>
 
 namespace phri::supervisor {
-namespace {
 double distance(const Point3& a, const Point3& b) {
   return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
 }
-Point3 up(const Point3& p, double mm) { return {p[0], p[1], p[2] + mm}; }
-std::string mm(double v) {
+std::string formatMm(double v) {
   char b[32];
   std::snprintf(b, sizeof b, "%.1f mm", v);
   return b;
 }
+
+namespace {
+Point3 up(const Point3& p, double mm) { return {p[0], p[1], p[2] + mm}; }
 }  // namespace
 
 const char* toString(GraspStep s) {
@@ -127,7 +128,7 @@ const GraspOutput& TrackGraspDrop::step(const GraspInput& in) {
         grasp_point_ = in.hand_mm;
         // Where the handle sits against the hand: the hand aims so that the object reaches the goal.
         for (int k = 0; k < 3; ++k) drop_[k] = p_.goal_mm[k] - (handle_[k] - in.hand_mm[k]);
-        go(GraspStep::Lift, t, "grasped; the hand was " + mm(out_.grasp_error_mm) + " from the handle when it closed");
+        go(GraspStep::Lift, t, "grasped; the hand was " + formatMm(out_.grasp_error_mm) + " from the handle when it closed");
         out_.target_mm = up(grasp_point_, p_.lift_mm);
       } else if ((!in.fingers_moving && t - step_since_s_ > 0.2) || t - step_since_s_ > p_.close_timeout_s) {
         if (attempt_ >= p_.attempts) {

@@ -1,4 +1,4 @@
-add_executable(supervisor_tests test_speech_rules.cpp test_tasks_and_synth.cpp test_track_grasp_drop.cpp test_fragile_drawing.cpp test_ready_from_compact.cpp)
+add_executable(supervisor_tests test_speech_rules.cpp test_tasks_and_synth.cpp test_track_grasp_drop.cpp test_joint_transportation.cpp test_fragile_drawing.cpp test_ready_from_compact.cpp)
 target_link_libraries(supervisor_tests PRIVATE phri_supervisor phri_speech_synth GTest::gtest_main)
 target_compile_definitions(supervisor_tests PRIVATE PHRI_SOURCE_DIR="${PHRI_SOURCE_DIR}")
 phri_target_warnings(supervisor_tests)

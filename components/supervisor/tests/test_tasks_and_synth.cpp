@@ -31,10 +31,14 @@ TEST(TaskManager, UnknownBusyEstopAndBadParametersAreRejectedWithTheReason) {
   EXPECT_EQ(v.state, TaskState::Rejected);
   EXPECT_EQ(v.detail, "task 'guided_walk' (request 5) is running: stop it first");
   EXPECT_TRUE(m.running());  // the running task is untouched by a rejected request
-  // Not yet built: refused, never faked.
   TaskManager n;
-  v = n.request({7, "joint_transportation", false, {}}, false);
-  EXPECT_EQ(v.detail, "task 'joint_transportation' is not available in this build yet");
+  v = n.request({7, "joint_transportation", false, {{"arrive_drop_mm", 10}}}, false);
+  EXPECT_EQ(v.detail, "task 'joint_transportation': arrive_drop_mm: expected a value in [30, 500], got 10");
+  v = n.request({7, "joint_transportation", false, {{"lift_mm", 80}}}, false);
+  EXPECT_EQ(v.state, TaskState::Running);
+  EXPECT_EQ(v.parameters.at("lift_mm"), 80);
+  EXPECT_EQ(v.parameters.at("release_drop_mm"), 100);
+  n = TaskManager();
   v = n.request({9, "track_grasp_drop", false, {{"attempts", 0}}}, false);
   EXPECT_EQ(v.detail, "task 'track_grasp_drop': attempts: expected a value in [1, 10], got 0");
   // The emergency stop aborts the running task; a cancel without one is rejected.

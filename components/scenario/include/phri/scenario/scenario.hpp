@@ -16,6 +16,7 @@
 #include "phri/supervisor/speech_params.hpp"
 #include "phri/sim/ft_sensor.hpp"
 #include "phri/sim/neck_sim.hpp"
+#include "phri/sim/transport_person.hpp"
 #include "phri/sim/laser.hpp"
 #include "phri/sim/world.hpp"
 
@@ -248,6 +249,10 @@ struct PlatformSpec {  // the `platform:` section of a scenario
   std::optional<double> pass_x_mm;  // metrics: the platform has passed the blocking obstacles past this x (world)
   // Live: phri-sim asks phri-supervisor for this task and requests no mode itself.
   std::optional<SupervisorTaskSpec> supervisor_task;
+  // The joint transportation (Fig 6.17): `human` leads the robot to objects[0] (grasped with the
+  // scenario's `grasp:` BH8 and handle), lowers the hand, lets go, takes the lifted object's other
+  // handle and carries it with the robot to destination_mm; supervisor_task joint_transportation.
+  std::optional<sim::TransportPersonSpec> transport;
   unsigned seed = 1;
   template <class A>
   void fields(A& a);  // the one field list: read, write and list (config::Reader, Writer, Lister)

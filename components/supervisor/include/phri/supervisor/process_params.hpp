@@ -4,6 +4,7 @@
 
 #include "phri/supervisor/speech_params.hpp"
 
+#include <cstdint>
 #include <string>
 
 namespace phri::supervisor {
@@ -12,7 +13,8 @@ struct SupervisorParams {
   double rate_hz = 50;
   double ves_timeout_s = 0.2;  // an older VES state is no reading: the rules say nothing and start again
   double input_timeout_s = 0.5;   // tasks: an older arm status, track or gripper state is missing
-  double target_timeout_s = 0.3;  // timeout_s of phri/arm/target and phri/arm/hand_twist: a silent supervisor brings the arm to rest
+  double target_timeout_s = 0.3;
+  std::uint32_t zero_bias_samples = 50;  // joint_transportation: the wrist sensor's bias re-zeroed over this many samples  // timeout_s of phri/arm/target and phri/arm/hand_twist: a silent supervisor brings the arm to rest
   SpeechRuleParams speech;
   PhraseBook phrases;          // the wording; or from phrases_file (relative to this file), which wins
   std::string phrases_file;

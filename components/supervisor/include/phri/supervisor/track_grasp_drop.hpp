@@ -22,6 +22,8 @@
 namespace phri::supervisor {
 
 using Point3 = std::array<double, 3>;
+double distance(const Point3& a, const Point3& b);
+std::string formatMm(double v);  // "12.3 mm", for the tasks' details
 
 struct TrackGraspDropParams {
   double tolerance_mm = 20;

@@ -1,0 +1,214 @@
+#include "phri/supervisor/joint_transportation.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+namespace phri::supervisor {
+
+const char* toString(TransportStep s) {
+  switch (s) {
+    case TransportStep::Lead: return "lead";
+    case TransportStep::Look: return "look";
+    case TransportStep::Open: return "open";
+    case TransportStep::Approach: return "approach";
+    case TransportStep::Close: return "close";
+    case TransportStep::Zero: return "zero";
+    case TransportStep::Lift: return "lift";
+    case TransportStep::Settle: return "settle";
+    case TransportStep::Carry: return "carry";
+    case TransportStep::Release: return "release";
+    case TransportStep::Done: return "done";
+    case TransportStep::Failed: return "failed";
+  }
+  return "?";
+}
+
+const TransportOutput& JointTransportation::start(double t_s) {
+  out_ = {};
+  started_s_ = t_s;
+  have_object_ = false;
+  highest_z_ = -1e18;
+  zero_asked_s_ = -1;
+  go(TransportStep::Lead, t_s);
+  out_.mode = ArmOrder::HandVelocity;
+  return out_;
+}
+
+void JointTransportation::go(TransportStep s, double t, std::string detail) {
+  out_.step = s;
+  out_.step_changed = true;
+  out_.detail = std::move(detail);
+  step_since_s_ = t;
+  within_since_s_ = -1;
+}
+
+void JointTransportation::fail(double t, std::string why) {
+  go(TransportStep::Failed, t, std::move(why));
+  out_.target_mm.reset();
+  out_.mode = ArmOrder::Hold;
+  out_.gripper = GripperOrder::Stop;
+}
+
+// The hand drop_mm below the highest it was in this step, for hold_s.
+bool JointTransportation::lowered(const TransportInput& in, double drop_mm, double hold_s) {
+  highest_z_ = std::max(highest_z_, in.hand_mm[2]);
+  if (!in.following || in.hand_mm[2] > highest_z_ - drop_mm) {
+    within_since_s_ = -1;
+    return false;
+  }
+  if (within_since_s_ < 0) within_since_s_ = in.t_s;
+  return in.t_s - within_since_s_ >= hold_s;
+}
+
+const TransportOutput& JointTransportation::step(const TransportInput& in) {
+  out_.mode = ArmOrder::None;  // orders are given once, in the step that changes
+  out_.gripper = GripperOrder::None;
+  out_.zero_bias = false;
+  out_.step_changed = false;
+  if (out_.step == TransportStep::Done || out_.step == TransportStep::Failed) return out_;
+  const double t = in.t_s;
+  if (t - started_s_ > p_.timeout_s) {
+    fail(t, "timed out after " + std::to_string(static_cast<int>(p_.timeout_s)) + " s in step " + toString(out_.step));
+    return out_;
+  }
+  if (!in.hand_valid) {
+    fail(t, "the arm's status is missing (phri/arm/status): where the hand is is unknown");
+    return out_;
+  }
+  if (!in.gripper_valid) {
+    fail(t, "the gripper's state is missing (phri/gripper/state)");
+    return out_;
+  }
+  if (in.object_seen) handle_ = in.handle_mm, have_object_ = true, last_seen_s_ = t;
+  const bool before_grasp = out_.step == TransportStep::Look || out_.step == TransportStep::Open ||
+                            out_.step == TransportStep::Approach || out_.step == TransportStep::Close;
+  if (before_grasp && out_.step != TransportStep::Look && t - last_seen_s_ > p_.lost_timeout_s) {
+    fail(t, "the object is lost (unseen for more than " + std::to_string(static_cast<int>(std::lround(1000 * p_.lost_timeout_s))) + " ms)");
+    return out_;
+  }
+  const bool holding = out_.step == TransportStep::Zero || out_.step == TransportStep::Lift || out_.step == TransportStep::Settle ||
+                       out_.step == TransportStep::Carry;
+  if (holding && !in.grasped) {
+    fail(t, std::string("the object slipped from the hand during ") + toString(out_.step));
+    return out_;
+  }
+  switch (out_.step) {
+    case TransportStep::Lead:
+      if (lowered(in, p_.arrive_drop_mm, p_.arrive_hold_s)) {
+        hold_ = in.hand_mm;
+        go(TransportStep::Look, t, "the person lowered the hand " + formatMm(highest_z_ - in.hand_mm[2]) + ": arrived");
+        out_.mode = ArmOrder::TargetTracking;  // the hand stays where the person left it
+        out_.target_mm = hold_;
+      }
+      break;
+    case TransportStep::Look:
+      out_.target_mm = hold_;
+      if (!in.object_seen) {
+        within_since_s_ = -1;
+      } else if (distance(in.hand_mm, handle_) > p_.reach_mm) {
+        fail(t, "the handle is " + formatMm(distance(in.hand_mm, handle_)) + " from the hand, out of reach (reach_mm " + formatMm(p_.reach_mm) + ")");
+        return out_;
+      } else {
+        if (within_since_s_ < 0) within_since_s_ = t;
+        if (t - within_since_s_ >= p_.look_s) {
+          go(TransportStep::Open, t);
+          out_.gripper = GripperOrder::Open;
+        }
+      }
+      if (out_.step == TransportStep::Look && t - step_since_s_ > p_.lost_timeout_s + p_.look_s + 2) {
+        fail(t, "no handle seen after arriving (phri/perception/tracked_object)");
+        return out_;
+      }
+      break;
+    case TransportStep::Open:
+      out_.target_mm = hold_;
+      if (in.fingers_open && !in.fingers_moving) go(TransportStep::Approach, t);
+      break;
+    case TransportStep::Approach: {
+      out_.target_mm = handle_;
+      const double e = distance(in.hand_mm, handle_);
+      if (e <= p_.tolerance_mm) {
+        if (within_since_s_ < 0) within_since_s_ = t;
+        if (t - within_since_s_ >= p_.confirm_s) {
+          go(TransportStep::Close, t);
+          out_.gripper = GripperOrder::Close;
+          out_.grasp_error_mm = e;
+        }
+      } else {
+        within_since_s_ = -1;
+      }
+      break;
+    }
+    case TransportStep::Close:
+      out_.target_mm = handle_;
+      if (in.grasped) {
+        grasp_point_ = in.hand_mm;
+        go(TransportStep::Zero, t, "grasped; the hand was " + formatMm(out_.grasp_error_mm) + " from the handle when it closed");
+        out_.target_mm = grasp_point_;
+        out_.zero_bias = true;
+        zero_asked_s_ = t;
+      } else if ((!in.fingers_moving && t - step_since_s_ > 0.2) || t - step_since_s_ > p_.close_timeout_s) {
+        fail(t, "no grasp: the fingers closed on nothing");
+        return out_;
+      }
+      break;
+    case TransportStep::Zero:
+      out_.target_mm = grasp_point_;
+      if (in.bias_valid && in.bias_age_s < t - zero_asked_s_) {
+        go(TransportStep::Lift, t, "the load's weight taken as the sensor's bias");
+        out_.target_mm = Point3{grasp_point_[0], grasp_point_[1], grasp_point_[2] + p_.lift_mm};
+      } else if (t - zero_asked_s_ > p_.zero_timeout_s) {
+        fail(t, "the force sensor's bias was not re-zeroed within " + std::to_string(static_cast<int>(p_.zero_timeout_s)) +
+                    " s (phri/force/status)");
+        return out_;
+      }
+      break;
+    case TransportStep::Lift: {
+      const Point3 up{grasp_point_[0], grasp_point_[1], grasp_point_[2] + p_.lift_mm};
+      out_.target_mm = up;
+      // Up is what counts: the load's weight re-zeroed in the sensor's frame leaves a residual as the
+      // hand turns a little, which the admittance adds to the tracking (live: 15-20 mm aside).
+      if (in.hand_mm[2] >= up[2] - p_.goal_tolerance_mm) {
+        go(TransportStep::Settle, t);
+        hold_ = in.hand_mm;
+        out_.target_mm = hold_;
+        out_.zero_bias = true;
+        zero_asked_s_ = t;
+      }
+      break;
+    }
+    case TransportStep::Settle:
+      out_.target_mm = hold_;
+      if (in.bias_valid && in.bias_age_s < t - zero_asked_s_) {
+        go(TransportStep::Carry, t, "the bias re-zeroed at the lifted pose");
+        out_.target_mm.reset();
+        out_.mode = ArmOrder::HandVelocity;
+        highest_z_ = in.hand_mm[2];
+      } else if (t - zero_asked_s_ > p_.zero_timeout_s) {
+        fail(t, "the force sensor's bias was not re-zeroed within " + std::to_string(static_cast<int>(p_.zero_timeout_s)) +
+                    " s (phri/force/status)");
+        return out_;
+      }
+      break;
+    case TransportStep::Carry: {
+      const bool low = lowered(in, p_.release_drop_mm, p_.release_hold_s);
+      if (low && t - step_since_s_ >= p_.min_carry_s) {
+        go(TransportStep::Release, t, "the person lowered the load " + formatMm(highest_z_ - in.hand_mm[2]));
+        out_.mode = ArmOrder::Hold;
+        out_.gripper = GripperOrder::Open;
+      }
+      break;
+    }
+    case TransportStep::Release:
+      if (!in.grasped && in.fingers_open && !in.fingers_moving) {
+        go(TransportStep::Done, t, "released");
+        out_.zero_bias = true;  // the hand is empty: the load's bias goes
+      }
+      break;
+    case TransportStep::Done:
+    case TransportStep::Failed: break;
+  }
+  return out_;
+}
+
+}  // namespace phri::supervisor

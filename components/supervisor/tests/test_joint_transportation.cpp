@@ -1,0 +1,189 @@
+// The joint-transportation state machine against a small closed loop: a person who moves the hand
+// (lead and carry: the hand follows a scripted height), a hand that follows its target in target
+// tracking, a gripper that takes 0.5 s to open or close and grasps a handle within reach, and a
+// force sensor whose bias is re-zeroed 0.3 s after it is asked.
+#include "phri/supervisor/joint_transportation.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <functional>
+#include <vector>
+
+using namespace phri::supervisor;
+
+namespace {
+double dist(const Point3& a, const Point3& b) { return std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]); }
+
+struct Loop {
+  double dt = 0.02, capture_mm = 25;
+  Point3 hand{500, -400, -300}, handle{560, -450, -420};
+  double fingers = 1;  // 0 open .. 1 closed
+  int moving = 0;
+  bool grasped = false;
+  double zero_at = -1, bias_at = -100;
+  int zero_requests = 0;
+  bool sensor_answers = true;
+  std::function<double(double)> person_z;  // the hand's height the person sets (lead, carry); NaN: they do not hold it
+  std::function<bool(double)> seen = [](double) { return true; };
+  std::function<bool(double)> slips = [](double) { return false; };
+  std::function<bool(double)> following = [](double) { return true; };
+  std::vector<TransportStep> steps;
+  std::vector<ArmOrder> modes;
+  std::vector<GripperOrder> orders;
+  ArmOrder mode = ArmOrder::None;
+  TransportOutput last;
+
+  TransportOutput run(JointTransportationParams p, double seconds) {
+    JointTransportation m(p);
+    apply(m.start(0), 0);
+    std::optional<Point3> target;
+    for (double t = 0; t < seconds; t += dt) {
+      if (mode == ArmOrder::TargetTracking && target)
+        for (int k = 0; k < 3; ++k) hand[k] += std::clamp(2.0 * ((*target)[k] - hand[k]), -150.0, 150.0) * dt;
+      if (mode == ArmOrder::HandVelocity && person_z && !std::isnan(person_z(t))) hand[2] += std::clamp(5.0 * (person_z(t) - hand[2]), -100.0, 100.0) * dt;
+      if (moving != 0) {
+        fingers = std::clamp(fingers + moving * dt / 0.5, 0.0, 1.0);
+        if (moving > 0 && dist(hand, handle) <= capture_mm && fingers > 0.6) grasped = true, moving = 0;
+        if (fingers == 0 || fingers == 1) moving = 0;
+      }
+      if (grasped && slips(t)) grasped = false;
+      if (zero_at >= 0 && t >= zero_at) bias_at = t, zero_at = -1;
+      TransportInput in;
+      in.t_s = t;
+      in.hand_valid = true, in.hand_mm = hand, in.following = following(t);
+      in.object_seen = seen(t), in.handle_mm = handle;
+      in.gripper_valid = true, in.grasped = grasped, in.fingers_open = fingers < 0.05, in.fingers_moving = moving != 0;
+      in.bias_valid = true, in.bias_age_s = t - bias_at;
+      const TransportOutput& o = m.step(in);
+      apply(o, t);
+      if (o.target_mm) target = o.target_mm;
+      if (grasped)  // the handle moves with the hand
+        handle = hand;
+      if (o.step == TransportStep::Done || o.step == TransportStep::Failed) return o;
+    }
+    return last;
+  }
+  void apply(const TransportOutput& o, double t) {
+    last = o;
+    if (o.step_changed) steps.push_back(o.step);
+    if (o.mode != ArmOrder::None) modes.push_back(o.mode), mode = o.mode;
+    if (o.gripper != GripperOrder::None) {
+      orders.push_back(o.gripper);
+      moving = o.gripper == GripperOrder::Open ? -1 : o.gripper == GripperOrder::Close ? 1 : 0;
+      if (o.gripper == GripperOrder::Open) grasped = false;
+      if (o.gripper == GripperOrder::Stop) moving = 0;
+    }
+    if (o.zero_bias) ++zero_requests, zero_at = sensor_answers ? t + 0.3 : -1;
+  }
+};
+
+}  // namespace
+
+TEST(JointTransportation, ArrivesGraspsLiftsCarriesAndReleasesInOrder) {
+  Loop l;
+  l.person_z = [](double t) { return t < 5 ? -300.0 : t < 9 ? -450.0 : t < 20 ? std::nan("") : -470.0; };
+  // Lead at -300 mm, lowered to -450 at 5 s (arrival); while carrying the person holds the load
+  // where the lift left it (NaN: the hand is not moved) and lowers it to -470 at 20 s.
+  const TransportOutput o = l.run({}, 60);
+  ASSERT_EQ(o.step, TransportStep::Done) << o.detail;
+  const std::vector<TransportStep> want{TransportStep::Lead, TransportStep::Look, TransportStep::Open, TransportStep::Approach,
+                                        TransportStep::Close, TransportStep::Zero, TransportStep::Lift, TransportStep::Settle,
+                                        TransportStep::Carry,
+                                        TransportStep::Release, TransportStep::Done};
+  EXPECT_EQ(l.steps, want);
+  const std::vector<ArmOrder> modes{ArmOrder::HandVelocity, ArmOrder::TargetTracking, ArmOrder::HandVelocity, ArmOrder::Hold};
+  EXPECT_EQ(l.modes, modes);
+  const std::vector<GripperOrder> orders{GripperOrder::Open, GripperOrder::Close, GripperOrder::Open};
+  EXPECT_EQ(l.orders, orders);
+  EXPECT_EQ(l.zero_requests, 3);  // the load's weight as bias, again at the lifted pose; the empty hand
+  EXPECT_FALSE(l.grasped);
+}
+
+TEST(JointTransportation, AHandLoweredLessThanTheDropIsNoArrival) {
+  Loop l;
+  l.person_z = [](double t) { return t < 5 ? -300.0 : -390.0; };  // 90 mm: below the 100 mm threshold
+  const TransportOutput o = l.run({}, 20);
+  EXPECT_EQ(o.step, TransportStep::Lead);
+  EXPECT_EQ(l.steps, std::vector<TransportStep>{TransportStep::Lead});
+}
+
+TEST(JointTransportation, AShortDipIsNoArrival) {
+  Loop l;
+  l.person_z = [](double t) { return t > 5 && t < 5.6 ? -450.0 : -300.0; };  // dips, comes back before arrive_hold_s
+  JointTransportationParams p;
+  p.arrive_hold_s = 1.0;
+  const TransportOutput o = l.run(p, 15);
+  EXPECT_EQ(o.step, TransportStep::Lead);
+}
+
+TEST(JointTransportation, AHandThatDropsWhileTheArmYieldsIsNoArrival) {
+  Loop l;
+  l.person_z = [](double t) { return t < 5 ? -300.0 : -450.0; };
+  l.following = [](double t) { return t < 5; };  // from the drop on the arm yields its task
+  const TransportOutput o = l.run({}, 20);
+  EXPECT_EQ(o.step, TransportStep::Lead);
+  Loop m;  // the same drop with the arm following: an arrival
+  m.person_z = l.person_z;
+  m.run({}, 20);
+  ASSERT_GE(m.steps.size(), 2u);
+  EXPECT_EQ(m.steps[1], TransportStep::Look);
+}
+
+TEST(JointTransportation, AnObjectOutOfReachFailsAndHolds) {
+  Loop l;
+  l.person_z = [](double t) { return t < 2 ? -300.0 : -450.0; };
+  l.handle = {1500, -450, -420};
+  const TransportOutput o = l.run({}, 20);
+  ASSERT_EQ(o.step, TransportStep::Failed);
+  EXPECT_EQ(o.detail.rfind("the handle is ", 0), 0u) << o.detail;
+  EXPECT_NE(o.detail.find("out of reach (reach_mm 700.0 mm)"), std::string::npos) << o.detail;
+  EXPECT_EQ(l.modes.back(), ArmOrder::Hold);
+  EXPECT_EQ(l.orders.back(), GripperOrder::Stop);
+}
+
+TEST(JointTransportation, NoHandleSeenAfterArrivingFails) {
+  Loop l;
+  l.person_z = [](double t) { return t < 2 ? -300.0 : -450.0; };
+  l.seen = [](double) { return false; };
+  const TransportOutput o = l.run({}, 20);
+  ASSERT_EQ(o.step, TransportStep::Failed);
+  EXPECT_EQ(o.detail, "no handle seen after arriving (phri/perception/tracked_object)");
+}
+
+TEST(JointTransportation, ALoadThatSlipsWhileCarriedFailsWithoutOpening) {
+  Loop l;
+  l.person_z = [](double t) { return t < 5 ? -300.0 : t < 9 ? -450.0 : std::nan(""); };
+  l.slips = [](double t) { return t > 16; };
+  const TransportOutput o = l.run({}, 40);
+  ASSERT_EQ(o.step, TransportStep::Failed);
+  EXPECT_EQ(o.detail, "the object slipped from the hand during carry");
+  EXPECT_EQ(l.orders.back(), GripperOrder::Stop);
+}
+
+TEST(JointTransportation, ABiasNeverReZeroedFailsHoldingTheLoad) {
+  Loop l;
+  l.person_z = [](double t) { return t < 5 ? -300.0 : -450.0; };
+  l.sensor_answers = false;
+  const TransportOutput o = l.run({}, 40);
+  ASSERT_EQ(o.step, TransportStep::Failed);
+  EXPECT_EQ(o.detail, "the force sensor's bias was not re-zeroed within 3 s (phri/force/status)");
+  EXPECT_TRUE(l.grasped);  // the fingers stop where they are: the load stays in the hand
+  EXPECT_EQ(l.orders.back(), GripperOrder::Stop);
+}
+
+TEST(JointTransportation, MissingHandOrGripperStateFails) {
+  JointTransportation m({});
+  m.start(0);
+  TransportInput in;
+  in.t_s = 0.1;
+  in.gripper_valid = true;
+  EXPECT_EQ(m.step(in).detail, "the arm's status is missing (phri/arm/status): where the hand is is unknown");
+  JointTransportation g({});
+  g.start(0);
+  in.hand_valid = true, in.gripper_valid = false;
+  EXPECT_EQ(g.step(in).detail, "the gripper's state is missing (phri/gripper/state)");
+  EXPECT_EQ(g.step(in).mode, ArmOrder::None);  // said once
+}
