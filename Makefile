@@ -87,7 +87,7 @@ perception-campaign: build
 # docs/reproduction.md: every figure row of config/reproduction.yaml run offline under each
 # constant set (docs/reproduction.md says how); the test reproduction_current checks it is current.
 reproduce: build
-	python3 scripts/reproduce.py $(BUILD)/bin/phri docs/reproduction.md --work $(BUILD)/runs/reproduce
+	python3 scripts/reproduce.py $(BUILD)/bin/phri docs/reproduction.md --work $(BUILD)/runs/reproduce --plots
 
 # Every driver decoder under libFuzzer for 10 million executions (docs/drivers.md); `make test`
 # runs 200 000 each. A crash leaves its input in $(BUILD)/fuzz: make it a regression input.

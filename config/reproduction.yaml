@@ -40,6 +40,7 @@ sets:
 
 figures:
   - figure: "4.4 A, B"
+    plot: joint_velocities.png
     claim: >-
       "Without any behaviors, the arm crosses the singularity {θ2 = 0 ∧ θ3 = 90°} with spikes in
       joint velocities."
@@ -55,6 +56,7 @@ figures:
       on how close the 10 ms steps come to the singular point.
 
   - figure: "4.4 D, E, F"
+    plot: joint_velocities.png
     claim: >-
       "By using the singularities avoidance behavior, the manipulator passes the singularity
       successfully but Joint 5, θ5, exceeds its lower limit (−165°)."
@@ -67,6 +69,7 @@ figures:
       path.
 
   - figure: "4.4 G, H, I"
+    plot: joint_velocities.png
     claim: >-
       "The robotic arm overcomes the singularity successfully and also keeps its joints in their
       limits by integrating the two behaviors."
@@ -78,6 +81,7 @@ figures:
       accelerations (no hard stage): the ratio is above 1 where phri's hard stage keeps it at 1.
 
   - figure: "4.8"
+    plot: joint_velocities.png
     claim: >-
       The arm tracks the ellipse while avoiding an obstacle that appears at t = 10 s and vanishes
       at t = 20 s; without the dynamic filter the joint velocities jump when it appears and
@@ -124,14 +128,16 @@ figures:
       its clearance with faster joints.
 
   - figure: "4.9"
+    plot: joint_positions.png
     claim: Tracking a mobile target while avoiding an obstacle that appears suddenly.
     runs:
-      - {label: tracking a moving target, scenario: arm_track_moving_target.yaml, sets: [phri]}
+      - {label: tracking a moving target, scenario: arm_track_moving_target.yaml, sets: [thesis, phri]}
     metrics: [final_target_distance_mm, min_obstacle_clearance_mm, max_joint_velocity_ratio, joint_position_violations]
     differences: >-
       The tracking part offline; the grasp and drop run live (`live_track_grasp_drop`, issue 17).
 
   - figure: "4.10"
+    plot: joint_velocities.png
     claim: >-
       Drawing an ellipse on a paper sheet by controlling the end effector's velocity: with no
       obstacle (A), and the same ellipse kept while the arm avoids an obstacle (B, C).
@@ -166,32 +172,43 @@ figures:
       between them (the largest error off the samples is the table's second column). Fitted by
       least squares over a uniform 9 × 7 grid the same model stays close everywhere, and degree 6
       in roll closer still (docs/thesis-notes.md, chapter 5). The thesis's FCT50 readings are not
-      available, so its curve is not compared point by point.
+      available, so its curve is not compared point by point. One set: the fit and its errors do
+      not involve the arm's controller, which is all the thesis's set changes in an arm scenario.
 
   - figure: "5.3-5.5"
+    plot: contact_force.png
     claim: >-
       Drawing on a fragile sheet: with the compensation the force stays at the setpoint; without
       it the force drifts as the end effector's orientation changes (Fig 5.5 B).
     runs:
-      - {label: "fragile surface, not zeroed", scenario: arm_fig5_5_fragile_surface.yaml, sets: [phri]}
-      - {label: "zeroed, the hand tilting", scenario: arm_fig5_4_zeroed_tilting.yaml, sets: [phri]}
-      - {label: "zeroed, the hand level", scenario: arm_fig5_4_zeroed_level.yaml, sets: [phri]}
+      - {label: "fragile surface, not zeroed", scenario: arm_fig5_5_fragile_surface.yaml, sets: [thesis, phri]}
+      - {label: "zeroed, the hand tilting", scenario: arm_fig5_4_zeroed_tilting.yaml, sets: [thesis, phri]}
+      - {label: "zeroed, the hand level", scenario: arm_fig5_4_zeroed_level.yaml, sets: [thesis, phri]}
     metrics: [contact_force_min_n, contact_force_max_n, uncompensated_contact_force_min_n, uncompensated_contact_force_max_n, max_tilt_deg]
     differences: >-
       The band is 2 N ± 1 N. Not zeroed, the uncompensated reading is off even while level; zeroed
       at the start pose before the contact, it reads right while the hand stays level (the level
       run holds the tool axis, on a half-size ellipse the arm can follow so) and wrong once it
       tilts, as the thesis's uncompensated run; the compensated force stays in the band in all
-      three.
+      three, under both sets. Under the thesis's set the tool turns less on the full ellipse (73°
+      against 130°: without the tracking term and the hard stage the nullspace behaviours move
+      the wrist differently), so its uncompensated force strays less (4.1-9.7 N zeroed against
+      3.3-19.5 N).
 
   - figure: "5.6"
+    plot: joint_velocities.png
     claim: The robot reacts sensitively to a person's forces on its hand.
     runs:
-      - {label: level hand, scenario: arm_fig5_6_human_pull.yaml, sets: [phri]}
-      - {label: tilted hand, scenario: arm_fig5_6_human_pull_tilted.yaml, sets: [phri]}
+      - {label: level hand, scenario: arm_fig5_6_human_pull.yaml, sets: [thesis, phri]}
+      - {label: tilted hand, scenario: arm_fig5_6_human_pull_tilted.yaml, sets: [thesis, phri]}
     metrics: [max_tracking_error_mm, max_joint_velocity_ratio, joint_position_violations]
+    differences: >-
+      Both sets follow the pull within joint limits; the thesis's, without the closed-loop
+      tracking term, lets the hand drift about 1 mm from the path the admittance commands (phri's
+      0.05-0.06 mm).
 
   - figure: "6.6"
+    plot: top_view.png
     claim: >-
       "A high stiffness makes the mobile platform to respond quickly for supporting the
       manipulator (A, B, C) while a low stiffness allows the mobile platform loosed" (D, E, F): φ1
@@ -224,6 +241,7 @@ figures:
       reach 616-696 mm, and the soft one disturbs the hand more.
 
   - figure: "6.7"
+    plot: top_view.png
     claim: The VES brings the mobile manipulator from its compact configuration to the ready one without high accelerations.
     runs:
       - {label: compact to ready, scenario: mobile_compact_recovery.yaml, sets: [thesis, phri]}
@@ -233,6 +251,7 @@ figures:
       joint accelerations go past their limits (the VES keeps the platform's, as the figure says).
 
   - figure: "6.10"
+    plot: joint_positions.png
     claim: >-
       "When an obstacle appears below the robotic arm (A), the arm is lifted up (B). When an
       obstacle appears above the arm (C), the robot keeps lowering its arm when the obstacle
@@ -248,6 +267,7 @@ figures:
       and the obstacles come within 10 mm of the links.
 
   - figure: "6.11-6.12"
+    plot: top_view.png
     claim: The mobile manipulator passes obstacles while a person leads it by the hand.
     runs:
       - {label: walk, scenario: mobile_walk_straight.yaml, sets: [thesis, phri]}
@@ -260,6 +280,7 @@ figures:
       platform and the person keeps leading); not analysed here.
 
   - figure: "6.13"
+    plot: top_view.png
     claim: The passage on the right is too small; the robot knows its limits and says "Move to my right".
     runs:
       - {label: move right, scenario: mobile_fig6_13_move_right.yaml, sets: [thesis, phri]}
@@ -271,6 +292,7 @@ figures:
       and the arm's stages; which of them makes the difference is not isolated yet.
 
   - figure: "6.14"
+    plot: top_view.png
     claim: The passage on the left is too small and the obstacle long; the arm opens and stretches and the robot says "Move to my left", then passes.
     runs:
       - {label: move left, scenario: mobile_fig6_14_move_left.yaml, sets: [thesis, phri]}
@@ -285,6 +307,7 @@ figures:
       of which pass (docs/supervisor.md).
 
   - figure: "6.15 A, B, C"
+    plot: top_view.png
     claim: The robot tells the person to adjust (pulling too hard, pushing too hard, moving too fast).
     runs:
       - {label: "A: pull hard", scenario: mobile_fig6_15a_pull_hard.yaml, sets: [thesis, phri]}
@@ -293,6 +316,7 @@ figures:
     metrics: [said_pull_hard, said_push_hard, said_too_fast, platform_collisions]
 
   - figure: "6.17"
+    plot: top_view.png
     claim: >-
       The person leads the robot to the object (the robot tells them to move to its left round a
       long obstacle), lowers its hand at the object; the robot grasps the handle, lifts it, carries
@@ -310,6 +334,7 @@ figures:
       played offline by the mobile runner and live by phri-supervisor (LiveTransport).
 
   - figure: "6.19-6.20"
+    plot: top_view.png
     claim: >-
       "Whenever the end effector moves forward, the angle φ3 converges to a value in the middle of
       its range regardless of whether φ3 is near its upper limit (C) or lower limit (E)."
@@ -322,6 +347,7 @@ figures:
       150-270°), the arm started with joint 6 at −80° or 20° in the default pose.
 
   - figure: "6.22"
+    plot: top_view.png
     claim: A 7-DOF arm on a holonomic platform passes obstacles through the VES.
     runs:
       - {label: passage left, scenario: mobile_holonomic_passage_left.yaml, sets: [thesis, phri]}
@@ -329,6 +355,7 @@ figures:
     metrics: [min_platform_clearance_mm, platform_collisions, ves_limit_violations, hand_disturbance_rms_mm_s]
 
   - figure: "6.24"
+    plot: top_view.png
     claim: An 11-DOF arm on a nonholonomic platform passes obstacles through the VES.
     runs:
       - {label: passage left, scenario: mobile_chain11_passage_left.yaml, sets: [thesis, phri]}
@@ -336,6 +363,7 @@ figures:
     metrics: [min_platform_clearance_mm, platform_collisions, ves_limit_violations, hand_disturbance_rms_mm_s]
 
   - figure: "6.25"
+    plot: top_view.png
     claim: An 11-DOF arm on a holonomic platform passes obstacles through the VES.
     runs:
       - {label: passage left, scenario: mobile_fig6_25_chain11_holonomic_left.yaml, sets: [thesis, phri]}

@@ -1,11 +1,13 @@
 #!/usr/bin/env python3
 """Runs every figure row of config/reproduction.yaml offline and writes docs/reproduction.md.
 
-    scripts/reproduce.py PHRI_BIN OUT.md [--work DIR] [--jobs N]
+    scripts/reproduce.py PHRI_BIN OUT.md [--work DIR] [--jobs N] [--plots]
     scripts/reproduce.py PHRI_BIN --check docs/reproduction.md [--work DIR]
 
 --check regenerates into the work folder and fails (exit 1) when the committed file differs,
-printing the difference. Exit 2 on a bad configuration (file and key named).
+printing the difference. --plots draws each run folder's figures (a figure row's `plot` names the
+one laid out as the thesis's figure); the file links them under PLOTS_DIR (make reproduce's work
+folder), the same text with or without them. Exit 2 on a bad configuration (file and key named).
 """
 import argparse
 import concurrent.futures
@@ -24,6 +26,9 @@ import yaml
 SRC = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 CONFIG = os.path.join(SRC, "config", "reproduction.yaml")
 SCENARIOS = os.path.join(SRC, "config", "scenarios")
+# Where docs/reproduction.md links the plots: make reproduce's work folder, from docs/.
+PLOTS_DIR = "../build/runs/reproduce"
+PLOT_FILES = {"joint_velocities.png", "joint_positions.png", "top_view.png", "contact_force.png"}
 
 
 class ConfigError(Exception):
@@ -54,12 +59,14 @@ def load_config(path=CONFIG):
             raise ConfigError(f"{rel}: sets.{name}.{sorted(bad)[0]}: unknown key")
     for i, fig in enumerate(cfg["figures"]):
         where = f"{rel}: figures[{i}]"
-        allowed = {"figure", "claim", "runs", "metrics", "differences", "status", "window_s"}
+        allowed = {"figure", "claim", "runs", "metrics", "differences", "status", "window_s", "plot"}
         bad = set(fig) - allowed
         if bad:
             raise ConfigError(f"{where}.{sorted(bad)[0]}: unknown key")
         if "figure" not in fig:
             raise ConfigError(f"{where}: figure: missing required key")
+        if "plot" in fig and fig["plot"] not in PLOT_FILES:
+            raise ConfigError(f"{where}.plot: expected one of {', '.join(sorted(PLOT_FILES))}, got '{fig['plot']}'")
         if ("status" in fig) == ("runs" in fig):
             raise ConfigError(f"{where}: expected either runs (with claim and metrics) or status, got {'both' if 'status' in fig else 'neither'}")
         for j, run in enumerate(fig.get("runs", [])):
@@ -109,12 +116,12 @@ def window_acceleration_ratio(trace, robot, window):
     return worst
 
 
-def run_one(phri, work, key, sc, window=None):
+def run_one(phri, work, key, sc, window=None, plots=False):
     d = os.path.join(work, key)
     os.makedirs(d, exist_ok=True)
     with open(os.path.join(d, "scenario.yaml"), "w") as f:
         yaml.safe_dump(sc, f, sort_keys=False)
-    env = dict(os.environ, PHRI_NO_PLOTS="1")
+    env = dict(os.environ) if plots else dict(os.environ, PHRI_NO_PLOTS="1")
     p = subprocess.run([phri, "scenario", "run", os.path.join(d, "scenario.yaml"), "--out", os.path.join(d, "out")],
                        stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env)
     m = os.path.join(d, "out", "metrics.json")
@@ -146,7 +153,7 @@ def fmt(v):
     return f"{v:.1e}"
 
 
-def generate(phri, work, jobs, config=CONFIG):
+def generate(phri, work, jobs, config=CONFIG, plots=False):
     cfg = load_config(config)
     tasks = {}
     for i, fig in enumerate(cfg["figures"]):
@@ -160,7 +167,7 @@ def generate(phri, work, jobs, config=CONFIG):
                 shutil.rmtree(os.path.join(work, name))
     results = {}
     with concurrent.futures.ThreadPoolExecutor(max_workers=jobs) as ex:
-        futs = {ex.submit(run_one, phri, work, k, sc, win): k for k, (sc, win) in tasks.items()}
+        futs = {ex.submit(run_one, phri, work, k, sc, win, plots): k for k, (sc, win) in tasks.items()}
         for fut in concurrent.futures.as_completed(futs):
             results[futs[fut]] = fut.result()
     out = []
@@ -200,6 +207,11 @@ def generate(phri, work, jobs, config=CONFIG):
                     if k not in m:
                         raise ConfigError(f"{os.path.relpath(config, SRC) if config == CONFIG else config}: figures[{i}].metrics: '{k}' is not a metric of {run['scenario']}")
                 w(f"| {run['label']} (`{run['scenario'][:-5]}`) | {s} | " + " | ".join(fmt(m[k]) for k in metrics) + " |")
+        if fig.get("plot"):
+            links = [f"[{run['label']}, {s}]({PLOTS_DIR}/f{i:02d}_r{j}_{s}/out/{fig['plot']})"
+                     for j, run in enumerate(fig["runs"]) for s in run.get("sets", ["phri"])]
+            w("")
+            w(f"Plots as the thesis's figure lays it out (`{fig['plot']}`; `make reproduce` draws them): " + " · ".join(links))
         if fig.get("differences"):
             w("")
             w(f"Why they differ: {' '.join(fig['differences'].split())}")
@@ -214,12 +226,13 @@ def main():
     ap.add_argument("--work", default=None)
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
     ap.add_argument("--config", default=CONFIG, help="the figure rows (default config/reproduction.yaml)")
+    ap.add_argument("--plots", action="store_true", help="draw each run folder's figures (slower)")
     a = ap.parse_args()
     if bool(a.out) == bool(a.check):
         ap.error("expected OUT.md or --check FILE")
     work = a.work or tempfile.mkdtemp(prefix="phri-reproduce-")
     try:
-        text = generate(a.phri, work, a.jobs, a.config)
+        text = generate(a.phri, work, a.jobs, a.config, a.plots)
     except ConfigError as e:
         print(f"reproduce: {e}", file=sys.stderr)
         return 2

@@ -26,5 +26,8 @@ figures:
 check unknown-metric "figures[0].metrics: 'speed' is not a metric of arm_fig4_4_both.yaml" "$sets
 figures:
   - {figure: '4.4', claim: c, metrics: [speed], runs: [{label: l, scenario: arm_fig4_4_both.yaml}]}"
+check unknown-plot "figures[0].plot: expected one of contact_force.png, joint_positions.png, joint_velocities.png, top_view.png, got 'pie.png'" "$sets
+figures:
+  - {figure: '4.8', claim: c, plot: pie.png, metrics: [steps], runs: [{label: l, scenario: arm_fig4_8_ellipse_avoid.yaml}]}"
 [ $fail = 0 ] && echo "reproduce config: all checks passed"
 exit $fail

@@ -130,10 +130,16 @@ pid_t findProcess(const std::string& exe, const std::string& tag) {
 }
 
 bool waitForLine(ChildProcess& p, const std::string& needle, std::string& log, std::chrono::seconds per_line) {
-  while (auto line = p.readLine(per_line)) {
+  // A process that keeps talking (a deadline warning a second) must not hold a test for ever when
+  // the line never comes (found: the wheel driver's test hung 5 min on a command it never got).
+  const auto give_up = std::chrono::steady_clock::now() + 6 * per_line;
+  while (std::chrono::steady_clock::now() < give_up) {
+    auto line = p.readLine(per_line);
+    if (!line) return false;
     log += *line + "\n";
     if (line->find(needle) != std::string::npos) return true;
   }
+  log += "[waitForLine: no '" + needle + "' within " + std::to_string(6 * per_line.count()) + " s of lines]\n";
   return false;
 }
 

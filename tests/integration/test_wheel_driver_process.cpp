@@ -39,7 +39,8 @@ TEST(WheelDriverProcess, DrivesOnCmdVelRestsOnAStaleStreamAndHaltsWhenTheDrivesA
   EXPECT_LE(n, 105);
   {
     // 0.2 m/s at once: 2 rad/s in one 20 ms period, far past the wheels' 12 rad/s^2: refused (rest).
-    std::vector<std::string> pub{PHRI_BIN, "topic", "pub", "cmd_vel", "--rate", "50", "--twist", "0.2,0,0,0,0,0", "--count", "25"};
+    std::vector<std::string> pub{PHRI_BIN, "topic", "pub", "cmd_vel", "--rate", "50", "--twist", "0.2,0,0,0,0,0", "--count", "25",
+                                 "--wait-readers", "10"};
     pub.insert(pub.end(), dds.begin(), dds.end());
     ChildProcess cmd(pub);
     ASSERT_TRUE(waitForLine(driver, "command refused: left wheel (node 1): ", log, std::chrono::seconds(10))) << log;
@@ -49,7 +50,8 @@ TEST(WheelDriverProcess, DrivesOnCmdVelRestsOnAStaleStreamAndHaltsWhenTheDrivesA
   {
     // 20 mm/s (0.2 rad/s: within one period's step) for 2 s (100 samples at 50 Hz), then nothing:
     // the stream goes stale.
-    std::vector<std::string> pub{PHRI_BIN, "topic", "pub", "cmd_vel", "--rate", "50", "--twist", "0.02,0,0,0,0,0", "--count", "100"};
+    std::vector<std::string> pub{PHRI_BIN, "topic", "pub", "cmd_vel", "--rate", "50", "--twist", "0.02,0,0,0,0,0", "--count", "100",
+                                 "--wait-readers", "10"};
     pub.insert(pub.end(), dds.begin(), dds.end());
     ChildProcess cmd(pub);
     ASSERT_TRUE(waitForLine(driver, "] ok", log, std::chrono::seconds(10))) << log;
@@ -58,7 +60,8 @@ TEST(WheelDriverProcess, DrivesOnCmdVelRestsOnAStaleStreamAndHaltsWhenTheDrivesA
   }
   {
     // A lateral speed: said, never applied (the last good command is stale: the wheels stay at rest).
-    std::vector<std::string> pub{PHRI_BIN, "topic", "pub", "cmd_vel", "--rate", "50", "--twist", "0,0.1,0,0,0,0", "--count", "25"};
+    std::vector<std::string> pub{PHRI_BIN, "topic", "pub", "cmd_vel", "--rate", "50", "--twist", "0,0.1,0,0,0,0", "--count", "25",
+                                 "--wait-readers", "10"};
     pub.insert(pub.end(), dds.begin(), dds.end());
     ChildProcess cmd(pub);
     ASSERT_TRUE(waitForLine(driver, "cmd_vel: a lateral speed on a differential platform (linear.y 0.1", log, std::chrono::seconds(10))) << log;

@@ -143,6 +143,7 @@ struct PubArgs {
   bool no_velocity = false;                    // joint_states: positions only
   std::string gripper = "close";               // phri/gripper/command: stop, open, close, spread
   double spread_rad = 0;                       // phri/gripper/command with spread
+  double wait_readers_s = 0;                   // cmd_vel: wait this long for a reader before the first sample
 };
 
 struct WatchArgs {
@@ -289,6 +290,8 @@ int pubCmdVel(const PubArgs& a) {
   m.linear().x(v[0]), m.linear().y(v[1]), m.linear().z(v[2]);
   m.angular().x(v[3]), m.angular().y(v[4]), m.angular().z(v[5]);
   installStopHandlers();
+  // A short burst sent before discovery matched is lost (volatile): a caller that needs it all waits.
+  if (a.wait_readers_s > 0) writer.waitForReaders(1, 0.2, a.wait_readers_s);
   FixedRateLoop loop(a.rate_hz);
   emit({{"event", "started"}, {"topic", a.topic}, {"pid", ::getpid()}, {"t_ns", steadyNs()}});
   int matched = 0;
@@ -452,6 +455,8 @@ void addCommands(CLI::App& app, int& rc) {
   p->add_option("--rate", pub.rate_hz, "rate in Hz")->check(CLI::PositiveNumber);
   p->add_option("--joints", pub.joints, "joint count")->check(CLI::Range(1, 12));
   p->add_option("--count", pub.count, "samples to send (0: until stopped)");
+  p->add_option("--wait-readers", pub.wait_readers_s, "cmd_vel: seconds to wait for a matched reader before sending (0: none)")
+      ->check(CLI::Range(0.0, 60.0));
   cli::addList(p, "--twist", pub.twist, "phri/arm/hand_twist: vx,vy,vz (mm/s),wx,wy,wz (rad/s); cmd_vel: m/s, rad/s", 6);
   p->add_option("--mask", pub.mask, "phri/arm/hand_twist: axis mask (bits vx..wz)")->check(CLI::Range(0, 63));
   p->add_option("--timeout", pub.timeout_s, "phri/arm/hand_twist, phri/arm/target: timeout_s");
