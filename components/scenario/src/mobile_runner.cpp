@@ -6,6 +6,7 @@
 #include "phri/base_control/ves.hpp"
 #include "phri/force_sensing/admittance.hpp"
 #include "phri/supervisor/joint_transportation.hpp"
+#include "phri/supervisor/process_params.hpp"
 #include "phri/supervisor/speech_rules.hpp"
 #include "phri/sim/bh8.hpp"
 #include "phri/sim/transport_person.hpp"
@@ -58,7 +59,7 @@ struct TransportRig {
         object(sc.platform->objects.front().handle_mm[0], sc.platform->objects.front().handle_mm[1],
                sc.platform->objects.front().handle_mm[2]),
         rest_z(object.z()),
-        zero_s(50.0 / sc.platform->ft_sensor.rate_hz),
+        zero_s(supervisor::SupervisorParams{}.zero_bias_samples / sc.platform->ft_sensor.rate_hz),  // as phri-supervisor asks
         take_lift_mm(sc.platform->transport->take_lift_mm) {}
 
   // One supervisor step (hand and handle in {0}).

@@ -54,19 +54,21 @@ double TransportPerson::drop(double since_end_s) const {
 void TransportPerson::step(double t, const Eigen::Vector3d& robot_hand, bool object_held, double object_lift_mm, bool frozen) {
   const double dt = std::max(0.0, t - t_);
   t_ = t;
+  if (frozen) {  // an emergency stop: what they were doing at a path's end waits with them
+    if (leg_end_ >= 0) leg_end_ += dt;
+    if (low_since_ >= 0) low_since_ += dt;
+  }
   switch (phase_) {
     case TransportPhase::Lead: {
       leader_.step(t, robot_hand, frozen);
       double dz = 0;
-      if (leader_.atPathEnd() && !frozen) {
+      if (leader_.atPathEnd()) {
         if (leg_end_ < 0) leg_end_ = t;
         dz = drop(t - leg_end_);
         if (dz >= spec_.lower_mm) {
           if (low_since_ < 0) low_since_ = t, lowered_object_s_ = t;
-          if (t - low_since_ >= spec_.hold_low_s) phase_ = TransportPhase::LetGo;
+          if (t - low_since_ >= spec_.hold_low_s && !frozen) phase_ = TransportPhase::LetGo;
         }
-      } else if (leg_end_ >= 0) {
-        dz = drop(t - leg_end_);
       }
       const Eigen::Vector3d before = hand_;
       hand_ = leader_.hand() - Eigen::Vector3d(0, 0, dz);
@@ -93,8 +95,8 @@ void TransportPerson::step(double t, const Eigen::Vector3d& robot_hand, bool obj
       carrier_->step(t - took_at_, robot_hand, frozen);
       double dz = 0;
       if (carrier_->atPathEnd()) {
-        if (leg_end_ < 0 && !frozen) leg_end_ = t;
-        if (leg_end_ >= 0) dz = drop(t - leg_end_);
+        if (leg_end_ < 0) leg_end_ = t;
+        dz = drop(t - leg_end_);
         if (dz >= spec_.lower_mm && !lowered_load_s_) lowered_load_s_ = t;
       }
       const Eigen::Vector3d before = hand_;

@@ -85,6 +85,20 @@ TEST(TransportPerson, TheObjectMustBeLiftedLongEnoughBeforeTheyTakeIt) {
   EXPECT_EQ(p.phase(), TransportPhase::Carry);
 }
 
+TEST(TransportPerson, AnEmergencyStopFreezesTheLowering) {
+  Fixture f;
+  const Vector3d grip(0, 0, 800);
+  TransportPerson p(f.lead, f.spec, grip);
+  for (int k = 0; k <= 450; ++k) p.step(k * 0.01, p.hand(), false, 0);  // path end 3 s, stand 1 s, 0.5 s lowering
+  const double z = p.hand().z();
+  EXPECT_NEAR(z, 800 - 50, 1.5);
+  for (int k = 451; k <= 950; ++k) p.step(k * 0.01, p.hand(), false, 0, /*frozen*/ true);  // 5 s stopped
+  EXPECT_DOUBLE_EQ(p.hand().z(), z);
+  EXPECT_EQ(p.phase(), TransportPhase::Lead);
+  for (int k = 951; k <= 1150; ++k) p.step(k * 0.01, p.hand(), false, 0);  // released: 1 s more lowers the rest
+  EXPECT_NEAR(p.hand().z(), 800 - 150, 1e-6);
+}
+
 TEST(TransportPersonSpec, ValidateNamesTheKey) {
   TransportPersonSpec s;
   s.carry.path_mm = {{0, 0}};
