@@ -8,6 +8,7 @@
 #include "phri/supervisor/joint_transportation.hpp"
 #include "phri/supervisor/process_params.hpp"
 #include "phri/supervisor/speech_rules.hpp"
+#include "phri/supervisor/task_manager.hpp"
 #include "phri/sim/bh8.hpp"
 #include "phri/sim/transport_person.hpp"
 #include "phri/scenario/plot.hpp"
@@ -87,7 +88,7 @@ struct TransportRig {
       mode = o.mode == supervisor::ArmOrder::Hold           ? arm::Mode::Hold
              : o.mode == supervisor::ArmOrder::HandVelocity ? arm::Mode::HandVelocity
                                                             : arm::Mode::TargetTracking;
-      if (mode == arm::Mode::TargetTracking) target0 = o.target_mm ? Vec3((*o.target_mm)[0], (*o.target_mm)[1], (*o.target_mm)[2]) : hand0;
+      if (mode == arm::Mode::TargetTracking) target0 = hand0;  // where it starts unless the order says
     }
     if (o.target_mm) target0 = Vec3((*o.target_mm)[0], (*o.target_mm)[1], (*o.target_mm)[2]);
     if (o.zero_bias) zero_due = t + zero_s;
@@ -99,7 +100,7 @@ struct TransportRig {
   void step(double t, double dt, const Vec3& hand_world) {
     const bool between = held || (hand_world - object).norm() <= grasp.capture_mm;
     hand.step(dt, between ? std::optional<double>(grasp.object_diameter_mm) : std::nullopt);
-    if (hand.state().grasped && !held) held = true, offset = object - hand_world, grasp_error_mm = offset.norm();
+    if (hand.state().grasped && !held) held = true, offset = object - hand_world;
     else if (held && !hand.state().grasped) held = false, released_s = t;
     if (held) object = hand_world + offset;
     // As the live run's metric: off its rest by the person's take_lift_mm.
@@ -117,23 +118,22 @@ struct TransportRig {
   const GraspSpec& grasp;
   Vec3 object, offset = Vec3::Zero(), target0 = Vec3::Zero();
   const double rest_z, zero_s, take_lift_mm;
-  double bias_at = -1e9, zero_due = -1, grasp_error_mm = -1;
+  double bias_at = -1e9, zero_due = -1;
   bool started = false, held = false;
   arm::Mode mode = arm::Mode::HandVelocity;
   std::optional<double> lifted_s, released_s;
   std::vector<StepAt> steps;
 };
 
+// The task's parameters as phri-supervisor takes them: checked and completed by its TaskManager.
 supervisor::JointTransportationParams transportParams(const Scenario& sc) {
-  supervisor::JointTransportationParams p;
-  const auto& q = sc.platform->supervisor_task->parameters;
-  const auto get = [&](const char* k, double& v) {
-    if (auto it = q.find(k); it != q.end()) v = it->second;
-  };
-  get("arrive_drop_mm", p.arrive_drop_mm), get("arrive_hold_s", p.arrive_hold_s), get("reach_mm", p.reach_mm);
-  get("tolerance_mm", p.tolerance_mm), get("lift_mm", p.lift_mm), get("release_drop_mm", p.release_drop_mm);
-  get("release_hold_s", p.release_hold_s), get("min_carry_s", p.min_carry_s), get("timeout_s", p.timeout_s);
-  return p;
+  const auto& task = *sc.platform->supervisor_task;
+  supervisor::TaskRequestIn r;
+  r.task = task.task;
+  r.parameters.assign(task.parameters.begin(), task.parameters.end());
+  const supervisor::TaskVerdict v = supervisor::TaskManager().request(r, false);
+  if (v.state == supervisor::TaskState::Rejected) throw config::Error(sc.file + ": platform.supervisor_task: " + v.detail);
+  return supervisor::transportParams(v.parameters);
 }
 
 // The simulated world and the controllers of a mobile scenario: the arm controller, the VES, the
@@ -191,7 +191,6 @@ class MobileSimulation {
       human = carrier->hand();
       pull = carrier->pull(hand_world, hand_v);
       if (carrier->holds()) lag_mm = (human - hand_world).norm();
-      if (transport->held && !carrier->holds()) lag_mm.reset();
     } else if (person) {
       person->step(t, hand_world);
       human = person->hand();
@@ -232,12 +231,13 @@ class MobileSimulation {
       const bool speaks = !transport || transport->machine.personLeads();  // as phri-supervisor
       if ((said = rules_.step({t, vs.phi1, vs.l2, vs.f2, speaks && std::isfinite(vs.phi1) && std::isfinite(vs.l2)}))) {
         using supervisor::Phrase;
-        if (person && said->phrase == Phrase::MoveRight) person->hear(sim::Heard::MoveRight, t);
-        if (person && said->phrase == Phrase::MoveLeft) person->hear(sim::Heard::MoveLeft, t);
-        if (person && said->phrase == Phrase::Proceed) person->hear(sim::Heard::Proceed, t);
-        if (carrier && said->phrase == Phrase::MoveRight) carrier->hear(sim::Heard::MoveRight, t);
-        if (carrier && said->phrase == Phrase::MoveLeft) carrier->hear(sim::Heard::MoveLeft, t);
-        if (carrier && said->phrase == Phrase::Proceed) carrier->hear(sim::Heard::Proceed, t);
+        const Phrase ph = said->phrase;
+        const std::optional<sim::Heard> h = ph == Phrase::MoveRight ? std::optional(sim::Heard::MoveRight)
+                                            : ph == Phrase::MoveLeft ? std::optional(sim::Heard::MoveLeft)
+                                            : ph == Phrase::Proceed  ? std::optional(sim::Heard::Proceed)
+                                                                     : std::nullopt;
+        if (h && person) person->hear(*h, t);
+        if (h && carrier) carrier->hear(*h, t);
       }
       if (transport)  // as phri-arm-control's status reports the last step
         transport->control(t, hand0, pose.pointToBase(transport->object, ps_.arm_base_height_mm),

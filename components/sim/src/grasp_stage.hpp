@@ -106,8 +106,6 @@ class GraspStage {
     hold(hand_.state().grasped, hand, t);
     if (publish_due) publish();
   }
-  std::optional<double> releasedAt() const { return released_at_ >= 0 ? std::optional<double>(released_at_) : std::nullopt; }
-  std::optional<double> graspedAt() const { return grasped_at_ >= 0 ? std::optional<double>(grasped_at_) : std::nullopt; }
 
  private:
   void hold(bool grasped, const kin::Vec3& hand, double t) {

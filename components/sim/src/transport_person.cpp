@@ -51,6 +51,19 @@ double TransportPerson::drop(double since_end_s) const {
   return std::clamp((since_end_s - spec_.stand_s) * spec_.lower_speed_mm_s, 0.0, spec_.lower_mm);
 }
 
+double TransportPerson::walkLeg(Person& p, double leg_t, double t, double dt, const Eigen::Vector3d& robot_hand, bool frozen) {
+  p.step(leg_t, robot_hand, frozen);
+  double dz = 0;
+  if (p.atPathEnd()) {
+    if (leg_end_ < 0) leg_end_ = t;
+    dz = drop(t - leg_end_);
+  }
+  const Eigen::Vector3d before = hand_;
+  hand_ = p.hand() - Eigen::Vector3d(0, 0, dz);
+  velocity_ = p.atPathEnd() && dt > 0 ? Eigen::Vector3d((hand_ - before) / dt) : p.velocity();
+  return dz;
+}
+
 void TransportPerson::step(double t, const Eigen::Vector3d& robot_hand, bool object_held, double object_lift_mm, bool frozen) {
   const double dt = std::max(0.0, t - t_);
   t_ = t;
@@ -59,29 +72,19 @@ void TransportPerson::step(double t, const Eigen::Vector3d& robot_hand, bool obj
     if (low_since_ >= 0) low_since_ += dt;
   }
   switch (phase_) {
-    case TransportPhase::Lead: {
-      leader_.step(t, robot_hand, frozen);
-      double dz = 0;
-      if (leader_.atPathEnd()) {
-        if (leg_end_ < 0) leg_end_ = t;
-        dz = drop(t - leg_end_);
-        if (dz >= spec_.lower_mm) {
-          if (low_since_ < 0) low_since_ = t, lowered_object_s_ = t;
-          if (t - low_since_ >= spec_.hold_low_s && !frozen) phase_ = TransportPhase::LetGo;
-        }
+    case TransportPhase::Lead:
+      if (walkLeg(leader_, t, t, dt, robot_hand, frozen) >= spec_.lower_mm) {
+        if (low_since_ < 0) low_since_ = t, lowered_object_s_ = t;
+        if (t - low_since_ >= spec_.hold_low_s && !frozen) phase_ = TransportPhase::LetGo;
       }
-      const Eigen::Vector3d before = hand_;
-      hand_ = leader_.hand() - Eigen::Vector3d(0, 0, dz);
-      velocity_ = leader_.atPathEnd() && dt > 0 ? Eigen::Vector3d((hand_ - before) / dt) : leader_.velocity();
       break;
-    }
     case TransportPhase::LetGo:
       velocity_.setZero();
       if (object_held && object_lift_mm >= spec_.take_lift_mm) {
         if (lifted_since_ < 0) lifted_since_ = t;
         if (t - lifted_since_ >= spec_.take_after_s && !frozen) {
           phase_ = TransportPhase::Carry;
-          took_at_ = t, took_s_ = t;
+          took_at_ = t;
           carrier_.emplace(spec_.carry, robot_hand);  // they hold the object where the robot holds it
           released_ = false, leg_end_ = -1, low_since_ = -1;
           carrier_->step(0, robot_hand);
@@ -91,20 +94,10 @@ void TransportPerson::step(double t, const Eigen::Vector3d& robot_hand, bool obj
         lifted_since_ = -1;
       }
       break;
-    case TransportPhase::Carry: {
-      carrier_->step(t - took_at_, robot_hand, frozen);
-      double dz = 0;
-      if (carrier_->atPathEnd()) {
-        if (leg_end_ < 0) leg_end_ = t;
-        dz = drop(t - leg_end_);
-        if (dz >= spec_.lower_mm && !lowered_load_s_) lowered_load_s_ = t;
-      }
-      const Eigen::Vector3d before = hand_;
-      hand_ = carrier_->hand() - Eigen::Vector3d(0, 0, dz);
-      velocity_ = carrier_->atPathEnd() && dt > 0 ? Eigen::Vector3d((hand_ - before) / dt) : carrier_->velocity();
-      if (!object_held) phase_ = TransportPhase::Delivered, delivered_s_ = t;  // the robot let go: they have the load
+    case TransportPhase::Carry:
+      if (walkLeg(*carrier_, t - took_at_, t, dt, robot_hand, frozen) >= spec_.lower_mm && !lowered_load_s_) lowered_load_s_ = t;
+      if (!object_held) phase_ = TransportPhase::Delivered;  // the robot let go: they have the load
       break;
-    }
     case TransportPhase::Delivered: velocity_.setZero(); break;
   }
 }

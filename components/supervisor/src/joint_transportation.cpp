@@ -5,6 +5,15 @@
 
 namespace phri::supervisor {
 
+JointTransportationParams transportParams(const std::map<std::string, double>& q) {
+  JointTransportationParams p;
+  p.arrive_drop_mm = q.at("arrive_drop_mm"), p.arrive_hold_s = q.at("arrive_hold_s"), p.reach_mm = q.at("reach_mm");
+  p.tolerance_mm = q.at("tolerance_mm"), p.lift_mm = q.at("lift_mm");
+  p.release_drop_mm = q.at("release_drop_mm"), p.release_hold_s = q.at("release_hold_s");
+  p.min_carry_s = q.at("min_carry_s"), p.timeout_s = q.at("timeout_s");
+  return p;
+}
+
 const char* toString(TransportStep s) {
   switch (s) {
     case TransportStep::Lead: return "lead";
@@ -49,6 +58,21 @@ void JointTransportation::fail(double t, std::string why) {
   out_.gripper = GripperOrder::Stop;
 }
 
+void JointTransportation::askZero(double t) {
+  out_.zero_bias = true;
+  zero_asked_s_ = t;
+}
+
+// After askZero: true once force sensing reports a bias newer than the request; fails past
+// zero_timeout_s.
+bool JointTransportation::zeroed(const TransportInput& in) {
+  if (in.bias_valid && in.bias_age_s < in.t_s - zero_asked_s_) return true;
+  if (in.t_s - zero_asked_s_ > p_.zero_timeout_s)
+    fail(in.t_s, "the force sensor's bias was not re-zeroed within " + std::to_string(static_cast<int>(p_.zero_timeout_s)) +
+                     " s (phri/force/status)");
+  return false;
+}
+
 // The hand drop_mm below the highest it was in this step, for hold_s.
 bool JointTransportation::lowered(const TransportInput& in, double drop_mm, double hold_s) {
   highest_z_ = std::max(highest_z_, in.hand_mm[2]);
@@ -72,11 +96,11 @@ const TransportOutput& JointTransportation::step(const TransportInput& in) {
     return out_;
   }
   if (!in.hand_valid) {
-    fail(t, "the arm's status is missing (phri/arm/status): where the hand is is unknown");
+    fail(t, kHandStateMissing);
     return out_;
   }
   if (!in.gripper_valid) {
-    fail(t, "the gripper's state is missing (phri/gripper/state)");
+    fail(t, kGripperStateMissing);
     return out_;
   }
   if (in.object_seen) handle_ = in.handle_mm, have_object_ = true, last_seen_s_ = t;
@@ -145,8 +169,7 @@ const TransportOutput& JointTransportation::step(const TransportInput& in) {
         grasp_point_ = in.hand_mm;
         go(TransportStep::Zero, t, "grasped; the hand was " + formatMm(out_.grasp_error_mm) + " from the handle when it closed");
         out_.target_mm = grasp_point_;
-        out_.zero_bias = true;
-        zero_asked_s_ = t;
+        askZero(t);
       } else if ((!in.fingers_moving && t - step_since_s_ > 0.2) || t - step_since_s_ > p_.close_timeout_s) {
         fail(t, "no grasp: the fingers closed on nothing");
         return out_;
@@ -154,13 +177,9 @@ const TransportOutput& JointTransportation::step(const TransportInput& in) {
       break;
     case TransportStep::Zero:
       out_.target_mm = grasp_point_;
-      if (in.bias_valid && in.bias_age_s < t - zero_asked_s_) {
+      if (zeroed(in)) {
         go(TransportStep::Lift, t, "the load's weight taken as the sensor's bias");
         out_.target_mm = Point3{grasp_point_[0], grasp_point_[1], grasp_point_[2] + p_.lift_mm};
-      } else if (t - zero_asked_s_ > p_.zero_timeout_s) {
-        fail(t, "the force sensor's bias was not re-zeroed within " + std::to_string(static_cast<int>(p_.zero_timeout_s)) +
-                    " s (phri/force/status)");
-        return out_;
       }
       break;
     case TransportStep::Lift: {
@@ -172,22 +191,17 @@ const TransportOutput& JointTransportation::step(const TransportInput& in) {
         go(TransportStep::Settle, t);
         hold_ = in.hand_mm;
         out_.target_mm = hold_;
-        out_.zero_bias = true;
-        zero_asked_s_ = t;
+        askZero(t);
       }
       break;
     }
     case TransportStep::Settle:
       out_.target_mm = hold_;
-      if (in.bias_valid && in.bias_age_s < t - zero_asked_s_) {
+      if (zeroed(in)) {
         go(TransportStep::Carry, t, "the bias re-zeroed at the lifted pose");
         out_.target_mm.reset();
         out_.mode = ArmOrder::HandVelocity;
         highest_z_ = in.hand_mm[2];
-      } else if (t - zero_asked_s_ > p_.zero_timeout_s) {
-        fail(t, "the force sensor's bias was not re-zeroed within " + std::to_string(static_cast<int>(p_.zero_timeout_s)) +
-                    " s (phri/force/status)");
-        return out_;
       }
       break;
     case TransportStep::Carry: {
@@ -202,7 +216,7 @@ const TransportOutput& JointTransportation::step(const TransportInput& in) {
     case TransportStep::Release:
       if (!in.grasped && in.fingers_open && !in.fingers_moving) {
         go(TransportStep::Done, t, "released");
-        out_.zero_bias = true;  // the hand is empty: the load's bias goes
+        askZero(t);  // the hand is empty: the load's bias goes
       }
       break;
     case TransportStep::Done:

@@ -244,17 +244,24 @@ class SupervisorComponent : public Component {
   // the request (a system that is just starting).
   static constexpr double kStartWait_s = 5.0;
   void waitToStartGrasp(double now) {
-    const supervisor::GraspInput in = graspInput(now);
-    if (in.hand_valid && in.gripper_valid) {
-      grasp_wait_until_ = 0;
+    waitForHandAndGripper(now, grasp_wait_until_, [&](const supervisor::GraspInput& in) {
       grasp_.emplace(grasp_params_);
       applyGrasp(grasp_->start(now));
       sendMode(phri::msg::ARM_TARGET_TRACKING, &in.hand_mm);  // from where the hand is; the targets move it
-      return;
+    });
+  }
+
+  // A grasping task starts once the hand's and the gripper's states have come (wait_until: the
+  // latest start), or fails naming the one missing.
+  template <class Start>
+  void waitForHandAndGripper(double now, double& wait_until, Start start) {
+    const supervisor::GraspInput in = graspInput(now);
+    if (in.hand_valid && in.gripper_valid) {
+      wait_until = 0;
+      return start(in);
     }
-    if (now < grasp_wait_until_) return;
-    endTask(false, !in.hand_valid ? "the arm's status is missing (phri/arm/status): where the hand is is unknown"
-                                  : "the gripper's state is missing (phri/gripper/state)");
+    if (now < wait_until) return;
+    endTask(false, !in.hand_valid ? supervisor::kHandStateMissing : supervisor::kGripperStateMissing);
   }
 
   supervisor::DrawingInput drawingInput(double now) {
@@ -322,13 +329,7 @@ class SupervisorComponent : public Component {
 
   // The joint transportation (Fig 6.17): the grasp's streams and the force sensing's status.
   void startTransport(const supervisor::TaskVerdict& v) {
-    supervisor::JointTransportationParams p;
-    const auto& q = v.parameters;
-    p.arrive_drop_mm = q.at("arrive_drop_mm"), p.arrive_hold_s = q.at("arrive_hold_s"), p.reach_mm = q.at("reach_mm");
-    p.tolerance_mm = q.at("tolerance_mm"), p.lift_mm = q.at("lift_mm");
-    p.release_drop_mm = q.at("release_drop_mm"), p.release_hold_s = q.at("release_hold_s");
-    p.min_carry_s = q.at("min_carry_s"), p.timeout_s = q.at("timeout_s");
-    transport_params_ = p;
+    transport_params_ = supervisor::transportParams(v.parameters);
     object_.emplace(participant_, "phri/perception/tracked_object");
     gripper_state_.emplace(participant_, "phri/gripper/state");
     force_status_.emplace(participant_, "phri/force/status");
@@ -338,16 +339,10 @@ class SupervisorComponent : public Component {
   }
 
   void waitToStartTransport(double now) {
-    const supervisor::GraspInput in = graspInput(now);
-    if (in.hand_valid && in.gripper_valid) {
-      transport_wait_until_ = 0;
+    waitForHandAndGripper(now, transport_wait_until_, [&](const supervisor::GraspInput& in) {
       transport_.emplace(transport_params_);
       applyTransport(transport_->start(now), in.hand_mm);
-      return;
-    }
-    if (now < transport_wait_until_) return;
-    endTask(false, !in.hand_valid ? "the arm's status is missing (phri/arm/status): where the hand is is unknown"
-                                  : "the gripper's state is missing (phri/gripper/state)");
+    });
   }
 
   void stepTransport(double now) {

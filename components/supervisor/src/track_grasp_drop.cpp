@@ -73,11 +73,11 @@ const GraspOutput& TrackGraspDrop::step(const GraspInput& in) {
     return out_;
   }
   if (!in.hand_valid) {
-    fail(t, "the arm's status is missing (phri/arm/status): where the hand is is unknown");
+    fail(t, kHandStateMissing);
     return out_;
   }
   if (!in.gripper_valid) {
-    fail(t, "the gripper's state is missing (phri/gripper/state)");
+    fail(t, kGripperStateMissing);
     return out_;
   }
   // The object's track and its velocity (low-pass of the finite differences), for the lead.

@@ -47,9 +47,8 @@ class TransportPerson {
   TransportPhase phase() const { return phase_; }
   const Person& walking() const { return carrier_ ? *carrier_ : leader_; }  // the leg's person
   std::optional<double> loweredAtObjectS() const { return lowered_object_s_; }
-  std::optional<double> tookS() const { return took_s_; }
+  std::optional<double> tookS() const { return carrier_ ? std::optional<double>(took_at_) : std::nullopt; }
   std::optional<double> loweredLoadS() const { return lowered_load_s_; }
-  std::optional<double> deliveredS() const { return delivered_s_; }
   // When they first stepped aside on advice (either leg), in the scenario's time.
   std::optional<double> steppedAsideAt() const {
     if (carrier_ && carrier_->steppedAsideAt()) return *carrier_->steppedAsideAt() + took_at_;
@@ -60,6 +59,9 @@ class TransportPerson {
  private:
   // At a leg's end: stand, then lower at lower_speed to lower_mm (the drop below the path's height).
   double drop(double since_end_s) const;
+  // One leg's step (`p` at its own time leg_t): the hand on its path, lowered by the drop at its
+  // end; returns the drop.
+  double walkLeg(Person& p, double leg_t, double t, double dt, const Eigen::Vector3d& robot_hand, bool frozen);
 
   const HumanSpec& lead_;
   const TransportPersonSpec& spec_;
@@ -69,7 +71,7 @@ class TransportPerson {
   Eigen::Vector3d hand_ = Eigen::Vector3d::Zero(), velocity_ = Eigen::Vector3d::Zero();
   double t_ = 0, low_since_ = -1, lifted_since_ = -1, took_at_ = 0, leg_end_ = -1;
   bool released_ = false;
-  std::optional<double> lowered_object_s_, took_s_, lowered_load_s_, delivered_s_;
+  std::optional<double> lowered_object_s_, lowered_load_s_;
 };
 
 }  // namespace phri::sim

@@ -29,6 +29,7 @@
 
 #include "phri/supervisor/track_grasp_drop.hpp"  // Point3, GripperOrder
 
+#include <map>
 #include <optional>
 #include <string>
 
@@ -51,6 +52,9 @@ struct JointTransportationParams {
   double lost_timeout_s = 1.0;
   double timeout_s = 600;
 };
+
+// From a task request's parameters as TaskManager checked them (every one present, in range).
+JointTransportationParams transportParams(const std::map<std::string, double>& parameters);
 
 enum class TransportStep { Lead, Look, Open, Approach, Close, Zero, Lift, Settle, Carry, Release, Done, Failed };
 const char* toString(TransportStep s);
@@ -98,6 +102,8 @@ class JointTransportation {
   void go(TransportStep s, double t, std::string detail = "");
   void fail(double t, std::string why);
   bool lowered(const TransportInput& in, double drop_mm, double hold_s);
+  void askZero(double t);
+  bool zeroed(const TransportInput& in);
 
   JointTransportationParams p_;
   TransportOutput out_;

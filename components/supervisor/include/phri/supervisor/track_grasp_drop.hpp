@@ -24,6 +24,9 @@ namespace phri::supervisor {
 using Point3 = std::array<double, 3>;
 double distance(const Point3& a, const Point3& b);
 std::string formatMm(double v);  // "12.3 mm", for the tasks' details
+// Why a grasping task fails or does not start (the same words from every task and the process).
+inline constexpr const char* kHandStateMissing = "the arm's status is missing (phri/arm/status): where the hand is is unknown";
+inline constexpr const char* kGripperStateMissing = "the gripper's state is missing (phri/gripper/state)";
 
 struct TrackGraspDropParams {
   double tolerance_mm = 20;
