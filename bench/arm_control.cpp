@@ -52,6 +52,9 @@ void BM_ControlStep(benchmark::State& s) {
   s.counters["clearance_rows"] = steps ? static_cast<double>(rows) / static_cast<double>(steps) : 0.0;
   s.counters["solving_fraction"] = steps ? static_cast<double>(solving) / static_cast<double>(steps) : 0.0;
   s.counters["unmet_fraction"] = steps ? static_cast<double>(unmet) / static_cast<double>(steps) : 0.0;
+  // The workload: the solver's dual steps per control step (rounding can move the fixed point the
+  // repeated input settles on, and with it the solver's work).
+  s.counters["solver_steps"] = steps ? static_cast<double>(ctl.clearanceSolverSteps()) / static_cast<double>(steps) : 0.0;
 }
 BENCHMARK(BM_ControlStep)->Arg(0)->Arg(10)->Arg(100);
 

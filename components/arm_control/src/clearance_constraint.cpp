@@ -7,6 +7,7 @@
 // task's nullspace (the task whole), then in joint space (the task yields), else the rows alone
 // clipped to the box (the arm moves away as fast as its limits allow).
 #include "phri/arm_control/controller.hpp"
+#include "phri/kinematics/multiversion.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -25,15 +26,18 @@ const char* toString(ClearanceOutcome c) {
   return "unknown";
 }
 
-void ArmController::keepNearest(double gap, int index, std::array<ClearanceCandidate, 4>& near) const {
-  const int keep = params_.clearance.obstacles_per_segment;
-  if (!(gap < near[static_cast<std::size_t>(keep - 1)].gap)) return;
-  int at = keep - 1;
-  while (at > 0 && near[static_cast<std::size_t>(at - 1)].gap > gap) {
-    near[static_cast<std::size_t>(at)] = near[static_cast<std::size_t>(at - 1)];
-    --at;
+__attribute__((always_inline)) inline void ArmController::keepNearest(double gap, int index, std::array<ClearanceCandidate, 4>& near) const {
+  // The four nearest so far, in order, by swapping the new one through them without branches (the
+  // gaps' order is unpredictable); it goes after equal ones. The first obstacles_per_segment count.
+  double g = gap;
+  int at = index;
+  for (auto& slot : near) {
+    const bool before = g < slot.gap;
+    const double slot_gap = slot.gap;
+    const int slot_index = slot.index;
+    slot.gap = before ? g : slot_gap, slot.index = before ? at : slot_index;
+    g = before ? slot_gap : g, at = before ? slot_index : at;
   }
-  near[static_cast<std::size_t>(at)] = {gap, index};
 }
 
 void ArmController::nearestToSegment(const ArmInput& in, const Vec3& a, const Vec3& ab, double inv_l2,
@@ -52,7 +56,7 @@ void ArmController::nearestToSegment(const ArmInput& in, const Vec3& a, const Ve
     if (seg_gap_[j] < influence) keepNearest(seg_gap_[j], j, near);
 }
 
-void ArmController::nearestFromGaps(int segment, std::array<ClearanceCandidate, 4>& near) const {
+__attribute__((always_inline)) inline void ArmController::nearestFromGaps(int segment, std::array<ClearanceCandidate, 4>& near) const {
   // The points within the influence distance in index order (the bits), as the scan over all.
   const auto& gaps = segment_gaps_.gap_mm[static_cast<std::size_t>(segment)];
   const auto& within = segment_gaps_.within[static_cast<std::size_t>(segment)];
@@ -64,7 +68,7 @@ void ArmController::nearestFromGaps(int segment, std::array<ClearanceCandidate, 
   }
 }
 
-int ArmController::clearanceRows(const ArmInput& in, double dt) {
+PHRI_MULTIVERSION int ArmController::clearanceRows(const ArmInput& in, double dt) {
   const auto& cp = params_.clearance;
   const Vec3& S = kin::shoulder(model_, data_);
   const Vec3& E = kin::elbow(model_, data_);
@@ -171,7 +175,7 @@ int ArmController::clearanceRows(const ArmInput& in, double dt) {
   return rows;
 }
 
-void ArmController::clearanceRow(const kin::PointJacobian& Ja, const kin::PointJacobian& Jb, double t, const Vec3& n, int row) {
+__attribute__((always_inline)) inline void ArmController::clearanceRow(const kin::PointJacobian& Ja, const kin::PointJacobian& Jb, double t, const Vec3& n, int row) {
   // -n^T ((1 - t) J_a + t J_b): fixed-size for the 7 joints of the arm (the common case).
   if (n_ == 7) {
     using Jac = Eigen::Map<const Eigen::Matrix<double, 3, 7>>;
@@ -183,7 +187,8 @@ void ArmController::clearanceRow(const kin::PointJacobian& Ja, const kin::PointJ
   qp_.G.row(row) = -(n.transpose() * J_part_);
 }
 
-NearestPointResult ArmController::nullspaceCorrection(int rows, int box_from) {
+__attribute__((always_inline)) inline NearestPointResult ArmController::nullspaceCorrection(int rows, int box_from) {
+  if (ws_.nullity_one) return nullspaceInterval(rows, box_from);
   // x = x0 + N z: rows G N z <= h - G x0, the nearest z (N is the task's nullspace projector).
   qp_null_.rows = rows;
   qp_null_.pairs_from = box_from;
@@ -209,6 +214,43 @@ NearestPointResult ArmController::nullspaceCorrection(int rows, int box_from) {
   return r;
 }
 
+__attribute__((always_inline)) inline NearestPointResult ArmController::nullspaceInterval(int rows, int box_from) {
+  // One redundant joint: the nullspace is the line x = x0 + s u (N = u u^T), so every row
+  // g x <= h bounds s on one side, (g u) s <= h - g x0, and the nearest point is the s of the
+  // interval nearest to 0. Exact in one pass, with no active set for rounding to choose (the
+  // rows of G N are all parallel, which the 7D solver sees as nearly dependent).
+  constexpr double kTol = 1e-9;  // as the solver: a row is violated by more than this
+  const auto along = [&](int r, double& a, double& b) {  // (g u) and h - g x0 of row r
+    const double* g = &qp_.G(r, 0);
+    a = n_ == 7 ? dot7(g, ws_.null_vector.data()) : qp_.G.row(r).dot(ws_.null_vector.transpose());
+    b = qp_.h[r] - (n_ == 7 ? dot7(g, qp_x0_.data()) : qp_.G.row(r).dot(qp_x0_.transpose()));
+  };
+  double lo = -std::numeric_limits<double>::infinity(), hi = std::numeric_limits<double>::infinity(), a_max = 0;
+  bool across = false;  // a row across the line, violated all along it
+  const auto bound = [&](double a, double b) {
+    a_max = std::max(a_max, std::abs(a));
+    if (a > 1e-12) hi = std::min(hi, b / a);
+    else if (a < -1e-12) lo = std::max(lo, b / a);
+    else across = across || b < -kTol;
+  };
+  for (int r = 0; r < box_from; ++r) {
+    double a, b;
+    along(r, a, b);
+    bound(a, b);
+  }
+  // The box's pairs +-e_i: g u is +-u_i, g x0 is +-x0_i.
+  for (int i = 0, m = box_from; m + 1 < rows; ++i, m += 2) {
+    bound(ws_.null_vector[i], qp_.h[m] - qp_x0_[i]);
+    bound(-ws_.null_vector[i], qp_.h[m + 1] + qp_x0_[i]);
+  }
+  if (across) return NearestPointResult::Infeasible;
+  // Empty by more than rounding: the middle of [hi, lo] violates a bounding row by (lo - hi) |a| / 2.
+  if (lo > hi && !(0.5 * (lo - hi) * a_max <= kTol)) return NearestPointResult::Infeasible;
+  const double s = lo <= hi ? std::clamp(0.0, lo, hi) : 0.5 * (lo + hi);
+  qp_x_ = qp_x0_ + s * ws_.null_vector;
+  return NearestPointResult::Solved;
+}
+
 int ArmController::reachRow(int row) {
   // d L2 / dt = u^T (J_W - J_S) qdot <= gain (L2_max - L2), u the unit vector from S to W.
   const auto& rp = params_.reach;
@@ -222,7 +264,7 @@ int ArmController::reachRow(int row) {
   return row + 1;
 }
 
-bool ArmController::boxCannotMeetARow(int rows) const {
+__attribute__((always_inline)) inline bool ArmController::boxCannotMeetARow(int rows) const {
   // A row whose least value over the box exceeds its bound (by more than the solver's tolerance
   // can move it) makes every problem with the box infeasible: those solves are skipped, with the
   // same outcome (an obstacle faster than the arm can move away: the rows alone, Unmet).
@@ -237,7 +279,7 @@ bool ArmController::boxCannotMeetARow(int rows) const {
   return false;
 }
 
-void ArmController::clearanceStage(const ArmInput& in, bool task_mode, double dt) {
+PHRI_MULTIVERSION void ArmController::clearanceStage(const ArmInput& in, bool task_mode, double dt) {
   const bool obstacles = params_.clearance.enabled && in.obstacle_count > 0;
   int rows = obstacles ? clearanceRows(in, dt) : 0;
   if (obstacles) tracked_current_ = 1 - tracked_current_;  // this step's points are the next step's previous

@@ -80,8 +80,10 @@ ArmController::ArmController(const kin::ChainModel& model, const ControllerParam
       J_part_(3, model.nq()) {
   if (!params_.damped_pseudo_inverse) pinv_.max_damping = 0;
   pinv_.report_sigma_min = false;  // the step reads only log(mu)
-  log_length_scale_ = std::log(pinv_.length_scale_mm);
+  length_scale_mm_ = pinv_.length_scale_mm;
   track_trace_min_ = 1.0 + 2.0 * std::cos(params_.task.tracking_max_error_rad);  // trace(R) = 1 + 2 cos(angle)
+  track_sin_max_ = std::sin(params_.task.tracking_max_error_rad);
+  track_cos_max_ = std::cos(params_.task.tracking_max_error_rad);
   qdot_.setZero(n_);
   qdot_null_.setZero(n_);
   prev_qdot_.setZero(n_);
@@ -197,8 +199,22 @@ void ArmController::limitReference(const Vec3& p, const kin::Mat3& R) {
   const double max_mm = params_.task.tracking_max_error_mm;
   const Vec3 d = ref_position_ - p;
   if (d.squaredNorm() > max_mm * max_mm) ref_position_ = p + d * (max_mm / d.norm());
-  if ((ref_rotation_.array() * R.array()).sum() >= track_trace_min_) return;  // trace(ref R^T) = 1 + 2 cos(angle)
-  const Vec3 e = kin::rotationLog(ref_rotation_ * R.transpose());
+  const double trace = (ref_rotation_.array() * R.array()).sum();  // trace(ref R^T) = 1 + 2 cos(angle)
+  if (trace >= track_trace_min_) return;
+  const kin::Mat3 D = ref_rotation_ * R.transpose();
+  if (trace > 1.0) {
+    // Below 90 degrees the axis is D's skew part normalised (no angle needed): the reference goes
+    // back to the bound on it, by Rodrigues' formula with the bound's sine and cosine (constants).
+    const Vec3 v(D(2, 1) - D(1, 2), D(0, 2) - D(2, 0), D(1, 0) - D(0, 1));
+    const double vn = v.norm();
+    if (!(vn > 0)) return;
+    const Vec3 k = v / vn;
+    kin::Mat3 K;
+    K << 0, -k.z(), k.y(), k.z(), 0, -k.x(), -k.y(), k.x(), 0;
+    ref_rotation_ = (kin::Mat3::Identity() + track_sin_max_ * K + (1.0 - track_cos_max_) * (K * K)) * R;
+    return;
+  }
+  const Vec3 e = kin::rotationLog(D);
   const double en = e.norm(), max_rad = params_.task.tracking_max_error_rad;
   if (en > max_rad) ref_rotation_ = Eigen::AngleAxisd(max_rad, e / en).toRotationMatrix() * R;
 }
@@ -252,7 +268,8 @@ const ArmCommand& ArmController::step(const ArmInput& in, double dt) {
         if (mask & (1u << i)) v_task[r++] = v[i];
       const kin::PinvResult pr = kin::pseudoInverse(J_task_, mask, pinv_, ws_, J_pinv_, N_);
       // mu of the task rows in mm units (Eq 4.9), from the pseudo-inverse's factorisation.
-      cmd_.manipulability = std::exp(pr.log_mu + kin::taskRows(mask & kin::kLinear) * log_length_scale_);
+      cmd_.manipulability = pr.mu;
+      for (int r = kin::taskRows(mask & kin::kLinear); r > 0; --r) cmd_.manipulability *= length_scale_mm_;
       qdot_.noalias() = J_pinv_ * v_task;  // Eq 3.53, first term
       // The behaviours accumulate into qdot_null_ (addScaledNullspace), kept apart for the hard stage.
       if (params_.joint_limits.enabled) {
@@ -261,7 +278,7 @@ const ArmCommand& ArmController::step(const ArmInput& in, double dt) {
         jointLimitGradient(jl, in.q, jl_center_, jl_inv_range_, jl_d_, grad_);
         addScaledNullspace(grad_, jl.k_j3_rad_s, jl.k_j4, -1.0);
       }
-      if (params_.singularity.enabled && std::isfinite(pr.log_mu)) {
+      if (params_.singularity.enabled && pr.mu > 0) {
         // Gradient of log(mu) (unit-free), exact, from the same factorisation.
         singularityGradient(model_, data_, ws_, mask, pinv_, grad_);
         addScaledNullspace(grad_, params_.singularity.k_s1_rad_s, params_.singularity.k_s2, +1.0);

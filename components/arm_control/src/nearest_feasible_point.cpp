@@ -1,4 +1,5 @@
 #include "phri/arm_control/nearest_feasible_point.hpp"
+#include "phri/kinematics/multiversion.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -80,15 +81,17 @@ NearestPointWorkspace::NearestPointWorkspace(int n)
 
 namespace {
 static_assert(NearestPointProblem::kMaxRows <= 64, "the active rows are a 64-bit mask");
+// The helpers are inlined into nearestFeasiblePoint's copies (AVX2 and FMA where the CPU has them).
 
 // The most violated row not active: its index (-1: none above tol) and its violation.
 template <int N>
-int mostViolated(const NearestPointProblem& p, const kin::JointVector& x, std::uint64_t active, double tol, double& worst) {
+__attribute__((always_inline)) inline int mostViolated(const NearestPointProblem& p, const kin::JointVector& x, std::uint64_t active, double tol, double& worst) {
   worst = tol;
   int row = -1;
   const auto gx = [&](int i) { return N == 7 ? dot7(&p.G(i, 0), x.data()) : p.G.row(i).dot(x.transpose()); };
-  const auto consider = [&](int i, double s) {
-    if (s > worst && !(active >> i & 1u)) worst = s, row = i;
+  const auto consider = [&](int i, double s) {  // without a branch: which row wins is unpredictable
+    const bool better = (s > worst) & !(active >> i & 1u);
+    worst = better ? s : worst, row = better ? i : row;
   };
   // A last row without its pair is scanned alone.
   const int pairs = std::max(0, std::min(p.pairs_from, p.rows));
@@ -105,15 +108,56 @@ int mostViolated(const NearestPointProblem& p, const kin::JointVector& x, std::u
 }
 
 // a^T b over the n unknowns (dot7 for the arm's 7: the same number).
-inline double dotN(const double* a, const double* b, int n) {
+__attribute__((always_inline)) inline double dotN(const double* a, const double* b, int n) {
   if (n == 7) return dot7(a, b);
   using V = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, 1>>;
   return V(a, n).dot(V(b, n));
 }
 
+// The active rows' Gram matrix's Cholesky factor, kept as rows join (one new row: O(k^2)) and
+// refactored from a dropped row on; false where a pivot is not positive (the caller then solves
+// as Eigen's LLT would, with the factor as far as it got).
+__attribute__((always_inline)) inline bool factorActive(NearestPointWorkspace& ws) {
+  const int k = ws.active_count;
+  auto& L = ws.L;  // by column: L[j][i] is row i, column j
+  for (int i = ws.factored; i < k; ++i) {
+    for (int c = 0; c < i; ++c) {
+      double acc = ws.M(i, c);
+      for (int j = 0; j < c; ++j) acc -= L[j][i] * L[j][c];
+      L[c][i] = acc * ws.L_inv[c];
+    }
+    double d = ws.M(i, i);
+    for (int j = 0; j < i; ++j) d -= L[j][i] * L[j][i];
+    if (!(d > 0)) {
+      ws.factored = i;
+      return false;
+    }
+    L[i][i] = std::sqrt(d);
+    ws.L_inv[i] = 1.0 / L[i][i];
+    ws.factored = i + 1;
+  }
+  return true;
+}
+
+// x = M^-1 b with the kept factor: L y = b, L^T x = y.
+__attribute__((always_inline)) inline void solveFactored(const NearestPointWorkspace& ws, const double* b, double* x) {
+  const int k = ws.active_count;
+  const auto& L = ws.L;
+  for (int i = 0; i < k; ++i) {
+    double v = b[i];
+    for (int j = 0; j < i; ++j) v -= L[j][i] * x[j];
+    x[i] = v * ws.L_inv[i];
+  }
+  for (int i = k - 1; i >= 0; --i) {
+    double v = x[i];
+    for (int j = i + 1; j < k; ++j) v -= L[i][j] * x[j];
+    x[i] = v * ws.L_inv[i];
+  }
+}
+
 // r = M^-1 G_A g_p and z = g_p - G_A^T r for the active set (z: g_p's part in the active rows' nullspace).
 // M, the active rows' Gram matrix, is kept as rows join and leave (its entries are the same dot products).
-void directions(const NearestPointProblem& p, int row, NearestPointWorkspace& ws) {
+__attribute__((always_inline)) inline void directions(const NearestPointProblem& p, int row, NearestPointWorkspace& ws) {
   const int k = ws.active_count;
   const auto g = p.G.row(row).transpose();
   ws.z = g;
@@ -122,7 +166,9 @@ void directions(const NearestPointProblem& p, int row, NearestPointWorkspace& ws
   const int n = static_cast<int>(p.G.cols());
   for (int i = 0; i < k; ++i) ws.rhs[i] = dotN(&p.G(ws.active[static_cast<std::size_t>(i)], 0), &p.G(row, 0), n);
   ws.r.resize(k);
-  if (k <= 7) {
+  if (k <= 7 && factorActive(ws)) {
+    solveFactored(ws, ws.rhs.data(), ws.r.data());
+  } else if (k <= 7) {
     smallCholeskySolve(ws.M, k, ws.rhs.data(), ws.r.data());
   } else {
     ws.llt.compute(ws.M.topLeftCorner(k, k));
@@ -132,7 +178,7 @@ void directions(const NearestPointProblem& p, int row, NearestPointWorkspace& ws
 }
 
 // Row `row` joins the active set at its end: its row and column of M.
-void join(const NearestPointProblem& p, int row, double u, NearestPointWorkspace& ws) {
+__attribute__((always_inline)) inline void join(const NearestPointProblem& p, int row, double u, NearestPointWorkspace& ws) {
   const int k = ws.active_count;
   const int n = static_cast<int>(p.G.cols());
   for (int j = 0; j < k; ++j) ws.M(k, j) = ws.M(j, k) = dotN(&p.G(row, 0), &p.G(ws.active[static_cast<std::size_t>(j)], 0), n);
@@ -142,7 +188,7 @@ void join(const NearestPointProblem& p, int row, double u, NearestPointWorkspace
   ++ws.active_count;
 }
 
-void drop(NearestPointWorkspace& ws, int at) {
+__attribute__((always_inline)) inline void drop(NearestPointWorkspace& ws, int at) {
   const int k = ws.active_count;
   for (int i = at; i + 1 < k; ++i) {
     ws.active[static_cast<std::size_t>(i)] = ws.active[static_cast<std::size_t>(i + 1)];
@@ -158,14 +204,16 @@ void drop(NearestPointWorkspace& ws, int at) {
     ++ri;
   }
   --ws.active_count;
+  ws.factored = std::min(ws.factored, at);  // the rows before `at` keep their factor
 }
 }  // namespace
 
-NearestPointResult nearestFeasiblePoint(const NearestPointProblem& p, const kin::JointVector& x0, kin::JointVector& x,
+PHRI_MULTIVERSION NearestPointResult nearestFeasiblePoint(const NearestPointProblem& p, const kin::JointVector& x0, kin::JointVector& x,
                                         NearestPointWorkspace& ws, double tol) {
   const int n = static_cast<int>(x0.size());
   x = x0;
   ws.active_count = 0;
+  ws.factored = 0;
   ws.u.resize(n);
   ws.M.resize(n, n);
   std::uint64_t active = 0;  // the active rows' mask
@@ -179,6 +227,7 @@ NearestPointResult nearestFeasiblePoint(const NearestPointProblem& p, const kin:
     for (bool first = true;; ++it, first = false) {
       if (it >= max_iterations) return NearestPointResult::IterationLimit;
       directions(p, row, ws);
+      ++ws.steps;
       // The row's violation: the scan's number until x moves.
       const double s = first ? worst : dotN(&p.G(row, 0), x.data(), n) - p.h[row];
       const double zz = dotN(ws.z.data(), ws.z.data(), n);

@@ -23,7 +23,14 @@ PHRI_MULTIVERSION void ArmController::flushNullspace() {
   const Eigen::Map<const Eigen::Matrix<double, N, N>> Np(N_.data(), n, n);
   const Eigen::Map<const Eigen::Matrix<double, N, kQueue>> G(G_.data(), n, kQueue);
   Eigen::Map<Eigen::Matrix<double, N, kQueue>> NG(NG_.data(), n, kQueue);
-  NG.noalias() = Np.lazyProduct(G);
+  if (ws_.nullity_one) {
+    // N = u u^T (one redundant joint): N G = u (u^T G), a seventh of the products.
+    const Eigen::Map<const Eigen::Matrix<double, N, 1>> u(ws_.null_vector.data(), n);
+    const Eigen::Matrix<double, 1, kQueue> uG = u.transpose() * G;
+    NG.noalias() = u * uG;
+  } else {
+    NG.noalias() = Np.lazyProduct(G);
+  }
   // Eq 4.7 / 4.11: each projected gradient's largest speed m grows toward k_max, never beyond:
   // alpha = sign k_max (1 - e^(-m / k_rate)) / (m + epsilon), the exponentials in one packet.
   const Eigen::Array<double, 1, kQueue> m = NG.cwiseAbs().colwise().maxCoeff();

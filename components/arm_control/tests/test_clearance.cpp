@@ -288,6 +288,37 @@ TEST(ArmController, ReachRowKeepsTheArmShortOfItsStretch) {
   EXPECT_GT(limited, 100);
 }
 
+// The same pull with the full 6D task: the task's nullspace is the elbow's self-motion about S-W,
+// which keeps L2, so the reach row is never met in it: every limited step yields the task (the
+// nullspace correction once "met" it by a step along N's rounding residue).
+TEST(ArmController, TheReachRowIsNeverMetInTheSelfMotion) {
+  const auto model = lwa();
+  kin::ChainData d(model);
+  ControllerParams p;
+  p.reach.enabled = true;
+  ArmController ctl(model, p);
+  kin::JointVector q(7);
+  q << -0.35, -0.87, 0, -1.22, 0, -0.52, 0;
+  kin::forwardKinematics(model, d, q);
+  const Vec3 out = (kin::hand(model, d) - kin::shoulder(model, d)).normalized();
+  ArmInput in;
+  in.mode = Mode::HandVelocity;
+  in.axis_mask = kin::kAll6;
+  in.hand_twist.head<3>() = 100 * out;
+  int limited = 0, in_nullspace = 0;
+  for (int step = 0; step < 500; ++step) {
+    in.q = q;
+    const ArmCommand& cmd = ctl.step(in, 0.01);
+    if (cmd.reach_limited && cmd.clearance != ClearanceOutcome::Met) {
+      ++limited;
+      in_nullspace += cmd.clearance == ClearanceOutcome::Nullspace;
+    }
+    q += cmd.qdot * 0.01;
+  }
+  EXPECT_GT(limited, 100);
+  EXPECT_EQ(in_nullspace, 0);
+}
+
 // Led beyond the reach (ArmCommand::beyond_reach, the person out-walks the arm): a hand pulled over
 // the floor past the limit faster than reach.beyond_speed_mm_s; not a slower pull, not one mostly
 // vertical, not before the limit.

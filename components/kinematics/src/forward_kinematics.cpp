@@ -1,6 +1,8 @@
 // Forward kinematics of the DH chain, the hand Jacobian and the key points' Jacobians (chapter 3,
 // Eq 3.1-3.20), and task-row selection.
 #include "phri/kinematics/kinematics.hpp"
+#include "phri/kinematics/multiversion.hpp"
+#include "phri/kinematics/sin_cos.hpp"
 
 #include <cmath>
 
@@ -17,13 +19,15 @@ double wrapAngle(double a) {
   return a <= -M_PI ? a + 2.0 * M_PI : a;
 }
 
-void forwardKinematics(const ChainModel& model, ChainData& d, const JointVector& q) {
+PHRI_MULTIVERSION void forwardKinematics(const ChainModel& model, ChainData& d, const JointVector& q) {
   const auto& cs = model.constants();
   const int n = model.nq();
+  double th[kMaxJoints], sin_th[kMaxJoints], cos_th[kMaxJoints];
+  for (int i = 0; i < n; ++i) th[i] = q[i] + cs[static_cast<std::size_t>(i)].theta_offset;
+  sinCos(th, sin_th, cos_th, n);  // all joints at once, before the chain of products
   for (int i = 0; i < n; ++i) {
     const auto& c = cs[static_cast<std::size_t>(i)];
-    const double th = q[i] + c.theta_offset;
-    const double ct = std::cos(th), st = std::sin(th);
+    const double ct = cos_th[i], st = sin_th[i];
     const Mat3& Rp = d.R[static_cast<std::size_t>(i)];
     // RotX(alpha) * RotZ(theta), written out.
     Mat3 A;
@@ -33,7 +37,7 @@ void forwardKinematics(const ChainModel& model, ChainData& d, const JointVector&
   }
 }
 
-void computeJacobian(const ChainModel& model, ChainData& d) {
+PHRI_MULTIVERSION void computeJacobian(const ChainModel& model, ChainData& d) {
   const int hand_frame = model.keyFrames().hand;
   const Vec3& ph = d.p[static_cast<std::size_t>(hand_frame)];
   for (int j = 0; j < model.nq(); ++j) {
@@ -60,7 +64,7 @@ void pointJacobian(const ChainModel& model, const ChainData& d, int frame, const
   }
 }
 
-void computeKeyPointJacobians(const ChainModel& model, ChainData& d) {
+PHRI_MULTIVERSION void computeKeyPointJacobians(const ChainModel& model, ChainData& d) {
   const auto& kf = model.keyFrames();
   pointJacobian(model, d, kf.elbow, d.p[static_cast<std::size_t>(kf.elbow)], d.J_elbow);
   pointJacobian(model, d, kf.wrist, d.p[static_cast<std::size_t>(kf.wrist)], d.J_wrist);

@@ -1,6 +1,7 @@
 // Manipulability mu = sqrt(det(J J^T)) (Eq 4.9) and the exact gradients of mu and log(mu) that the
 // singularity avoidance follows (Eq 4.10-4.12, errata).
 #include "phri/kinematics/kinematics.hpp"
+#include "phri/kinematics/multiversion.hpp"
 
 #include <cmath>
 
@@ -12,7 +13,7 @@ namespace {
 //   j > i:  [z_i x Jv_j ; z_i x z_j]      j <= i:  [z_j x Jv_i ; 0]
 // so grad_i = z_i . sum_{j>i} (Jv_j x Wv_j + z_j x Ww_j) + Jv_i . sum_{j<=i} (Wv_j x z_j):
 // a suffix and a prefix sum, O(N) in all.
-void traceGradient(const ChainModel& model, const ChainData& d,
+inline __attribute__((always_inline)) void traceGradient(const ChainModel& model, const ChainData& d,
                    const Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxJoints>& W, JointVector& grad) {
   const int n = model.nq();
   const int cols = std::min(n, model.keyFrames().hand);
@@ -66,7 +67,7 @@ double manipulabilityGradient(const ChainModel& model, const ChainData& d, std::
   return mu;
 }
 
-void logManipulabilityGradient(const ChainModel& model, const ChainData& d, const PinvWorkspace& ws,
+PHRI_MULTIVERSION void logManipulabilityGradient(const ChainModel& model, const ChainData& d, const PinvWorkspace& ws,
                                std::uint8_t mask, const PinvSettings& settings, JointVector& grad) {
   const int n = model.nq();
   grad.setZero(n);

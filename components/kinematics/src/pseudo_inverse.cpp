@@ -1,6 +1,7 @@
 // The (damped) pseudo-inverse of the task Jacobian and its nullspace projector (Eq 3.53-3.55, 4.1):
 // a Cholesky fast path away from singularities, an eigen-decomposition with damping near them.
 #include "phri/kinematics/kinematics.hpp"
+#include "phri/kinematics/multiversion.hpp"
 
 #include <Eigen/Cholesky>
 
@@ -10,8 +11,9 @@
 namespace phri::kin {
 
 PinvWorkspace::PinvWorkspace(int nq)
-    : WJ(6, nq), A(6, 6), X(6, nq), v(6), eig(6), ev(6), V(6, 6), WJtV(nq, 6) {
+    : WJ(6, nq), A(6, 6), X(6, nq), v(6), eig(6), ev(6), V(6, 6), WJtV(nq, 6), null_vector(nq) {
   v.setOnes();
+  null_vector.setZero();
 }
 
 namespace {
@@ -22,7 +24,7 @@ struct SmallCholesky {
   // The lower factor of A (into L, and 1 / L_jj into inv; false if A is not positive definite)
   // and whether A - shift I is positive definite too (its factor discarded), both in one loop so
   // that their sqrt and divide latencies overlap.
-  static bool factorWithShiftTest(const PinvWorkspace::TaskSquare& A, double shift, double (&L)[6][6],
+  __attribute__((always_inline)) static bool factorWithShiftTest(const PinvWorkspace::TaskSquare& A, double shift, double (&L)[6][6],
                                   double (&inv)[6], bool& shifted_ok) {
     double Ls[6][6], inv_s[6];
     bool ok = true, ok_s = true;
@@ -45,7 +47,7 @@ struct SmallCholesky {
     return ok;
   }
   // Solves L L^T x = b in place.
-  static void solve(const double (&L)[6][6], const double (&inv)[6], double* x) {
+  __attribute__((always_inline)) static void solve(const double (&L)[6][6], const double (&inv)[6], double* x) {
     for (int i = 0; i < M; ++i) {
       for (int k = 0; k < i; ++k) x[i] -= L[i][k] * x[k];
       x[i] *= inv[i];
@@ -57,7 +59,7 @@ struct SmallCholesky {
   }
   // Solves X L L^T = B in place for the n x M matrix B (all n right-hand sides at once, by column).
   template <typename Mat>
-  static void solveRight(const double (&L)[6][6], const double (&inv)[6], Mat& B) {
+  __attribute__((always_inline)) static void solveRight(const double (&L)[6][6], const double (&inv)[6], Mat& B) {
     for (int i = 0; i < M; ++i) {
       for (int k = 0; k < i; ++k) B.col(i) -= L[i][k] * B.col(k);
       B.col(i) *= inv[i];
@@ -72,8 +74,8 @@ struct SmallCholesky {
 // The fast path for a task of M rows and N joints (N may be Eigen::Dynamic); false when
 // sigma_min < threshold (the caller damps).
 template <int M, int N>
-bool choleskyPinv(const PinvSettings& s, int linear_rows, PinvWorkspace& ws, PseudoInverse& J_pinv,
-                  JointMatrix& nullspace, PinvResult& r) {
+inline __attribute__((always_inline)) bool choleskyPinv(const PinvSettings& s, int linear_rows, PinvWorkspace& ws,
+                                                        PseudoInverse& J_pinv, JointMatrix& nullspace, PinvResult& r) {
   using C = SmallCholesky<M>;
   const double t2 = s.sigma_threshold * s.sigma_threshold;
   const int n = static_cast<int>(ws.WJ.cols());
@@ -97,9 +99,26 @@ bool choleskyPinv(const PinvSettings& s, int linear_rows, PinvWorkspace& ws, Pse
   X = P.transpose();
   double det_L = 1;  // sqrt(det A) = prod L_ii, within range here (sigma_min >= threshold)
   for (int i = 0; i < M; ++i) det_L *= ws.L[i][i];
-  r.log_mu = std::log(det_L);
-  Ns.setIdentity();
-  Ns.noalias() -= WJ.transpose().lazyProduct(X);
+  r.mu = det_L;
+  if (M + 1 == n) {
+    // Rank one: N = I - (W J)^T X = u u^T with u the unit null vector. N's column j is u u_j, and
+    // its largest diagonal entry u_j^2 >= 1/n keeps the division well conditioned.
+    int j = 0;
+    double best = -1;
+    for (int c = 0; c < n; ++c) {
+      const double d = 1.0 - WJ.col(c).dot(X.col(c));
+      if (d > best) best = d, j = c;
+    }
+    Eigen::Map<Eigen::Matrix<double, N, 1>> u(ws.null_vector.data(), n);
+    u.noalias() = -(WJ.transpose() * X.col(j));
+    u[j] += 1.0;
+    u *= 1.0 / std::sqrt(u[j]);
+    Ns.noalias() = u * u.transpose();
+    ws.nullity_one = true;
+  } else {
+    Ns.setIdentity();
+    Ns.noalias() -= WJ.transpose().lazyProduct(X);
+  }
   P.leftCols(linear_rows) *= 1.0 / s.length_scale_mm;
   if (s.report_sigma_min) {
     // sigma_min for the report: one step of inverse iteration, warm-started from the last call
@@ -116,10 +135,17 @@ bool choleskyPinv(const PinvSettings& s, int linear_rows, PinvWorkspace& ws, Pse
   return true;
 }
 
+// The arm's full 6D task on its 7 joints, the loop's common case: a second copy for AVX2 and FMA.
+PHRI_MULTIVERSION bool choleskyPinv6x7(const PinvSettings& s, int linear_rows, PinvWorkspace& ws, PseudoInverse& J_pinv,
+                                       JointMatrix& nullspace, PinvResult& r) {
+  return choleskyPinv<6, 7>(s, linear_rows, ws, J_pinv, nullspace, r);
+}
+
 template <int M>
 bool choleskyPinv(const PinvSettings& s, int linear_rows, PinvWorkspace& ws, PseudoInverse& J_pinv,
                   JointMatrix& nullspace, PinvResult& r) {
   // The 7-DOF arm gets every size fixed; other chains keep the joint count dynamic.
+  if (M == 6 && ws.WJ.cols() == 7) return choleskyPinv6x7(s, linear_rows, ws, J_pinv, nullspace, r);
   return ws.WJ.cols() == 7 ? choleskyPinv<M, 7>(s, linear_rows, ws, J_pinv, nullspace, r)
                            : choleskyPinv<M, Eigen::Dynamic>(s, linear_rows, ws, J_pinv, nullspace, r);
 }
@@ -150,6 +176,7 @@ PinvResult pseudoInverse(const TaskJacobian& J, std::uint8_t mask, const PinvSet
   // which never divides by a singular value, so it stays bounded at a singularity.
   ws.WJ = J;
   ws.WJ.topRows(linear_rows) *= w;
+  ws.nullity_one = false;
   PinvResult r;
   if (m == 0) {
     J_pinv.setZero(n, 0);
@@ -187,9 +214,10 @@ PinvResult pseudoInverse(const TaskJacobian& J, std::uint8_t mask, const PinvSet
     // Undamped and exactly singular: no inverse along that direction.
     inv[i] = denom > 1e-12 * std::max(ev[m - 1], 1e-300) ? 1.0 / denom : 0.0;
   }
-  r.log_mu = 0;
+  double log_mu = 0;  // summed as logs: a product of m eigenvalues may leave the double range
   for (int i = 0; i < m; ++i)
-    r.log_mu += ev[i] > 0 ? 0.5 * std::log(ev[i]) : -std::numeric_limits<double>::infinity();
+    log_mu += ev[i] > 0 ? 0.5 * std::log(ev[i]) : -std::numeric_limits<double>::infinity();
+  r.mu = std::exp(log_mu);
   // X = (damped) A^-1 W J = V diag(inv) WJtV^T; J+ = X^T W ; J+ J = WJtV diag(inv) WJtV^T.
   ws.X.noalias() = V * inv.asDiagonal() * ws.WJtV.transpose();
   J_pinv.noalias() = ws.X.transpose();

@@ -37,6 +37,13 @@ TEST(PseudoInverse, MoorePenroseAwayFromSingularities) {
       EXPECT_LT((J * N).norm() / J.norm(), 1e-9);
       EXPECT_LT((N * N - N).norm(), 1e-9);
       EXPECT_NEAR(N.trace(), 7 - J.rows(), 1e-9);
+      // The full task on 7 joints: N = u u^T from the unit null vector (not I - J+ J), the same projector.
+      EXPECT_EQ(ws.nullity_one, J.rows() == 6);
+      if (ws.nullity_one) {
+        EXPECT_NEAR(ws.null_vector.norm(), 1.0, 1e-12);
+        EXPECT_LT((N - (JointMatrix::Identity(7, 7) - P * J)).norm(), 1e-9);
+        EXPECT_LT((J * ws.null_vector).norm() / J.norm(), 1e-9);
+      }
     }
   }
   EXPECT_GT(exact, 2500);

@@ -173,6 +173,7 @@ class ArmController {
   // The obstacle kernel (bestObstacleKernel() by default); an unavailable one falls back to portable.
   void setObstacleKernel(ObstacleKernel kernel) { kernel_ = obstacleKernelAvailable(kernel) ? kernel : ObstacleKernel::Portable; }
   ObstacleKernel obstacleKernel() const { return kernel_; }
+  long clearanceSolverSteps() const { return qp_ws_.steps; }  // the clearance stage's dual steps so far
 
  private:
   void desiredTwist(const ArmInput& in, Twist& v, std::uint8_t& mask) const;
@@ -186,8 +187,8 @@ class ArmController {
     const kin::PointJacobian* jb;
     bool on;
   };
-  template <int N>
-  void projectObstaclePulls(const LinkJacobians (&parts)[kLinkParts], const std::array<PartPull, kLinkParts>& pulls,
+  template <int N>  // inlined into obstacleGradients' copies (AVX2 and FMA where the CPU has them)
+  __attribute__((always_inline)) inline void projectObstaclePulls(const LinkJacobians (&parts)[kLinkParts], const std::array<PartPull, kLinkParts>& pulls,
                             double dt);
   void hardStage(const JointVector& q, double dt);
   struct ClearanceCandidate {
@@ -202,6 +203,7 @@ class ArmController {
   int clearanceRows(const ArmInput& in, double dt);
   int reachRow(int row);
   NearestPointResult nullspaceCorrection(int rows, int box_from);  // qp_'s rows; the box's from box_from
+  NearestPointResult nullspaceInterval(int rows, int box_from);  // nullspaceCorrection for a one-dimensional nullspace
   bool boxCannotMeetARow(int rows) const;  // of qp_'s first rows
   void clearanceRow(const kin::PointJacobian& Ja, const kin::PointJacobian& Jb, double t, const Vec3& n, int row);
   void limitReference(const Vec3& p, const kin::Mat3& R);
@@ -211,7 +213,8 @@ class ArmController {
   ControllerParams params_;
   kin::PinvSettings pinv_;
   double track_trace_min_ = 3;  // trace(ref R^T) below it: the reference is too far turned
-  double log_length_scale_ = 0;
+  double track_sin_max_ = 0, track_cos_max_ = 1;  // of tracking_max_error_rad
+  double length_scale_mm_ = 1;  // W's: mu in mm units is mu_W times it per linear task row
   int n_;
   kin::ChainData data_;
   kin::PinvWorkspace ws_;

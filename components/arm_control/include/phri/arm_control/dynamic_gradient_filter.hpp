@@ -14,7 +14,7 @@
 namespace phri::arm {
 
 template <int N, std::size_t P>
-void filterGradients(const ObstacleFilterParams& fp, const std::array<JointVector, P>& raw,
+__attribute__((always_inline)) inline void filterGradients(const ObstacleFilterParams& fp, const std::array<JointVector, P>& raw,
                      const Eigen::Array<double, static_cast<int>(P), 1>& change, double dt, int n,
                      std::array<JointVector, P>& filtered) {
   using Col = Eigen::Map<Eigen::Matrix<double, N, 1>>;

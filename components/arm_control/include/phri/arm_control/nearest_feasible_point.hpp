@@ -51,6 +51,10 @@ struct NearestPointWorkspace {
   int active_count = 0;
   Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kin::kMaxJoints, 1> u, r, rhs;  // multipliers, dual step
   kin::JointMatrix M;  // the active rows' Gram matrix (top-left active_count square), kept as rows join and leave
+  double L[kin::kMaxJoints][kin::kMaxJoints] = {};  // M's Cholesky factor by column, its first `factored` rows
+  double L_inv[kin::kMaxJoints] = {};               // 1 / its diagonal
+  int factored = 0;
+  long steps = 0;  // dual steps taken, over every solve with this workspace (for benchmarks)
   kin::JointVector z;
   Eigen::LLT<kin::JointMatrix> llt;
 };

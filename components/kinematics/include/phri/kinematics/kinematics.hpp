@@ -54,6 +54,10 @@ struct PinvWorkspace {
   Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1> ev;
   TaskSquare V;
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxJoints, 6> WJtV;
+  // One redundant joint (m = n - 1) on the fast path: the nullspace projector is n n^T for this
+  // unit vector (nullity_one); its users may take the product with n instead of the matrix.
+  bool nullity_one = false;
+  JointVector null_vector;
 };
 
 struct PinvResult {
@@ -61,7 +65,7 @@ struct PinvResult {
   double sigma_max = 0;
   double damping = 0;   // lambda; 0 away from singularities (exact Moore-Penrose)
   int rank = 0;         // singular values above 1e-12 * sigma_max
-  double log_mu = 0;    // log sqrt(det((W J)(W J)^T)); -inf at a singularity
+  double mu = 0;        // sqrt(det((W J)(W J)^T)) (W's units); 0 at a singularity
 };
 
 // J+ (Eq 3.52) robustly, for the rows of `mask` (as selectRows orders them): exact Moore-Penrose
