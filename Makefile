@@ -62,9 +62,10 @@ estop-campaign: build
 	$(BUILD)/bin/integration_tests --gtest_filter='EstopCampaign.*' 2>&1 | tee $(BUILD)/estop-campaign.log | \
 	  grep -E '^(ESTOP|estop seed|\[  FAILED|\[  PASSED)'; grep -q '^\[  PASSED  \] 1 test' $(BUILD)/estop-campaign.log
 
-# The live passage through the laser's and the F/T sensor's drivers and emulators, 5 runs (docs/drivers.md).
+# The live runs through the drivers and emulators, 5 runs each (docs/drivers.md); DriversLiveAlone
+# (one driver at a time) only here.
 drivers-live: build
-	$(BUILD)/bin/integration_tests --gtest_filter='DriversLive.*' --gtest_repeat=5 2>&1 | tee $(BUILD)/drivers-live.log | \
+	$(BUILD)/bin/integration_tests --gtest_filter='DriversLive.*:DriversLiveAlone.*' --gtest_repeat=5 2>&1 | tee $(BUILD)/drivers-live.log | \
 	  grep -E '^(through|RETRY|\[  FAILED|\[       OK)'; ! grep -q '^\[  FAILED' $(BUILD)/drivers-live.log
 
 # Live soaks of the demo (docs/live-timing.md): 20 runs of 60 s with each step trigger.

@@ -14,7 +14,8 @@ add_dependencies(integration_tests phri phri-arm-control phri-sim phri-base-cont
 # LiveSoak suite is not in ctest: `make soak-base-stall` and `make soak-arm-stall` run it 20 times each; nor is the full fault
 # matrix (`make fault-matrix`, 16 cells x 3 runs), only its FaultMatrixSmoke cells; nor the
 # emergency-stop campaign (`make estop-campaign`, 50 trials), only EstopSmoke. `make drivers-live`
-# repeats the passage through the laser's, the F/T sensor's and the wheels' drivers and the
-# grasp through the hand's driver 5 times each.
-gtest_discover_tests(integration_tests TEST_FILTER "-LiveSoak.*:*/FaultMatrix.*:EstopCampaign.*"
+# repeats the passage through the laser's, the F/T sensor's, the wheels' and the arm's drivers and
+# the grasp through the hand's driver 5 times each, and the runs through one driver alone
+# (DriversLiveAlone: the laser's, the arm's; in ctest the passage through every driver covers both).
+gtest_discover_tests(integration_tests TEST_FILTER "-LiveSoak.*:*/FaultMatrix.*:EstopCampaign.*:DriversLiveAlone.*"
                      PROPERTIES LABELS integration RUN_SERIAL TRUE DISCOVERY_TIMEOUT 30)

@@ -51,13 +51,13 @@ nlohmann::json cleanRun(const std::string& scenario, int domain) {
 
 }  // namespace
 
+// Against the same scenario fed the ground truth offline (its live run with the truth,
+// LiveRun.EllipseWithObstacleMatchesTheOfflineRun, is within 1 mm of that).
 TEST(LivePerception, Fig48SeenThroughImagesClearsAsTheGroundTruthRun) {
-  const auto truth = cleanRun("arm_fig4_8_ellipse_avoid", 50);
   const auto seen = cleanRun("live_fig4_8_ellipse_images", 51);
-  ASSERT_FALSE(truth.is_null() || seen.is_null());
-  const double c_truth = truth["min_obstacle_clearance_mm"].get<double>(), c_seen = seen["min_obstacle_clearance_mm"].get<double>();
+  ASSERT_FALSE(seen.is_null());
+  const double c_seen = seen["min_obstacle_clearance_mm"].get<double>();
   EXPECT_GT(c_seen, 0.0);
-  EXPECT_NEAR(c_seen, c_truth, 10.0);
   EXPECT_NEAR(c_seen, seen["offline"]["min_obstacle_clearance_mm"].get<double>(), 10.0);
   EXPECT_TRUE(std::ifstream(testing::TempDir() + "phri_live_live_fig4_8_ellipse_images/perception.yaml").good());
   const auto& perception = seen["timing"]["components"]["perception"];

@@ -100,12 +100,12 @@ TEST(LwaDriverProcess, AnUnpluggedBusHaltsTheDriverAndTheArmHolds) {
 // The live Fig 4.8 scenario (the ellipse past the obstacle) with the arm through phri-lwa-driver on
 // phri-lwa-emulator instead of phri-sim's drives: the same metrics as with phri-sim within the
 // live tolerances of LiveRun.EllipseWithObstacleMatchesTheOfflineRun.
-TEST(LwaDriverProcess, LiveFig48ThroughTheDriverMatchesTheOfflineRun) {
+TEST(DriversLiveAlone, Fig48ThroughTheArmDriverMatchesTheOfflineRun) {
   const std::string out = testing::TempDir() + "phri_live_fig4_8_lwa_driver";
   const std::string topic = "phri/arm/joint_velocity_command";
   std::string log;
   const json m = runWithStallRetry(
-      "LwaDriverProcess.LiveFig48ThroughTheDriverMatchesTheOfflineRun",
+      "DriversLiveAlone.Fig48ThroughTheArmDriverMatchesTheOfflineRun",
       [&] {
         json r = phriRunCommand({PHRI_BIN, "run", std::string(PHRI_SOURCE_DIR) + "/config/scenarios/arm_fig4_8_ellipse_avoid.yaml",
                                  "--out", out, "--domain", std::to_string(testDomain(99)), "--arm-device", "emulated"},

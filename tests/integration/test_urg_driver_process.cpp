@@ -66,11 +66,11 @@ TEST(UrgDriverProcess, AnUnpluggedSensorIsReportedAtOnceAndNothingIsPublished) {
 
 // The live passage (Fig 6.11, left) with `scan` from phri-urg-driver on phri-urg-emulator instead of
 // phri-sim: the metrics of LiveMobile.PassageOnTheLeftOverDds, within its tolerances.
-TEST(UrgDriverProcess, LivePassageThroughTheLaserDriverMatchesTheOfflineRun) {
+TEST(DriversLiveAlone, PassageThroughTheLaserDriverMatchesTheOfflineRun) {
   const std::string out = testing::TempDir() + "phri_live_passage_urg_driver";
   std::string log;
   const json m = runWithStallRetry(
-      "UrgDriverProcess.LivePassageThroughTheLaserDriverMatchesTheOfflineRun",
+      "DriversLiveAlone.PassageThroughTheLaserDriverMatchesTheOfflineRun",
       [&] {
         json r = phriRunCommand({PHRI_BIN, "run", std::string(PHRI_SOURCE_DIR) + "/config/scenarios/live_passage_left.yaml",
                                  "--out", out, "--domain", std::to_string(testDomain(95)), "--laser-device", "emulated"},
