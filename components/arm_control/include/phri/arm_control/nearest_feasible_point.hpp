@@ -27,7 +27,8 @@ struct NearestPointProblem {
 
 // a^T b for 7 entries in the order of Eigen's dynamic-size dot product and lazy product on
 // two-lane packets (lanes (0, 2, 4) and (1, 3, 5), their sum, then the seventh product): the same
-// number to the bit, without the size tests of a dynamic-size reduction (the arm's 7 joints).
+// number to the bit in the same instruction set (inlined into an x86-64-v3 copy its products fuse
+// with the additions, as Eigen's would there), without the size tests of a dynamic-size reduction.
 inline double dot7(const double* a, const double* b) {
   double l0 = a[0] * b[0], l1 = a[1] * b[1];
   l0 += a[2] * b[2], l1 += a[3] * b[3];
