@@ -100,7 +100,8 @@ void writePerceptionConfig(const scenario::Scenario& sc, const LivePlan& plan) {
   perception::PerceptionParams p;
   p.classes = perception::defaultClasses();
   p.rate_hz = sc.sim.obstacle_rate_hz;
-  p.look_at = "";
+  // The neck keeps the target in view when perception sees it too (track_grasp_drop, Fig 4.9).
+  p.look_at = sc.sim.task_object_from == scenario::ObstacleSource::Images ? "target" : "";
   p.source.kind = perception::SourceKind::Simulator;
   p.source.robot = plan.robot;  // the arm hides what is behind it
   p.source.link_radius_mm = sc.link_radius_mm;

@@ -11,6 +11,7 @@
 #include "phri/base_control/process_params.hpp"
 #include "phri/drivers/process_params.hpp"
 #include "phri/force_sensing/process_params.hpp"
+#include "phri/perception/params.hpp"
 #include "phri/supervisor/process_params.hpp"
 
 #include <phri_msgs/supervisorPubSubTypes.h>
@@ -263,6 +264,26 @@ void insertEmulatedDevices(const scenario::Scenario& sc, LivePlan& plan) {
   plan.system.components.insert(plan.system.components.begin() + 1, added.begin(), added.end());
 }
 
+// phri-perception for a joint transportation that sees its handle (sim.task_object_from: images):
+// the simulator's rig and the default classes, the neck on the arm's base, looking at the handle
+// once it sees one and otherwise where the person will lower the robot's hand (the initial hand,
+// 150 mm lower: the arrival's signal is 100 mm).
+void writeMobilePerceptionConfig(const scenario::Scenario& sc, const LivePlan& plan) {
+  perception::PerceptionParams p;
+  p.classes = perception::defaultClasses();
+  p.rate_hz = sc.sim.obstacle_rate_hz;
+  p.look_at = "handle";
+  p.source.kind = perception::SourceKind::Simulator;
+  p.source.robot = plan.robot;  // the arm hides what is behind it
+  p.source.link_radius_mm = sc.link_radius_mm;
+  const kin::ChainModel model = kin::ChainModel::fromYamlFile(plan.robot);
+  kin::ChainData d(model);
+  kin::forwardKinematics(model, d, scenario::initialConfiguration(sc, model));
+  const kin::Vec3 gaze = kin::hand(model, d) - kin::Vec3(0, 0, 150);
+  p.rest_gaze_mm = {gaze.x(), gaze.y(), gaze.z()};
+  writeFileAtomically((plan.out / "perception.yaml").string(), config::toYaml(p));
+}
+
 int runMobile(const scenario::Scenario& sc, LivePlan& plan) {
   writeComponentConfigs(sc, plan);
   plan.system.components = {liveComponent(plan, "sim", "phri-sim", "scenario.yaml", 91, /*ends_run*/ true, /*stops_last*/ true),
@@ -272,6 +293,12 @@ int runMobile(const scenario::Scenario& sc, LivePlan& plan) {
                             // Normal scheduling: speech rules at the VES's rate and synthesis are no control loop.
                             liveComponent(plan, "supervisor", "phri-supervisor", "supervisor.yaml", 0),
                             liveComponent(plan, "speech", "phri-speech", "speech.yaml", 0)};
+  if (sc.sim.task_object_from == scenario::ObstacleSource::Images) {
+    // Normal scheduling, as in the arm runs from images (docs/perception.md).
+    writeMobilePerceptionConfig(sc, plan);
+    plan.system.components.insert(plan.system.components.begin() + 1,
+                                  liveComponent(plan, "perception", "phri-perception", "perception.yaml", 0));
+  }
   insertEmulatedDevices(sc, plan);
   LiveRecorder rec(plan, sc);
   SpeechLog speech(rec.participant());

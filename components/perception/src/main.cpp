@@ -14,6 +14,7 @@
 #include <phri_msgs/commonPubSubTypes.h>
 #include <phri_msgs/simPubSubTypes.h>
 
+#include <algorithm>
 #include <optional>
 #include <tuple>
 
@@ -30,9 +31,9 @@ using Clock = std::chrono::steady_clock;
 class SimulatorSource : public perception::ImageSource {
  public:
   SimulatorSource(phri::dds::Participant& p, const perception::StereoCalibration& c, cv::Vec3b obstacle_bgr,
-                  const perception::SourceParams& sp)
-      : joints_(p, "joint_states"), link_radius_mm_(sp.link_radius_mm), truth_(p, "sim/ground_truth"), renderer_(c, 11),
-        bgr_(obstacle_bgr) {
+                  const perception::SourceParams& sp, std::vector<std::pair<std::string, cv::Vec3b>> class_bgr, Logger logger)
+      : logger_(std::move(logger)), joints_(p, "joint_states"), link_radius_mm_(sp.link_radius_mm), truth_(p, "sim/ground_truth"), renderer_(c, 11),
+        bgr_(obstacle_bgr), class_bgr_(std::move(class_bgr)) {
     if (!sp.robot.empty()) {
       model_ = std::make_unique<kin::ChainModel>(kin::ChainModel::fromYamlFile(sp.robot));
       data_ = std::make_unique<kin::ChainData>(*model_);
@@ -53,6 +54,7 @@ class SimulatorSource : public perception::ImageSource {
       c.radius_mm = o.effective_radius_mm(), c.bgr = bgr_;
       scene_.objects.push_back(c);
     }
+    addObject();
     addArm();
     exposure_s = gt_.header().stamp().sec() + 1e-9 * gt_.header().stamp().nanosec();
     renderer_.render(scene_, cam_, options_, l, r);
@@ -63,6 +65,24 @@ class SimulatorSource : public perception::ImageSource {
   }
 
  private:
+  // The object to grasp in its class's colour (a target sphere, a handle capsule), where the truth
+  // says; a class this configuration does not have is said once and not drawn.
+  void addObject() {
+    const std::string cls = gt_.object_class().c_str();
+    if (cls.empty()) return;
+    const auto it = std::find_if(class_bgr_.begin(), class_bgr_.end(), [&](const auto& c) { return c.first == cls; });
+    if (it == class_bgr_.end()) {
+      if (!unknown_said_) logger_->warn("sim/ground_truth.object_class '{}': no such class in this configuration, not drawn", cls), unknown_said_ = true;
+      return;
+    }
+    const Eigen::Vector3d c(gt_.object_base_mm().x(), gt_.object_base_mm().y(), gt_.object_base_mm().z());
+    const Eigen::Vector3d h(gt_.object_half_axis_mm().x(), gt_.object_half_axis_mm().y(), gt_.object_half_axis_mm().z());
+    if (!c.allFinite() || !h.allFinite() || !(gt_.object_radius_mm() > 0)) return;
+    sim::RenderCapsule o;
+    o.a_mm = c - h, o.b_mm = c + h, o.radius_mm = gt_.object_radius_mm(), o.bgr = it->second;
+    o.id = 1000;
+    scene_.objects.push_back(o);
+  }
   // The arm's links as grey capsules (no colour class takes them): they hide what is behind them.
   void addArm() {
     if (!model_ || !joints_.latest(js_) || static_cast<int>(js_.position().size()) != model_->nq()) return;
@@ -77,6 +97,7 @@ class SimulatorSource : public perception::ImageSource {
       scene_.objects.push_back(c);
     }
   }
+  Logger logger_;
   phri::dds::Reader<sensor_msgs::msg::JointStatePubSubType> joints_;
   sensor_msgs::msg::JointState js_;
   std::unique_ptr<kin::ChainModel> model_;
@@ -89,6 +110,8 @@ class SimulatorSource : public perception::ImageSource {
   sim::RenderScene scene_;
   sim::RenderOptions options_;
   cv::Vec3b bgr_;
+  std::vector<std::pair<std::string, cv::Vec3b>> class_bgr_;  // every class's colour, by name
+  bool unknown_said_ = false;
   Eigen::Isometry3d cam_ = Eigen::Isometry3d::Identity();
 };
 
@@ -176,8 +199,10 @@ class PerceptionComponent : public Component {
     switch (params_.source.kind) {
       case perception::SourceKind::Simulator: {
         if (obstacle_cls_ < 0) throw config::Error(params_.file + ": source.kind: simulator needs a class of role obstacle");
+        std::vector<std::pair<std::string, cv::Vec3b>> class_bgr;
+        for (const auto& c : params_.classes) class_bgr.emplace_back(c.name, colourOf(c));
         auto s = std::make_unique<SimulatorSource>(ctx.participant, calib_, colourOf(params_.classes[static_cast<std::size_t>(obstacle_cls_)]),
-                                                   params_.source);
+                                                   params_.source, std::move(class_bgr), ctx.logger);
         sim_ = s.get();
         source_ = std::move(s);
         break;

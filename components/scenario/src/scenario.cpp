@@ -102,6 +102,7 @@ void SimSpec::fields(A& r) {
   r.optional("odom_rate_hz", odom_rate_hz);
   r.optional("ft_sensor", ft_sensor);
   r.optional("arm_obstacles_from", arm_obstacles_from);
+  r.optional("task_object_from", task_object_from);
   r.optional("start_waits_for_inputs", start_waits_for_inputs);
   r.optional("arm_device", arm_device);
   r.optional("laser_device", laser_device);
@@ -316,6 +317,11 @@ config::Issues Scenario::validate() const {
   }
   if (grasp && mobile())
     requireThat(is, platform->transport.has_value(), "grasp", "expected platform.transport (a mobile scenario grasps only to carry)");
+  requireThat(is, sim.task_object_from == ObstacleSource::Truth || grasp.has_value(), "sim.task_object_from",
+              "expected truth without grasp: (no object to see)");
+  // One source for what the cameras see: phri-perception publishes the arm's obstacles too.
+  requireThat(is, sim.task_object_from == ObstacleSource::Truth || sim.arm_obstacles_from == ObstacleSource::Images,
+              "sim.arm_obstacles_from", "expected images with task_object_from: images (phri-perception sees both)");
   const auto& names = mobile() ? mobileMetricNames() : armMetricNames();
   for (const auto& [k, b] : expect) {
     requireThat(is, names.count(k) == 1, "expect." + k, "unknown metric");

@@ -129,6 +129,20 @@ TEST(ScenarioFile, AGraspNeedsTrackGraspDropWithItsGoal) {
             "5: task.supervisor.parameters: expected goal_z_mm (where the object goes: the run judges it)");
 }
 
+// The object seen by phri-perception: only with an object, and with the arm's obstacles from the
+// same images (one source for what the cameras see).
+TEST(ScenarioFile, ATaskObjectFromImagesNeedsAnObjectAndObstaclesFromImages) {
+  EXPECT_EQ(errorOf("sim: {task_object_from: images, arm_obstacles_from: images}\n"),
+            "6: sim.task_object_from: expected truth without grasp: (no object to see)");
+  const std::string tracking = "task: {mode: target_tracking, target: {start_mm: [500, -400, -400]}, supervisor: "
+                               "{task: track_grasp_drop, parameters: {goal_x_mm: 450, goal_y_mm: -250, goal_z_mm: -400}}}\n";
+  EXPECT_EQ(errorOfFile(std::string(kHead) + tracking + "grasp: {}\nsim: {task_object_from: images}\n"),
+            "7: sim.arm_obstacles_from: expected images with task_object_from: images (phri-perception sees both)");
+  // Valid as far as these keys go (the helper's file then fails on its robot path, later).
+  const std::string both = errorOfFile(std::string(kHead) + tracking + "grasp: {}\nsim: {task_object_from: images, arm_obstacles_from: images}\n");
+  EXPECT_EQ(both.find("sim."), std::string::npos) << both;
+}
+
 // Fig 5.2's sample angles: both lists or neither, within the angles' ranges.
 namespace {
 const char* kContact = "contact:\n  admittance: {axes: [vx]}\n";

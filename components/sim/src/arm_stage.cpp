@@ -1,6 +1,7 @@
 // The stage of an arm scenario: the task (mode once, the hand twist of the scenario's profile), the
 // obstacles as perception would see them, the ground truth, and the wrist sensor.
 #include "grasp_stage.hpp"
+#include "neck_stage.hpp"
 #include "player.hpp"
 #include "task_asker.hpp"
 
@@ -36,13 +37,12 @@ class ArmStage : public Stage {
         sensor_(sc.contact ? std::optional(sc.contact->sensor) : sc.sim.ft_sensor),
         ft_(sensor_.value_or(sim::FtSensorParams{}), sc.noise.seed + 3),
         wrench_(ctx.participant, scenario::wrenchTopic(sc), sensor_ ? sensor_->rate_hz : 0.0),
-        neck_cmd_(ctx.participant, "phri/perception/neck_command"),
-        neck_state_(ctx.participant, "phri/perception/neck_state", sc.sim.obstacle_rate_hz),
-        neck_sim_(sc.sim.neck),
+        neck_(ctx.participant, sc.sim.neck, sc.sim.obstacle_rate_hz, ctx.logger),
         logger_(ctx.logger) {
     if (sc.sim.arm_obstacles_from == scenario::ObstacleSource::Images) seen_.emplace(ctx.participant, "phri/perception/arm_obstacles");
     if (sc.grasp)
-      grasp_.emplace(ctx, *sc.grasp, 1.0 / sc.sim.rate_hz, sc.sim.hand_device == scenario::DeviceSource::External);
+      grasp_.emplace(ctx, *sc.grasp, 1.0 / sc.sim.rate_hz, sc.sim.hand_device == scenario::DeviceSource::External,
+                     sc.sim.task_object_from == scenario::ObstacleSource::Images);
     if (sc.task.supervisor) asker_.emplace(ctx.participant, *sc.task.supervisor, ctx.logger);
   }
 
@@ -68,8 +68,10 @@ class ArmStage : public Stage {
     if (truth_due_(tick)) publishTruth(arm);
     if (task_due_(tick)) publishTask(arm);
     // From images, phri-perception sees them: phri-sim publishes only the truth and the neck.
-    if (obstacles_due_(tick) && sc_.sim.arm_obstacles_from == scenario::ObstacleSource::Truth) publishObstacles(arm);
-    stepNeck(obstacles_due_(tick), dt);
+    // Asked once per tick (a Divider says a tick once: asked again, the neck never heard a command).
+    const bool obstacles_due = obstacles_due_(tick);
+    if (obstacles_due && sc_.sim.arm_obstacles_from == scenario::ObstacleSource::Truth) publishObstacles(arm);
+    neck_.step(obstacles_due, dt);
     if (grasp_) {  // the object on task.target's path until grasped (arm base frame)
       kin::forwardKinematics(model_, truth_data_, arm.arm().q());
       grasp_->step(arm.t(), kin::hand(model_, truth_data_), scenario::targetAt(sc_.task.target, arm.t()), grasp_due_(tick));
@@ -101,6 +103,7 @@ class ArmStage : public Stage {
       const kin::Vec3 o = grasp_->object();
       gt_.object_mm().x(o.x()), gt_.object_mm().y(o.y()), gt_.object_mm().z(o.z());
       gt_.object_held(grasp_->held());
+      grasp_->fillTruth(gt_, "target", kin::Vec3::Zero());  // a ball
     }
     gt_.contact_force_n(contactForce());
     setTime(gt_.header().stamp(), arm.t());
@@ -138,29 +141,6 @@ class ArmStage : public Stage {
     wrench_.write(wr_);
   }
 
-  // The neck follows phri-perception's newest command within its limits and reports its angles
-  // at the obstacle rate; before the first command nobody looks, and it starts where it is first
-  // pointed.
-  void stepNeck(bool due, double dt) {
-    if (due && neck_cmd_.latest(neck_)) {
-      if (!neck_started_) neck_sim_.reset(neck_.pan_rad(), neck_.tilt_rad()), neck_started_ = true;
-      const auto before = neck_sim_.state();
-      neck_sim_.command(neck_.pan_rad(), neck_.tilt_rad());
-      const auto& s = neck_sim_.state();
-      if (s.ignored_commands != before.ignored_commands && s.ignored_commands <= 10)
-        logger_->warn("phri/perception/neck_command: non-finite pan_rad or tilt_rad ignored, the neck brakes ({} so far)", s.ignored_commands);
-      if (s.clamped_commands != before.clamped_commands && s.clamped_commands <= 10)
-        logger_->warn("phri/perception/neck_command: pan {:.3f} tilt {:.3f} rad outside the neck's range, clamped ({} so far)",
-                      neck_.pan_rad(), neck_.tilt_rad(), s.clamped_commands);
-    }
-    if (!neck_started_) return;
-    neck_sim_.step(dt);
-    if (!due) return;
-    neck_.pan_rad(neck_sim_.state().pan.angle_rad), neck_.tilt_rad(neck_sim_.state().tilt.angle_rad);
-    setTimeNow(neck_.header().stamp());
-    neck_state_.write(neck_);
-  }
-
   void publishObstacles(const ArmPlayer& arm) {
     obs_.points().clear();
     std::uniform_real_distribution<double> unit(0, 1);
@@ -192,11 +172,7 @@ class ArmStage : public Stage {
   std::optional<sim::FtSensorParams> sensor_;  // contact.sensor, else sim.ft_sensor, else none
   sim::FtSensorSim ft_;
   phri::dds::Writer<geometry_msgs::msg::WrenchStampedPubSubType> wrench_;
-  phri::dds::Reader<phri::msg::NeckJointsPubSubType> neck_cmd_;
-  phri::dds::Writer<phri::msg::NeckJointsPubSubType> neck_state_;
-  phri::msg::NeckJoints neck_;
-  sim::NeckSim neck_sim_;
-  bool neck_started_ = false;
+  NeckStage neck_;
   Logger logger_;
   std::optional<phri::dds::Reader<phri::msg::ObstacleArrayPubSubType>> seen_;  // images only: phri-perception's, to start
   std::optional<GraspStage> grasp_;

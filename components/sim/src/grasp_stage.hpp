@@ -29,13 +29,16 @@ namespace phri::sim_process {
 // the object while the driver says grasped.
 class GraspStage {
  public:
-  GraspStage(ProcessContext& ctx, const scenario::GraspSpec& g, double period_s, bool external)
+  // seen: phri-perception sees the object (sim.task_object_from: images): phri-sim does not
+  // publish it on tracked_object, only in the truth the cameras are rendered from.
+  GraspStage(ProcessContext& ctx, const scenario::GraspSpec& g, double period_s, bool external, bool seen = false)
       : logger_(ctx.logger),
         g_(g),
         hand_(g.gripper),
         period_s_(period_s),
-        object_msg_writer_(ctx.participant, "phri/perception/tracked_object"),
-        estop_(ctx.participant, "phri-sim (the gripper)") {
+        estop_(ctx.participant, "phri-sim (the gripper)"),
+        seen_(seen) {
+    if (!seen) object_msg_writer_.emplace(ctx.participant, "phri/perception/tracked_object");
     if (external) {
       hand_object_.emplace(ctx.participant, "sim/hand_object");
       measured_.emplace(ctx.participant, "phri/gripper/state", 0, [this](const phri::msg::GripperState& m) {
@@ -50,6 +53,18 @@ class GraspStage {
 
   bool held() const { return held_; }
   const kin::Vec3& object() const { return object_; }
+
+  // The object in sim/ground_truth as the cameras see it: `cls` ("target", "handle"), a capsule of
+  // the grasp's diameter along `half_axis` (the stage's frame; zero: a sphere), in the arm base frame.
+  // Its class only when phri-perception is to see it (else the truth's tracked_object and
+  // perception's would both be published).
+  void fillTruth(phri::msg::GroundTruth& gt, const char* cls, const kin::Vec3& half_axis) const {
+    const kin::Vec3 c = inBase(object_), a = inBase(object_ + half_axis) - c;
+    gt.object_base_mm().x(c.x()), gt.object_base_mm().y(c.y()), gt.object_base_mm().z(c.z());
+    gt.object_half_axis_mm().x(a.x()), gt.object_half_axis_mm().y(a.y()), gt.object_half_axis_mm().z(a.z());
+    gt.object_radius_mm(0.5 * g_.object_diameter_mm);
+    gt.object_class(seen_ ? cls : "");
+  }
   std::string summary() const {
     if (grasped_at_ < 0) return "the object was not grasped";
     return fmt::format("the object grasped at t = {:.2f} s ({:.1f} mm from the hand), {}", grasped_at_, grasp_error_mm_,
@@ -135,14 +150,17 @@ class GraspStage {
       hand_msg_.contact_rad(hand_.contactAngle(g_.object_diameter_mm));
       hand_object_->write(hand_msg_);
     }
+    if (!object_msg_writer_) return;
     setTimeNow(obj_.header().stamp());
     obj_.id(1);
     obj_.visible(true);
-    const kin::Vec3 h = platform_ ? platform_->pointToBase(object_, arm_base_height_mm_) : object_;
+    const kin::Vec3 h = inBase(object_);
     obj_.handle_mm().x(h.x()), obj_.handle_mm().y(h.y()), obj_.handle_mm().z(h.z());
     obj_.latency_ms(0);
-    object_msg_writer_.write(obj_);
+    object_msg_writer_->write(obj_);
   }
+
+  kin::Vec3 inBase(const kin::Vec3& p) const { return platform_ ? platform_->pointToBase(p, arm_base_height_mm_) : p; }
 
   void publishState() {
     const auto& st = hand_.state();
@@ -175,13 +193,14 @@ class GraspStage {
   std::optional<phri::dds::Reader<phri::msg::GripperStatePubSubType>> measured_;  // an external hand
   std::optional<phri::dds::Writer<phri::msg::HandObjectPubSubType>> hand_object_;
   phri::msg::HandObject hand_msg_;
-  phri::dds::Writer<phri::msg::TrackedObjectPubSubType> object_msg_writer_;
+  std::optional<phri::dds::Writer<phri::msg::TrackedObjectPubSubType>> object_msg_writer_;  // not when seen
   phri::EstopWatch estop_;
   phri::msg::GripperState state_msg_;
   phri::msg::TrackedObject obj_;
   phri::msg::GripperAction last_action_ = phri::msg::GRIPPER_STOP;
   std::uint32_t last_seq_ = 0;
   bool held_ = false, halted_ = false;
+  const bool seen_;  // phri-perception sees the object (it is drawn; phri-sim does not publish it)
   kin::Vec3 object_ = kin::Vec3::Zero(), hold_offset_ = kin::Vec3::Zero();
   double grasp_error_mm_ = 0, grasped_at_ = -1, released_at_ = -1;
 };

@@ -3,6 +3,7 @@
 // odom_pose, force/raw; cmd_vel in), the arm obstacles and objects as perception would report them,
 // and the ground truth.
 #include "grasp_stage.hpp"
+#include "neck_stage.hpp"
 #include "player.hpp"
 #include "task_asker.hpp"
 
@@ -26,6 +27,7 @@
 
 namespace phri::sim_process {
 namespace {
+constexpr double kHandleLengthMm = 120;  // the object's handle as the cameras see it (a bar, the grasp's diameter)
 using kin::kDeg;
 
 class PlatformStage : public Stage {
@@ -77,7 +79,9 @@ class PlatformStage : public Stage {
     grip_ = handWorld();
     if (sc_.platform->transport) {  // the joint transportation: its person, the BH8 and the object
       carrier_.emplace(*sc_.platform->human, *sc_.platform->transport, grip_);
-      grasp_.emplace(ctx, *sc_.grasp, 1.0 / sc_.sim.rate_hz, sc_.sim.hand_device == scenario::DeviceSource::External);
+      const bool seen = sc_.sim.task_object_from == scenario::ObstacleSource::Images;
+      grasp_.emplace(ctx, *sc_.grasp, 1.0 / sc_.sim.rate_hz, sc_.sim.hand_device == scenario::DeviceSource::External, seen);
+      if (seen) neck_.emplace(ctx.participant, sc_.sim.neck, sc_.sim.obstacle_rate_hz, ctx.logger);  // phri-perception's
       const auto& h = sc_.platform->objects.front().handle_mm;
       rest_ = kin::Vec3(h[0], h[1], h[2]);
     } else if (sc_.platform->human) {
@@ -131,9 +135,12 @@ class PlatformStage : public Stage {
     kin::forwardKinematics(model_, data_, arm.arm().q());
     const bool object_due = object_due_(tick);
     if (grasp_) grasp_->step(t_, handWorld(), rest_, object_due, &base_.pose(), sc_.platform->arm_base_height_mm);
+    const bool obstacles_due = obstacles_due_(tick);  // once per tick: a Divider says it once
+    if (neck_) neck_->step(obstacles_due, dt);
     if (truth_due_(tick)) publishTruth();
     if (task_due_(tick)) publishOdomAndTask();
-    if (obstacles_due_(tick)) publishArmObstacles();
+    // From images phri-perception sees them (drawn from the truth): phri-sim publishes the truth only.
+    if (obstacles_due && sc_.sim.arm_obstacles_from == scenario::ObstacleSource::Truth) publishArmObstacles();
     if (object_due && object_) publishObject();
     if (scan_due_(tick)) publishScan();
     if (wrench_due_(tick)) publishWrench();
@@ -164,7 +171,8 @@ class PlatformStage : public Stage {
     base_written_s_ = 1e-9 * static_cast<double>(written_ns);
     base_pending_ = true;
   }
-  void publishTruth() {    const auto& p = base_.pose();
+  void publishTruth() {
+    const auto& p = base_.pose();
     gt_.base_pose_mm().position().x(p.x_mm), gt_.base_pose_mm().position().y(p.y_mm);
     gt_.base_pose_mm().orientation().z(std::sin(0.5 * p.yaw_rad)), gt_.base_pose_mm().orientation().w(std::cos(0.5 * p.yaw_rad));
     const kin::Vec3 h = handWorld();
@@ -175,7 +183,9 @@ class PlatformStage : public Stage {
       const kin::Vec3& o = grasp_->object();
       gt_.object_mm().x(o.x()), gt_.object_mm().y(o.y()), gt_.object_mm().z(o.z());
       gt_.object_held(grasp_->held());
+      grasp_->fillTruth(gt_, "handle", kin::Vec3(0, 0.5 * kHandleLengthMm, 0));  // a bar across the world's y
     }
+    armObstacles(gt_.arm_obstacles());  // exact, arm base frame (what phri-perception draws from images)
     gt_.ground_obstacles().clear();
     for (std::size_t j = 0; j < sc_.platform->ground_obstacles.size() && j < 128; ++j) {
       const auto& o = sc_.platform->ground_obstacles[j];
@@ -262,7 +272,14 @@ class PlatformStage : public Stage {
   }
   // The arm obstacles as perception would report them: in the arm base frame {0}.
   void publishArmObstacles() {
-    obs_.points().clear();
+    armObstacles(obs_.points());
+    setTime(obs_.header().stamp(), t_);
+    obstacles_.write(obs_);
+  }
+
+  // The arm's obstacles present now, in the arm base frame.
+  void armObstacles(std::vector<phri::msg::ObstaclePoint>& out) const {
+    out.clear();
     const auto& p = base_.pose();
     for (std::size_t j = 0; j < sc_.arm_obstacles.size(); ++j) {
       const auto& o = sc_.arm_obstacles[j];
@@ -272,10 +289,8 @@ class PlatformStage : public Stage {
       op.id(static_cast<uint32_t>(j));
       op.position_mm().x(local.x()), op.position_mm().y(local.y()), op.position_mm().z(local.z());
       op.effective_radius_mm(o.radius_mm);
-      obs_.points().push_back(op);
+      out.push_back(op);
     }
-    setTime(obs_.header().stamp(), t_);
-    obstacles_.write(obs_);
   }
   // The nearest visible object's handle, in the arm base frame, as perception would track it.
   void publishObject() {
@@ -345,6 +360,7 @@ class PlatformStage : public Stage {
   std::optional<sim::Person> person_;
   std::optional<sim::TransportPerson> carrier_;  // platform.transport's person, instead of person_
   std::optional<GraspStage> grasp_;              // platform.transport: the BH8 and the object
+  std::optional<NeckStage> neck_;                // the object seen by phri-perception (sim.task_object_from: images)
   kin::Vec3 rest_ = kin::Vec3::Zero();           // where the object rests until grasped (world)
   bool estop_seen_ = false;
   std::mutex heard_mutex_;

@@ -103,13 +103,11 @@ const TransportOutput& JointTransportation::step(const TransportInput& in) {
     fail(t, kGripperStateMissing);
     return out_;
   }
-  if (in.object_seen) handle_ = in.handle_mm, have_object_ = true, last_seen_s_ = t;
-  const bool before_grasp = out_.step == TransportStep::Look || out_.step == TransportStep::Open ||
-                            out_.step == TransportStep::Approach || out_.step == TransportStep::Close;
-  if (before_grasp && out_.step != TransportStep::Look && t - last_seen_s_ > p_.lost_timeout_s) {
-    fail(t, "the object is lost (unseen for more than " + std::to_string(static_cast<int>(std::lround(1000 * p_.lost_timeout_s))) + " ms)");
-    return out_;
-  }
+  // What perception sees counts until the look ends; from then on the handle is where it was seen
+  // (it rests until grasped; the hand reaching for it hides it, and a partly hidden handle's
+  // centre moves away from the hand: chased, it was never within tolerance, live).
+  const bool seeing = out_.step == TransportStep::Lead || out_.step == TransportStep::Look;
+  if (in.object_seen && seeing) handle_ = in.handle_mm, have_object_ = true, last_seen_s_ = t;
   const bool holding = out_.step == TransportStep::Zero || out_.step == TransportStep::Lift || out_.step == TransportStep::Settle ||
                        out_.step == TransportStep::Carry;
   if (holding && !in.grasped) {
@@ -128,14 +126,19 @@ const TransportOutput& JointTransportation::step(const TransportInput& in) {
     case TransportStep::Look:
       out_.target_mm = hold_;
       if (!in.object_seen) {
-        within_since_s_ = -1;
+        within_since_s_ = -1, look_sum_ = {}, look_n_ = 0;
       } else if (distance(in.hand_mm, handle_) > p_.reach_mm) {
         fail(t, "the handle is " + formatMm(distance(in.hand_mm, handle_)) + " from the hand, out of reach (reach_mm " + formatMm(p_.reach_mm) + ")");
         return out_;
       } else {
-        if (within_since_s_ < 0) within_since_s_ = t;
+        if (within_since_s_ < 0) within_since_s_ = t, look_sum_ = {}, look_n_ = 0;
+        for (int i = 0; i < 3; ++i) look_sum_[static_cast<std::size_t>(i)] += in.handle_mm[static_cast<std::size_t>(i)];
+        ++look_n_;
         if (t - within_since_s_ >= p_.look_s) {
-          go(TransportStep::Open, t);
+          for (int i = 0; i < 3; ++i) handle_[static_cast<std::size_t>(i)] = look_sum_[static_cast<std::size_t>(i)] / look_n_;
+          char at[96];
+          std::snprintf(at, sizeof at, "the handle at (%.0f, %.0f, %.0f) mm, the mean of %d sightings", handle_[0], handle_[1], handle_[2], look_n_);
+          go(TransportStep::Open, t, at);
           out_.gripper = GripperOrder::Open;
         }
       }

@@ -28,6 +28,8 @@ struct Loop {
   bool sensor_answers = true;
   std::function<double(double)> person_z;  // the hand's height the person sets (lead, carry); NaN: they do not hold it
   std::function<bool(double)> seen = [](double) { return true; };
+  // What the cameras make of the handle given the hand (default: where it is).
+  std::function<Point3(const Point3& hand, const Point3& handle)> view = [](const Point3&, const Point3& h) { return h; };
   std::function<bool(double)> slips = [](double) { return false; };
   std::function<bool(double)> following = [](double) { return true; };
   std::vector<TransportStep> steps;
@@ -54,7 +56,7 @@ struct Loop {
       TransportInput in;
       in.t_s = t;
       in.hand_valid = true, in.hand_mm = hand, in.following = following(t);
-      in.object_seen = seen(t), in.handle_mm = handle;
+      in.object_seen = seen(t), in.handle_mm = view(hand, handle);
       in.gripper_valid = true, in.grasped = grasped, in.fingers_open = fingers < 0.05, in.fingers_moving = moving != 0;
       in.bias_valid = true, in.bias_age_s = t - bias_at;
       const TransportOutput& o = m.step(in);
@@ -142,6 +144,26 @@ TEST(JointTransportation, AnObjectOutOfReachFailsAndHolds) {
   EXPECT_NE(o.detail.find("out of reach (reach_mm 700.0 mm)"), std::string::npos) << o.detail;
   EXPECT_EQ(l.modes.back(), ArmOrder::Hold);
   EXPECT_EQ(l.orders.back(), GripperOrder::Stop);
+}
+
+// Live with phri-perception: the hand coming to the handle hides the part of it nearest the hand, so
+// the centre seen moves away from the hand, and within 40 mm the handle is not seen at all. The
+// approach goes to where the look saw it (the object rests), and the grasp closes on it.
+TEST(JointTransportation, AHandleTheHandHidesIsApproachedWhereTheLookSawIt) {
+  Loop l;
+  l.person_z = [](double t) { return t < 5 ? -300.0 : t < 9 ? -450.0 : t < 20 ? std::nan("") : -470.0; };
+  l.view = [](const Point3& hand, const Point3& h) {
+    const double d = dist(hand, h);
+    if (d > 150) return h;
+    Point3 away = h;  // up to 30 mm beyond the handle, along the hand's approach
+    for (int k = 0; k < 3; ++k) away[k] += 30.0 * (1 - d / 150) * (h[k] - hand[k]) / std::max(d, 1e-9);
+    return away;
+  };
+  const Point3 handle = l.handle;
+  l.seen = [&l, handle](double) { return dist(l.hand, handle) > 40 || l.grasped; };
+  const TransportOutput o = l.run({}, 60);
+  ASSERT_EQ(o.step, TransportStep::Done) << o.detail;
+  EXPECT_EQ(l.orders.front(), GripperOrder::Open);
 }
 
 TEST(JointTransportation, NoHandleSeenAfterArrivingFails) {

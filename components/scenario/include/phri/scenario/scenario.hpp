@@ -151,7 +151,11 @@ struct SimSpec {
   double task_rate_hz = 50;          // phri/arm/hand_twist publication
   double odom_rate_hz = 50;          // odom_pose publication (mobile)
   std::optional<sim::FtSensorParams> ft_sensor;  // when given: force/raw from the wrist sensor model
-  ObstacleSource arm_obstacles_from = ObstacleSource::Truth;  // live arm runs: truth | images
+  ObstacleSource arm_obstacles_from = ObstacleSource::Truth;  // live runs: truth | images (phri-perception)
+  // live, grasp: truth: phri-sim publishes the object on phri/perception/tracked_object; images:
+  // phri-perception sees it (phri run starts it; the neck looks at the object's class; needs
+  // arm_obstacles_from: images, one source for what the cameras see)
+  ObstacleSource task_object_from = ObstacleSource::Truth;
   // Live: t = 0 waits until the arm controller (and in a mobile scenario phri-base-control) reports
   // every input fresh. false for a partial system whose chain never completes (another base
   // controller, no decoupling twist): the clock starts at the controller's first command in mode.

@@ -8,7 +8,9 @@
 //          VES); the hand lowered arrive_drop_mm below the highest it was on this walk for
 //          arrive_hold_s, the arm following its task all along (a hand that dips as the arm yields
 //          to an obstacle or cannot follow is no signal): the person says "here" (Fig 6.17-J). The arm holds the hand where it is;
-// look     the handle seen (fresh) for look_s and within reach_mm of the hand;
+// look     the handle seen (fresh) for look_s and within reach_mm of the hand; its position is then
+//          the mean of what was seen over look_s, kept from here on: the object rests until
+//          grasped, and the hand coming to it hides it from the cameras (look, then reach);
 // open     the hand opens; approach: the hand within tolerance_mm of the handle for confirm_s;
 // close    the fingers stall on the handle (the grasp); they close on nothing or time out: fail;
 // zero     the object weighs on the wrist sensor: its bias is re-zeroed so the load does not read
@@ -22,7 +24,7 @@
 //          release_hold_s (and at least min_carry_s into the carry): the person put the load down;
 // release  the arm holds, the hand opens; the fingers open: the bias is re-zeroed (the hand is
 //          empty again); done.
-// Fails when the object is lost or out of reach before the grasp, slips while carried, the hand's
+// Fails when the object is unseen or out of reach after arriving, slips while carried, the hand's
 // or the gripper's state is missing, or the task takes longer than timeout_s. A failure holds the
 // arm and stops the fingers where they are (a held object stays held).
 #pragma once
@@ -111,6 +113,8 @@ class JointTransportation {
   double highest_z_ = -1e18;
   bool have_object_ = false;
   Point3 handle_{}, hold_{}, grasp_point_{};
+  Point3 look_sum_{};  // the handle's positions seen while looking, summed (look_n_ of them)
+  int look_n_ = 0;
 };
 
 }  // namespace phri::supervisor
