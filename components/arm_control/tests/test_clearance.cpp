@@ -255,6 +255,18 @@ TEST(ArmController, ClearanceHoldsAgainstObstaclesDrivenHeadOn) {
   std::printf("worst surface gap %.1f mm, %d of %d cases yielded the task\n", worst, yielded, cases);
 }
 
+// The arm at the mobile scenarios' start (q, FK in d), its hand pulled straight out from the
+// shoulder at 100 mm/s along `mask`'s axes.
+kin::JointVector reachStart(const kin::ChainModel& model, kin::ChainData& d, std::uint8_t mask, ArmInput& in) {
+  kin::JointVector q(7);
+  q << -0.35, -0.87, 0, -1.22, 0, -0.52, 0;
+  kin::forwardKinematics(model, d, q);
+  in.mode = Mode::HandVelocity;
+  in.axis_mask = mask;
+  in.hand_twist.head<3>() = 100 * (kin::hand(model, d) - kin::shoulder(model, d)).normalized();
+  return q;
+}
+
 // The reach row: the hand pulled straight out from the shoulder at 100 mm/s for 5 s never stretches
 // the arm beyond its limit; the task yields instead, and the step says so.
 TEST(ArmController, ReachRowKeepsTheArmShortOfItsStretch) {
@@ -263,16 +275,10 @@ TEST(ArmController, ReachRowKeepsTheArmShortOfItsStretch) {
   ControllerParams p;
   p.reach.enabled = true;
   ArmController ctl(model, p);
-  kin::JointVector q(7);
-  q << -0.35, -0.87, 0, -1.22, 0, -0.52, 0;  // the mobile scenarios' start
-  kin::forwardKinematics(model, d, q);
+  ArmInput in;
+  kin::JointVector q = reachStart(model, d, kin::kLinear, in);
   const double stretch = (kin::elbow(model, d) - kin::shoulder(model, d)).norm() + (kin::wrist(model, d) - kin::elbow(model, d)).norm();
   const double l2_max = p.reach.max_fraction * stretch;
-  const Vec3 out = (kin::hand(model, d) - kin::shoulder(model, d)).normalized();
-  ArmInput in;
-  in.mode = Mode::HandVelocity;
-  in.axis_mask = kin::kLinear;
-  in.hand_twist.head<3>() = 100 * out;
   double max_l2 = 0;
   int limited = 0;
   for (int step = 0; step < 500; ++step) {
@@ -297,14 +303,8 @@ TEST(ArmController, TheReachRowIsNeverMetInTheSelfMotion) {
   ControllerParams p;
   p.reach.enabled = true;
   ArmController ctl(model, p);
-  kin::JointVector q(7);
-  q << -0.35, -0.87, 0, -1.22, 0, -0.52, 0;
-  kin::forwardKinematics(model, d, q);
-  const Vec3 out = (kin::hand(model, d) - kin::shoulder(model, d)).normalized();
   ArmInput in;
-  in.mode = Mode::HandVelocity;
-  in.axis_mask = kin::kAll6;
-  in.hand_twist.head<3>() = 100 * out;
+  kin::JointVector q = reachStart(model, d, kin::kAll6, in);
   int limited = 0, in_nullspace = 0;
   for (int step = 0; step < 500; ++step) {
     in.q = q;

@@ -6,6 +6,7 @@
 
 #include "phri/arm_control/process_params.hpp"
 #include "phri/core/atomic_file.hpp"
+#include "phri/perception/params.hpp"
 #include "phri/scenario/plot.hpp"
 
 #include <yaml-cpp/yaml.h>
@@ -59,6 +60,19 @@ LivePlan planLiveRun(const scenario::Scenario& sc, const std::string& out, doubl
   p.launch.log_level = log_level;
   p.launch.self_dir = fs::canonical("/proc/self/exe").parent_path().string();
   return p;
+}
+
+void writeSimulatorPerceptionConfig(const scenario::Scenario& sc, const LivePlan& plan, const std::string& look_at,
+                                    const std::array<double, 3>& rest_gaze_mm) {
+  perception::PerceptionParams p;
+  p.classes = perception::defaultClasses();
+  p.rate_hz = sc.sim.obstacle_rate_hz;
+  p.look_at = look_at;
+  p.source.kind = perception::SourceKind::Simulator;
+  p.source.robot = plan.robot;  // the arm hides what is behind it
+  p.source.link_radius_mm = sc.link_radius_mm;
+  p.rest_gaze_mm = rest_gaze_mm;
+  writeFileAtomically((plan.out / "perception.yaml").string(), config::toYaml(p));
 }
 
 void writeArmControlConfig(const scenario::Scenario& sc, const LivePlan& plan) {

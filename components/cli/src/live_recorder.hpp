@@ -71,6 +71,11 @@ LivePlan planLiveRun(const scenario::Scenario& sc, const std::string& out, doubl
 // The arm controller's config (arm_control.yaml in the run folder), written from the structs the
 // scenario was read into.
 void writeArmControlConfig(const scenario::Scenario& sc, const LivePlan& plan);
+// phri-perception's config (perception.yaml) for a run from the simulator's images: the simulator's
+// rig and the default classes, the arm drawn (it hides what is behind it); the neck keeps `look_at`'s
+// track centred ("" = none) and otherwise rests on `rest_gaze_mm` ({0}).
+void writeSimulatorPerceptionConfig(const scenario::Scenario& sc, const LivePlan& plan, const std::string& look_at,
+                                    const std::array<double, 3>& rest_gaze_mm);
 // A component of the run, its config in the run folder, at a real-time priority (where permitted).
 launch::ComponentEntry liveComponent(const LivePlan& plan, const std::string& name, const std::string& executable,
                                      const std::string& config, int rt_priority, bool ends_run = false,

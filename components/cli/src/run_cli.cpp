@@ -6,7 +6,6 @@
 #include "list_option.hpp"
 #include "live_recorder.hpp"
 #include "phri/drivers/process_params.hpp"
-#include "phri/perception/params.hpp"
 #include "run_mobile.hpp"
 #include "task_log.hpp"
 #include "phri/core/security.hpp"
@@ -97,14 +96,6 @@ ArmTruth armTruth(const LiveRecorder& rec, const scenario::Scenario& sc, const k
 // neck holds its gaze on the middle of the workspace the scenario uses (its obstacles' paths and
 // the initial hand), so every obstacle stays in view.
 void writePerceptionConfig(const scenario::Scenario& sc, const LivePlan& plan) {
-  perception::PerceptionParams p;
-  p.classes = perception::defaultClasses();
-  p.rate_hz = sc.sim.obstacle_rate_hz;
-  // The neck keeps the target in view when perception sees it too (track_grasp_drop, Fig 4.9).
-  p.look_at = sc.sim.task_object_from == scenario::ObstacleSource::Images ? "target" : "";
-  p.source.kind = perception::SourceKind::Simulator;
-  p.source.robot = plan.robot;  // the arm hides what is behind it
-  p.source.link_radius_mm = sc.link_radius_mm;
   const kin::ChainModel model = scenario::scenarioRobot(sc);
   kin::ChainData d(model);
   kin::forwardKinematics(model, d, scenario::initialConfiguration(sc, model));
@@ -116,8 +107,9 @@ void writePerceptionConfig(const scenario::Scenario& sc, const LivePlan& plan) {
       sum += scenario::obstacleAt(o, t), ++n;
     }
   const Eigen::Vector3d gaze = sum / n;
-  p.rest_gaze_mm = {gaze.x(), gaze.y(), gaze.z()};
-  writeFileAtomically((plan.out / "perception.yaml").string(), config::toYaml(p));
+  // The neck keeps the target in view when perception sees it too (track_grasp_drop, Fig 4.9).
+  writeSimulatorPerceptionConfig(sc, plan, sc.sim.task_object_from == scenario::ObstacleSource::Images ? "target" : "",
+                                 {gaze.x(), gaze.y(), gaze.z()});
 }
 
 // The wrist sensor's raw stream of a grasp scenario (recording/force_raw.csv): the object's weight

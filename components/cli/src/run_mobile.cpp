@@ -11,7 +11,6 @@
 #include "phri/base_control/process_params.hpp"
 #include "phri/drivers/process_params.hpp"
 #include "phri/force_sensing/process_params.hpp"
-#include "phri/perception/params.hpp"
 #include "phri/supervisor/process_params.hpp"
 
 #include <phri_msgs/supervisorPubSubTypes.h>
@@ -269,19 +268,11 @@ void insertEmulatedDevices(const scenario::Scenario& sc, LivePlan& plan) {
 // once it sees one and otherwise where the person will lower the robot's hand (the initial hand,
 // 150 mm lower: the arrival's signal is 100 mm).
 void writeMobilePerceptionConfig(const scenario::Scenario& sc, const LivePlan& plan) {
-  perception::PerceptionParams p;
-  p.classes = perception::defaultClasses();
-  p.rate_hz = sc.sim.obstacle_rate_hz;
-  p.look_at = "handle";
-  p.source.kind = perception::SourceKind::Simulator;
-  p.source.robot = plan.robot;  // the arm hides what is behind it
-  p.source.link_radius_mm = sc.link_radius_mm;
   const kin::ChainModel model = kin::ChainModel::fromYamlFile(plan.robot);
   kin::ChainData d(model);
   kin::forwardKinematics(model, d, scenario::initialConfiguration(sc, model));
   const kin::Vec3 gaze = kin::hand(model, d) - kin::Vec3(0, 0, 150);
-  p.rest_gaze_mm = {gaze.x(), gaze.y(), gaze.z()};
-  writeFileAtomically((plan.out / "perception.yaml").string(), config::toYaml(p));
+  writeSimulatorPerceptionConfig(sc, plan, "handle", {gaze.x(), gaze.y(), gaze.z()});
 }
 
 int runMobile(const scenario::Scenario& sc, LivePlan& plan) {

@@ -36,8 +36,7 @@ class GraspStage {
         g_(g),
         hand_(g.gripper),
         period_s_(period_s),
-        estop_(ctx.participant, "phri-sim (the gripper)"),
-        seen_(seen) {
+        estop_(ctx.participant, "phri-sim (the gripper)") {
     if (!seen) object_msg_writer_.emplace(ctx.participant, "phri/perception/tracked_object");
     if (external) {
       hand_object_.emplace(ctx.participant, "sim/hand_object");
@@ -63,7 +62,7 @@ class GraspStage {
     gt.object_base_mm().x(c.x()), gt.object_base_mm().y(c.y()), gt.object_base_mm().z(c.z());
     gt.object_half_axis_mm().x(a.x()), gt.object_half_axis_mm().y(a.y()), gt.object_half_axis_mm().z(a.z());
     gt.object_radius_mm(0.5 * g_.object_diameter_mm);
-    gt.object_class(seen_ ? cls : "");
+    gt.object_class(object_msg_writer_ ? "" : cls);
   }
   std::string summary() const {
     if (grasped_at_ < 0) return "the object was not grasped";
@@ -200,7 +199,6 @@ class GraspStage {
   phri::msg::GripperAction last_action_ = phri::msg::GRIPPER_STOP;
   std::uint32_t last_seq_ = 0;
   bool held_ = false, halted_ = false;
-  const bool seen_;  // phri-perception sees the object (it is drawn; phri-sim does not publish it)
   kin::Vec3 object_ = kin::Vec3::Zero(), hold_offset_ = kin::Vec3::Zero();
   double grasp_error_mm_ = 0, grasped_at_ = -1, released_at_ = -1;
 };
