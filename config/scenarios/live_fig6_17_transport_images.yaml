@@ -55,3 +55,10 @@ controller:
   task: {target_gain_1_s: 2.0, target_max_speed_mm_s: 150}
 expect:
   platform_collisions: {max: 0}
+  # The advice the person caused, and nothing else (the robot's reach to the handle is no pull).
+  said_move_left: {min: 1}
+  said_proceed: {min: 1}
+  said_move_right: {max: 0}
+  said_pull_hard: {max: 0}
+  said_push_hard: {max: 0}
+  said_too_fast: {max: 0}

@@ -41,10 +41,10 @@ TEST(LiveTransport, Fig6_17TheWholeSequenceToTheRelease) {
   // nothing the person did not cause (no pull, push or speed complaint).
   EXPECT_GE(m["said_move_left"].get<int>(), 1) << log;
   EXPECT_GE(m["said_proceed"].get<int>(), 1) << log;
-  EXPECT_EQ(m["said_move_right"].get<int>(), 0);
-  EXPECT_EQ(m["said_pull_hard"].get<int>() + m["said_push_hard"].get<int>() + m["said_too_fast"].get<int>(), 0);
   std::ifstream sp(out + "/speech.csv");
   std::string speech((std::istreambuf_iterator<char>(sp)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(m["said_move_right"].get<int>(), 0) << speech;
+  EXPECT_EQ(m["said_pull_hard"].get<int>() + m["said_push_hard"].get<int>() + m["said_too_fast"].get<int>(), 0) << speech;
   const auto left = speech.find("\"Move to my left\""), proceed = speech.find("\"You can proceed as you wish\"");
   ASSERT_NE(left, std::string::npos) << speech;
   EXPECT_NE(proceed, std::string::npos) << speech;

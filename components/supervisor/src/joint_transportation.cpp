@@ -38,6 +38,7 @@ const TransportOutput& JointTransportation::start(double t_s) {
   have_object_ = false;
   highest_z_ = -1e18;
   zero_asked_s_ = -1;
+  carry_led_ = false;
   go(TransportStep::Lead, t_s);
   out_.mode = ArmOrder::HandVelocity;
   return out_;
@@ -208,6 +209,7 @@ const TransportOutput& JointTransportation::step(const TransportInput& in) {
       }
       break;
     case TransportStep::Carry: {
+      if (!carry_led_ && distance(in.hand_mm, hold_) >= p_.carry_led_mm) carry_led_ = true;
       const bool low = lowered(in, p_.release_drop_mm, p_.release_hold_s);
       if (low && t - step_since_s_ >= p_.min_carry_s) {
         go(TransportStep::Release, t, "the person lowered the load " + formatMm(highest_z_ - in.hand_mm[2]));

@@ -37,6 +37,8 @@ struct Loop {
   std::vector<GripperOrder> orders;
   ArmOrder mode = ArmOrder::None;
   TransportOutput last;
+  struct Leads { double t; TransportStep step; bool leads; Point3 hand; };
+  std::vector<Leads> leads;  // personLeads() after each step
 
   TransportOutput run(JointTransportationParams p, double seconds) {
     JointTransportation m(p);
@@ -61,6 +63,7 @@ struct Loop {
       in.bias_valid = true, in.bias_age_s = t - bias_at;
       const TransportOutput& o = m.step(in);
       apply(o, t);
+      leads.push_back({t, o.step, m.personLeads(), hand});
       if (o.target_mm) target = o.target_mm;
       if (grasped)  // the handle moves with the hand
         handle = hand;
@@ -102,6 +105,35 @@ TEST(JointTransportation, ArrivesGraspsLiftsCarriesAndReleasesInOrder) {
   EXPECT_EQ(l.orders, orders);
   EXPECT_EQ(l.zero_requests, 3);  // the load's weight as bias, again at the lifted pose; the empty hand
   EXPECT_FALSE(l.grasped);
+}
+
+// The speech rules speak to the person while they lead: on the walk, and in the carry once they
+// have moved the load carry_led_mm (until then the VES's spring is stretched by the robot's own
+// reach: live and offline "You pull my hand so hard" was said as the carry began, the person still).
+TEST(JointTransportation, ThePersonLeadsOnTheWalkAndOnceTheyMoveTheLoad) {
+  Loop l;
+  l.person_z = [](double t) { return t < 5 ? -300.0 : t < 9 ? -450.0 : t < 20 ? std::nan("") : -470.0; };
+  const TransportOutput o = l.run({}, 60);
+  ASSERT_EQ(o.step, TransportStep::Done) << o.detail;
+  std::optional<Point3> carry_from;
+  double first_led = -1;
+  for (const auto& s : l.leads) {
+    if (s.step == TransportStep::Lead) {
+      EXPECT_TRUE(s.leads) << s.t;
+    } else if (s.step == TransportStep::Carry) {
+      if (!carry_from) carry_from = s.hand;
+      if (s.leads && first_led < 0) first_led = s.t;
+      EXPECT_EQ(s.leads, first_led >= 0) << s.t;  // once led, led
+      if (!s.leads) {
+        EXPECT_LT(dist(s.hand, *carry_from), 30.0) << s.t;
+      }
+    } else {
+      EXPECT_FALSE(s.leads) << toString(s.step) << " " << s.t;
+    }
+  }
+  ASSERT_TRUE(carry_from);
+  EXPECT_GT(first_led, 20.0);  // the person still until 20 s: mute
+  EXPECT_LT(first_led, 21.0);
 }
 
 TEST(JointTransportation, AHandLoweredLessThanTheDropIsNoArrival) {

@@ -20,7 +20,9 @@
 //          the load's weight reads differently in the sensor's frame: live a 2 N residual moved the
 //          free hand 30 mm before the person took the load); then carry: hand velocity again, the
 //          person leads with the object (Fig 6.17-M..U);
-// carry    the hand lowered release_drop_mm below the highest it was while carrying, for
+// carry    the speech rules speak once the hand is carry_led_mm from where the carry began (the
+//          VES's spring is still stretched by the robot's reach until the person moves the load);
+//          the hand lowered release_drop_mm below the highest it was while carrying, for
 //          release_hold_s (and at least min_carry_s into the carry): the person put the load down;
 // release  the arm holds, the hand opens; the fingers open: the bias is re-zeroed (the hand is
 //          empty again); done.
@@ -51,6 +53,7 @@ struct JointTransportationParams {
   double release_drop_mm = 100;
   double release_hold_s = 0.5;
   double min_carry_s = 2;
+  double carry_led_mm = 30;  // the hand this far from where the carry began: the person has taken the load
   double lost_timeout_s = 1.0;
   double timeout_s = 600;
 };
@@ -96,9 +99,10 @@ class JointTransportation {
   const TransportOutput& start(double t_s);
   const TransportOutput& step(const TransportInput& in);
   TransportStep current() const { return out_.step; }
-  // The person leads (lead, carry): the speech rules of §6.5 speak to them. From the arrival to the
-  // lift the robot moves its own hand (an arm stretched to the handle is no pull) and they are mute.
-  bool personLeads() const { return out_.step == TransportStep::Lead || out_.step == TransportStep::Carry; }
+  // The person leads (lead, carry): the speech rules of §6.5 speak to them. From the arrival until
+  // the person has moved the load carry_led_mm the robot's own reach sets the VES (an arm stretched
+  // to the handle is no pull) and they are mute.
+  bool personLeads() const { return out_.step == TransportStep::Lead || (out_.step == TransportStep::Carry && carry_led_); }
 
  private:
   void go(TransportStep s, double t, std::string detail = "");
@@ -113,6 +117,7 @@ class JointTransportation {
   double highest_z_ = -1e18;
   bool have_object_ = false;
   Point3 handle_{}, hold_{}, grasp_point_{};
+  bool carry_led_ = false;  // the hand moved carry_led_mm from hold_ in the carry
   Point3 look_sum_{};  // the handle's positions seen while looking, summed (look_n_ of them)
   int look_n_ = 0;
 };
