@@ -120,6 +120,11 @@ LiveRecorder::LiveRecorder(const LivePlan& plan, const scenario::Scenario& sc)
           cdr_.push_back({1, static_cast<std::uint64_t>(wallNs()), std::move(cdr)});
         });
     base_misses_ = std::make_unique<MissLedger>(*base_cmd_, playing_);
+    ves_reader_ = std::make_unique<dds::Reader<phri::msg::VesStatePubSubType>>(
+        participant_, "phri/base/ves_state", 0, [this](const phri::msg::VesState& m) {
+          std::lock_guard<std::mutex> lock(mutex_);
+          ves_.push_back({t_.load(), m});
+        });
   }
   const double js_rate = sc.sim.joint_state_rate_hz;
   js_ = std::make_unique<dds::Reader<sensor_msgs::msg::JointStatePubSubType>>(
@@ -268,6 +273,15 @@ void LiveRecorder::finish(const LivePlan& plan, const kin::ChainModel& model, co
          << f.limit() << "," << f.during_host_stall() << ",\"" << f.detail() << "\"\n";
   }
   fcsv.commit();
+  if (ves_reader_) {
+    AtomicOfstream vcsv((rec / "ves_state.csv").string());
+    vcsv << "t_s,phi1_deg,l2_mm,phi3_deg,m1,f2,advice,past_limits,inputs_ready,scan_stale\n";
+    for (const auto& [t, v] : ves_)
+      vcsv << t << "," << v.phi1_rad() * 180 / M_PI << "," << v.l2_mm() << "," << v.phi3_rad() * 180 / M_PI << "," << v.m1() << ","
+           << v.f2() << "," << static_cast<int>(v.advice()) << "," << v.past_limits() << "," << v.inputs_ready() << ","
+           << v.scan_stale() << "\n";
+    vcsv.commit();
+  }
   const char* arm_topic = "phri/arm/joint_velocity_command";
   m["duration_s"] = plan.duration_s;
   m["arm_trigger"] = plan.arm_trigger == arm::StepTrigger::JointState ? "joint_state" : "timer";

@@ -19,6 +19,7 @@
 #include "phri/scenario/scenario.hpp"
 
 #include <phri_msgs/armPubSubTypes.h>
+#include <phri_msgs/basePubSubTypes.h>
 #include <phri_msgs/commonPubSubTypes.h>
 #include <phri_msgs/simPubSubTypes.h>
 
@@ -128,6 +129,14 @@ class LiveRecorder {
   std::vector<CdrSample> cdr_;
   std::vector<phri::msg::GroundTruth> truth_;
   std::vector<phri::msg::SimFault> faults_;
+  // phri/base/ves_state at the scenario time of the newest joint state when it came (mobile runs):
+  // recording/ves_state.csv, what the speech rules saw.
+  struct VesRecord {
+    double t;
+    phri::msg::VesState m;
+  };
+  std::vector<VesRecord> ves_;
+  std::unique_ptr<dds::Reader<phri::msg::VesStatePubSubType>> ves_reader_;
   std::atomic<double> t_{0};
   std::atomic<std::int64_t> truth_offset_ns_{0};  // wall - scenario time (external arm), 0: none yet
   dds::Reader<phri::msg::JointVelocityCommandPubSubType> arm_cmd_;

@@ -81,6 +81,7 @@ void SpeechRuleParams::fields(A& r) {
   r.optional("min_interval_s", min_interval_s);
   r.optional("min_gap_s", min_gap_s);
   r.optional("repeat_s", repeat_s);
+  r.optional("blocked_again_s", blocked_again_s);
 }
 
 config::Issues SpeechRuleParams::validate() const {
@@ -96,6 +97,8 @@ config::Issues SpeechRuleParams::validate() const {
   requireThat(is, min_gap_s >= 0 && min_interval_s >= min_gap_s, "min_interval_s",
               "expected min_interval_s >= min_gap_s >= 0, got " + formatNumber(min_interval_s) + " and " + formatNumber(min_gap_s));
   requireThat(is, repeat_s >= min_gap_s, "repeat_s", "expected >= min_gap_s, got " + formatNumber(repeat_s));
+  requireThat(is, blocked_again_s >= confirm_s && blocked_again_s <= 60, "blocked_again_s",
+              "expected in [confirm_s, 60], got " + formatNumber(blocked_again_s));
   return is;
 }
 

@@ -27,7 +27,8 @@ std::optional<Utterance> SpeechRules::step(const VesReading& v) {
   if (!v.valid || !std::isfinite(v.phi1_rad) || !std::isfinite(v.l2_mm) || !std::isfinite(v.f2)) {
     // No arm state: nothing is known, nothing is said, every condition starts again.
     phi1_low_ = phi1_high_ = l2_low_ = l2_high_ = f2_strong_ = f2_quiet_ = {};
-    right_ = left_ = pull_ = push_ = fast_ = clear_ = {};
+    right_ = left_ = pull_ = push_ = fast_ = clear_ = blocked_ = {};
+    last_direction_.reset();
     return std::nullopt;
   }
   const double phi1 = v.phi1_rad * 180 / M_PI;
@@ -45,13 +46,15 @@ std::optional<Utterance> SpeechRules::step(const VesReading& v) {
   set(pull_, pull, pull, t);
   set(push_, push, push, t);
   set(fast_, fast, fast, t);
+  const bool blocked = l2_high_.on && f2_strong_.on;
+  set(blocked_, blocked, blocked, t);
 
   // Eq 6.27 / 6.28: the robot cannot avoid the obstacles by itself; the person is told where to go.
   for (const auto& [latch, ph] : {std::pair{&right_, Phrase::MoveRight}, std::pair{&left_, Phrase::MoveLeft}}) {
     if (!confirmed(*latch, t)) continue;
     if (advised_ == ph && !maySay(ph, t)) return std::nullopt;
     if (advised_ != ph && t - last_any_ < p_.min_gap_s - 1e-9) return std::nullopt;
-    advised_ = ph;
+    advised_ = last_direction_ = ph;
     comfort_.reset();
     return say(ph, v, latch->since);
   }
@@ -60,6 +63,13 @@ std::optional<Utterance> SpeechRules::step(const VesReading& v) {
     if (!confirmed(f2_quiet_, t) || t - last_any_ < p_.min_gap_s - 1e-9) return std::nullopt;
     advised_.reset();
     return say(Phrase::Proceed, v, f2_quiet_.since);
+  }
+  // Told to proceed, the person walked on before the way was clear (live, a side step 300 mm short
+  // left the platform before the boxes for 50 s, no phrase fitting): the same advice again.
+  if (last_direction_ && blocked_.on && t - blocked_.since >= p_.blocked_again_s - 1e-9 && maySay(*last_direction_, t)) {
+    advised_ = last_direction_;
+    comfort_.reset();
+    return say(*last_direction_, v, blocked_.since);
   }
   // Fig 6.15: the person asks too much of the arm while nothing repels the platform. One such
   // phrase at a time: the others wait until its condition has ended.

@@ -60,6 +60,33 @@ TEST(SpeechRules, Eq6_28MoveLeftAndItsRepeatWhileItHolds) {
   EXPECT_NEAR(s[1].t - s[0].t, p.repeat_s, kDt + 1e-9);
 }
 
+// After "proceed" the way blocked again (L2 high, F2 strong, phi1 anywhere) for blocked_again_s:
+// the last direction advice again (mobile_fig6_17_short_side_step); never without one before.
+TEST(SpeechRules, BlockedAgainAfterProceedRepeatsTheLastDirection) {
+  SpeechRuleParams p;
+  SpeechRules r(p);
+  double t = 0;
+  auto s = hold(r, t, 1, 205, 695, 300);
+  ASSERT_EQ(s.size(), 1u);
+  EXPECT_EQ(s[0].phrase, Phrase::MoveLeft);
+  s = hold(r, t, 3, 150, 650, 10);
+  ASSERT_EQ(s.size(), 1u);
+  EXPECT_EQ(s[0].phrase, Phrase::Proceed);
+  // Blocked straight ahead (phi1 150: neither Eq 6.27 nor 6.28) but for less than blocked_again_s: nothing.
+  EXPECT_TRUE(hold(r, t, p.blocked_again_s - 0.1, 150, 695, 300).empty());
+  EXPECT_TRUE(hold(r, t, 1, 150, 650, 10).empty());
+  t += 10;  // past repeat_s since "Move to my left"
+  const double began = t;
+  s = hold(r, t, p.blocked_again_s + 0.5, 150, 695, 300);
+  ASSERT_EQ(s.size(), 1u);
+  EXPECT_EQ(s[0].phrase, Phrase::MoveLeft);
+  EXPECT_NEAR(s[0].t - began, p.blocked_again_s, kDt + 1e-9);
+  EXPECT_EQ(r.advised(), Phrase::MoveLeft);
+  // A fresh walk (no reading in between: every condition starts again) has no last direction.
+  EXPECT_TRUE(r.step({t, NAN, NAN, NAN, false}) == std::nullopt);
+  EXPECT_TRUE(hold(r, t, 5, 150, 695, 300).empty());
+}
+
 TEST(SpeechRules, AOneScanConditionSaysNothing) {
   SpeechRules r({});
   double t = 0;
@@ -201,6 +228,11 @@ TEST(SpeechRuleParams, Validate) {
   p.l2_high_mm = 500;
   ASSERT_EQ(p.validate().size(), 1u);
   EXPECT_EQ(p.validate()[0].key, "l2_low_mm");
+  p = {};
+  p.blocked_again_s = 0.1;  // under confirm_s
+  ASSERT_EQ(p.validate().size(), 1u);
+  EXPECT_EQ(p.validate()[0].key, "blocked_again_s");
+  EXPECT_EQ(p.validate()[0].message, "expected in [confirm_s, 60], got 0.1");
 }
 
 TEST(SpeechRules, RuleNamesRoundTrip) {

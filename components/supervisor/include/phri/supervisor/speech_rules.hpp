@@ -46,8 +46,8 @@ class SpeechRules {
 
   SpeechRuleParams p_;
   Latch phi1_low_, phi1_high_, l2_low_, l2_high_, f2_strong_, f2_quiet_;
-  Latch right_, left_, pull_, push_, fast_, clear_;
-  std::optional<Phrase> advised_, comfort_;
+  Latch right_, left_, pull_, push_, fast_, clear_, blocked_;
+  std::optional<Phrase> advised_, comfort_, last_direction_;  // last_direction_: the last direction advice on this walk
   std::array<double, kPhraseCount> last_said_{};
   double last_any_ = -1e9;
 };
