@@ -1,12 +1,13 @@
 # Regression: Fig 6.17 with a person who steps aside 750 mm on "Move to my left" (max_side_mm) and
 # then walks on (a side step 300 mm short of the shipped run's, as a live run's premature
 # "proceed" left it). Before the speech rules' blocked_again_s the robot stood before the boxes
-# to the end with no advice fitting (L2 at 696 mm, F2 400-700); now the way still blocked 2 s
-# after "proceed" repeats "Move to my left", the person steps again and the robot passes.
+# to the end with no advice fitting (L2 at 696 mm, F2 400-700, phi1 mid-range); now the way still
+# blocked 2 s on repeats "Move to my left", the person (done stepping) steps again and the robot
+# passes.
 name: mobile_fig6_17_short_side_step
 description: >
-  Fig 6.17's transport, the person stepping aside only 750 mm when told "Move to my left": after
-  "proceed" the platform is blocked again by the boxes and the robot repeats the advice; the
+  Fig 6.17's transport, the person stepping aside only 750 mm when told "Move to my left": the
+  platform is still blocked by the boxes and the robot repeats the advice; the
   person steps on, the robot passes, and the task ends with the load at its destination.
 robot: ../robots/aros.yaml
 dt_s: 0.01
@@ -52,6 +53,6 @@ expect:
   platform_collisions: {max: 0}
   # The advice twice (the second after the way was blocked again), and the load delivered.
   said_move_left: {min: 2}
-  said_proceed: {min: 2}
+  said_proceed: {min: 1}
   said_move_right: {max: 0}
   object_to_destination_mm: {max: 100}

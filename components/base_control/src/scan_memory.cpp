@@ -83,10 +83,28 @@ void ScanMemory::unseen(const Ranges& scan, double now_s, const DeadReckoning& p
       const double rx = origin_x_ + (ix + 0.5) * p_.cell_mm - pose.x_mm, ry = origin_y_ + (iy + 0.5) * p_.cell_mm - pose.y_mm;
       const double x = c * rx + s * ry, y = -s * rx + c * ry;
       if (x * x + y * y > r2) continue;
-      if (field && inView(x - scan.mount[0], y - scan.mount[1])) continue;  // in view: the scan itself says
+      if (field && inView(x - scan.mount[0], y - scan.mount[1])) {
+        // In view: the scan itself says; and a beam that passes the cell shows it free (a box
+        // stays until seen gone: 30 s of standing beside one had forgotten it behind, and the
+        // platform backed into it).
+        if (seenThrough(scan, x, y)) cell(ix, iy) = kNever;
+        continue;
+      }
       unseen_.push_back({x, y, 0, 0});
       unseen_odo_.push_back({origin_x_ + (ix + 0.5) * p_.cell_mm, origin_y_ + (iy + 0.5) * p_.cell_mm, 0, 0});
     }
+}
+
+bool ScanMemory::seenThrough(const Ranges& scan, double x, double y) const {
+  const double lx = x - scan.mount[0], ly = y - scan.mount[1];
+  const double a = std::atan2(ly, lx) - scan.mount[2];
+  const double wrapped = std::remainder(a - scan.angle_min_rad, 2 * M_PI);
+  const double k = (wrapped < 0 ? wrapped + 2 * M_PI : wrapped) / scan.angle_increment_rad;
+  const long b = std::lround(k);
+  if (!(scan.angle_increment_rad > 0) || b < 0 || b >= scan.count) return false;
+  const double r = scan.ranges_mm[b];
+  if (std::isnan(r) || r <= 0) return false;  // no meaning: it shows nothing
+  return r > std::hypot(lx, ly) + p_.cell_mm;  // +inf (no return within range) too
 }
 
 const std::vector<MovingPoint>& ScanMemory::unseenAt(const DeadReckoning& pose) {

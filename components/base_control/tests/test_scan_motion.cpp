@@ -189,6 +189,45 @@ TEST(ScanMemory, AWallThePlatformTurnedAwayFromStillStopsItBackingUp) {
   EXPECT_TRUE(mem.unseen().empty());
 }
 
+// Standing 40 s with the wall behind (past the 30 s the memory kept before) keeps it: offline a
+// platform stood 40 s beside a box's end facing away and then backed 142 mm into it
+// (mobile_fig6_17_reverse_into_unseen_box). Only beams that pass its place clear it.
+TEST(ScanMemory, AWallBehindIsKeptUntilABeamPassesItsPlace) {
+  World w;
+  w.wall_y = 800;
+  ScanMemoryParams p;
+  ScanMemory mem(p);
+  DeadReckoning pose;
+  pose.yaw_rad = M_PI / 2;
+  BeamTable beams;
+  Ranges s;
+  double t = 0;
+  const auto turnHalfRound = [&] {
+    for (int k = 0; k < 40; ++k, t += 0.1) {
+      for (int i = 0; i < 5; ++i) pose.move(0, 0, M_PI / 4, 0.02);
+      s = w.scan(pose, static_cast<std::uint64_t>(1000 * t + 1));
+      beams.update(s);
+      mem.add(s, &beams, t, pose);
+      mem.unseen(s, t, pose);
+    }
+  };
+  turnHalfRound();  // the wall behind
+  const std::size_t behind = mem.unseen().size();
+  ASSERT_GT(behind, 10u);
+  mem.unseen(s, t + 40, pose);
+  EXPECT_EQ(mem.unseen().size(), behind) << "40 s of standing forget nothing";
+  // Turned round again with the wall still there: seen, kept; turned away: behind again.
+  t += 40;
+  turnHalfRound();
+  turnHalfRound();
+  EXPECT_GT(mem.unseen().size(), 10u);
+  // The wall gone: a half turn sweeps the beams over its place, which is then free.
+  w.wall_y = std::numeric_limits<double>::infinity();
+  turnHalfRound();
+  turnHalfRound();
+  EXPECT_TRUE(mem.unseen().empty()) << mem.unseen().size() << " cells still remembered";
+}
+
 }  // namespace
 
 // A wall beside the platform within its margin (340 mm from the centre: radius 300, margin 60;

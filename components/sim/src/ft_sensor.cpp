@@ -130,8 +130,9 @@ void Person::hear(Heard h, double t) {
     if (begin_at_ && !end_at_) end_at_ = t + react;
     return;
   }
-  // A repeat of the advice they are following changes nothing; a new one starts a new side step.
-  if (begin_at_ && !end_at_ && pending_ == h) return;
+  // A repeat of the advice they are still stepping for changes nothing; a new one, or a repeat
+  // once they have stepped max_side_mm, starts a new side step.
+  if (begin_at_ && !end_at_ && pending_ == h && stepped_ < spec_.reacts_to_advice->max_side_mm) return;
   pending_ = h;
   begin_at_ = t + react;
   end_at_.reset();

@@ -102,6 +102,28 @@ TEST(Person, MoveLeftBackwardsAtMostMaxSideAndWaitsForTheRobot) {
   EXPECT_EQ(p.velocity(), Vector3d::Zero());
 }
 
+// Told again once they have stepped max_side_mm (the robot still blocked, docs/supervisor.md):
+// they step again, as far; a repeat while still stepping changes nothing (above).
+TEST(Person, ARepeatAfterTheFullSideStepStartsAnother) {
+  HumanSpec h = straightWalk();
+  h.start_s = 0;
+  AdviceReaction r;
+  r.reaction_s = 0;
+  r.side_speed_mm_s = 500;
+  r.max_side_mm = 300;
+  h.reacts_to_advice = r;
+  Person p(h, Vector3d::Zero());
+  double t = 0;
+  p.step(0, Vector3d::Zero());
+  p.hear(Heard::MoveLeft, 0);
+  for (; t < 2; t += 0.01) p.step(t, p.hand());
+  EXPECT_NEAR(p.sideOffsetMm(), 300, 1e-9);
+  p.hear(Heard::MoveLeft, t);
+  for (; t < 4; t += 0.01) p.step(t, p.hand());
+  EXPECT_NEAR(p.sideOffsetMm(), 600, 1e-9);
+  EXPECT_NEAR(p.hand().y(), 600, 1e-9);
+}
+
 TEST(AdviceReaction, Validate) {
   AdviceReaction r;
   EXPECT_TRUE(r.validate().empty());

@@ -58,18 +58,20 @@ std::optional<Utterance> SpeechRules::step(const VesReading& v) {
     comfort_.reset();
     return say(ph, v, latch->since);
   }
+  // The way still blocked (L2 high, F2 strong, phi1 anywhere) blocked_again_s after the person was
+  // told a direction, or again after "proceed" (they walked on before it was clear: live, a side
+  // step 300 mm short left the platform before the boxes for 50 s, no phrase fitting): the same
+  // advice again, at most every repeat_s.
+  if (last_direction_ && blocked_.on && t - blocked_.since >= p_.blocked_again_s - 1e-9 && maySay(*last_direction_, t)) {
+    advised_ = last_direction_;
+    comfort_.reset();
+    return say(*last_direction_, v, blocked_.since);
+  }
   // "When the repulsive force becomes weak enough, the robot tells the human to proceed as he wishes."
   if (advised_) {
     if (!confirmed(f2_quiet_, t) || t - last_any_ < p_.min_gap_s - 1e-9) return std::nullopt;
     advised_.reset();
     return say(Phrase::Proceed, v, f2_quiet_.since);
-  }
-  // Told to proceed, the person walked on before the way was clear (live, a side step 300 mm short
-  // left the platform before the boxes for 50 s, no phrase fitting): the same advice again.
-  if (last_direction_ && blocked_.on && t - blocked_.since >= p_.blocked_again_s - 1e-9 && maySay(*last_direction_, t)) {
-    advised_ = last_direction_;
-    comfort_.reset();
-    return say(*last_direction_, v, blocked_.since);
   }
   // Fig 6.15: the person asks too much of the arm while nothing repels the platform. One such
   // phrase at a time: the others wait until its condition has ended.

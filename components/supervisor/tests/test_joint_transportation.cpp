@@ -20,6 +20,7 @@ double dist(const Point3& a, const Point3& b) { return std::hypot(a[0] - b[0], a
 struct Loop {
   double dt = 0.02, capture_mm = 25;
   Point3 hand{500, -400, -300}, handle{560, -450, -420};
+  double reach_mm = 1e9;  // the hand stays within this of the arm's base
   double fingers = 1;  // 0 open .. 1 closed
   int moving = 0;
   bool grasped = false;
@@ -47,6 +48,8 @@ struct Loop {
     for (double t = 0; t < seconds; t += dt) {
       if (mode == ArmOrder::TargetTracking && target)
         for (int k = 0; k < 3; ++k) hand[k] += std::clamp(2.0 * ((*target)[k] - hand[k]), -150.0, 150.0) * dt;
+      if (const double n = std::hypot(hand[0], hand[1], hand[2]); n > reach_mm)
+        for (int k = 0; k < 3; ++k) hand[k] *= reach_mm / n;
       if (mode == ArmOrder::HandVelocity && person_z && !std::isnan(person_z(t))) hand[2] += std::clamp(5.0 * (person_z(t) - hand[2]), -100.0, 100.0) * dt;
       if (moving != 0) {
         fingers = std::clamp(fingers + moving * dt / 0.5, 0.0, 1.0);
@@ -196,6 +199,20 @@ TEST(JointTransportation, AHandleTheHandHidesIsApproachedWhereTheLookSawIt) {
   const TransportOutput o = l.run({}, 60);
   ASSERT_EQ(o.step, TransportStep::Done) << o.detail;
   EXPECT_EQ(l.orders.front(), GripperOrder::Open);
+}
+
+// A handle beyond the arm's reach (the person stood too far from the object): the approach ends
+// after approach_timeout_s with the distance said, the arm held, not at the task's timeout.
+TEST(JointTransportation, AHandleOutOfTheArmsReachFailsTheApproach) {
+  Loop l;
+  l.person_z = [](double t) { return t < 5 ? -300.0 : -450.0; };
+  l.reach_mm = 800;  // the handle is 835 mm from the base
+  const TransportOutput o = l.run({}, 60);
+  ASSERT_EQ(o.step, TransportStep::Failed);
+  EXPECT_EQ(o.detail.rfind("the hand did not reach the handle within 15 s: it stays ", 0), 0u) << o.detail;
+  EXPECT_NE(o.detail.find(" from it (tolerance 20.0 mm), out of the arm's reach"), std::string::npos) << o.detail;
+  EXPECT_EQ(o.mode, ArmOrder::Hold);
+  EXPECT_LT(o.detail.size(), 200u);
 }
 
 TEST(JointTransportation, NoHandleSeenAfterArrivingFails) {

@@ -61,7 +61,7 @@ TEST(SpeechRules, Eq6_28MoveLeftAndItsRepeatWhileItHolds) {
 }
 
 // After "proceed" the way blocked again (L2 high, F2 strong, phi1 anywhere) for blocked_again_s:
-// the last direction advice again (mobile_fig6_17_short_side_step); never without one before.
+// the last direction advice again; never without one before on this walk.
 TEST(SpeechRules, BlockedAgainAfterProceedRepeatsTheLastDirection) {
   SpeechRuleParams p;
   SpeechRules r(p);
@@ -85,6 +85,21 @@ TEST(SpeechRules, BlockedAgainAfterProceedRepeatsTheLastDirection) {
   // A fresh walk (no reading in between: every condition starts again) has no last direction.
   EXPECT_TRUE(r.step({t, NAN, NAN, NAN, false}) == std::nullopt);
   EXPECT_TRUE(hold(r, t, 5, 150, 695, 300).empty());
+}
+
+// Told a direction, the person stepped and the way is still blocked with phi1 mid-range (Eq 6.28
+// no longer holds, no "proceed": F2 strong): the advice again once repeat_s has passed.
+TEST(SpeechRules, StillBlockedAfterTheAdviceRepeatsIt) {
+  SpeechRuleParams p;
+  SpeechRules r(p);
+  double t = 0;
+  auto s = hold(r, t, 1, 205, 695, 300);
+  ASSERT_EQ(s.size(), 1u);
+  const double said = s[0].t;
+  s = hold(r, t, 12, 150, 695, 300);
+  ASSERT_EQ(s.size(), 1u);
+  EXPECT_EQ(s[0].phrase, Phrase::MoveLeft);
+  EXPECT_NEAR(s[0].t - said, p.repeat_s, kDt + 1e-9);
 }
 
 TEST(SpeechRules, AOneScanConditionSaysNothing) {

@@ -1,5 +1,6 @@
 // What the laser saw around the platform, kept for a while in a rolling grid in the dead-reckoned
-// frame, for the directions it cannot see now: a 240-degree scanner is blind behind, and a platform
+// frame, for the directions it cannot see now (until a beam passes the cell again, or keep_s):
+// a 240-degree scanner is blind behind, and a platform
 // backing up (the VES restoring the arm's posture, Fig 6.7) must brake for the wall it passed, not
 // only for what is in view. Inside the field of view the current scan is what counts. What walked
 // into the blind zone unseen is not known: the guard also caps reversing (max_reverse_mm_s).
@@ -28,6 +29,8 @@ class ScanMemory {
 
  private:
   void recentre(double x_mm, double y_mm);
+  // The scan's beam toward (x, y) (platform frame) returns beyond it: the cell is free now.
+  bool seenThrough(const Ranges& scan, double x_mm, double y_mm) const;
   float& cell(int ix, int iy) { return seen_[static_cast<std::size_t>(iy * side_ + ix)]; }
 
   ScanMemoryParams p_;

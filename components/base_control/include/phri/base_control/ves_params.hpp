@@ -54,7 +54,7 @@ struct ScanMotionParams {
 struct ScanMemoryParams {
   bool enabled = true;
   double range_mm = 1500;   // cells nearer than this to the platform count
-  double keep_s = 30;       // for this long after they were last seen
+  double keep_s = 300;      // for at most this long after they were last seen (a beam through a cell clears it at once)
   double cell_mm = 50;      // the grid's resolution
   template <class A>
   void fields(A& a);

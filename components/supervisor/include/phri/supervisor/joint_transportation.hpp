@@ -11,7 +11,8 @@
 // look     the handle seen (fresh) for look_s and within reach_mm of the hand; its position is then
 //          the mean of what was seen over look_s, kept from here on: the object rests until
 //          grasped, and the hand coming to it hides it from the cameras (look, then reach);
-// open     the hand opens; approach: the hand within tolerance_mm of the handle for confirm_s;
+// open     the hand opens; approach: the hand within tolerance_mm of the handle for confirm_s
+//          (not by approach_timeout_s: fail, the handle out of the arm's reach);
 // close    the fingers stall on the handle (the grasp); they close on nothing or time out: fail;
 // zero     the object weighs on the wrist sensor: its bias is re-zeroed so the load does not read
 //          as a pull (the force sensing's status says when);
@@ -47,6 +48,7 @@ struct JointTransportationParams {
   double tolerance_mm = 20;
   double confirm_s = 0.2;
   double close_timeout_s = 2.5;
+  double approach_timeout_s = 15;  // the hand not within tolerance_mm of the handle by then: out of reach
   double zero_timeout_s = 3;
   double lift_mm = 100;
   double goal_tolerance_mm = 15;
