@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=RelWithDebInfo
 
-.PHONY: drivers-live fuzz vcan-vm reproduce npm-test-deps fault-matrix estop-campaign soak-live all deps build test demo bench soak-base-stall soak-arm-stall campaigns perception-campaign clean
+.PHONY: drivers-live transport-live fuzz vcan-vm reproduce npm-test-deps fault-matrix estop-campaign soak-live all deps build test demo bench soak-base-stall soak-arm-stall campaigns perception-campaign clean
 
 all: build
 
@@ -67,6 +67,11 @@ estop-campaign: build
 drivers-live: build
 	$(BUILD)/bin/integration_tests --gtest_filter='DriversLive.*:DriversLiveAlone.*' --gtest_repeat=5 2>&1 | tee $(BUILD)/drivers-live.log | \
 	  grep -E '^(through|RETRY|\[  FAILED|\[       OK)'; ! grep -q '^\[  FAILED' $(BUILD)/drivers-live.log
+
+# The joint transportation live with the handle seen by phri-perception, 5 runs (docs/supervisor.md).
+transport-live: build
+	$(BUILD)/bin/integration_tests --gtest_filter='LiveTransportImages.*' --gtest_repeat=5 2>&1 | tee $(BUILD)/transport-live.log | \
+	  grep -E '^(live Fig|RETRY|\[  FAILED|\[       OK)'; ! grep -q '^\[  FAILED' $(BUILD)/transport-live.log
 
 # Live soaks of the demo (docs/live-timing.md): 20 runs of 60 s with each step trigger.
 soak-live: build

@@ -17,5 +17,7 @@ add_dependencies(integration_tests phri phri-arm-control phri-sim phri-base-cont
 # repeats the passage through the laser's, the F/T sensor's, the wheels' and the arm's drivers and
 # the grasp through the hand's driver 5 times each, and the runs through one driver alone
 # (DriversLiveAlone: the laser's, the arm's; in ctest the passage through every driver covers both).
-gtest_discover_tests(integration_tests TEST_FILTER "-LiveSoak.*:*/FaultMatrix.*:EstopCampaign.*:DriversLiveAlone.*"
+# The transport with the handle seen through images (LiveTransportImages) runs in `make
+# transport-live`, 5 times; ctest has the transport from the ground truth.
+gtest_discover_tests(integration_tests TEST_FILTER "-LiveSoak.*:*/FaultMatrix.*:EstopCampaign.*:DriversLiveAlone.*:LiveTransportImages.*"
                      PROPERTIES LABELS integration RUN_SERIAL TRUE DISCOVERY_TIMEOUT 30)

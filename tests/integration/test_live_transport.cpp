@@ -18,15 +18,12 @@
 
 namespace {
 using namespace phri::testing;
-}
 
-TEST(LiveTransport, Fig6_17TheWholeSequenceToTheRelease) {
-  const std::string out = testing::TempDir() + "phri_live_transport";
+// The whole Fig 6.17 sequence live, judged by the ground truth.
+void checkTransport(const std::string& test, const std::string& scenario, const std::string& out, int domain) {
   std::filesystem::remove_all(out);
   std::string log;
-  const auto m = phriRunWithStallRetry(
-      "LiveTransport", std::string(PHRI_SOURCE_DIR) + "/config/scenarios/mobile_fig6_17_joint_transportation.yaml", out,
-      testDomain(104), log);
+  const auto m = phriRunWithStallRetry(test, std::string(PHRI_SOURCE_DIR) + "/config/scenarios/" + scenario, out, domain, log);
   ASSERT_FALSE(m.is_null()) << log;
   ASSERT_TRUE(m["task_state"].is_string()) << log;
   EXPECT_EQ(m["task_state"].get<std::string>(), "succeeded") << m["task_detail"] << "\n" << log;
@@ -62,4 +59,17 @@ TEST(LiveTransport, Fig6_17TheWholeSequenceToTheRelease) {
               "proceed %d; platform clearance min %.0f mm\n",
               m["object_lifted_s"].get<double>(), m["object_released_s"].get<double>(), m["object_to_destination_mm"].get<double>(),
               m["said_move_left"].get<int>(), m["said_proceed"].get<int>(), m["min_platform_clearance_mm"].get<double>());
+}
+}  // namespace
+
+// The handle from the ground truth (make test).
+TEST(LiveTransport, Fig6_17TheWholeSequenceToTheRelease) {
+  checkTransport("LiveTransport", "mobile_fig6_17_joint_transportation.yaml", testing::TempDir() + "phri_live_transport", testDomain(104));
+}
+
+// The handle seen by phri-perception in the simulator's stereo images (make transport-live, not in
+// make test: docs/supervisor.md gives its record).
+TEST(LiveTransportImages, Fig6_17TheHandleSeenThroughImages) {
+  checkTransport("LiveTransportImages", "live_fig6_17_transport_images.yaml", testing::TempDir() + "phri_live_transport_images",
+                 testDomain(105));
 }

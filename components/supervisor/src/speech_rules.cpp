@@ -59,9 +59,9 @@ std::optional<Utterance> SpeechRules::step(const VesReading& v) {
     return say(ph, v, latch->since);
   }
   // The way still blocked (L2 high, F2 strong, phi1 anywhere) blocked_again_s after the person was
-  // told a direction, or again after "proceed" (they walked on before it was clear: live, a side
-  // step 300 mm short left the platform before the boxes for 50 s, no phrase fitting): the same
-  // advice again, at most every repeat_s.
+  // told a direction, or again after "proceed" (offline, a person who stepped 600-750 mm aside left
+  // the platform before the boxes to the end with no phrase fitting): the same advice again, at
+  // most every repeat_s.
   if (last_direction_ && blocked_.on && t - blocked_.since >= p_.blocked_again_s - 1e-9 && maySay(*last_direction_, t)) {
     advised_ = last_direction_;
     comfort_.reset();
