@@ -57,8 +57,9 @@ struct SpeechRuleParams {
   double min_interval_s = 6;    // the same phrase is not said again sooner
   double min_gap_s = 2;         // nor any phrase but an urgent one sooner after the last
   double repeat_s = 8;          // a direction advice is repeated while its condition holds
-  // After "proceed", L2 high and F2 strong again this long (the way still blocked, phi1 anywhere):
-  // the last direction advice again (the person had not stepped far enough). Not in the thesis.
+  // After a direction advice (told to step, or since "proceed"), L2 high and F2 strong this long
+  // (the way still blocked, phi1 anywhere): that advice again, at most every repeat_s (the person
+  // had not stepped far enough). Not in the thesis.
   double blocked_again_s = 2;
   template <class A>
   void fields(A& a);  // the one field list: read, write and list (config::Reader, Writer, Lister)
