@@ -18,6 +18,10 @@ platform:
     start_s: 1
     stiffness_n_mm: 0.3
     damping_n_s_mm: 0.02
+    # After a reset the arm holds until the task is started again (seconds of CLI calls): the
+    # person waits for the robot instead of walking off and letting go of its hand (without this,
+    # from the second trial of a run on the person had gone and the robot stood still at the raise).
+    reacts_to_advice: {wait_lag_mm: 300}
   admittance: {gain_mm_s_per_n: 15, max_speed_mm_s: 400, time_constant_s: 0.1}
 expect:
   platform_collisions: {max: 0}
