@@ -1,5 +1,7 @@
 #include "phri/supervisor/joint_transportation.hpp"
 
+#include "phri/core/config.hpp"
+
 #include <cmath>
 #include <cstdio>
 
@@ -168,10 +170,8 @@ const TransportOutput& JointTransportation::step(const TransportInput& in) {
       // The arm stretched as far as it goes short of the handle (a person who stood too far from
       // the object left it there, offline): no waiting for the task's timeout in silence.
       if (out_.step == TransportStep::Approach && t - step_since_s_ > p_.approach_timeout_s) {
-        char in_s[32];
-        std::snprintf(in_s, sizeof in_s, "%g s", p_.approach_timeout_s);
-        fail(t, std::string("the hand did not reach the handle within ") + in_s + ": it stays " + formatMm(e) + " from it (tolerance " +
-                    formatMm(p_.tolerance_mm) + "), out of the arm's reach");
+        fail(t, "the hand did not reach the handle within " + config::formatNumber(p_.approach_timeout_s) + " s: it stays " + formatMm(e) +
+                    " from it (tolerance " + formatMm(p_.tolerance_mm) + "), out of the arm's reach");
         return out_;
       }
       break;
