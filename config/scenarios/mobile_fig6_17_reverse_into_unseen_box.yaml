@@ -3,7 +3,7 @@
 # was behind), then backed up into it: 142 mm deep, at 69 mm/s. The scan memory had forgotten the
 # box after keep_s (30 s) though nothing had shown it gone; now a remembered cell is cleared only
 # when a beam passes it (or after keep_s, 300 s). The speech rules' repeat of the advice when
-# blocked (blocked_again_s) is off here: with it the person steps again and the platform never
+# blocked (blocked_again_s, blocked_beside_s) is off here: with it the person steps again and the platform never
 # stands there (it passes, and the task fails at the handle, out of the arm's reach from where the
 # person stands); so the task is not expected to end, only no contact. With keep_s 30 this file
 # still ends 21 mm inside the box.
@@ -46,8 +46,8 @@ platform:
   # Eq 6.28's phi_1,high 4 deg inside the VES's near-limit 200 deg: the VES holds phi1 within 2.3 deg
   # of 200 in every Fig 6.14 variant tried, so at 200 the condition lasts 0.3-0.55 s and a live run
   # said "Move to my left" in one try of two; at 196 it lasts 1.4 s (docs/supervisor.md).
-  # The repeat of the advice when blocked (blocked_again_s) off: the stand beside the box it backed into.
-  speech: {phi1_high_deg: 196, blocked_again_s: 60}
+  # The repeat of the advice when blocked (blocked_again_s, blocked_beside_s) off: the stand beside the box it backed into.
+  speech: {phi1_high_deg: 196, blocked_again_s: 60, blocked_beside_s: 120}
   supervisor_task: {task: joint_transportation, parameters: {}}
   pass_x_mm: 2400
 grasp: {object_diameter_mm: 40, object_mass_kg: 2, capture_mm: 25}

@@ -50,9 +50,9 @@ TEST(LiveSpeech, Fig6_13AdviceIsSaidHeardAndFollowed) {
   std::vector<std::string> cells;
   std::stringstream ss(first);
   for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
-  ASSERT_GE(cells.size(), 10u) << first;
-  EXPECT_GE(std::stod(cells[7]), 0.3 - 1e-6) << first;  // condition_held_s
-  EXPECT_GT(std::filesystem::file_size(out + "/speech/" + cells[9]), 10000u) << cells[9];
+  ASSERT_GE(cells.size(), 11u) << first;
+  EXPECT_GE(std::stod(cells[8]), 0.3 - 1e-6) << first;  // condition_held_s
+  EXPECT_GT(std::filesystem::file_size(out + "/speech/" + cells[10]), 10000u) << cells[10];
   // The person heard it: they left their path (which never goes below y = -333 mm) to the right.
   std::ifstream gt(out + "/recording/ground_truth.csv");
   std::string row;

@@ -24,7 +24,7 @@ const BeamTable& BeamTable::update(const Ranges& scan) {
   return *this;
 }
 
-Repulsion repulsion(const DsParams& p, double L_SB, const Ranges& scan, const BeamTable* table) {
+Repulsion repulsion(const DsParams& p, double L_SB, const Ranges& scan, const BeamTable* table, double way_rad) {
   Repulsion out;
   if (scan.count <= 0 || !scan.ranges_mm) return out;
   const int sectors = std::min(p.sectors, scan.count);
@@ -56,6 +56,7 @@ Repulsion repulsion(const DsParams& p, double L_SB, const Ranges& scan, const Be
     const double push = p.kappa * std::exp(-d / p.d_mm);
     out.f2 += push * std::cos(theta);  // Eq 6.26, positive = pushed back (see docs/thesis-notes.md)
     out.fy -= push * std::sin(theta);  // Eq 6.29, y
+    if (std::isfinite(way_rad)) out.f_way += push * std::cos(theta - way_rad);  // phri's: against the way to the hand
   }
   return out;
 }

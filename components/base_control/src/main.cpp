@@ -223,7 +223,7 @@ class BaseControlComponent : public Component {
     st_.phi1_rad(s.phi1), st_.phi1_rate_rad_s(s.phi1_rate), st_.phi1_steady_rad(s.phi1_steady);
     st_.l2_mm(s.l2), st_.l2_rate_mm_s(s.l2_rate), st_.l2_steady_mm(s.l2_steady);
     st_.phi3_rad(s.phi3), st_.phi3_rate_rad_s(s.phi3_rate), st_.phi3_steady_rad(s.phi3_steady);
-    st_.m1(s.m1), st_.f2(s.f2);
+    st_.m1(s.m1), st_.f2(s.f2), st_.f_way(s.f_way);
     st_.near_limits(s.near_limits);
     st_.advice(s.advice == base::Advice::MoveRight  ? phri::msg::VES_ADVICE_MOVE_RIGHT
                : s.advice == base::Advice::MoveLeft ? phri::msg::VES_ADVICE_MOVE_LEFT

@@ -117,10 +117,11 @@ const BaseCommand& VesController::step(const ArmPoints& arm, const Ranges& scan,
     state_.phi1 = phi1, state_.l2 = l2, state_.phi3 = phi3;
   } else {
     cmd_.stopped = false;
-    const Repulsion rep = repulsion(p_.ds, L_SB, scan, &beams_);
+    const Repulsion rep = repulsion(p_.ds, L_SB, scan, &beams_, std::atan2(arm.hand.y(), arm.hand.x()));
     state_.invalid_ranges = rep.invalid;
     state_.m1 = p_.holonomic() ? 0.0 : rep.m1;  // Eq 6.31: no moment on a holonomic platform
     state_.f2 = rep.f2;
+    state_.f_way = rep.f_way;
     state_.f_lateral = rep.fy;
     state_.phi1 = phi1, state_.l2 = l2, state_.phi3 = phi3;
     state_.phi1_rate = vesSpringStep(p_.phi1, phi1, state_.m1, s1_.rate, dt, state_.phi1_steady);

@@ -6,7 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <random>
 #include <vector>
@@ -59,6 +61,36 @@ TEST(Repulsion, SignsAndTheShoulderSideAsymmetry) {
   EXPECT_LT(left.fy, 0);   // Eq 6.29: pushed to the right
   EXPECT_GT(std::abs(right.m1), std::abs(left.m1));  // Eq 6.25: the shoulder side reaches further
   EXPECT_GT(at(0, 400).f2, ahead.f2);  // nearer pushes harder
+}
+
+// The force against the way to the hand (phri's f_way): F2's pushes projected on the hand's direction.
+// The live transport's standstill: the platform at (1683, 656) mm, yaw 1.80 rad, beside the boxes'
+// left part (x 2250-2350, y 550-1050, their end behind its side), the hand beyond them at (2792,
+// 1035). Along the heading F2 is negative; against the way to the hand the boxes push hard.
+TEST(Repulsion, AgainstTheWayToTheHandSeesABlockBesideOrBehind) {
+  DsParams p;
+  const double px = 1683, py = 656, yaw = 1.80;
+  const std::vector<std::array<double, 4>> faces{{2250, 550, 2250, 1050}, {2250, 550, 2350, 550}, {2250, 1050, 2350, 1050}};
+  Scan s;
+  for (std::size_t b = 0; b < s.r.size(); ++b) {
+    const double a = yaw + s.a0 + static_cast<double>(b) * s.inc, dx = std::cos(a), dy = std::sin(a);
+    for (const auto& f : faces) {  // ray against segment
+      const double ex = f[2] - f[0], ey = f[3] - f[1], den = dx * ey - dy * ex;
+      if (std::abs(den) < 1e-12) continue;
+      const double r = ((f[0] - px) * ey - (f[1] - py) * ex) / den, u = ((f[0] - px) * dy - (f[1] - py) * dx) / den;
+      if (r > 0 && u >= 0 && u <= 1 && r < s.r[b]) s.r[b] = static_cast<float>(r);
+    }
+  }
+  const double hx = 2792 - px, hy = 1035 - py;
+  const double way = std::atan2(-std::sin(yaw) * hx + std::cos(yaw) * hy, std::cos(yaw) * hx + std::sin(yaw) * hy);
+  const Repulsion r = repulsion(p, 340, s.view(), nullptr, way);
+  EXPECT_LT(r.f2, 0);  // the boxes' end behind the platform's side: "pushed forward"
+  EXPECT_GT(r.f_way, 150);  // over f2_high: blocked
+  // Along the heading it is F2; with no direction it is 0.
+  EXPECT_NEAR(repulsion(p, 340, s.view(), nullptr, 0.0).f_way, r.f2, 1e-9 * std::abs(r.f2));
+  EXPECT_EQ(repulsion(p, 340, s.view()).f_way, 0.0);
+  EXPECT_EQ(repulsion(p, 340, s.view()).f2, r.f2);
+  std::printf("beside the boxes: F2 %.1f, against the way to the hand %.1f\n", r.f2, r.f_way);
 }
 
 TEST(Repulsion, BadRangesAreHandledAsDocumented) {

@@ -275,10 +275,10 @@ void LiveRecorder::finish(const LivePlan& plan, const kin::ChainModel& model, co
   fcsv.commit();
   if (ves_reader_) {
     AtomicOfstream vcsv((rec / "ves_state.csv").string());
-    vcsv << "t_s,phi1_deg,l2_mm,phi3_deg,m1,f2,advice,past_limits,inputs_ready,scan_stale\n";
+    vcsv << "t_s,phi1_deg,l2_mm,phi3_deg,m1,f2,f_way,advice,past_limits,inputs_ready,scan_stale\n";
     for (const auto& [t, v] : ves_)
       vcsv << t << "," << v.phi1_rad() * 180 / M_PI << "," << v.l2_mm() << "," << v.phi3_rad() * 180 / M_PI << "," << v.m1() << ","
-           << v.f2() << "," << static_cast<int>(v.advice()) << "," << v.past_limits() << "," << v.inputs_ready() << ","
+           << v.f2() << "," << v.f_way() << "," << static_cast<int>(v.advice()) << "," << v.past_limits() << "," << v.inputs_ready() << ","
            << v.scan_stale() << "\n";
     vcsv.commit();
   }

@@ -69,7 +69,7 @@ struct SpeechLog {
   void write(const fs::path& out, json& m) {
     std::lock_guard<std::mutex> lock(mutex);
     std::ostringstream csv;
-    csv << "said_wall_s,requested_wall_s,rule,text,phi1_deg,l2_mm,f2,condition_held_s,duration_s,wav_file\n";
+    csv << "said_wall_s,requested_wall_s,rule,text,phi1_deg,l2_mm,f2,f_way,condition_held_s,duration_s,wav_file\n";
     std::map<std::string, int> counts;
     double max_latency = 0;
     for (const auto& u : said) {
@@ -78,7 +78,7 @@ struct SpeechLog {
       const std::string rule = u.rule().c_str();
       ++counts[rule];
       csv << std::fixed << std::setprecision(3) << at << "," << asked << "," << rule << ",\"" << u.text().c_str() << "\","
-          << u.cause().phi1_rad() * 180 / M_PI << "," << u.cause().l2_mm() << "," << u.cause().f2() << ","
+          << u.cause().phi1_rad() * 180 / M_PI << "," << u.cause().l2_mm() << "," << u.cause().f2() << "," << u.cause().f_way() << ","
           << u.cause().condition_s() << "," << u.duration_s() << "," << fs::path(u.wav_file().c_str()).filename().string() << "\n";
     }
     writeFileAtomically((out / "speech.csv").string(), csv.str());

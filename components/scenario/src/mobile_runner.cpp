@@ -229,7 +229,7 @@ class MobileSimulation {
       // The supervisor's speech rules on the VES state; the person hears what is said.
       const base::VesState& vs = ves_.state();
       const bool speaks = !transport || transport->machine.personLeads();  // as phri-supervisor
-      if ((said = rules_.step({t, vs.phi1, vs.l2, vs.f2, speaks && std::isfinite(vs.phi1) && std::isfinite(vs.l2)}))) {
+      if ((said = rules_.step({t, vs.phi1, vs.l2, vs.f2, speaks && std::isfinite(vs.phi1) && std::isfinite(vs.l2), vs.f_way}))) {
         using supervisor::Phrase;
         const Phrase ph = said->phrase;
         const std::optional<sim::Heard> h = ph == Phrase::MoveRight ? std::optional(sim::Heard::MoveRight)
@@ -563,7 +563,7 @@ struct MobileRecording {
     trace << "t_s,platform_x_mm,platform_y_mm,platform_yaw_rad,hand_x_mm,hand_y_mm,hand_z_mm,human_x_mm,human_y_mm,"
              "phi1_rad,l2_mm,phi3_rad,m1,f2,advice,v_mm_s,w_rad_s,clearance_mm,stopped";
     for (std::size_t i = 0; i < qs.size(); ++i) trace << ",q" << i + 1 << "_rad";
-    trace << ",arm_status,clearance_stage\n";
+    trace << ",arm_status,clearance_stage,f_way\n";
   }
 
   void add(int k, double t, const MobileSimulation& s) {
@@ -582,7 +582,7 @@ struct MobileRecording {
             << s.base.twist().vx_mm_s << "," << s.base.twist().wz_rad_s << "," << s.base.clearance() << "," << s.bc.stopped;
     if (trace.is_open()) {
       for (int i = 0; i < s.model.nq(); ++i) trace << "," << s.q[i];
-      trace << "," << arm::toString(s.cmd->status) << "," << arm::toString(s.cmd->clearance) << "\n";
+      trace << "," << arm::toString(s.cmd->status) << "," << arm::toString(s.cmd->clearance) << "," << vst.f_way << "\n";
     }
     ts.push_back(t);
     for (int i = 0; i < s.model.nq(); ++i) {
@@ -633,11 +633,11 @@ ScenarioResult runMobileScenario(const Scenario& sc, const std::string& out_dir)
     if (rec.trace.is_open()) rec.trace.commit();
     // What the robot said (the speech log a live run gets from phri-speech).
     AtomicOfstream speech((fs::path(out_dir) / "speech.csv").string());
-    speech << "t_s,rule,text,phi1_deg,l2_mm,f2,condition_since_s\n";
+    speech << "t_s,rule,text,phi1_deg,l2_mm,f2,f_way,condition_since_s\n";
     const supervisor::PhraseBook phrases;
     for (const auto& u : metrics.utterances)
       speech << u.t_s << "," << supervisor::ruleName(u.phrase) << ",\"" << phrases.text(u.phrase) << "\"," << u.cause.phi1_rad / kDeg << ","
-             << u.cause.l2_mm << "," << u.cause.f2 << "," << u.condition_s << "\n";
+             << u.cause.l2_mm << "," << u.cause.f2 << "," << u.cause.f_way << "," << u.condition_s << "\n";
     speech.commit();
     if (sim.transport) {  // the task's steps (the task_status a live run records)
       AtomicOfstream task((fs::path(out_dir) / "task.csv").string());

@@ -82,6 +82,7 @@ void SpeechRuleParams::fields(A& r) {
   r.optional("min_gap_s", min_gap_s);
   r.optional("repeat_s", repeat_s);
   r.optional("blocked_again_s", blocked_again_s);
+  r.optional("blocked_beside_s", blocked_beside_s);
 }
 
 config::Issues SpeechRuleParams::validate() const {
@@ -99,6 +100,8 @@ config::Issues SpeechRuleParams::validate() const {
   requireThat(is, repeat_s >= min_gap_s, "repeat_s", "expected >= min_gap_s, got " + formatNumber(repeat_s));
   requireThat(is, blocked_again_s >= confirm_s && blocked_again_s <= 60, "blocked_again_s",
               "expected in [confirm_s, 60], got " + formatNumber(blocked_again_s));
+  requireThat(is, blocked_beside_s >= confirm_s && blocked_beside_s <= 120, "blocked_beside_s",
+              "expected in [confirm_s, 120], got " + formatNumber(blocked_beside_s));
   return is;
 }
 

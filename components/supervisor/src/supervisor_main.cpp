@@ -93,7 +93,7 @@ class SupervisorComponent : public Component {
     supervisor::VesReading v;
     v.t_s = now;
     if ((v.valid = fresh(ves_, ves_msg_, params_.ves_timeout_s)))
-      v.phi1_rad = ves_msg_.phi1_rad(), v.l2_mm = ves_msg_.l2_mm(), v.f2 = ves_msg_.f2();
+      v.phi1_rad = ves_msg_.phi1_rad(), v.l2_mm = ves_msg_.l2_mm(), v.f2 = ves_msg_.f2(), v.f_way = ves_msg_.f_way();
     // A guided walk with a duration ends by itself.
     if (tasks_.running() && tasks_.current().task == "guided_walk") {
       const double d = tasks_.current().parameters.at("duration_s");
@@ -438,11 +438,11 @@ class SupervisorComponent : public Component {
     r.priority(static_cast<phri::msg::SpeechPriority>(static_cast<int>(supervisor::priorityOf(ph))));
     r.rule(supervisor::ruleName(ph));
     r.text(params_.phrases.text(ph).substr(0, 256));
-    r.cause().phi1_rad(u.cause.phi1_rad), r.cause().l2_mm(u.cause.l2_mm), r.cause().f2(u.cause.f2);
+    r.cause().phi1_rad(u.cause.phi1_rad), r.cause().l2_mm(u.cause.l2_mm), r.cause().f2(u.cause.f2), r.cause().f_way(u.cause.f_way);
     r.cause().condition_s(u.t_s - u.condition_s);
     speech_.write(r);
-    logger_->info("says \"{}\" ({}; phi1 {:.1f} deg, L2 {:.0f} mm, F2 {:.0f})", params_.phrases.text(ph), supervisor::ruleName(ph),
-                  u.cause.phi1_rad * 180 / M_PI, u.cause.l2_mm, u.cause.f2);
+    logger_->info("says \"{}\" ({}; phi1 {:.1f} deg, L2 {:.0f} mm, F2 {:.0f}, F way {:.0f})", params_.phrases.text(ph),
+                  supervisor::ruleName(ph), u.cause.phi1_rad * 180 / M_PI, u.cause.l2_mm, u.cause.f2, u.cause.f_way);
   }
 
   Logger logger_;

@@ -20,10 +20,11 @@ struct Said {
 };
 
 // Feeds `rules` a constant reading from t0 for `seconds`; returns what it said.
-std::vector<Said> hold(SpeechRules& rules, double& t, double seconds, double phi1_deg, double l2_mm, double f2) {
+// f_way: the repulsion against the way to the hand (0 unless a test sets it).
+std::vector<Said> hold(SpeechRules& rules, double& t, double seconds, double phi1_deg, double l2_mm, double f2, double f_way = 0) {
   std::vector<Said> out;
   for (const double end = t + seconds; t < end - 1e-9; t += kDt)
-    if (auto u = rules.step({t, phi1_deg * kDeg, l2_mm, f2, true})) out.push_back({u->phrase, u->t_s, u->condition_s});
+    if (auto u = rules.step({t, phi1_deg * kDeg, l2_mm, f2, true, f_way})) out.push_back({u->phrase, u->t_s, u->condition_s});
   return out;
 }
 }  // namespace
@@ -102,6 +103,56 @@ TEST(SpeechRules, StillBlockedAfterTheAdviceRepeatsIt) {
   EXPECT_NEAR(s[0].t - said, p.repeat_s, kDt + 1e-9);
 }
 
+// The live transport's standstill: told "Move to my left", the person stepped 830 mm aside and was
+// told "proceed" (F2 weak); the platform stood beside the boxes' end facing away from them, L2 at
+// its stretch, F2 along its heading negative (the boxes behind its side) and the force against the
+// way to the hand strong, for 48 s to the end of the run, saying "You pull my hand so hard" every
+// 6 s. Now no pull (the person pulls nothing: the way is blocked), the advice again once that has
+// held blocked_beside_s, and after that repeat "proceed" only once the way is no longer blocked.
+TEST(SpeechRules, BlockedBesideTheWayToTheHandIsNoPullButTheAdviceAgain) {
+  SpeechRuleParams p;
+  SpeechRules r(p);
+  double t = 0;
+  auto s = hold(r, t, 1, 205, 695, 300, 300);
+  ASSERT_EQ(s.size(), 1u);
+  EXPECT_EQ(s[0].phrase, Phrase::MoveLeft);
+  // The person steps, the platform follows (L2 back inside), the boxes still ahead: nothing.
+  EXPECT_TRUE(hold(r, t, 1, 172, 650, 300, 300).empty());
+  // F2 weak: "proceed", as the thesis says, though the way to the hand is blocked.
+  s = hold(r, t, 1, 172, 696, -200, 400);
+  ASSERT_EQ(s.size(), 1u);
+  EXPECT_EQ(s[0].phrase, Phrase::Proceed);
+  const double blocked = s[0].since;
+  // Blocked beside: no pull, no advice before blocked_beside_s (longer than repeat_s), then the
+  // last direction again.
+  ASSERT_GT(p.blocked_beside_s, p.repeat_s);
+  s = hold(r, t, p.blocked_beside_s - (t - blocked) - 0.1, 172, 696, -200, 400);
+  EXPECT_TRUE(s.empty()) << s.size();
+  s = hold(r, t, 0.2, 172, 696, -200, 400);
+  ASSERT_EQ(s.size(), 1u);
+  EXPECT_EQ(s[0].phrase, Phrase::MoveLeft);
+  EXPECT_NEAR(s[0].t - blocked, p.blocked_beside_s, kDt + 1e-9);
+  EXPECT_NEAR(s[0].since, blocked, 1e-9);
+  // F2 weak all along, the way still blocked (between f2_low and f2_high: hysteresis): no proceed.
+  EXPECT_TRUE(hold(r, t, 3, 172, 696, -200, 400).empty());
+  EXPECT_TRUE(hold(r, t, 2, 172, 696, -50, 80).empty());
+  // L2 no longer stretched (the platform follows; the boxes still beside it): proceed, after the
+  // confirmation time.
+  const double clear = t;
+  s = hold(r, t, 2, 172, 650, 10, 400);
+  ASSERT_EQ(s.size(), 1u);
+  EXPECT_EQ(s[0].phrase, Phrase::Proceed);
+  EXPECT_NEAR(s[0].since, clear, 1e-9);
+  // Stretched with the way blocked beside it and no direction on this walk: nothing; with the way
+  // clear, that is a pull.
+  SpeechRules fresh(p);
+  double u = 0;
+  EXPECT_TRUE(hold(fresh, u, 5, 172, 696, -200, 400).empty());
+  s = hold(fresh, u, 5, 172, 696, -200, 10);
+  ASSERT_EQ(s.size(), 1u);
+  EXPECT_EQ(s[0].phrase, Phrase::PullHard);
+}
+
 TEST(SpeechRules, AOneScanConditionSaysNothing) {
   SpeechRules r({});
   double t = 0;
@@ -153,6 +204,8 @@ TEST(SpeechRules, NoArmStateSaysNothingAndForgets) {
   hold(r, t, 0.2, 105, 695, 300);
   for (int k = 0; k < 5; ++k, t += kDt) EXPECT_FALSE(r.step({t, 0, 0, 0, false}));
   EXPECT_FALSE(r.step({t, NAN, 695, 300, true}));
+  t += kDt;
+  EXPECT_FALSE(r.step({t, 105 * kDeg, 695, 300, true, NAN}));  // nor without the force against the way
   t += kDt;
   // The condition starts again: confirmation counts from here.
   const double began = t;
@@ -248,6 +301,11 @@ TEST(SpeechRuleParams, Validate) {
   ASSERT_EQ(p.validate().size(), 1u);
   EXPECT_EQ(p.validate()[0].key, "blocked_again_s");
   EXPECT_EQ(p.validate()[0].message, "expected in [confirm_s, 60], got 0.1");
+  p = {};
+  p.blocked_beside_s = 121;
+  ASSERT_EQ(p.validate().size(), 1u);
+  EXPECT_EQ(p.validate()[0].key, "blocked_beside_s");
+  EXPECT_EQ(p.validate()[0].message, "expected in [confirm_s, 120], got 121");
 }
 
 TEST(SpeechRules, RuleNamesRoundTrip) {

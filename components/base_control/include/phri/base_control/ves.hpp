@@ -56,6 +56,7 @@ struct VesState {
   double l2 = 0, l2_rate = 0, l2_steady = 0;
   double phi3 = 0, phi3_rate = 0, phi3_steady = 0;
   double m1 = 0, f2 = 0, f_lateral = 0;
+  double f_way = 0;  // the repulsion against the way to the hand (Repulsion::f_way)
   std::uint32_t near_limits = 0;
   Advice advice = Advice::None;
   bool scan_stale = true;
@@ -88,11 +89,16 @@ double phi3Of(const ArmPoints& p);
 
 // Repulsion of one scan: M1, F2 (Eq 6.22-6.26) and the lateral force of Eq 6.29, from the virtual
 // sensors (each the nearest valid reading of its sector, seen from the platform centre).
+// f_way (phri's, not the thesis's): the same pushes as F2 projected on the direction way_rad (platform
+// frame) instead of the heading; the VES passes the hand's direction from the platform centre. F2
+// misses a way blocked beside or behind the platform (facing away from the obstacle that stops it),
+// f_way does not (the speech rules' "still blocked" and "proceed"). 0 when way_rad is not finite.
 struct Repulsion {
-  double m1 = 0, f2 = 0, fy = 0;
+  double m1 = 0, f2 = 0, fy = 0, f_way = 0;
   int invalid = 0;
 };
-Repulsion repulsion(const DsParams& p, double shoulder_base_mm, const Ranges& scan, const BeamTable* beams = nullptr);
+Repulsion repulsion(const DsParams& p, double shoulder_base_mm, const Ranges& scan, const BeamTable* beams = nullptr,
+                    double way_rad = std::numeric_limits<double>::quiet_NaN());
 
 // Free travel (mm) of a disc of `radius` along the unit direction (dx, dy) of the platform frame
 // before it touches a scan point ahead of its centre; +inf when none lies in that corridor. A point

@@ -61,6 +61,13 @@ struct SpeechRuleParams {
   // (the way still blocked, phi1 anywhere): that advice again, at most every repeat_s (the person
   // had not stepped far enough). Not in the thesis.
   double blocked_again_s = 2;
+  // The same when the way to the hand is blocked beside or behind the platform (L2 high, the force
+  // against the way to the hand strong, F2 along the heading not: it faces away from what blocks
+  // it), held this long. Longer than blocked_again_s: a platform that creeps past an obstacle's end
+  // looks so too (offline, up to 19 s in mobile_fig6_17_short_side_step, passing by itself; a
+  // repeat there sends the person further back than the handle's reach), while one stuck beside it
+  // stays so (live, 48 s to the end of the run, the person waiting for it). Not in the thesis.
+  double blocked_beside_s = 30;
   template <class A>
   void fields(A& a);  // the one field list: read, write and list (config::Reader, Writer, Lister)
   config::Issues validate() const;

@@ -16,6 +16,7 @@ struct VesReading {
   double t_s = 0;
   double phi1_rad = 0, l2_mm = 0, f2 = 0;
   bool valid = false;  // false: the VES has no arm state (the rules say nothing and forget)
+  double f_way = 0;    // the repulsion against the way to the hand (VesState::f_way; phri's)
 };
 
 struct Utterance {
@@ -45,11 +46,12 @@ class SpeechRules {
   std::optional<Utterance> say(Phrase ph, const VesReading& v, double since);
 
   SpeechRuleParams p_;
-  Latch phi1_low_, phi1_high_, l2_low_, l2_high_, f2_strong_, f2_quiet_;
-  Latch right_, left_, pull_, push_, fast_, clear_, blocked_;
+  Latch phi1_low_, phi1_high_, l2_low_, l2_high_, f2_strong_, f2_quiet_, way_strong_;
+  Latch right_, left_, pull_, push_, fast_, clear_, blocked_, blocked_ahead_;
   std::optional<Phrase> advised_, comfort_, last_direction_;  // last_direction_: the last direction advice on this walk
   std::array<double, kPhraseCount> last_said_{};
   double last_any_ = -1e9;
+  bool beside_advice_ = false;  // the advice now given was repeated because the way was blocked beside
 };
 
 }  // namespace phri::supervisor
