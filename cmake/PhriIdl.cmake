@@ -2,8 +2,8 @@
 # Generated type support is never committed; it is regenerated whenever an .idl changes.
 # One fastddsgen run for all the files: fastddsgen 2.3 also writes the code of every file an IDL
 # includes (base.idl rewrites common.h), so one command per file had up to eight processes
-# rewriting common.* in a parallel build, while other rules compiled against it, and could leave
-# common.h older than common.cxx: the next build then touched it and rebuilt the tree.
+# rewriting common.* in a parallel build while other rules compiled against it (likely why a build
+# after make test once re-ran a generation and rebuilt half the tree).
 find_program(FASTDDSGEN fastddsgen REQUIRED)
 function(phri_generate_idl out_sources out_dir)
   set(sources)

@@ -92,7 +92,8 @@ double phi3Of(const ArmPoints& p);
 // f_way (phri's, not the thesis's): the same pushes as F2 projected on the direction way_rad (platform
 // frame) instead of the heading; the VES passes the hand's direction from the platform centre. F2
 // misses a way blocked beside or behind the platform (facing away from the obstacle that stops it),
-// f_way does not (the speech rules' "still blocked" and "proceed"). 0 when way_rad is not finite.
+// f_way does not (the speech rules' "pull hard", "still blocked" and "proceed"). 0 when way_rad is
+// not finite.
 struct Repulsion {
   double m1 = 0, f2 = 0, fy = 0, f_way = 0;
   int invalid = 0;
