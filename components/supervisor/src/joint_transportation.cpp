@@ -163,6 +163,7 @@ const TransportOutput& JointTransportation::step(const TransportInput& in) {
           go(TransportStep::Close, t);
           out_.gripper = GripperOrder::Close;
           out_.grasp_error_mm = e;
+          close_yielded_ = false;
         }
       } else {
         within_since_s_ = -1;
@@ -178,13 +179,18 @@ const TransportOutput& JointTransportation::step(const TransportInput& in) {
     }
     case TransportStep::Close:
       out_.target_mm = handle_;
+      close_yielded_ = close_yielded_ || !in.following;
       if (in.grasped) {
         grasp_point_ = in.hand_mm;
         go(TransportStep::Zero, t, "grasped; the hand was " + formatMm(out_.grasp_error_mm) + " from the handle when it closed");
         out_.target_mm = grasp_point_;
         askZero(t);
       } else if ((!in.fingers_moving && t - step_since_s_ > 0.2) || t - step_since_s_ > p_.close_timeout_s) {
-        fail(t, "no grasp: the fingers closed on nothing");
+        // Where the hand was, so that a hand the arm let drift off (offline: at its reach, yielding its
+        // task while the fingers closed) is told from a handle that was not where it was seen.
+        fail(t, "no grasp: the fingers closed on nothing; the hand was " + formatMm(out_.grasp_error_mm) +
+                    " from the handle when they began and " + formatMm(distance(in.hand_mm, handle_)) + " when they stopped" +
+                    (close_yielded_ ? ", the arm not following its task meanwhile" : ""));
         return out_;
       }
       break;

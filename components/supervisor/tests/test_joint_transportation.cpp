@@ -33,6 +33,7 @@ struct Loop {
   std::function<Point3(const Point3& hand, const Point3& handle)> view = [](const Point3&, const Point3& h) { return h; };
   std::function<bool(double)> slips = [](double) { return false; };
   std::function<bool(double)> following = [](double) { return true; };
+  std::function<Point3(TransportStep)> drift_mm_s;  // the hand dragged off its target (an arm that yields)
   std::vector<TransportStep> steps;
   std::vector<ArmOrder> modes;
   std::vector<GripperOrder> orders;
@@ -48,6 +49,8 @@ struct Loop {
     for (double t = 0; t < seconds; t += dt) {
       if (mode == ArmOrder::TargetTracking && target)
         for (int k = 0; k < 3; ++k) hand[k] += std::clamp(2.0 * ((*target)[k] - hand[k]), -150.0, 150.0) * dt;
+      if (drift_mm_s)
+        for (int k = 0; k < 3; ++k) hand[k] += drift_mm_s(last.step)[k] * dt;
       if (const double n = std::hypot(hand[0], hand[1], hand[2]); n > reach_mm)
         for (int k = 0; k < 3; ++k) hand[k] *= reach_mm / n;
       if (mode == ArmOrder::HandVelocity && person_z && !std::isnan(person_z(t))) hand[2] += std::clamp(5.0 * (person_z(t) - hand[2]), -100.0, 100.0) * dt;
@@ -257,4 +260,27 @@ TEST(JointTransportation, MissingHandOrGripperStateFails) {
   in.hand_valid = true, in.gripper_valid = false;
   EXPECT_EQ(g.step(in).detail, "the gripper's state is missing (phri/gripper/state)");
   EXPECT_EQ(g.step(in).mode, ArmOrder::None);  // said once
+}
+
+// The fingers closed on nothing: where the hand was tells a hand dragged off while they closed
+// (offline, an arm at its reach yielding its task; it had come within 12 mm) from a handle that was
+// not where it was seen.
+TEST(JointTransportation, AGraspThatClosesOnNothingSaysWhereTheHandWas) {
+  const auto lead = [](double t) { return t < 5 ? -300.0 : t < 9 ? -450.0 : std::nan(""); };
+  Loop dragged;
+  dragged.person_z = lead;
+  dragged.drift_mm_s = [](TransportStep s) { return s == TransportStep::Close ? Point3{0, 150, 0} : Point3{0, 0, 0}; };
+  const Loop* d = &dragged;
+  dragged.following = [d](double) { return d->last.step != TransportStep::Close; };
+  TransportOutput o = dragged.run({}, 60);
+  ASSERT_EQ(o.step, TransportStep::Failed) << o.detail;
+  EXPECT_EQ(o.detail, "no grasp: the fingers closed on nothing; the hand was 12.5 mm from the handle when they began and 50.9 mm "
+                      "when they stopped, the arm not following its task meanwhile");
+  Loop off;
+  off.person_z = lead;
+  off.view = [](const Point3&, const Point3& h) { return Point3{h[0] + 40, h[1], h[2]}; };  // seen 40 mm off
+  o = off.run({}, 60);
+  ASSERT_EQ(o.step, TransportStep::Failed) << o.detail;
+  EXPECT_EQ(o.detail, "no grasp: the fingers closed on nothing; the hand was 12.6 mm from the handle when they began and 4.5 mm "
+                      "when they stopped");
 }

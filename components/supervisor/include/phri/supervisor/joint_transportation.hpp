@@ -119,6 +119,7 @@ class JointTransportation {
   double highest_z_ = -1e18;
   bool have_object_ = false;
   Point3 handle_{}, hold_{}, grasp_point_{};
+  bool close_yielded_ = false;  // the arm did not follow its task while the fingers closed
   bool carry_led_ = false;  // the hand moved carry_led_mm from hold_ in the carry
   Point3 look_sum_{};  // the handle's positions seen while looking, summed (look_n_ of them)
   int look_n_ = 0;
