@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -47,12 +48,22 @@ TEST(LiveSpeech, Fig6_13AdviceIsSaidHeardAndFollowed) {
   std::getline(sp, header);
   std::getline(sp, first);
   EXPECT_NE(first.find("ves.move_right,\"Move to my right\""), std::string::npos) << first;
-  std::vector<std::string> cells;
-  std::stringstream ss(first);
-  for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
-  ASSERT_GE(cells.size(), 11u) << first;
-  EXPECT_GE(std::stod(cells[8]), 0.3 - 1e-6) << first;  // condition_held_s
-  EXPECT_GT(std::filesystem::file_size(out + "/speech/" + cells[10]), 10000u) << cells[10];
+  // Columns by the header's names (a new column does not shift them).
+  const auto split = [](const std::string& line) {
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+    return cells;
+  };
+  const std::vector<std::string> names = split(header), cells = split(first);
+  const auto column = [&](const char* name) {
+    return static_cast<std::size_t>(std::find(names.begin(), names.end(), name) - names.begin());
+  };
+  const std::size_t held = column("condition_held_s"), wav = column("wav_file");
+  ASSERT_LT(held, cells.size()) << header << "\n" << first;
+  ASSERT_LT(wav, cells.size()) << header << "\n" << first;
+  EXPECT_GE(std::stod(cells[held]), 0.3 - 1e-6) << first;
+  EXPECT_GT(std::filesystem::file_size(out + "/speech/" + cells[wav]), 10000u) << cells[wav];
   // The person heard it: they left their path (which never goes below y = -333 mm) to the right.
   std::ifstream gt(out + "/recording/ground_truth.csv");
   std::string row;
